@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(kubir_sim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(KUBIR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(KUBIR_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# third-party packages: Debian 12 only (scripts/install-deps.sh installs them)
+find_package(mujoco 2.2.2 REQUIRED)
+# Debian's mujocoConfig names /usr/include/libqhull_r/, which exists only with
+# libqhull-dev; MuJoCo's public headers do not need it, so drop missing paths.
+get_target_property(_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(_mj_inc_kept "")
+foreach(_dir ${_mj_inc})
+  if(EXISTS ${_dir})
+    list(APPEND _mj_inc_kept ${_dir})
+  endif()
+endforeach()
+set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_inc_kept}")
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+
+# where things land: build/kubir, build/plugins/<name>.so
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(KUBIR_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
+
+# warnings as errors on our own targets only (third-party headers are SYSTEM)
+function(kubir_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  if(KUBIR_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+add_subdirectory(src)
+add_subdirectory(controllers)
+
+if(KUBIR_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

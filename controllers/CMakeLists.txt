@@ -1,0 +1,16 @@
+# Each controllers/<name>/ holds one controller plugin, built as
+# build/plugins/<name>.so exactly the way a user's plugin would be.
+function(kubir_add_controller name)
+  add_library(${name} MODULE ${ARGN})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE mujoco::mujoco Eigen3::Eigen)
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${KUBIR_PLUGIN_DIR})
+  kubir_target_defaults(${name})
+endfunction()
+
+file(GLOB children LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(child ${children})
+  if(IS_DIRECTORY ${child} AND EXISTS ${child}/CMakeLists.txt)
+    add_subdirectory(${child})
+  endif()
+endforeach()

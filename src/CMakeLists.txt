@@ -1,0 +1,40 @@
+# src/: one static library per area, then the `kubir` executable.
+# Files are globbed per area so adding a source file needs no edit here.
+set(KUBIR_SOURCE_ROOT ${PROJECT_SOURCE_DIR})
+
+function(kubir_area_library name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cc)
+  if(NOT srcs)  # an area with no sources yet still links
+    set(srcs ${CMAKE_CURRENT_BINARY_DIR}/${name}_empty.cc)
+    file(WRITE ${srcs} "// ${name}: no sources yet\n")
+  endif()
+  add_library(${name} STATIC ${srcs})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+  kubir_target_defaults(${name})
+endfunction()
+
+# pure math of the thesis: no MuJoCo in the formulas
+kubir_area_library(kubir_analytic analytic)
+target_link_libraries(kubir_analytic PUBLIC Eigen3::Eigen)
+
+# model loading, error/warning handlers, linkage and sensor read-outs
+kubir_area_library(kubir_sim sim)
+target_link_libraries(kubir_sim PUBLIC kubir_analytic mujoco::mujoco Eigen3::Eigen)
+target_compile_definitions(kubir_sim PUBLIC
+  KUBIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KUBIR_PLUGIN_DIR="${KUBIR_PLUGIN_DIR}")
+
+# offscreen rendering (OSMesa) and video encoding (ffmpeg pipe)
+kubir_area_library(kubir_render render)
+target_link_libraries(kubir_render PUBLIC kubir_sim PkgConfig::OSMESA Threads::Threads)
+
+# scenarios, controller plugins, runner, logs
+kubir_area_library(kubir_runner runner)
+target_link_libraries(kubir_runner PUBLIC kubir_sim kubir_render yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+
+# the command line
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+add_executable(kubir ${cli_srcs})
+target_link_libraries(kubir PRIVATE kubir_runner kubir_render kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(kubir PROPERTIES ENABLE_EXPORTS ON)
+kubir_target_defaults(kubir)
