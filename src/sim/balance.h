@@ -1,0 +1,59 @@
+// Whole-body balance read-outs from mjData: model ZMP (eq 5.7), contact
+// centre of pressure, foot contact state, support polygon, COM.
+#ifndef KUBIR_SIM_BALANCE_H_
+#define KUBIR_SIM_BALANCE_H_
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "analytic/zmp.h"
+
+namespace kubir {
+
+// per-foot contact summary
+struct FootContact {
+  bool in_contact = false;
+  int contacts = 0;                               // number of contact points
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // world frame, on the foot [N]
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();    // foot's own CoP (ground) [m]
+};
+
+struct BalanceState {
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();  // model ZMP (eq 5.7)
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();  // both feet's contact CoP
+  double fz_model = 0;                            // sum m(z''+g)
+  double fz_contact = 0;                          // total normal contact force
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // whole-body COM
+  std::array<FootContact, 2> feet;                // [0] left, [1] right
+  bool non_foot_ground_contact = false;           // a non-foot geom touches the floor
+  // support polygon: convex hull of the foot soles in contact (ground plane)
+  int polygon_size = 0;
+  std::array<Eigen::Vector2d, 16> polygon;
+  // signed distance of the model ZMP inside the polygon (< 0 outside) [m]
+  double zmp_margin = 0;
+};
+
+// Cached ids for fast per-step evaluation; build once per model.
+class BalanceProbe {
+ public:
+  explicit BalanceProbe(const mjModel* m);
+  // Needs mj_forward (or mj_step) done on d, and calls mj_rnePostConstraint
+  // on d (fills cacc / cfrc_ext). Does not allocate.
+  void Evaluate(const mjModel* m, mjData* d, BalanceState* out);
+
+  int foot_body(int side) const { return foot_body_[side]; }
+
+ private:
+  std::array<int, 2> foot_body_{-1, -1};
+  int floor_geom_ = -1;
+  std::vector<zmp::BodyState> bodies_;  // scratch, sized at construction
+  // sole rectangle corners in each foot's frame (from the sole geom)
+  std::array<std::array<Eigen::Vector3d, 4>, 2> sole_corners_;
+};
+
+}  // namespace kubir
+
+#endif  // KUBIR_SIM_BALANCE_H_
