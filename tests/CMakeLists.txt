@@ -1,6 +1,7 @@
 # tests/<area>_<unit>_test.cc: one GoogleTest executable each.
 # The file-name prefix picks the libraries it links, so one area's work in
 # progress does not break another area's tests.
+find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(src ${test_srcs})
