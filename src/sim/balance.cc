@@ -1,0 +1,201 @@
+#include "sim/balance.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sim/model_data.h"
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+
+namespace {
+
+using Eigen::Map;
+using Eigen::Matrix3d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+// a foot counts as supporting when its normal force exceeds this [N]
+// (1 % of the robot's weight: filters grazing contacts of a swinging foot)
+constexpr double kSupportForce = 9.0;
+
+double Cross2(const Vector2d& o, const Vector2d& a, const Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// convex hull (Andrew's monotone chain) of n points, counter-clockwise
+int ConvexHull(Vector2d* pts, int n, std::array<Vector2d, 16>* hull) {
+  // insertion sort by (x, y): n <= 8
+  for (int i = 1; i < n; ++i) {
+    for (int j = i; j > 0; --j) {
+      const Vector2d& a = pts[j];
+      const Vector2d& b = pts[j - 1];
+      if (!(a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()))) break;
+      std::swap(pts[j], pts[j - 1]);
+    }
+  }
+  Vector2d h[32];
+  int k = 0;
+  for (int i = 0; i < n; ++i) {
+    while (k >= 2 && Cross2(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (int i = n - 2, t = k + 1; i >= 0; --i) {
+    while (k >= t && Cross2(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  const int size = std::min(k - 1, 16);
+  for (int i = 0; i < size; ++i) (*hull)[i] = h[i];
+  return size;
+}
+
+double SegmentDistance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
+  const Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// signed distance of p from the boundary of a CCW convex polygon (> 0 inside)
+double SignedMargin(const Vector2d& p, const std::array<Vector2d, 16>& poly, int n) {
+  if (n == 0) return -std::numeric_limits<double>::infinity();
+  double dist = std::numeric_limits<double>::infinity();
+  bool inside = n >= 3;
+  for (int i = 0; i < n; ++i) {
+    const Vector2d& a = poly[i];
+    const Vector2d& b = poly[(i + 1) % n];
+    dist = std::min(dist, SegmentDistance(p, a, b));
+    if (Cross2(a, b, p) < 0) inside = false;
+  }
+  return inside ? dist : -dist;
+}
+
+}  // namespace
+
+BalanceProbe::BalanceProbe(const mjModel* m) {
+  const char* sides[2] = {"left", "right"};
+  for (int s = 0; s < 2; ++s) {
+    foot_body_[s] = RequireId(m, mjOBJ_BODY, std::string(sides[s]) + "_foot");
+    const int g = RequireId(m, mjOBJ_GEOM, std::string(sides[s]) + "_sole");
+    if (m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != foot_body_[s]) {
+      throw Error(std::string("model: geom '") + sides[s] +
+                  "_sole' must be a box on the foot body");
+    }
+    // bottom-face corners of the sole box in the foot frame
+    mjtNum R[9];
+    mju_quat2Mat(R, m->geom_quat + 4 * g);
+    const mjtNum* sz = m->geom_size + 3 * g;
+    const double sx[4] = {1, 1, -1, -1}, sy[4] = {1, -1, -1, 1};
+    for (int c = 0; c < 4; ++c) {
+      const mjtNum local[3] = {sx[c] * sz[0], sy[c] * sz[1], -sz[2]};
+      mjtNum rotated[3];
+      mju_rotVecMat(rotated, local, R);
+      sole_corners_[s][c] = Map<const Vector3d>(m->geom_pos + 3 * g) +
+                            Map<const Vector3d>(rotated);
+    }
+  }
+  floor_geom_ = mj_name2id(m, mjOBJ_GEOM, "floor");
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_mass[b] > 0) bodies_.emplace_back();
+  }
+}
+
+void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
+  // body accelerations (cacc) and contact forces of the last forward pass
+  mj_rnePostConstraint(m, d);
+
+  // model ZMP, eq 5.7: every body's COM acceleration and angular momentum rate
+  size_t k = 0;
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_mass[b] <= 0) continue;
+    zmp::BodyState& s = bodies_[k++];
+    s.mass = m->body_mass[b];
+    s.com = Map<const Vector3d>(d->xipos + 3 * b);
+    mjtNum acc[6], vel[6];
+    mj_objectAcceleration(m, d, mjOBJ_BODY, b, acc, 0);  // [alpha; a] at COM
+    mj_objectVelocity(m, d, mjOBJ_BODY, b, vel, 0);      // [omega; v] at COM
+    // MuJoCo's cacc carries gravity as an upward acceleration of the world
+    // (an accelerometer at rest reads +g): remove it to get d2x/dt2
+    s.com_acc = Map<const Vector3d>(acc + 3) + Map<const Vector3d>(m->opt.gravity);
+    const Map<const RowMat3> R(d->ximat + 9 * b);
+    const Vector3d I = Map<const Vector3d>(m->body_inertia + 3 * b);
+    const Vector3d w = Map<const Vector3d>(vel);
+    const Vector3d dw = Map<const Vector3d>(acc);
+    // T = I dw + w x I w, with I = R diag(I) R^T in the world frame
+    const Matrix3d Iw = R * I.asDiagonal() * R.transpose();
+    s.T = Iw * dw + w.cross(Iw * w);
+  }
+  const zmp::Result z = zmp::ModelZmp(bodies_, -m->opt.gravity[2], 0.0);
+  out->zmp = z.p;
+  out->fz_model = z.fz;
+  out->com = Map<const Vector3d>(d->subtree_com);
+
+  // contacts: per-foot force and centre of pressure on the plane z = 0
+  for (FootContact& f : out->feet) f = FootContact();
+  out->non_foot_ground_contact = false;
+  double mx[2] = {0, 0}, my[2] = {0, 0};
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    int other;
+    double sign;  // the force of mj_contactForce acts on geom2 along +normal
+    if (c.geom1 == floor_geom_) {
+      other = c.geom2;
+      sign = 1;
+    } else if (c.geom2 == floor_geom_) {
+      other = c.geom1;
+      sign = -1;
+    } else {
+      continue;  // robot self-contact (none in the default model)
+    }
+    const int body = m->geom_bodyid[other];
+    const int side = body == foot_body_[0] ? 0 : body == foot_body_[1] ? 1 : -1;
+    if (side < 0) {
+      out->non_foot_ground_contact = true;
+      continue;
+    }
+    mjtNum local[6], world[3];
+    mj_contactForce(m, d, i, local);
+    // contact frame rows: normal, tangent1, tangent2
+    mju_mulMatTVec(world, c.frame, local, 3, 3);
+    const Vector3d F = sign * Map<const Vector3d>(world);
+    FootContact& f = out->feet[side];
+    f.contacts += 1;
+    f.force += F;
+    // moment of F at c.pos about the ground point: x = px - pz Fx/Fz
+    mx[side] += c.pos[0] * F.z() - c.pos[2] * F.x();
+    my[side] += c.pos[1] * F.z() - c.pos[2] * F.y();
+  }
+  out->fz_contact = 0;
+  double tx = 0, ty = 0;
+  for (int s = 0; s < 2; ++s) {
+    FootContact& f = out->feet[s];
+    f.in_contact = f.force.z() > kSupportForce;
+    if (f.force.z() > 0) f.cop = Vector2d(mx[s], my[s]) / f.force.z();
+    out->fz_contact += f.force.z();
+    tx += mx[s];
+    ty += my[s];
+  }
+  out->cop = out->fz_contact > 0 ? Vector2d(tx, ty) / out->fz_contact
+                                 : Vector2d(out->com.x(), out->com.y());
+
+  // support polygon: hull of the sole corners of the feet in contact
+  Vector2d pts[8];
+  int n = 0;
+  for (int s = 0; s < 2; ++s) {
+    if (!out->feet[s].in_contact) continue;
+    const int b = foot_body_[s];
+    const Map<const RowMat3> R(d->xmat + 9 * b);
+    const Map<const Vector3d> p(d->xpos + 3 * b);
+    for (const Vector3d& corner : sole_corners_[s]) {
+      const Vector3d w = p + R * corner;
+      pts[n++] = Vector2d(w.x(), w.y());
+    }
+  }
+  out->polygon_size = n > 0 ? ConvexHull(pts, n, &out->polygon) : 0;
+  out->zmp_margin = SignedMargin(out->zmp, out->polygon, out->polygon_size);
+}
+
+}  // namespace kubir

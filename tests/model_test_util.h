@@ -1,0 +1,61 @@
+// Shared helpers of the model tests: a PD hold of a keyframe on every
+// actuator (screw length for the linkage joints), the way the `stand`
+// controller does it, kept independent of the controller plugin.
+#ifndef KUBIR_TESTS_MODEL_TEST_UTIL_H_
+#define KUBIR_TESTS_MODEL_TEST_UTIL_H_
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "sim/mujoco_handles.h"
+
+namespace kubir::testing {
+
+inline std::string ScenePath() { return SourceDir() + "/model/scene.xml"; }
+
+// PD on each actuator's own coordinate (joint angle or screw length), in
+// motor N m: stiffness chosen per unit of the coordinate's gear so that the
+// joint-side stiffness is about kJointStiffness.
+class KeyframeHold {
+ public:
+  KeyframeHold(const mjModel* m, const mjData* d) {
+    for (int a = 0; a < m->nu; ++a) {
+      const int j = m->actuator_trnid[2 * a];
+      Target t;
+      t.qadr = m->jnt_qposadr[j];
+      t.vadr = m->jnt_dofadr[j];
+      t.ref = d->qpos[t.qadr];
+      const double gear = m->actuator_gear[6 * a];
+      const bool slide = m->jnt_type[j] == mjJNT_SLIDE;
+      // screw: ~2000 N m/rad at the joint through a ~0.05 m moment arm
+      const double k = slide ? 8.0e5 : 3000.0;  // [N/m] or [N m/rad]
+      const double c = slide ? 6.0e4 : 60.0;    // [N s/m] or [N m s/rad]
+      t.kp = k / gear;
+      t.kd = c / gear;
+      t.lo = m->actuator_ctrlrange[2 * a];
+      t.hi = m->actuator_ctrlrange[2 * a + 1];
+      targets_.push_back(t);
+    }
+  }
+  void Apply(const mjModel*, mjData* d) const {
+    for (size_t a = 0; a < targets_.size(); ++a) {
+      const Target& t = targets_[a];
+      const double u = t.kp * (t.ref - d->qpos[t.qadr]) - t.kd * d->qvel[t.vadr];
+      d->ctrl[a] = std::clamp(u, t.lo, t.hi);
+    }
+  }
+
+ private:
+  struct Target {
+    int qadr, vadr;
+    double ref, kp, kd, lo, hi;
+  };
+  std::vector<Target> targets_;
+};
+
+}  // namespace kubir::testing
+
+#endif  // KUBIR_TESTS_MODEL_TEST_UTIL_H_
