@@ -1,0 +1,161 @@
+// Overlays: each marker shows in its colour where its point projects, and
+// disappears when its flag is off; overlay state fills without allocation.
+#include "render/overlay.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "render/renderer.h"
+#include "render/video_encoder.h"
+#include "render_test_models.h"
+#include "sim/handlers.h"
+#include "sim/mujoco_handles.h"
+
+namespace kubir::render {
+namespace {
+
+constexpr int kWidth = 320;
+constexpr int kHeight = 240;
+// a pixel counts as a marker's colour within this chromaticity distance
+// (shading scales colour but keeps r:g:b; the grey floor is > 0.4 away)
+constexpr double kChromaTolerance = 0.12;
+constexpr int kMinBrightness = 60;  // of r+g+b: skip shadowed pixels
+// markers are discs of 1.75 / 1 cm radius seen from 1.2 m: tens of pixels
+constexpr int kMinMarkerPixels = 15;
+constexpr int kSearchRadius = 12;  // around the projected point [px]
+
+class OverlayTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    InstallMujocoHandlers();
+    ClearMujocoWarnings();
+    m_ = LoadModelFromString(testing::kBoxXml, "render_box");
+    d_ = MakeData(m_.get());
+    mj_forward(m_.get(), d_.get());
+    // looking down at the floor beside the box (box at the origin)
+    const double lookat[3] = {0.0, -0.6, 0.0};
+    renderer_ = std::make_unique<Renderer>(m_.get(), kWidth, kHeight);
+    renderer_->SetCamera(CameraSpec::Free(90, -70, 1.2, lookat));
+    s_.zmp[0] = -0.15, s_.zmp[1] = -0.6;
+    s_.cop[0] = 0.15, s_.cop[1] = -0.6;
+  }
+  void TearDown() override { EXPECT_TRUE(MujocoWarnings().empty()); }
+
+  // pixels of colour rgba within kSearchRadius of the projection of (x, y, 0)
+  int CountNear(double x, double y, const float rgba[4]) {
+    const double p[3] = {x, y, 0};
+    double col, row;
+    EXPECT_TRUE(renderer_->Project(p, &col, &row));
+    const unsigned char* rgb = renderer_->pixels().data();
+    const float sum_ref = rgba[0] + rgba[1] + rgba[2];
+    int n = 0;
+    for (int v = int(row) - kSearchRadius; v <= int(row) + kSearchRadius; ++v) {
+      for (int u = int(col) - kSearchRadius; u <= int(col) + kSearchRadius;
+           ++u) {
+        if (u < 0 || v < 0 || u >= kWidth || v >= kHeight) continue;
+        const unsigned char* px = rgb + 3 * (v * kWidth + u);
+        const int sum = px[0] + px[1] + px[2];
+        if (sum < kMinBrightness) continue;
+        bool match = true;
+        for (int k = 0; k < 3; ++k) {
+          match &= std::abs(double(px[k]) / sum - rgba[k] / sum_ref) <
+                   kChromaTolerance;
+        }
+        n += match;
+      }
+    }
+    return n;
+  }
+
+  ModelPtr m_;
+  DataPtr d_;
+  std::unique_ptr<Renderer> renderer_;
+  OverlayState s_;
+};
+
+TEST_F(OverlayTest, ZmpAndCopMarkersShowInTheirColours) {
+  renderer_->Render(d_.get(), &s_);
+  const OverlayStyle& st = renderer_->overlay_style();
+  EXPECT_GT(CountNear(s_.zmp[0], s_.zmp[1], st.zmp_rgba), kMinMarkerPixels);
+  EXPECT_GT(CountNear(s_.cop[0], s_.cop[1], st.cop_rgba), kMinMarkerPixels);
+  // and not swapped
+  EXPECT_EQ(CountNear(s_.zmp[0], s_.zmp[1], st.cop_rgba), 0);
+  EXPECT_EQ(CountNear(s_.cop[0], s_.cop[1], st.zmp_rgba), 0);
+  EXPECT_EQ(renderer_->dropped_geoms(), 0);
+}
+
+TEST_F(OverlayTest, FlagsSwitchMarkersOff) {
+  OverlayFlags flags;
+  flags.zmp = false;
+  renderer_->SetOverlayFlags(flags);
+  renderer_->Render(d_.get(), &s_);
+  const OverlayStyle& st = renderer_->overlay_style();
+  EXPECT_EQ(CountNear(s_.zmp[0], s_.zmp[1], st.zmp_rgba), 0);
+  EXPECT_GT(CountNear(s_.cop[0], s_.cop[1], st.cop_rgba), kMinMarkerPixels);
+}
+
+TEST_F(OverlayTest, NonFiniteMarkerIsHidden) {
+  s_.zmp[0] = NAN;
+  renderer_->Render(d_.get(), &s_);
+  EXPECT_EQ(CountNear(-0.15, -0.6, renderer_->overlay_style().zmp_rgba), 0);
+}
+
+TEST_F(OverlayTest, SupportPolygonComAndForcesAddGeoms) {
+  // every overlay drawn: the frame differs from one without overlays
+  const double poly[4][2] = {{-0.2, -0.8}, {0.2, -0.8}, {0.2, -0.4},
+                             {-0.2, -0.4}};
+  s_.SetSupport(poly, 4);
+  s_.com[0] = 0, s_.com[1] = -0.6, s_.com[2] = 0.3;
+  const double p[3] = {0.1, -0.6, 0}, f[3] = {0, 0, 200};
+  s_.AddFootForce(p, f);
+  s_.time = 0.5;
+  s_.SetPhase("left support");
+  s_.worst_ratio = 0.75;
+  s_.SetWorstJoint("left_knee");
+  renderer_->Render(d_.get(), &s_);
+  const std::vector<unsigned char> with = renderer_->pixels();
+  // KUBIR_RENDER_DUMP=dir keeps the frame for a look
+  if (const char* dir = std::getenv("KUBIR_RENDER_DUMP")) {
+    WritePng(std::string(dir) + "/overlays.png", with.data(), kWidth, kHeight);
+  }
+  renderer_->SetOverlayFlags(OverlayFlags::None());
+  renderer_->Render(d_.get(), &s_);
+  EXPECT_NE(0, std::memcmp(with.data(), renderer_->pixels().data(),
+                           with.size()));
+  // the support polygon edge (0, -0.8) is drawn in its colour
+  renderer_->SetOverlayFlags(OverlayFlags());
+  renderer_->Render(d_.get(), &s_);
+  EXPECT_GT(CountNear(0.0, -0.8, renderer_->overlay_style().support_rgba),
+            kMinMarkerPixels);
+}
+
+TEST(OverlayStateTest, CopiesAreTruncatedAndBounded) {
+  OverlayState s;
+  s.SetPhase("a very long gait phase name that does not fit the buffer");
+  EXPECT_EQ(std::strlen(s.phase), size_t(kOverlayTextSize - 1));
+  double many[kMaxSupportVertices + 5][2] = {};
+  s.SetSupport(many, kMaxSupportVertices + 5);
+  EXPECT_EQ(s.support_count, kMaxSupportVertices);
+  const double p[3] = {0, 0, 0};
+  for (int i = 0; i < 5; ++i) s.AddFootForce(p, p);
+  EXPECT_EQ(s.force_count, kMaxFootForces);
+}
+
+TEST(OverlayStateTest, TextShowsTimePhaseAndWorstJoint) {
+  OverlayState s;
+  s.time = 1.5;
+  s.SetPhase("double support");
+  s.worst_ratio = 0.82;
+  s.SetWorstJoint("right_knee");
+  char labels[256], values[256];
+  FormatOverlayText(s, labels, values, sizeof(values));
+  EXPECT_STREQ(values, "1.500 s\ndouble support\n82 % rated (right_knee)");
+  EXPECT_STREQ(labels, "time\nphase\nworst torque");
+}
+
+}  // namespace
+}  // namespace kubir::render
