@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Set-up command 2: install what is missing, build, and run the whole test
+# suite (ctest). Exit status is ctest's.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+./scripts/build.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+ctest --test-dir build --output-on-failure -j"$jobs" --timeout 900
