@@ -1,9 +1,11 @@
 # Each controllers/<name>/ holds one controller plugin, built as
 # build/plugins/<name>.so exactly the way a user's plugin would be.
+# Plugins link kubir_analytic (static, PIC) for the four-bar relation and the
+# cubic trajectories used by controllers/controller_util.h.
 function(kubir_add_controller name)
   add_library(${name} MODULE ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(${name} PRIVATE mujoco::mujoco Eigen3::Eigen)
+  target_link_libraries(${name} PRIVATE kubir_analytic mujoco::mujoco Eigen3::Eigen)
   set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${KUBIR_PLUGIN_DIR})
   kubir_target_defaults(${name})
 endfunction()

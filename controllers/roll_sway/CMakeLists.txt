@@ -1,0 +1,1 @@
+kubir_add_controller(roll_sway roll_sway.cc)

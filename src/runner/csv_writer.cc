@@ -1,0 +1,92 @@
+#include "runner/csv_writer.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+
+namespace {
+
+constexpr size_t kBufferBytes = 1 << 20;  // one write per MiB of log
+constexpr size_t kMaxCell = 40;           // longest shortest-form double + comma
+
+char* PutDouble(char* p, char* end, double v) {
+  std::to_chars_result r = std::to_chars(p, end, v);
+  return r.ptr;
+}
+
+}  // namespace
+
+std::string FormatDouble(double v) {
+  char buf[kMaxCell];
+  char* e = PutDouble(buf, buf + sizeof(buf), v);
+  return std::string(buf, e);
+}
+
+CsvWriter::~CsvWriter() {
+  if (file_) std::fclose(file_);
+}
+
+void CsvWriter::Open(const std::string& path,
+                     const std::vector<std::string>& columns) {
+  if (file_) std::fclose(file_);
+  path_ = path;
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) {
+    throw Error("cannot create '" + path + "': " + std::strerror(errno));
+  }
+  buf_.assign(kBufferBytes, '\0');
+  used_ = 0;
+  std::string header;
+  for (size_t i = 0; i < columns.size(); ++i) {
+    if (i) header += ',';
+    header += columns[i];
+  }
+  header += '\n';
+  if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
+    throw Error("cannot write '" + path + "': " + std::strerror(errno));
+  }
+}
+
+void CsvWriter::Row(const double* values, int n, const char* text) {
+  const size_t text_len = text ? std::strlen(text) : 0;
+  const size_t need = static_cast<size_t>(n) * kMaxCell + text_len + 2;
+  if (used_ + need > buf_.size()) {
+    Flush();
+    if (need > buf_.size()) buf_.resize(need);
+  }
+  char* p = buf_.data() + used_;
+  char* end = buf_.data() + buf_.size();
+  for (int i = 0; i < n; ++i) {
+    if (i) *p++ = ',';
+    p = PutDouble(p, end, values[i]);
+  }
+  if (text) {
+    *p++ = ',';
+    std::memcpy(p, text, text_len);
+    p += text_len;
+  }
+  *p++ = '\n';
+  used_ = p - buf_.data();
+}
+
+void CsvWriter::Flush() {
+  if (!file_ || used_ == 0) return;
+  if (std::fwrite(buf_.data(), 1, used_, file_) != used_) {
+    throw Error("cannot write '" + path_ + "': " + std::strerror(errno));
+  }
+  used_ = 0;
+}
+
+void CsvWriter::Close() {
+  if (!file_) return;
+  Flush();
+  int rc = std::fclose(file_);
+  file_ = nullptr;
+  if (rc != 0) throw Error("cannot write '" + path_ + "': " + std::strerror(errno));
+}
+
+}  // namespace kubir

@@ -1,0 +1,117 @@
+// The scenario runner: model + controller plugin + disturbances, stepped
+// headless, streaming log.csv and writing summary.json (scenarios/README.md
+// describes both).
+//
+// One step:  mj_step1 -> controller Step (writes ctrl) -> pushes -> mj_step2.
+// A logged sample at step k holds the state at time t_k with the forces,
+// contacts and accelerations computed for that state (mj_step2 computes them
+// before it integrates; the runner reads them with the state of t_k put back
+// for the duration of the read-out).
+#ifndef KUBIR_RUNNER_RUNNER_H_
+#define KUBIR_RUNNER_RUNNER_H_
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "runner/scenario.h"
+#include "sim/balance.h"
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+
+class Controller;
+
+struct RunOptions {
+  std::string out_dir;      // where log.csv and summary.json go ("" : no files)
+  double duration = -1;     // overrides the scenario's when > 0 [s]
+  std::string video_file;   // --video (needs a registered video observer)
+  bool progress = false;    // progress bar on stderr
+  // bench: the ctrl of every step, appended (nu values per step)
+  std::vector<double>* ctrl_record = nullptr;
+};
+
+struct JointPeak {
+  std::string joint;
+  double peak_torque = 0;  // largest |joint torque| [N m] over the samples
+  double peak_rated_ratio = 0;  // largest |motor torque| / rated (0: no rating)
+};
+
+struct RunSummary {
+  std::string scenario, scenario_file, model, controller;
+  std::uint64_t seed = 0;
+  double timestep = 0;
+  double sim_time = 0;       // [s] simulated
+  std::int64_t steps = 0;
+  std::int64_t samples = 0;  // log rows
+  double wall_time = 0;      // [s] of the stepping loop
+  double steps_per_s = 0;
+  double realtime_factor = 0;
+  bool fell = false;
+  double fall_time = -1;     // [s], < 0 if it did not fall
+  std::string fall_reason;
+  double distance_forward = 0;       // pelvis x, end minus start [m]
+  double single_support_time = 0;    // [s] over the samples
+  double zmp_inside_fraction = -1;   // < 0: no single support at all
+  double max_loop_gap = 0;           // [m]
+  std::vector<JointPeak> joints;
+  std::vector<std::string> warnings;  // MuJoCo warnings (a run with any fails)
+};
+
+// Receives every logged sample (the hook for video, src/render). Called with
+// the state of the sample's time restored in d.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  virtual void Begin(const mjModel* m, const mjData* d,
+                     const std::vector<std::string>& columns,
+                     const Controller* controller) {
+    (void)m, (void)d, (void)columns, (void)controller;
+  }
+  // `row` holds the numeric log columns (as named in Begin), `phase` the
+  // controller's phase or nullptr
+  virtual void Sample(const mjModel* m, const mjData* d, const double* row,
+                      const BalanceState& balance, const char* phase) = 0;
+  virtual void End(const RunSummary& summary) { (void)summary; }
+};
+
+// src/render registers this to make video observers for --video /
+// outputs.video.file; without one, asking for a video is an error.
+using VideoObserverFactory = std::function<std::unique_ptr<RunObserver>(
+    const Scenario& scenario, const VideoOptions& video)>;
+void SetVideoObserverFactory(VideoObserverFactory factory);
+
+class Runner {
+ public:
+  // Loads the model, creates the controller and the initial state; throws
+  // kubir::Error on any bad input (before any file is written).
+  Runner(const Scenario& scenario, const RunOptions& options);
+  ~Runner();
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
+
+  // Runs to the end (or the fall, if the scenario stops on a fall). Throws
+  // kubir::Error on divergence; outputs are then left as *.partial and a
+  // summary.json with "status": "failed".
+  RunSummary Run(RunObserver* observer = nullptr);
+
+  const mjModel* model() const;
+  const mjData* initial_data() const;  // the state before the first step
+  const std::vector<std::string>& columns() const;
+  std::int64_t planned_steps() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// summary.json's text
+std::string SummaryJson(const RunSummary& s);
+
+}  // namespace kubir
+
+#endif  // KUBIR_RUNNER_RUNNER_H_

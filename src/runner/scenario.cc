@@ -1,0 +1,360 @@
+#include "runner/scenario.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+
+namespace {
+
+bool IsFile(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+std::string Stem(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  size_t dot = base.find_last_of('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+std::string Folder(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+std::string Join(const std::string& a, const std::string& b) {
+  if (b.empty() || b[0] == '/' || a.empty()) return b;
+  return a + "/" + b;
+}
+
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// Checks one YAML document against the schema; every message names the
+// origin, the line and the dotted key path.
+class Reader {
+ public:
+  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
+
+  [[noreturn]] void Fail(const YAML::Node& n, const std::string& path,
+                         const std::string& what) const {
+    Fail(n.Mark().line, path, what);
+  }
+  [[noreturn]] void Fail(int line0, const std::string& path,
+                         const std::string& what) const {
+    std::string where = origin_;
+    if (line0 >= 0) where += ":" + std::to_string(line0 + 1);
+    throw Error(where + ": '" + path + "': " + what);
+  }
+
+  // a map whose keys are all in `allowed`
+  void Map(const YAML::Node& n, const std::string& path,
+           std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) Fail(n, path, "expected a map of keys");
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      bool ok = std::any_of(allowed.begin(), allowed.end(),
+                            [&](const char* a) { return key == a; });
+      if (!ok) {
+        std::string list;
+        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
+        Fail(it->first, Dotted(path, key), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  std::string String(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) Fail(n, path, "expected a text value");
+    return n.Scalar();
+  }
+  std::string Name(const YAML::Node& n, const std::string& path) const {
+    std::string s = String(n, path);
+    if (s.empty()) Fail(n, path, "must not be empty");
+    return s;
+  }
+
+  double Number(const YAML::Node& n, const std::string& path, double lo,
+                double hi, bool lo_open = false) const {
+    if (!n.IsScalar()) Fail(n, path, "expected a number");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+      Fail(n, path, "expected a finite number, got '" + s + "'");
+    }
+    if (v > hi || v < lo || (lo_open && v == lo)) {
+      Fail(n, path, "value " + s + " is outside " + (lo_open ? "(" : "[") +
+                        FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
+    }
+    return v;
+  }
+
+  std::uint64_t Unsigned(const YAML::Node& n, const std::string& path) const {
+    if (!n.IsScalar()) Fail(n, path, "expected a non-negative integer");
+    const std::string& s = n.Scalar();
+    char* end = nullptr;
+    errno = 0;
+    unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+    if (s.empty() || s[0] == '-' || s[0] == '+' || *end != '\0' ||
+        errno == ERANGE) {
+      Fail(n, path, "expected a non-negative integer, got '" + s + "'");
+    }
+    return v;
+  }
+
+  int Integer(const YAML::Node& n, const std::string& path, int lo,
+              int hi) const {
+    double v = Number(n, path, lo, hi);
+    if (v != std::floor(v)) Fail(n, path, "expected an integer, got '" + n.Scalar() + "'");
+    return static_cast<int>(v);
+  }
+
+  bool Bool(const YAML::Node& n, const std::string& path) const {
+    std::string s = String(n, path);
+    if (s == "true") return true;
+    if (s == "false") return false;
+    Fail(n, path, "expected true or false, got '" + s + "'");
+  }
+
+  Eigen::Vector3d Vec3(const YAML::Node& n, const std::string& path,
+                       double max_abs) const {
+    if (!n.IsSequence() || n.size() != 3) Fail(n, path, "expected a list of 3 numbers");
+    Eigen::Vector3d v;
+    for (int i = 0; i < 3; ++i) {
+      v[i] = Number(n[i], path + "[" + std::to_string(i) + "]", -max_abs, max_abs);
+    }
+    return v;
+  }
+
+  // controller.params: nested maps become dotted keys, lists of scalars lists
+  void Flatten(const YAML::Node& n, const std::string& key, Params* out) const {
+    const std::string path = Dotted("controller.params", key);
+    if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        Flatten(it->second, Dotted(key, it->first.Scalar()), out);
+      }
+      return;
+    }
+    Params::Value v;
+    v.line = n.Mark().line + 1;
+    if (n.IsScalar()) {
+      v.items.push_back(n.Scalar());
+    } else if (n.IsSequence()) {
+      v.is_list = true;
+      for (const YAML::Node& e : n) {
+        if (!e.IsScalar()) Fail(e, path, "lists of parameters must hold plain values");
+        v.items.push_back(e.Scalar());
+      }
+    } else {
+      Fail(n, path, "has no value");
+    }
+    out->Set(key, std::move(v));
+  }
+
+  static std::string Dotted(const std::string& a, const std::string& b) {
+    return a.empty() ? b : a + "." + b;
+  }
+
+ private:
+  std::string origin_;
+};
+
+// a model path: absolute, or relative to the scenario's folder, then the
+// project source folder
+std::string ResolveModel(const Reader& r, const YAML::Node& n,
+                         const std::string& dir) {
+  std::string p = r.Name(n, "model");
+  if (p[0] == '/') {
+    if (!IsFile(p)) r.Fail(n, "model", "file '" + p + "' not found");
+    return p;
+  }
+  for (const std::string& base : {dir, SourceDir()}) {
+    std::string c = Join(base, p);
+    if (IsFile(c)) return c;
+  }
+  r.Fail(n, "model", "file '" + p + "' not found in '" + dir + "' nor in '" +
+                         SourceDir() + "'");
+}
+
+void ReadOutputs(const Reader& r, const YAML::Node& n, Scenario* s) {
+  r.Map(n, "outputs", {"log_period", "video"});
+  if (n["log_period"]) {
+    s->log_period = r.Number(n["log_period"], "outputs.log_period", 0, 10, true);
+  }
+  if (const YAML::Node v = n["video"]) {
+    r.Map(v, "outputs.video", {"file", "width", "height", "fps", "camera", "overlay"});
+    VideoOptions& o = s->video;
+    if (v["file"]) o.file = r.Name(v["file"], "outputs.video.file");
+    if (v["width"]) o.width = r.Integer(v["width"], "outputs.video.width", 16, 4096);
+    if (v["height"]) o.height = r.Integer(v["height"], "outputs.video.height", 16, 4096);
+    if (v["fps"]) o.fps = r.Number(v["fps"], "outputs.video.fps", 1, 240);
+    if (v["camera"]) o.camera = r.Name(v["camera"], "outputs.video.camera");
+    if (v["overlay"]) o.overlay = r.Bool(v["overlay"], "outputs.video.overlay");
+  }
+}
+
+void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
+  if (!n.IsSequence()) r.Fail(n, "disturbances", "expected a list of pushes");
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    const std::string path = "disturbances[" + std::to_string(i) + "]";
+    r.Map(e, path, {"type", "body", "force", "torque", "start", "duration"});
+    if (e["type"] && r.String(e["type"], path + ".type") != "push") {
+      r.Fail(e["type"], path + ".type", "only 'push' is available");
+    }
+    for (const char* req : {"body", "force", "start", "duration"}) {
+      if (!e[req]) r.Fail(e, path + "." + req, "missing (required)");
+    }
+    Push p;
+    p.line = e.Mark().line + 1;
+    p.body = r.Name(e["body"], path + ".body");
+    // 5 kN / 1 kN m: far beyond any sensible push on a 92 kg robot
+    p.force = r.Vec3(e["force"], path + ".force", 5000);
+    if (e["torque"]) p.torque = r.Vec3(e["torque"], path + ".torque", 1000);
+    p.start = r.Number(e["start"], path + ".start", 0, 3600);
+    p.duration = r.Number(e["duration"], path + ".duration", 0, 3600, true);
+    s->pushes.push_back(p);
+  }
+}
+
+}  // namespace
+
+std::string Scenario::Dir() const {
+  return path.empty() ? SourceDir() : Folder(path);
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& origin,
+                       const std::string& dir) {
+  Reader r(origin);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(origin + ":" + std::to_string(e.mark.line + 1) +
+                ": not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) r.Fail(root, "(top level)", "expected a map of keys");
+  r.Map(root, "", {"name", "description", "model", "timestep", "duration",
+                   "initial", "seed", "controller", "disturbances", "terrain",
+                   "outputs", "fall"});
+
+  Scenario s;
+  s.name = root["name"] ? r.Name(root["name"], "name") : Stem(origin);
+  if (root["description"]) s.description = r.String(root["description"], "description");
+  s.model = root["model"] ? ResolveModel(r, root["model"], dir)
+                          : DefaultModelPath();
+  // 10 us .. 10 ms: the linkage loops need dt well under 10 ms
+  if (root["timestep"]) s.timestep = r.Number(root["timestep"], "timestep", 1e-5, 0.01);
+  // one hour of sim time bounds a run's disk use (~1 GB log)
+  if (root["duration"]) s.duration = r.Number(root["duration"], "duration", 0, 3600, true);
+  if (const YAML::Node n = root["initial"]) {
+    r.Map(n, "initial", {"keyframe", "qpos_noise"});
+    if (n["keyframe"]) s.keyframe = r.Name(n["keyframe"], "initial.keyframe");
+    // 0.1 rad: a perturbation, not a different pose
+    if (n["qpos_noise"]) s.qpos_noise = r.Number(n["qpos_noise"], "initial.qpos_noise", 0, 0.1);
+  }
+  if (root["seed"]) s.seed = r.Unsigned(root["seed"], "seed");
+
+  const YAML::Node c = root["controller"];
+  if (!c) r.Fail(-1, "controller", "missing (required)");
+  r.Map(c, "controller", {"name", "params"});
+  if (!c["name"]) r.Fail(c, "controller.name", "missing (required)");
+  s.controller = r.Name(c["name"], "controller.name");
+  s.params = Params(origin);
+  if (const YAML::Node p = c["params"]) {
+    if (!p.IsMap()) r.Fail(p, "controller.params", "expected a map of parameters");
+    r.Flatten(p, "", &s.params);
+  }
+
+  if (root["disturbances"]) ReadDisturbances(r, root["disturbances"], &s);
+  if (root["terrain"]) {
+    s.terrain = r.Name(root["terrain"], "terrain");
+    if (s.terrain != "flat") {
+      r.Fail(root["terrain"], "terrain", "'" + s.terrain + "': only 'flat' is available");
+    }
+  }
+  if (root["outputs"]) ReadOutputs(r, root["outputs"], &s);
+  if (const YAML::Node f = root["fall"]) {
+    r.Map(f, "fall", {"pelvis_min_height", "stop"});
+    if (f["pelvis_min_height"]) {
+      s.fall_height = r.Number(f["pelvis_min_height"], "fall.pelvis_min_height", 0, 2);
+    }
+    if (f["stop"]) s.stop_on_fall = r.Bool(f["stop"], "fall.stop");
+  }
+  if (s.log_period > s.duration) {
+    const YAML::Node o = root["outputs"];
+    r.Fail(o && o["log_period"] ? o["log_period"].Mark().line : -1,
+           "outputs.log_period",
+           "longer than the duration " + FormatNumber(s.duration) + " s");
+  }
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path);
+  if (!in || !IsFile(path)) throw Error("scenario file '" + path + "': not found or not readable");
+  std::stringstream text;
+  text << in.rdbuf();
+  Scenario s = ParseScenario(text.str(), path, Folder(path));
+  s.path = path;
+  return s;
+}
+
+std::vector<std::string> ListScenarios() {
+  std::vector<std::string> out;
+  const std::string dir = SourceDir() + "/scenarios";
+  if (DIR* dp = opendir(dir.c_str())) {
+    while (dirent* e = readdir(dp)) {
+      std::string n = e->d_name;
+      if (n.size() > 5 && n.compare(n.size() - 5, 5, ".yaml") == 0) {
+        out.push_back(n.substr(0, n.size() - 5));
+      }
+    }
+    closedir(dp);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string ResolveScenarioPath(const std::string& name_or_path) {
+  if (IsFile(name_or_path)) return name_or_path;
+  const bool bare = name_or_path.find('/') == std::string::npos;
+  if (bare) {
+    std::string stem = name_or_path;
+    if (stem.size() > 5 && stem.compare(stem.size() - 5, 5, ".yaml") == 0) {
+      stem.resize(stem.size() - 5);
+    }
+    std::string p = SourceDir() + "/scenarios/" + stem + ".yaml";
+    if (IsFile(p)) return p;
+  }
+  std::string known;
+  for (const std::string& n : ListScenarios()) known += (known.empty() ? "" : ", ") + n;
+  throw Error("scenario '" + name_or_path + "': no such file" +
+              (bare ? " nor " + SourceDir() + "/scenarios/" + name_or_path + ".yaml" : "") +
+              " (known scenarios: " + (known.empty() ? "none" : known) + ")");
+}
+
+std::string DefaultScenarioName() {
+  // the walking scenario once it exists, `stand` until then
+  return IsFile(SourceDir() + "/scenarios/walk.yaml") ? "walk" : "stand";
+}
+
+}  // namespace kubir

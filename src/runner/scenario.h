@@ -1,0 +1,77 @@
+// Scenario files (scenarios/*.yaml): parsing and checking. The schema is in
+// scenarios/README.md; every key is checked once here, at the boundary.
+#ifndef KUBIR_RUNNER_SCENARIO_H_
+#define KUBIR_RUNNER_SCENARIO_H_
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "controllers/controller.h"
+
+namespace kubir {
+
+// a timed push: force (and torque) on `body` at its COM, world frame,
+// during [start, start + duration)
+struct Push {
+  std::string body;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
+  double start = 0;     // [s]
+  double duration = 0;  // [s]
+  int line = 0;
+};
+
+// `outputs.video`: accepted and checked now, rendered by src/render later
+struct VideoOptions {
+  std::string file;  // empty: no video
+  int width = 1280, height = 720;
+  double fps = 30;
+  std::string camera;  // empty: the renderer's default tracking camera
+  bool overlay = true;
+};
+
+struct Scenario {
+  std::string path;          // the scenario file ("" if built in code)
+  std::string name;          // `name`, default the file stem
+  std::string description;
+  std::string model;         // resolved path
+  double timestep = 0;       // 0: the model's own
+  double duration = 5;       // [s]
+  std::string keyframe;      // "" : the model's reference pose qpos0
+  double qpos_noise = 0;     // std dev added to actuated joint angles [rad]
+  std::uint64_t seed = 0;
+  std::string controller;    // plugin name
+  Params params;             // controller.params, flattened
+  std::vector<Push> pushes;
+  std::string terrain = "flat";
+  double log_period = 0.005;  // [s] of sim time
+  VideoOptions video;
+  double fall_height = 0.55;  // pelvis below this height [m] = fell
+  bool stop_on_fall = true;
+
+  // folder of the scenario file (for relative paths), or the source dir
+  std::string Dir() const;
+};
+
+// Parses and checks a scenario file; throws kubir::Error naming the file, the
+// key path and the line on any unknown key, bad type or out-of-range value.
+Scenario LoadScenario(const std::string& path);
+// Same, from text (`origin` names it in messages, `dir` resolves paths).
+Scenario ParseScenario(const std::string& text, const std::string& origin,
+                       const std::string& dir);
+
+// Finds a scenario given as a path or a bare name ("stand" ->
+// <source>/scenarios/stand.yaml); throws listing the known ones.
+std::string ResolveScenarioPath(const std::string& name_or_path);
+
+// Scenario files in <source>/scenarios, sorted by name.
+std::vector<std::string> ListScenarios();
+
+// The scenario `kubir run` uses without an argument.
+std::string DefaultScenarioName();
+
+}  // namespace kubir
+
+#endif  // KUBIR_RUNNER_SCENARIO_H_
