@@ -1,11 +1,10 @@
 // Render speed, printed only (no timing assertions). Run by hand:
 //   render_bench_test --gtest_also_run_disabled_tests
-#include "render/bench.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "render/bench.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
 
@@ -28,10 +27,9 @@ TEST(RenderBench, DISABLED_PrintFps) {
   const int sizes[][2] = {{640, 480}, {1280, 720}};
   for (Quality q : {Quality::kFast, Quality::kPretty}) {
     for (const auto& wh : sizes) {
-      RenderBenchResult r =
-          BenchmarkRender(m.get(), wh[0], wh[1], q, kFrames);
-      RenderBenchResult v = BenchmarkRender(m.get(), wh[0], wh[1], q,
-                                            kFrames, "/tmp/kubir_bench.mp4");
+      RenderBenchResult r = BenchmarkRender(m.get(), wh[0], wh[1], q, kFrames);
+      RenderBenchResult v = BenchmarkRender(m.get(), wh[0], wh[1], q, kFrames,
+                                            "/tmp/kubir_bench.mp4");
       std::printf("%-6s %4dx%-4d render %6.1f frames/s, render+encode %6.1f\n",
                   QualityName(q), wh[0], wh[1], r.fps, v.fps);
     }

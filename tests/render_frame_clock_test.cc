@@ -1,10 +1,9 @@
 // Frame timing: frame k is the first sample with time >= k / fps.
-#include "render/frame_clock.h"
-
 #include <gtest/gtest.h>
 
 #include <vector>
 
+#include "render/frame_clock.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir::render {
@@ -18,7 +17,7 @@ std::vector<double> SummedTimes(double dt, int n) {
   return t;
 }
 
-TEST(FrameClockTest, FirstSampleAtOrAfterFrameTime) {
+TEST(RenderFrameClockTest, FirstSampleAtOrAfterFrameTime) {
   // 5 ms log, 30 fps: frame 1 at 33.3 ms -> sample 7 (35 ms)
   const std::vector<int> idx = FrameSamples(SummedTimes(0.005, 200), 30);
   ASSERT_EQ(idx.size(), 31u);  // frames 0..30 over 1 s
@@ -29,7 +28,7 @@ TEST(FrameClockTest, FirstSampleAtOrAfterFrameTime) {
   EXPECT_EQ(idx[30], 200);
 }
 
-TEST(FrameClockTest, LiveAndReplayAgreeWithRoundedLogTimes) {
+TEST(RenderFrameClockTest, LiveAndReplayAgreeWithRoundedLogTimes) {
   // live: times summed from dt; replay: the same times printed with %.9g
   const std::vector<double> live = SummedTimes(0.001, 3000);
   std::vector<double> replay;
@@ -41,7 +40,7 @@ TEST(FrameClockTest, LiveAndReplayAgreeWithRoundedLogTimes) {
   EXPECT_EQ(FrameSamples(live, 25), FrameSamples(replay, 25));
 }
 
-TEST(FrameClockTest, SparseSamplesRepeatFrames) {
+TEST(RenderFrameClockTest, SparseSamplesRepeatFrames) {
   // 10 Hz samples at 30 fps: three frames per sample
   FrameClock c(30);
   EXPECT_EQ(c.FramesDue(0.0), 1);
@@ -50,7 +49,7 @@ TEST(FrameClockTest, SparseSamplesRepeatFrames) {
   EXPECT_EQ(c.next_frame(), 7);
 }
 
-TEST(FrameClockTest, StartTimeAndBadFps) {
+TEST(RenderFrameClockTest, StartTimeAndBadFps) {
   FrameClock c(10, 2.0);
   EXPECT_EQ(c.FramesDue(1.99), 0);
   EXPECT_EQ(c.FramesDue(2.0), 1);

@@ -1,7 +1,5 @@
 // Overlays: each marker shows in its colour where its point projects, and
 // disappears when its flag is off; overlay state fills without allocation.
-#include "render/overlay.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <cstring>
 #include <string>
 
+#include "render/overlay.h"
 #include "render/renderer.h"
 #include "render/video_encoder.h"
 #include "render_test_models.h"
@@ -28,7 +27,7 @@ constexpr int kMinBrightness = 60;  // of r+g+b: skip shadowed pixels
 constexpr int kMinMarkerPixels = 15;
 constexpr int kSearchRadius = 12;  // around the projected point [px]
 
-class OverlayTest : public ::testing::Test {
+class RenderOverlayTest : public ::testing::Test {
  protected:
   void SetUp() override {
     InstallMujocoHandlers();
@@ -77,7 +76,7 @@ class OverlayTest : public ::testing::Test {
   OverlayState s_;
 };
 
-TEST_F(OverlayTest, ZmpAndCopMarkersShowInTheirColours) {
+TEST_F(RenderOverlayTest, ZmpAndCopMarkersShowInTheirColours) {
   renderer_->Render(d_.get(), &s_);
   const OverlayStyle& st = renderer_->overlay_style();
   EXPECT_GT(CountNear(s_.zmp[0], s_.zmp[1], st.zmp_rgba), kMinMarkerPixels);
@@ -88,7 +87,7 @@ TEST_F(OverlayTest, ZmpAndCopMarkersShowInTheirColours) {
   EXPECT_EQ(renderer_->dropped_geoms(), 0);
 }
 
-TEST_F(OverlayTest, FlagsSwitchMarkersOff) {
+TEST_F(RenderOverlayTest, FlagsSwitchMarkersOff) {
   OverlayFlags flags;
   flags.zmp = false;
   renderer_->SetOverlayFlags(flags);
@@ -98,16 +97,16 @@ TEST_F(OverlayTest, FlagsSwitchMarkersOff) {
   EXPECT_GT(CountNear(s_.cop[0], s_.cop[1], st.cop_rgba), kMinMarkerPixels);
 }
 
-TEST_F(OverlayTest, NonFiniteMarkerIsHidden) {
+TEST_F(RenderOverlayTest, NonFiniteMarkerIsHidden) {
   s_.zmp[0] = NAN;
   renderer_->Render(d_.get(), &s_);
   EXPECT_EQ(CountNear(-0.15, -0.6, renderer_->overlay_style().zmp_rgba), 0);
 }
 
-TEST_F(OverlayTest, SupportPolygonComAndForcesAddGeoms) {
+TEST_F(RenderOverlayTest, SupportPolygonComAndForcesAddGeoms) {
   // every overlay drawn: the frame differs from one without overlays
-  const double poly[4][2] = {{-0.2, -0.8}, {0.2, -0.8}, {0.2, -0.4},
-                             {-0.2, -0.4}};
+  const double poly[4][2] = {
+      {-0.2, -0.8}, {0.2, -0.8}, {0.2, -0.4}, {-0.2, -0.4}};
   s_.SetSupport(poly, 4);
   s_.com[0] = 0, s_.com[1] = -0.6, s_.com[2] = 0.3;
   const double p[3] = {0.1, -0.6, 0}, f[3] = {0, 0, 200};
@@ -124,8 +123,8 @@ TEST_F(OverlayTest, SupportPolygonComAndForcesAddGeoms) {
   }
   renderer_->SetOverlayFlags(OverlayFlags::None());
   renderer_->Render(d_.get(), &s_);
-  EXPECT_NE(0, std::memcmp(with.data(), renderer_->pixels().data(),
-                           with.size()));
+  EXPECT_NE(0,
+            std::memcmp(with.data(), renderer_->pixels().data(), with.size()));
   // the support polygon edge (0, -0.8) is drawn in its colour
   renderer_->SetOverlayFlags(OverlayFlags());
   renderer_->Render(d_.get(), &s_);
@@ -133,7 +132,7 @@ TEST_F(OverlayTest, SupportPolygonComAndForcesAddGeoms) {
             kMinMarkerPixels);
 }
 
-TEST(OverlayStateTest, CopiesAreTruncatedAndBounded) {
+TEST(RenderOverlayStateTest, CopiesAreTruncatedAndBounded) {
   OverlayState s;
   s.SetPhase("a very long gait phase name that does not fit the buffer");
   EXPECT_EQ(std::strlen(s.phase), size_t(kOverlayTextSize - 1));
@@ -145,7 +144,7 @@ TEST(OverlayStateTest, CopiesAreTruncatedAndBounded) {
   EXPECT_EQ(s.force_count, kMaxFootForces);
 }
 
-TEST(OverlayStateTest, TextShowsTimePhaseAndWorstJoint) {
+TEST(RenderOverlayStateTest, TextShowsTimePhaseAndWorstJoint) {
   OverlayState s;
   s.time = 1.5;
   s.SetPhase("double support");

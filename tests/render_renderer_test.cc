@@ -1,7 +1,5 @@
 // Offscreen renderer: frames are not blank, show the known geom where the
 // camera projects it, are deterministic, and reject unknown cameras.
-#include "render/renderer.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "render/renderer.h"
 #include "render_test_models.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
@@ -36,7 +35,7 @@ constexpr int kMinVisiblePixels = 40;
 // shift the centroid a little) [px]
 constexpr double kCentroidTolerance = 12.0;
 
-class RendererTest : public ::testing::Test {
+class RenderRendererTest : public ::testing::Test {
  protected:
   void SetUp() override {
     InstallMujocoHandlers();
@@ -110,13 +109,13 @@ Blob FindBox(const unsigned char* rgb, int w, int h) {
   return b;
 }
 
-TEST_F(RendererTest, FrameIsNotBlank) {
+TEST_F(RenderRendererTest, FrameIsNotBlank) {
   Renderer r(m_.get(), kWidth, kHeight);
   const unsigned char* rgb = r.Render(d_.get());
   EXPECT_GT(Variance(rgb, kWidth * kHeight * 3), kMinPixelVariance);
 }
 
-TEST_F(RendererTest, KnownColourGeomIsVisibleWhereProjected) {
+TEST_F(RenderRendererTest, KnownColourGeomIsVisibleWhereProjected) {
   for (Quality q : {Quality::kFast, Quality::kPretty}) {
     SCOPED_TRACE(QualityName(q));
     Renderer r(m_.get(), kWidth, kHeight, q);
@@ -138,7 +137,7 @@ TEST_F(RendererTest, KnownColourGeomIsVisibleWhereProjected) {
   }
 }
 
-TEST_F(RendererTest, SameDataGivesIdenticalPixels) {
+TEST_F(RenderRendererTest, SameDataGivesIdenticalPixels) {
   Renderer r(m_.get(), kWidth, kHeight);
   OverlayState s;
   s.com[0] = 0.0, s.com[1] = 0.0, s.com[2] = 0.5;
@@ -151,7 +150,7 @@ TEST_F(RendererTest, SameDataGivesIdenticalPixels) {
   EXPECT_EQ(0, std::memcmp(first.data(), again, first.size()));
 }
 
-TEST_F(RendererTest, TwoRenderersGiveIdenticalPixels) {
+TEST_F(RenderRendererTest, TwoRenderersGiveIdenticalPixels) {
   Renderer a(m_.get(), kWidth, kHeight);
   Renderer b(m_.get(), kWidth, kHeight);
   a.Render(d_.get());
@@ -160,7 +159,7 @@ TEST_F(RendererTest, TwoRenderersGiveIdenticalPixels) {
   EXPECT_EQ(0, std::memcmp(pa.data(), pb, pa.size()));
 }
 
-TEST_F(RendererTest, RowsAreTopFirst) {
+TEST_F(RenderRendererTest, RowsAreTopFirst) {
   // the default track camera looks down at the floor: the bottom rows are
   // floor (grey), the top rows are sky (the fast preset draws no skybox)
   Renderer r(m_.get(), kWidth, kHeight);
@@ -173,7 +172,7 @@ TEST_F(RendererTest, RowsAreTopFirst) {
   EXPECT_GT(bottom[0], 20);
 }
 
-TEST_F(RendererTest, ModelCamerasByName) {
+TEST_F(RenderRendererTest, ModelCamerasByName) {
   Renderer r(m_.get(), kWidth, kHeight);
   for (const char* name : {"left_eye", "right_eye", "side", "front", "track"}) {
     SCOPED_TRACE(name);
@@ -185,7 +184,7 @@ TEST_F(RendererTest, ModelCamerasByName) {
   }
 }
 
-TEST_F(RendererTest, UnknownCameraNamesTheValidOnes) {
+TEST_F(RenderRendererTest, UnknownCameraNamesTheValidOnes) {
   Renderer r(m_.get(), kWidth, kHeight);
   try {
     r.SetCamera(CameraSpec::FromName("nose"));
@@ -199,14 +198,14 @@ TEST_F(RendererTest, UnknownCameraNamesTheValidOnes) {
   }
 }
 
-TEST_F(RendererTest, EnlargesSmallOffscreenBuffer) {
+TEST_F(RenderRendererTest, EnlargesSmallOffscreenBuffer) {
   // the model declares 320x240; 640x480 must still work
   Renderer r(m_.get(), 640, 480);
   Blob b = FindBox(r.Render(d_.get()), 640, 480);
   EXPECT_GT(b.count, 4 * kMinBoxPixels);
 }
 
-TEST_F(RendererTest, UnknownQualityIsAnError) {
+TEST_F(RenderRendererTest, UnknownQualityIsAnError) {
   EXPECT_THROW(ParseQuality("ultra"), Error);
   EXPECT_EQ(ParseQuality("pretty"), Quality::kPretty);
 }

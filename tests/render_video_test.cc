@@ -1,7 +1,5 @@
 // Video and PNG output through ffmpeg: frame count, duration and size of an
 // encoded video, PNG stills, and clear errors for bad output paths.
-#include "render/video_encoder.h"
-
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "render/renderer.h"
+#include "render/video_encoder.h"
 #include "render_test_models.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
@@ -44,7 +43,7 @@ bool Exists(const std::string& path) {
 }
 
 // a fresh folder under /tmp per test
-class VideoTest : public ::testing::Test {
+class RenderVideoTest : public ::testing::Test {
  protected:
   void SetUp() override {
     InstallMujocoHandlers();
@@ -55,9 +54,7 @@ class VideoTest : public ::testing::Test {
     d_ = MakeData(m_.get());
     mj_forward(m_.get(), d_.get());
   }
-  void TearDown() override {
-    std::system(("rm -rf '" + dir_ + "'").c_str());
-  }
+  void TearDown() override { std::system(("rm -rf '" + dir_ + "'").c_str()); }
 
   // renders n frames of the box falling onto the floor
   void Encode(VideoEncoder* enc, int n) {
@@ -75,7 +72,7 @@ class VideoTest : public ::testing::Test {
   DataPtr d_;
 };
 
-TEST_F(VideoTest, OneSecondVideoHasRightFramesDurationAndSize) {
+TEST_F(RenderVideoTest, OneSecondVideoHasRightFramesDurationAndSize) {
   const std::string out = dir_ + "/run.mp4";
   VideoEncoder enc(out, kWidth, kHeight, kFps);
   Encode(&enc, kFps);
@@ -94,11 +91,12 @@ TEST_F(VideoTest, OneSecondVideoHasRightFramesDurationAndSize) {
   // duration: 30 frames at 30 fps
   const std::string duration = Capture(
       "ffprobe -v error -select_streams v:0 -show_entries stream=duration "
-      "-of csv=p=0 '" + out + "'");
+      "-of csv=p=0 '" +
+      out + "'");
   EXPECT_NEAR(std::atof(duration.c_str()), 1.0, 1.0 / kFps);
 }
 
-TEST_F(VideoTest, PngFramesFolder) {
+TEST_F(RenderVideoTest, PngFramesFolder) {
   VideoEncoder enc(dir_, kWidth, kHeight, kFps, VideoFormat::kPngFrames);
   Encode(&enc, 3);
   enc.Close();
@@ -107,7 +105,7 @@ TEST_F(VideoTest, PngFramesFolder) {
   EXPECT_FALSE(Exists(dir_ + "/frame_000003.png"));
 }
 
-TEST_F(VideoTest, PngStillIsReadableByFfprobe) {
+TEST_F(RenderVideoTest, PngStillIsReadableByFfprobe) {
   Renderer r(m_.get(), kWidth, kHeight);
   const std::string out = dir_ + "/still.png";
   WritePng(out, r.Render(d_.get()), kWidth, kHeight);
@@ -118,7 +116,7 @@ TEST_F(VideoTest, PngStillIsReadableByFfprobe) {
             "png,320,240");
 }
 
-TEST_F(VideoTest, MissingFolderIsAnError) {
+TEST_F(RenderVideoTest, MissingFolderIsAnError) {
   const std::string out = dir_ + "/no/such/folder/run.mp4";
   try {
     VideoEncoder enc(out, kWidth, kHeight, kFps);
@@ -130,14 +128,14 @@ TEST_F(VideoTest, MissingFolderIsAnError) {
   EXPECT_THROW(WritePng(dir_ + "/no/x.png", nullptr, 4, 4), Error);
 }
 
-TEST_F(VideoTest, ReadOnlyFolderIsAnError) {
+TEST_F(RenderVideoTest, ReadOnlyFolderIsAnError) {
   if (geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
   const std::string ro = dir_ + "/ro";
   ASSERT_EQ(mkdir(ro.c_str(), 0555), 0);
   EXPECT_THROW(VideoEncoder(ro + "/run.mp4", kWidth, kHeight, kFps), Error);
 }
 
-TEST_F(VideoTest, PathUnderAFileIsAnError) {
+TEST_F(RenderVideoTest, PathUnderAFileIsAnError) {
   // unwritable even for root: the "folder" is a regular file
   const std::string file = dir_ + "/file.txt";
   std::FILE* f = std::fopen(file.c_str(), "w");
@@ -147,13 +145,13 @@ TEST_F(VideoTest, PathUnderAFileIsAnError) {
   EXPECT_THROW(WritePng(file + "/still.png", nullptr, 4, 4), Error);
 }
 
-TEST_F(VideoTest, BadSizeOrExtensionIsAnError) {
+TEST_F(RenderVideoTest, BadSizeOrExtensionIsAnError) {
   EXPECT_THROW(VideoEncoder(dir_ + "/odd.mp4", 321, 240, kFps), Error);
   EXPECT_THROW(VideoEncoder(dir_ + "/run.avi", kWidth, kHeight, kFps), Error);
   EXPECT_THROW(VideoEncoder(dir_ + "/run.mp4", kWidth, kHeight, 0), Error);
 }
 
-TEST_F(VideoTest, FfmpegNotOnPathIsAnError) {
+TEST_F(RenderVideoTest, FfmpegNotOnPathIsAnError) {
   const std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
   setenv("PATH", "/nonexistent", 1);
   try {
@@ -165,7 +163,7 @@ TEST_F(VideoTest, FfmpegNotOnPathIsAnError) {
   setenv("PATH", saved.c_str(), 1);
 }
 
-TEST_F(VideoTest, AbandonedVideoLeavesNoFile) {
+TEST_F(RenderVideoTest, AbandonedVideoLeavesNoFile) {
   const std::string out = dir_ + "/run.mp4";
   {
     VideoEncoder enc(out, kWidth, kHeight, kFps);
@@ -176,7 +174,7 @@ TEST_F(VideoTest, AbandonedVideoLeavesNoFile) {
   EXPECT_FALSE(Exists(dir_ + "/.run.mp4.partial.mp4"));
 }
 
-TEST_F(VideoTest, EmptyVideoIsAnErrorAndLeavesNoFile) {
+TEST_F(RenderVideoTest, EmptyVideoIsAnErrorAndLeavesNoFile) {
   const std::string out = dir_ + "/run.mp4";
   VideoEncoder enc(out, kWidth, kHeight, kFps);
   try {

@@ -23,8 +23,8 @@ OverlayState BenchOverlay(const mjData* d) {
   s.zmp[0] = 0.02, s.zmp[1] = 0.0;
   s.cop[0] = 0.03, s.cop[1] = 0.01;
   s.com[0] = 0.0, s.com[1] = 0.0, s.com[2] = 0.6;
-  const double poly[4][2] = {{-0.1, -0.15}, {0.15, -0.15}, {0.15, 0.15},
-                             {-0.1, 0.15}};
+  const double poly[4][2] = {
+      {-0.1, -0.15}, {0.15, -0.15}, {0.15, 0.15}, {-0.1, 0.15}};
   s.SetSupport(poly, 4);
   const double p[3] = {0.0, 0.1, 0.0}, f[3] = {10, 0, 300};
   const double q[3] = {0.0, -0.1, 0.0}, g[3] = {-10, 0, 300};
@@ -96,8 +96,9 @@ std::string BenchModelXml(int n_capsules) {
       {0, 0.1, -1}, {0, -0.1, -1}, {0, 0.6, 0.6}, {0, -0.6, 0.6}, {0, 0, 1}};
   char buf[512];
   for (int l = 0; l < kLimbs; ++l) {
-    const int n = l < kLimbs - 1 ? per_limb
-                                 : std::max(1, n_capsules - per_limb * (kLimbs - 1));
+    const int n = l < kLimbs - 1
+                      ? per_limb
+                      : std::max(1, n_capsules - per_limb * (kLimbs - 1));
     const double len = 0.12;
     for (int i = 0; i < n; ++i) {
       const double* v = dirs[l];  // each segment starts where the last ends
@@ -106,8 +107,8 @@ std::string BenchModelXml(int n_capsules) {
                     "axis=\"0 1 0\" damping=\"1\"/><geom type=\"capsule\" "
                     "fromto=\"0 0 0 %.3f %.3f %.3f\" size=\"0.03\" "
                     "rgba=\"0.3 0.5 0.8 1\"/>\n",
-                    v[0] * len, v[1] * len, v[2] * len, v[0] * len,
-                    v[1] * len, v[2] * len);
+                    v[0] * len, v[1] * len, v[2] * len, v[0] * len, v[1] * len,
+                    v[2] * len);
       xml += buf;
     }
     for (int i = 0; i < n; ++i) xml += "</body>";

@@ -13,8 +13,8 @@ namespace kubir::render {
 
 struct RenderBenchResult {
   int frames = 0;
-  double seconds = 0;     // wall time spent in Render (and encoding)
-  double fps = 0;         // frames / seconds
+  double seconds = 0;  // wall time spent in Render (and encoding)
+  double fps = 0;      // frames / seconds
 };
 
 // Renders `frames` frames of m (from keyframe 0 if any, else qpos0,

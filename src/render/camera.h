@@ -18,7 +18,7 @@ struct CameraSpec {
   Kind kind = Kind::kTrack;
   std::string model_camera;  // kModel: camera name in the model
 
-  double azimuth = 225;     // front-left of a robot facing +x
+  double azimuth = 225;  // front-left of a robot facing +x
   double elevation = -15;
   double distance = 2.5;
   // kFree (and kSide / kFront without a model camera): point looked at; NaN:

@@ -23,8 +23,8 @@ class FrameClock {
   // a repeat of this sample). Advances the clock.
   int FramesDue(double time);
 
-  int next_frame() const { return next_; }   // frames handed out so far
-  double FrameTime(int k) const;             // t0 + k / fps
+  int next_frame() const { return next_; }  // frames handed out so far
+  double FrameTime(int k) const;            // t0 + k / fps
   double fps() const { return fps_; }
 
  private:

@@ -21,7 +21,7 @@ constexpr double kCopRadius = 0.4;
 constexpr double kComBallRadius = 0.6;
 constexpr double kMinArrowLength = 1e-4;  // shorter arrows are not drawn [m]
 
-constexpr int kMarkerGeoms = 3;  // COM, ZMP, CoP discs
+constexpr int kMarkerGeoms = 3;    // COM, ZMP, CoP discs
 constexpr int kComExtraGeoms = 2;  // ball at the COM, drop line
 
 void CopyText(char* dst, const char* src) {
@@ -74,7 +74,8 @@ void OverlayState::SetPhase(const char* s) { CopyText(phase, s); }
 void OverlayState::SetWorstJoint(const char* s) { CopyText(worst_joint, s); }
 
 void OverlayState::SetSupport(const double (*xy)[2], int n) {
-  support_count = n < 0 ? 0 : (n > kMaxSupportVertices ? kMaxSupportVertices : n);
+  support_count =
+      n < 0 ? 0 : (n > kMaxSupportVertices ? kMaxSupportVertices : n);
   for (int i = 0; i < support_count; ++i) {
     support[i][0] = xy[i][0];
     support[i][1] = xy[i][1];
@@ -109,8 +110,8 @@ int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
       InitDecor(g, mjGEOM_SPHERE, size, s.com, style.com_rgba);
     }
     const double foot[3] = {s.com[0], s.com[1], z0};
-    AddConnector(scn, &dropped, mjGEOM_CAPSULE, 0.5 * style.line_radius,
-                 s.com, foot, style.com_rgba);
+    AddConnector(scn, &dropped, mjGEOM_CAPSULE, 0.5 * style.line_radius, s.com,
+                 foot, style.com_rgba);
     AddDisc(scn, &dropped, s.com[0], s.com[1], z0 + kComDiscLift,
             kComRadius * r, style.com_rgba);
   }
@@ -168,8 +169,8 @@ void FormatOverlayText(const OverlayState& s, char* labels, char* values,
   } else {
     std::snprintf(ratio, sizeof(ratio), "-");
   }
-  std::snprintf(values, n, "%.3f s\n%s\n%s", s.time,
-                s.phase[0] ? s.phase : "-", ratio);
+  std::snprintf(values, n, "%.3f s\n%s\n%s", s.time, s.phase[0] ? s.phase : "-",
+                ratio);
 }
 
 }  // namespace kubir::render

@@ -21,8 +21,8 @@ inline constexpr int kOverlayTextSize = 32;
 // Values shown by the overlays; a non-finite zmp / cop hides that marker.
 // Fixed-size: filling it allocates nothing.
 struct OverlayState {
-  double zmp[2] = {NAN, NAN};  // model ZMP on the ground [m]
-  double cop[2] = {NAN, NAN};  // contact centre of pressure [m]
+  double zmp[2] = {NAN, NAN};       // model ZMP on the ground [m]
+  double cop[2] = {NAN, NAN};       // contact centre of pressure [m]
   double com[3] = {NAN, NAN, NAN};  // whole-body COM [m]
 
   int support_count = 0;  // support polygon, counter-clockwise, ground plane
@@ -32,9 +32,9 @@ struct OverlayState {
   double force_point[kMaxFootForces][3] = {};  // [m]
   double force[kMaxFootForces][3] = {};        // [N]
 
-  double time = 0;                        // simulation time [s]
-  char phase[kOverlayTextSize] = "";      // gait phase, e.g. "double support"
-  double worst_ratio = NAN;               // max |tau| / rated over joints
+  double time = 0;                          // simulation time [s]
+  char phase[kOverlayTextSize] = "";        // gait phase, e.g. "double support"
+  double worst_ratio = NAN;                 // max |tau| / rated over joints
   char worst_joint[kOverlayTextSize] = "";  // joint with that ratio
 
   // Copy helpers (truncate; no allocation).
@@ -56,16 +56,18 @@ struct OverlayFlags {
   bool forces = true;
   bool text = true;
 
-  static OverlayFlags None() { return {false, false, false, false, false, false}; }
+  static OverlayFlags None() {
+    return {false, false, false, false, false, false};
+  }
 };
 
 // Drawing parameters shared by live and replay rendering.
 struct OverlayStyle {
-  double ground_z = 0;                 // ground plane height [m]
-  double force_scale = 0.001;          // arrow length per newton [m/N]
-  double marker_radius = 0.025;        // ZMP / CoP / COM disc radius [m]
-  double line_radius = 0.004;          // support polygon capsule radius [m]
-  double arrow_width = 0.012;          // force arrow shaft width [m]
+  double ground_z = 0;           // ground plane height [m]
+  double force_scale = 0.001;    // arrow length per newton [m/N]
+  double marker_radius = 0.025;  // ZMP / CoP / COM disc radius [m]
+  double line_radius = 0.004;    // support polygon capsule radius [m]
+  double arrow_width = 0.012;    // force arrow shaft width [m]
   float zmp_rgba[4] = {0.95f, 0.10f, 0.10f, 1.0f};    // red
   float cop_rgba[4] = {0.10f, 0.85f, 0.15f, 1.0f};    // green
   float com_rgba[4] = {0.15f, 0.35f, 1.00f, 1.0f};    // blue

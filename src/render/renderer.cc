@@ -9,9 +9,9 @@ namespace kubir::render {
 
 namespace {
 
-constexpr int kPrettySamples = 4;       // multisampling of the pretty preset
+constexpr int kPrettySamples = 4;        // multisampling of the pretty preset
 constexpr int kPrettyShadowSize = 4096;  // shadow map side [texels]
-constexpr int kSceneGeomMargin = 500;   // decor geoms (contacts, frames...)
+constexpr int kSceneGeomMargin = 500;    // decor geoms (contacts, frames...)
 constexpr int kTextBufferSize = 256;
 
 // font size readable at the output resolution
@@ -75,9 +75,9 @@ Renderer::Renderer(const mjModel* m, int width, int height, Quality quality)
   }
 
   mjv_defaultScene(&scn_);
-  mjv_makeScene(m, &scn_,
-                m->ngeom + m->nsite + m->njnt + kSceneGeomMargin +
-                    MaxOverlayGeoms());
+  mjv_makeScene(
+      m, &scn_,
+      m->ngeom + m->nsite + m->njnt + kSceneGeomMargin + MaxOverlayGeoms());
   ApplyQualityFlags(quality, &scn_);
   mjv_defaultOption(&opt_);
   std::fill(std::begin(opt_.sitegroup), std::end(opt_.sitegroup), 0);
@@ -116,8 +116,7 @@ const unsigned char* Renderer::Render(mjData* d, const OverlayState* overlay) {
     char labels[kTextBufferSize];
     char values[kTextBufferSize];
     FormatOverlayText(*overlay, labels, values, kTextBufferSize);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values,
-                &con_);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
   }
 
   // read back and flip to top row first
@@ -125,8 +124,8 @@ const unsigned char* Renderer::Render(mjData* d, const OverlayState* overlay) {
   pixels_.resize(raw_.size());
   const size_t row = static_cast<size_t>(width_) * 3;
   for (int y = 0; y < height_; ++y) {
-    std::memcpy(pixels_.data() + row * y,
-                raw_.data() + row * (height_ - 1 - y), row);
+    std::memcpy(pixels_.data() + row * y, raw_.data() + row * (height_ - 1 - y),
+                row);
   }
   return pixels_.data();
 }
@@ -144,8 +143,8 @@ bool Renderer::Project(const mjtNum pos[3], double* col, double* row) const {
   // perspective onto the near plane, frustum widened to the aspect ratio
   const double xn = mju_dot3(v, r) * c.frustum_near / z;
   const double yn = mju_dot3(v, u) * c.frustum_near / z;
-  const double half_w = 0.5 * width_ / height_ *
-                        (c.frustum_top - c.frustum_bottom);
+  const double half_w =
+      0.5 * width_ / height_ * (c.frustum_top - c.frustum_bottom);
   const double left = c.frustum_center - half_w;
   *col = (xn - left) / (2 * half_w) * width_;
   *row = (c.frustum_top - yn) / (c.frustum_top - c.frustum_bottom) * height_;

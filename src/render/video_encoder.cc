@@ -85,10 +85,9 @@ std::string SizeArg(int w, int h) {
 // ffmpeg reading raw RGB frames from stdin
 std::vector<std::string> RawInputArgs(const std::string& exe, int w, int h,
                                       double fps) {
-  return {exe,     "-hide_banner", "-nostats", "-loglevel", "error",
-          "-y",    "-f",           "rawvideo", "-pix_fmt",  "rgb24",
-          "-s",    SizeArg(w, h),  "-r",       FormatFps(fps), "-i",
-          "-"};
+  return {exe,  "-hide_banner", "-nostats", "-loglevel", "error", "-y",
+          "-f", "rawvideo",     "-pix_fmt", "rgb24",     "-s",    SizeArg(w, h),
+          "-r", FormatFps(fps), "-i",       "-"};
 }
 
 struct Child {
@@ -117,18 +116,18 @@ Child Spawn(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_adddup2(&fa, log_fd, 2);
   std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : args)
+    argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  int rc = posix_spawn(&c.pid, args[0].c_str(), &fa, nullptr, argv.data(),
-                       environ);
+  int rc =
+      posix_spawn(&c.pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   close(pipe_fd[0]);
   close(log_fd);
   if (rc != 0) {
     close(pipe_fd[1]);
     std::remove(c.log_path.c_str());
-    throw Error("render: cannot start '" + args[0] +
-                "': " + std::strerror(rc));
+    throw Error("render: cannot start '" + args[0] + "': " + std::strerror(rc));
   }
   c.fd = pipe_fd[1];
   return c;
@@ -248,15 +247,15 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height,
       throw Error("video '" + path + "': is a folder");
     }
     temp_path_ = p.dir + "/." + p.base + ".partial" + p.ext;
-    for (const char* a :
-         {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p",
-          "-vf", "format=yuv420p"}) {
+    for (const char* a : {"-c:v", "libx264", "-preset", "veryfast", "-pix_fmt",
+                          "yuv420p", "-vf", "format=yuv420p"}) {
       args.push_back(a);
     }
     args.push_back(temp_path_);
   } else {
     CheckOutputFolder("frames folder", path, path);
-    for (const char* a : {"-c:v", "png", "-start_number", "0", "-f", "image2"}) {
+    for (const char* a :
+         {"-c:v", "png", "-start_number", "0", "-f", "image2"}) {
       args.push_back(a);
     }
     args.push_back(path + "/frame_%06d.png");
@@ -392,15 +391,14 @@ void WritePng(const std::string& path, const unsigned char* rgb, int width,
   const std::string exe = RequireFfmpeg();
   const std::string temp = p.dir + "/." + p.base + ".partial.png";
   std::vector<std::string> args = RawInputArgs(exe, width, height, 1);
-  for (const char* a : {"-frames:v", "1", "-c:v", "png", "-f", "image2",
-                        "-update", "1"}) {
+  for (const char* a :
+       {"-frames:v", "1", "-c:v", "png", "-f", "image2", "-update", "1"}) {
     args.push_back(a);
   }
   args.push_back(temp);
 
   Child c = Spawn(args);
-  const bool ok =
-      WriteAll(c.fd, rgb, static_cast<size_t>(width) * height * 3);
+  const bool ok = WriteAll(c.fd, rgb, static_cast<size_t>(width) * height * 3);
   close(c.fd);
   std::string status = WaitChild(c.pid);
   if (status.empty() && !ok) status = "ffmpeg stopped reading the frame";
