@@ -22,5 +22,28 @@ foreach(src ${test_srcs})
     KUBIR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     KUBIR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   kubir_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# ---- runner tests (tests/runner_*_test.cc): tiny controller plugins ------
+# Built from tests/plugins/ the way a user builds one (controller.h only, no
+# KUBIR library), into their own folder; the tests put it on KUBIR_PLUGIN_PATH.
+set(KUBIR_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/test_plugins)
+set(kubir_test_plugins "")
+foreach(plugin test_hold bad_abi not_a_controller)
+  add_library(kubir_test_plugin_${plugin} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/plugins/${plugin}.cc)
+  target_include_directories(kubir_test_plugin_${plugin} PRIVATE
+    ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(kubir_test_plugin_${plugin} PRIVATE mujoco::mujoco Eigen3::Eigen)
+  set_target_properties(kubir_test_plugin_${plugin} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${plugin} LIBRARY_OUTPUT_DIRECTORY ${KUBIR_TEST_PLUGIN_DIR})
+  kubir_target_defaults(kubir_test_plugin_${plugin})
+  list(APPEND kubir_test_plugins kubir_test_plugin_${plugin})
+endforeach()
+foreach(t ${test_srcs})
+  get_filename_component(t ${t} NAME_WE)
+  if(t MATCHES "^runner_")
+    target_compile_definitions(${t} PRIVATE KUBIR_TEST_PLUGIN_DIR="${KUBIR_TEST_PLUGIN_DIR}")
+    add_dependencies(${t} ${kubir_test_plugins} stand roll_sway)
+  endif()
 endforeach()
