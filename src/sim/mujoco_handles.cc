@@ -17,6 +17,22 @@ bool FileReadable(const std::string& path) {
          access(path.c_str(), R_OK) == 0;
 }
 
+// MuJoCo's messages span lines (XML parser errors): fold them into one
+std::string OneLine(const char* msg) {
+  std::string out;
+  bool space = false;
+  for (const char* c = msg; *c; ++c) {
+    if (*c == '\n' || *c == '\r' || *c == '\t' || *c == ' ') {
+      space = !out.empty();
+      continue;
+    }
+    if (space) out += ' ';
+    space = false;
+    out += *c;
+  }
+  return out;
+}
+
 }  // namespace
 
 ModelPtr LoadModel(const std::string& path) {
@@ -27,7 +43,7 @@ ModelPtr LoadModel(const std::string& path) {
   char err[1024] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
   if (!m) {
-    throw Error("model file '" + path + "': " + std::string(err));
+    throw Error("model file '" + path + "': " + OneLine(err));
   }
   return ModelPtr(m);
 }
@@ -54,7 +70,7 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& origin,
   char err[1024] = "";
   mjModel* m = mj_loadXML(name.c_str(), nullptr, err, sizeof(err));
   std::remove(name.c_str());
-  if (!m) throw Error(origin + ": " + std::string(err));
+  if (!m) throw Error(origin + ": " + OneLine(err));
   return ModelPtr(m);
 }
 
