@@ -288,7 +288,7 @@ void Runner::Impl::Setup() {
   mj_copyData(initial.get(), m, d);
 
   BuildColumns();
-  row.assign(columns.size(), 0.0);
+  row.assign(columns.size() - (has_phase ? 1 : 0), 0.0);  // numeric cells
   saved_qpos.resize(m->nq);
   saved_qvel.resize(m->nv);
   saved_act.resize(m->na);

@@ -238,7 +238,7 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
 }  // namespace
 
 std::string Scenario::Dir() const {
-  return path.empty() ? SourceDir() : Folder(path);
+  return dir.empty() ? SourceDir() : dir;
 }
 
 Scenario ParseScenario(const std::string& text, const std::string& origin,
@@ -257,6 +257,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
                    "outputs", "fall"});
 
   Scenario s;
+  s.path = origin;
+  s.dir = dir;
   s.name = root["name"] ? r.Name(root["name"], "name") : Stem(origin);
   if (root["description"]) s.description = r.String(root["description"], "description");
   s.model = root["model"] ? ResolveModel(r, root["model"], dir)
@@ -313,9 +315,7 @@ Scenario LoadScenario(const std::string& path) {
   if (!in || !IsFile(path)) throw Error("scenario file '" + path + "': not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  Scenario s = ParseScenario(text.str(), path, Folder(path));
-  s.path = path;
-  return s;
+  return ParseScenario(text.str(), path, Folder(path));
 }
 
 std::vector<std::string> ListScenarios() {

@@ -33,7 +33,8 @@ struct VideoOptions {
 };
 
 struct Scenario {
-  std::string path;          // the scenario file ("" if built in code)
+  std::string path;          // the scenario file (or the origin given to Parse)
+  std::string dir;           // folder relative paths resolve against
   std::string name;          // `name`, default the file stem
   std::string description;
   std::string model;         // resolved path
@@ -51,7 +52,7 @@ struct Scenario {
   double fall_height = 0.55;  // pelvis below this height [m] = fell
   bool stop_on_fall = true;
 
-  // folder of the scenario file (for relative paths), or the source dir
+  // `dir`, or the source dir when empty
   std::string Dir() const;
 };
 
