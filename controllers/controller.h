@@ -100,7 +100,8 @@ class Params {
     Fail(key, "expected true or false, got '" + s + "'");
     return false;
   }
-  std::string String(const std::string& key, const std::string& fallback) const {
+  std::string String(const std::string& key,
+                     const std::string& fallback) const {
     return Has(key) ? Scalar(key) : fallback;
   }
   // a list of numbers; `size` >= 0 demands that many
@@ -129,7 +130,8 @@ class Params {
     return it == values_.end() ? 0 : it->second.line;
   }
 
-  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+  [[noreturn]] void Fail(const std::string& key,
+                         const std::string& what) const {
     std::string where = origin_.empty() ? std::string("controller") : origin_;
     int line = LineOf(key);
     if (line > 0) where += ":" + std::to_string(line);
@@ -192,18 +194,18 @@ struct ControllerSetup {
   const mjModel* m = nullptr;
   const mjData* d = nullptr;
   const Params* params = nullptr;
-  Signals* signals = nullptr;   // register log signals here
-  std::uint64_t seed = 0;       // the scenario's seed (for your own mt19937_64)
-  std::string scenario_dir;     // folder of the scenario file (for data files)
+  Signals* signals = nullptr;  // register log signals here
+  std::uint64_t seed = 0;      // the scenario's seed (for your own mt19937_64)
+  std::string scenario_dir;    // folder of the scenario file (for data files)
 };
 
 // Read-only per-step information the runner provides.
 class StepContext {
  public:
   virtual ~StepContext() = default;
-  virtual double time() const = 0;      // sim time of this step [s]
+  virtual double time() const = 0;        // sim time of this step [s]
   virtual std::int64_t step() const = 0;  // step index, 0 at the start
-  virtual double timestep() const = 0;  // m->opt.timestep [s]
+  virtual double timestep() const = 0;    // m->opt.timestep [s]
   // Model ZMP, contact CoP, feet contacts, support polygon, COM for the
   // current state. Computed on first call within a step (at most once per
   // step; free when unused). It is evaluated with the ctrl currently in
@@ -231,7 +233,8 @@ class Controller {
   virtual const char* Phase() const { return nullptr; }
 
   // Optional scene decorations for video (add geoms to scn->geoms).
-  virtual void Decorate(const mjModel* m, const mjData* d, mjvScene* scn) const {
+  virtual void Decorate(const mjModel* m, const mjData* d,
+                        mjvScene* scn) const {
     (void)m;
     (void)d;
     (void)scn;
@@ -253,27 +256,28 @@ class Controller {
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
 #define KUBIR_CONTROLLER_FACTORY_NAME \
   "kubir_controller_create_v" KUBIR_CONTROLLER_STR(KUBIR_CONTROLLER_ABI_VERSION)
-#define KUBIR_CONTROLLER_DESTROY_NAME \
-  "kubir_controller_destroy_v" KUBIR_CONTROLLER_STR(KUBIR_CONTROLLER_ABI_VERSION)
+#define KUBIR_CONTROLLER_DESTROY_NAME                \
+  "kubir_controller_destroy_v" KUBIR_CONTROLLER_STR( \
+      KUBIR_CONTROLLER_ABI_VERSION)
 
 // Registers `Class` (default-constructible, derived from kubir::Controller)
 // as this plugin's controller. Use once per plugin, at global scope.
-#define KUBIR_REGISTER_CONTROLLER(Class)                                     \
-  extern "C" __attribute__((visibility("default"))) int                      \
-  kubir_controller_abi_version() {                                           \
-    return KUBIR_CONTROLLER_ABI_VERSION;                                     \
-  }                                                                          \
-  extern "C" __attribute__((visibility("default"))) int                      \
-  kubir_controller_mujoco_version() {                                        \
-    return mjVERSION_HEADER;                                                 \
-  }                                                                          \
-  extern "C" __attribute__((visibility("default")))::kubir::Controller*      \
-  KUBIR_CONTROLLER_FACTORY() {                                               \
-    return new Class();                                                      \
-  }                                                                          \
-  extern "C" __attribute__((visibility("default"))) void                     \
-  KUBIR_CONTROLLER_DESTROY(::kubir::Controller* c) {                         \
-    delete c;                                                                \
+#define KUBIR_REGISTER_CONTROLLER(Class)                                 \
+  extern "C" __attribute__((visibility("default"))) int                  \
+  kubir_controller_abi_version() {                                       \
+    return KUBIR_CONTROLLER_ABI_VERSION;                                 \
+  }                                                                      \
+  extern "C" __attribute__((visibility("default"))) int                  \
+  kubir_controller_mujoco_version() {                                    \
+    return mjVERSION_HEADER;                                             \
+  }                                                                      \
+  extern "C" __attribute__((visibility("default"))) ::kubir::Controller* \
+  KUBIR_CONTROLLER_FACTORY() {                                           \
+    return new Class();                                                  \
+  }                                                                      \
+  extern "C" __attribute__((visibility("default"))) void                 \
+  KUBIR_CONTROLLER_DESTROY(::kubir::Controller* c) {                     \
+    delete c;                                                            \
   }
 
 #endif  // KUBIR_CONTROLLERS_CONTROLLER_H_

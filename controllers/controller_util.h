@@ -19,7 +19,8 @@ namespace kubir::ctl {
 inline int IdOf(const mjModel* m, mjtObj type, const std::string& name,
                 const char* what) {
   int id = mj_name2id(m, type, name.c_str());
-  if (id < 0) throw Error(std::string("model has no ") + what + " '" + name + "'");
+  if (id < 0)
+    throw Error(std::string("model has no ") + what + " '" + name + "'");
   return id;
 }
 inline int JointId(const mjModel* m, const std::string& name) {
@@ -57,20 +58,22 @@ inline bool HasNumeric(const mjModel* m, const std::string& name) {
 struct Coordinate {
   std::string name;
   int actuator = -1;
-  int joint = -1;          // the robot joint (hinge), direct or passive
+  int joint = -1;            // the robot joint (hinge), direct or passive
   int qadr = -1, dadr = -1;  // joint's qpos / dof address
   bool linkage = false;
   int xadr = -1, vadr = -1;  // servoed coordinate's qpos / dof address
-  fourbar::Geometry geom;  // linkage only
+  fourbar::Geometry geom;    // linkage only
   double beta0 = 0, sign = 1;
   double ctrl_lo = -mjMAXVAL, ctrl_hi = mjMAXVAL;
-  double rated = 0;        // rated motor torque [N m] (0 if unknown)
+  double rated = 0;  // rated motor torque [N m] (0 if unknown)
 
   double q(const mjData* d) const { return d->qpos[qadr]; }
   double qd(const mjData* d) const { return d->qvel[dadr]; }
   double x(const mjData* d) const { return d->qpos[xadr]; }
   double xd(const mjData* d) const { return d->qvel[vadr]; }
-  double Clamp(double u) const { return std::min(ctrl_hi, std::max(ctrl_lo, u)); }
+  double Clamp(double u) const {
+    return std::min(ctrl_hi, std::max(ctrl_lo, u));
+  }
 
   // servoed coordinate for a joint angle: q itself, or the screw length
   double XFromQ(double qj) const {

@@ -24,7 +24,8 @@ inline Group GroupOf(const Coordinate& c) {
   const std::string& n = c.name;
   auto has = [&](const char* s) { return n.find(s) != std::string::npos; };
   if (has("neck") || has("eye")) return Group::kHead;
-  if (has("armpit") || has("shoulder") || has("elbow") || has("wrist") || has("hand")) {
+  if (has("armpit") || has("shoulder") || has("elbow") || has("wrist") ||
+      has("hand")) {
     return Group::kArm;
   }
   return Group::kLeg;
@@ -37,13 +38,18 @@ class PdHold {
   void Reset(const mjModel* m, const Params& p, const std::string& key) {
     // defaults: stiff enough to hold 92 kg on bent knees, damped near
     // critically with the model's reflected rotor inertias, stable at 1 ms
-    const Gains screw{p.Double("screw_kp", 400, 0, 1e5), p.Double("screw_kd", 10, 0, 1e4)};
-    const Gains leg{p.Double("leg_kp", 3000, 0, 1e6), p.Double("leg_kd", 60, 0, 1e5)};
-    const Gains arm{p.Double("arm_kp", 60, 0, 1e5), p.Double("arm_kd", 2, 0, 1e4)};
-    const Gains head{p.Double("head_kp", 5, 0, 1e4), p.Double("head_kd", 0.2, 0, 1e3)};
+    const Gains screw{p.Double("screw_kp", 400, 0, 1e5),
+                      p.Double("screw_kd", 10, 0, 1e4)};
+    const Gains leg{p.Double("leg_kp", 3000, 0, 1e6),
+                    p.Double("leg_kd", 60, 0, 1e5)};
+    const Gains arm{p.Double("arm_kp", 60, 0, 1e5),
+                    p.Double("arm_kd", 2, 0, 1e4)};
+    const Gains head{p.Double("head_kp", 5, 0, 1e4),
+                     p.Double("head_kd", 0.2, 0, 1e3)};
     coords_ = AllCoordinates(m);
     const mjtNum* q0 = m->qpos0;
-    if (!key.empty()) q0 = m->key_qpos + static_cast<size_t>(KeyId(m, key)) * m->nq;
+    if (!key.empty())
+      q0 = m->key_qpos + static_cast<size_t>(KeyId(m, key)) * m->nq;
     gains_.clear();
     ref_.clear();
     qref_.clear();
@@ -51,13 +57,21 @@ class PdHold {
       Gains g;
       const double gear = m->actuator_gear[6 * c.actuator];
       switch (GroupOf(c)) {
-        case Group::kScrew: g = screw; break;
-        case Group::kLeg: g = {leg.kp / gear, leg.kd / gear}; break;
-        case Group::kArm: g = {arm.kp / gear, arm.kd / gear}; break;
-        case Group::kHead: g = {head.kp / gear, head.kd / gear}; break;
+        case Group::kScrew:
+          g = screw;
+          break;
+        case Group::kLeg:
+          g = {leg.kp / gear, leg.kd / gear};
+          break;
+        case Group::kArm:
+          g = {arm.kp / gear, arm.kd / gear};
+          break;
+        case Group::kHead:
+          g = {head.kp / gear, head.kd / gear};
+          break;
       }
       gains_.push_back(g);
-      ref_.push_back(q0[c.xadr]);  // screw length or joint angle of the key
+      ref_.push_back(q0[c.xadr]);   // screw length or joint angle of the key
       qref_.push_back(q0[c.qadr]);  // joint angle of the key
     }
   }

@@ -35,10 +35,11 @@ std::string Message(const std::string& name) {
 }
 
 Scenario PendulumScenario(const std::string& extra_params = "") {
-  const std::string text = std::string("model: ") + KUBIR_TEST_DIR + "/plugins/pendulum.xml\n" +
-                           "duration: 0.2\ninitial: {keyframe: tilted}\n" +
-                           "controller:\n  name: test_hold\n  params:\n    kp: 30\n" + extra_params +
-                           "outputs: {log_period: 0.01}\n";
+  const std::string text =
+      std::string("model: ") + KUBIR_TEST_DIR + "/plugins/pendulum.xml\n" +
+      "duration: 0.2\ninitial: {keyframe: tilted}\n" +
+      "controller:\n  name: test_hold\n  params:\n    kp: 30\n" + extra_params +
+      "outputs: {log_period: 0.01}\n";
   return ParseScenario(text, "pendulum.yaml", KUBIR_TEST_DIR);
 }
 
@@ -65,7 +66,9 @@ TEST_F(RunnerPlugin, FindsInTreeAndTestPlugins) {
 
 TEST_F(RunnerPlugin, UnknownNameListsTheControllersFound) {
   const std::string msg = Message("no_such_controller");
-  EXPECT_NE(msg.find("controller 'no_such_controller' not found"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controller 'no_such_controller' not found"),
+            std::string::npos)
+      << msg;
   EXPECT_NE(msg.find("stand"), std::string::npos) << msg;
   EXPECT_NE(msg.find("test_hold"), std::string::npos) << msg;
   EXPECT_NE(msg.find(KUBIR_TEST_PLUGIN_DIR), std::string::npos) << msg;
@@ -73,32 +76,38 @@ TEST_F(RunnerPlugin, UnknownNameListsTheControllersFound) {
 
 TEST_F(RunnerPlugin, WrongAbiVersionIsRefused) {
   const std::string msg = Message("bad_abi");
-  EXPECT_NE(msg.find("ABI version " + std::to_string(kControllerAbiVersion + 1)), std::string::npos)
+  EXPECT_NE(
+      msg.find("ABI version " + std::to_string(kControllerAbiVersion + 1)),
+      std::string::npos)
       << msg;
   EXPECT_NE(msg.find("rebuild"), std::string::npos) << msg;
 }
 
 TEST_F(RunnerPlugin, LibraryWithoutEntryPointsIsRefused) {
   const std::string msg = Message("not_a_controller");
-  EXPECT_NE(msg.find("not a KUBIR controller plugin"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not a KUBIR controller plugin"), std::string::npos)
+      << msg;
 }
 
 TEST_F(RunnerPlugin, TestPluginRunsThroughTheRunner) {
-  const std::string out = std::string(KUBIR_BINARY_DIR) + "/runner_test_out/plugin_run";
+  const std::string out =
+      std::string(KUBIR_BINARY_DIR) + "/runner_test_out/plugin_run";
   RunOptions opt;
   opt.out_dir = out;
   Runner runner(PendulumScenario(), opt);
   RunSummary s = runner.Run();
   EXPECT_EQ(s.steps, 200);  // 0.2 s at 1 ms
   EXPECT_EQ(s.samples, 20);
-  EXPECT_FALSE(s.fell);  // the pendulum's pelvis is at 1 m, above the 0.55 m default
+  EXPECT_FALSE(
+      s.fell);  // the pendulum's pelvis is at 1 m, above the 0.55 m default
   EXPECT_TRUE(s.warnings.empty());
   std::ifstream log(out + "/log.csv");
   std::string header, first;
   std::getline(log, header);
   std::getline(log, first);
   EXPECT_EQ(header,
-            "time,qpos_0,qvel_0,swing_q,swing_qd,swing_ctrl,swing_tau,max_loop_gap,sig_steps,sig_q_ref,"
+            "time,qpos_0,qvel_0,swing_q,swing_qd,swing_ctrl,swing_tau,max_loop_"
+            "gap,sig_steps,sig_q_ref,"
             "phase");
   EXPECT_EQ(first.substr(0, 6), "0,0.3,");
   EXPECT_EQ(first.substr(first.size() - 5), ",hold");
@@ -111,7 +120,8 @@ TEST_F(RunnerPlugin, UnknownControllerParameterIsRejectedWithItsLine) {
     FAIL();
   } catch (const Error& e) {
     const std::string msg = e.what();
-    EXPECT_NE(msg.find(":8: 'controller.params.kpp': unknown parameter for controller 'test_hold'"),
+    EXPECT_NE(msg.find(":8: 'controller.params.kpp': unknown parameter for "
+                       "controller 'test_hold'"),
               std::string::npos)
         << msg;
   }
@@ -123,7 +133,9 @@ TEST_F(RunnerPlugin, ControllerParameterErrorsComeThroughThePlugin) {
     Runner runner(PendulumScenario("    kd: -1\n"), opt);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("'controller.params.kd'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'controller.params.kd'"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -22,7 +22,8 @@
 namespace kubir {
 namespace {
 
-// 1 um: the loop-closure target for the linkage (MUJOCO_NOTES: 1.6 um under load)
+// 1 um: the loop-closure target for the linkage (MUJOCO_NOTES: 1.6 um under
+// load)
 constexpr double kMaxLoopGap = 2e-6;
 // roll_sway tracking: the roll joints carry the shifted weight through PD
 // only (no feed-forward): 0.7 deg measured, 1 deg allowed
@@ -89,7 +90,8 @@ class RunnerRun : public ::testing::Test {
     ClearMujocoWarnings();
     setenv("KUBIR_PLUGIN_PATH", KUBIR_TEST_PLUGIN_DIR, 1);
   }
-  static RunSummary RunIn(const Scenario& s, const std::string& out, double duration = -1) {
+  static RunSummary RunIn(const Scenario& s, const std::string& out,
+                          double duration = -1) {
     RunOptions opt;
     opt.out_dir = out;
     opt.duration = duration;
@@ -99,10 +101,11 @@ class RunnerRun : public ::testing::Test {
 };
 
 Scenario Pendulum(const std::string& params, const std::string& extra = "") {
-  return ParseScenario(std::string("model: ") + KUBIR_TEST_DIR + "/plugins/pendulum.xml\n" +
-                           "duration: 0.2\n" + extra + "controller:\n  name: test_hold\n  params:\n" +
-                           params,
-                       "pendulum.yaml", KUBIR_TEST_DIR);
+  return ParseScenario(
+      std::string("model: ") + KUBIR_TEST_DIR + "/plugins/pendulum.xml\n" +
+          "duration: 0.2\n" + extra +
+          "controller:\n  name: test_hold\n  params:\n" + params,
+      "pendulum.yaml", KUBIR_TEST_DIR);
 }
 
 TEST_F(RunnerRun, StandStaysUpFiveSecondsWithoutWarnings) {
@@ -115,7 +118,8 @@ TEST_F(RunnerRun, StandStaysUpFiveSecondsWithoutWarnings) {
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
   EXPECT_EQ(s.joints.size(), 25u);
   for (const JointPeak& j : s.joints) {
-    EXPECT_LE(j.peak_rated_ratio, 4.0) << j.joint;  // ctrl is clamped at rated x peak_factor
+    EXPECT_LE(j.peak_rated_ratio, 4.0)
+        << j.joint;  // ctrl is clamped at rated x peak_factor
   }
 }
 
@@ -130,7 +134,8 @@ TEST_F(RunnerRun, SameSeedGivesBitIdenticalLog) {
   const std::string a = ReadFile(OutDir("det_a") + "/log.csv");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == ReadFile(OutDir("det_b") + "/log.csv"));
-  EXPECT_FALSE(a == ReadFile(OutDir("det_c") + "/log.csv"));  // the seed matters
+  EXPECT_FALSE(a ==
+               ReadFile(OutDir("det_c") + "/log.csv"));  // the seed matters
 }
 
 TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
@@ -149,7 +154,8 @@ TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
   ASSERT_DOUBLE_EQ(dw, -10 * M_PI / 180);
   const size_t first = static_cast<size_t>(std::llround(t0 / sc.log_period));
   ASSERT_NEAR(csv.At(first, "time"), t0, 1e-9);
-  const double a0 = csv.At(first, "left_ankle_roll_q"), w0 = csv.At(first, "left_waist_roll_q");
+  const double a0 = csv.At(first, "left_ankle_roll_q"),
+               w0 = csv.At(first, "left_waist_roll_q");
   for (const auto& row : csv.rows) ASSERT_EQ(row.size(), csv.header.size());
   double worst = 0;
   for (size_t r = first; r < csv.rows.size(); ++r) {
@@ -165,7 +171,8 @@ TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
   }
   EXPECT_LT(worst, kRollTrackingRad);
   // the sway carries the COM over the support (left, +y) foot
-  EXPECT_GT(csv.At(csv.rows.size() - 1, "com_y") - csv.At(0, "com_y"), kMinComShift);
+  EXPECT_GT(csv.At(csv.rows.size() - 1, "com_y") - csv.At(0, "com_y"),
+            kMinComShift);
   EXPECT_EQ(csv.rows[0].back(), "settle");
   EXPECT_EQ(csv.rows[100].back(), "preshift");
   EXPECT_EQ(csv.rows[400].back(), "sway");
@@ -180,11 +187,30 @@ TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
   EXPECT_FALSE(Exists(out + "/summary.json.partial"));
   const Csv csv = ReadCsv(out + "/log.csv");
   ASSERT_EQ(csv.rows.size(), 40u);
-  for (const char* col : {"time", "qpos_0", "qvel_0", "left_knee_q", "left_knee_qd", "left_knee_ctrl",
-                          "left_knee_tau", "left_knee_screw_d", "left_knee_screw_f", "left_knee_arm",
-                          "left_knee_motor_tau", "left_knee_rated_ratio", "right_ankle_roll_tau",
-                          "neck_pitch_q", "zmp_x", "zmp_y", "cop_x", "cop_y", "com_x", "com_y",
-                          "com_z", "left_contact", "right_contact", "max_loop_gap"}) {
+  for (const char* col : {"time",
+                          "qpos_0",
+                          "qvel_0",
+                          "left_knee_q",
+                          "left_knee_qd",
+                          "left_knee_ctrl",
+                          "left_knee_tau",
+                          "left_knee_screw_d",
+                          "left_knee_screw_f",
+                          "left_knee_arm",
+                          "left_knee_motor_tau",
+                          "left_knee_rated_ratio",
+                          "right_ankle_roll_tau",
+                          "neck_pitch_q",
+                          "zmp_x",
+                          "zmp_y",
+                          "cop_x",
+                          "cop_y",
+                          "com_x",
+                          "com_y",
+                          "com_z",
+                          "left_contact",
+                          "right_contact",
+                          "max_loop_gap"}) {
     csv.Col(col);
   }
   EXPECT_EQ(csv.header.front(), "time");
@@ -200,11 +226,13 @@ TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
   }
   EXPECT_EQ(csv.At(0, "left_contact"), 1);
   EXPECT_EQ(csv.At(0, "right_contact"), 1);
-  const nlohmann::json j = nlohmann::json::parse(ReadFile(out + "/summary.json"));
-  for (const char* key : {"status", "scenario", "seed", "sim_time", "steps", "wall_time_s",
-                          "sim_steps_per_s", "realtime_factor", "fell", "fall_time",
-                          "distance_forward_m", "zmp_inside_fraction", "max_loop_gap_m", "joints",
-                          "warnings"}) {
+  const nlohmann::json j =
+      nlohmann::json::parse(ReadFile(out + "/summary.json"));
+  for (const char* key :
+       {"status", "scenario", "seed", "sim_time", "steps", "wall_time_s",
+        "sim_steps_per_s", "realtime_factor", "fell", "fall_time",
+        "distance_forward_m", "zmp_inside_fraction", "max_loop_gap_m", "joints",
+        "warnings"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["status"], "completed");
@@ -232,7 +260,8 @@ TEST_F(RunnerRun, DivergenceFailsAndLeavesNothingThatLooksComplete) {
   }
   EXPECT_FALSE(Exists(out + "/log.csv"));
   EXPECT_TRUE(Exists(out + "/log.csv.partial"));
-  const nlohmann::json j = nlohmann::json::parse(ReadFile(out + "/summary.json"));
+  const nlohmann::json j =
+      nlohmann::json::parse(ReadFile(out + "/summary.json"));
   EXPECT_EQ(j["status"], "failed");
   EXPECT_FALSE(j.contains("fell"));
 }
@@ -246,36 +275,46 @@ TEST_F(RunnerRun, BadInputWritesNoFiles) {
     RunIn(sc, out);
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("has no keyframe 'no_such_key' (it has: stand"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "has no keyframe 'no_such_key' (it has: stand"),
               std::string::npos)
         << e.what();
   }
   EXPECT_FALSE(Exists(out));
   // a log period that is not a whole number of steps
-  EXPECT_THROW(RunIn(Pendulum("    kp: 1\n", "outputs: {log_period: 0.0025}\n"), out), Error);
+  EXPECT_THROW(
+      RunIn(Pendulum("    kp: 1\n", "outputs: {log_period: 0.0025}\n"), out),
+      Error);
   // an unknown controller
   Scenario bad = Pendulum("    kp: 1\n");
   bad.controller = "nope";
   EXPECT_THROW(RunIn(bad, out), Error);
   // a push on a body the model lacks
   EXPECT_THROW(RunIn(Pendulum("    kp: 1\n",
-                              "disturbances: [{body: trunk, force: [1, 0, 0], start: 0, duration: 1}]\n"),
+                              "disturbances: [{body: trunk, force: [1, 0, 0], "
+                              "start: 0, duration: 1}]\n"),
                      out),
                Error);
   EXPECT_FALSE(Exists(out));
 }
 
 TEST_F(RunnerRun, PushesAndTimestepOverride) {
-  const std::string push = "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: 0.05}]\n";
-  RunSummary quiet = RunIn(Pendulum("    kp: 0\n    kd: 0\n"), OutDir("push_none"));
-  RunSummary pushed = RunIn(Pendulum("    kp: 0\n    kd: 0\n", push), OutDir("push"));
+  const std::string push =
+      "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: "
+      "0.05}]\n";
+  RunSummary quiet =
+      RunIn(Pendulum("    kp: 0\n    kd: 0\n"), OutDir("push_none"));
+  RunSummary pushed =
+      RunIn(Pendulum("    kp: 0\n    kd: 0\n", push), OutDir("push"));
   const Csv a = ReadCsv(OutDir("push_none") + "/log.csv");
   const Csv b = ReadCsv(OutDir("push") + "/log.csv");
-  // identical until the push starts (t = 0.05: sample 10 at 5 ms), different after
+  // identical until the push starts (t = 0.05: sample 10 at 5 ms), different
+  // after
   EXPECT_EQ(a.rows[10], b.rows[10]);
   EXPECT_NE(a.rows[12], b.rows[12]);
   EXPECT_EQ(quiet.steps, pushed.steps);
-  RunSummary fine = RunIn(Pendulum("    kp: 1\n", "timestep: 0.0005\n"), OutDir("dt"));
+  RunSummary fine =
+      RunIn(Pendulum("    kp: 1\n", "timestep: 0.0005\n"), OutDir("dt"));
   EXPECT_EQ(fine.steps, 400);
   EXPECT_DOUBLE_EQ(fine.timestep, 0.0005);
 }

@@ -12,13 +12,16 @@ namespace {
 
 // Expects ParseScenario(text) to throw an Error whose message holds every
 // one of `parts`.
-void ExpectRejected(const std::string& text, std::initializer_list<const char*> parts) {
+void ExpectRejected(const std::string& text,
+                    std::initializer_list<const char*> parts) {
   try {
     ParseScenario(text, "bad.yaml", SourceDir());
     FAIL() << "accepted:\n" << text;
   } catch (const Error& e) {
     const std::string msg = e.what();
-    for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' not in: " << msg;
+    for (const char* p : parts)
+      EXPECT_NE(msg.find(p), std::string::npos)
+          << "'" << p << "' not in: " << msg;
   }
 }
 
@@ -98,53 +101,80 @@ TEST(RunnerScenario, DefaultsFromAMinimalFile) {
 }
 
 TEST(RunnerScenario, UnknownKeysNameFileKeyAndLine) {
-  ExpectRejected("controller: {name: stand}\ndurration: 3\n", {"bad.yaml:2", "'durration'", "unknown key"});
+  ExpectRejected("controller: {name: stand}\ndurration: 3\n",
+                 {"bad.yaml:2", "'durration'", "unknown key"});
   ExpectRejected("controller: {name: stand}\noutputs:\n  video:\n    fsp: 3\n",
                  {"bad.yaml:4", "'outputs.video.fsp'", "unknown key"});
-  ExpectRejected("controller: {name: stand, parms: {}}\n", {"bad.yaml:1", "'controller.parms'"});
-  ExpectRejected("controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: [1,0,0], start: 0, duration: 1, at: 2}\n",
-                 {"bad.yaml:3", "'disturbances[0].at'"});
+  ExpectRejected("controller: {name: stand, parms: {}}\n",
+                 {"bad.yaml:1", "'controller.parms'"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: "
+      "[1,0,0], start: 0, duration: 1, at: 2}\n",
+      {"bad.yaml:3", "'disturbances[0].at'"});
 }
 
 TEST(RunnerScenario, ValuesAreRangeChecked) {
-  ExpectRejected("controller: {name: stand}\ntimestep: 0.5\n", {"bad.yaml:2", "'timestep'", "outside"});
-  ExpectRejected("controller: {name: stand}\nduration: -1\n", {"'duration'", "outside"});
-  ExpectRejected("controller: {name: stand}\nduration: 0\n", {"'duration'", "outside"});
-  ExpectRejected("controller: {name: stand}\ninitial: {qpos_noise: 1}\n", {"'initial.qpos_noise'"});
-  ExpectRejected("controller: {name: stand}\noutputs: {video: {fps: 1000}}\n", {"'outputs.video.fps'"});
-  ExpectRejected("controller: {name: stand}\noutputs: {video: {width: 10.5}}\n", {"'outputs.video.width'"});
-  ExpectRejected("controller: {name: stand}\nduration: 1\noutputs: {log_period: 2}\n",
-                 {"bad.yaml:3", "'outputs.log_period'", "longer than the duration"});
-  ExpectRejected("controller: {name: stand}\nfall: {pelvis_min_height: 5}\n", {"'fall.pelvis_min_height'"});
-  ExpectRejected("controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: [9000,0,0], start: 0, duration: 1}\n",
-                 {"bad.yaml:3", "'disturbances[0].force[0]'"});
+  ExpectRejected("controller: {name: stand}\ntimestep: 0.5\n",
+                 {"bad.yaml:2", "'timestep'", "outside"});
+  ExpectRejected("controller: {name: stand}\nduration: -1\n",
+                 {"'duration'", "outside"});
+  ExpectRejected("controller: {name: stand}\nduration: 0\n",
+                 {"'duration'", "outside"});
+  ExpectRejected("controller: {name: stand}\ninitial: {qpos_noise: 1}\n",
+                 {"'initial.qpos_noise'"});
+  ExpectRejected("controller: {name: stand}\noutputs: {video: {fps: 1000}}\n",
+                 {"'outputs.video.fps'"});
+  ExpectRejected("controller: {name: stand}\noutputs: {video: {width: 10.5}}\n",
+                 {"'outputs.video.width'"});
+  ExpectRejected(
+      "controller: {name: stand}\nduration: 1\noutputs: {log_period: 2}\n",
+      {"bad.yaml:3", "'outputs.log_period'", "longer than the duration"});
+  ExpectRejected("controller: {name: stand}\nfall: {pelvis_min_height: 5}\n",
+                 {"'fall.pelvis_min_height'"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: "
+      "[9000,0,0], start: 0, duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].force[0]'"});
 }
 
 TEST(RunnerScenario, BadTypesAndMissingKeys) {
-  ExpectRejected("controller: {name: stand}\nduration: abc\n", {"bad.yaml:2", "'duration'", "expected a finite number"});
-  ExpectRejected("controller: {name: stand}\nseed: -3\n", {"'seed'", "non-negative integer"});
-  ExpectRejected("controller: {name: stand}\nfall: {stop: maybe}\n", {"'fall.stop'", "true or false"});
+  ExpectRejected("controller: {name: stand}\nduration: abc\n",
+                 {"bad.yaml:2", "'duration'", "expected a finite number"});
+  ExpectRejected("controller: {name: stand}\nseed: -3\n",
+                 {"'seed'", "non-negative integer"});
+  ExpectRejected("controller: {name: stand}\nfall: {stop: maybe}\n",
+                 {"'fall.stop'", "true or false"});
   ExpectRejected("duration: 1\n", {"'controller'", "missing"});
-  ExpectRejected("controller: {params: {}}\n", {"'controller.name'", "missing"});
-  ExpectRejected("controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: [1, 0], start: 0, duration: 1}\n",
-                 {"'disturbances[0].force'", "3 numbers"});
-  ExpectRejected("controller: {name: stand}\ndisturbances:\n  - {body: trunk, start: 0, duration: 1}\n",
-                 {"'disturbances[0].force'", "missing"});
-  ExpectRejected("controller: {name: stand}\ndisturbances: {body: trunk}\n", {"'disturbances'", "list"});
-  ExpectRejected("controller: {name: stand}\nterrain: stairs\n", {"'terrain'", "only 'flat'"});
-  ExpectRejected("controller: {name: stand}\nmodel: no/such/model.xml\n", {"'model'", "not found"});
+  ExpectRejected("controller: {params: {}}\n",
+                 {"'controller.name'", "missing"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: [1, "
+      "0], start: 0, duration: 1}\n",
+      {"'disturbances[0].force'", "3 numbers"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, start: 0, "
+      "duration: 1}\n",
+      {"'disturbances[0].force'", "missing"});
+  ExpectRejected("controller: {name: stand}\ndisturbances: {body: trunk}\n",
+                 {"'disturbances'", "list"});
+  ExpectRejected("controller: {name: stand}\nterrain: stairs\n",
+                 {"'terrain'", "only 'flat'"});
+  ExpectRejected("controller: {name: stand}\nmodel: no/such/model.xml\n",
+                 {"'model'", "not found"});
   ExpectRejected("- a\n- b\n", {"expected a map"});
   ExpectRejected("controller: {name: stand\n", {"bad.yaml", "not valid YAML"});
 }
 
 TEST(RunnerScenario, ControllerParameterGettersNameTheParameter) {
-  Scenario s = ParseScenario("controller:\n  name: stand\n  params:\n    kp: abc\n    n: 2.5\n",
-                             "p.yaml", SourceDir());
+  Scenario s = ParseScenario(
+      "controller:\n  name: stand\n  params:\n    kp: abc\n    n: 2.5\n",
+      "p.yaml", SourceDir());
   try {
     s.params.Double("kp");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("p.yaml:4: controller parameter 'controller.params.kp'"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "p.yaml:4: controller parameter 'controller.params.kp'"),
               std::string::npos)
         << e.what();
   }
@@ -157,7 +187,8 @@ TEST(RunnerScenario, ControllerParameterGettersNameTheParameter) {
 }
 
 TEST(RunnerScenario, BareNamesResolveAndUnknownNamesListTheKnownOnes) {
-  EXPECT_EQ(ResolveScenarioPath("stand"), SourceDir() + "/scenarios/stand.yaml");
+  EXPECT_EQ(ResolveScenarioPath("stand"),
+            SourceDir() + "/scenarios/stand.yaml");
   try {
     ResolveScenarioPath("no_such_scenario");
     FAIL();

@@ -59,14 +59,18 @@ class RollSway : public kubir::Controller {
     for (size_t i = 0; i < joints_.size(); ++i) {
       const Joint& j = joints_[i];
       const kubir::cubic::Sample a = j.pre.At(t), b = j.sway.At(t);
-      const kubir::cubic::Sample ref{a.pos + b.pos, a.vel + b.vel, a.acc + b.acc};
+      const kubir::cubic::Sample ref{a.pos + b.pos, a.vel + b.vel,
+                                     a.acc + b.acc};
       const kubir::ctl::Coordinate& c = hold_.coord(j.index);
-      d->ctrl[c.actuator] =
-          kubir::ctl::PdJoint(c, d, hold_.gains(j.index), j.q0 + ref.pos, ref.vel);
+      d->ctrl[c.actuator] = kubir::ctl::PdJoint(c, d, hold_.gains(j.index),
+                                                j.q0 + ref.pos, ref.vel);
       if (i == 0) ankle_ref_ = b.pos;
       if (i == 1) waist_ref_ = b.pos;
     }
-    phase_ = t < p0_ ? "settle" : t < t0_ ? "preshift" : t < tf_ ? "sway" : "hold";
+    phase_ = t < p0_   ? "settle"
+             : t < t0_ ? "preshift"
+             : t < tf_ ? "sway"
+                       : "hold";
   }
 
   const char* Phase() const override { return phase_; }
@@ -82,7 +86,8 @@ class RollSway : public kubir::Controller {
   };
   void Add(const std::string& name, Segment pre, Segment sway) {
     const int i = hold_.Index(name);
-    joints_.push_back({i, hold_.key_angle(i), kubir::cubic::Cubic(pre.t0, pre.tf, 0.0, pre.delta),
+    joints_.push_back({i, hold_.key_angle(i),
+                       kubir::cubic::Cubic(pre.t0, pre.tf, 0.0, pre.delta),
                        kubir::cubic::Cubic(sway.t0, sway.tf, 0.0, sway.delta)});
   }
 

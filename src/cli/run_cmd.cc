@@ -39,21 +39,25 @@ void Run(const RunArgs& a) {
   kubir::Runner runner(sc, opt);
   kubir::RunSummary s = runner.Run();
   std::fprintf(stderr,
-               "kubir run %s: %s at t = %.3f s, %lld steps, %.3g steps/s (%.2fx real time), "
+               "kubir run %s: %s at t = %.3f s, %lld steps, %.3g steps/s "
+               "(%.2fx real time), "
                "max loop gap %.3g m -> %s/summary.json\n",
                s.scenario.c_str(),
                s.fell ? ("FELL (" + s.fall_reason + ")").c_str() : "completed",
-               s.fell ? s.fall_time : s.sim_time, static_cast<long long>(s.steps),
-               s.steps_per_s, s.realtime_factor, s.max_loop_gap, a.out.c_str());
+               s.fell ? s.fall_time : s.sim_time,
+               static_cast<long long>(s.steps), s.steps_per_s,
+               s.realtime_factor, s.max_loop_gap, a.out.c_str());
 }
 
 void List() {
   std::printf("scenarios (%s/scenarios):\n", kubir::SourceDir().c_str());
   for (const std::string& n : kubir::ListScenarios()) {
-    std::printf("  %s%s\n", n.c_str(), n == kubir::DefaultScenarioName() ? "  (default)" : "");
+    std::printf("  %s%s\n", n.c_str(),
+                n == kubir::DefaultScenarioName() ? "  (default)" : "");
   }
   std::printf("controllers (search path:");
-  for (const std::string& d : kubir::PluginSearchPath()) std::printf(" %s", d.c_str());
+  for (const std::string& d : kubir::PluginSearchPath())
+    std::printf(" %s", d.c_str());
   std::printf("):\n");
   for (const kubir::PluginEntry& p : kubir::ListPlugins()) {
     std::printf("  %-16s %s\n", p.name.c_str(), p.path.c_str());
@@ -78,7 +82,9 @@ double BareStepsPerSecond(const mjModel* m, const mjData* init,
     for (int i = 0; i < m->nu; ++i) d->ctrl[i] = u[i];
     mj_step(m, d.get());
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+          .count();
   if (kubir::WarningCount(d.get()) > 0) {
     throw kubir::Error("bench: the bare mj_step replay raised MuJoCo warnings");
   }
@@ -88,7 +94,8 @@ double BareStepsPerSecond(const mjModel* m, const mjData* init,
 void Bench(const BenchArgs& a) {
   kubir::Scenario sc = Load(a.scenario);
   char tmpl[] = "/tmp/kubir_bench_XXXXXX";
-  if (!mkdtemp(tmpl)) throw kubir::Error("bench: cannot create a temporary folder");
+  if (!mkdtemp(tmpl))
+    throw kubir::Error("bench: cannot create a temporary folder");
   const std::string dir = tmpl;
   double best_full = 0, best_bare = 0, rtf = 0;
   std::int64_t steps = 0;
@@ -99,17 +106,20 @@ void Bench(const BenchArgs& a) {
     opt.duration = a.duration;
     opt.ctrl_record = &ctrl;
     kubir::Runner runner(sc, opt);
-    ctrl.reserve(static_cast<size_t>(runner.planned_steps()) * runner.model()->nu);
+    ctrl.reserve(static_cast<size_t>(runner.planned_steps()) *
+                 runner.model()->nu);
     kubir::RunSummary s = runner.Run();
     steps = s.steps;
     if (s.steps_per_s > best_full) {
       best_full = s.steps_per_s;
       rtf = s.realtime_factor;
     }
-    best_bare = std::max(best_bare,
-                         BareStepsPerSecond(runner.model(), runner.initial_data(), ctrl, s.steps));
+    best_bare = std::max(
+        best_bare, BareStepsPerSecond(runner.model(), runner.initial_data(),
+                                      ctrl, s.steps));
   }
-  for (const char* f : {"/log.csv", "/summary.json"}) std::remove((dir + f).c_str());
+  for (const char* f : {"/log.csv", "/summary.json"})
+    std::remove((dir + f).c_str());
   rmdir(dir.c_str());
   std::printf("bench %s: %lld steps, best of %d\n", sc.name.c_str(),
               static_cast<long long>(steps), a.repeats);
@@ -121,25 +131,35 @@ void Bench(const BenchArgs& a) {
 
 void Register(CLI::App& app) {
   auto run_args = std::make_shared<RunArgs>();
-  auto* run = app.add_subcommand("run", "Run a scenario headless; write log.csv and summary.json");
+  auto* run = app.add_subcommand(
+      "run", "Run a scenario headless; write log.csv and summary.json");
   run->add_option("scenario", run_args->scenario,
-                  "scenario file or name in scenarios/ (default: " + kubir::DefaultScenarioName() + ")");
-  run->add_option("--out", run_args->out, "output folder")->capture_default_str();
-  run->add_option("--duration", run_args->duration, "simulated seconds (overrides the scenario)")
+                  "scenario file or name in scenarios/ (default: " +
+                      kubir::DefaultScenarioName() + ")");
+  run->add_option("--out", run_args->out, "output folder")
+      ->capture_default_str();
+  run->add_option("--duration", run_args->duration,
+                  "simulated seconds (overrides the scenario)")
       ->check(CLI::PositiveNumber);
   run->add_option("--video", run_args->video, "also record a video to FILE");
   run->callback([run_args] { Run(*run_args); });
 
-  auto* list = app.add_subcommand("list", "List the scenarios and controllers found");
+  auto* list =
+      app.add_subcommand("list", "List the scenarios and controllers found");
   list->callback([] { List(); });
 
   auto bench_args = std::make_shared<BenchArgs>();
-  auto* bench = app.add_subcommand("bench", "Bare mj_step vs the full runner, steps per second");
+  auto* bench = app.add_subcommand(
+      "bench", "Bare mj_step vs the full runner, steps per second");
   bench->add_option("scenario", bench_args->scenario, "scenario file or name");
-  bench->add_option("--duration", bench_args->duration, "simulated seconds per measurement")
+  bench
+      ->add_option("--duration", bench_args->duration,
+                   "simulated seconds per measurement")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  bench->add_option("--repeats", bench_args->repeats, "measurements (the best counts)")
+  bench
+      ->add_option("--repeats", bench_args->repeats,
+                   "measurements (the best counts)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
   bench->callback([bench_args] { Bench(*bench_args); });

@@ -11,7 +11,7 @@ namespace kubir {
 namespace {
 
 constexpr size_t kBufferBytes = 1 << 20;  // one write per MiB of log
-constexpr size_t kMaxCell = 40;           // longest shortest-form double + comma
+constexpr size_t kMaxCell = 40;  // longest shortest-form double + comma
 
 char* PutDouble(char* p, char* end, double v) {
   std::to_chars_result r = std::to_chars(p, end, v);
@@ -86,7 +86,8 @@ void CsvWriter::Close() {
   Flush();
   int rc = std::fclose(file_);
   file_ = nullptr;
-  if (rc != 0) throw Error("cannot write '" + path_ + "': " + std::strerror(errno));
+  if (rc != 0)
+    throw Error("cannot write '" + path_ + "': " + std::strerror(errno));
 }
 
 }  // namespace kubir

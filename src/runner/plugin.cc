@@ -92,26 +92,31 @@ std::unique_ptr<LoadedController> LoadController(const std::string& name) {
   lc->handle_ = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!lc->handle_) {
     const char* e = dlerror();
-    throw Error("controller '" + name + "' (" + path + "): cannot load: " +
-                (e ? e : "unknown error"));
-  }
-  auto abi = reinterpret_cast<int (*)()>(dlsym(lc->handle_, "kubir_controller_abi_version"));
-  if (!abi) {
     throw Error("controller '" + name + "' (" + path +
-                "): not a KUBIR controller plugin (no kubir_controller_abi_version; "
-                "use KUBIR_REGISTER_CONTROLLER)");
+                "): cannot load: " + (e ? e : "unknown error"));
+  }
+  auto abi = reinterpret_cast<int (*)()>(
+      dlsym(lc->handle_, "kubir_controller_abi_version"));
+  if (!abi) {
+    throw Error(
+        "controller '" + name + "' (" + path +
+        "): not a KUBIR controller plugin (no kubir_controller_abi_version; "
+        "use KUBIR_REGISTER_CONTROLLER)");
   }
   if (abi() != kControllerAbiVersion) {
-    throw Error("controller '" + name + "' (" + path + "): built for controller ABI version " +
-                std::to_string(abi()) + ", this simulator has version " +
-                std::to_string(kControllerAbiVersion) + ": rebuild the plugin against "
+    throw Error("controller '" + name + "' (" + path +
+                "): built for controller ABI version " + std::to_string(abi()) +
+                ", this simulator has version " +
+                std::to_string(kControllerAbiVersion) +
+                ": rebuild the plugin against "
                 "this controllers/controller.h");
   }
-  auto mjv = reinterpret_cast<int (*)()>(dlsym(lc->handle_, "kubir_controller_mujoco_version"));
+  auto mjv = reinterpret_cast<int (*)()>(
+      dlsym(lc->handle_, "kubir_controller_mujoco_version"));
   if (mjv && mjv() != mj_version()) {
-    throw Error("controller '" + name + "' (" + path + "): built against MuJoCo " +
-                std::to_string(mjv()) + ", this simulator runs MuJoCo " +
-                std::to_string(mj_version()));
+    throw Error("controller '" + name + "' (" + path +
+                "): built against MuJoCo " + std::to_string(mjv()) +
+                ", this simulator runs MuJoCo " + std::to_string(mj_version()));
   }
   auto create = reinterpret_cast<Controller* (*)()>(
       dlsym(lc->handle_, KUBIR_CONTROLLER_FACTORY_NAME));
@@ -119,11 +124,13 @@ std::unique_ptr<LoadedController> LoadController(const std::string& name) {
       dlsym(lc->handle_, KUBIR_CONTROLLER_DESTROY_NAME));
   if (!create || !lc->destroy_) {
     throw Error("controller '" + name + "' (" + path + "): missing " +
-                KUBIR_CONTROLLER_FACTORY_NAME + " or " + KUBIR_CONTROLLER_DESTROY_NAME);
+                KUBIR_CONTROLLER_FACTORY_NAME + " or " +
+                KUBIR_CONTROLLER_DESTROY_NAME);
   }
   lc->controller_ = create();
   if (!lc->controller_) {
-    throw Error("controller '" + name + "' (" + path + "): factory returned no controller");
+    throw Error("controller '" + name + "' (" + path +
+                "): factory returned no controller");
   }
   return lc;
 }

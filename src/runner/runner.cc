@@ -73,7 +73,7 @@ struct ActuatedJoint {
   int actuator = -1;
   int joint = -1;  // the robot joint: actuator's own joint or linkage hinge
   int qadr = -1, dadr = -1;
-  int loop = -1;   // index into loops, -1 for a direct joint
+  int loop = -1;  // index into loops, -1 for a direct joint
   double rated = 0;
   double peak_torque = 0, peak_ratio = 0;
 };
@@ -155,11 +155,13 @@ void Runner::Impl::Setup() {
   model = LoadModel(sc.model);
   mjModel* m = model.get();
   if (m->opt.integrator == mjINT_RK4) {
-    throw Error("model '" + sc.model + "': the runner steps with mj_step1/mj_step2, "
+    throw Error("model '" + sc.model +
+                "': the runner steps with mj_step1/mj_step2, "
                 "which do not support RK4; use Euler or implicit");
   }
   if (sc.timestep > 0 && sc.timestep != m->opt.timestep) {
-    // keep the loop closures at 2*dt (the stiffest refsafe allows, model/kubir.xml)
+    // keep the loop closures at 2*dt (the stiffest refsafe allows,
+    // model/kubir.xml)
     const double old2 = 2 * m->opt.timestep;
     for (int i = 0; i < m->neq; ++i) {
       if (std::fabs(m->eq_solref[mjNREF * i] - old2) < 1e-12) {
@@ -172,10 +174,11 @@ void Runner::Impl::Setup() {
   const double duration = opt.duration > 0 ? opt.duration : sc.duration;
   n_steps = std::max<std::int64_t>(1, std::llround(duration / dt));
   log_every = std::llround(sc.log_period / dt);
-  if (log_every < 1 ||
-      std::fabs(log_every * dt - sc.log_period) > kPeriodRounding * sc.log_period + 1e-15) {
-    throw Error(sc.path + ": 'outputs.log_period' " + FormatDouble(sc.log_period) +
-                " s is not a whole number of timesteps (" + FormatDouble(dt) + " s)");
+  if (log_every < 1 || std::fabs(log_every * dt - sc.log_period) >
+                           kPeriodRounding * sc.log_period + 1e-15) {
+    throw Error(
+        sc.path + ": 'outputs.log_period' " + FormatDouble(sc.log_period) +
+        " s is not a whole number of timesteps (" + FormatDouble(dt) + " s)");
   }
 
   // initial state: keyframe, seeded perturbation, closed loops
@@ -188,8 +191,9 @@ void Runner::Impl::Setup() {
       for (int i = 0; i < m->nkey; ++i) {
         known += (known.empty() ? "" : ", ") + ObjName(m, mjOBJ_KEY, i);
       }
-      throw Error(sc.path + ": 'initial.keyframe': model '" + sc.model + "' has no keyframe '" +
-                  sc.keyframe + "' (it has: " + (known.empty() ? "none" : known) + ")");
+      throw Error(sc.path + ": 'initial.keyframe': model '" + sc.model +
+                  "' has no keyframe '" + sc.keyframe +
+                  "' (it has: " + (known.empty() ? "none" : known) + ")");
     }
     mj_resetDataKeyframe(m, d, key);
   }
@@ -201,7 +205,8 @@ void Runner::Impl::Setup() {
       if (m->actuator_trntype[a] != mjTRN_JOINT) continue;
       int j = mj_name2id(m, mjOBJ_JOINT, ObjName(m, mjOBJ_ACTUATOR, a).c_str());
       if (j < 0) j = m->actuator_trnid[2 * a];
-      if (m->jnt_type[j] == mjJNT_HINGE) d->qpos[m->jnt_qposadr[j]] += noise(rng);
+      if (m->jnt_type[j] == mjJNT_HINGE)
+        d->qpos[m->jnt_qposadr[j]] += noise(rng);
     }
     if (!loops.empty()) CloseLoops(m, d, loops);
   }
@@ -212,7 +217,9 @@ void Runner::Impl::Setup() {
     ActuatedJoint aj;
     aj.name = ObjName(m, mjOBJ_ACTUATOR, a);
     aj.actuator = a;
-    if (aj.name.empty()) throw Error("model '" + sc.model + "': actuator " + std::to_string(a) + " has no name");
+    if (aj.name.empty())
+      throw Error("model '" + sc.model + "': actuator " + std::to_string(a) +
+                  " has no name");
     for (size_t i = 0; i < loops.size(); ++i) {
       if (loops[i].actuator == a) aj.loop = static_cast<int>(i);
     }
@@ -221,11 +228,14 @@ void Runner::Impl::Setup() {
       aj.rated = loops[aj.loop].rated_torque;
     } else {
       if (m->actuator_trntype[a] != mjTRN_JOINT) {
-        throw Error("model '" + sc.model + "': actuator '" + aj.name + "' must drive a joint");
+        throw Error("model '" + sc.model + "': actuator '" + aj.name +
+                    "' must drive a joint");
       }
       aj.joint = m->actuator_trnid[2 * a];
-      int rid = mj_name2id(m, mjOBJ_NUMERIC, ("rated_torque/" + aj.name).c_str());
-      if (rid >= 0 && m->numeric_size[rid] > 0) aj.rated = m->numeric_data[m->numeric_adr[rid]];
+      int rid =
+          mj_name2id(m, mjOBJ_NUMERIC, ("rated_torque/" + aj.name).c_str());
+      if (rid >= 0 && m->numeric_size[rid] > 0)
+        aj.rated = m->numeric_data[m->numeric_adr[rid]];
     }
     aj.qadr = m->jnt_qposadr[aj.joint];
     aj.dadr = m->jnt_dofadr[aj.joint];
@@ -250,13 +260,17 @@ void Runner::Impl::Setup() {
   for (const Push& p : sc.pushes) {
     int b = mj_name2id(m, mjOBJ_BODY, p.body.c_str());
     if (b < 0) {
-      throw Error(sc.path + ":" + std::to_string(p.line) + ": 'disturbances': model has no body '" +
-                  p.body + "'");
+      throw Error(sc.path + ":" + std::to_string(p.line) +
+                  ": 'disturbances': model has no body '" + p.body + "'");
     }
-    ActivePush ap{b, {p.force[0], p.force[1], p.force[2], p.torque[0], p.torque[1], p.torque[2]},
-                  p.start, p.start + p.duration};
+    ActivePush ap{b,
+                  {p.force[0], p.force[1], p.force[2], p.torque[0], p.torque[1],
+                   p.torque[2]},
+                  p.start,
+                  p.start + p.duration};
     pushes.push_back(ap);
-    if (std::find(pushed_bodies.begin(), pushed_bodies.end(), b) == pushed_bodies.end()) {
+    if (std::find(pushed_bodies.begin(), pushed_bodies.end(), b) ==
+        pushed_bodies.end()) {
       pushed_bodies.push_back(b);
     }
   }
@@ -275,14 +289,16 @@ void Runner::Impl::Setup() {
   for (const std::string& key : params.Unused()) {
     const int line = params.LineOf(key);
     throw Error((sc.path.empty() ? std::string("scenario") : sc.path) +
-                (line > 0 ? ":" + std::to_string(line) : "") + ": 'controller.params." + key +
+                (line > 0 ? ":" + std::to_string(line) : "") +
+                ": 'controller.params." + key +
                 "': unknown parameter for controller '" + sc.controller + "'");
   }
   has_phase = ctl->get()->Phase() != nullptr;
   if (WarningCount(d) > 0) {
     std::string w;
     for (const std::string& s : DescribeWarnings(d)) w += " " + s;
-    throw Error("scenario '" + sc.name + "': MuJoCo warnings in the initial state:" + w);
+    throw Error("scenario '" + sc.name +
+                "': MuJoCo warnings in the initial state:" + w);
   }
   initial = MakeData(m);
   mj_copyData(initial.get(), m, d);
@@ -301,24 +317,30 @@ void Runner::Impl::BuildColumns() {
   const mjModel* m = model.get();
   columns.clear();
   columns.push_back("time");
-  for (int i = 0; i < m->nq; ++i) columns.push_back("qpos_" + std::to_string(i));
-  for (int i = 0; i < m->nv; ++i) columns.push_back("qvel_" + std::to_string(i));
+  for (int i = 0; i < m->nq; ++i)
+    columns.push_back("qpos_" + std::to_string(i));
+  for (int i = 0; i < m->nv; ++i)
+    columns.push_back("qvel_" + std::to_string(i));
   for (const ActuatedJoint& j : joints) {
-    for (const char* s : {"_q", "_qd", "_ctrl", "_tau"}) columns.push_back(j.name + s);
+    for (const char* s : {"_q", "_qd", "_ctrl", "_tau"})
+      columns.push_back(j.name + s);
     if (j.loop >= 0) {
-      for (const char* s : {"_screw_d", "_screw_f", "_arm", "_motor_tau", "_rated_ratio"}) {
+      for (const char* s :
+           {"_screw_d", "_screw_f", "_arm", "_motor_tau", "_rated_ratio"}) {
         columns.push_back(j.name + s);
       }
     }
   }
   if (probe) {
-    for (const char* s : {"zmp_x", "zmp_y", "zmp_margin", "cop_x", "cop_y", "com_x", "com_y",
-                          "com_z", "left_contact", "right_contact", "left_fz", "right_fz"}) {
+    for (const char* s :
+         {"zmp_x", "zmp_y", "zmp_margin", "cop_x", "cop_y", "com_x", "com_y",
+          "com_z", "left_contact", "right_contact", "left_fz", "right_fz"}) {
       columns.push_back(s);
     }
   }
   columns.push_back("max_loop_gap");
-  for (const auto& [name, ptr] : signals.entries()) columns.push_back("sig_" + name);
+  for (const auto& [name, ptr] : signals.entries())
+    columns.push_back("sig_" + name);
   if (has_phase) columns.push_back("phase");
 }
 
@@ -351,7 +373,8 @@ void Runner::Impl::FillRow(const mjData* d) {
       *r++ = tau;
     }
     j.peak_torque = std::max(j.peak_torque, std::fabs(tau));
-    if (j.rated > 0) j.peak_ratio = std::max(j.peak_ratio, std::fabs(motor) / j.rated);
+    if (j.rated > 0)
+      j.peak_ratio = std::max(j.peak_ratio, std::fabs(motor) / j.rated);
   }
   if (probe) {
     *r++ = bal.zmp[0];
@@ -372,7 +395,8 @@ void Runner::Impl::FillRow(const mjData* d) {
 }
 
 void Runner::Impl::ApplyPushes(mjData* d) const {
-  for (int b : pushed_bodies) std::fill(d->xfrc_applied + 6 * b, d->xfrc_applied + 6 * b + 6, 0.0);
+  for (int b : pushed_bodies)
+    std::fill(d->xfrc_applied + 6 * b, d->xfrc_applied + 6 * b + 6, 0.0);
   for (const ActivePush& p : pushes) {
     if (d->time >= p.start && d->time < p.end) {
       for (int i = 0; i < 6; ++i) d->xfrc_applied[6 * p.body + i] += p.f[i];
@@ -405,10 +429,13 @@ Runner::Runner(const Scenario& scenario, const RunOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->sc = scenario;
   impl_->opt = options;
-  const std::string video = !options.video_file.empty() ? options.video_file : scenario.video.file;
+  const std::string video =
+      !options.video_file.empty() ? options.video_file : scenario.video.file;
   if (!video.empty() && !VideoFactory()) {
-    throw Error("video '" + video + "': video output is not available in this build yet "
-                "(renderer integration pending); run without --video / outputs.video.file");
+    throw Error("video '" + video +
+                "': video output is not available in this build yet "
+                "(renderer integration pending); run without --video / "
+                "outputs.video.file");
   }
   impl_->Setup();
   if (!video.empty()) {
@@ -422,7 +449,9 @@ Runner::~Runner() = default;
 
 const mjModel* Runner::model() const { return impl_->model.get(); }
 const mjData* Runner::initial_data() const { return impl_->initial.get(); }
-const std::vector<std::string>& Runner::columns() const { return impl_->columns; }
+const std::vector<std::string>& Runner::columns() const {
+  return impl_->columns;
+}
 std::int64_t Runner::planned_steps() const { return impl_->n_steps; }
 
 namespace {
@@ -447,7 +476,8 @@ void WriteFile(const std::string& path, const std::string& text) {
 
 void Commit(const std::string& from, const std::string& to) {
   if (std::rename(from.c_str(), to.c_str()) != 0) {
-    throw Error("cannot rename '" + from + "' to '" + to + "': " + std::strerror(errno));
+    throw Error("cannot rename '" + from + "' to '" + to +
+                "': " + std::strerror(errno));
   }
 }
 
@@ -500,7 +530,9 @@ RunSummary Runner::Run(RunObserver* observer) {
       s.balance_ready = false;
       c->Step(m, d, s);
       if (!s.pushes.empty()) s.ApplyPushes(d);
-      if (s.opt.ctrl_record) s.opt.ctrl_record->insert(s.opt.ctrl_record->end(), d->ctrl, d->ctrl + m->nu);
+      if (s.opt.ctrl_record)
+        s.opt.ctrl_record->insert(s.opt.ctrl_record->end(), d->ctrl,
+                                  d->ctrl + m->nu);
       const bool sample = k % s.log_every == 0;
       if (sample) {
         std::copy(d->qpos, d->qpos + m->nq, s.saved_qpos.begin());
@@ -516,18 +548,23 @@ RunSummary Runner::Run(RunObserver* observer) {
         for (const std::string& x : DescribeWarnings(d)) w += " " + x;
         for (const std::string& x : MujocoWarnings()) w += " [" + x + "]";
         if (w.empty()) w = " time did not advance";
-        throw Error("scenario '" + s.sc.name + "': simulation diverged at t = " +
-                    FormatDouble(s.t) + " s (step " + std::to_string(k) + "):" + w);
+        throw Error("scenario '" + s.sc.name +
+                    "': simulation diverged at t = " + FormatDouble(s.t) +
+                    " s (step " + std::to_string(k) + "):" + w);
       }
       int bad = -1;
       const char* what = nullptr;
-      if (!Finite(d->qpos, m->nq, &bad)) what = "qpos";
-      else if (!Finite(d->qvel, m->nv, &bad)) what = "qvel";
-      else if (!Finite(d->qacc, m->nv, &bad)) what = "qacc";
+      if (!Finite(d->qpos, m->nq, &bad))
+        what = "qpos";
+      else if (!Finite(d->qvel, m->nv, &bad))
+        what = "qvel";
+      else if (!Finite(d->qacc, m->nv, &bad))
+        what = "qacc";
       if (what) {
-        throw Error("scenario '" + s.sc.name + "': simulation diverged at t = " +
-                    FormatDouble(s.t) + " s (step " + std::to_string(k) + "): non-finite " +
-                    what + "[" + std::to_string(bad) + "]");
+        throw Error("scenario '" + s.sc.name +
+                    "': simulation diverged at t = " + FormatDouble(s.t) +
+                    " s (step " + std::to_string(k) + "): non-finite " + what +
+                    "[" + std::to_string(bad) + "]");
       }
 
       if (sample) {
@@ -545,7 +582,8 @@ RunSummary Runner::Run(RunObserver* observer) {
         const char* phase = s.has_phase ? c->Phase() : nullptr;
         if (s.has_phase && !phase) phase = "";
         if (files) csv.Row(s.row.data(), nrow, phase);
-        for (RunObserver* o : observers) o->Sample(m, d, s.row.data(), s.bal, phase);
+        for (RunObserver* o : observers)
+          o->Sample(m, d, s.row.data(), s.bal, phase);
         std::copy(s.next_qpos.begin(), s.next_qpos.end(), d->qpos);
         std::copy(s.next_qvel.begin(), s.next_qvel.end(), d->qvel);
         std::copy(s.next_act.begin(), s.next_act.end(), d->act);
@@ -554,13 +592,16 @@ RunSummary Runner::Run(RunObserver* observer) {
 
         // balance statistics over the samples
         if (s.probe) {
-          const int feet_down = (s.bal.feet[0].in_contact ? 1 : 0) + (s.bal.feet[1].in_contact ? 1 : 0);
+          const int feet_down = (s.bal.feet[0].in_contact ? 1 : 0) +
+                                (s.bal.feet[1].in_contact ? 1 : 0);
           if (feet_down == 1) {
             ++ss_samples;
             if (s.bal.zmp_margin >= kZmpMargin) ++ss_inside;
           }
         }
-        if (!s.loops.empty()) sum.max_loop_gap = std::max(sum.max_loop_gap, MaxLoopGap(m, d, s.loops));
+        if (!s.loops.empty())
+          sum.max_loop_gap =
+              std::max(sum.max_loop_gap, MaxLoopGap(m, d, s.loops));
       }
 
       if (!sum.fell && s.CheckFall(d, &sum.fall_reason)) {
@@ -575,7 +616,8 @@ RunSummary Runner::Run(RunObserver* observer) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last_draw > std::chrono::milliseconds(100)) {
           last_draw = now;
-          const double wall = std::chrono::duration<double>(now - wall0).count();
+          const double wall =
+              std::chrono::duration<double>(now - wall0).count();
           DrawProgress(static_cast<double>(k) / s.n_steps, d->time, total_time,
                        wall > 0 ? d->time / wall : 0);
         }
@@ -586,7 +628,8 @@ RunSummary Runner::Run(RunObserver* observer) {
     if (files) {
       try {
         csv.Close();  // keeps log.csv.partial for inspection
-        nlohmann::json j = {{"status", "failed"}, {"scenario", s.sc.name}, {"error", e.what()}};
+        nlohmann::json j = {
+            {"status", "failed"}, {"scenario", s.sc.name}, {"error", e.what()}};
         WriteFile(sum_path, j.dump(2) + "\n");
       } catch (const Error&) {
         // the divergence is the error to report
@@ -594,7 +637,9 @@ RunSummary Runner::Run(RunObserver* observer) {
     }
     throw;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+          .count();
   if (s.opt.progress) {
     DrawProgress(1.0, d->time, total_time, wall > 0 ? d->time / wall : 0);
     std::fprintf(stderr, "\n");
@@ -609,8 +654,10 @@ RunSummary Runner::Run(RunObserver* observer) {
   mj_kinematics(m, d);
   sum.distance_forward = d->xpos[3 * s.pelvis] - x0;
   sum.single_support_time = ss_samples * s.log_every * m->opt.timestep;
-  sum.zmp_inside_fraction = ss_samples > 0 ? static_cast<double>(ss_inside) / ss_samples : -1;
-  for (const ActuatedJoint& j : s.joints) sum.joints.push_back({j.name, j.peak_torque, j.peak_ratio});
+  sum.zmp_inside_fraction =
+      ss_samples > 0 ? static_cast<double>(ss_inside) / ss_samples : -1;
+  for (const ActuatedJoint& j : s.joints)
+    sum.joints.push_back({j.name, j.peak_torque, j.peak_ratio});
   sum.warnings = DescribeWarnings(d);
   for (const std::string& x : MujocoWarnings()) sum.warnings.push_back(x);
 
@@ -626,10 +673,13 @@ RunSummary Runner::Run(RunObserver* observer) {
 
 std::string SummaryJson(const RunSummary& s) {
   using nlohmann::json;
-  auto num_or_null = [](double v, bool valid) { return valid ? json(v) : json(nullptr); };
+  auto num_or_null = [](double v, bool valid) {
+    return valid ? json(v) : json(nullptr);
+  };
   json joints = json::object();
   for (const JointPeak& j : s.joints) {
-    joints[j.joint] = {{"peak_torque_nm", j.peak_torque}, {"peak_rated_ratio", j.peak_rated_ratio}};
+    joints[j.joint] = {{"peak_torque_nm", j.peak_torque},
+                       {"peak_rated_ratio", j.peak_rated_ratio}};
   }
   json j = {
       {"status", "completed"},
@@ -650,7 +700,8 @@ std::string SummaryJson(const RunSummary& s) {
       {"fall_reason", s.fell ? json(s.fall_reason) : json(nullptr)},
       {"distance_forward_m", s.distance_forward},
       {"single_support_time_s", s.single_support_time},
-      {"zmp_inside_fraction", num_or_null(s.zmp_inside_fraction, s.zmp_inside_fraction >= 0)},
+      {"zmp_inside_fraction",
+       num_or_null(s.zmp_inside_fraction, s.zmp_inside_fraction >= 0)},
       {"max_loop_gap_m", s.max_loop_gap},
       {"joints", joints},
       {"warnings", s.warnings},

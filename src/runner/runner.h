@@ -27,17 +27,17 @@ namespace kubir {
 class Controller;
 
 struct RunOptions {
-  std::string out_dir;      // where log.csv and summary.json go ("" : no files)
-  double duration = -1;     // overrides the scenario's when > 0 [s]
-  std::string video_file;   // --video (needs a registered video observer)
-  bool progress = false;    // progress bar on stderr
+  std::string out_dir;     // where log.csv and summary.json go ("" : no files)
+  double duration = -1;    // overrides the scenario's when > 0 [s]
+  std::string video_file;  // --video (needs a registered video observer)
+  bool progress = false;   // progress bar on stderr
   // bench: the ctrl of every step, appended (nu values per step)
   std::vector<double>* ctrl_record = nullptr;
 };
 
 struct JointPeak {
   std::string joint;
-  double peak_torque = 0;  // largest |joint torque| [N m] over the samples
+  double peak_torque = 0;       // largest |joint torque| [N m] over the samples
   double peak_rated_ratio = 0;  // largest |motor torque| / rated (0: no rating)
 };
 
@@ -45,19 +45,19 @@ struct RunSummary {
   std::string scenario, scenario_file, model, controller;
   std::uint64_t seed = 0;
   double timestep = 0;
-  double sim_time = 0;       // [s] simulated
+  double sim_time = 0;  // [s] simulated
   std::int64_t steps = 0;
   std::int64_t samples = 0;  // log rows
   double wall_time = 0;      // [s] of the stepping loop
   double steps_per_s = 0;
   double realtime_factor = 0;
   bool fell = false;
-  double fall_time = -1;     // [s], < 0 if it did not fall
+  double fall_time = -1;  // [s], < 0 if it did not fall
   std::string fall_reason;
-  double distance_forward = 0;       // pelvis x, end minus start [m]
-  double single_support_time = 0;    // [s] over the samples
-  double zmp_inside_fraction = -1;   // < 0: no single support at all
-  double max_loop_gap = 0;           // [m]
+  double distance_forward = 0;      // pelvis x, end minus start [m]
+  double single_support_time = 0;   // [s] over the samples
+  double zmp_inside_fraction = -1;  // < 0: no single support at all
+  double max_loop_gap = 0;          // [m]
   std::vector<JointPeak> joints;
   std::vector<std::string> warnings;  // MuJoCo warnings (a run with any fails)
 };

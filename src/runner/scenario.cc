@@ -74,8 +74,10 @@ class Reader {
                             [&](const char* a) { return key == a; });
       if (!ok) {
         std::string list;
-        for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
-        Fail(it->first, Dotted(path, key), "unknown key (allowed here: " + list + ")");
+        for (const char* a : allowed)
+          list += std::string(list.empty() ? "" : ", ") + a;
+        Fail(it->first, Dotted(path, key),
+             "unknown key (allowed here: " + list + ")");
       }
     }
   }
@@ -101,8 +103,9 @@ class Reader {
       Fail(n, path, "expected a finite number, got '" + s + "'");
     }
     if (v > hi || v < lo || (lo_open && v == lo)) {
-      Fail(n, path, "value " + s + " is outside " + (lo_open ? "(" : "[") +
-                        FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
+      Fail(n, path,
+           "value " + s + " is outside " + (lo_open ? "(" : "[") +
+               FormatNumber(lo) + ", " + FormatNumber(hi) + "]");
     }
     return v;
   }
@@ -123,7 +126,8 @@ class Reader {
   int Integer(const YAML::Node& n, const std::string& path, int lo,
               int hi) const {
     double v = Number(n, path, lo, hi);
-    if (v != std::floor(v)) Fail(n, path, "expected an integer, got '" + n.Scalar() + "'");
+    if (v != std::floor(v))
+      Fail(n, path, "expected an integer, got '" + n.Scalar() + "'");
     return static_cast<int>(v);
   }
 
@@ -136,10 +140,12 @@ class Reader {
 
   Eigen::Vector3d Vec3(const YAML::Node& n, const std::string& path,
                        double max_abs) const {
-    if (!n.IsSequence() || n.size() != 3) Fail(n, path, "expected a list of 3 numbers");
+    if (!n.IsSequence() || n.size() != 3)
+      Fail(n, path, "expected a list of 3 numbers");
     Eigen::Vector3d v;
     for (int i = 0; i < 3; ++i) {
-      v[i] = Number(n[i], path + "[" + std::to_string(i) + "]", -max_abs, max_abs);
+      v[i] =
+          Number(n[i], path + "[" + std::to_string(i) + "]", -max_abs, max_abs);
     }
     return v;
   }
@@ -160,7 +166,8 @@ class Reader {
     } else if (n.IsSequence()) {
       v.is_list = true;
       for (const YAML::Node& e : n) {
-        if (!e.IsScalar()) Fail(e, path, "lists of parameters must hold plain values");
+        if (!e.IsScalar())
+          Fail(e, path, "lists of parameters must hold plain values");
         v.items.push_back(e.Scalar());
       }
     } else {
@@ -190,21 +197,26 @@ std::string ResolveModel(const Reader& r, const YAML::Node& n,
     std::string c = Join(base, p);
     if (IsFile(c)) return c;
   }
-  r.Fail(n, "model", "file '" + p + "' not found in '" + dir + "' nor in '" +
-                         SourceDir() + "'");
+  r.Fail(n, "model",
+         "file '" + p + "' not found in '" + dir + "' nor in '" + SourceDir() +
+             "'");
 }
 
 void ReadOutputs(const Reader& r, const YAML::Node& n, Scenario* s) {
   r.Map(n, "outputs", {"log_period", "video"});
   if (n["log_period"]) {
-    s->log_period = r.Number(n["log_period"], "outputs.log_period", 0, 10, true);
+    s->log_period =
+        r.Number(n["log_period"], "outputs.log_period", 0, 10, true);
   }
   if (const YAML::Node v = n["video"]) {
-    r.Map(v, "outputs.video", {"file", "width", "height", "fps", "camera", "overlay"});
+    r.Map(v, "outputs.video",
+          {"file", "width", "height", "fps", "camera", "overlay"});
     VideoOptions& o = s->video;
     if (v["file"]) o.file = r.Name(v["file"], "outputs.video.file");
-    if (v["width"]) o.width = r.Integer(v["width"], "outputs.video.width", 16, 4096);
-    if (v["height"]) o.height = r.Integer(v["height"], "outputs.video.height", 16, 4096);
+    if (v["width"])
+      o.width = r.Integer(v["width"], "outputs.video.width", 16, 4096);
+    if (v["height"])
+      o.height = r.Integer(v["height"], "outputs.video.height", 16, 4096);
     if (v["fps"]) o.fps = r.Number(v["fps"], "outputs.video.fps", 1, 240);
     if (v["camera"]) o.camera = r.Name(v["camera"], "outputs.video.camera");
     if (v["overlay"]) o.overlay = r.Bool(v["overlay"], "outputs.video.overlay");
@@ -237,9 +249,7 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
 
 }  // namespace
 
-std::string Scenario::Dir() const {
-  return dir.empty() ? SourceDir() : dir;
-}
+std::string Scenario::Dir() const { return dir.empty() ? SourceDir() : dir; }
 
 Scenario ParseScenario(const std::string& text, const std::string& origin,
                        const std::string& dir) {
@@ -252,26 +262,30 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
                 ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) r.Fail(root, "(top level)", "expected a map of keys");
-  r.Map(root, "", {"name", "description", "model", "timestep", "duration",
-                   "initial", "seed", "controller", "disturbances", "terrain",
-                   "outputs", "fall"});
+  r.Map(root, "",
+        {"name", "description", "model", "timestep", "duration", "initial",
+         "seed", "controller", "disturbances", "terrain", "outputs", "fall"});
 
   Scenario s;
   s.path = origin;
   s.dir = dir;
   s.name = root["name"] ? r.Name(root["name"], "name") : Stem(origin);
-  if (root["description"]) s.description = r.String(root["description"], "description");
-  s.model = root["model"] ? ResolveModel(r, root["model"], dir)
-                          : DefaultModelPath();
+  if (root["description"])
+    s.description = r.String(root["description"], "description");
+  s.model =
+      root["model"] ? ResolveModel(r, root["model"], dir) : DefaultModelPath();
   // 10 us .. 10 ms: the linkage loops need dt well under 10 ms
-  if (root["timestep"]) s.timestep = r.Number(root["timestep"], "timestep", 1e-5, 0.01);
+  if (root["timestep"])
+    s.timestep = r.Number(root["timestep"], "timestep", 1e-5, 0.01);
   // one hour of sim time bounds a run's disk use (~1 GB log)
-  if (root["duration"]) s.duration = r.Number(root["duration"], "duration", 0, 3600, true);
+  if (root["duration"])
+    s.duration = r.Number(root["duration"], "duration", 0, 3600, true);
   if (const YAML::Node n = root["initial"]) {
     r.Map(n, "initial", {"keyframe", "qpos_noise"});
     if (n["keyframe"]) s.keyframe = r.Name(n["keyframe"], "initial.keyframe");
     // 0.1 rad: a perturbation, not a different pose
-    if (n["qpos_noise"]) s.qpos_noise = r.Number(n["qpos_noise"], "initial.qpos_noise", 0, 0.1);
+    if (n["qpos_noise"])
+      s.qpos_noise = r.Number(n["qpos_noise"], "initial.qpos_noise", 0, 0.1);
   }
   if (root["seed"]) s.seed = r.Unsigned(root["seed"], "seed");
 
@@ -282,7 +296,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   s.controller = r.Name(c["name"], "controller.name");
   s.params = Params(origin);
   if (const YAML::Node p = c["params"]) {
-    if (!p.IsMap()) r.Fail(p, "controller.params", "expected a map of parameters");
+    if (!p.IsMap())
+      r.Fail(p, "controller.params", "expected a map of parameters");
     r.Flatten(p, "", &s.params);
   }
 
@@ -290,14 +305,16 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   if (root["terrain"]) {
     s.terrain = r.Name(root["terrain"], "terrain");
     if (s.terrain != "flat") {
-      r.Fail(root["terrain"], "terrain", "'" + s.terrain + "': only 'flat' is available");
+      r.Fail(root["terrain"], "terrain",
+             "'" + s.terrain + "': only 'flat' is available");
     }
   }
   if (root["outputs"]) ReadOutputs(r, root["outputs"], &s);
   if (const YAML::Node f = root["fall"]) {
     r.Map(f, "fall", {"pelvis_min_height", "stop"});
     if (f["pelvis_min_height"]) {
-      s.fall_height = r.Number(f["pelvis_min_height"], "fall.pelvis_min_height", 0, 2);
+      s.fall_height =
+          r.Number(f["pelvis_min_height"], "fall.pelvis_min_height", 0, 2);
     }
     if (f["stop"]) s.stop_on_fall = r.Bool(f["stop"], "fall.stop");
   }
@@ -312,7 +329,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
 
 Scenario LoadScenario(const std::string& path) {
   std::ifstream in(path);
-  if (!in || !IsFile(path)) throw Error("scenario file '" + path + "': not found or not readable");
+  if (!in || !IsFile(path))
+    throw Error("scenario file '" + path + "': not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
   return ParseScenario(text.str(), path, Folder(path));
@@ -346,10 +364,13 @@ std::string ResolveScenarioPath(const std::string& name_or_path) {
     if (IsFile(p)) return p;
   }
   std::string known;
-  for (const std::string& n : ListScenarios()) known += (known.empty() ? "" : ", ") + n;
-  throw Error("scenario '" + name_or_path + "': no such file" +
-              (bare ? " nor " + SourceDir() + "/scenarios/" + name_or_path + ".yaml" : "") +
-              " (known scenarios: " + (known.empty() ? "none" : known) + ")");
+  for (const std::string& n : ListScenarios())
+    known += (known.empty() ? "" : ", ") + n;
+  throw Error(
+      "scenario '" + name_or_path + "': no such file" +
+      (bare ? " nor " + SourceDir() + "/scenarios/" + name_or_path + ".yaml"
+            : "") +
+      " (known scenarios: " + (known.empty() ? "none" : known) + ")");
 }
 
 std::string DefaultScenarioName() {

@@ -18,8 +18,8 @@ struct Push {
   std::string body;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
-  double start = 0;     // [s]
-  double duration = 0;  // [s]
+  double start = 0;                                  // [s]
+  double duration = 0;                               // [s]
   int line = 0;
 };
 
@@ -33,18 +33,18 @@ struct VideoOptions {
 };
 
 struct Scenario {
-  std::string path;          // the scenario file (or the origin given to Parse)
-  std::string dir;           // folder relative paths resolve against
-  std::string name;          // `name`, default the file stem
+  std::string path;  // the scenario file (or the origin given to Parse)
+  std::string dir;   // folder relative paths resolve against
+  std::string name;  // `name`, default the file stem
   std::string description;
-  std::string model;         // resolved path
-  double timestep = 0;       // 0: the model's own
-  double duration = 5;       // [s]
-  std::string keyframe;      // "" : the model's reference pose qpos0
-  double qpos_noise = 0;     // std dev added to actuated joint angles [rad]
+  std::string model;      // resolved path
+  double timestep = 0;    // 0: the model's own
+  double duration = 5;    // [s]
+  std::string keyframe;   // "" : the model's reference pose qpos0
+  double qpos_noise = 0;  // std dev added to actuated joint angles [rad]
   std::uint64_t seed = 0;
-  std::string controller;    // plugin name
-  Params params;             // controller.params, flattened
+  std::string controller;  // plugin name
+  Params params;           // controller.params, flattened
   std::vector<Push> pushes;
   std::string terrain = "flat";
   double log_period = 0.005;  // [s] of sim time

@@ -19,12 +19,14 @@ class TestHold : public kubir::Controller {
     const std::string joint = s.params->String("joint", "swing");
     joint_ = mj_name2id(s.m, mjOBJ_JOINT, joint.c_str());
     actuator_ = mj_name2id(s.m, mjOBJ_ACTUATOR, joint.c_str());
-    if (joint_ < 0 || actuator_ < 0) s.params->Fail("joint", "no joint/actuator '" + joint + "'");
+    if (joint_ < 0 || actuator_ < 0)
+      s.params->Fail("joint", "no joint/actuator '" + joint + "'");
     q0_ = s.d->qpos[s.m->jnt_qposadr[joint_]];
     s.signals->Add("steps", &steps_);
     s.signals->Add("q_ref", &q0_);
   }
-  void Step(const mjModel* m, mjData* d, const kubir::StepContext& ctx) override {
+  void Step(const mjModel* m, mjData* d,
+            const kubir::StepContext& ctx) override {
     const double q = d->qpos[m->jnt_qposadr[joint_]];
     const double qd = d->qvel[m->jnt_dofadr[joint_]];
     d->ctrl[actuator_] = kp_ * (q0_ - q) - kd_ * qd;
