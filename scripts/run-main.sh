@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
-# Set-up command 1, the main job: install what is missing, build, and show
-# the model. (Later this runs the default walking scenario and writes its
-# log, summary, video and report into out/.)
+# Set-up command 1, the main job: install what is missing, build, run the
+# default scenario (the forward walk) headless, and write into out/main/:
+#   log.csv, summary.json   the run (kubir run)
+#   video.mp4               offscreen video, 1280x720 at 30 fps (OSMesa)
+#   report.html, report/    plots and tables (kubir report)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 ./scripts/build.sh
+out=${KUBIR_OUT:-out/main}
+mkdir -p "$out"
 ./build/kubir model info
+./build/kubir run --out "$out" --video "$out/video.mp4"
+./build/kubir report "$out"
+echo "main job done: $out/summary.json, $out/video.mp4, $out/report.html"
