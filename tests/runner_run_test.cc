@@ -298,6 +298,23 @@ TEST_F(RunnerRun, BadInputWritesNoFiles) {
   EXPECT_FALSE(Exists(out));
 }
 
+TEST_F(RunnerRun, ControllerSeesTheBalanceStateOnDemand) {
+  const std::string out = OutDir("balance");
+  Scenario sc = ParseScenario(
+      "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
+      "controller:\n  name: test_hold\n  params: {joint: neck_pitch, "
+      "balance: true}\n",
+      "balance.yaml", SourceDir());
+  RunIn(sc, out);
+  const Csv csv = ReadCsv(out + "/log.csv");
+  ASSERT_EQ(csv.rows.size(), 10u);
+  for (size_t r = 0; r < csv.rows.size(); ++r) {
+    // the COM is kinematic: what the controller saw is what was logged
+    EXPECT_EQ(csv.At(r, "sig_com_z"), csv.At(r, "com_z")) << r;
+    EXPECT_GT(csv.At(r, "com_z"), 0.5);
+  }
+}
+
 TEST_F(RunnerRun, PushesAndTimestepOverride) {
   const std::string push =
       "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: "

@@ -117,6 +117,7 @@ struct Runner::Impl : public StepContext {
   std::vector<mjtNum> saved_qpos, saved_qvel, saved_act, next_qpos, next_qvel,
       next_act;
   bool has_phase = false;
+  double gap = 0;  // largest loop gap of the last sample [m]
   std::int64_t log_every = 1, n_steps = 0;
 
   // step context
@@ -390,7 +391,8 @@ void Runner::Impl::FillRow(const mjData* d) {
     *r++ = bal.feet[0].force[2];
     *r++ = bal.feet[1].force[2];
   }
-  *r++ = loops.empty() ? 0.0 : MaxLoopGap(m, d, loops);
+  gap = loops.empty() ? 0.0 : MaxLoopGap(m, d, loops);
+  *r++ = gap;
   for (const auto& [name, ptr] : signals.entries()) *r++ = *ptr;
 }
 
@@ -599,9 +601,7 @@ RunSummary Runner::Run(RunObserver* observer) {
             if (s.bal.zmp_margin >= kZmpMargin) ++ss_inside;
           }
         }
-        if (!s.loops.empty())
-          sum.max_loop_gap =
-              std::max(sum.max_loop_gap, MaxLoopGap(m, d, s.loops));
+        sum.max_loop_gap = std::max(sum.max_loop_gap, s.gap);
       }
 
       if (!sum.fell && s.CheckFall(d, &sum.fall_reason)) {
@@ -660,6 +660,7 @@ RunSummary Runner::Run(RunObserver* observer) {
     sum.joints.push_back({j.name, j.peak_torque, j.peak_ratio});
   sum.warnings = DescribeWarnings(d);
   for (const std::string& x : MujocoWarnings()) sum.warnings.push_back(x);
+  for (RunObserver* o : observers) o->Finish(&sum);
 
   if (files) {
     csv.Close();
@@ -706,6 +707,7 @@ std::string SummaryJson(const RunSummary& s) {
       {"joints", joints},
       {"warnings", s.warnings},
   };
+  for (const auto& [key, text] : s.extra) j[key] = json::parse(text);
   return j.dump(2) + "\n";
 }
 

@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runner/scenario.h"
@@ -60,6 +61,9 @@ struct RunSummary {
   double max_loop_gap = 0;          // [m]
   std::vector<JointPeak> joints;
   std::vector<std::string> warnings;  // MuJoCo warnings (a run with any fails)
+  // observers' additions to summary.json: (top-level key, JSON text), e.g.
+  // ("video", "{...}"), filled in RunObserver::Finish
+  std::vector<std::pair<std::string, std::string>> extra;
 };
 
 // Receives every logged sample (the hook for video, src/render). Called with
@@ -76,6 +80,9 @@ class RunObserver {
   // controller's phase or nullptr
   virtual void Sample(const mjModel* m, const mjData* d, const double* row,
                       const BalanceState& balance, const char* phase) = 0;
+  // After the last sample, before summary.json is written: flush outputs
+  // (may throw kubir::Error; the run then fails) and add summary->extra.
+  virtual void Finish(RunSummary* summary) { (void)summary; }
   virtual void End(const RunSummary& summary) { (void)summary; }
 };
 

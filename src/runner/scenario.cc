@@ -23,6 +23,11 @@ bool IsFile(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+bool EndsWith(const std::string& s, const std::string& tail) {
+  return s.size() > tail.size() &&
+         s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+}
+
 std::string Stem(const std::string& path) {
   size_t slash = path.find_last_of('/');
   std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -353,29 +358,37 @@ std::vector<std::string> ListScenarios() {
 }
 
 std::string ResolveScenarioPath(const std::string& name_or_path) {
-  if (IsFile(name_or_path)) return name_or_path;
-  const bool bare = name_or_path.find('/') == std::string::npos;
-  if (bare) {
+  const bool has_slash = name_or_path.find('/') != std::string::npos;
+  const bool has_ext =
+      EndsWith(name_or_path, ".yaml") || EndsWith(name_or_path, ".yml");
+  // a bare name ("stand") is a scenario of the project; anything with a
+  // folder or an extension is a file, then (no folder) a project scenario
+  if (has_slash || has_ext) {
+    if (IsFile(name_or_path)) return name_or_path;
+  }
+  if (!has_slash) {
     std::string stem = name_or_path;
-    if (stem.size() > 5 && stem.compare(stem.size() - 5, 5, ".yaml") == 0) {
-      stem.resize(stem.size() - 5);
-    }
+    if (EndsWith(stem, ".yaml")) stem.resize(stem.size() - 5);
     std::string p = SourceDir() + "/scenarios/" + stem + ".yaml";
     if (IsFile(p)) return p;
   }
   std::string known;
-  for (const std::string& n : ListScenarios())
+  for (const std::string& n : ListScenarios()) {
     known += (known.empty() ? "" : ", ") + n;
-  throw Error(
-      "scenario '" + name_or_path + "': no such file" +
-      (bare ? " nor " + SourceDir() + "/scenarios/" + name_or_path + ".yaml"
-            : "") +
-      " (known scenarios: " + (known.empty() ? "none" : known) + ")");
+  }
+  throw Error("scenario '" + name_or_path + "': no such file" +
+              (has_slash ? std::string()
+                         : " nor " + SourceDir() + "/scenarios/" +
+                               name_or_path + (has_ext ? "" : ".yaml")) +
+              " (known scenarios: " + (known.empty() ? "none" : known) + ")");
 }
 
 std::string DefaultScenarioName() {
   // the walking scenario once it exists, `stand` until then
-  return IsFile(SourceDir() + "/scenarios/walk.yaml") ? "walk" : "stand";
+  for (const char* name : {"walk", "walk_forward"}) {
+    if (IsFile(SourceDir() + "/scenarios/" + name + ".yaml")) return name;
+  }
+  return "stand";
 }
 
 }  // namespace kubir

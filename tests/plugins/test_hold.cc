@@ -22,7 +22,9 @@ class TestHold : public kubir::Controller {
     if (joint_ < 0 || actuator_ < 0)
       s.params->Fail("joint", "no joint/actuator '" + joint + "'");
     q0_ = s.d->qpos[s.m->jnt_qposadr[joint_]];
+    use_balance_ = s.params->Bool("balance", false);
     s.signals->Add("steps", &steps_);
+    if (use_balance_) s.signals->Add("com_z", &com_z_);
     s.signals->Add("q_ref", &q0_);
   }
   void Step(const mjModel* m, mjData* d,
@@ -34,11 +36,13 @@ class TestHold : public kubir::Controller {
       d->ctrl[actuator_] = std::numeric_limits<double>::quiet_NaN();
     }
     steps_ = static_cast<double>(ctx.step());
+    if (use_balance_) com_z_ = ctx.balance().com[2];
   }
   const char* Phase() const override { return "hold"; }
 
  private:
-  double kp_ = 0, kd_ = 0, nan_at_ = -1, q0_ = 0, steps_ = 0;
+  double kp_ = 0, kd_ = 0, nan_at_ = -1, q0_ = 0, steps_ = 0, com_z_ = 0;
+  bool use_balance_ = false;
   int joint_ = -1, actuator_ = -1;
 };
 
