@@ -1,0 +1,1 @@
+kubir_add_controller(walk walk.cc gait.cc)

@@ -1,0 +1,450 @@
+// walk: cubic-polynomial gait with ZMP balance feedback on the balance joints
+// (docs/WALKING.md). Per step:
+//   1. gait (gait.h): desired COM ground point, pelvis height and heading,
+//      both sole points, from footstep parameters, by eq 5.19 segments;
+//   2. balance loop: ZMP measured (model eq 5.7 blended with the contact
+//      CoP, low-passed) against the reference ZMP (the planned COM point:
+//      support-foot centre in single support, moving between the feet in
+//      double support) -> (a) an integral COM correction applied to the
+//      pelvis target, i.e. through the IK to the waist roll (lateral) and the
+//      pitch joints (sagittal), (b) proportional offsets of the stance
+//      ankle roll / pitch (CoP shift), (c) trunk-roll feedback on the
+//      stance waist roll;
+//   3. leg IK (leg_ik.h) -> joint angles -> screw lengths (four-bar, eq 3.8);
+//   4. PD on each actuated coordinate plus static feed-forward: the joint
+//      torques that balance the measured ground reaction and the gravity of
+//      each joint's distal subtree (Jacobian-transpose statics), turned into
+//      screw force through the moment arm.
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "controller.h"
+#include "controller_util.h"
+#include "gait.h"
+#include "leg_ik.h"
+
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using kubir::ctl::Coordinate;
+using kubir::ctl::Gains;
+
+constexpr double kGravity = 9.81;
+constexpr double kDegToRad = M_PI / 180.0;
+// the model's six leg joints per side, base to tip
+constexpr const char* kLegJoints[6] = {"waist_yaw", "waist_roll", "thigh",
+                                       "knee", "ankle_pitch", "ankle_roll"};
+enum LegJoint { kYaw, kRoll, kThigh, kKnee, kAnklePitch, kAnkleRoll };
+// a foot carries weight (for the ankle offsets) above this normal force [N]
+constexpr double kLoadedFoot = 20.0;
+// largest shift of the measured ZMP from the contact CoP toward the model
+// ZMP [m]: a few cm past a foot edge means tipping; more is an impact spike
+constexpr double kZmpBlendLimit = 0.03;
+
+struct BalanceGains {
+  bool enabled = true;
+  double com_ki = 2.0;        // COM correction rate per m of ZMP error [1/s]
+  double com_limit = 0.04;    // largest COM correction [m]
+  double ankle_kp = 0.4;      // stance ankle offset per m of ZMP error [rad/m]
+  double ankle_limit = 0.05;  // largest ankle offset [rad]
+  double roll_kp = 1.0;       // stance waist roll per rad of trunk roll
+  double waist_kp = 1.0;      // stance waist roll per m of lateral ZMP error [rad/m]
+  double waist_limit = 0.1;   // largest waist roll offset [rad]
+  double ankle_roll_share = 0;  // ankle roll use of the lateral ankle term
+  double filter_tc = 0.02;    // ZMP low-pass time constant [s]
+  double model_weight = 0.5;  // model ZMP share of the measured ZMP
+};
+
+class Walk : public kubir::Controller {
+ public:
+  void Reset(const kubir::ControllerSetup& s) override {
+    const mjModel* m = s.m;
+    const mjData* d = s.d;
+    const kubir::Params& p = *s.params;
+    ReadGait(p);
+    ReadGains(p, m);
+    // leg coordinates, and every other actuator held at its initial angle
+    for (int side = 0; side < 2; ++side) {
+      const std::string pre = side == 0 ? "left_" : "right_";
+      for (int j = 0; j < 6; ++j) {
+        leg_[side][j] = kubir::ctl::FindCoordinate(m, pre + kLegJoints[j]);
+        const Coordinate& c = leg_[side][j];
+        const double gear = m->actuator_gear[6 * c.actuator];
+        leg_gain_[side][j] =
+            c.linkage ? screw_ : Gains{leg_joint_.kp / gear, leg_joint_.kd / gear};
+        leg_body_[side][j] = m->jnt_bodyid[c.joint];
+      }
+    }
+    others_.clear();
+    other_gain_.clear();
+    other_ref_.clear();
+    for (const Coordinate& c : kubir::ctl::AllCoordinates(m)) {
+      bool is_leg = false;
+      for (int side = 0; side < 2; ++side) {
+        for (int j = 0; j < 6; ++j) is_leg |= leg_[side][j].actuator == c.actuator;
+      }
+      if (is_leg) continue;
+      const double gear = m->actuator_gear[6 * c.actuator];
+      const bool head = c.name.find("neck") != std::string::npos ||
+                        c.name.find("eye") != std::string::npos;
+      const Gains g = head ? head_ : arm_;
+      others_.push_back(c);
+      other_gain_.push_back({g.kp / gear, g.kd / gear});
+      other_ref_.push_back(c.x(d));
+    }
+    pelvis_ = kubir::ctl::BodyId(m, "pelvis");
+    for (int side = 0; side < 2; ++side) {
+      sole_site_[side] = kubir::ctl::IdOf(
+          m, mjOBJ_SITE, side == 0 ? "left_sole" : "right_sole", "site");
+    }
+    // initial footprints, COM and pelvis
+    kubir::walk::Footprint feet[2];
+    double sole_z = 0;
+    for (int side = 0; side < 2; ++side) {
+      const mjtNum* x = d->site_xpos + 3 * sole_site_[side];
+      const mjtNum* r = d->site_xmat + 9 * sole_site_[side];
+      feet[side].p = Vector2d(x[0], x[1]);
+      feet[side].yaw = std::atan2(r[3], r[0]);
+      sole_z += 0.5 * x[2];
+    }
+    const Vector3d com(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
+    const Vector3d pel(d->xpos[3 * pelvis_], d->xpos[3 * pelvis_ + 1],
+                       d->xpos[3 * pelvis_ + 2]);
+    const double yaw0 = PelvisYaw(d);
+    com_offset_ = kubir::walk::RotZ(-yaw0).topLeftCorner<2, 2>() *
+                  (com.head<2>() - pel.head<2>());
+    gait_.Plan(gp_, feet, com.head<2>(), pel.z(), sole_z);
+    // state
+    first_ = true;
+    zmp_f_ = com.head<2>();
+    dc_.setZero();
+    ankle_off_.setZero();
+    roll_off_ = 0;
+    dz_diff_ = 0;
+    phase_ = "start";
+    RegisterSignals(s.signals);
+  }
+
+  void Step(const mjModel* m, mjData* d, const kubir::StepContext& ctx) override {
+    const double t = ctx.time();
+    const double dt = ctx.timestep();
+    const kubir::BalanceState& b = ctx.balance();  // before ctrl is written
+    kubir::walk::GaitSample gs;
+    gait_.At(t, &gs);
+    phase_ = gait_.PhaseName(gs.phase);
+    support_sig_ = gs.support;
+
+    UpdateBalance(d, b, gs, dt);
+    UpdateFootForce(b, gs, dt);
+
+    // pelvis target: planned COM + balance correction - COM offset
+    const Eigen::Matrix3d rz = kubir::walk::RotZ(gs.yaw);
+    const Vector2d off = rz.topLeftCorner<2, 2>() * com_offset_;
+    const Vector3d pelvis(gs.com.x() + dc_.x() - off.x(),
+                          gs.com.y() + dc_.y() - off.y(), gs.pelvis_z);
+    com_ref_[0] = gs.com.x();
+    com_ref_[1] = gs.com.y();
+
+    // leg inverse kinematics, then the balance offsets on the stance leg(s)
+    const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};
+    const double fz_sum = std::max(fz[0] + fz[1], 1.0);
+    // measured pelvis tilt (roll, pitch) with the planned heading: the swing
+    // foot is placed in the world, not where a tilted pelvis would carry it
+    const Eigen::Matrix3d tilt = PelvisTilt(d);
+    for (int side = 0; side < 2; ++side) {
+      const bool swing = gs.support == 1 - side && tilt_comp_;
+      Vector3d local = rz.transpose() * (gs.foot[side] - pelvis);
+      if (swing) local = tilt.transpose() * local;
+      if (swing) local.z() -= land_depth_ * gs.swing_s * gs.swing_s;
+      local.z() += (side == 0 ? 0.5 : -0.5) * dz_diff_;  // foot-force control
+      kubir::walk::LegAngles a;
+      ik_ok_ = kubir::walk::LegInverse(dims_, side == 0 ? 1 : -1, local,
+                                       gs.foot_yaw[side] - gs.yaw, &a,
+                                       knee_min_) &&
+               ik_ok_;
+      double* q = q_ref_[side].data();
+      q[kYaw] = a.yaw;
+      q[kRoll] = a.roll;
+      q[kThigh] = a.thigh;
+      q[kKnee] = a.knee;
+      q[kAnklePitch] = a.ankle_pitch;
+      q[kAnkleRoll] = a.ankle_roll;
+      if (bal_.enabled) {
+        // the ankle CoP loop acts on the stance foot of single support only
+        const double share =
+            gs.support == side && fz[side] > kLoadedFoot ? fz[side] / fz_sum : 0.0;
+        // in the foot's frame: pitch moves the CoP along x, roll along y
+        const double cy = std::cos(gs.foot_yaw[side]), sy = std::sin(gs.foot_yaw[side]);
+        const double ex = cy * ankle_off_.x() + sy * ankle_off_.y();
+        const double ey = -sy * ankle_off_.x() + cy * ankle_off_.y();
+        q[kAnklePitch] += share * ex;  // toes down: CoP forward
+        q[kAnkleRoll] -= share * bal_.ankle_roll_share * ey;  // +y edge down: CoP left
+        if (gs.support == side) q[kRoll] += roll_off_;
+      }
+    }
+    for (int side = 0; side < 2; ++side) {
+      sole_sig_[side] = d->site_xpos[3 * sole_site_[side] + 2];
+      sole_ref_sig_[side] = gs.foot[side].z();
+    }
+    knee_sig_[0] = q_ref_[0][kKnee];
+    knee_sig_[1] = q_ref_[1][kKnee];
+
+    // PD + static feed-forward on every leg coordinate
+    for (int side = 0; side < 2; ++side) {
+      for (int j = 0; j < 6; ++j) {
+        const Coordinate& c = leg_[side][j];
+        const double qr = q_ref_[side][j];
+        const double qd = first_ ? 0.0 : (qr - q_prev_[side][j]) / dt;
+        q_prev_[side][j] = qr;
+        const double tau = ff_gain_ * StaticTorque(m, d, b, side, j);
+        const double gear = m->actuator_gear[6 * c.actuator];
+        const double arm = c.DxDq(c.q(d));
+        const double ff = (c.linkage ? tau / arm : tau) / gear;
+        d->ctrl[c.actuator] =
+            kubir::ctl::PdJoint(c, d, leg_gain_[side][j], qr, qd, ff);
+      }
+    }
+    first_ = false;
+    for (size_t i = 0; i < others_.size(); ++i) {
+      d->ctrl[others_[i].actuator] =
+          kubir::ctl::Pd(others_[i], d, other_gain_[i], other_ref_[i]);
+    }
+  }
+
+  const char* Phase() const override { return phase_; }
+
+ private:
+  void ReadGait(const kubir::Params& p) {
+    kubir::walk::GaitParams& g = gp_;
+    g.steps = p.Int("gait.steps", 10);
+    if (g.steps < 0 || g.steps > 200) p.Fail("gait.steps", "expected 0..200");
+    g.step_length = p.Double("gait.step_length", 0.15, -0.3, 0.3);
+    g.step_width = p.Double("gait.step_width", 0.20, 0.12, 0.4);
+    g.swing_height = p.Double("gait.swing_height", 0.04, 0.0, 0.15);
+    g.ss_time = p.Double("gait.single_support_time", 0.9, 0.1, 10);
+    g.ds_time = p.Double("gait.double_support_time", 0.6, 0.05, 10);
+    g.turn = kDegToRad * p.Double("gait.turn_deg", 0, -30, 30);
+    g.start_hold = p.Double("gait.start_hold", 0.3, 0, 10);
+    g.start_time = p.Double("gait.start_time", 1.0, 0.05, 10);
+    g.stop_time = p.Double("gait.stop_time", 0.8, 0.05, 10);
+    g.pelvis_drop = p.Double("gait.pelvis_drop", 0.03, 0, 0.2);
+    g.com_shift = p.Double("gait.com_shift", 1.0, 0, 1.5);
+    g.swing_lift_frac = p.Double("gait.swing_lift_fraction", 0.15, 0, 0.45);
+    g.ss_com_advance = p.Double("gait.ss_com_advance", 0.0, 0, 1);
+    g.ds_hermite2 = p.String("gait.com_profile", "hermite2") == "hermite2";
+    if (!g.ds_hermite2 && p.String("gait.com_profile", "") != "cubic") {
+      p.Fail("gait.com_profile", "expected 'hermite2' or 'cubic'");
+    }
+    const std::string first = p.String("gait.first_swing", "right");
+    if (first != "right" && first != "left") {
+      p.Fail("gait.first_swing", "expected 'left' or 'right', got '" + first + "'");
+    }
+    g.first_swing_right = first == "right";
+    ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
+    ff_.relax = p.Double("landing.relax_time", 0.5, 0.01, 100);
+    ff_.limit = p.Double("landing.limit", 0.02, 0, 0.1);
+    tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
+    land_depth_ = p.Double("gait.land_depth", 0.003, 0, 0.02);
+    knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
+  }
+
+  void ReadGains(const kubir::Params& p, const mjModel* m) {
+    // screw gains in N/m and N s/m at the screw, direct joints in N m/rad
+    // (both converted to motor units through the gear)
+    const double screw_gear = ScrewGear(m);
+    screw_ = {p.Double("gains.screw_kp", 8e5, 0, 1e8) / screw_gear,
+              p.Double("gains.screw_kd", 6e4, 0, 1e7) / screw_gear};
+    leg_joint_ = {p.Double("gains.leg_kp", 3000, 0, 1e6),
+                  p.Double("gains.leg_kd", 60, 0, 1e5)};
+    arm_ = {p.Double("gains.arm_kp", 60, 0, 1e5), p.Double("gains.arm_kd", 2, 0, 1e4)};
+    head_ = {p.Double("gains.head_kp", 5, 0, 1e4), p.Double("gains.head_kd", 0.2, 0, 1e3)};
+    ff_gain_ = p.Double("gains.feedforward", 1.0, 0, 1.5);
+    bal_.enabled = p.Bool("balance.enabled", true);
+    bal_.com_ki = p.Double("balance.com_ki", bal_.com_ki, 0, 50);
+    bal_.com_limit = p.Double("balance.com_limit", bal_.com_limit, 0, 0.1);
+    bal_.ankle_kp = p.Double("balance.ankle_kp", bal_.ankle_kp, 0, 5);
+    bal_.ankle_limit = kDegToRad * p.Double("balance.ankle_limit_deg", 3, 0, 10);
+    bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
+    bal_.waist_kp = p.Double("balance.waist_kp", bal_.waist_kp, 0, 20);
+    bal_.waist_limit = kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
+    bal_.ankle_roll_share = p.Double("balance.ankle_roll_share", 0, 0, 1);
+    bal_.filter_tc = p.Double("balance.filter_tc", bal_.filter_tc, 0.001, 1);
+    bal_.model_weight = p.Double("balance.model_weight", bal_.model_weight, 0, 1);
+  }
+
+  static double ScrewGear(const mjModel* m) {
+    const Coordinate c = kubir::ctl::FindCoordinate(m, "left_knee");
+    return m->actuator_gear[6 * c.actuator];
+  }
+
+  // the pelvis rotation without its heading: Rz(-yaw) R
+  Eigen::Matrix3d PelvisTilt(const mjData* d) const {
+    Eigen::Matrix3d r;
+    for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = d->xmat[9 * pelvis_ + i];
+    return kubir::walk::RotZ(-PelvisYaw(d)) * r;
+  }
+
+  double PelvisYaw(const mjData* d) const {
+    const mjtNum* r = d->xmat + 9 * pelvis_;
+    return std::atan2(r[3], r[0]);
+  }
+
+  // the balance loop: measured ZMP vs the reference, updates dc_,
+  // ankle_off_ and roll_off_
+  void UpdateBalance(const mjData* d, const kubir::BalanceState& b,
+                     const kubir::walk::GaitSample& gs, double dt) {
+    const bool contact = b.fz_contact > kLoadedFoot;
+    // the contact CoP, moved toward the model ZMP (eq 5.7) by at most
+    // kZmpBlendLimit: the CoP cannot leave the polygon when a foot tips, the
+    // model ZMP can; its impact spikes (accelerations at touch-down) are cut
+    Vector2d meas = zmp_f_;
+    if (contact) {
+      Vector2d dz = b.zmp - b.cop;
+      if (!std::isfinite(dz.x()) || !std::isfinite(dz.y())) dz.setZero();
+      for (int k = 0; k < 2; ++k) {
+        dz[k] = std::max(-kZmpBlendLimit, std::min(kZmpBlendLimit, dz[k]));
+      }
+      meas = b.cop + bal_.model_weight * dz;
+    }
+    const double a = std::min(1.0, dt / bal_.filter_tc);
+    zmp_f_ += a * (meas - zmp_f_);
+    zmp_ref_ = gs.com;
+    err_ = zmp_ref_ - zmp_f_;
+    zmp_sig_[0] = zmp_f_.x();
+    zmp_sig_[1] = zmp_f_.y();
+    // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
+    const mjtNum* r = d->xmat + 9 * pelvis_;
+    trunk_roll_ = std::asin(std::max(-1.0, std::min(1.0, -r[5])));
+    if (!bal_.enabled || !contact || gs.phase == 0) return;
+    dc_ += bal_.com_ki * dt * err_;
+    for (int k = 0; k < 2; ++k) {
+      dc_[k] = std::max(-bal_.com_limit, std::min(bal_.com_limit, dc_[k]));
+      ankle_off_[k] = std::max(-bal_.ankle_limit,
+                               std::min(bal_.ankle_limit, bal_.ankle_kp * err_[k]));
+    }
+    // waist roll (the thesis's balance joint) of the stance leg: tilts the
+    // upper body toward the side the ZMP must move to (hip strategy), and
+    // levels the trunk; + stance waist roll rolls the pelvis by -angle
+    roll_off_ = std::max(-bal_.waist_limit,
+                         std::min(bal_.waist_limit, bal_.waist_kp * err_.y() +
+                                                        bal_.roll_kp * trunk_roll_));
+  }
+
+  // Foot-force difference control (landing compliance): the leg-length
+  // difference dz_diff_ (left minus right, + raises the left sole) moves so
+  // that the measured split of the normal forces follows the planned one:
+  // all on the stance foot in single support, by the reference ZMP's place
+  // between the feet in double support. Absorbs early or late touch-down and
+  // a tilted pelvis (a foot left hanging in double support).
+  void UpdateFootForce(const kubir::BalanceState& b,
+                       const kubir::walk::GaitSample& gs, double dt) {
+    const double fl = b.feet[0].force.z(), fr = b.feet[1].force.z();
+    const double total = fl + fr;
+    if (!(ff_.gain > 0) || total < kLoadedFoot) return;
+    double alpha = 0.5;  // left share
+    if (gs.support >= 0) {
+      alpha = gs.support == 0 ? 1.0 : 0.0;
+    } else {
+      const Vector2d a(gs.foot[0].x(), gs.foot[0].y());
+      const Vector2d c(gs.foot[1].x(), gs.foot[1].y());
+      const Vector2d ab = a - c;
+      alpha = std::max(0.0, std::min(1.0, (zmp_ref_ - c).dot(ab) / ab.squaredNorm()));
+    }
+    const double e = (fl - fr) - (2 * alpha - 1) * total;
+    dz_diff_ += dt * (ff_.gain * e - dz_diff_ / ff_.relax);
+    dz_diff_ = std::max(-ff_.limit, std::min(ff_.limit, dz_diff_));
+  }
+
+  // Static joint torque for leg joint j: balances the measured ground
+  // reaction on this leg's foot and the gravity of the joint's distal
+  // subtree, tau = -axis . sum (r - p) x F.
+  double StaticTorque(const mjModel* m, const mjData* d,
+                      const kubir::BalanceState& b, int side, int j) const {
+    const Coordinate& c = leg_[side][j];
+    const int body = leg_body_[side][j];
+    const Vector3d p(d->xanchor + 3 * c.joint);
+    const Vector3d axis(d->xaxis + 3 * c.joint);
+    const kubir::FootContact& f = b.feet[side];
+    Vector3d moment = Vector3d::Zero();
+    if (f.in_contact) {
+      const Vector3d cop(f.cop.x(), f.cop.y(), 0.0);
+      moment += (cop - p).cross(f.force);
+    }
+    const Vector3d com(d->subtree_com + 3 * body);
+    const Vector3d weight(0, 0, -m->body_subtreemass[body] * kGravity);
+    moment += (com - p).cross(weight);
+    return -axis.dot(moment);
+  }
+
+  void RegisterSignals(kubir::Signals* s) {
+    if (!s) return;
+    s->Add("zmp_ref_x", &zmp_ref_[0]);
+    s->Add("zmp_ref_y", &zmp_ref_[1]);
+    s->Add("zmp_meas_x", &zmp_sig_[0]);
+    s->Add("zmp_meas_y", &zmp_sig_[1]);
+    s->Add("com_corr_x", &dc_[0]);
+    s->Add("com_corr_y", &dc_[1]);
+    s->Add("ankle_off_x", &ankle_off_[0]);
+    s->Add("ankle_off_y", &ankle_off_[1]);
+    s->Add("waist_roll_off", &roll_off_);
+    s->Add("trunk_roll", &trunk_roll_);
+    s->Add("knee_ref_left", &knee_sig_[0]);
+    s->Add("knee_ref_right", &knee_sig_[1]);
+    s->Add("support", &support_sig_);
+    s->Add("leg_dz_diff", &dz_diff_);
+    s->Add("sole_z_left", &sole_sig_[0]);
+    s->Add("sole_z_right", &sole_sig_[1]);
+    s->Add("sole_z_ref_left", &sole_ref_sig_[0]);
+    s->Add("sole_z_ref_right", &sole_ref_sig_[1]);
+  }
+
+  kubir::walk::GaitParams gp_;
+  kubir::walk::Gait gait_;
+  kubir::walk::LegDims dims_;
+  double knee_min_ = 0.26;
+  bool tilt_comp_ = true;
+  struct {
+    double gain = 2e-4;   // leg-length rate per N of force-split error [m/(N s)]
+    double relax = 0.5;   // return to equal legs [s]
+    double limit = 0.02;  // largest leg-length difference [m]
+  } ff_;
+  double dz_diff_ = 0;
+  double land_depth_ = 0.003;  // swing sole aimed this far below the floor [m]
+  Gains screw_, leg_joint_, arm_, head_;
+  double ff_gain_ = 1;
+  BalanceGains bal_;
+  std::array<std::array<Coordinate, 6>, 2> leg_;
+  std::array<std::array<Gains, 6>, 2> leg_gain_;
+  std::array<std::array<int, 6>, 2> leg_body_;
+  std::vector<Coordinate> others_;
+  std::vector<Gains> other_gain_;
+  std::vector<double> other_ref_;
+  int pelvis_ = -1;
+  int sole_site_[2] = {-1, -1};
+  Vector2d com_offset_ = Vector2d::Zero();
+  // state
+  bool first_ = true;
+  bool ik_ok_ = true;
+  std::array<std::array<double, 6>, 2> q_ref_{}, q_prev_{};
+  Vector2d zmp_f_ = Vector2d::Zero(), zmp_ref_ = Vector2d::Zero();
+  Vector2d err_ = Vector2d::Zero(), dc_ = Vector2d::Zero();
+  Vector2d ankle_off_ = Vector2d::Zero();
+  double roll_off_ = 0, trunk_roll_ = 0;
+  const char* phase_ = "start";
+  // signal mirrors
+  double zmp_sig_[2] = {0, 0};
+  double com_ref_[2] = {0, 0};
+  double knee_sig_[2] = {0, 0};
+  double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
+  double support_sig_ = -1;
+};
+
+}  // namespace
+
+KUBIR_REGISTER_CONTROLLER(Walk)
