@@ -1,0 +1,97 @@
+// The walk controller: leg IK against MuJoCo's forward kinematics of the
+// model, and a short forward walk through the runner (the full scenario is
+// `kubir run walk_forward`, docs/WALKING.md).
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <string>
+
+#include "../controllers/walk/leg_ik.h"
+#include "runner/runner.h"
+#include "runner/scenario.h"
+#include "sim/handlers.h"
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+namespace {
+
+// IK round trip: closed form, so only rounding remains [m]
+constexpr double kIkTolerance = 1e-9;
+// the model's chain against the IK's: same dimensions, so rounding only [m]
+constexpr double kFkTolerance = 1e-9;
+// short run: start, two steps (ctest stays fast)
+constexpr double kShortDuration = 6.0;
+// loop-closure bound of the issue (0.1 mm)
+constexpr double kMaxLoopGap = 1e-4;
+// by 6 s the pelvis has moved over the second footprint: at least 0.1 m
+constexpr double kMinForward = 0.10;
+
+TEST(WalkIk, InverseOfForward) {
+  walk::LegDims g;
+  for (int side : {1, -1}) {
+    walk::LegAngles q;
+    q.yaw = 0.2 * side;
+    q.roll = 0.05;
+    q.thigh = -0.4;
+    q.knee = 0.7;
+    q.ankle_pitch = -(q.thigh + q.knee);
+    q.ankle_roll = -q.roll;
+    Eigen::Vector3d sole;
+    Eigen::Matrix3d rot;
+    walk::LegForward(g, side, q, &sole, &rot);
+    walk::LegAngles r;
+    ASSERT_TRUE(walk::LegInverse(g, side, sole, q.yaw, &r));
+    EXPECT_NEAR(r.roll, q.roll, kIkTolerance);
+    EXPECT_NEAR(r.thigh, q.thigh, kIkTolerance);
+    EXPECT_NEAR(r.knee, q.knee, kIkTolerance);
+    EXPECT_NEAR(r.ankle_pitch, q.ankle_pitch, kIkTolerance);
+  }
+}
+
+TEST(WalkIk, MatchesMujocoForwardKinematics) {
+  InstallMujocoHandlers();
+  ModelPtr m = LoadModel(std::string(KUBIR_TEST_DIR) + "/../model/scene.xml");
+  DataPtr d = MakeData(m.get());
+  walk::LegDims g;
+  const char* names[6] = {"waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"};
+  for (int side : {1, -1}) {
+    const std::string pre = side > 0 ? "left_" : "right_";
+    const Eigen::Vector3d target(0.08, side * 0.13, -0.82);
+    walk::LegAngles q;
+    ASSERT_TRUE(walk::LegInverse(g, side, target, 0.1, &q));
+    const double v[6] = {q.yaw, q.roll, q.thigh, q.knee, q.ankle_pitch, q.ankle_roll};
+    mj_resetData(m.get(), d.get());
+    for (int j = 0; j < 6; ++j) {
+      const int id = mj_name2id(m.get(), mjOBJ_JOINT, (pre + names[j]).c_str());
+      ASSERT_GE(id, 0);
+      d->qpos[m->jnt_qposadr[id]] = v[j];
+    }
+    mj_kinematics(m.get(), d.get());
+    const int site = mj_name2id(m.get(), mjOBJ_SITE, (pre + "sole").c_str());
+    const int pelvis = mj_name2id(m.get(), mjOBJ_BODY, "pelvis");
+    for (int k = 0; k < 3; ++k) {
+      // pelvis is unrotated at qpos0: world offset = pelvis frame offset
+      const double rel = d->site_xpos[3 * site + k] - d->xpos[3 * pelvis + k];
+      EXPECT_NEAR(rel, target[k], kFkTolerance) << pre << " axis " << k;
+    }
+  }
+}
+
+TEST(WalkForward, ShortWalkThroughRunner) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward"));
+  RunOptions opt;
+  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/walk_forward";
+  opt.duration = kShortDuration;
+  Runner runner(sc, opt);
+  RunSummary s = runner.Run();
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  EXPECT_GT(s.distance_forward, kMinForward);
+}
+
+}  // namespace
+}  // namespace kubir
