@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/registry.h"
+#include "cli/render_cmd.h"
 #include "runner/plugin.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
@@ -22,6 +23,7 @@ struct RunArgs {
   std::string out = "runs/latest";
   double duration = -1;
   std::string video;
+  kubir::cli::VideoCliArgs vid;  // video options (src/cli/render_cmd.cc)
 };
 
 kubir::Scenario Load(const std::string& name) {
@@ -36,6 +38,14 @@ void Run(const RunArgs& a) {
   opt.duration = a.duration;
   opt.video_file = a.video;
   opt.progress = isatty(fileno(stderr));
+  // video: the renderer's observer (src/runner/video_observer.h)
+  kubir::InstallVideoObserver(kubir::cli::ToOverrides(a.vid));
+  if (!a.vid.frames.empty()) {
+    if (!a.video.empty())
+      throw kubir::Error("kubir run: give --video FILE or --frames DIR, not both");
+    kubir::cli::MakeFramesDir(a.vid.frames);
+    opt.video_file = a.vid.frames;
+  }
   kubir::Runner runner(sc, opt);
   kubir::RunSummary s = runner.Run();
   std::fprintf(stderr,
@@ -127,6 +137,8 @@ void Bench(const BenchArgs& a) {
   std::printf("  runner (ctrl + log)   %10.0f steps/s\n", best_full);
   std::printf("  ratio runner / bare   %10.3f\n", best_full / best_bare);
   std::printf("  real-time factor      %10.2f\n", rtf);
+  // ---- rendering (src/cli/render_cmd.cc) ----
+  kubir::cli::BenchRender(sc, a.duration);
 }
 
 void Register(CLI::App& app) {
@@ -142,6 +154,7 @@ void Register(CLI::App& app) {
                   "simulated seconds (overrides the scenario)")
       ->check(CLI::PositiveNumber);
   run->add_option("--video", run_args->video, "also record a video to FILE");
+  kubir::cli::AddVideoCliOptions(run, &run_args->vid);
   run->callback([run_args] { Run(*run_args); });
 
   auto* list =
