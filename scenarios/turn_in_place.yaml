@@ -32,7 +32,7 @@ controller:
       leg_kd: 300
       feedforward: 1.0
     landing:
-      force_gain: 5.0e-5
+      force_gain: 2.0e-4
       relax_time: 0.3
       limit: 0.01
     balance:
