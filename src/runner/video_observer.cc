@@ -294,6 +294,34 @@ std::string VideoStats::JsonText() const {
 
 namespace {
 
+// The state of a log row in a private mjData: qpos, qvel and time from the
+// row, then mj_fwdPosition. Live and replay both render from this, so a
+// frame depends only on the logged numbers (which read back exactly).
+class RowState {
+ public:
+  RowState(const mjModel* m, const std::vector<std::string>& columns)
+      : d_(MakeData(m)) {
+    time_ = RequireColumn(columns, "time");
+    for (int i = 0; i < m->nq; ++i)
+      qpos_.push_back(RequireColumn(columns, "qpos_" + std::to_string(i)));
+    for (int i = 0; i < m->nv; ++i)
+      qvel_.push_back(RequireColumn(columns, "qvel_" + std::to_string(i)));
+  }
+  mjData* Set(const mjModel* m, const double* row) {
+    mjData* d = d_.get();
+    for (int k = 0; k < m->nq; ++k) d->qpos[k] = row[qpos_[k]];
+    for (int k = 0; k < m->nv; ++k) d->qvel[k] = row[qvel_[k]];
+    d->time = row[time_];
+    mj_fwdPosition(m, d);
+    return d;
+  }
+
+ private:
+  DataPtr d_;
+  int time_ = -1;
+  std::vector<int> qpos_, qvel_;
+};
+
 // Renderer + encoder + overlay state: one frame source for both paths.
 class FrameSink {
  public:
@@ -318,16 +346,21 @@ class FrameSink {
     renderer_->SetCamera(ParseCameraSpec(s_.camera));
     renderer_->SetOverlayFlags(s_.overlays);
     builder_ = std::make_unique<OverlayBuilder>(m, columns);
+    state_ = std::make_unique<RowState>(m, columns);
   }
 
   // renders the row's state and writes it `copies` times
-  void Frame(const mjModel* m, const mjData* d, const double* row,
-             const char* phase, int copies) {
+  void Frame(const mjModel* m, const double* row, const char* phase,
+             int copies) {
+    mjData* d = state_->Set(m, row);
     builder_->Fill(m, d, row, phase, &overlay_);
     const auto t0 = Clock::now();
-    // mjv_updateScene takes mjData* but only reads it
-    const unsigned char* rgb =
-        renderer_->Render(const_cast<mjData*>(d), &overlay_);
+    // llvmpipe's first draw in a new context differs from later draws of
+    // the same scene by 1 grey level in a few floor pixels; a warm-up draw
+    // makes every frame (live, replay, still) depend only on its state
+    if (!warmed_up_) renderer_->Render(d, &overlay_);
+    warmed_up_ = true;
+    const unsigned char* rgb = renderer_->Render(d, &overlay_);
     const auto t1 = Clock::now();
     stats_.render_time_s += Seconds(t1 - t0);
     ++stats_.rendered;
@@ -356,6 +389,8 @@ class FrameSink {
   std::unique_ptr<render::VideoEncoder> enc_;
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<OverlayBuilder> builder_;
+  std::unique_ptr<RowState> state_;
+  bool warmed_up_ = false;
   render::OverlayState overlay_;
   VideoStats stats_;
 };
@@ -409,13 +444,20 @@ void VideoObserver::Sample(const mjModel* m, const mjData* d, const double* row,
     WarnRepeats(0, impl_->settings.fps);
     impl_->warned = true;
   }
-  impl_->sink.Frame(m, d, row, phase, n);
+  (void)d;  // rendered from the row's own state, as in a replay
+  impl_->sink.Frame(m, row, phase, n);
 }
 
 void VideoObserver::Finish(RunSummary* summary) {
   impl_->sink.Close();
   stats_ = impl_->sink.stats();
-  summary->extra.emplace_back("video", stats_.JsonText());
+  // a second video observer of the same run gets "video_2", ...
+  std::string key = "video";
+  int n = 1;
+  for (const auto& e : summary->extra)
+    if (e.first.rfind("video", 0) == 0) ++n;
+  if (n > 1) key += "_" + std::to_string(n);
+  summary->extra.emplace_back(key, stats_.JsonText());
 }
 
 const std::vector<unsigned char>& VideoObserver::last_frame() const {
@@ -497,28 +539,13 @@ RunLog ReadRunLog(const std::string& run_dir) {
 namespace {
 
 struct Replay {
-  ModelPtr m;
-  DataPtr d;
   RunLog log;
-  std::vector<int> qpos, qvel;
+  ModelPtr m;
   int time_col;
 
   explicit Replay(const std::string& run_dir) : log(ReadRunLog(run_dir)) {
     m = LoadModel(log.model);
-    d = MakeData(m.get());
     time_col = RequireColumn(log.columns, "time");
-    for (int i = 0; i < m->nq; ++i)
-      qpos.push_back(RequireColumn(log.columns, "qpos_" + std::to_string(i)));
-    for (int i = 0; i < m->nv; ++i)
-      qvel.push_back(RequireColumn(log.columns, "qvel_" + std::to_string(i)));
-  }
-  // positions of row i: what mj_step1 computes for that state live
-  void Set(size_t i) {
-    const double* r = log.row(i);
-    for (int k = 0; k < m->nq; ++k) d->qpos[k] = r[qpos[k]];
-    for (int k = 0; k < m->nv; ++k) d->qvel[k] = r[qvel[k]];
-    d->time = r[time_col];
-    mj_fwdPosition(m.get(), d.get());
   }
   const char* Phase(size_t i) const { return log.phases[i].c_str(); }
 };
@@ -544,8 +571,7 @@ VideoStats RenderRun(const std::string& run_dir, const VideoSettings& settings,
       throw Error("render: frame " + std::to_string(only_frame) +
                   " is past the end of the run");
     const size_t i = frames[only_frame];
-    rp.Set(i);
-    sink.Frame(rp.m.get(), rp.d.get(), rp.log.row(i), rp.Phase(i), 1);
+    sink.Frame(rp.m.get(), rp.log.row(i), rp.Phase(i), 1);
     if (frame) *frame = sink.pixels();
     return sink.stats();
   }
@@ -556,8 +582,7 @@ VideoStats RenderRun(const std::string& run_dir, const VideoSettings& settings,
     int copies = 1;
     while (k + copies < total && frames[k + copies] == frames[k]) ++copies;
     const size_t i = frames[k];
-    rp.Set(i);
-    sink.Frame(rp.m.get(), rp.d.get(), rp.log.row(i), rp.Phase(i), copies);
+    sink.Frame(rp.m.get(), rp.log.row(i), rp.Phase(i), copies);
     k += copies;
     const auto now = Clock::now();
     if (settings.progress && now - last_draw > std::chrono::milliseconds(100)) {
@@ -586,8 +611,7 @@ void RenderStill(const std::string& run_dir, double t,
   }
   FrameSink sink(settings, false);
   sink.Begin(rp.m.get(), rp.log.columns);
-  rp.Set(i);
-  sink.Frame(rp.m.get(), rp.d.get(), rp.log.row(i), rp.Phase(i), 1);
+  sink.Frame(rp.m.get(), rp.log.row(i), rp.Phase(i), 1);
   render::WritePng(png_path, sink.pixels().data(), settings.width,
                    settings.height);
 }
