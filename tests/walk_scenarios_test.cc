@@ -20,9 +20,9 @@ constexpr double kTurnDuration = 7.5;
 // planned heading by then is about 20 deg; the full run measures 19 deg at
 // 6 s. 10 deg leaves room for foot slip while still proving the turn
 constexpr double kMinTurnDeg = 10.0;
-// push at 12.0 s for 0.2 s; a push that destabilises the gait has tipped it
-// over within about 4 s in the runs measured, so run 3 s past the push
-constexpr double kPushDuration = 15.2;
+// push at 12.0 s for 0.2 s; a push that destabilised the gait tipped it over
+// at most 6.0 s later in the runs measured (docs/WALKING.md), so run 6.5 s on
+constexpr double kPushDuration = 18.5;
 // loop-closure bound of the issue (0.1 mm)
 constexpr double kMaxLoopGap = 1e-4;
 
