@@ -78,8 +78,9 @@ void BenchRender(const Scenario& sc, double duration) {
     for (const auto& sz : sizes) {
       const int n =
           q == render::Quality::kFast ? kBenchFastFrames : kBenchPrettyFrames;
+      ModelPtr rm = RenderModel(m.get(), q);  // what kubir run --video draws
       const render::RenderBenchResult r =
-          render::BenchmarkRender(m.get(), sz[0], sz[1], q, n);
+          render::BenchmarkRender(rm.get(), sz[0], sz[1], q, n);
       std::printf("  %-6s %4dx%-4d        %10.1f frames/s\n",
                   render::QualityName(q), sz[0], sz[1], r.fps);
     }

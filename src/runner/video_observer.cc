@@ -31,6 +31,11 @@ constexpr double kContactFlag = 0.5;
 constexpr double kTrackAzimuth = 225;     // [deg]
 constexpr double kTrackElevation = -12;   // [deg]
 constexpr double kTrackDistance = 3.4;    // [m]
+// fast preset tessellation (MuJoCo's defaults 28 / 16): measured on this
+// 2-core llvmpipe machine, 1280x720 frames ~20 % faster (docs/VIDEO.md);
+// coarser gains nothing more and shows facets
+constexpr int kFastSlices = 12;
+constexpr int kFastStacks = 6;
 
 double Seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
@@ -272,6 +277,16 @@ void OverlayBuilder::Fill(const mjModel* m, const mjData* d, const double* row,
   }
 }
 
+ModelPtr RenderModel(const mjModel* m, render::Quality quality) {
+  ModelPtr c(mj_copyModel(nullptr, m));
+  if (!c) throw Error("video: cannot copy the model");
+  if (quality == render::Quality::kFast) {
+    c->vis.quality.numslices = std::min(c->vis.quality.numslices, kFastSlices);
+    c->vis.quality.numstacks = std::min(c->vis.quality.numstacks, kFastStacks);
+  }
+  return c;
+}
+
 // ---- stats -------------------------------------------------------------
 
 std::string VideoStats::JsonText() const {
@@ -341,8 +356,9 @@ class FrameSink {
   }
 
   void Begin(const mjModel* m, const std::vector<std::string>& columns) {
-    renderer_ = std::make_unique<render::Renderer>(m, s_.width, s_.height,
-                                                   s_.quality);
+    render_model_ = RenderModel(m, s_.quality);
+    renderer_ = std::make_unique<render::Renderer>(
+        render_model_.get(), s_.width, s_.height, s_.quality);
     renderer_->SetCamera(ParseCameraSpec(s_.camera));
     renderer_->SetOverlayFlags(s_.overlays);
     builder_ = std::make_unique<OverlayBuilder>(m, columns);
@@ -387,6 +403,7 @@ class FrameSink {
  private:
   VideoSettings s_;
   std::unique_ptr<render::VideoEncoder> enc_;
+  ModelPtr render_model_;  // outlives renderer_ (declared first)
   std::unique_ptr<render::Renderer> renderer_;
   std::unique_ptr<OverlayBuilder> builder_;
   std::unique_ptr<RowState> state_;

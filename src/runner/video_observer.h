@@ -121,6 +121,12 @@ class VideoObserver : public RunObserver {
   VideoStats stats_;
 };
 
+// The model the renderer draws for a preset: a copy of m whose `fast`
+// preset tessellates capsules / cylinders / spheres more coarsely (llvmpipe
+// spends most of a 1280x720 frame on vertices, not pixels); `pretty` keeps
+// m's visual settings.
+ModelPtr RenderModel(const mjModel* m, render::Quality quality);
+
 // Registers the factory making VideoObservers for --video / outputs.video.
 void InstallVideoObserver(const VideoOverrides& overrides = {});
 
