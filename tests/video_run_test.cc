@@ -4,12 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -93,8 +92,8 @@ class VideoRunTest : public ::testing::Test {
     opt.out_dir = *dir_ + "/run";
     opt.video_file = *dir_ + "/live.mp4";
     Scenario sc = StandScenario();
-    observer_ = new VideoObserver(SmallSettings(*dir_ + "/second.mp4"),
-                                  sc.log_period);
+    observer_ =
+        new VideoObserver(SmallSettings(*dir_ + "/second.mp4"), sc.log_period);
     Runner runner(sc, opt);
     runner.Run(observer_);
   }

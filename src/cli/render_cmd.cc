@@ -63,8 +63,8 @@ VideoOverrides ToOverrides(const VideoCliArgs& a) {
 
 void MakeFramesDir(const std::string& dir) {
   if (mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST) {
-    throw Error("--frames '" + dir + "': cannot create the folder: " +
-                std::strerror(errno));
+    throw Error("--frames '" + dir +
+                "': cannot create the folder: " + std::strerror(errno));
   }
 }
 
@@ -88,8 +88,7 @@ void BenchRender(const Scenario& sc, double duration) {
 
   // the whole `kubir run --video`: simulation, rendering, encoding
   char tmpl[] = "/tmp/kubir_bench_video_XXXXXX";
-  if (!mkdtemp(tmpl))
-    throw Error("bench: cannot create a temporary folder");
+  if (!mkdtemp(tmpl)) throw Error("bench: cannot create a temporary folder");
   const std::string dir = tmpl;
   const std::string video = dir + "/bench.mp4";
   InstallVideoObserver();
@@ -135,8 +134,8 @@ void Render(const RenderArgs& a) {
   }
   const VideoOverrides o = ToOverrides(a.v);
   VideoOptions defaults;
-  VideoSettings s = MakeVideoSettings(
-      defaults, a.v.frames.empty() ? a.video : a.v.frames, o);
+  VideoSettings s =
+      MakeVideoSettings(defaults, a.v.frames.empty() ? a.video : a.v.frames, o);
   s.progress = isatty(fileno(stderr));
   if (!a.png.empty()) {
     std::string t = a.png[0];
@@ -174,7 +173,8 @@ void Register(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "render",
       "Render a finished run from its log.csv: video, PNG frames or a still");
-  cmd->add_option("run_dir", args->run_dir, "run folder (log.csv, summary.json)")
+  cmd->add_option("run_dir", args->run_dir,
+                  "run folder (log.csv, summary.json)")
       ->required();
   cmd->add_option("--video", args->video, "MP4 file to write");
   cmd->add_option("--png", args->png, "a still: t=SECONDS FILE.png")

@@ -4,7 +4,6 @@
 #define KUBIR_CLI_RENDER_CMD_H_
 
 #include <CLI/CLI.hpp>
-
 #include <string>
 
 #include "runner/scenario.h"

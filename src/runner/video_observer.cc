@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <utility>
 
@@ -28,9 +27,9 @@ constexpr int kMinSize = 16, kMaxSize = 4096;  // outputs.video.width range
 constexpr double kContactFlag = 0.5;
 // default track camera: front-left of the robot, slightly above, far enough
 // to keep the whole 1.3 m robot (head to soles) in a 16:9 frame
-constexpr double kTrackAzimuth = 225;     // [deg]
-constexpr double kTrackElevation = -12;   // [deg]
-constexpr double kTrackDistance = 3.4;    // [m]
+constexpr double kTrackAzimuth = 225;    // [deg]
+constexpr double kTrackElevation = -12;  // [deg]
+constexpr double kTrackDistance = 3.4;   // [m]
 // fast preset tessellation (MuJoCo's defaults 28 / 16): measured on this
 // 2-core llvmpipe machine, 1280x720 frames ~20 % faster (docs/VIDEO.md);
 // coarser gains nothing more and shows facets
@@ -125,8 +124,8 @@ void ParseVideoSize(const std::string& text, int* width, int* height) {
   int w = 0, h = 0;
   char tail;
   if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 ||
-      w < kMinSize || h < kMinSize || w > kMaxSize || h > kMaxSize ||
-      w % 2 || h % 2) {
+      w < kMinSize || h < kMinSize || w > kMaxSize || h > kMaxSize || w % 2 ||
+      h % 2) {
     throw Error("--size '" + text +
                 "': expected WIDTHxHEIGHT, even numbers in 16..4096, e.g. "
                 "1280x720");
@@ -169,7 +168,7 @@ VideoSettings MakeVideoSettings(const VideoOptions& sv, const std::string& file,
   s.width = o.width > 0 ? o.width : sv.width;
   s.height = o.height > 0 ? o.height : sv.height;
   s.fps = o.fps > 0 ? o.fps : sv.fps;
-  s.camera = !o.camera.empty() ? o.camera
+  s.camera = !o.camera.empty()    ? o.camera
              : !sv.camera.empty() ? sv.camera
                                   : "track";
   if (!o.preset.empty()) s.quality = render::ParseQuality(o.preset);
@@ -196,7 +195,8 @@ OverlayBuilder::OverlayBuilder(const mjModel* m,
   for (int s = 0; s < 2; ++s) {
     contact_[s] = RequireColumn(columns, std::string(side[s]) + "_contact");
     fz_[s] = RequireColumn(columns, std::string(side[s]) + "_fz");
-    const int g = mj_name2id(m, mjOBJ_GEOM, (std::string(side[s]) + "_sole").c_str());
+    const int g =
+        mj_name2id(m, mjOBJ_GEOM, (std::string(side[s]) + "_sole").c_str());
     sole_geom_[s] = g >= 0 && m->geom_type[g] == mjGEOM_BOX ? g : -1;
   }
   // worst motor / rated: linkage joints log it; direct joints' motor torque
@@ -211,17 +211,17 @@ OverlayBuilder::OverlayBuilder(const mjModel* m,
       continue;
     }
     const int tau = Column(columns, name + "_tau");
-    const int rid = mj_name2id(m, mjOBJ_NUMERIC, ("rated_torque/" + name).c_str());
+    const int rid =
+        mj_name2id(m, mjOBJ_NUMERIC, ("rated_torque/" + name).c_str());
     if (tau < 0 || rid < 0 || m->numeric_size[rid] < 1) continue;
-    const double div =
-        m->numeric_data[m->numeric_adr[rid]] * std::fabs(m->actuator_gear[6 * a]);
+    const double div = m->numeric_data[m->numeric_adr[rid]] *
+                       std::fabs(m->actuator_gear[6 * a]);
     if (div > 0) ratios_.push_back({name, tau, div});
   }
 }
 
 void OverlayBuilder::Fill(const mjModel* m, const mjData* d, const double* row,
-                          const char* phase,
-                          render::OverlayState* out) const {
+                          const char* phase, render::OverlayState* out) const {
   (void)m;
   render::OverlayState& s = *out;
   s.time = row[time_];
@@ -246,7 +246,8 @@ void OverlayBuilder::Fill(const mjModel* m, const mjData* d, const double* row,
     for (int c = 0; c < 4; ++c) {
       const double l[3] = {sx[c] * sz[0], sy[c] * sz[1], -sz[2]};
       for (int k = 0; k < 2; ++k)
-        pts[n][k] = p[k] + R[3 * k] * l[0] + R[3 * k + 1] * l[1] + R[3 * k + 2] * l[2];
+        pts[n][k] =
+            p[k] + R[3 * k] * l[0] + R[3 * k + 1] * l[1] + R[3 * k + 2] * l[2];
       ++n;
     }
     // normal force arrow from the sole centre on the ground
@@ -575,8 +576,8 @@ VideoStats RenderRun(const std::string& run_dir, const VideoSettings& settings,
   const size_t rows = rp.log.rows();
   std::vector<double> times(rows);
   for (size_t i = 0; i < rows; ++i) times[i] = rp.log.row(i)[rp.time_col];
-  if (rows >= 2 && times[1] - times[0] > 1.0 / settings.fps +
-                                             render::kFrameTimeSlack) {
+  if (rows >= 2 &&
+      times[1] - times[0] > 1.0 / settings.fps + render::kFrameTimeSlack) {
     WarnRepeats(times[1] - times[0], settings.fps);
   }
   const std::vector<int> frames =

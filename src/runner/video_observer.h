@@ -83,9 +83,9 @@ class OverlayBuilder {
 // Timing and size of a finished video (also written to summary.json).
 struct VideoStats {
   std::string path;
-  int frames = 0;           // frames written (repeats included)
-  int rendered = 0;         // frames rendered (repeats not rendered again)
-  int repeated = 0;         // frames that repeat the previous sample
+  int frames = 0;    // frames written (repeats included)
+  int rendered = 0;  // frames rendered (repeats not rendered again)
+  int repeated = 0;  // frames that repeat the previous sample
   int width = 0, height = 0;
   double fps = 0;
   std::string camera, preset;
@@ -134,12 +134,16 @@ void InstallVideoObserver(const VideoOverrides& overrides = {});
 
 // A run folder's log.csv, read back (numbers exact).
 struct RunLog {
-  std::string model;  // summary.json's model path
+  std::string model;                 // summary.json's model path
   std::vector<std::string> columns;  // numeric columns (phase separate)
   std::vector<double> values;        // rows * columns.size()
   std::vector<std::string> phases;   // per row ("" without a phase column)
-  size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
-  const double* row(size_t i) const { return values.data() + i * columns.size(); }
+  size_t rows() const {
+    return columns.empty() ? 0 : values.size() / columns.size();
+  }
+  const double* row(size_t i) const {
+    return values.data() + i * columns.size();
+  }
 };
 RunLog ReadRunLog(const std::string& run_dir);
 
