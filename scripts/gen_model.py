@@ -298,6 +298,13 @@ def head():
 def actuators():
     rows = []
     custom = []
+
+    def direct(name, kind):
+        """a direct-drive motor: gear = reduction, ctrl limit = rated x peak factor"""
+        _, rated, red, servo = DIRECT[kind]
+        lim = rated * (SERVO_PEAK_FACTOR if servo else PEAK_FACTOR)
+        rows.append(f'    <motor name="{name}" joint="{name}" gear="{f(red)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
+        custom.append((name, rated, red))
     for side in ("left", "right"):
         for kind in ("waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"):
             name = f"{side}_{kind}"
@@ -307,22 +314,13 @@ def actuators():
                 rows.append(f'    <motor name="{name}" joint="{name}_screw" gear="{f(SCREW_GEAR)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
                 custom.append((name, rated, GEARHEAD))
             else:
-                motor, rated, red, servo = DIRECT[kind]
-                lim = rated * (SERVO_PEAK_FACTOR if servo else PEAK_FACTOR)
-                rows.append(f'    <motor name="{name}" joint="{name}" gear="{f(red)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
-                custom.append((name, rated, red))
+                direct(name, kind)
     for side in ("left", "right"):
         for kind in ("armpit", "shoulder", "elbow", "wrist", "hand"):
             name = f"{side}_{kind}"
-            motor, rated, red, servo = DIRECT[kind]
-            lim = rated * (SERVO_PEAK_FACTOR if servo else PEAK_FACTOR)
-            rows.append(f'    <motor name="{name}" joint="{name}" gear="{f(red)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
-            custom.append((name, rated, red))
+            direct(name, kind)
     for name, kind in (("neck_pitch", "neck_pitch"), ("left_eye_yaw", "eye_yaw"), ("right_eye_yaw", "eye_yaw")):
-        motor, rated, red, servo = DIRECT[kind]
-        lim = rated * SERVO_PEAK_FACTOR
-        rows.append(f'    <motor name="{name}" joint="{name}" gear="{f(red)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
-        custom.append((name, rated, red))
+        direct(name, kind)
     return "".join(rows), custom
 
 
