@@ -37,15 +37,15 @@ controller:
       limit: 0.01
     balance:
       enabled: true
-      com_ki: 0.0
-      com_limit: 0.04
-      ankle_kp: 0.0
-      ankle_limit_deg: 3
+      capture_gain: 1.0
+      ankle_share: 1.0
+      ankle_pitch: false
+      double_support: true
+      com_kp: 2.4
+      com_kd: 0.7
+      zmp_margin: 0.02
       roll_kp: 0.5
-      waist_kp: 0.0
       waist_limit_deg: 6
-      filter_tc: 0.02
-      model_weight: 0.5
 outputs:
   log_period: 0.005
 fall:

@@ -1,7 +1,8 @@
 # Forward walk: 10 steps of 0.15 m and a closing step, statically stable
 # (COM over the support foot in double support, then lift / swing / place),
-# with the balance loop on (trunk-roll feedback on the stance waist roll;
-# the ZMP terms are off: they destabilised the gait, see docs/WALKING.md). docs/WALKING.md explains every parameter.
+# with the balance loop on: the robot's capture point tracks the gait's
+# pendulum reference through the ankle torques (lateral), and the trunk is
+# levelled by the stance waist roll. docs/WALKING.md explains every parameter.
 name: walk_forward
 description: 10 steps forward (0.15 m), cubic gait with ZMP balance control
 model: model/scene.xml
@@ -17,7 +18,7 @@ controller:
       step_length: 0.15
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.7
+      single_support_time: 0.5
       double_support_time: 1.2
       turn_deg: 0
       start_hold: 0.3
@@ -39,15 +40,15 @@ controller:
       limit: 0.01
     balance:
       enabled: true
-      com_ki: 0.0
-      com_limit: 0.04
-      ankle_kp: 0.0
-      ankle_limit_deg: 3
+      capture_gain: 1.0
+      ankle_share: 1.0
+      ankle_pitch: false
+      double_support: true
+      com_kp: 2.4
+      com_kd: 0.7
+      zmp_margin: 0.02
       roll_kp: 0.5
-      waist_kp: 0.0
       waist_limit_deg: 6
-      filter_tc: 0.02
-      model_weight: 0.5
 outputs:
   log_period: 0.005
 fall:

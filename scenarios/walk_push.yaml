@@ -1,7 +1,8 @@
 # walk_forward (same gait, gains and balance settings) with a lateral push:
-# 40 N along +y for 0.2 s on the trunk at t = 12.0 s, the start of the 6th
-# single support (right stance: toward the swing side). docs/WALKING.md lists which push times and
-# forces the gait survives and which it does not.
+# 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
+# double support. With the balance loop off the same push tips the robot
+# over (fall at 15.9 s). docs/WALKING.md lists the push times and forces the
+# gait survives with the loop on and off.
 name: walk_push
 description: walk_forward with a lateral push on the trunk mid-walk
 model: model/scene.xml
@@ -17,7 +18,7 @@ controller:
       step_length: 0.15
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.7
+      single_support_time: 0.5
       double_support_time: 1.2
       turn_deg: 0
       start_hold: 0.3
@@ -39,20 +40,20 @@ controller:
       limit: 0.01
     balance:
       enabled: true
-      com_ki: 0.0
-      com_limit: 0.04
-      ankle_kp: 0.0
-      ankle_limit_deg: 3
+      capture_gain: 1.0
+      ankle_share: 1.0
+      ankle_pitch: false
+      double_support: true
+      com_kp: 2.4
+      com_kd: 0.7
+      zmp_margin: 0.02
       roll_kp: 0.5
-      waist_kp: 0.0
       waist_limit_deg: 6
-      filter_tc: 0.02
-      model_weight: 0.5
 disturbances:
   - type: push
     body: trunk
-    force: [0, 40, 0]
-    start: 12.0
+    force: [0, 60, 0]
+    start: 12.1
     duration: 0.2
 outputs:
   log_period: 0.005

@@ -1,7 +1,9 @@
-// Short ctest versions of the walk scenarios turn_in_place and walk_push
-// (the full runs are `kubir run <name>`, docs/WALKING.md).
+// The walk scenarios in ctest: walk_forward and walk_no_balance in full,
+// turn_in_place and walk_push shortened (the full runs are
+// `kubir run <name>`, docs/WALKING.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -20,63 +22,157 @@ constexpr double kTurnDuration = 7.5;
 // planned heading by then is about 20 deg; the full run measures 19 deg at
 // 6 s. 10 deg leaves room for foot slip while still proving the turn
 constexpr double kMinTurnDeg = 10.0;
-// push at 12.0 s for 0.2 s; a push that destabilised the gait tipped it over
-// at most 6.0 s later in the runs measured (docs/WALKING.md), so run 6.5 s on
-constexpr double kPushDuration = 18.5;
-// loop-closure bound of the issue (0.1 mm)
-constexpr double kMaxLoopGap = 1e-4;
+// walk_push pushes at 12.1 s for 0.2 s; with the balance loop off it falls
+// at 15.9 s, and falls after a push came at most 6 s later in the runs
+// measured (docs/WALKING.md), so run 6.5 s past the push
+constexpr double kPushDuration = 18.6;
+constexpr double kPushStart = 12.1;
+// the issue's walk_forward criteria
+constexpr int kMinSteps = 10;
+constexpr double kMinDistance = 1.2;       // [m]
+constexpr double kMaxLateralDrift = 0.15;  // [m]
+constexpr double kMinZmpInside = 0.98;     // of single-support time
+constexpr double kMaxLoopGap = 1e-4;       // [m] (0.1 mm)
+// a swing counts as a step when its sole rose this far: the planned lift is
+// 4 cm, a foot merely unloaded rises by millimetres [m]
+constexpr double kStepLift = 0.01;
 
-RunSummary RunShort(const std::string& name, double duration, std::string* out) {
+RunSummary RunScenario(const std::string& name, double duration,
+                       std::string* out, bool balance = true) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
   Scenario sc = LoadScenario(ResolveScenarioPath(name));
+  if (!balance)
+    sc.params.Set("balance.enabled", Params::Value{{"false"}, false, 0});
   RunOptions opt;
-  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name;
-  opt.duration = duration;
+  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
+                (balance ? "" : "_balance_off");
+  opt.duration = duration > 0 ? duration : sc.duration;
   *out = opt.out_dir;
   Runner runner(sc, opt);
   return runner.Run();
 }
 
-// pelvis heading [deg] from the quaternion qpos_3..qpos_6 of the last log row
-double FinalYawDeg(const std::string& dir) {
-  std::ifstream f(dir + "/log.csv");
-  std::string header, line, last;
-  std::getline(f, header);
-  while (std::getline(f, line)) {
-    if (!line.empty()) last = line;
+// log.csv as columns of text
+struct Log {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+
+  explicit Log(const std::string& dir) {
+    std::ifstream f(dir + "/log.csv");
+    std::string line;
+    if (std::getline(f, line)) header = Split(line);
+    while (std::getline(f, line)) {
+      if (!line.empty()) rows.push_back(Split(line));
+    }
   }
-  auto split = [](const std::string& s) {
+  int Col(const std::string& name) const {
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (header[i] == name) return static_cast<int>(i);
+    }
+    ADD_FAILURE() << "log.csv has no column " << name;
+    return -1;
+  }
+  double Num(size_t row, int col) const {
+    return col >= 0 && static_cast<size_t>(col) < rows[row].size()
+               ? std::stod(rows[row][col])
+               : NAN;
+  }
+  static std::vector<std::string> Split(const std::string& s) {
     std::vector<std::string> v;
     std::stringstream ss(s);
     std::string c;
     while (std::getline(ss, c, ',')) v.push_back(c);
     return v;
-  };
-  const std::vector<std::string> h = split(header), r = split(last);
-  size_t i = 0;
-  while (i < h.size() && h[i] != "qpos_3") ++i;
-  if (i + 3 >= h.size() || i + 3 >= r.size()) return NAN;
-  const double w = std::stod(r[i]), x = std::stod(r[i + 1]);
-  const double y = std::stod(r[i + 2]), z = std::stod(r[i + 3]);
-  return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * 180.0 / M_PI;
+  }
+};
+
+// pelvis heading [deg] from the quaternion qpos_3..qpos_6 of the last row
+double FinalYawDeg(const Log& log) {
+  const int i = log.Col("qpos_3");
+  if (i < 0 || log.rows.empty()) return NAN;
+  const size_t r = log.rows.size() - 1;
+  const double w = log.Num(r, i), x = log.Num(r, i + 1);
+  const double y = log.Num(r, i + 2), z = log.Num(r, i + 3);
+  return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * 180.0 /
+         M_PI;
+}
+
+// single-support phases in which the swing sole really left the floor
+int StepsTaken(const Log& log) {
+  const int phase = log.Col("phase");
+  const int zl = log.Col("sig_sole_z_left"), zr = log.Col("sig_sole_z_right");
+  if (phase < 0 || zl < 0 || zr < 0 || log.rows.empty()) return 0;
+  const double z0 = std::min(log.Num(0, zl), log.Num(0, zr));
+  int steps = 0;
+  std::string current;
+  double lift = 0;
+  for (size_t r = 0; r < log.rows.size(); ++r) {
+    const std::string& p = log.rows[r][phase];
+    if (p != current) {
+      if (current.rfind("single", 0) == 0 && lift > kStepLift) ++steps;
+      current = p;
+      lift = 0;
+    }
+    if (p == "single_left") lift = std::max(lift, log.Num(r, zr) - z0);
+    if (p == "single_right") lift = std::max(lift, log.Num(r, zl) - z0);
+  }
+  return steps;
+}
+
+double LateralDrift(const Log& log) {
+  const int y = log.Col("qpos_1");
+  if (y < 0 || log.rows.empty()) return NAN;
+  return log.Num(log.rows.size() - 1, y) - log.Num(0, y);
 }
 
 TEST(WalkScenarios, TurnInPlaceTurns) {
   std::string dir;
-  RunSummary s = RunShort("turn_in_place", kTurnDuration, &dir);
+  RunSummary s = RunScenario("turn_in_place", kTurnDuration, &dir);
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
-  EXPECT_GT(FinalYawDeg(dir), kMinTurnDeg);
+  EXPECT_GT(FinalYawDeg(Log(dir)), kMinTurnDeg);
+}
+
+// the full walk_forward against every criterion of the issue
+TEST(WalkScenarios, WalkForwardFull) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_forward", 0, &dir);
+  const Log log(dir);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  EXPECT_GE(StepsTaken(log), kMinSteps);
+  EXPECT_GE(s.distance_forward, kMinDistance);
+  EXPECT_LT(std::abs(LateralDrift(log)), kMaxLateralDrift);
+  EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
+}
+
+// the same walk with the balance loop off misses the ZMP criterion that
+// walk_forward meets (measured 0.963 against 1.000, docs/WALKING.md)
+TEST(WalkScenarios, WalkWithoutBalanceMissesZmpCriterion) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_no_balance", 0, &dir);
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_GE(s.zmp_inside_fraction, 0.0);
+  EXPECT_LT(s.zmp_inside_fraction, kMinZmpInside);
 }
 
 TEST(WalkScenarios, PushRecovered) {
   std::string dir;
-  RunSummary s = RunShort("walk_push", kPushDuration, &dir);
+  RunSummary s = RunScenario("walk_push", kPushDuration, &dir);
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+}
+
+// the balance loop is what recovers the push: without it the robot falls
+TEST(WalkScenarios, PushFallsWithoutBalance) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_push", kPushDuration, &dir, false);
+  EXPECT_TRUE(s.fell);
+  EXPECT_GT(s.fall_time, kPushStart);
 }
 
 }  // namespace

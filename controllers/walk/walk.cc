@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "com_zmp.h"
 #include "controller.h"
 #include "controller_util.h"
 #include "gait.h"
@@ -38,8 +39,8 @@ using kubir::ctl::Gains;
 constexpr double kGravity = 9.81;
 constexpr double kDegToRad = M_PI / 180.0;
 // the model's six leg joints per side, base to tip
-constexpr const char* kLegJoints[6] = {"waist_yaw", "waist_roll", "thigh",
-                                       "knee", "ankle_pitch", "ankle_roll"};
+constexpr const char* kLegJoints[6] = {
+    "waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"};
 enum LegJoint { kYaw, kRoll, kThigh, kKnee, kAnklePitch, kAnkleRoll };
 // a foot carries weight (for the ankle offsets) above this normal force [N]
 constexpr double kLoadedFoot = 20.0;
@@ -49,16 +50,18 @@ constexpr double kZmpBlendLimit = 0.03;
 
 struct BalanceGains {
   bool enabled = true;
-  double com_ki = 2.0;        // COM correction rate per m of ZMP error [1/s]
-  double com_limit = 0.04;    // largest COM correction [m]
-  double ankle_kp = 0.4;      // stance ankle offset per m of ZMP error [rad/m]
-  double ankle_limit = 0.05;  // largest ankle offset [rad]
-  double roll_kp = 1.0;       // stance waist roll per rad of trunk roll
-  double waist_kp = 1.0;      // stance waist roll per m of lateral ZMP error [rad/m]
-  double waist_limit = 0.1;   // largest waist roll offset [rad]
-  double ankle_roll_share = 0;  // ankle roll use of the lateral ankle term
-  double filter_tc = 0.02;    // ZMP low-pass time constant [s]
-  double model_weight = 0.5;  // model ZMP share of the measured ZMP
+  kubir::walk::ComZmpGains reg;  // COM-ZMP regulator (com_zmp.h)
+  double zmp_margin = 0.02;  // commanded ZMP kept this far inside the feet [m]
+  double vel_filter_tc = 0.01;  // measured COM velocity low-pass [s]
+  double dcm_gain = 1.0;        // capture-point error gain k [-]
+  double ankle_share =
+      1.0;  // share of the ZMP error the ankle torque takes [0..1]
+  bool ankle_pitch = false;  // the ankle loop also acts along the foot (pitch)
+  bool double_support = true;  // the ankle loop also acts in double support
+  double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
+  double waist_limit = 0.1;    // largest waist roll offset [rad]
+  double filter_tc = 0.02;     // measured-ZMP low-pass time constant [s]
+  double model_weight = 0.5;   // model ZMP share of the measured ZMP
 };
 
 class Walk : public kubir::Controller {
@@ -76,8 +79,9 @@ class Walk : public kubir::Controller {
         leg_[side][j] = kubir::ctl::FindCoordinate(m, pre + kLegJoints[j]);
         const Coordinate& c = leg_[side][j];
         const double gear = m->actuator_gear[6 * c.actuator];
+        const Gains direct = j == kAnkleRoll ? ankle_roll_ : leg_joint_;
         leg_gain_[side][j] =
-            c.linkage ? screw_ : Gains{leg_joint_.kp / gear, leg_joint_.kd / gear};
+            c.linkage ? screw_ : Gains{direct.kp / gear, direct.kd / gear};
         leg_body_[side][j] = m->jnt_bodyid[c.joint];
       }
     }
@@ -87,7 +91,8 @@ class Walk : public kubir::Controller {
     for (const Coordinate& c : kubir::ctl::AllCoordinates(m)) {
       bool is_leg = false;
       for (int side = 0; side < 2; ++side) {
-        for (int j = 0; j < 6; ++j) is_leg |= leg_[side][j].actuator == c.actuator;
+        for (int j = 0; j < 6; ++j)
+          is_leg |= leg_[side][j].actuator == c.actuator;
       }
       if (is_leg) continue;
       const double gear = m->actuator_gear[6 * c.actuator];
@@ -99,6 +104,11 @@ class Walk : public kubir::Controller {
       other_ref_.push_back(c.x(d));
     }
     pelvis_ = kubir::ctl::BodyId(m, "pelvis");
+    // the sole box (foot frame: origin at the ankle) bounds the ZMP
+    const int sole_geom = kubir::ctl::IdOf(m, mjOBJ_GEOM, "left_sole", "geom");
+    sole_centre_x_ = m->geom_pos[3 * sole_geom];
+    sole_half_[0] = m->geom_size[3 * sole_geom];
+    sole_half_[1] = m->geom_size[3 * sole_geom + 1];
     for (int side = 0; side < 2; ++side) {
       sole_site_[side] = kubir::ctl::IdOf(
           m, mjOBJ_SITE, side == 0 ? "left_sole" : "right_sole", "site");
@@ -123,15 +133,19 @@ class Walk : public kubir::Controller {
     // state
     first_ = true;
     zmp_f_ = com.head<2>();
-    dc_.setZero();
-    ankle_off_.setZero();
+    com_meas_prev_ = com.head<2>();
+    com_vel_f_.setZero();
+    reg_.Reset(std::sqrt(kGravity / std::max(0.3, com.z() - sole_z)),
+               com.head<2>(), Vector2d::Zero());
+    com_target_ = com.head<2>();
     roll_off_ = 0;
     dz_diff_ = 0;
     phase_ = "start";
     RegisterSignals(s.signals);
   }
 
-  void Step(const mjModel* m, mjData* d, const kubir::StepContext& ctx) override {
+  void Step(const mjModel* m, mjData* d,
+            const kubir::StepContext& ctx) override {
     const double t = ctx.time();
     const double dt = ctx.timestep();
     const kubir::BalanceState& b = ctx.balance();  // before ctrl is written
@@ -140,20 +154,17 @@ class Walk : public kubir::Controller {
     phase_ = gait_.PhaseName(gs.phase);
     support_sig_ = gs.support;
 
-    UpdateBalance(d, b, gs, dt);
+    UpdateBalance(d, b, gs, t, dt);
     UpdateFootForce(b, gs, dt);
 
-    // pelvis target: planned COM + balance correction - COM offset
+    // pelvis target: the COM target (the regulator's, or the plan's with
+    // the balance loop off) - COM offset
     const Eigen::Matrix3d rz = kubir::walk::RotZ(gs.yaw);
     const Vector2d off = rz.topLeftCorner<2, 2>() * com_offset_;
-    const Vector3d pelvis(gs.com.x() + dc_.x() - off.x(),
-                          gs.com.y() + dc_.y() - off.y(), gs.pelvis_z);
-    com_ref_[0] = gs.com.x();
-    com_ref_[1] = gs.com.y();
+    const Vector3d pelvis(com_target_.x() - off.x(), com_target_.y() - off.y(),
+                          gs.pelvis_z);
 
     // leg inverse kinematics, then the balance offsets on the stance leg(s)
-    const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};
-    const double fz_sum = std::max(fz[0] + fz[1], 1.0);
     // measured pelvis tilt (roll, pitch) with the planned heading: the swing
     // foot is placed in the world, not where a tilted pelvis would carry it
     const Eigen::Matrix3d tilt = PelvisTilt(d);
@@ -164,10 +175,10 @@ class Walk : public kubir::Controller {
       if (swing) local.z() -= land_depth_ * gs.swing_s * gs.swing_s;
       local.z() += (side == 0 ? 0.5 : -0.5) * dz_diff_;  // foot-force control
       kubir::walk::LegAngles a;
-      ik_ok_ = kubir::walk::LegInverse(dims_, side == 0 ? 1 : -1, local,
-                                       gs.foot_yaw[side] - gs.yaw, &a,
-                                       knee_min_) &&
-               ik_ok_;
+      ik_ok_ =
+          kubir::walk::LegInverse(dims_, side == 0 ? 1 : -1, local,
+                                  gs.foot_yaw[side] - gs.yaw, &a, knee_min_) &&
+          ik_ok_;
       double* q = q_ref_[side].data();
       q[kYaw] = a.yaw;
       q[kRoll] = a.roll;
@@ -175,18 +186,7 @@ class Walk : public kubir::Controller {
       q[kKnee] = a.knee;
       q[kAnklePitch] = a.ankle_pitch;
       q[kAnkleRoll] = a.ankle_roll;
-      if (bal_.enabled) {
-        // the ankle CoP loop acts on the stance foot of single support only
-        const double share =
-            gs.support == side && fz[side] > kLoadedFoot ? fz[side] / fz_sum : 0.0;
-        // in the foot's frame: pitch moves the CoP along x, roll along y
-        const double cy = std::cos(gs.foot_yaw[side]), sy = std::sin(gs.foot_yaw[side]);
-        const double ex = cy * ankle_off_.x() + sy * ankle_off_.y();
-        const double ey = -sy * ankle_off_.x() + cy * ankle_off_.y();
-        q[kAnklePitch] += share * ex;  // toes down: CoP forward
-        q[kAnkleRoll] -= share * bal_.ankle_roll_share * ey;  // +y edge down: CoP left
-        if (gs.support == side) q[kRoll] += roll_off_;
-      }
+      if (bal_.enabled && gs.support == side) q[kRoll] += roll_off_;
     }
     for (int side = 0; side < 2; ++side) {
       sole_sig_[side] = d->site_xpos[3 * sole_site_[side] + 2];
@@ -202,7 +202,9 @@ class Walk : public kubir::Controller {
         const double qr = q_ref_[side][j];
         const double qd = first_ ? 0.0 : (qr - q_prev_[side][j]) / dt;
         q_prev_[side][j] = qr;
-        const double tau = ff_gain_ * StaticTorque(m, d, b, side, j);
+        const bool ankle = j == kAnkleRoll || j == kAnklePitch;
+        const Vector2d cop = ankle ? AnkleCop(b, gs, side) : b.feet[side].cop;
+        const double tau = ff_gain_ * StaticTorque(m, d, b, side, j, cop);
         const double gear = m->actuator_gear[6 * c.actuator];
         const double arm = c.DxDq(c.q(d));
         const double ff = (c.linkage ? tau / arm : tau) / gear;
@@ -243,7 +245,8 @@ class Walk : public kubir::Controller {
     }
     const std::string first = p.String("gait.first_swing", "right");
     if (first != "right" && first != "left") {
-      p.Fail("gait.first_swing", "expected 'left' or 'right', got '" + first + "'");
+      p.Fail("gait.first_swing",
+             "expected 'left' or 'right', got '" + first + "'");
     }
     g.first_swing_right = first == "right";
     ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
@@ -262,20 +265,32 @@ class Walk : public kubir::Controller {
               p.Double("gains.screw_kd", 6e4, 0, 1e7) / screw_gear};
     leg_joint_ = {p.Double("gains.leg_kp", 3000, 0, 1e6),
                   p.Double("gains.leg_kd", 60, 0, 1e5)};
-    arm_ = {p.Double("gains.arm_kp", 60, 0, 1e5), p.Double("gains.arm_kd", 2, 0, 1e4)};
-    head_ = {p.Double("gains.head_kp", 5, 0, 1e4), p.Double("gains.head_kd", 0.2, 0, 1e3)};
+    ankle_roll_ = {p.Double("gains.ankle_roll_kp", leg_joint_.kp, 0, 1e6),
+                   p.Double("gains.ankle_roll_kd", leg_joint_.kd, 0, 1e5)};
+    arm_ = {p.Double("gains.arm_kp", 60, 0, 1e5),
+            p.Double("gains.arm_kd", 2, 0, 1e4)};
+    head_ = {p.Double("gains.head_kp", 5, 0, 1e4),
+             p.Double("gains.head_kd", 0.2, 0, 1e3)};
     ff_gain_ = p.Double("gains.feedforward", 1.0, 0, 1.5);
     bal_.enabled = p.Bool("balance.enabled", true);
-    bal_.com_ki = p.Double("balance.com_ki", bal_.com_ki, 0, 50);
-    bal_.com_limit = p.Double("balance.com_limit", bal_.com_limit, 0, 0.1);
-    bal_.ankle_kp = p.Double("balance.ankle_kp", bal_.ankle_kp, 0, 5);
-    bal_.ankle_limit = kDegToRad * p.Double("balance.ankle_limit_deg", 3, 0, 10);
+    bal_.reg.kp = p.Double("balance.com_kp", bal_.reg.kp, 1.0, 100);
+    if (!(bal_.reg.kp > 1.0))
+      p.Fail("balance.com_kp", "must be > 1 (the pendulum diverges)");
+    bal_.reg.kd = p.Double("balance.com_kd", bal_.reg.kd, 0.0, 10);
+    if (!(bal_.reg.kd > 0.0)) p.Fail("balance.com_kd", "must be > 0");
+    bal_.zmp_margin = p.Double("balance.zmp_margin", bal_.zmp_margin, 0, 0.07);
+    bal_.vel_filter_tc =
+        p.Double("balance.velocity_filter_tc", bal_.vel_filter_tc, 0.001, 1);
+    bal_.dcm_gain = p.Double("balance.capture_gain", bal_.dcm_gain, 0, 20);
+    bal_.ankle_share = p.Double("balance.ankle_share", bal_.ankle_share, 0, 1);
+    bal_.ankle_pitch = p.Bool("balance.ankle_pitch", bal_.ankle_pitch);
+    bal_.double_support = p.Bool("balance.double_support", bal_.double_support);
     bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
-    bal_.waist_kp = p.Double("balance.waist_kp", bal_.waist_kp, 0, 20);
-    bal_.waist_limit = kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
-    bal_.ankle_roll_share = p.Double("balance.ankle_roll_share", 0, 0, 1);
+    bal_.waist_limit =
+        kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
     bal_.filter_tc = p.Double("balance.filter_tc", bal_.filter_tc, 0.001, 1);
-    bal_.model_weight = p.Double("balance.model_weight", bal_.model_weight, 0, 1);
+    bal_.model_weight =
+        p.Double("balance.model_weight", bal_.model_weight, 0, 1);
   }
 
   static double ScrewGear(const mjModel* m) {
@@ -295,14 +310,14 @@ class Walk : public kubir::Controller {
     return std::atan2(r[3], r[0]);
   }
 
-  // the balance loop: measured ZMP vs the reference, updates dc_,
-  // ankle_off_ and roll_off_
+  // the balance loop (com_zmp.h): sets com_target_ and roll_off_
   void UpdateBalance(const mjData* d, const kubir::BalanceState& b,
-                     const kubir::walk::GaitSample& gs, double dt) {
+                     const kubir::walk::GaitSample& gs, double t, double dt) {
     const bool contact = b.fz_contact > kLoadedFoot;
-    // the contact CoP, moved toward the model ZMP (eq 5.7) by at most
-    // kZmpBlendLimit: the CoP cannot leave the polygon when a foot tips, the
-    // model ZMP can; its impact spikes (accelerations at touch-down) are cut
+    // measured ZMP (logged, and the regulator's check): the contact CoP,
+    // moved toward the model ZMP (eq 5.7) by at most kZmpBlendLimit: the CoP
+    // cannot leave the polygon when a foot tips, the model ZMP can; its
+    // impact spikes (accelerations at touch-down) are cut
     Vector2d meas = zmp_f_;
     if (contact) {
       Vector2d dz = b.zmp - b.cop;
@@ -314,32 +329,75 @@ class Walk : public kubir::Controller {
     }
     const double a = std::min(1.0, dt / bal_.filter_tc);
     zmp_f_ += a * (meas - zmp_f_);
-    zmp_ref_ = gs.com;
-    err_ = zmp_ref_ - zmp_f_;
     zmp_sig_[0] = zmp_f_.x();
     zmp_sig_[1] = zmp_f_.y();
+    // measured COM and its (low-passed) rate
+    const Vector2d com_meas = b.com.head<2>();
+    const Vector2d v_raw = (com_meas - com_meas_prev_) / dt;
+    com_meas_prev_ = com_meas;
+    com_vel_f_ += std::min(1.0, dt / bal_.vel_filter_tc) * (v_raw - com_vel_f_);
     // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
     const mjtNum* r = d->xmat + 9 * pelvis_;
     trunk_roll_ = std::asin(std::max(-1.0, std::min(1.0, -r[5])));
-    if (!bal_.enabled || !contact || gs.phase == 0) return;
-    dc_ += bal_.com_ki * dt * err_;
-    for (int k = 0; k < 2; ++k) {
-      dc_[k] = std::max(-bal_.com_limit, std::min(bal_.com_limit, dc_[k]));
-      ankle_off_[k] = std::max(-bal_.ankle_limit,
-                               std::min(bal_.ankle_limit, bal_.ankle_kp * err_[k]));
+
+    // the plan's COM point, rate and acceleration (central difference)
+    constexpr double kH = 1e-3;
+    kubir::walk::GaitSample ahead, behind;
+    gait_.At(t + kH, &ahead);
+    gait_.At(std::max(0.0, t - kH), &behind);
+    const Vector2d plan_a =
+        (ahead.com_vel - behind.com_vel) / (t + kH - std::max(0.0, t - kH));
+    com_ref_[0] = gs.com.x();
+    com_ref_[1] = gs.com.y();
+    if (!bal_.enabled) {
+      com_target_ = gs.com;
+      zmp_ref_ = gs.com - plan_a / (reg_.omega() * reg_.omega());
+      zmp_cmd_ = zmp_ref_;
+      roll_off_ = 0;
+      return;
     }
-    // waist roll (the thesis's balance joint) of the stance leg: tilts the
-    // upper body toward the side the ZMP must move to (hip strategy), and
-    // levels the trunk; + stance waist roll rolls the pelvis by -angle
-    roll_off_ = std::max(-bal_.waist_limit,
-                         std::min(bal_.waist_limit, bal_.waist_kp * err_.y() +
-                                                        bal_.roll_kp * trunk_roll_));
+    // where the ZMP may go: the planned stance sole (single support) or the
+    // hull of both (double support), shrunk by the margin
+    Eigen::Vector2d corners[8];
+    int n = 0;
+    for (int side = 0; side < 2; ++side) {
+      if (gs.support >= 0 && gs.support != side) continue;
+      const double yaw = gs.foot_yaw[side];
+      const Vector2d centre =
+          gs.foot[side].head<2>() +
+          sole_centre_x_ * Vector2d(std::cos(yaw), std::sin(yaw));
+      kubir::walk::ConvexRegion::Rectangle(
+          centre, yaw, std::max(0.0, sole_half_[0] - bal_.zmp_margin),
+          std::max(0.0, sole_half_[1] - bal_.zmp_margin), corners + n);
+      n += 4;
+    }
+    region_.SetHull(corners, n);
+    kubir::walk::ComZmpInput in;
+    in.plan_c = gs.com;
+    in.plan_v = gs.com_vel;
+    in.plan_a = plan_a;
+    com_target_ = reg_.Step(dt, in, bal_.reg, region_);
+    zmp_ref_ = reg_.wanted_zmp();
+    zmp_cmd_ = reg_.zmp();
+    // divergent component of motion (capture point) tracking on the robot:
+    // p = xi - xi_ref'/w + k (xi - xi_ref), realised by the stance ankle
+    const double w = reg_.omega();
+    const Vector2d xi_m = com_meas + com_vel_f_ / w;
+    const Vector2d xi_ref = com_target_ + reg_.vel() / w;
+    const Vector2d xi_ref_rate = reg_.vel() + w * (com_target_ - zmp_cmd_);
+    zmp_dcm_ =
+        region_.Clamp(xi_m - xi_ref_rate / w + bal_.dcm_gain * (xi_m - xi_ref));
+    // waist roll (the thesis's balance joint) of the stance leg levels the
+    // trunk; + stance waist roll rolls the pelvis by -angle
+    roll_off_ =
+        std::max(-bal_.waist_limit,
+                 std::min(bal_.waist_limit, bal_.roll_kp * trunk_roll_));
   }
 
   // Foot-force difference control (landing compliance): the leg-length
   // difference dz_diff_ (left minus right, + raises the left sole) moves so
   // that the measured split of the normal forces follows the planned one:
-  // all on the stance foot in single support, by the reference ZMP's place
+  // all on the stance foot in single support, by the COM target's place
   // between the feet in double support. Absorbs early or late touch-down and
   // a tilted pelvis (a foot left hanging in double support).
   void UpdateFootForce(const kubir::BalanceState& b,
@@ -354,18 +412,43 @@ class Walk : public kubir::Controller {
       const Vector2d a(gs.foot[0].x(), gs.foot[0].y());
       const Vector2d c(gs.foot[1].x(), gs.foot[1].y());
       const Vector2d ab = a - c;
-      alpha = std::max(0.0, std::min(1.0, (zmp_ref_ - c).dot(ab) / ab.squaredNorm()));
+      alpha = std::max(
+          0.0, std::min(1.0, (com_target_ - c).dot(ab) / ab.squaredNorm()));
     }
     const double e = (fl - fr) - (2 * alpha - 1) * total;
     dz_diff_ += dt * (ff_.gain * e - dz_diff_ / ff_.relax);
     dz_diff_ = std::max(-ff_.limit, std::min(ff_.limit, dz_diff_));
   }
 
+  // The CoP the ankle feed-forward is computed for. Balance loop on: the
+  // foot's measured CoP moved by the error between the commanded ZMP (the
+  // capture-point law, UpdateBalance) and the measured ZMP (CoP of all
+  // contact forces), so the ankle torque carries the ZMP to the command; in
+  // the foot's lateral direction only unless ankle_pitch is set. Off: the
+  // measured CoP (the torque that holds the present load).
+  Vector2d AnkleCop(const kubir::BalanceState& b,
+                    const kubir::walk::GaitSample& gs, int side) const {
+    const Vector2d cop = b.feet[side].cop;
+    const bool loaded = b.feet[side].force.z() > kLoadedFoot;
+    const bool act =
+        bal_.enabled && loaded &&
+        (gs.support == side || (gs.support < 0 && bal_.double_support));
+    if (!act) return cop;
+    Vector2d dz = zmp_dcm_ - b.cop;
+    if (!bal_.ankle_pitch) {
+      const Vector2d ey(-std::sin(gs.foot_yaw[side]),
+                        std::cos(gs.foot_yaw[side]));
+      dz = ey * ey.dot(dz);
+    }
+    return cop + bal_.ankle_share * dz;
+  }
+
   // Static joint torque for leg joint j: balances the measured ground
   // reaction on this leg's foot and the gravity of the joint's distal
   // subtree, tau = -axis . sum (r - p) x F.
   double StaticTorque(const mjModel* m, const mjData* d,
-                      const kubir::BalanceState& b, int side, int j) const {
+                      const kubir::BalanceState& b, int side, int j,
+                      const Vector2d& cop_xy) const {
     const Coordinate& c = leg_[side][j];
     const int body = leg_body_[side][j];
     const Vector3d p(d->xanchor + 3 * c.joint);
@@ -373,7 +456,7 @@ class Walk : public kubir::Controller {
     const kubir::FootContact& f = b.feet[side];
     Vector3d moment = Vector3d::Zero();
     if (f.in_contact) {
-      const Vector3d cop(f.cop.x(), f.cop.y(), 0.0);
+      const Vector3d cop(cop_xy.x(), cop_xy.y(), 0.0);
       moment += (cop - p).cross(f.force);
     }
     const Vector3d com(d->subtree_com + 3 * body);
@@ -388,10 +471,14 @@ class Walk : public kubir::Controller {
     s->Add("zmp_ref_y", &zmp_ref_[1]);
     s->Add("zmp_meas_x", &zmp_sig_[0]);
     s->Add("zmp_meas_y", &zmp_sig_[1]);
-    s->Add("com_corr_x", &dc_[0]);
-    s->Add("com_corr_y", &dc_[1]);
-    s->Add("ankle_off_x", &ankle_off_[0]);
-    s->Add("ankle_off_y", &ankle_off_[1]);
+    s->Add("zmp_dcm_x", &zmp_dcm_[0]);
+    s->Add("zmp_dcm_y", &zmp_dcm_[1]);
+    s->Add("zmp_cmd_x", &zmp_cmd_[0]);
+    s->Add("zmp_cmd_y", &zmp_cmd_[1]);
+    s->Add("com_plan_x", &com_ref_[0]);
+    s->Add("com_plan_y", &com_ref_[1]);
+    s->Add("com_target_x", &com_target_[0]);
+    s->Add("com_target_y", &com_target_[1]);
     s->Add("waist_roll_off", &roll_off_);
     s->Add("trunk_roll", &trunk_roll_);
     s->Add("knee_ref_left", &knee_sig_[0]);
@@ -410,13 +497,13 @@ class Walk : public kubir::Controller {
   double knee_min_ = 0.26;
   bool tilt_comp_ = true;
   struct {
-    double gain = 2e-4;   // leg-length rate per N of force-split error [m/(N s)]
-    double relax = 0.5;   // return to equal legs [s]
+    double gain = 2e-4;  // leg-length rate per N of force-split error [m/(N s)]
+    double relax = 0.5;  // return to equal legs [s]
     double limit = 0.02;  // largest leg-length difference [m]
   } ff_;
   double dz_diff_ = 0;
   double land_depth_ = 0.003;  // swing sole aimed this far below the floor [m]
-  Gains screw_, leg_joint_, arm_, head_;
+  Gains screw_, leg_joint_, ankle_roll_, arm_, head_;
   double ff_gain_ = 1;
   BalanceGains bal_;
   std::array<std::array<Coordinate, 6>, 2> leg_;
@@ -433,8 +520,13 @@ class Walk : public kubir::Controller {
   bool ik_ok_ = true;
   std::array<std::array<double, 6>, 2> q_ref_{}, q_prev_{};
   Vector2d zmp_f_ = Vector2d::Zero(), zmp_ref_ = Vector2d::Zero();
-  Vector2d err_ = Vector2d::Zero(), dc_ = Vector2d::Zero();
-  Vector2d ankle_off_ = Vector2d::Zero();
+  Vector2d zmp_cmd_ = Vector2d::Zero(), com_target_ = Vector2d::Zero();
+  Vector2d zmp_dcm_ = Vector2d::Zero();
+  Vector2d com_meas_prev_ = Vector2d::Zero(), com_vel_f_ = Vector2d::Zero();
+  kubir::walk::ComZmpRegulator reg_;
+  kubir::walk::ConvexRegion region_;
+  double sole_centre_x_ = 0.04;         // sole centre ahead of the ankle [m]
+  double sole_half_[2] = {0.13, 0.08};  // sole half-length, half-width [m]
   double roll_off_ = 0, trunk_roll_ = 0;
   const char* phase_ = "start";
   // signal mirrors
