@@ -38,8 +38,8 @@ controller:
     balance:
       enabled: true
       capture_gain: 1.0
-      ankle_share: 1.0
-      ankle_pitch: false
+      ankle_share: 0.7
+      ankle_pitch: true
       double_support: true
       com_kp: 2.4
       com_kd: 0.7

@@ -1,10 +1,10 @@
-# Forward walk: 10 steps of 0.15 m and a closing step, statically stable
+# Forward walk: 10 steps of 0.2 m and a closing step, statically stable
 # (COM over the support foot in double support, then lift / swing / place),
 # with the balance loop on: the robot's capture point tracks the gait's
 # pendulum reference through the ankle torques (lateral), and the trunk is
 # levelled by the stance waist roll. docs/WALKING.md explains every parameter.
 name: walk_forward
-description: 10 steps forward (0.15 m), cubic gait with ZMP balance control
+description: 10 steps forward (0.2 m), cubic gait with ZMP balance control
 model: model/scene.xml
 duration: 24.0
 initial:
@@ -15,7 +15,7 @@ controller:
   params:
     gait:
       steps: 10
-      step_length: 0.15
+      step_length: 0.2
       step_width: 0.20
       swing_height: 0.04
       single_support_time: 0.5
@@ -41,8 +41,8 @@ controller:
     balance:
       enabled: true
       capture_gain: 1.0
-      ankle_share: 1.0
-      ankle_pitch: false
+      ankle_share: 0.7
+      ankle_pitch: true
       double_support: true
       com_kp: 2.4
       com_kd: 0.7

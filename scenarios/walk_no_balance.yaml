@@ -12,7 +12,7 @@ controller:
   params:
     gait:
       steps: 10
-      step_length: 0.15
+      step_length: 0.2
       step_width: 0.20
       swing_height: 0.04
       single_support_time: 0.5
@@ -38,8 +38,8 @@ controller:
     balance:
       enabled: false
       capture_gain: 1.0
-      ankle_share: 1.0
-      ankle_pitch: false
+      ankle_share: 0.7
+      ankle_pitch: true
       double_support: true
       com_kp: 2.4
       com_kd: 0.7

@@ -1,7 +1,7 @@
 # walk_forward (same gait, gains and balance settings) with a lateral push:
 # 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
 # double support. With the balance loop off the same push tips the robot
-# over (fall at 15.9 s). docs/WALKING.md lists the push times and forces the
+# over (fall at 16.1 s). docs/WALKING.md lists the push times and forces the
 # gait survives with the loop on and off.
 name: walk_push
 description: walk_forward with a lateral push on the trunk mid-walk
@@ -15,7 +15,7 @@ controller:
   params:
     gait:
       steps: 10
-      step_length: 0.15
+      step_length: 0.2
       step_width: 0.20
       swing_height: 0.04
       single_support_time: 0.5
@@ -41,8 +41,8 @@ controller:
     balance:
       enabled: true
       capture_gain: 1.0
-      ankle_share: 1.0
-      ankle_pitch: false
+      ankle_share: 0.7
+      ankle_pitch: true
       double_support: true
       com_kp: 2.4
       com_kd: 0.7

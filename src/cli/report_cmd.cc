@@ -47,10 +47,14 @@ bool Exists(const std::string& path) {
 std::string Html(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -71,7 +75,8 @@ std::string Num(const nlohmann::json& v, const char* fmt = "%.4g") {
 struct Plot {
   std::string file, title, ylabel;
   std::vector<std::pair<std::string, std::string>> series;
-  std::string extra = "";  // extra gnuplot commands (reference lines, log scale)
+  std::string extra =
+      "";  // extra gnuplot commands (reference lines, log scale)
   std::string xcol = "time", xlabel = "time [s]";
 };
 
@@ -90,8 +95,8 @@ std::string GnuplotScript(const std::string& csv, const std::string& dir,
     g << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
       g << (i ? ", " : "") << "'" << csv << "' using (column('" << p.xcol
-        << "')):(column('" << p.series[i].first << "')) with lines lw 1.5 title '"
-        << p.series[i].second << "'";
+        << "')):(column('" << p.series[i].first
+        << "')) with lines lw 1.5 title '" << p.series[i].second << "'";
     }
     g << "\n";
   }
@@ -118,20 +123,50 @@ void MakeReport(const std::string& run_dir) {
   // the plots a reader wants first: where it went, balance, motor load
   std::vector<Plot> plots;
   if (Has(cols, "zmp_x")) {
-    plots.push_back({"balance_y.png", "Lateral balance: COM, model ZMP, contact CoP",
-                     "y [m]", {{"com_y", "COM"}, {"zmp_y", "model ZMP (eq 5.7)"}, {"cop_y", "contact CoP"}}, "unset arrow"});
-    plots.push_back({"balance_x.png", "Forward balance: COM, model ZMP, contact CoP",
-                     "x [m]", {{"com_x", "COM"}, {"zmp_x", "model ZMP (eq 5.7)"}, {"cop_x", "contact CoP"}}, "unset arrow"});
-    plots.push_back({"zmp_margin.png", "Model ZMP distance inside the support polygon",
-                     "margin [m]", {{"zmp_margin", "ZMP margin"}},
-                     "set yrange [-0.05:0.15]\nset arrow 1 from graph 0, first 0.01 to graph 1, first 0.01 nohead lc rgb 'red' dt 2"});
+    for (const char* axis : {"y", "x"}) {
+      const std::string k = axis;
+      Plot p{"balance_" + k + ".png",
+             std::string(k == "y" ? "Lateral" : "Forward") +
+                 " balance: COM, model ZMP, contact CoP",
+             k + " [m]",
+             {{"com_" + k, "COM"},
+              {"zmp_" + k, "model ZMP (eq 5.7)"},
+              {"cop_" + k, "contact CoP"}},
+             "unset arrow"};
+      // a controller that logs its balance loop (walk): its command beside
+      if (Has(cols, "sig_zmp_dcm_" + k)) {
+        p.series.push_back(
+            {"sig_zmp_dcm_" + k, "ZMP commanded by the balance loop"});
+      }
+      if (Has(cols, "sig_com_target_" + k)) {
+        p.series.push_back(
+            {"sig_com_target_" + k, "COM target (pendulum reference)"});
+      }
+      plots.push_back(p);
+    }
+    plots.push_back({"zmp_margin.png",
+                     "Model ZMP distance inside the support polygon",
+                     "margin [m]",
+                     {{"zmp_margin", "ZMP margin"}},
+                     "set yrange [-0.05:0.15]\nset arrow 1 from graph 0, first "
+                     "0.01 to graph 1, first 0.01 nohead lc rgb 'red' dt 2"});
   }
-  Plot ratio{"rated_ratio.png", "Screw motors: demand / rated torque (eq 4.4, Table 2.1)",
-             "|motor torque| / rated", {}, "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lc rgb 'red' dt 2"};
-  Plot torque{"leg_torque.png", "Leg joint torques", "torque [N m]", {}, "unset arrow"};
-  Plot screw{"screw_force.png", "Ball-screw axial forces", "force [N]", {}, "unset arrow"};
+  Plot ratio{"rated_ratio.png",
+             "Screw motors: demand / rated torque (eq 4.4, Table 2.1)",
+             "|motor torque| / rated",
+             {},
+             "set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lc "
+             "rgb 'red' dt 2"};
+  Plot torque{
+      "leg_torque.png", "Leg joint torques", "torque [N m]", {}, "unset arrow"};
+  Plot screw{"screw_force.png",
+             "Ball-screw axial forces",
+             "force [N]",
+             {},
+             "unset arrow"};
   for (const char* side : {"left", "right"}) {
-    for (const char* j : {"thigh", "knee", "ankle_pitch", "waist_roll", "ankle_roll"}) {
+    for (const char* j :
+         {"thigh", "knee", "ankle_pitch", "waist_roll", "ankle_roll"}) {
       const std::string n = std::string(side) + "_" + j;
       if (Has(cols, n + "_rated_ratio")) {
         ratio.series.push_back({n + "_rated_ratio", n});
@@ -144,18 +179,28 @@ void MakeReport(const std::string& run_dir) {
   if (!screw.series.empty()) plots.push_back(screw);
   if (!torque.series.empty()) plots.push_back(torque);
   if (Has(cols, "max_loop_gap")) {
-    plots.push_back({"loop_gap.png", "Largest four-bar loop gap", "gap [m]",
-                     {{"max_loop_gap", "max loop gap"}}, "unset arrow\nset logscale y"});
+    plots.push_back({"loop_gap.png",
+                     "Largest four-bar loop gap",
+                     "gap [m]",
+                     {{"max_loop_gap", "max loop gap"}},
+                     "unset arrow\nset logscale y"});
   }
-  // the top view first: pelvis, model ZMP and contact CoP, each against its own x
+  // the top view first: pelvis, model ZMP and contact CoP, each against its own
+  // x
   const bool zmp = Has(cols, "zmp_x");
   std::string script =
-      GnuplotScript(csv, img, {}) + "set output '" + img + "/path.png'\n"
-      "set title 'Top view: pelvis path" + std::string(zmp ? ", model ZMP and contact CoP" : "") +
-      "'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nplot '" + csv +
-      "' using (column('qpos_0')):(column('qpos_1')) with lines lw 2 title 'pelvis'" +
-      (zmp ? ", '' using (column('zmp_x')):(column('zmp_y')) with lines lw 1 title 'model ZMP',"
-             " '' using (column('cop_x')):(column('cop_y')) with lines lw 1 title 'contact CoP'"
+      GnuplotScript(csv, img, {}) + "set output '" + img +
+      "/path.png'\n"
+      "set title 'Top view: pelvis path" +
+      std::string(zmp ? ", model ZMP and contact CoP" : "") +
+      "'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nplot '" +
+      csv +
+      "' using (column('qpos_0')):(column('qpos_1')) with lines lw 2 title "
+      "'pelvis'" +
+      (zmp ? ", '' using (column('zmp_x')):(column('zmp_y')) with lines lw 1 "
+             "title 'model ZMP',"
+             " '' using (column('cop_x')):(column('cop_y')) with lines lw 1 "
+             "title 'contact CoP'"
            : "") +
       "\nset size noratio\n";
   script += GnuplotScript(csv, img, plots);
@@ -171,12 +216,18 @@ void MakeReport(const std::string& run_dir) {
   // the page
   std::ostringstream h;
   h << "<!doctype html><html><head><meta charset='utf-8'><title>KUBIR-Sim: "
-    << Num(sum.value("scenario", nlohmann::json())) << "</title><style>"
-       "body{font-family:sans-serif;max-width:1060px;margin:2em auto;color:#222}"
-       "table{border-collapse:collapse;margin:1em 0}td,th{padding:3px 10px;border-bottom:1px solid #ddd;text-align:right}"
-       "td:first-child,th:first-child{text-align:left}.bad{color:#b00;font-weight:bold}.ok{color:#070}"
-       "img{max-width:100%;border:1px solid #eee;margin:6px 0}</style></head><body>";
-  h << "<h1>KUBIR-Sim run: " << Num(sum.value("scenario", nlohmann::json())) << "</h1>";
+    << Num(sum.value("scenario", nlohmann::json()))
+    << "</title><style>"
+       "body{font-family:sans-serif;max-width:1060px;margin:2em "
+       "auto;color:#222}"
+       "table{border-collapse:collapse;margin:1em 0}td,th{padding:3px "
+       "10px;border-bottom:1px solid #ddd;text-align:right}"
+       "td:first-child,th:first-child{text-align:left}.bad{color:#b00;font-"
+       "weight:bold}.ok{color:#070}"
+       "img{max-width:100%;border:1px solid #eee;margin:6px "
+       "0}</style></head><body>";
+  h << "<h1>KUBIR-Sim run: " << Num(sum.value("scenario", nlohmann::json()))
+    << "</h1>";
   const bool fell = sum.value("fell", false);
   h << "<p class='" << (fell ? "bad" : "ok") << "'>"
     << (fell ? "Fell at t = " + Num(sum["fall_time"]) + " s (" +
@@ -200,11 +251,13 @@ void MakeReport(const std::string& run_dir) {
       {"sim_steps_per_s", "steps per wall second"},
       {"seed", "seed"}};
   for (const auto& [key, label] : rows) {
-    if (sum.contains(key)) h << "<tr><td>" << label << "</td><td>" << Num(sum[key]) << "</td></tr>";
+    if (sum.contains(key))
+      h << "<tr><td>" << label << "</td><td>" << Num(sum[key]) << "</td></tr>";
   }
   h << "<tr><td>MuJoCo warnings</td><td>"
-    << (sum.value("warnings", nlohmann::json::array()).empty() ? "none"
-                                                               : Num(sum["warnings"]))
+    << (sum.value("warnings", nlohmann::json::array()).empty()
+            ? "none"
+            : Num(sum["warnings"]))
     << "</td></tr></table>";
 
   // motor sizing: the thesis's question (§4.1), per joint
@@ -234,21 +287,25 @@ void MakeReport(const std::string& run_dir) {
   for (const Plot& p : plots) {
     h << "<h2>" << Html(p.title) << "</h2><img src='report/" << p.file << "'>";
   }
-  h << "<p style='color:#888'>Made by <code>kubir report</code> from log.csv and "
+  h << "<p style='color:#888'>Made by <code>kubir report</code> from log.csv "
+       "and "
        "summary.json.</p></body></html>\n";
   const std::string out = run_dir + "/report.html";
   std::ofstream(out + ".partial") << h.str();
   if (std::rename((out + ".partial").c_str(), out.c_str()) != 0) {
     throw Error("report: cannot write '" + out + "'");
   }
-  std::fprintf(stderr, "kubir report: wrote %s (%zu plots)\n", out.c_str(), plots.size());
+  std::fprintf(stderr, "kubir report: wrote %s (%zu plots)\n", out.c_str(),
+               plots.size());
 }
 
 void Register(CLI::App& app) {
   auto run_dir = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
-      "report", "Plots and an HTML page (report.html) for a finished run folder");
-  cmd->add_option("RUN_DIR", *run_dir, "Folder written by `kubir run`")->required();
+      "report",
+      "Plots and an HTML page (report.html) for a finished run folder");
+  cmd->add_option("RUN_DIR", *run_dir, "Folder written by `kubir run`")
+      ->required();
   cmd->callback([run_dir] { MakeReport(*run_dir); });
 }
 
