@@ -36,6 +36,11 @@ constexpr double kMaxLoopGap = 1e-4;       // [m] (0.1 mm)
 // a swing counts as a step when its sole rose this far: the planned lift is
 // 4 cm, a foot merely unloaded rises by millimetres [m]
 constexpr double kStepLift = 0.01;
+// the symmetric start (hold, then lowering, until 1.3 s) keeps the contact
+// CoP on the centre line: 0.4 mm measured; a balance loop that chatters
+// (as a full ankle share did, +-4 cm at 33 Hz) fails this [m]
+constexpr double kQuietStart = 0.005;
+constexpr double kStartEnd = 1.2;  // [s]
 
 RunSummary RunScenario(const std::string& name, double duration,
                        std::string* out, bool balance = true) {
@@ -120,6 +125,16 @@ int StepsTaken(const Log& log) {
   return steps;
 }
 
+// largest |contact CoP y| before t_end
+double StartCopSway(const Log& log, double t_end) {
+  const int t = log.Col("time"), y = log.Col("cop_y");
+  double worst = 0;
+  for (size_t r = 0; r < log.rows.size() && log.Num(r, t) < t_end; ++r) {
+    worst = std::max(worst, std::abs(log.Num(r, y)));
+  }
+  return worst;
+}
+
 double LateralDrift(const Log& log) {
   const int y = log.Col("qpos_1");
   if (y < 0 || log.rows.empty()) return NAN;
@@ -147,6 +162,7 @@ TEST(WalkScenarios, WalkForwardFull) {
   EXPECT_GE(s.distance_forward, kMinDistance);
   EXPECT_LT(std::abs(LateralDrift(log)), kMaxLateralDrift);
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
+  EXPECT_LT(StartCopSway(log, kStartEnd), kQuietStart);
 }
 
 // the same walk with the balance loop off misses the ZMP criterion that
