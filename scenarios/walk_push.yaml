@@ -1,7 +1,7 @@
 # walk_forward (same gait, gains and balance settings) with a lateral push:
 # 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
 # double support. With the balance loop off the same push tips the robot
-# over (fall at 16.1 s). docs/WALKING.md lists the push times and forces the
+# over (fall at 15.4 s). docs/WALKING.md lists the push times and forces the
 # gait survives with the loop on and off.
 name: walk_push
 description: walk_forward with a lateral push on the trunk mid-walk
@@ -28,6 +28,8 @@ controller:
       com_shift: 1.0
       com_profile: hermite2
       knee_min_deg: 15
+      swing_lift_fraction: 0.05
+      land_depth: 0.0
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

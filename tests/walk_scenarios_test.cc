@@ -23,7 +23,7 @@ constexpr double kTurnDuration = 7.5;
 // 6 s. 10 deg leaves room for foot slip while still proving the turn
 constexpr double kMinTurnDeg = 10.0;
 // walk_push pushes at 12.1 s for 0.2 s; with the balance loop off it falls
-// at 16.1 s, and falls after a push came at most 6 s later in the runs
+// at 15.4 s, and falls after a push came at most 6 s later in the runs
 // measured (docs/WALKING.md), so run 6.5 s past the push
 constexpr double kPushDuration = 18.6;
 constexpr double kPushStart = 12.1;
@@ -166,7 +166,7 @@ TEST(WalkScenarios, WalkForwardFull) {
 }
 
 // the same walk with the balance loop off misses the ZMP criterion that
-// walk_forward meets (measured 0.908 against 1.000, docs/WALKING.md)
+// walk_forward meets (measured 0.802 against 1.000, docs/WALKING.md)
 TEST(WalkScenarios, WalkWithoutBalanceMissesZmpCriterion) {
   std::string dir;
   RunSummary s = RunScenario("walk_no_balance", 0, &dir);
