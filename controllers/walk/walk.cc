@@ -2,19 +2,19 @@
 // (docs/WALKING.md). Per step:
 //   1. gait (gait.h): desired COM ground point, pelvis height and heading,
 //      both sole points, from footstep parameters, by eq 5.19 segments;
-//   2. balance loop: ZMP measured (model eq 5.7 blended with the contact
-//      CoP, low-passed) against the reference ZMP (the planned COM point:
-//      support-foot centre in single support, moving between the feet in
-//      double support) -> (a) an integral COM correction applied to the
-//      pelvis target, i.e. through the IK to the waist roll (lateral) and the
-//      pitch joints (sagittal), (b) proportional offsets of the stance
-//      ankle roll / pitch (CoP shift), (c) trunk-roll feedback on the
-//      stance waist roll;
+//   2. balance loop (UpdateBalance, AnkleCop): a pendulum reference that
+//      tracks the planned COM with its ZMP kept on the feet (com_zmp.h);
+//      the robot's measured capture point is made to follow it by a
+//      commanded ZMP, which the ankle torques (roll, and pitch) realise
+//      against the measured CoP of the contact forces; the stance waist
+//      roll levels the trunk;
 //   3. leg IK (leg_ik.h) -> joint angles -> screw lengths (four-bar, eq 3.8);
 //   4. PD on each actuated coordinate plus static feed-forward: the joint
-//      torques that balance the measured ground reaction and the gravity of
-//      each joint's distal subtree (Jacobian-transpose statics), turned into
-//      screw force through the moment arm.
+//      torques that balance the ground reaction and the gravity of each
+//      joint's distal subtree (Jacobian-transpose statics), turned into
+//      screw force through the moment arm;
+//   5. landing control: a leg-length difference keeps the split of the
+//      normal forces on plan.
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
@@ -310,11 +310,12 @@ class Walk : public kubir::Controller {
     return std::atan2(r[3], r[0]);
   }
 
-  // the balance loop (com_zmp.h): sets com_target_ and roll_off_
+  // the balance loop (com_zmp.h, docs/WALKING.md): sets com_target_, the
+  // commanded ZMP zmp_dcm_ (used by AnkleCop) and roll_off_
   void UpdateBalance(const mjData* d, const kubir::BalanceState& b,
                      const kubir::walk::GaitSample& gs, double t, double dt) {
     const bool contact = b.fz_contact > kLoadedFoot;
-    // measured ZMP (logged, and the regulator's check): the contact CoP,
+    // measured ZMP (logged as zmp_meas): the contact CoP,
     // moved toward the model ZMP (eq 5.7) by at most kZmpBlendLimit: the CoP
     // cannot leave the polygon when a foot tips, the model ZMP can; its
     // impact spikes (accelerations at touch-down) are cut
