@@ -41,6 +41,9 @@ constexpr double kStepLift = 0.01;
 // (as a full ankle share did, +-4 cm at 33 Hz) fails this [m]
 constexpr double kQuietStart = 0.005;
 constexpr double kStartEnd = 1.2;  // [s]
+// the bound on the knee through the gait (IK singularity, four-bar
+// moment arm); 19 deg measured [deg]
+constexpr double kMinKneeDeg = 15.0;
 
 RunSummary RunScenario(const std::string& name, double duration,
                        std::string* out, bool balance = true) {
@@ -135,6 +138,18 @@ double StartCopSway(const Log& log, double t_end) {
   return worst;
 }
 
+// smallest knee angle of either leg after the start phase [deg]
+double MinKneeDeg(const Log& log, double t_from) {
+  const int t = log.Col("time");
+  const int k[2] = {log.Col("left_knee_q"), log.Col("right_knee_q")};
+  double worst = 1e9;
+  for (size_t r = 0; r < log.rows.size(); ++r) {
+    if (log.Num(r, t) < t_from) continue;
+    for (int c : k) worst = std::min(worst, log.Num(r, c) * 180.0 / M_PI);
+  }
+  return worst;
+}
+
 double LateralDrift(const Log& log) {
   const int y = log.Col("qpos_1");
   if (y < 0 || log.rows.empty()) return NAN;
@@ -163,6 +178,7 @@ TEST(WalkScenarios, WalkForwardFull) {
   EXPECT_LT(std::abs(LateralDrift(log)), kMaxLateralDrift);
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
   EXPECT_LT(StartCopSway(log, kStartEnd), kQuietStart);
+  EXPECT_GE(MinKneeDeg(log, kStartEnd), kMinKneeDeg);
 }
 
 // the same walk with the balance loop off misses the ZMP criterion that

@@ -56,6 +56,7 @@ struct BalanceGains {
   double dcm_gain = 1.0;        // capture-point error gain k [-]
   double ankle_share =
       1.0;  // share of the ZMP error the ankle torque takes [0..1]
+  bool pendulum_reference = true;  // false: the plan is the reference
   bool ankle_pitch = false;  // the ankle loop also acts along the foot (pitch)
   bool double_support = true;  // the ankle loop also acts in double support
   double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
@@ -283,6 +284,12 @@ class Walk : public kubir::Controller {
         p.Double("balance.velocity_filter_tc", bal_.vel_filter_tc, 0.001, 1);
     bal_.dcm_gain = p.Double("balance.capture_gain", bal_.dcm_gain, 0, 20);
     bal_.ankle_share = p.Double("balance.ankle_share", bal_.ankle_share, 0, 1);
+    bal_.pendulum_reference =
+        p.String("balance.reference", "pendulum") == "pendulum";
+    if (!bal_.pendulum_reference &&
+        p.String("balance.reference", "") != "plan") {
+      p.Fail("balance.reference", "expected 'pendulum' or 'plan'");
+    }
     bal_.ankle_pitch = p.Bool("balance.ankle_pitch", bal_.ankle_pitch);
     bal_.double_support = p.Bool("balance.double_support", bal_.double_support);
     bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
@@ -378,14 +385,23 @@ class Walk : public kubir::Controller {
     in.plan_v = gs.com_vel;
     in.plan_a = plan_a;
     com_target_ = reg_.Step(dt, in, bal_.reg, region_);
+    Vector2d ref_v = reg_.vel();
     zmp_ref_ = reg_.wanted_zmp();
     zmp_cmd_ = reg_.zmp();
+    const double w = reg_.omega();
+    if (!bal_.pendulum_reference) {
+      // the plan itself as the reference (its implied ZMP clamped): for
+      // comparison only, docs/WALKING.md
+      com_target_ = gs.com;
+      ref_v = gs.com_vel;
+      zmp_ref_ = gs.com - plan_a / (w * w);
+      zmp_cmd_ = region_.Clamp(zmp_ref_);
+    }
     // divergent component of motion (capture point) tracking on the robot:
     // p = xi - xi_ref'/w + k (xi - xi_ref), realised by the stance ankle
-    const double w = reg_.omega();
     const Vector2d xi_m = com_meas + com_vel_f_ / w;
-    const Vector2d xi_ref = com_target_ + reg_.vel() / w;
-    const Vector2d xi_ref_rate = reg_.vel() + w * (com_target_ - zmp_cmd_);
+    const Vector2d xi_ref = com_target_ + ref_v / w;
+    const Vector2d xi_ref_rate = ref_v + w * (com_target_ - zmp_cmd_);
     zmp_dcm_ =
         region_.Clamp(xi_m - xi_ref_rate / w + bal_.dcm_gain * (xi_m - xi_ref));
     // waist roll (the thesis's balance joint) of the stance leg levels the
