@@ -25,6 +25,8 @@ controller:
       com_shift: 1.0
       com_profile: hermite2
       knee_min_deg: 15
+      swing_lift_fraction: 0.05
+      land_depth: 0.0
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

@@ -5,6 +5,8 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "../controllers/walk/leg_ik.h"
@@ -26,6 +28,8 @@ constexpr double kShortDuration = 6.0;
 constexpr double kMaxLoopGap = 1e-4;
 // by 6 s the pelvis has moved over the second footprint: at least 0.1 m
 constexpr double kMinForward = 0.10;
+// defaults check: start, lowering and the first step (3 s)
+constexpr double kDefaultsDuration = 3.0;
 
 TEST(WalkIk, InverseOfForward) {
   walk::LegDims g;
@@ -54,13 +58,15 @@ TEST(WalkIk, MatchesMujocoForwardKinematics) {
   ModelPtr m = LoadModel(std::string(KUBIR_TEST_DIR) + "/../model/scene.xml");
   DataPtr d = MakeData(m.get());
   walk::LegDims g;
-  const char* names[6] = {"waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"};
+  const char* names[6] = {"waist_yaw", "waist_roll",  "thigh",
+                          "knee",      "ankle_pitch", "ankle_roll"};
   for (int side : {1, -1}) {
     const std::string pre = side > 0 ? "left_" : "right_";
     const Eigen::Vector3d target(0.08, side * 0.13, -0.82);
     walk::LegAngles q;
     ASSERT_TRUE(walk::LegInverse(g, side, target, 0.1, &q));
-    const double v[6] = {q.yaw, q.roll, q.thigh, q.knee, q.ankle_pitch, q.ankle_roll};
+    const double v[6] = {q.yaw,  q.roll,        q.thigh,
+                         q.knee, q.ankle_pitch, q.ankle_roll};
     mj_resetData(m.get(), d.get());
     for (int j = 0; j < 6; ++j) {
       const int id = mj_name2id(m.get(), mjOBJ_JOINT, (pre + names[j]).c_str());
@@ -91,6 +97,38 @@ TEST(WalkForward, ShortWalkThroughRunner) {
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
   EXPECT_GT(s.distance_forward, kMinForward);
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// A walk scenario that sets no parameter gets walk_forward: the plugin's
+// defaults are the shipped scenario's values (bit-identical log).
+TEST(WalkForward, DefaultsAreWalkForward) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  const std::string base = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/";
+  Scenario shipped = LoadScenario(ResolveScenarioPath("walk_forward"));
+  Scenario bare = shipped;
+  bare.params = Params(shipped.params.origin());
+  std::string logs[2];
+  int i = 0;
+  for (const Scenario* sc : {&shipped, &bare}) {
+    RunOptions opt;
+    opt.out_dir = base + (i == 0 ? "defaults_shipped" : "defaults_bare");
+    opt.duration = kDefaultsDuration;
+    Runner runner(*sc, opt);
+    const RunSummary s = runner.Run();
+    EXPECT_FALSE(s.fell) << s.fall_reason;
+    logs[i++] = ReadFile(opt.out_dir + "/log.csv");
+  }
+  ASSERT_FALSE(logs[0].empty());
+  EXPECT_TRUE(logs[0] == logs[1])
+      << "the walk plugin's defaults differ from walk_forward.yaml";
 }
 
 }  // namespace

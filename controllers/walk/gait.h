@@ -15,11 +15,11 @@ namespace kubir::walk {
 
 struct GaitParams {
   int steps = 10;               // swing phases before the closing step
-  double step_length = 0.15;    // footprint spacing along the path [m]
+  double step_length = 0.2;     // footprint spacing along the path [m]
   double step_width = 0.20;     // lateral distance between the footprints [m]
   double swing_height = 0.04;   // sole lift at mid-swing [m]
-  double ss_time = 0.9;         // single support [s]
-  double ds_time = 0.6;         // double support (COM transfer) [s]
+  double ss_time = 0.5;         // single support [s]
+  double ds_time = 1.2;         // double support (COM transfer) [s]
   double turn = 0;              // heading change per step (waist yaw) [rad]
   double start_hold = 0.3;      // hold the initial pose [s]
   double start_time = 1.0;      // lower the pelvis to walking height [s]
@@ -29,7 +29,7 @@ struct GaitParams {
   double foot_centre_x = 0.04;  // foot centre ahead of the sole point [m]
   bool first_swing_right = true;
   // swing timing: horizontal motion within [lift, 1 - lift] of the swing
-  double swing_lift_frac = 0.15;
+  double swing_lift_frac = 0.05;
   // sagittal COM overshoot of the support-foot centre (0 = static gait):
   // fraction of the step the COM runs ahead in single support
   double ss_com_advance = 0.0;
@@ -51,22 +51,23 @@ struct Phase {
   double t0 = 0, tf = 0;
   int support = 0;  // single support: 0 left, 1 right (the stance foot)
   int lift = -1;    // index into the lift profiles (single support)
-  Eigen::Vector2d com0 = Eigen::Vector2d::Zero(), com1 = Eigen::Vector2d::Zero();
-  Footprint swing0, swing1;  // single support: swing foot from -> to
+  Eigen::Vector2d com0 = Eigen::Vector2d::Zero(),
+                  com1 = Eigen::Vector2d::Zero();
+  Footprint swing0, swing1;   // single support: swing foot from -> to
   double yaw0 = 0, yaw1 = 0;  // pelvis heading from -> to
 };
 
 // desired motion at one instant (world frame)
 struct GaitSample {
-  Eigen::Vector2d com = Eigen::Vector2d::Zero();   // COM ground projection
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();  // COM ground projection
   Eigen::Vector2d com_vel = Eigen::Vector2d::Zero();
-  double pelvis_z = 0;     // pelvis height
-  double yaw = 0;          // pelvis heading
+  double pelvis_z = 0;      // pelvis height
+  double yaw = 0;           // pelvis heading
   Eigen::Vector3d foot[2];  // sole points [0] left, [1] right
   double foot_yaw[2] = {0, 0};
-  int support = -1;        // -1 double support, else the stance foot
-  int phase = 0;           // index into phases()
-  double swing_s = 0;      // single support progress 0..1
+  int support = -1;    // -1 double support, else the stance foot
+  int phase = 0;       // index into phases()
+  double swing_s = 0;  // single support progress 0..1
 };
 
 class Gait {

@@ -54,10 +54,9 @@ struct BalanceGains {
   double zmp_margin = 0.02;  // commanded ZMP kept this far inside the feet [m]
   double vel_filter_tc = 0.01;  // measured COM velocity low-pass [s]
   double dcm_gain = 1.0;        // capture-point error gain k [-]
-  double ankle_share =
-      1.0;  // share of the ZMP error the ankle torque takes [0..1]
+  double ankle_share = 0.7;     // share of the ZMP error the ankle takes [0..1]
   bool pendulum_reference = true;  // false: the plan is the reference
-  bool ankle_pitch = false;  // the ankle loop also acts along the foot (pitch)
+  bool ankle_pitch = true;  // the ankle loop also acts along the foot (pitch)
   bool double_support = true;  // the ankle loop also acts in double support
   double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
   double waist_limit = 0.1;    // largest waist roll offset [rad]
@@ -227,18 +226,18 @@ class Walk : public kubir::Controller {
     kubir::walk::GaitParams& g = gp_;
     g.steps = p.Int("gait.steps", 10);
     if (g.steps < 0 || g.steps > 200) p.Fail("gait.steps", "expected 0..200");
-    g.step_length = p.Double("gait.step_length", 0.15, -0.3, 0.3);
+    g.step_length = p.Double("gait.step_length", 0.2, -0.3, 0.3);
     g.step_width = p.Double("gait.step_width", 0.20, 0.12, 0.4);
     g.swing_height = p.Double("gait.swing_height", 0.04, 0.0, 0.15);
-    g.ss_time = p.Double("gait.single_support_time", 0.9, 0.1, 10);
-    g.ds_time = p.Double("gait.double_support_time", 0.6, 0.05, 10);
+    g.ss_time = p.Double("gait.single_support_time", 0.5, 0.1, 10);
+    g.ds_time = p.Double("gait.double_support_time", 1.2, 0.05, 10);
     g.turn = kDegToRad * p.Double("gait.turn_deg", 0, -30, 30);
     g.start_hold = p.Double("gait.start_hold", 0.3, 0, 10);
     g.start_time = p.Double("gait.start_time", 1.0, 0.05, 10);
     g.stop_time = p.Double("gait.stop_time", 0.8, 0.05, 10);
     g.pelvis_drop = p.Double("gait.pelvis_drop", 0.03, 0, 0.2);
     g.com_shift = p.Double("gait.com_shift", 1.0, 0, 1.5);
-    g.swing_lift_frac = p.Double("gait.swing_lift_fraction", 0.15, 0, 0.45);
+    g.swing_lift_frac = p.Double("gait.swing_lift_fraction", 0.05, 0, 0.45);
     g.ss_com_advance = p.Double("gait.ss_com_advance", 0.0, 0, 1);
     g.ds_hermite2 = p.String("gait.com_profile", "hermite2") == "hermite2";
     if (!g.ds_hermite2 && p.String("gait.com_profile", "") != "cubic") {
@@ -251,10 +250,10 @@ class Walk : public kubir::Controller {
     }
     g.first_swing_right = first == "right";
     ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
-    ff_.relax = p.Double("landing.relax_time", 0.5, 0.01, 100);
-    ff_.limit = p.Double("landing.limit", 0.02, 0, 0.1);
+    ff_.relax = p.Double("landing.relax_time", 0.3, 0.01, 100);
+    ff_.limit = p.Double("landing.limit", 0.01, 0, 0.1);
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
-    land_depth_ = p.Double("gait.land_depth", 0.003, 0, 0.02);
+    land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
   }
 
@@ -264,8 +263,8 @@ class Walk : public kubir::Controller {
     const double screw_gear = ScrewGear(m);
     screw_ = {p.Double("gains.screw_kp", 8e5, 0, 1e8) / screw_gear,
               p.Double("gains.screw_kd", 6e4, 0, 1e7) / screw_gear};
-    leg_joint_ = {p.Double("gains.leg_kp", 3000, 0, 1e6),
-                  p.Double("gains.leg_kd", 60, 0, 1e5)};
+    leg_joint_ = {p.Double("gains.leg_kp", 6000, 0, 1e6),
+                  p.Double("gains.leg_kd", 300, 0, 1e5)};
     ankle_roll_ = {p.Double("gains.ankle_roll_kp", leg_joint_.kp, 0, 1e6),
                    p.Double("gains.ankle_roll_kd", leg_joint_.kd, 0, 1e5)};
     arm_ = {p.Double("gains.arm_kp", 60, 0, 1e5),
@@ -515,11 +514,11 @@ class Walk : public kubir::Controller {
   bool tilt_comp_ = true;
   struct {
     double gain = 2e-4;  // leg-length rate per N of force-split error [m/(N s)]
-    double relax = 0.5;  // return to equal legs [s]
-    double limit = 0.02;  // largest leg-length difference [m]
+    double relax = 0.3;  // return to equal legs [s]
+    double limit = 0.01;  // largest leg-length difference [m]
   } ff_;
   double dz_diff_ = 0;
-  double land_depth_ = 0.003;  // swing sole aimed this far below the floor [m]
+  double land_depth_ = 0.0;  // swing sole aimed this far below the floor [m]
   Gains screw_, leg_joint_, ankle_roll_, arm_, head_;
   double ff_gain_ = 1;
   BalanceGains bal_;
