@@ -1,5 +1,6 @@
-// kubir report RUN_DIR: plots (gnuplot) and an HTML page for a finished run,
-// made from its log.csv and summary.json.
+// kubir report RUN_DIR [--compare OTHER_RUN]: plots (gnuplot) and an HTML
+// page for a finished run, made from its log.csv and summary.json; with
+// --compare, a second run's figures and curves beside it.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -103,11 +104,11 @@ std::string GnuplotScript(const std::string& csv, const std::string& dir,
   return g.str();
 }
 
-void MakeReport(const std::string& run_dir) {
-  const std::string csv = run_dir + "/log.csv";
+// a finished run folder's summary.json (throws naming the folder otherwise)
+nlohmann::json ReadRun(const std::string& run_dir, const std::string& what) {
   const std::string sum_path = run_dir + "/summary.json";
-  if (!Exists(csv) || !Exists(sum_path)) {
-    throw Error("report: '" + run_dir +
+  if (!Exists(run_dir + "/log.csv") || !Exists(sum_path)) {
+    throw Error("report: " + what + "'" + run_dir +
                 "' is not a finished run (needs log.csv and summary.json)");
   }
   nlohmann::json sum;
@@ -116,7 +117,35 @@ void MakeReport(const std::string& run_dir) {
   } catch (const std::exception& e) {
     throw Error("report: '" + sum_path + "': " + e.what());
   }
+  return sum;
+}
+
+// gnuplot lines: one column of two runs against time, in one plot
+std::string ComparePlot(const std::string& file, const std::string& title,
+                        const std::string& ylabel, const std::string& col,
+                        const std::string& extra, const std::string& csv_a,
+                        const std::string& name_a, const std::string& csv_b,
+                        const std::string& name_b) {
+  return "set output '" + file + "'\nset title '" + title +
+         "'\nset xlabel 'time [s]'\nset ylabel '" + ylabel +
+         "'\nunset logscale y\n" + extra + "\nplot '" + csv_a +
+         "' using (column('time')):(column('" + col +
+         "')) with lines lw 1.5 title '" + name_a + "', '" + csv_b +
+         "' using (column('time')):(column('" + col +
+         "')) with lines lw 1.5 title '" + name_b +
+         "'\nunset yrange\nunset arrow\n";
+}
+
+void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
+  const std::string csv = run_dir + "/log.csv";
+  const nlohmann::json sum = ReadRun(run_dir, "");
   const std::vector<std::string> cols = ReadHeader(csv);
+  nlohmann::json other = nlohmann::json::object();
+  std::vector<std::string> other_cols;
+  if (!compare_dir.empty()) {
+    other = ReadRun(compare_dir, "--compare ");
+    other_cols = ReadHeader(compare_dir + "/log.csv");
+  }
   const std::string img = run_dir + "/report";
   mkdir(img.c_str(), 0755);
 
@@ -205,6 +234,33 @@ void MakeReport(const std::string& run_dir) {
       "\nset size noratio\n";
   script += GnuplotScript(csv, img, plots);
   plots.insert(plots.begin(), Plot{"path.png", "Top view", "", {}, ""});
+  // the same columns of the compared run, in one plot each
+  std::vector<Plot> compared;
+  const std::string name_a = Num(sum.value("scenario", nlohmann::json()));
+  const std::string name_b = Num(other.value("scenario", nlohmann::json()));
+  if (!compare_dir.empty()) {
+    const std::string csv_b = compare_dir + "/log.csv";
+    struct Compared {
+      const char *col, *file, *title, *ylabel, *extra;
+    };
+    const Compared want[] = {
+        {"zmp_margin", "compare_zmp_margin.png",
+         "Model ZMP distance inside the support polygon", "margin [m]",
+         "set yrange [-0.05:0.15]\nset arrow 1 from graph 0, first 0.01 to "
+         "graph 1, first 0.01 nohead lc rgb 'red' dt 2"},
+        {"com_y", "compare_com_y.png", "Lateral COM", "y [m]", ""},
+        {"zmp_y", "compare_zmp_y.png", "Lateral model ZMP (eq 5.7)", "y [m]",
+         "set yrange [-0.3:0.3]"}};
+    for (const Compared& c : want) {
+      const std::string col = c.col, file = c.file, title = c.title;
+      if (!Has(cols, col) || !Has(other_cols, col)) continue;
+      script += ComparePlot(img + "/" + file,
+                            title + ": " + name_a + " and " + name_b, c.ylabel,
+                            col, c.extra, csv, name_a, csv_b, name_b);
+      compared.push_back(
+          Plot{file, title + ": " + name_a + " and " + name_b, "", {}, ""});
+    }
+  }
   const std::string gp = img + "/plots.gp";
   std::ofstream(gp) << script;
   const std::string cmd = "gnuplot '" + gp + "' 2>'" + img + "/gnuplot.log'";
@@ -260,6 +316,29 @@ void MakeReport(const std::string& run_dir) {
             : Num(sum["warnings"]))
     << "</td></tr></table>";
 
+  // the compared run, side by side
+  if (!compare_dir.empty()) {
+    h << "<h2>Compared with " << Html(name_b) << " (" << Html(compare_dir)
+      << ")</h2><table><tr><th>figure</th><th>" << Html(name_a) << "</th><th>"
+      << Html(name_b) << "</th></tr>";
+    const std::pair<const char*, const char*> crows[] = {
+        {"fell", "fell"},
+        {"fall_time", "fall time [s]"},
+        {"distance_forward_m", "forward distance [m]"},
+        {"zmp_inside_fraction", "single support with model ZMP ≥ 1 cm inside"},
+        {"max_loop_gap_m", "largest loop gap [m]"}};
+    for (const auto& [key, label] : crows) {
+      h << "<tr><td>" << label << "</td><td>"
+        << Num(sum.value(key, nlohmann::json())) << "</td><td>"
+        << Num(other.value(key, nlohmann::json())) << "</td></tr>";
+    }
+    h << "</table>";
+    for (const Plot& p : compared) {
+      h << "<h3>" << Html(p.title) << "</h3><img src='report/" << p.file
+        << "'>";
+    }
+  }
+
   // motor sizing: the thesis's question (§4.1), per joint
   if (sum.contains("joints")) {
     h << "<h2>Motor demand against rating</h2><p>Peak |motor torque| / rated "
@@ -296,17 +375,21 @@ void MakeReport(const std::string& run_dir) {
     throw Error("report: cannot write '" + out + "'");
   }
   std::fprintf(stderr, "kubir report: wrote %s (%zu plots)\n", out.c_str(),
-               plots.size());
+               plots.size() + compared.size());
 }
 
 void Register(CLI::App& app) {
   auto run_dir = std::make_shared<std::string>();
+  auto compare_dir = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
       "report",
       "Plots and an HTML page (report.html) for a finished run folder");
   cmd->add_option("RUN_DIR", *run_dir, "Folder written by `kubir run`")
       ->required();
-  cmd->callback([run_dir] { MakeReport(*run_dir); });
+  cmd->add_option("--compare", *compare_dir,
+                  "Another finished run to set beside it (e.g. the same walk "
+                  "with the balance loop off): a table and overlaid plots");
+  cmd->callback([run_dir, compare_dir] { MakeReport(*run_dir, *compare_dir); });
 }
 
 }  // namespace
