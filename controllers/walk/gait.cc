@@ -32,8 +32,9 @@ void Transfer2(double t0, double tf, const Eigen::Vector2d& a,
   for (int k = 0; k < 2; ++k) {
     const double mid = 0.5 * (a[k] + b[k]);
     const double vm = 2.0 * (b[k] - a[k]) / span;
-    const cubic::Cubic c = t < tm ? cubic::Cubic::Hermite(t0, tm, a[k], mid, 0.0, vm)
-                                  : cubic::Cubic::Hermite(tm, tf, mid, b[k], vm, 0.0);
+    const cubic::Cubic c =
+        t < tm ? cubic::Cubic::Hermite(t0, tm, a[k], mid, 0.0, vm)
+               : cubic::Cubic::Hermite(tm, tf, mid, b[k], vm, 0.0);
     const cubic::Sample s = c.At(t);
     (*p)[k] = s.pos;
     (*v)[k] = s.vel;
@@ -142,7 +143,8 @@ void Gait::At(double t, GaitSample* out) const {
   out->phase = i;
   out->support = -1;
   out->swing_s = 0;
-  if (p_.ds_hermite2 && (ph.kind == PhaseKind::kDouble || ph.kind == PhaseKind::kStop)) {
+  if (p_.ds_hermite2 &&
+      (ph.kind == PhaseKind::kDouble || ph.kind == PhaseKind::kStop)) {
     Transfer2(ph.t0, ph.tf, ph.com0, ph.com1, t, &out->com, &out->com_vel);
   } else {
     Cubic2(ph.t0, ph.tf, ph.com0, ph.com1, t, &out->com, &out->com_vel);
@@ -150,9 +152,9 @@ void Gait::At(double t, GaitSample* out) const {
   out->yaw = cubic::Cubic(ph.t0, ph.tf, ph.yaw0, ph.yaw1).Position(t);
   out->pelvis_z = z0_ - p_.pelvis_drop;
   if (ph.kind == PhaseKind::kStart) {
-    out->pelvis_z = cubic::Cubic(ph.t0 + p_.start_hold, ph.tf, z0_,
-                                 z0_ - p_.pelvis_drop)
-                        .Position(t);
+    out->pelvis_z =
+        cubic::Cubic(ph.t0 + p_.start_hold, ph.tf, z0_, z0_ - p_.pelvis_drop)
+            .Position(t);
   }
   if (ph.kind != PhaseKind::kSingle) {
     // both feet stay where the phase found them
@@ -185,10 +187,14 @@ void Gait::At(double t, GaitSample* out) const {
 const char* Gait::PhaseName(int i) const {
   const Phase& ph = phases_[i];
   switch (ph.kind) {
-    case PhaseKind::kStart: return "start";
-    case PhaseKind::kDouble: return "double";
-    case PhaseKind::kSingle: return ph.support == 0 ? "single_left" : "single_right";
-    case PhaseKind::kStop: return "stop";
+    case PhaseKind::kStart:
+      return "start";
+    case PhaseKind::kDouble:
+      return "double";
+    case PhaseKind::kSingle:
+      return ph.support == 0 ? "single_left" : "single_right";
+    case PhaseKind::kStop:
+      return "stop";
   }
   return "";
 }
