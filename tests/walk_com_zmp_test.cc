@@ -21,6 +21,13 @@ constexpr double kEulerLag = 1e-4;
 constexpr double kSettled = 1e-4;
 // the clamped ZMP may sit on the region's edge, not past it [m]
 constexpr double kEdgeTolerance = 1e-12;
+// the middle between two turned feet 0.2 m apart lies 0.107 m inside their
+// hull (computed by hand: the front and back edges join the feet's corners);
+// 4 cm is a bound a wrong hull (one foot only, or a corner missing) fails [m]
+constexpr double kHullMiddleInside = 0.04;
+// a clamped transfer visibly leaves the plan: more than 1 cm (the plan asks
+// for a ZMP 0.21 m behind the start, the region allows 2 cm) [m]
+constexpr double kClampedDeparture = 0.01;
 // w for a 0.85 m pendulum [1/s]
 const double kOmega = std::sqrt(9.81 / 0.85);
 
@@ -57,7 +64,7 @@ TEST(ConvexRegion, HullOfTwoTurnedFeet) {
   ASSERT_GE(r.size(), 4);
   // every input point inside or on the hull, the midpoint well inside
   for (const Vector2d& p : pts) EXPECT_GE(r.Margin(p), -kEdgeTolerance);
-  EXPECT_GT(r.Margin(Vector2d(0.075, 0.0)), 0.04);
+  EXPECT_GT(r.Margin(Vector2d(0.075, 0.0)), kHullMiddleInside);
   // counter-clockwise: positive area
   double area = 0;
   for (int i = 0; i < r.size(); ++i) {
@@ -124,7 +131,7 @@ TEST(ComZmpRegulator, ClampKeepsZmpInsideAndSettles) {
   EXPECT_TRUE(clamped);
   // the COM leaves the plan instead (here it lags: the start is clamped)
   // and comes back to it
-  EXPECT_GT(departure, 0.01);
+  EXPECT_GT(departure, kClampedDeparture);
   EXPECT_NEAR(reg.com().y(), 0.10, kSettled);
   EXPECT_NEAR(reg.vel().y(), 0.0, kSettled);
 }
