@@ -22,8 +22,8 @@ constexpr double kSettled = 1e-4;
 // the clamped ZMP may sit on the region's edge, not past it [m]
 constexpr double kEdgeTolerance = 1e-12;
 // the middle between two turned feet 0.2 m apart lies 0.107 m inside their
-// hull (computed by hand: the front and back edges join the feet's corners);
-// 4 cm is a bound a wrong hull (one foot only, or a corner missing) fails [m]
+// hull (6 of the 8 corners); it is outside either foot alone, so a hull that
+// lost a foot or a corner fails a 4 cm bound [m]
 constexpr double kHullMiddleInside = 0.04;
 // a clamped transfer visibly leaves the plan: more than 1 cm (the plan asks
 // for a ZMP 0.21 m behind the start, the region allows 2 cm) [m]
