@@ -1,35 +1,16 @@
 // `kubir model info`: prints the model, and fails clearly on bad input.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <string>
 
+#include "test_util.h"
+
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result RunKubir(const std::string& args) {
-  const std::string cmd = std::string(KUBIR_BINARY_DIR) + "/kubir " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  r.status = pclose(p);
-  return r;
-}
-
-int CountLines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using kubir::testing::CountLines;
+using kubir::testing::RunKubir;
+using Result = kubir::testing::CommandResult;
 
 TEST(ModelCli, InfoPrintsTheTable) {
   const Result r = RunKubir("model info");
@@ -56,7 +37,8 @@ TEST(ModelCli, MissingModelFileIsOneClearError) {
 
 TEST(ModelCli, MalformedMjcfIsOneClearError) {
   const std::string path = ::testing::TempDir() + "/malformed.xml";
-  std::ofstream(path) << "<mujoco><worldbody><body><geom type=\"box\"></worldbody>";
+  std::ofstream(path)
+      << "<mujoco><worldbody><body><geom type=\"box\"></worldbody>";
   const Result r = RunKubir("model info " + path);
   EXPECT_NE(r.status, 0);
   EXPECT_EQ(CountLines(r.out), 1) << r.out;

@@ -1,53 +1,19 @@
 // `kubir report`: plots and report.html for a finished run, the --compare
 // page, and clear errors for folders that are not finished runs.
 #include <gtest/gtest.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "test_util.h"
 
 namespace {
 
-struct Result {
-  int status;
-  std::string out;
-};
-
-Result RunKubir(const std::string& args) {
-  const std::string cmd =
-      std::string(KUBIR_BINARY_DIR) + "/kubir " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Result r{-1, ""};
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
-    r.out.append(buf.data(), n);
-  r.status = pclose(p);
-  return r;
-}
-
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path);
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-int CountLines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using kubir::testing::CountLines;
+using kubir::testing::Exists;
+using kubir::testing::ReadFile;
+using kubir::testing::RunKubir;
+using Result = kubir::testing::CommandResult;
 
 // two short walks, balance on and off (2 s: start hold and lowering)
 class ReportCli : public ::testing::Test {

@@ -18,6 +18,7 @@
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
+#include "test_util.h"
 
 namespace kubir {
 namespace {
@@ -38,50 +39,10 @@ std::string OutDir(const std::string& name) {
   return std::string(KUBIR_BINARY_DIR) + "/runner_test_out/" + name;
 }
 
-bool Exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  int Col(const std::string& name) const {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    ADD_FAILURE() << "no column " << name;
-    return 0;
-  }
-  double At(size_t row, const std::string& name) const {
-    return std::strtod(rows[row][Col(name)].c_str(), nullptr);
-  }
-};
-
-std::vector<std::string> Split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream s(line);
-  std::string c;
-  while (std::getline(s, c, ',')) cells.push_back(c);
-  return cells;
-}
-
-Csv ReadCsv(const std::string& path) {
-  Csv csv;
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  csv.header = Split(line);
-  while (std::getline(in, line)) csv.rows.push_back(Split(line));
-  return csv;
-}
+using kubir::testing::Csv;
+using kubir::testing::Exists;
+using kubir::testing::ReadCsv;
+using kubir::testing::ReadFile;
 
 class RunnerRun : public ::testing::Test {
  protected:

@@ -5,8 +5,6 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "../controllers/walk/leg_ik.h"
@@ -14,6 +12,7 @@
 #include "runner/scenario.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
+#include "test_util.h"
 
 namespace kubir {
 namespace {
@@ -99,12 +98,7 @@ TEST(WalkForward, ShortWalkThroughRunner) {
   EXPECT_GT(s.distance_forward, kMinForward);
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using kubir::testing::ReadFile;
 
 // A walk scenario that sets no parameter gets walk_forward: the plugin's
 // defaults are the shipped scenario's values (bit-identical log).

@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
+#include "test_util.h"
 
 namespace kubir {
 namespace {
@@ -61,39 +60,8 @@ RunSummary RunScenario(const std::string& name, double duration,
   return runner.Run();
 }
 
-// log.csv as columns of text
-struct Log {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-
-  explicit Log(const std::string& dir) {
-    std::ifstream f(dir + "/log.csv");
-    std::string line;
-    if (std::getline(f, line)) header = Split(line);
-    while (std::getline(f, line)) {
-      if (!line.empty()) rows.push_back(Split(line));
-    }
-  }
-  int Col(const std::string& name) const {
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (header[i] == name) return static_cast<int>(i);
-    }
-    ADD_FAILURE() << "log.csv has no column " << name;
-    return -1;
-  }
-  double Num(size_t row, int col) const {
-    return col >= 0 && static_cast<size_t>(col) < rows[row].size()
-               ? std::stod(rows[row][col])
-               : NAN;
-  }
-  static std::vector<std::string> Split(const std::string& s) {
-    std::vector<std::string> v;
-    std::stringstream ss(s);
-    std::string c;
-    while (std::getline(ss, c, ',')) v.push_back(c);
-    return v;
-  }
-};
+using Log = kubir::testing::Csv;
+using kubir::testing::ReadCsv;
 
 // pelvis heading [deg] from the quaternion qpos_3..qpos_6 of the last row
 double FinalYawDeg(const Log& log) {
@@ -162,14 +130,14 @@ TEST(WalkScenarios, TurnInPlaceTurns) {
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
-  EXPECT_GT(FinalYawDeg(Log(dir)), kMinTurnDeg);
+  EXPECT_GT(FinalYawDeg(ReadCsv(dir + "/log.csv")), kMinTurnDeg);
 }
 
 // the full walk_forward against every criterion of the issue
 TEST(WalkScenarios, WalkForwardFull) {
   std::string dir;
   RunSummary s = RunScenario("walk_forward", 0, &dir);
-  const Log log(dir);
+  const Log log = ReadCsv(dir + "/log.csv");
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
