@@ -73,9 +73,15 @@ std::string Num(const nlohmann::json& v, const char* fmt = "%.4g") {
 }
 
 // one gnuplot plot: `series` are (column, title) pairs against time
+// one curve: a column against the plot's x column, from the report's
+// log.csv unless `csv` names another run's
+struct Series {
+  std::string col, title, csv = "";
+};
+
 struct Plot {
   std::string file, title, ylabel;
-  std::vector<std::pair<std::string, std::string>> series;
+  std::vector<Series> series;
   std::string extra =
       "";  // extra gnuplot commands (reference lines, log scale)
   std::string xcol = "time", xlabel = "time [s]";
@@ -92,12 +98,15 @@ std::string GnuplotScript(const std::string& csv, const std::string& dir,
     g << "set output '" << dir << "/" << p.file << "'\n";
     g << "set title '" << p.title << "'\nset xlabel '" << p.xlabel
       << "'\nset ylabel '" << p.ylabel << "'\n";
-    g << "unset logscale y\n" << p.extra << "\n";
+    // each plot starts from the defaults: a range or line set for one
+    // plot must not carry over to the next
+    g << "set autoscale y\nunset arrow\nunset logscale y\n" << p.extra << "\n";
     g << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
-      g << (i ? ", " : "") << "'" << csv << "' using (column('" << p.xcol
-        << "')):(column('" << p.series[i].first
-        << "')) with lines lw 1.5 title '" << p.series[i].second << "'";
+      const Series& s = p.series[i];
+      g << (i ? ", " : "") << "'" << (s.csv.empty() ? csv : s.csv)
+        << "' using (column('" << p.xcol << "')):(column('" << s.col
+        << "')) with lines lw 1.5 title '" << s.title << "'";
     }
     g << "\n";
   }
@@ -118,22 +127,6 @@ nlohmann::json ReadRun(const std::string& run_dir, const std::string& what) {
     throw Error("report: '" + sum_path + "': " + e.what());
   }
   return sum;
-}
-
-// gnuplot lines: one column of two runs against time, in one plot
-std::string ComparePlot(const std::string& file, const std::string& title,
-                        const std::string& ylabel, const std::string& col,
-                        const std::string& extra, const std::string& csv_a,
-                        const std::string& name_a, const std::string& csv_b,
-                        const std::string& name_b) {
-  return "set output '" + file + "'\nset title '" + title +
-         "'\nset xlabel 'time [s]'\nset ylabel '" + ylabel +
-         "'\nunset logscale y\n" + extra + "\nplot '" + csv_a +
-         "' using (column('time')):(column('" + col +
-         "')) with lines lw 1.5 title '" + name_a + "', '" + csv_b +
-         "' using (column('time')):(column('" + col +
-         "')) with lines lw 1.5 title '" + name_b +
-         "'\nunset yrange\nunset arrow\n";
 }
 
 void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
@@ -254,12 +247,13 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
     for (const Compared& c : want) {
       const std::string col = c.col, file = c.file, title = c.title;
       if (!Has(cols, col) || !Has(other_cols, col)) continue;
-      script += ComparePlot(img + "/" + file,
-                            title + ": " + name_a + " and " + name_b, c.ylabel,
-                            col, c.extra, csv, name_a, csv_b, name_b);
-      compared.push_back(
-          Plot{file, title + ": " + name_a + " and " + name_b, "", {}, ""});
+      compared.push_back(Plot{file,
+                              title + ": " + name_a + " and " + name_b,
+                              c.ylabel,
+                              {{col, name_a}, {col, name_b, csv_b}},
+                              c.extra});
     }
+    script += GnuplotScript(csv, img, compared);
   }
   const std::string gp = img + "/plots.gp";
   std::ofstream(gp) << script;
