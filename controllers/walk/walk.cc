@@ -44,9 +44,6 @@ constexpr const char* kLegJoints[6] = {
 enum LegJoint { kYaw, kRoll, kThigh, kKnee, kAnklePitch, kAnkleRoll };
 // a foot carries weight (for the ankle offsets) above this normal force [N]
 constexpr double kLoadedFoot = 20.0;
-// largest shift of the measured ZMP from the contact CoP toward the model
-// ZMP [m]: a few cm past a foot edge means tipping; more is an impact spike
-constexpr double kZmpBlendLimit = 0.03;
 
 struct BalanceGains {
   bool enabled = true;
@@ -60,8 +57,6 @@ struct BalanceGains {
   bool double_support = true;  // the ankle loop also acts in double support
   double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
   double waist_limit = 0.1;    // largest waist roll offset [rad]
-  double filter_tc = 0.02;     // measured-ZMP low-pass time constant [s]
-  double model_weight = 0.5;   // model ZMP share of the measured ZMP
 };
 
 class Walk : public kubir::Controller {
@@ -132,7 +127,6 @@ class Walk : public kubir::Controller {
     gait_.Plan(gp_, feet, com.head<2>(), pel.z(), sole_z);
     // state
     first_ = true;
-    zmp_f_ = com.head<2>();
     com_meas_prev_ = com.head<2>();
     com_vel_f_.setZero();
     reg_.Reset(std::sqrt(kGravity / std::max(0.3, com.z() - sole_z)),
@@ -294,9 +288,6 @@ class Walk : public kubir::Controller {
     bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
     bal_.waist_limit =
         kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
-    bal_.filter_tc = p.Double("balance.filter_tc", bal_.filter_tc, 0.001, 1);
-    bal_.model_weight =
-        p.Double("balance.model_weight", bal_.model_weight, 0, 1);
   }
 
   static double ScrewGear(const mjModel* m) {
@@ -320,24 +311,6 @@ class Walk : public kubir::Controller {
   // commanded ZMP zmp_dcm_ (used by AnkleCop) and roll_off_
   void UpdateBalance(const mjData* d, const kubir::BalanceState& b,
                      const kubir::walk::GaitSample& gs, double t, double dt) {
-    const bool contact = b.fz_contact > kLoadedFoot;
-    // measured ZMP (logged as zmp_meas): the contact CoP,
-    // moved toward the model ZMP (eq 5.7) by at most kZmpBlendLimit: the CoP
-    // cannot leave the polygon when a foot tips, the model ZMP can; its
-    // impact spikes (accelerations at touch-down) are cut
-    Vector2d meas = zmp_f_;
-    if (contact) {
-      Vector2d dz = b.zmp - b.cop;
-      if (!std::isfinite(dz.x()) || !std::isfinite(dz.y())) dz.setZero();
-      for (int k = 0; k < 2; ++k) {
-        dz[k] = std::max(-kZmpBlendLimit, std::min(kZmpBlendLimit, dz[k]));
-      }
-      meas = b.cop + bal_.model_weight * dz;
-    }
-    const double a = std::min(1.0, dt / bal_.filter_tc);
-    zmp_f_ += a * (meas - zmp_f_);
-    zmp_sig_[0] = zmp_f_.x();
-    zmp_sig_[1] = zmp_f_.y();
     // measured COM and its (low-passed) rate
     const Vector2d com_meas = b.com.head<2>();
     const Vector2d v_raw = (com_meas - com_meas_prev_) / dt;
@@ -485,8 +458,6 @@ class Walk : public kubir::Controller {
     if (!s) return;
     s->Add("zmp_ref_x", &zmp_ref_[0]);
     s->Add("zmp_ref_y", &zmp_ref_[1]);
-    s->Add("zmp_meas_x", &zmp_sig_[0]);
-    s->Add("zmp_meas_y", &zmp_sig_[1]);
     s->Add("zmp_dcm_x", &zmp_dcm_[0]);
     s->Add("zmp_dcm_y", &zmp_dcm_[1]);
     s->Add("zmp_cmd_x", &zmp_cmd_[0]);
@@ -535,7 +506,7 @@ class Walk : public kubir::Controller {
   bool first_ = true;
   bool ik_ok_ = true;
   std::array<std::array<double, 6>, 2> q_ref_{}, q_prev_{};
-  Vector2d zmp_f_ = Vector2d::Zero(), zmp_ref_ = Vector2d::Zero();
+  Vector2d zmp_ref_ = Vector2d::Zero();
   Vector2d zmp_cmd_ = Vector2d::Zero(), com_target_ = Vector2d::Zero();
   Vector2d zmp_dcm_ = Vector2d::Zero();
   Vector2d com_meas_prev_ = Vector2d::Zero(), com_vel_f_ = Vector2d::Zero();
@@ -546,7 +517,6 @@ class Walk : public kubir::Controller {
   double roll_off_ = 0, trunk_roll_ = 0;
   const char* phase_ = "start";
   // signal mirrors
-  double zmp_sig_[2] = {0, 0};
   double com_ref_[2] = {0, 0};
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
