@@ -68,16 +68,22 @@ Eigen::MatrixXd ClosedChainId::Jacobian(const mjModel* m,
 }
 
 void ClosedChainId::CompleteVelocity(const mjModel* m, mjData* d) const {
+  SolveDependent(m, d, Eigen::VectorXd::Zero(rows()), d->qvel);
+}
+
+void ClosedChainId::SolveDependent(const mjModel* m, mjData* d,
+                                   const Eigen::VectorXd& bias,
+                                   mjtNum* x) const {
   mj_kinematics(m, d);
   mj_comPos(m, d);
   const Eigen::MatrixXd J = Jacobian(m, d);
   Eigen::MatrixXd JD(J.rows(), dependent_.size());
   for (size_t k = 0; k < dependent_.size(); ++k)
     JD.col(k) = J.col(dependent_[k]);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(J.rows());
-  for (int v : independent_) rhs -= J.col(v) * d->qvel[v];
-  const Eigen::VectorXd x = JD.colPivHouseholderQr().solve(rhs);
-  for (size_t k = 0; k < dependent_.size(); ++k) d->qvel[dependent_[k]] = x[k];
+  Eigen::VectorXd rhs = -bias;
+  for (int v : independent_) rhs -= J.col(v) * x[v];
+  const Eigen::VectorXd sol = JD.colPivHouseholderQr().solve(rhs);
+  for (size_t k = 0; k < dependent_.size(); ++k) x[dependent_[k]] = sol[k];
 }
 
 void ClosedChainId::CompleteAcceleration(const mjModel* m, mjData* d) {
@@ -95,16 +101,7 @@ void ClosedChainId::CompleteAcceleration(const mjModel* m, mjData* d) {
   }
   jdot_v /= 2 * kJdotStep;
 
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  const Eigen::MatrixXd J = Jacobian(m, d);
-  Eigen::MatrixXd JD(J.rows(), dependent_.size());
-  for (size_t k = 0; k < dependent_.size(); ++k)
-    JD.col(k) = J.col(dependent_[k]);
-  Eigen::VectorXd rhs = -jdot_v;
-  for (int v : independent_) rhs -= J.col(v) * d->qacc[v];
-  const Eigen::VectorXd x = JD.colPivHouseholderQr().solve(rhs);
-  for (size_t k = 0; k < dependent_.size(); ++k) d->qacc[dependent_[k]] = x[k];
+  SolveDependent(m, d, jdot_v, d->qacc);
 }
 
 Eigen::VectorXd ClosedChainId::Project(const mjModel* m, const mjData* d,

@@ -52,6 +52,10 @@ class ClosedChainId {
   static constexpr double kJdotStep = 1e-6;
 
  private:
+  // J x = -bias for the dependent entries of x (velocity or acceleration),
+  // the independent entries given, J at d's configuration
+  void SolveDependent(const mjModel* m, mjData* d, const Eigen::VectorXd& bias,
+                      mjtNum* x) const;
   int rows() const {
     return 3 * static_cast<int>(connects_.size()) + (fixed_body_ >= 0 ? 6 : 0);
   }
