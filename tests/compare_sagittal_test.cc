@@ -68,12 +68,24 @@ struct Motion {
   }
 };
 
+// a body's world pose, kept fixed while the motion is prescribed
+struct BodyPose {
+  mjtNum pos[3], mat[9];
+};
+
+BodyPose PoseOf(const mjData* d, int body) {
+  BodyPose p;
+  mju_copy3(p.pos, d->xpos + 3 * body);
+  mju_copy(p.mat, d->xmat + 9 * body, 9);
+  return p;
+}
+
 // prescribes the motion at time t on d: pitch joints from the cubics, all
-// other robot joints 0, the support foot at its qpos0 pose
+// other robot joints 0, the support foot at the given pose
 void Prescribe(const mjModel* m, mjData* d, const SagittalMap& map,
                const Motion& motion, double t,
-               const std::vector<LinkageLoop>& loops, const mjtNum foot_pos[3],
-               const mjtNum foot_mat[9], ClosedChainId* complete) {
+               const std::vector<LinkageLoop>& loops, const BodyPose& foot,
+               ClosedChainId* complete) {
   mju_copy(d->qpos, m->qpos0, m->nq);
   mju_zero(d->qvel, m->nv);
   mju_zero(d->qacc, m->nv);
@@ -85,7 +97,7 @@ void Prescribe(const mjModel* m, mjData* d, const SagittalMap& map,
     d->qacc[m->jnt_dofadr[j]] = s.acc;
   }
   if (!loops.empty()) CloseLoops(m, d, loops);
-  PlaceRootForBody(m, d, map.support_foot, foot_pos, foot_mat);
+  PlaceRootForBody(m, d, map.support_foot, foot.pos, foot.mat);
   complete->CompleteVelocity(m, d);
   complete->CompleteAcceleration(m, d);
 }
@@ -122,12 +134,10 @@ TEST_F(SagittalTest, TreeComsMatchTheModel) {
   DataPtr data = MakeData(m);
   mjData* d = data.get();
   mj_kinematics(m, d);
-  mjtNum foot_pos[3], foot_mat[9];
-  mju_copy3(foot_pos, d->xpos + 3 * map_.support_foot);
-  mju_copy(foot_mat, d->xmat + 9 * map_.support_foot, 9);
+  const BodyPose foot = PoseOf(d, map_.support_foot);
   ClosedChainId complete(m, {}, map_.support_foot, {0, 1, 2, 3, 4, 5});
   const planar::Tree tree = SagittalTree(map_, -m->opt.gravity[2]);
-  Prescribe(m, d, map_, motion_, 0.3, {}, foot_pos, foot_mat, &complete);
+  Prescribe(m, d, map_, motion_, 0.3, {}, foot, &complete);
   const Eigen::VectorXd q = TreeQ(m, d, map_, 0);
   for (int l = 0; l < 7; ++l) {
     double mass = 0;
@@ -148,15 +158,13 @@ TEST_F(SagittalTest, RigidVariantJointTorques) {
   DataPtr data = MakeData(m);
   mjData* d = data.get();
   mj_kinematics(m, d);
-  mjtNum foot_pos[3], foot_mat[9];
-  mju_copy3(foot_pos, d->xpos + 3 * map_.support_foot);
-  mju_copy(foot_mat, d->xmat + 9 * map_.support_foot, 9);
+  const BodyPose foot = PoseOf(d, map_.support_foot);
   ClosedChainId id(m, {}, map_.support_foot, {0, 1, 2, 3, 4, 5});
   const planar::Tree tree = SagittalTree(map_, -m->opt.gravity[2]);
 
   double worst = 0;
   for (double t = 0; t <= kDuration + 1e-9; t += kSample) {
-    Prescribe(m, d, map_, motion_, t, {}, foot_pos, foot_mat, &id);
+    Prescribe(m, d, map_, motion_, t, {}, foot, &id);
     mj_inverse(m, d);
     const Eigen::VectorXd u = id.Project(m, d, d->qfrc_inverse);
     const Eigen::VectorXd tau = tree.InverseDynamics(
@@ -216,16 +224,14 @@ double LinkageWorst(mjModel* m, const mjModel* rigid,
   DataPtr data = MakeData(m);
   mjData* d = data.get();
   CloseLoops(m, d, loops);
-  mjtNum foot_pos[3], foot_mat[9];
-  mju_copy3(foot_pos, d->xpos + 3 * foot);
-  mju_copy(foot_mat, d->xmat + 9 * foot, 9);
+  const BodyPose foot_pose = PoseOf(d, foot);
   const planar::Tree tree = SagittalTree(map, -m->opt.gravity[2]);
 
   double worst = 0, worst_torque = 0;
   std::vector<double> peak(loops.size(), 0.0);
   std::vector<std::vector<std::pair<double, double>>> series(loops.size());
   for (double t = 0; t <= kDuration + 1e-9; t += kSample) {
-    Prescribe(m, d, map, motion, t, loops, foot_pos, foot_mat, &motion_id);
+    Prescribe(m, d, map, motion, t, loops, foot_pose, &motion_id);
     mj_inverse(m, d);
     const Eigen::VectorXd u = force_id.Project(m, d, d->qfrc_inverse);
     const Eigen::VectorXd tau = tree.InverseDynamics(
