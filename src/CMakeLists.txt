@@ -24,6 +24,11 @@ target_compile_definitions(kubir_sim PUBLIC
   KUBIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KUBIR_PLUGIN_DIR="${KUBIR_PLUGIN_DIR}")
 
+# tools that serve only the sim-vs-analytic comparisons (tests, kubir thesis):
+# the rigid model variant, closed-chain inverse dynamics, the 7-link map
+kubir_area_library(kubir_compare compare)
+target_link_libraries(kubir_compare PUBLIC kubir_sim kubir_analytic)
+
 # offscreen rendering (OSMesa) and video encoding (ffmpeg pipe)
 kubir_area_library(kubir_render render)
 target_link_libraries(kubir_render PUBLIC kubir_sim PkgConfig::OSMESA Threads::Threads)

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "analytic/fourbar.h"
-#include "sim/closed_chain_id.h"
+#include "compare/closed_chain_id.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/mujoco_handles.h"
-#include "sim/rigid_variant.h"
+#include "compare/rigid_variant.h"
 
 namespace kubir {
 namespace {

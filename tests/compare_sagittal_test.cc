@@ -10,12 +10,12 @@
 
 #include "analytic/cubic.h"
 #include "analytic/planar_tree.h"
-#include "sim/closed_chain_id.h"
+#include "compare/closed_chain_id.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/mujoco_handles.h"
-#include "sim/rigid_variant.h"
-#include "sim/sagittal_map.h"
+#include "compare/rigid_variant.h"
+#include "compare/sagittal_map.h"
 
 namespace kubir {
 namespace {

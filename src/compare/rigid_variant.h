@@ -3,8 +3,8 @@
 //  - rigid: the six four-bar loops replaced by direct hinge actuators,
 //  - fixed pelvis: the free joint removed (the pelvis welded to the world).
 // The comparisons of docs/COMPARISONS.md use them.
-#ifndef KUBIR_SIM_RIGID_VARIANT_H_
-#define KUBIR_SIM_RIGID_VARIANT_H_
+#ifndef KUBIR_COMPARE_RIGID_VARIANT_H_
+#define KUBIR_COMPARE_RIGID_VARIANT_H_
 
 #include <string>
 
@@ -33,4 +33,4 @@ std::string FixedPelvisXml(const std::string& kubir_xml);
 
 }  // namespace kubir
 
-#endif  // KUBIR_SIM_RIGID_VARIANT_H_
+#endif  // KUBIR_COMPARE_RIGID_VARIANT_H_

@@ -1,4 +1,4 @@
-#include "sim/rigid_variant.h"
+#include "compare/rigid_variant.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "sim/closed_chain_id.h"
+#include "compare/closed_chain_id.h"
 
 #include <Eigen/Dense>
 #include <algorithm>

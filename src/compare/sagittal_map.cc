@@ -1,4 +1,4 @@
-#include "sim/sagittal_map.h"
+#include "compare/sagittal_map.h"
 
 #include <cmath>
 #include <map>

@@ -9,8 +9,8 @@
 // angles counter-clockwise in (x, z)): the support leg runs foot -> pelvis
 // against the model's tree, so q_i = +q_model (q1 adds pi/2: link 1 starts
 // upright); the swing leg runs with it, so q_i = -q_model.
-#ifndef KUBIR_SIM_SAGITTAL_MAP_H_
-#define KUBIR_SIM_SAGITTAL_MAP_H_
+#ifndef KUBIR_COMPARE_SAGITTAL_MAP_H_
+#define KUBIR_COMPARE_SAGITTAL_MAP_H_
 
 #include <mujoco/mujoco.h>
 
@@ -48,4 +48,4 @@ planar::Tree SagittalTree(const SagittalMap& map, double g);
 
 }  // namespace kubir
 
-#endif  // KUBIR_SIM_SAGITTAL_MAP_H_
+#endif  // KUBIR_COMPARE_SAGITTAL_MAP_H_

@@ -9,8 +9,8 @@
 //   u = G^T (M qacc + c - qfrc_passive)   (= G^T qfrc_inverse),
 // free of the constraint forces. Used with mjDSBL_CONSTRAINT so that
 // mj_inverse adds no (soft) constraint forces of its own.
-#ifndef KUBIR_SIM_CLOSED_CHAIN_ID_H_
-#define KUBIR_SIM_CLOSED_CHAIN_ID_H_
+#ifndef KUBIR_COMPARE_CLOSED_CHAIN_ID_H_
+#define KUBIR_COMPARE_CLOSED_CHAIN_ID_H_
 
 #include <mujoco/mujoco.h>
 
@@ -73,4 +73,4 @@ void PlaceRootForBody(const mjModel* m, mjData* d, int body,
 
 }  // namespace kubir
 
-#endif  // KUBIR_SIM_CLOSED_CHAIN_ID_H_
+#endif  // KUBIR_COMPARE_CLOSED_CHAIN_ID_H_
