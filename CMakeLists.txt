@@ -12,6 +12,7 @@ endif()
 
 option(KUBIR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(KUBIR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(KUBIR_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 # third-party packages: Debian 12 only (scripts/install-deps.sh installs them)
 find_package(mujoco 2.2.2 REQUIRED)
@@ -44,10 +45,21 @@ function(kubir_target_defaults target)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  if(KUBIR_FUZZ)
+    # coverage for the fuzzer's guidance in every library it links
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 add_subdirectory(src)
 add_subdirectory(controllers)
+
+if(KUBIR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KUBIR_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_subdirectory(fuzz)
+endif()
 
 if(KUBIR_BUILD_TESTS)
   enable_testing()

@@ -6,7 +6,10 @@ tables at the top of this file; model/README.md explains each one. The XML is
 generated so that the four-bar loops close exactly at qpos0 (the MJCF
 compiler takes each connect's second anchor from the qpos0 pose and does not
 check it). Re-run after changing a value:  python3 scripts/gen_model.py
+(`--out FILE` writes elsewhere: scripts/check-model.sh uses it to check that
+the committed model/kubir.xml is exactly what this file generates).
 """
+import argparse
 import math
 import os
 
@@ -324,7 +327,7 @@ def actuators():
     return "".join(rows), custom
 
 
-def main():
+def main(out_path=None):
     legs, numerics, connects = {}, [], []
     for side in ("left", "right"):
         xml, nums, cons = leg(side)
@@ -408,11 +411,13 @@ def main():
         s.append(f'    <jointpos name="{name}_pos" joint="{name}"/>\n')
     s.append('  </sensor>\n')
     s.append('</mujoco>\n')
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "model", "kubir.xml")
+    path = out_path or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "model", "kubir.xml")
     with open(path, "w") as fh:
         fh.write("".join(s))
     print("wrote", os.path.normpath(path))
 
 
 if __name__ == "__main__":
-    main()
+    parser = argparse.ArgumentParser(description="Write the KUBIR MJCF (model/kubir.xml).")
+    parser.add_argument("--out", help="write here instead of model/kubir.xml")
+    main(parser.parse_args().out)

@@ -9,6 +9,7 @@ packages=(
   libmujoco-dev libeigen3-dev libosmesa6-dev libgl-dev
   libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox
+  clang clang-format libclang-rt-14-dev ninja-build python3
 )
 
 missing=()

@@ -217,7 +217,7 @@ std::string FindOnPath(const std::string& name) {
 
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height,
                            double fps, VideoFormat format, int queue_frames)
-    : path_(path), width_(width), height_(height) {
+    : path_(path) {
   // check everything before starting ffmpeg
   if (width <= 0 || height <= 0) {
     throw Error("video '" + path + "': size " + SizeArg(width, height) +

@@ -60,8 +60,6 @@ class VideoEncoder {
   std::string path_;
   std::string temp_path_;  // where ffmpeg writes (MP4); "" for PNG frames
   std::string log_path_;   // ffmpeg's stderr
-  int width_;
-  int height_;
   size_t frame_bytes_;
   int frames_ = 0;
   pid_t pid_ = -1;

@@ -1,0 +1,2 @@
+name: a
+duration: [1, 2]

@@ -1,0 +1,4 @@
+name: tiny
+model: model/scene.xml
+controller: {name: stand}
+duration: 0.1
