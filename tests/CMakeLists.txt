@@ -18,7 +18,14 @@ foreach(src ${test_srcs})
   else()
     set(libs kubir_runner kubir_render kubir_sim kubir_analytic)
   endif()
-  target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+  if(name MATCHES "^analytic_")
+    # pure math: no MuJoCo, gtest's own main
+    target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+  else()
+    # the MuJoCo fixture: any MuJoCo warning or error fails the test
+    target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_test_main.cc)
+    target_link_libraries(${name} PRIVATE ${libs} kubir_sim GTest::gtest)
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     KUBIR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

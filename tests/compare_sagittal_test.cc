@@ -11,11 +11,12 @@
 #include "analytic/cubic.h"
 #include "analytic/planar_tree.h"
 #include "compare/closed_chain_id.h"
+#include "compare/rigid_variant.h"
+#include "compare/sagittal_map.h"
+#include "mujoco_fixture.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/mujoco_handles.h"
-#include "compare/rigid_variant.h"
-#include "compare/sagittal_map.h"
 
 namespace kubir {
 namespace {
@@ -268,6 +269,9 @@ double LinkageWorst(mjModel* m, const mjModel* rigid,
 }
 
 TEST_F(SagittalTest, MasslessLinkageScrewForces) {
+  // massless housings and nuts make the mass matrix singular by construction;
+  // the comparison uses inverse dynamics only, which never solves with M
+  test::ExpectMujocoWarnings("Inertia matrix is too close to singular");
   ModelPtr m = LoadModel(KubirXml());
   const double worst = LinkageWorst(m.get(), rigid_.get(), map_, motion_, true,
                                     kMasslessLinkageRelTol, 0);

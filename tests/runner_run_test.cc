@@ -17,6 +17,7 @@
 #include "runner/csv_writer.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
+#include "mujoco_fixture.h"
 #include "sim/handlers.h"
 #include "test_util.h"
 
@@ -210,6 +211,8 @@ TEST_F(RunnerRun, DivergenceFailsAndLeavesNothingThatLooksComplete) {
   mkdir((std::string(KUBIR_BINARY_DIR) + "/runner_test_out").c_str(), 0777);
   mkdir(out.c_str(), 0777);
   std::ofstream(out + "/log.csv") << "stale\n";  // a previous run's output
+  // the NaN control is the point of the test
+  test::ExpectMujocoWarnings("Nan, Inf or huge value in CTRL");
   Scenario sc = Pendulum("    nan_at: 0.05\n");
   try {
     RunIn(sc, out);
