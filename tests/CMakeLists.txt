@@ -13,6 +13,13 @@ foreach(src ${test_srcs})
     set(libs kubir_sim)
   elseif(name MATCHES "^render_")
     set(libs kubir_render)
+  elseif(name STREQUAL "walk_preview_control_test")
+    # pure math: compiles its source itself, Eigen only; Eigen's asserts on
+    # (-UNDEBUG) with EIGEN_RUNTIME_NO_MALLOC so the test can forbid the heap
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/preview_control.cc)
+    target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC)
+    target_compile_options(${name} PRIVATE -UNDEBUG)
+    set(libs Eigen3::Eigen)
   else()
     set(libs kubir_runner kubir_render kubir_sim kubir_analytic)
   endif()

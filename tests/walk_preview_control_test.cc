@@ -1,0 +1,571 @@
+// ZMP preview control (controllers/walk/preview_control.h): the Riccati
+// solution against an independent iteration, the step response, a generated
+// walk, and the parameter checks. Eigen and GoogleTest only (built with
+// EIGEN_RUNTIME_NO_MALLOC and Eigen's asserts on: tests/CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../controllers/walk/preview_control.h"
+
+namespace kubir::walk {
+namespace {
+
+using Eigen::Matrix4d;
+using Eigen::Vector2d;
+using Eigen::Vector4d;
+
+// KUBIR's COM height above the soles in the stand keyframe [m]
+// (docs/PREVIEW_CONTROL.md: `kubir run stand`, log com_z at t = 0: 1.058)
+constexpr double kZc = 1.058;
+constexpr double kG = 9.81;
+
+// the plain Riccati iteration stops when P changes by less than this, relative
+// to |P|: its error is then about this over (1 - rho^2), rho the slowest
+// closed-loop pole (rho = 0.9970 at 1 ms: 1 - rho^2 = 0.006), plus the
+// roundoff its 8e3 steps gather (4e-11 measured against the doubling)
+constexpr double kFixedPointStop = 1e-14;
+// over 100x the iterations it needs at 1 ms (8.0e3)
+constexpr int kFixedPointCap = 1000000;
+// the doubling and the plain iteration agree within the latter's error
+// (4e-11 at 1 ms, 3e-13 at 10 ms) with a 20x margin [rel.]
+constexpr double kRiccatiAgreement = 1e-9;
+// DARE residual at the doubling's solution, relative to |P|: roundoff of
+// products of entries of very different size (|Gx| ~ 5e5 at 1 ms)
+constexpr double kDareResidual = 1e-9;
+// gains derived from the two Riccati solutions agree as the solutions do
+constexpr double kGainAgreement = 1e-8;
+// Gd(1) = -Gi holds exactly (At It = It); roundoff of the two routes [rel.]
+constexpr double kIdentityRounding = 1e-12;
+// the preview gains have decayed by the end of a 1.6 s horizon: the last is
+// below 2 % of the first, so the reference past the horizon would add little
+// (they fall with the slowest closed-loop mode, time constant 0.33 s at
+// z_c = 1.058 m: exp(-1.6 / 0.33) = 8e-3, times that mode's share)
+constexpr double kPreviewTailFraction = 0.02;
+
+// step response: a 0.1 m step in the ZMP reference at t = 3 s
+constexpr double kStep = 0.1;
+constexpr double kStepTime = 3.0;
+// one preview time after the step the ZMP is within 1 mm (1 % of the step)
+// of the reference: the servo has settled
+constexpr double kStepTracked = 1e-3;
+// and the COM within the same
+constexpr double kStepComTracked = 1e-3;
+// preview acts: at the step time the COM has covered at least 30 % of the
+// step (the optimal response is nearly symmetric about the step: ~50 %;
+// without preview it would not have moved)
+constexpr double kPreviewLeadFraction = 0.3;
+// and the ZMP has left the old reference by more than 1 mm before the step
+// (it first moves away from the step, to push the COM toward it)
+constexpr double kPreviewZmpLead = 1e-3;
+// overshoot of the COM past the step: below 5 % of it
+constexpr double kStepOvershootFraction = 0.05;
+
+// the ZMP reported is C x to roundoff of positions below 3 m [m]
+constexpr double kCartTableRounding = 1e-12;
+// the ZMP from positions alone, c - (z/g) (second difference), matches the
+// reported one once the jerk change (du dt/6, exact for a piecewise cubic)
+// is accounted for; left is roundoff of the second difference:
+// 4 eps |c| / dt^2 (z/g) ~ 2e-10 m at 1 ms for |c| < 3 m [m]
+constexpr double kFdZmpTolerance = 1e-8;
+// the ZMP at the middle of each single support is within 2 mm of the foot
+// centre: a fifth of the 1 cm ZMP margin issue 11 asks of the robot, the
+// rest left to the stabiliser (foot: 0.26 m x 0.16 m)
+constexpr double kSingleSupportZmpError = 2e-3;
+// 3 s after the end of the plan (about 10 COM time constants) the COM rests
+// over the final feet centre: position [m], speed [m/s], acceleration [m/s^2]
+constexpr double kSettleTime = 3.0;
+constexpr double kRestPosition = 1e-4;
+constexpr double kRestSpeed = 1e-4;
+constexpr double kRestAccel = 1e-3;
+// Interpolate(tau) at tau = dt lands on the next sample to roundoff [m]
+constexpr double kInterpRounding = 1e-12;
+// a 5 ms generator, interpolated to 1 ms, follows the 1 ms generator within
+// 0.1 mm (COM) on the sample walk: two samplings of the same continuous
+// servo, whose gains differ by O(dt); 0.1 mm is 4e-4 of a 0.25 m step [m]
+constexpr double kCoarseComAgreement = 1e-4;
+
+PreviewParams Params(double dt) {
+  PreviewParams p;
+  p.dt = dt;
+  p.z_c = kZc;
+  p.g = kG;
+  return p;
+}
+
+// ---- independent Riccati: Kajita 2003's matrices typed out, plain
+// iteration of the Riccati difference equation from Qt ----
+struct Augmented {
+  Matrix4d a, q;
+  Vector4d b;
+  double r;
+};
+
+Augmented KajitaAugmented(const PreviewParams& p) {
+  const double dt = p.dt, h = p.z_c / p.g;
+  Eigen::Matrix3d a;
+  a << 1, dt, dt * dt / 2, 0, 1, dt, 0, 0, 1;
+  const Eigen::Vector3d b(dt * dt * dt / 6, dt * dt / 2, dt);
+  const Eigen::RowVector3d c(1, 0, -h);
+  Augmented s;
+  s.a.setZero();
+  s.a(0, 0) = 1;
+  s.a.block<1, 3>(0, 1) = c * a;
+  s.a.block<3, 3>(1, 1) = a;
+  s.b << c * b, b;
+  s.q.setZero();
+  s.q(0, 0) = p.q;
+  s.r = p.r;
+  return s;
+}
+
+Matrix4d RiccatiStep(const Augmented& s, const Matrix4d& x) {
+  const double den = s.r + s.b.dot(x * s.b);
+  const Eigen::RowVector4d bxa = s.b.transpose() * x * s.a;
+  return s.a.transpose() * x * s.a - bxa.transpose() * bxa / den + s.q;
+}
+
+Matrix4d FixedPointRiccati(const Augmented& s, int* iterations) {
+  Matrix4d x = s.q;
+  for (int it = 1; it <= kFixedPointCap; ++it) {
+    Matrix4d next = RiccatiStep(s, x);
+    next = 0.5 * (next + next.transpose()).eval();
+    const double change = (next - x).norm();
+    x = next;
+    if (change <= kFixedPointStop * x.norm()) {
+      *iterations = it;
+      return x;
+    }
+  }
+  ADD_FAILURE() << "plain Riccati iteration did not converge";
+  return x;
+}
+
+class RiccatiTest : public testing::TestWithParam<double> {};
+
+TEST_P(RiccatiTest, MatchesFixedPointIterationAndStabilises) {
+  const PreviewParams p = Params(GetParam());
+  const PreviewGains g = ComputePreviewGains(p);
+  const Augmented s = KajitaAugmented(p);
+  int it = 0;
+  const Matrix4d x = FixedPointRiccati(s, &it);
+  std::printf(
+      "dt %.3f: doubling %d steps, plain iteration %d steps; |dP|/|P| %.1e, "
+      "DARE residual %.1e\n",
+      p.dt, g.iterations, it, (g.p - x).norm() / x.norm(),
+      (RiccatiStep(s, g.p) - g.p).norm() / g.p.norm());
+  EXPECT_LE((g.p - x).norm(), kRiccatiAgreement * x.norm());
+  // residual of the DARE at the doubling's solution
+  EXPECT_LE((RiccatiStep(s, g.p) - g.p).norm(), kDareResidual * g.p.norm());
+
+  // gains from the independent solution
+  const double den = s.r + s.b.dot(x * s.b);
+  const Eigen::RowVector4d k = s.b.transpose() * x * s.a / den;
+  EXPECT_NEAR(g.gi, k(0), kGainAgreement * std::abs(k(0)));
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(g.gx(i), k(i + 1), kGainAgreement * k.tail<3>().norm());
+  }
+  // closed loop At - Bt K strictly inside the unit circle
+  const Matrix4d ac = s.a - s.b * k;
+  const Eigen::Vector4cd lambda = ac.eigenvalues();
+  for (int i = 0; i < 4; ++i) EXPECT_LT(std::abs(lambda(i)), 1.0) << i;
+  std::printf("  closed-loop |lambda| max %.6f, Gi %.6g, Gx %.6g %.6g %.6g\n",
+              lambda.cwiseAbs().maxCoeff(), g.gi, g.gx(0), g.gx(1), g.gx(2));
+
+  // preview gains: Gd(1) = -Gi, and decayed by the end of the horizon
+  ASSERT_EQ(g.gd.size(), PreviewSamples(p));
+  EXPECT_NEAR(g.gd(0), -g.gi, kIdentityRounding * std::abs(g.gi));
+  std::printf("  |Gd(N)| / |Gd(1)| = %.1e\n",
+              std::abs(g.gd(g.gd.size() - 1) / g.gd(0)));
+  EXPECT_LT(std::abs(g.gd(g.gd.size() - 1)),
+            kPreviewTailFraction * std::abs(g.gd(0)));
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleTimes, RiccatiTest,
+                         testing::Values(0.001, 0.005, 0.01));
+
+// ---- step response ----
+class StepTest : public testing::TestWithParam<double> {};
+
+TEST_P(StepTest, TrackedAfterPreviewTimeAndAnticipated) {
+  const PreviewParams p = Params(GetParam());
+  PreviewGenerator gen(p);
+  gen.Reset(Vector2d::Zero());
+  const long steps = std::lround((kStepTime + 2 * p.preview_time) / p.dt);
+  const auto ref = [&](long k) {
+    return Vector2d(k * p.dt >= kStepTime - 1e-9 ? kStep : 0.0, 0.0);
+  };
+  const long k_step = std::lround(kStepTime / p.dt);
+  const long k_tracked = std::lround((kStepTime + p.preview_time) / p.dt);
+  double zmp_lead = 0, com_at_step = 0, c_max = 0, settle = 0;
+  for (long k = 0; k < steps; ++k) {
+    const CartTableSample& s = gen.StepWith([&](int j) { return ref(k + j); });
+    const long k1 = k + 1;  // the sample s is
+    if (k1 < k_step) zmp_lead = std::max(zmp_lead, std::abs(s.p.x()));
+    if (k1 == k_step) com_at_step = s.c.x();
+    c_max = std::max(c_max, s.c.x());
+    if (k1 >= k_tracked) {
+      EXPECT_LE(std::abs(s.p.x() - kStep), kStepTracked) << "t " << k1 * p.dt;
+      EXPECT_LE(std::abs(s.c.x() - kStep), kStepComTracked)
+          << "t " << k1 * p.dt;
+    }
+    if (std::abs(s.c.x() - kStep) > 0.02 * kStep) settle = k1 * p.dt;
+    // axes are independent: y stays at its constant reference
+    EXPECT_EQ(s.c.y(), 0.0);
+  }
+  std::printf(
+      "dt %.3f: ZMP lead %.4f m, COM at step %.4f m, overshoot %.2f %%, "
+      "2%% settling at %.3f s after the step\n",
+      p.dt, zmp_lead, com_at_step, 100 * (c_max - kStep) / kStep,
+      settle - kStepTime);
+  EXPECT_GT(com_at_step, kPreviewLeadFraction * kStep);
+  EXPECT_GT(zmp_lead, kPreviewZmpLead);
+  EXPECT_LT(c_max - kStep, kStepOvershootFraction * kStep);
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleTimes, StepTest, testing::Values(0.001, 0.005));
+
+// a constant reference at the rest point keeps the cart exactly at rest,
+// wherever it is (incremental law: nothing depends on the absolute position)
+TEST(PreviewGenerator, RestsAtRestAnywhere) {
+  PreviewGenerator gen(Params(0.005));
+  const Vector2d c0(12.345, -6.789);
+  gen.Reset(c0);
+  Eigen::Matrix2Xd window(2, gen.horizon() + 1);
+  window.colwise() = c0;
+  for (int k = 0; k < 1000; ++k) {
+    const CartTableSample& s = gen.Step(window);
+    ASSERT_EQ(s.c, c0);
+    ASSERT_EQ(s.c_dot, Vector2d::Zero());
+    ASSERT_EQ(s.p, c0);
+  }
+}
+
+// ---- a walk ----
+// 8 steps of 0.25 m, 0.6 s single + 0.2 s double support, feet 0.2 m apart
+ZmpPlan SampleWalk(ZmpTransfer transfer) {
+  ZmpPlan plan;
+  plan.transfer = transfer;
+  plan.start = Vector2d(0, 0);
+  plan.start_hold = 1.0;
+  const int kSteps = 8;
+  for (int i = 0; i <= kSteps; ++i) {
+    Footstep f;
+    f.x = 0.25 * i;
+    f.side = i % 2;  // left foot first: the right foot swings first
+    f.y = f.side == 0 ? 0.1 : -0.1;
+    f.t_single = 0.6;
+    f.t_double = 0.2;
+    plan.supports.push_back(f);
+  }
+  // closing step beside the last support
+  const Footstep& last = plan.supports.back();
+  plan.end = Vector2d(last.x, 0);
+  plan.end_transfer = 0.2;
+  return plan;
+}
+
+struct WalkRun {
+  std::vector<CartTableSample> s;  // s[k]: sample k (t = k dt)
+  std::vector<Vector2d> ref;
+};
+
+WalkRun RunWalk(const PreviewParams& p, const ZmpReference& zmp) {
+  PreviewGenerator gen(p);
+  gen.Reset(zmp.At(0));
+  Eigen::Matrix2Xd window(2, gen.horizon() + 1);
+  const long steps = std::lround((zmp.end_time() + kSettleTime) / p.dt);
+  WalkRun run;
+  run.s.reserve(steps + 1);
+  run.s.push_back(gen.sample());
+  for (long k = 0; k < steps; ++k) {
+    zmp.Fill(k * p.dt, p.dt, window);
+    run.s.push_back(gen.Step(window));
+  }
+  for (long k = 0; k <= steps; ++k) run.ref.push_back(zmp.At(k * p.dt));
+  return run;
+}
+
+struct WalkCase {
+  double dt;
+  ZmpTransfer transfer;
+};
+
+void PrintTo(const WalkCase& c, std::ostream* os) {
+  *os << "dt " << c.dt
+      << (c.transfer == ZmpTransfer::kCubic ? " cubic" : " linear");
+}
+
+class WalkTest : public testing::TestWithParam<WalkCase> {};
+
+TEST_P(WalkTest, CartTableZmpTracksAndEndsAtRest) {
+  const PreviewParams p = Params(GetParam().dt);
+  const ZmpReference zmp(SampleWalk(GetParam().transfer));
+  const WalkRun run = RunWalk(p, zmp);
+  const double h = p.z_c / p.g;
+  const long n = static_cast<long>(run.s.size());
+
+  // cart-table relation: reported, and from positions alone
+  double fd_err = 0;
+  for (long k = 0; k < n; ++k) {
+    const CartTableSample& s = run.s[k];
+    ASSERT_LE((s.p - (s.c - h * s.c_ddot)).cwiseAbs().maxCoeff(),
+              kCartTableRounding);
+    if (k == 0 || k + 1 == n) continue;
+    // second difference = c''[k] + (u[k] - u[k-1]) dt/6 for constant jerk
+    // u[k] over [k, k+1] (sample k+1 carries it)
+    const Vector2d fd2 =
+        (run.s[k + 1].c - 2 * s.c + run.s[k - 1].c) / (p.dt * p.dt);
+    const Vector2d accel = fd2 - (run.s[k + 1].jerk - s.jerk) * p.dt / 6;
+    const Vector2d p_fd = s.c - h * accel;
+    fd_err = std::max(fd_err, (p_fd - s.p).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LE(fd_err, kFdZmpTolerance);
+
+  // ZMP at the middle of each single support, and its worst over them
+  double mid_err = 0, ss_err = 0;
+  for (size_t i = 0; i < zmp.plan().supports.size(); ++i) {
+    const double t0 = zmp.single_start(i), t1 = zmp.single_end(i);
+    const long km = std::lround(0.5 * (t0 + t1) / p.dt);
+    const Vector2d centre(zmp.plan().supports[i].x, zmp.plan().supports[i].y);
+    const double e = (run.s[km].p - centre).norm();
+    EXPECT_LE(e, kSingleSupportZmpError) << "support " << i;
+    mid_err = std::max(mid_err, e);
+    for (long k = std::lround(t0 / p.dt); k <= std::lround(t1 / p.dt); ++k) {
+      ss_err = std::max(ss_err, (run.s[k].p - centre).norm());
+    }
+  }
+  double any_err = 0;
+  for (long k = 0; k < n; ++k) {
+    any_err = std::max(any_err, (run.s[k].p - run.ref[k]).norm());
+  }
+
+  // at rest over the final feet centre
+  const CartTableSample& last = run.s.back();
+  EXPECT_LE((last.c - zmp.plan().end).norm(), kRestPosition);
+  EXPECT_LE(last.c_dot.norm(), kRestSpeed);
+  EXPECT_LE(last.c_ddot.norm(), kRestAccel);
+  std::printf(
+      "dt %.3f %s: |p - p_ref| mid single support max %.2e m, over single "
+      "support %.2e m, anywhere %.2e m; fd ZMP %.1e m; end |c - end| %.1e m\n",
+      p.dt, GetParam().transfer == ZmpTransfer::kCubic ? "cubic" : "linear",
+      mid_err, ss_err, any_err, fd_err, (last.c - zmp.plan().end).norm());
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleTimes, WalkTest,
+                         testing::Values(WalkCase{0.001, ZmpTransfer::kLinear},
+                                         WalkCase{0.005, ZmpTransfer::kLinear},
+                                         WalkCase{0.001, ZmpTransfer::kCubic},
+                                         WalkCase{0.005, ZmpTransfer::kCubic}),
+                         [](const testing::TestParamInfo<WalkCase>& info) {
+                           return std::string(info.param.dt < 0.002 ? "dt1ms"
+                                                                    : "dt5ms") +
+                                  (info.param.transfer == ZmpTransfer::kCubic
+                                       ? "_cubic"
+                                       : "_linear");
+                         });
+
+// a coarse generator, interpolated, is a usable reference for a 1 ms loop
+TEST(PreviewGenerator, CoarseInterpolatedFollowsFine) {
+  const ZmpReference zmp(SampleWalk(ZmpTransfer::kLinear));
+  const WalkRun fine = RunWalk(Params(0.001), zmp);
+  const PreviewParams pc = Params(0.005);
+  PreviewGenerator gen(pc);
+  gen.Reset(zmp.At(0));
+  Eigen::Matrix2Xd window(2, gen.horizon() + 1);
+  const int sub = 5;  // 1 ms ticks per 5 ms sample
+  double worst = 0;
+  for (long k = 0; (k + 1) * sub < static_cast<long>(fine.s.size()); ++k) {
+    const CartTableSample before = gen.sample();
+    zmp.Fill(k * pc.dt, pc.dt, window);
+    const CartTableSample& after = gen.Step(window);
+    CartTableSample s;
+    gen.Interpolate(0, &s);
+    ASSERT_LE((s.c - before.c).cwiseAbs().maxCoeff(), kInterpRounding);
+    gen.Interpolate(pc.dt, &s);
+    ASSERT_LE((s.c - after.c).cwiseAbs().maxCoeff(), kInterpRounding);
+    ASSERT_LE((s.c_dot - after.c_dot).cwiseAbs().maxCoeff(), kInterpRounding);
+    ASSERT_LE((s.c_ddot - after.c_ddot).cwiseAbs().maxCoeff(), kInterpRounding);
+    for (int i = 0; i < sub; ++i) {
+      gen.Interpolate(i * 0.001, &s);
+      ASSERT_LE((s.p - (s.c - pc.z_c / pc.g * s.c_ddot)).norm(),
+                kCartTableRounding);
+      worst = std::max(worst, (s.c - fine.s[k * sub + i].c).norm());
+    }
+  }
+  std::printf("5 ms interpolated vs 1 ms: COM differs by %.2e m at most\n",
+              worst);
+  EXPECT_LE(worst, kCoarseComAgreement);
+}
+
+// Reset, Step, Fill and Interpolate do not touch the heap
+TEST(PreviewGenerator, StepDoesNotAllocate) {
+  const ZmpReference zmp(SampleWalk(ZmpTransfer::kCubic));
+  PreviewGenerator gen(Params(0.001));
+  Eigen::Matrix2Xd window(2, gen.horizon() + 1);
+  CartTableSample s;
+  Eigen::internal::set_is_malloc_allowed(false);
+  gen.Reset(zmp.At(0));
+  for (int k = 0; k < 500; ++k) {
+    zmp.Fill(k * 0.001, 0.001, window);
+    gen.Step(window);
+    gen.StepWith([&](int j) { return zmp.At((k + j) * 0.001); });
+    gen.Interpolate(0.0005, &s);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_GT(gen.sample().c.x(), 0.0);  // it did walk
+}
+
+// ---- the ZMP reference ----
+TEST(ZmpReference, FollowsThePlan) {
+  const ZmpPlan plan = SampleWalk(ZmpTransfer::kLinear);
+  const ZmpReference zmp(plan);
+  // at rest at start, then at each centre through its single support
+  EXPECT_EQ(zmp.At(-1), plan.start);
+  EXPECT_EQ(zmp.At(0.5 * plan.start_hold), plan.start);
+  for (size_t i = 0; i < plan.supports.size(); ++i) {
+    const Vector2d c(plan.supports[i].x, plan.supports[i].y);
+    EXPECT_EQ(zmp.At(zmp.single_start(i)), c);
+    EXPECT_EQ(zmp.At(0.5 * (zmp.single_start(i) + zmp.single_end(i))), c);
+  }
+  EXPECT_EQ(zmp.At(zmp.end_time()), plan.end);
+  EXPECT_EQ(zmp.At(zmp.end_time() + 10), plan.end);
+  EXPECT_DOUBLE_EQ(zmp.end_time(), 1.0 + 9 * 0.8 + 0.2);
+  // half-way through a linear transfer: the midpoint of the two feet
+  const double t = zmp.single_end(2) + 0.1;
+  const Vector2d mid(0.5 * (plan.supports[2].x + plan.supports[3].x),
+                     0.5 * (plan.supports[2].y + plan.supports[3].y));
+  EXPECT_LE((zmp.At(t) - mid).norm(), kCartTableRounding);
+  // Fill gives what At gives
+  Eigen::Matrix2Xd w(2, 2000);
+  zmp.Fill(0.3, 0.005, w);
+  for (int j = 0; j < w.cols(); ++j) {
+    ASSERT_EQ(Vector2d(w.col(j)), zmp.At(0.3 + j * 0.005)) << j;
+  }
+}
+
+TEST(ZmpReference, CubicTransferHasZeroSpeedAtTheFeet) {
+  const ZmpReference zmp(SampleWalk(ZmpTransfer::kCubic));
+  // one-sided difference quotient over 1 us at the start of a transfer:
+  // s(t) = 3t^2 - 2t^3 gives 3 (1e-6 / 0.2)^2 0.25 m / 1e-6 s ~ 2e-5 m/s,
+  // the linear transfer 1.25 m/s
+  constexpr double kTiny = 1e-6;
+  constexpr double kSlow = 1e-3;
+  const double t = zmp.single_end(3);
+  EXPECT_LT((zmp.At(t + kTiny) - zmp.At(t)).norm() / kTiny, kSlow);
+  const ZmpReference lin(SampleWalk(ZmpTransfer::kLinear));
+  EXPECT_GT((lin.At(t + kTiny) - lin.At(t)).norm() / kTiny, 1.0);
+}
+
+// ---- bad input ----
+std::string ThrownMessage(const PreviewParams& p) {
+  try {
+    PreviewGenerator gen(p);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+
+TEST(PreviewParams, BadValuesNameTheField) {
+  struct Case {
+    void (*set)(PreviewParams*);
+    const char* message;
+  };
+  const Case cases[] = {
+      {[](PreviewParams* p) { p->dt = 0; }, "PreviewParams.dt = 0:"},
+      {[](PreviewParams* p) { p->dt = -0.001; }, "PreviewParams.dt = -0.001:"},
+      {[](PreviewParams* p) { p->z_c = 0; }, "PreviewParams.z_c = 0:"},
+      {[](PreviewParams* p) { p->z_c = -1; }, "PreviewParams.z_c = -1:"},
+      {[](PreviewParams* p) { p->g = 0; }, "PreviewParams.g = 0:"},
+      {[](PreviewParams* p) { p->r = 0; }, "PreviewParams.r = 0:"},
+      {[](PreviewParams* p) { p->r = -1e-6; }, "PreviewParams.r = -1e-06:"},
+      {[](PreviewParams* p) { p->q = 0; }, "PreviewParams.q = 0:"},
+      {[](PreviewParams* p) { p->preview_time = 0.0005; },
+       "PreviewParams.preview_time = 5e-04: must be >= dt = 0.001"},
+      {[](PreviewParams* p) { p->preview_time = 0; },
+       "PreviewParams.preview_time = 0:"},
+      {[](PreviewParams* p) { p->dt = std::nan(""); },
+       "PreviewParams.dt = nan"},
+      {[](PreviewParams* p) {
+         p->z_c = std::numeric_limits<double>::infinity();
+       },
+       "PreviewParams.z_c = inf"},
+  };
+  for (const Case& c : cases) {
+    PreviewParams p = Params(0.001);
+    c.set(&p);
+    EXPECT_NE(ThrownMessage(p).find(c.message), std::string::npos)
+        << ThrownMessage(p);
+  }
+  // the defaults want only z_c
+  PreviewParams p;
+  EXPECT_NE(ThrownMessage(p).find("PreviewParams.z_c = 0:"), std::string::npos);
+  p.z_c = kZc;
+  EXPECT_EQ(ThrownMessage(p), "(nothing thrown)");
+}
+
+TEST(PreviewParams, RiccatiWithoutStabilisingSolutionThrows) {
+  // an unstable mode the input cannot reach, seen by the cost: no
+  // stabilising solution; the doubling diverges and says so
+  const Matrix4d a = 2 * Matrix4d::Identity();
+  const Vector4d b(1, 0, 0, 0);
+  try {
+    SolveDare(a, b, Matrix4d::Identity(), 1.0);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("did not converge"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(PreviewGenerator, ShortWindowThrows) {
+  PreviewGenerator gen(Params(0.01));
+  Eigen::Matrix2Xd w = Eigen::Matrix2Xd::Zero(2, gen.horizon());
+  try {
+    gen.Step(w);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("has 160 samples, the horizon needs "
+                                         "161"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ZmpReference, BadPlanNamesTheField) {
+  const auto message = [](const ZmpPlan& plan) -> std::string {
+    try {
+      ZmpReference r(plan);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "(nothing thrown)";
+  };
+  ZmpPlan plan = SampleWalk(ZmpTransfer::kLinear);
+  EXPECT_EQ(message(plan), "(nothing thrown)");
+  plan.supports[2].t_single = -0.1;
+  EXPECT_NE(message(plan).find("ZmpPlan.supports[2].t_single = -0.1"),
+            std::string::npos)
+      << message(plan);
+  plan = SampleWalk(ZmpTransfer::kLinear);
+  plan.supports[4].side = 2;
+  EXPECT_NE(message(plan).find("ZmpPlan.supports[4].side = 2"),
+            std::string::npos)
+      << message(plan);
+  plan = SampleWalk(ZmpTransfer::kLinear);
+  plan.end_transfer = std::nan("");
+  EXPECT_NE(message(plan).find("ZmpPlan.end_transfer = nan"), std::string::npos)
+      << message(plan);
+}
+
+}  // namespace
+}  // namespace kubir::walk
