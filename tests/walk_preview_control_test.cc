@@ -63,8 +63,7 @@ constexpr double kStepComTracked = 1e-3;
 // step (the optimal response is nearly symmetric about the step: ~50 %;
 // without preview it would not have moved)
 constexpr double kPreviewLeadFraction = 0.3;
-// and the ZMP has left the old reference by more than 1 mm before the step
-// (it first moves away from the step, to push the COM toward it)
+// and the ZMP has moved toward the step by more than 1 mm before it comes
 constexpr double kPreviewZmpLead = 1e-3;
 // overshoot of the COM past the step: below 5 % of it
 constexpr double kStepOvershootFraction = 0.05;
@@ -205,11 +204,14 @@ TEST_P(StepTest, TrackedAfterPreviewTimeAndAnticipated) {
   };
   const long k_step = std::lround(kStepTime / p.dt);
   const long k_tracked = std::lround((kStepTime + p.preview_time) / p.dt);
-  double zmp_lead = 0, com_at_step = 0, c_max = 0, settle = 0;
+  double zmp_min = 0, zmp_max = 0, com_at_step = 0, c_max = 0, settle = 0;
   for (long k = 0; k < steps; ++k) {
     const CartTableSample& s = gen.StepWith([&](int j) { return ref(k + j); });
     const long k1 = k + 1;  // the sample s is
-    if (k1 < k_step) zmp_lead = std::max(zmp_lead, std::abs(s.p.x()));
+    if (k1 < k_step) {
+      zmp_min = std::min(zmp_min, s.p.x());
+      zmp_max = std::max(zmp_max, s.p.x());
+    }
     if (k1 == k_step) com_at_step = s.c.x();
     c_max = std::max(c_max, s.c.x());
     if (k1 >= k_tracked) {
@@ -222,12 +224,15 @@ TEST_P(StepTest, TrackedAfterPreviewTimeAndAnticipated) {
     EXPECT_EQ(s.c.y(), 0.0);
   }
   std::printf(
-      "dt %.3f: ZMP lead %.4f m, COM at step %.4f m, overshoot %.2f %%, "
-      "2%% settling at %.3f s after the step\n",
-      p.dt, zmp_lead, com_at_step, 100 * (c_max - kStep) / kStep,
+      "dt %.3f: ZMP before the step in [%.4f, %.4f] m, COM at step %.4f m, "
+      "overshoot %.2f %%, 2%% settling at %.3f s after the step\n",
+      p.dt, zmp_min, zmp_max, com_at_step, 100 * (c_max - kStep) / kStep,
       settle - kStepTime);
   EXPECT_GT(com_at_step, kPreviewLeadFraction * kStep);
-  EXPECT_GT(zmp_lead, kPreviewZmpLead);
+  EXPECT_GT(zmp_max, kPreviewZmpLead);
+  // the cart at rest can only start toward the step with the ZMP behind it
+  // (c'' = (c - p) g / z_c): a dip away from the step comes first
+  EXPECT_LT(zmp_min, 0.0);
   EXPECT_LT(c_max - kStep, kStepOvershootFraction * kStep);
 }
 

@@ -26,7 +26,7 @@
 //
 // P, the stabilising solution of the discrete algebraic Riccati equation
 //   P = At'P At - At'P Bt (R + Bt'P Bt)^-1 Bt'P At + Qt,
-// gives the gains (Kajita 2003 eqs 14-15 with Katayama's preview terms):
+// gives the gains (Kajita 2003, sec. III; Katayama et al. 1985):
 //
 //   [Gi Gx] = (R + Bt'P Bt)^-1 Bt'P At
 //   Gd(1) = -Gi,  Gd(j) = (R + Bt'P Bt)^-1 Bt' X(j-1),  X(j) = Ac' X(j-1),
@@ -104,8 +104,9 @@ constexpr int kRiccatiMaxIterations = 60;
 PreviewGains ComputePreviewGains(const PreviewParams& p);
 
 // One sample of the generated motion, both axes (x, y): COM position,
-// velocity, acceleration, the jerk held from this sample to the next, and
-// the ZMP p = c - (z_c/g) c''.
+// velocity, acceleration, the jerk that was held over the interval ending at
+// this sample (u[k-1] for sample k; 0 after Reset), and the ZMP
+// p = c - (z_c/g) c''.
 struct CartTableSample {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   Eigen::Vector2d c_dot = Eigen::Vector2d::Zero();
