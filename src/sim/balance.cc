@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analytic/support_polygon.h"
 #include "sim/model_data.h"
 #include "sim/mujoco_handles.h"
 
@@ -21,57 +22,6 @@ using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 // a foot counts as supporting when its normal force exceeds this [N]
 // (1 % of the robot's weight: filters grazing contacts of a swinging foot)
 constexpr double kSupportForce = 9.0;
-
-double Cross2(const Vector2d& o, const Vector2d& a, const Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// convex hull (Andrew's monotone chain) of n points, counter-clockwise
-int ConvexHull(Vector2d* pts, int n, std::array<Vector2d, 16>* hull) {
-  // insertion sort by (x, y): n <= 8
-  for (int i = 1; i < n; ++i) {
-    for (int j = i; j > 0; --j) {
-      const Vector2d& a = pts[j];
-      const Vector2d& b = pts[j - 1];
-      if (!(a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()))) break;
-      std::swap(pts[j], pts[j - 1]);
-    }
-  }
-  Vector2d h[32];
-  int k = 0;
-  for (int i = 0; i < n; ++i) {
-    while (k >= 2 && Cross2(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  for (int i = n - 2, t = k + 1; i >= 0; --i) {
-    while (k >= t && Cross2(h[k - 2], h[k - 1], pts[i]) <= 0) --k;
-    h[k++] = pts[i];
-  }
-  const int size = std::min(k - 1, 16);
-  for (int i = 0; i < size; ++i) (*hull)[i] = h[i];
-  return size;
-}
-
-double SegmentDistance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
-  const Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-// signed distance of p from the boundary of a CCW convex polygon (> 0 inside)
-double SignedMargin(const Vector2d& p, const std::array<Vector2d, 16>& poly, int n) {
-  if (n == 0) return -std::numeric_limits<double>::infinity();
-  double dist = std::numeric_limits<double>::infinity();
-  bool inside = n >= 3;
-  for (int i = 0; i < n; ++i) {
-    const Vector2d& a = poly[i];
-    const Vector2d& b = poly[(i + 1) % n];
-    dist = std::min(dist, SegmentDistance(p, a, b));
-    if (Cross2(a, b, p) < 0) inside = false;
-  }
-  return inside ? dist : -dist;
-}
 
 }  // namespace
 
@@ -119,7 +69,8 @@ void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
     mj_objectVelocity(m, d, mjOBJ_BODY, b, vel, 0);      // [omega; v] at COM
     // MuJoCo's cacc carries gravity as an upward acceleration of the world
     // (an accelerometer at rest reads +g): remove it to get d2x/dt2
-    s.com_acc = Map<const Vector3d>(acc + 3) + Map<const Vector3d>(m->opt.gravity);
+    s.com_acc =
+        Map<const Vector3d>(acc + 3) + Map<const Vector3d>(m->opt.gravity);
     const Map<const RowMat3> R(d->ximat + 9 * b);
     const Vector3d I = Map<const Vector3d>(m->body_inertia + 3 * b);
     const Vector3d w = Map<const Vector3d>(vel);
@@ -194,8 +145,9 @@ void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
       pts[n++] = Vector2d(w.x(), w.y());
     }
   }
-  out->polygon_size = n > 0 ? ConvexHull(pts, n, &out->polygon) : 0;
-  out->zmp_margin = SignedMargin(out->zmp, out->polygon, out->polygon_size);
+  out->polygon_size = support::ConvexHull(pts, n, out->polygon.data());
+  out->zmp_margin =
+      support::SignedMargin(out->zmp, out->polygon.data(), out->polygon_size);
 }
 
 }  // namespace kubir
