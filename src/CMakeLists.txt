@@ -24,17 +24,22 @@ target_compile_definitions(kubir_sim PUBLIC
   KUBIR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   KUBIR_PLUGIN_DIR="${KUBIR_PLUGIN_DIR}")
 
-# offscreen rendering (OSMesa) and video encoding (ffmpeg pipe)
-kubir_area_library(kubir_render render)
-target_link_libraries(kubir_render PUBLIC kubir_sim PkgConfig::OSMESA Threads::Threads)
+# the run log: log.csv writer and reader, the progress line (kubir::Error
+# is its only use of sim)
+kubir_area_library(kubir_log log)
+target_link_libraries(kubir_log PUBLIC kubir_sim)
 
-# scenarios, controller plugins, runner, logs
+# offscreen rendering (OSMesa), video encoding (ffmpeg pipe), log replay
+kubir_area_library(kubir_render render)
+target_link_libraries(kubir_render PUBLIC kubir_log kubir_sim PkgConfig::OSMESA Threads::Threads nlohmann_json::nlohmann_json)
+
+# scenarios, controller plugins, runner, the live video observer
 kubir_area_library(kubir_runner runner)
-target_link_libraries(kubir_runner PUBLIC kubir_sim kubir_render yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_libraries(kubir_runner PUBLIC kubir_log kubir_sim kubir_render yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
 # the command line
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(kubir ${cli_srcs})
-target_link_libraries(kubir PRIVATE kubir_runner kubir_render kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kubir PRIVATE kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(kubir PROPERTIES ENABLE_EXPORTS ON)
 kubir_target_defaults(kubir)

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "runner/csv_writer.h"
+#include "log/log_writer.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
@@ -106,7 +106,7 @@ TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
   const Csv csv = ReadCsv(out + "/log.csv");
-  ASSERT_EQ(csv.rows.size(), 600u);  // 3 s at 5 ms
+  ASSERT_EQ(csv.size(), 600u);  // 3 s at 5 ms
   // the thesis's sweep is relative to the pre-shifted pose at `start`
   const double t0 = sc.params.Double("start"), T = sc.params.Double("duration");
   const double da = sc.params.Double("ankle_roll_deg") * M_PI / 180;
@@ -117,9 +117,8 @@ TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
   ASSERT_NEAR(csv.At(first, "time"), t0, 1e-9);
   const double a0 = csv.At(first, "left_ankle_roll_q"),
                w0 = csv.At(first, "left_waist_roll_q");
-  for (const auto& row : csv.rows) ASSERT_EQ(row.size(), csv.header.size());
   double worst = 0;
-  for (size_t r = first; r < csv.rows.size(); ++r) {
+  for (size_t r = first; r < csv.size(); ++r) {
     const double t = csv.At(r, "time");
     const double u = std::min(1.0, std::max(0.0, (t - t0) / T));
     const double cubic = 3 * u * u - 2 * u * u * u;  // eq 5.19 normalised
@@ -132,12 +131,11 @@ TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
   }
   EXPECT_LT(worst, kRollTrackingRad);
   // the sway carries the COM over the support (left, +y) foot
-  EXPECT_GT(csv.At(csv.rows.size() - 1, "com_y") - csv.At(0, "com_y"),
-            kMinComShift);
-  EXPECT_EQ(csv.rows[0].back(), "settle");
-  EXPECT_EQ(csv.rows[100].back(), "preshift");
-  EXPECT_EQ(csv.rows[400].back(), "sway");
-  EXPECT_EQ(csv.rows.back().back(), "hold");
+  EXPECT_GT(csv.At(csv.size() - 1, "com_y") - csv.At(0, "com_y"), kMinComShift);
+  EXPECT_EQ(csv.Phase(0), "settle");
+  EXPECT_EQ(csv.Phase(100), "preshift");
+  EXPECT_EQ(csv.Phase(400), "sway");
+  EXPECT_EQ(csv.Phase(csv.size() - 1), "hold");
 }
 
 TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
@@ -147,7 +145,7 @@ TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
   EXPECT_FALSE(Exists(out + "/log.csv.partial"));
   EXPECT_FALSE(Exists(out + "/summary.json.partial"));
   const Csv csv = ReadCsv(out + "/log.csv");
-  ASSERT_EQ(csv.rows.size(), 40u);
+  ASSERT_EQ(csv.size(), 40u);
   for (const char* col : {"time",
                           "qpos_0",
                           "qvel_0",
@@ -175,16 +173,19 @@ TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
     csv.Col(col);
   }
   EXPECT_EQ(csv.header.front(), "time");
-  for (const auto& row : csv.rows) {
-    ASSERT_EQ(row.size(), csv.header.size());
-    for (const std::string& cell : row) {
-      char* end = nullptr;
-      const double v = std::strtod(cell.c_str(), &end);
-      ASSERT_EQ(*end, '\0') << cell;
-      ASSERT_TRUE(std::isfinite(v)) << cell;
-      EXPECT_EQ(FormatDouble(v), cell);  // shortest round-trip form
+  for (double v : csv.log.values) ASSERT_TRUE(std::isfinite(v)) << v;
+  // every number in shortest round-trip form: the numbers read back and
+  // written again give the same bytes
+  {
+    LogWriter again;
+    again.Open(out + "/log_again.csv", csv.header);
+    for (size_t r = 0; r < csv.size(); ++r) {
+      again.Row(csv.log.row(r), static_cast<int>(csv.log.columns.size()),
+                csv.log.has_phase ? csv.Phase(r).c_str() : nullptr);
     }
+    again.Close();
   }
+  EXPECT_TRUE(ReadFile(out + "/log_again.csv") == ReadFile(out + "/log.csv"));
   EXPECT_EQ(csv.At(0, "left_contact"), 1);
   EXPECT_EQ(csv.At(0, "right_contact"), 1);
   const nlohmann::json j =
@@ -268,8 +269,8 @@ TEST_F(RunnerRun, ControllerSeesTheBalanceStateOnDemand) {
       "balance.yaml", SourceDir());
   RunIn(sc, out);
   const Csv csv = ReadCsv(out + "/log.csv");
-  ASSERT_EQ(csv.rows.size(), 10u);
-  for (size_t r = 0; r < csv.rows.size(); ++r) {
+  ASSERT_EQ(csv.size(), 10u);
+  for (size_t r = 0; r < csv.size(); ++r) {
     // the COM is kinematic: what the controller saw is what was logged
     EXPECT_EQ(csv.At(r, "sig_com_z"), csv.At(r, "com_z")) << r;
     EXPECT_GT(csv.At(r, "com_z"), 0.5);
@@ -288,8 +289,8 @@ TEST_F(RunnerRun, PushesAndTimestepOverride) {
   const Csv b = ReadCsv(OutDir("push") + "/log.csv");
   // identical until the push starts (t = 0.05: sample 10 at 5 ms), different
   // after
-  EXPECT_EQ(a.rows[10], b.rows[10]);
-  EXPECT_NE(a.rows[12], b.rows[12]);
+  EXPECT_EQ(a.Row(10), b.Row(10));
+  EXPECT_NE(a.Row(12), b.Row(12));
   EXPECT_EQ(quiet.steps, pushed.steps);
   RunSummary fine =
       RunIn(Pendulum("    kp: 1\n", "timestep: 0.0005\n"), OutDir("dt"));

@@ -15,6 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "log/log_reader.h"
+#include "log/log_writer.h"
+
 namespace kubir::testing {
 
 inline bool Exists(const std::string& path) {
@@ -35,46 +38,48 @@ inline int CountLines(const std::string& s) {
   return n;
 }
 
-inline std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream s(line);
-  std::string c;
-  while (std::getline(s, c, ',')) cells.push_back(c);
-  return cells;
-}
-
-// a log.csv as text cells: header, then one row per sample
+// a log.csv read by the project's reader (log/log_reader.h), with column
+// look-ups that report a missing column as a test failure
 struct Csv {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
+  LogTable log;
+  std::vector<std::string> header;  // every column, the phase included
 
-  // the column's index; a missing column is a test failure (and -1)
+  size_t size() const { return log.rows(); }
+  // the column's index in header; a missing column is a test failure (-1)
   int Col(const std::string& name) const {
     for (size_t i = 0; i < header.size(); ++i) {
       if (header[i] == name) return static_cast<int>(i);
     }
-    ADD_FAILURE() << "log.csv has no column " << name;
+    ADD_FAILURE() << log.path << " has no column " << name;
     return -1;
   }
+  // a numeric cell by header index (NaN for the phase or out of range)
   double Num(size_t row, int col) const {
-    if (col < 0 || row >= rows.size() ||
-        static_cast<size_t>(col) >= rows[row].size()) {
+    if (col < 0 || row >= size() ||
+        static_cast<size_t>(col) >= log.columns.size()) {
       return NAN;
     }
-    return std::strtod(rows[row][col].c_str(), nullptr);
+    return log.row(row)[col];
   }
   double At(size_t row, const std::string& name) const {
     return Num(row, Col(name));
   }
+  // the row's numbers
+  std::vector<double> Row(size_t row) const {
+    return std::vector<double>(log.row(row), log.row(row) + log.columns.size());
+  }
+  const std::string& Phase(size_t row) const { return log.phases.at(row); }
 };
 
+// a log.csv; an unreadable or damaged file is a test failure (and empty)
 inline Csv ReadCsv(const std::string& path) {
   Csv csv;
-  std::ifstream in(path);
-  std::string line;
-  if (std::getline(in, line)) csv.header = SplitCsvLine(line);
-  while (std::getline(in, line)) {
-    if (!line.empty()) csv.rows.push_back(SplitCsvLine(line));
+  try {
+    csv.log = ReadLog(path);
+    csv.header = csv.log.columns;
+    if (csv.log.has_phase) csv.header.push_back(kPhaseColumn);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << e.what();
   }
   return csv;
 }

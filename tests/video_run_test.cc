@@ -14,7 +14,9 @@
 
 #include "render/camera.h"
 #include "render/renderer.h"
+#include "render/replay.h"
 #include "render/video_encoder.h"
+#include "render/video_settings.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "runner/video_observer.h"
@@ -65,8 +67,8 @@ Scenario StandScenario() {
   return sc;
 }
 
-VideoSettings SmallSettings(const std::string& path) {
-  VideoSettings s;
+render::VideoSettings SmallSettings(const std::string& path) {
+  render::VideoSettings s;
   s.path = path;
   s.width = kWidth;
   s.height = kHeight;
@@ -145,15 +147,16 @@ TEST_F(VideoRunTest, FrameIsNotBlankAndThePelvisIsInView) {
   EXPECT_GT(Variance(px), kMinPixelVariance);
 
   // the default camera, on the last frame's state replayed from the log
-  const RunLog log = ReadRunLog(*dir_ + "/run");
-  ModelPtr m = LoadModel(log.model);
+  const render::RunFolder run = render::ReadRunFolder(*dir_ + "/run");
+  const LogTable& log = run.log;
+  ModelPtr m = LoadModel(run.model);
   DataPtr d = MakeData(m.get());
   const double* row = log.row(log.rows() - 1);
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = row[1 + i];  // after "time"
   ASSERT_EQ(log.columns[1], "qpos_0");
   mj_fwdPosition(m.get(), d.get());
   render::Renderer r(m.get(), kWidth, kHeight);
-  r.SetCamera(ParseCameraSpec("track"));
+  r.SetCamera(render::ParseCameraSpec("track"));
   r.Render(d.get());
   const int pelvis = mj_name2id(m.get(), mjOBJ_BODY, "pelvis");
   ASSERT_GE(pelvis, 0);
@@ -173,8 +176,8 @@ TEST_F(VideoRunTest, ReplayGivesTheSameFrameAsLive) {
   // the observer's last frame is frame kExpectedFrames - 1; the replay
   // renders only that frame, in a fresh GL context: exactly equal
   std::vector<unsigned char> replay;
-  const VideoSettings s = SmallSettings("");
-  RenderRun(*dir_ + "/run", s, kExpectedFrames - 1, &replay);
+  const render::VideoSettings s = SmallSettings("");
+  render::RenderRun(*dir_ + "/run", s, kExpectedFrames - 1, &replay);
   const std::vector<unsigned char>& live = observer_->last_frame();
   ASSERT_EQ(replay.size(), live.size());
   size_t differ = 0;
@@ -185,13 +188,13 @@ TEST_F(VideoRunTest, ReplayGivesTheSameFrameAsLive) {
 }
 
 TEST_F(VideoRunTest, ReplayVideoHasTheSameFrames) {
-  VideoSettings s = SmallSettings(*dir_ + "/replay.mp4");
-  const VideoStats st = RenderRun(*dir_ + "/run", s);
+  render::VideoSettings s = SmallSettings(*dir_ + "/replay.mp4");
+  const render::VideoStats st = render::RenderRun(*dir_ + "/run", s);
   EXPECT_EQ(st.frames, kExpectedFrames);
   EXPECT_EQ(st.repeated, 0);
   EXPECT_TRUE(Exists(*dir_ + "/replay.mp4"));
   // and a still
-  RenderStill(*dir_ + "/run", 0.5, *dir_ + "/still.png", s);
+  render::RenderStill(*dir_ + "/run", 0.5, *dir_ + "/still.png", s);
   EXPECT_TRUE(Exists(*dir_ + "/still.png"));
 }
 
@@ -237,17 +240,17 @@ TEST(VideoErrorTest, MissingFfmpegIsAClearError) {
 
 TEST(VideoOptionsTest, BadValuesAreClearErrors) {
   int w, h;
-  EXPECT_THROW(ParseVideoSize("1280x", &w, &h), Error);
-  EXPECT_THROW(ParseVideoSize("1281x720", &w, &h), Error);
-  ParseVideoSize("640x480", &w, &h);
+  EXPECT_THROW(render::ParseVideoSize("1280x", &w, &h), Error);
+  EXPECT_THROW(render::ParseVideoSize("1281x720", &w, &h), Error);
+  render::ParseVideoSize("640x480", &w, &h);
   EXPECT_EQ(w, 640);
   EXPECT_EQ(h, 480);
-  EXPECT_THROW(ParseCameraSpec("free:1,2"), Error);
-  EXPECT_EQ(ParseCameraSpec("free:90,-20,3").kind,
+  EXPECT_THROW(render::ParseCameraSpec("free:1,2"), Error);
+  EXPECT_EQ(render::ParseCameraSpec("free:90,-20,3").kind,
             render::CameraSpec::Kind::kFree);
   render::OverlayFlags f;
-  EXPECT_THROW(DisableOverlays("zmp,bogus", &f), Error);
-  DisableOverlays("zmp,text", &f);
+  EXPECT_THROW(render::DisableOverlays("zmp,bogus", &f), Error);
+  render::DisableOverlays("zmp,text", &f);
   EXPECT_FALSE(f.zmp);
   EXPECT_FALSE(f.text);
   EXPECT_TRUE(f.cop);

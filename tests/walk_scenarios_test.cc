@@ -66,8 +66,8 @@ using kubir::testing::ReadCsv;
 // pelvis heading [deg] from the quaternion qpos_3..qpos_6 of the last row
 double FinalYawDeg(const Log& log) {
   const int i = log.Col("qpos_3");
-  if (i < 0 || log.rows.empty()) return NAN;
-  const size_t r = log.rows.size() - 1;
+  if (i < 0 || log.size() == 0) return NAN;
+  const size_t r = log.size() - 1;
   const double w = log.Num(r, i), x = log.Num(r, i + 1);
   const double y = log.Num(r, i + 2), z = log.Num(r, i + 3);
   return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * 180.0 /
@@ -78,13 +78,13 @@ double FinalYawDeg(const Log& log) {
 int StepsTaken(const Log& log) {
   const int phase = log.Col("phase");
   const int zl = log.Col("sig_sole_z_left"), zr = log.Col("sig_sole_z_right");
-  if (phase < 0 || zl < 0 || zr < 0 || log.rows.empty()) return 0;
+  if (phase < 0 || zl < 0 || zr < 0 || log.size() == 0) return 0;
   const double z0 = std::min(log.Num(0, zl), log.Num(0, zr));
   int steps = 0;
   std::string current;
   double lift = 0;
-  for (size_t r = 0; r < log.rows.size(); ++r) {
-    const std::string& p = log.rows[r][phase];
+  for (size_t r = 0; r < log.size(); ++r) {
+    const std::string& p = log.Phase(r);
     if (p != current) {
       if (current.rfind("single", 0) == 0 && lift > kStepLift) ++steps;
       current = p;
@@ -100,7 +100,7 @@ int StepsTaken(const Log& log) {
 double StartCopSway(const Log& log, double t_end) {
   const int t = log.Col("time"), y = log.Col("cop_y");
   double worst = 0;
-  for (size_t r = 0; r < log.rows.size() && log.Num(r, t) < t_end; ++r) {
+  for (size_t r = 0; r < log.size() && log.Num(r, t) < t_end; ++r) {
     worst = std::max(worst, std::abs(log.Num(r, y)));
   }
   return worst;
@@ -111,7 +111,7 @@ double MinKneeDeg(const Log& log, double t_from) {
   const int t = log.Col("time");
   const int k[2] = {log.Col("left_knee_q"), log.Col("right_knee_q")};
   double worst = 1e9;
-  for (size_t r = 0; r < log.rows.size(); ++r) {
+  for (size_t r = 0; r < log.size(); ++r) {
     if (log.Num(r, t) < t_from) continue;
     for (int c : k) worst = std::min(worst, log.Num(r, c) * 180.0 / M_PI);
   }
@@ -120,8 +120,8 @@ double MinKneeDeg(const Log& log, double t_from) {
 
 double LateralDrift(const Log& log) {
   const int y = log.Col("qpos_1");
-  if (y < 0 || log.rows.empty()) return NAN;
-  return log.Num(log.rows.size() - 1, y) - log.Num(0, y);
+  if (y < 0 || log.size() == 0) return NAN;
+  return log.Num(log.size() - 1, y) - log.Num(0, y);
 }
 
 TEST(WalkScenarios, TurnInPlaceTurns) {

@@ -17,6 +17,10 @@
 
 #include "cli/registry.h"
 #include "render/bench.h"
+#include "render/camera.h"
+#include "render/render_model.h"
+#include "render/replay.h"
+#include "render/video_settings.h"
 #include "runner/runner.h"
 #include "sim/mujoco_handles.h"
 
@@ -46,7 +50,7 @@ void AddVideoCliOptions(CLI::App* cmd, VideoCliArgs* a) {
 
 VideoOverrides ToOverrides(const VideoCliArgs& a) {
   VideoOverrides o;
-  if (!a.size.empty()) ParseVideoSize(a.size, &o.width, &o.height);
+  if (!a.size.empty()) render::ParseVideoSize(a.size, &o.width, &o.height);
   o.fps = a.fps;
   o.camera = a.camera;
   if (!a.preset.empty()) {
@@ -54,9 +58,9 @@ VideoOverrides ToOverrides(const VideoCliArgs& a) {
     o.preset = a.preset;
   }
   render::OverlayFlags f;
-  DisableOverlays(a.no_overlay, &f);  // syntax check now
+  render::DisableOverlays(a.no_overlay, &f);  // syntax check now
   o.no_overlay = a.no_overlay;
-  if (!a.camera.empty()) ParseCameraSpec(a.camera);
+  if (!a.camera.empty()) render::ParseCameraSpec(a.camera);
   o.png_frames = !a.frames.empty();
   return o;
 }
@@ -78,7 +82,8 @@ void BenchRender(const Scenario& sc, double duration) {
     for (const auto& sz : sizes) {
       const int n =
           q == render::Quality::kFast ? kBenchFastFrames : kBenchPrettyFrames;
-      ModelPtr rm = RenderModel(m.get(), q);  // what kubir run --video draws
+      ModelPtr rm =
+          render::RenderModel(m.get(), q);  // what kubir run --video draws
       const render::RenderBenchResult r =
           render::BenchmarkRender(rm.get(), sz[0], sz[1], q, n);
       std::printf("  %-6s %4dx%-4d        %10.1f frames/s\n",
@@ -134,7 +139,7 @@ void Render(const RenderArgs& a) {
   }
   const VideoOverrides o = ToOverrides(a.v);
   VideoOptions defaults;
-  VideoSettings s =
+  render::VideoSettings s =
       MakeVideoSettings(defaults, a.v.frames.empty() ? a.video : a.v.frames, o);
   s.progress = isatty(fileno(stderr));
   if (!a.png.empty()) {
@@ -146,7 +151,7 @@ void Render(const RenderArgs& a) {
       throw Error("--png '" + a.png[0] +
                   "': expected t=SECONDS FILE, e.g. --png t=2.5 still.png");
     }
-    RenderStill(a.run_dir, time, a.png[1], s);
+    render::RenderStill(a.run_dir, time, a.png[1], s);
     std::fprintf(stderr, "kubir render: t = %g s -> %s (%dx%d, %s)\n", time,
                  a.png[1].c_str(), s.width, s.height,
                  render::QualityName(s.quality));
@@ -154,7 +159,7 @@ void Render(const RenderArgs& a) {
   }
   if (s.png_frames) MakeFramesDir(s.path);
   const auto t0 = std::chrono::steady_clock::now();
-  const VideoStats st = RenderRun(a.run_dir, s);
+  const render::VideoStats st = render::RenderRun(a.run_dir, s);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
           .count();

@@ -1,6 +1,7 @@
 #include "render/camera.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "sim/mujoco_handles.h"
 
@@ -11,6 +12,12 @@ namespace {
 constexpr double kSideAzimuth = 270;   // camera on +y, looking along -y
 constexpr double kFrontAzimuth = 180;  // camera on +x, looking along -x
 constexpr double kFixedElevation = -10;
+// the option's default track camera: front-left of the robot, slightly
+// above, far enough to keep the whole 1.3 m robot (head to soles) in a 16:9
+// frame (the library's default distance crops KUBIR's feet)
+constexpr double kTrackAzimuth = 225;    // [deg]
+constexpr double kTrackElevation = -12;  // [deg]
+constexpr double kTrackDistance = 3.4;   // [m]
 
 // position of body b at qpos0 (where a fixed camera aims by default)
 void BodyPosAtQpos0(const mjModel* m, int b, mjtNum out[3]) {
@@ -145,6 +152,25 @@ ResolvedCamera ResolveCamera(const mjModel* m, const CameraSpec& spec) {
     BodyPosAtQpos0(m, TrackedBody(m), cam.lookat);
   }
   return out;
+}
+
+CameraSpec ParseCameraSpec(const std::string& name) {
+  if (name.rfind("free:", 0) == 0) {
+    double v[3];
+    char tail;
+    if (std::sscanf(name.c_str() + 5, "%lf,%lf,%lf%c", &v[0], &v[1], &v[2],
+                    &tail) != 3 ||
+        !(v[2] > 0)) {
+      throw Error("camera '" + name +
+                  "': a free camera is free:AZIMUTH,ELEVATION,DISTANCE "
+                  "(degrees, degrees, metres > 0), e.g. free:135,-20,3");
+    }
+    const double lookat[3] = {NAN, NAN, NAN};
+    return CameraSpec::Free(v[0], v[1], v[2], lookat);
+  }
+  if (name.empty() || name == "track")
+    return CameraSpec::Track(kTrackAzimuth, kTrackElevation, kTrackDistance);
+  return CameraSpec::FromName(name);
 }
 
 }  // namespace kubir::render

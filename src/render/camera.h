@@ -42,6 +42,12 @@ struct CameraSpec {
   static CameraSpec FromName(const std::string& name);
 };
 
+// The --camera / outputs.video.camera value: "track" (or empty: the track
+// camera framing KUBIR head to soles at 16:9), "side", "front", any model
+// camera, or a free camera "free:AZIMUTH,ELEVATION,DISTANCE" [deg, deg, m]
+// looking at the pelvis's start position. Throws kubir::Error on bad syntax.
+CameraSpec ParseCameraSpec(const std::string& name);
+
 // Names accepted by CameraSpec::FromName for this model: track, side, front
 // and the model's named cameras.
 std::vector<std::string> CameraNames(const mjModel* m);

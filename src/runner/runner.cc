@@ -13,7 +13,8 @@
 #include <random>
 
 #include "controllers/controller.h"
-#include "runner/csv_writer.h"
+#include "log/log_writer.h"
+#include "log/progress.h"
 #include "runner/plugin.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
@@ -458,17 +459,6 @@ std::int64_t Runner::planned_steps() const { return impl_->n_steps; }
 
 namespace {
 
-void DrawProgress(double frac, double t, double total, double rtf) {
-  constexpr int kWidth = 30;
-  const int fill = static_cast<int>(frac * kWidth);
-  char bar[kWidth + 1];
-  for (int i = 0; i < kWidth; ++i) bar[i] = i < fill ? '#' : '.';
-  bar[kWidth] = '\0';
-  std::fprintf(stderr, "\r[%s] %3d%%  t = %.2f / %.2f s  %.2fx real time ", bar,
-               static_cast<int>(frac * 100), t, total, rtf);
-  std::fflush(stderr);
-}
-
 void WriteFile(const std::string& path, const std::string& text) {
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) throw Error("cannot create '" + path + "': " + std::strerror(errno));
@@ -501,7 +491,7 @@ RunSummary Runner::Run(RunObserver* observer) {
   // outputs under temporary names; stale finished outputs are removed first
   const bool files = !s.opt.out_dir.empty();
   std::string log_path, sum_path;
-  CsvWriter csv;
+  LogWriter csv;
   if (files) {
     MakeDirs(s.opt.out_dir);
     log_path = s.opt.out_dir + "/log.csv";
@@ -618,8 +608,9 @@ RunSummary Runner::Run(RunObserver* observer) {
           last_draw = now;
           const double wall =
               std::chrono::duration<double>(now - wall0).count();
-          DrawProgress(static_cast<double>(k) / s.n_steps, d->time, total_time,
-                       wall > 0 ? d->time / wall : 0);
+          DrawProgress("", static_cast<double>(k) / s.n_steps,
+                       "t = %.2f / %.2f s  %.2fx real time", d->time,
+                       total_time, wall > 0 ? d->time / wall : 0);
         }
       }
     }
@@ -641,7 +632,8 @@ RunSummary Runner::Run(RunObserver* observer) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
           .count();
   if (s.opt.progress) {
-    DrawProgress(1.0, d->time, total_time, wall > 0 ? d->time / wall : 0);
+    DrawProgress("", 1.0, "t = %.2f / %.2f s  %.2fx real time", d->time,
+                 total_time, wall > 0 ? d->time / wall : 0);
     std::fprintf(stderr, "\n");
   }
 

@@ -1,4 +1,4 @@
-#include "runner/csv_writer.h"
+#include "log/log_writer.h"
 
 #include <cerrno>
 #include <charconv>
@@ -26,11 +26,11 @@ std::string FormatDouble(double v) {
   return std::string(buf, e);
 }
 
-CsvWriter::~CsvWriter() {
+LogWriter::~LogWriter() {
   if (file_) std::fclose(file_);
 }
 
-void CsvWriter::Open(const std::string& path,
+void LogWriter::Open(const std::string& path,
                      const std::vector<std::string>& columns) {
   if (file_) std::fclose(file_);
   path_ = path;
@@ -51,7 +51,7 @@ void CsvWriter::Open(const std::string& path,
   }
 }
 
-void CsvWriter::Row(const double* values, int n, const char* text) {
+void LogWriter::Row(const double* values, int n, const char* text) {
   const size_t text_len = text ? std::strlen(text) : 0;
   const size_t need = static_cast<size_t>(n) * kMaxCell + text_len + 2;
   if (used_ + need > buf_.size()) {
@@ -73,7 +73,7 @@ void CsvWriter::Row(const double* values, int n, const char* text) {
   used_ = p - buf_.data();
 }
 
-void CsvWriter::Flush() {
+void LogWriter::Flush() {
   if (!file_ || used_ == 0) return;
   if (std::fwrite(buf_.data(), 1, used_, file_) != used_) {
     throw Error("cannot write '" + path_ + "': " + std::strerror(errno));
@@ -81,7 +81,7 @@ void CsvWriter::Flush() {
   used_ = 0;
 }
 
-void CsvWriter::Close() {
+void LogWriter::Close() {
   if (!file_) return;
   Flush();
   int rc = std::fclose(file_);

@@ -1,7 +1,10 @@
-// Streaming CSV writer: numbers in shortest round-trip form (std::to_chars),
-// large buffered writes, memory bounded by one buffer.
-#ifndef KUBIR_RUNNER_CSV_WRITER_H_
-#define KUBIR_RUNNER_CSV_WRITER_H_
+// Writing a run log (log.csv): a header of column names, then one row per
+// sample of numbers in shortest round-trip form (std::to_chars, so they read
+// back exactly, log/log_reader.h), optionally ending in one text cell (the
+// controller's phase, column kPhaseColumn). Large buffered writes, memory
+// bounded by one buffer.
+#ifndef KUBIR_LOG_LOG_WRITER_H_
+#define KUBIR_LOG_LOG_WRITER_H_
 
 #include <cstdio>
 #include <string>
@@ -9,12 +12,15 @@
 
 namespace kubir {
 
-class CsvWriter {
+// name of the optional last, text column
+constexpr char kPhaseColumn[] = "phase";
+
+class LogWriter {
  public:
-  CsvWriter() = default;
-  ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
+  LogWriter() = default;
+  ~LogWriter();
+  LogWriter(const LogWriter&) = delete;
+  LogWriter& operator=(const LogWriter&) = delete;
 
   // creates (truncates) `path` and writes the header; throws kubir::Error
   void Open(const std::string& path, const std::vector<std::string>& columns);
@@ -39,4 +45,4 @@ std::string FormatDouble(double v);
 
 }  // namespace kubir
 
-#endif  // KUBIR_RUNNER_CSV_WRITER_H_
+#endif  // KUBIR_LOG_LOG_WRITER_H_
