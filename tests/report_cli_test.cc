@@ -49,7 +49,7 @@ TEST_F(ReportCli, WritesPageAndPlots) {
         << png;
   }
   EXPECT_FALSE(Exists(on_ + "/report.html.partial"));
-  // every time plot starts from the default y range: the ZMP-margin plot's
+  // every plot starts from the default y range: the ZMP-margin plot's
   // range once carried over and flattened the motor-demand plot after it
   const std::string gp = ReadFile(on_ + "/report/plots.gp");
   auto count = [&gp](const std::string& what) {
@@ -60,8 +60,7 @@ TEST_F(ReportCli, WritesPageAndPlots) {
     return n;
   };
   EXPECT_GT(count("set yrange"), 0);
-  EXPECT_EQ(count("set autoscale y"),
-            count("\nplot ") - 1);  // all but the top view
+  EXPECT_EQ(count("set autoscale y"), count("\nplot "));
 }
 
 TEST_F(ReportCli, CompareSetsTheRunsSideBySide) {

@@ -4,9 +4,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -15,12 +13,19 @@
 
 #include "analytic/motor_load.h"
 #include "cli/registry.h"
+#include "report/page.h"
+#include "report/plot.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir::cli {
 
 namespace {
 
+using report::Cell;
+using report::Plot;
+using report::Series;
+
+// the column names of a log.csv (throws naming the file)
 std::vector<std::string> ReadHeader(const std::string& csv) {
   std::ifstream in(csv);
   if (!in) throw Error("report: cannot read '" + csv + "'");
@@ -45,104 +50,71 @@ bool Exists(const std::string& path) {
   return stat(path.c_str(), &st) == 0;
 }
 
-std::string Html(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
-
-std::string Num(const nlohmann::json& v, const char* fmt = "%.4g") {
+// a summary value as text (not escaped): "–" if absent
+std::string Text(const nlohmann::json& v, const char* fmt = "%.4g") {
   if (v.is_null()) return "–";
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
-  if (v.is_number()) {
-    char b[64];
-    std::snprintf(b, sizeof(b), fmt, v.get<double>());
-    return b;
-  }
-  if (v.is_string()) return Html(v.get<std::string>());
-  return Html(v.dump());
+  if (v.is_number()) return report::Format(v.get<double>(), fmt);
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
 }
 
-// one gnuplot plot: `series` are (column, title) pairs against time
-// one curve: a column against the plot's x column, from the report's
-// log.csv unless `csv` names another run's
-struct Series {
-  std::string col, title, csv = "";
-};
-
-struct Plot {
-  std::string file, title, ylabel;
-  std::vector<Series> series;
-  std::string extra =
-      "";  // extra gnuplot commands (reference lines, log scale)
-  std::string xcol = "time", xlabel = "time [s]";
-};
-
-std::string GnuplotScript(const std::string& csv, const std::string& dir,
-                          const std::vector<Plot>& plots) {
-  std::ostringstream g;
-  g << "set datafile separator ','\n"
-       "set terminal pngcairo size 1000,420 font 'sans,10' noenhanced\n"
-       "set grid lc rgb '#dddddd'\nset key outside right top\n"
-       "set border lc rgb '#555555'\n";
-  for (const Plot& p : plots) {
-    g << "set output '" << dir << "/" << p.file << "'\n";
-    g << "set title '" << p.title << "'\nset xlabel '" << p.xlabel
-      << "'\nset ylabel '" << p.ylabel << "'\n";
-    // each plot starts from the defaults: a range or line set for one
-    // plot must not carry over to the next
-    g << "set autoscale y\nunset arrow\nunset logscale y\n" << p.extra << "\n";
-    g << "plot ";
-    for (size_t i = 0; i < p.series.size(); ++i) {
-      const Series& s = p.series[i];
-      g << (i ? ", " : "") << "'" << (s.csv.empty() ? csv : s.csv)
-        << "' using (column('" << p.xcol << "')):(column('" << s.col
-        << "')) with lines lw 1.5 title '" << s.title << "'";
-    }
-    g << "\n";
-  }
-  return g.str();
+// the same as a table cell's html
+std::string Num(const nlohmann::json& v, const char* fmt = "%.4g") {
+  return report::Escape(Text(v, fmt));
 }
 
-// a finished run folder's summary.json (throws naming the folder otherwise)
-nlohmann::json ReadRun(const std::string& run_dir, const std::string& what) {
+// a finished run: its folder, summary.json and log.csv's columns
+struct Run {
+  std::string dir, csv, name;
+  nlohmann::json sum;
+  std::vector<std::string> cols;
+};
+
+// throws naming the folder if it is not a finished run
+Run ReadRun(const std::string& run_dir, const std::string& what) {
+  Run r;
+  r.dir = run_dir;
+  r.csv = run_dir + "/log.csv";
   const std::string sum_path = run_dir + "/summary.json";
-  if (!Exists(run_dir + "/log.csv") || !Exists(sum_path)) {
+  if (!Exists(r.csv) || !Exists(sum_path)) {
     throw Error("report: " + what + "'" + run_dir +
                 "' is not a finished run (needs log.csv and summary.json)");
   }
-  nlohmann::json sum;
   try {
-    std::ifstream(sum_path) >> sum;
+    std::ifstream(sum_path) >> r.sum;
   } catch (const std::exception& e) {
     throw Error("report: '" + sum_path + "': " + e.what());
   }
-  return sum;
+  r.cols = ReadHeader(r.csv);
+  r.name = Text(r.sum.value("scenario", nlohmann::json()));
+  return r;
 }
 
-void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
-  const std::string csv = run_dir + "/log.csv";
-  const nlohmann::json sum = ReadRun(run_dir, "");
-  const std::vector<std::string> cols = ReadHeader(csv);
-  nlohmann::json other = nlohmann::json::object();
-  std::vector<std::string> other_cols;
-  if (!compare_dir.empty()) {
-    other = ReadRun(compare_dir, "--compare ");
-    other_cols = ReadHeader(compare_dir + "/log.csv");
-  }
-  const std::string img = run_dir + "/report";
-  mkdir(img.c_str(), 0755);
+const char kMarginRange[] =
+    "set yrange [-0.05:0.15]\nset arrow 1 from graph 0, first 0.01 to graph "
+    "1, first 0.01 nohead lc rgb 'red' dt 2";
 
-  // the plots a reader wants first: where it went, balance, motor load
+// the top view: pelvis, model ZMP and contact CoP, each against its own x
+Plot TopView(const Run& run) {
+  const bool zmp = Has(run.cols, "zmp_x");
+  Plot p{"path.png",
+         std::string("Top view: pelvis path") +
+             (zmp ? ", model ZMP and contact CoP" : ""),
+         "y [m]",
+         {{"qpos_1", "pelvis", "", "lines lw 2", "qpos_0"}}};
+  if (zmp) {
+    p.series.push_back({"zmp_y", "model ZMP", "", "lines lw 1", "zmp_x"});
+    p.series.push_back({"cop_y", "contact CoP", "", "lines lw 1", "cop_x"});
+  }
+  p.xlabel = "x [m]";
+  p.equal_axes = true;
+  return p;
+}
+
+// the plots a reader wants first: where it went, balance, motor load
+std::vector<Plot> TimePlots(const Run& run) {
+  const std::vector<std::string>& cols = run.cols;
   std::vector<Plot> plots;
   if (Has(cols, "zmp_x")) {
     for (const char* axis : {"y", "x"}) {
@@ -170,8 +142,7 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
                      "Model ZMP distance inside the support polygon",
                      "margin [m]",
                      {{"zmp_margin", "ZMP margin"}},
-                     "set yrange [-0.05:0.15]\nset arrow 1 from graph 0, first "
-                     "0.01 to graph 1, first 0.01 nohead lc rgb 'red' dt 2"});
+                     kMarginRange});
   }
   Plot ratio{"rated_ratio.png",
              "Screw motors: demand / rated torque (eq 4.4, Table 2.1)",
@@ -207,91 +178,51 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
                      {{"max_loop_gap", "max loop gap"}},
                      "unset arrow\nset logscale y"});
   }
-  // the top view first: pelvis, model ZMP and contact CoP, each against its own
-  // x
-  const bool zmp = Has(cols, "zmp_x");
-  std::string script =
-      GnuplotScript(csv, img, {}) + "set output '" + img +
-      "/path.png'\n"
-      "set title 'Top view: pelvis path" +
-      std::string(zmp ? ", model ZMP and contact CoP" : "") +
-      "'\nset xlabel 'x [m]'\nset ylabel 'y [m]'\nset size ratio -1\nplot '" +
-      csv +
-      "' using (column('qpos_0')):(column('qpos_1')) with lines lw 2 title "
-      "'pelvis'" +
-      (zmp ? ", '' using (column('zmp_x')):(column('zmp_y')) with lines lw 1 "
-             "title 'model ZMP',"
-             " '' using (column('cop_x')):(column('cop_y')) with lines lw 1 "
-             "title 'contact CoP'"
-           : "") +
-      "\nset size noratio\n";
-  script += GnuplotScript(csv, img, plots);
-  plots.insert(plots.begin(), Plot{"path.png", "Top view", "", {}, ""});
-  // the same columns of the compared run, in one plot each
-  std::vector<Plot> compared;
-  const std::string name_a = Num(sum.value("scenario", nlohmann::json()));
-  const std::string name_b = Num(other.value("scenario", nlohmann::json()));
-  if (!compare_dir.empty()) {
-    const std::string csv_b = compare_dir + "/log.csv";
-    struct Compared {
-      const char *col, *file, *title, *ylabel, *extra;
-    };
-    const Compared want[] = {
-        {"zmp_margin", "compare_zmp_margin.png",
-         "Model ZMP distance inside the support polygon", "margin [m]",
-         "set yrange [-0.05:0.15]\nset arrow 1 from graph 0, first 0.01 to "
-         "graph 1, first 0.01 nohead lc rgb 'red' dt 2"},
-        {"com_y", "compare_com_y.png", "Lateral COM", "y [m]", ""},
-        {"zmp_y", "compare_zmp_y.png", "Lateral model ZMP (eq 5.7)", "y [m]",
-         "set yrange [-0.3:0.3]"}};
-    for (const Compared& c : want) {
-      const std::string col = c.col, file = c.file, title = c.title;
-      if (!Has(cols, col) || !Has(other_cols, col)) continue;
-      compared.push_back(Plot{file,
-                              title + ": " + name_a + " and " + name_b,
-                              c.ylabel,
-                              {{col, name_a}, {col, name_b, csv_b}},
-                              c.extra});
-    }
-    script += GnuplotScript(csv, img, compared);
-  }
-  const std::string gp = img + "/plots.gp";
-  std::ofstream(gp) << script;
-  const std::string cmd = "gnuplot '" + gp + "' 2>'" + img + "/gnuplot.log'";
-  if (std::system(cmd.c_str()) != 0) {
-    throw Error("report: gnuplot failed (is gnuplot installed?), see '" + img +
-                "/gnuplot.log'");
-  }
+  return plots;
+}
 
-  // the page
-  std::ostringstream h;
-  h << "<!doctype html><html><head><meta charset='utf-8'><title>KUBIR-Sim: "
-    << Num(sum.value("scenario", nlohmann::json()))
-    << "</title><style>"
-       "body{font-family:sans-serif;max-width:1060px;margin:2em "
-       "auto;color:#222}"
-       "table{border-collapse:collapse;margin:1em 0}td,th{padding:3px "
-       "10px;border-bottom:1px solid #ddd;text-align:right}"
-       "td:first-child,th:first-child{text-align:left}.bad{color:#b00;font-"
-       "weight:bold}.ok{color:#070}"
-       "img{max-width:100%;border:1px solid #eee;margin:6px "
-       "0}</style></head><body>";
-  h << "<h1>KUBIR-Sim run: " << Num(sum.value("scenario", nlohmann::json()))
-    << "</h1>";
+// the same columns of both runs, in one plot each
+std::vector<Plot> ComparedPlots(const Run& a, const Run& b) {
+  struct Compared {
+    const char *col, *file, *title, *ylabel, *extra;
+  };
+  const Compared want[] = {
+      {"zmp_margin", "compare_zmp_margin.png",
+       "Model ZMP distance inside the support polygon", "margin [m]",
+       kMarginRange},
+      {"com_y", "compare_com_y.png", "Lateral COM", "y [m]", ""},
+      {"zmp_y", "compare_zmp_y.png", "Lateral model ZMP (eq 5.7)", "y [m]",
+       "set yrange [-0.3:0.3]"}};
+  std::vector<Plot> compared;
+  for (const Compared& c : want) {
+    const std::string col = c.col, file = c.file, title = c.title;
+    if (!Has(a.cols, col) || !Has(b.cols, col)) continue;
+    compared.push_back(Plot{file,
+                            title + ": " + a.name + " and " + b.name,
+                            c.ylabel,
+                            {{col, a.name}, {col, b.name, b.csv}},
+                            c.extra});
+  }
+  return compared;
+}
+
+// the run's figures: outcome, video, summary table
+void SummarySection(const Run& run, report::Page* page) {
+  const nlohmann::json& sum = run.sum;
   const bool fell = sum.value("fell", false);
-  h << "<p class='" << (fell ? "bad" : "ok") << "'>"
-    << (fell ? "Fell at t = " + Num(sum["fall_time"]) + " s (" +
-                   Num(sum.value("fall_reason", nlohmann::json())) + ")"
-             : std::string("Completed without a fall"))
-    << "</p>";
+  page->Paragraph(fell ? "Fell at t = " + Num(sum["fall_time"]) + " s (" +
+                             Num(sum.value("fall_reason", nlohmann::json())) +
+                             ")"
+                       : std::string("Completed without a fall"),
+                  fell ? "bad" : "ok");
   for (const char* v : {"video.mp4", "walk.mp4"}) {
-    if (Exists(run_dir + "/" + v)) {
-      h << "<video src='" << v << "' controls width='960'></video>";
+    if (Exists(run.dir + "/" + v)) {
+      page->Raw("<video src='" + std::string(v) +
+                "' controls width='960'></video>");
       break;
     }
   }
-  h << "<table><tr><th>figure</th><th>value</th></tr>";
-  const std::pair<const char*, const char*> rows[] = {
+  const std::pair<const char*, const char*> keys[] = {
       {"sim_time", "simulated time [s]"},
       {"distance_forward_m", "forward distance [m]"},
       {"single_support_time_s", "single-support time [s]"},
@@ -300,74 +231,103 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
       {"realtime_factor", "real-time factor"},
       {"sim_steps_per_s", "steps per wall second"},
       {"seed", "seed"}};
-  for (const auto& [key, label] : rows) {
-    if (sum.contains(key))
-      h << "<tr><td>" << label << "</td><td>" << Num(sum[key]) << "</td></tr>";
+  std::vector<std::vector<Cell>> rows;
+  for (const auto& [key, label] : keys) {
+    if (sum.contains(key)) rows.push_back({{label}, {Num(sum[key])}});
   }
-  h << "<tr><td>MuJoCo warnings</td><td>"
-    << (sum.value("warnings", nlohmann::json::array()).empty()
-            ? "none"
-            : Num(sum["warnings"]))
-    << "</td></tr></table>";
+  rows.push_back({{"MuJoCo warnings"},
+                  {sum.value("warnings", nlohmann::json::array()).empty()
+                       ? "none"
+                       : Num(sum["warnings"])}});
+  page->Table({"figure", "value"}, rows);
+}
 
-  // the compared run, side by side
-  if (!compare_dir.empty()) {
-    h << "<h2>Compared with " << Html(name_b) << " (" << Html(compare_dir)
-      << ")</h2><table><tr><th>figure</th><th>" << Html(name_a) << "</th><th>"
-      << Html(name_b) << "</th></tr>";
-    const std::pair<const char*, const char*> crows[] = {
-        {"fell", "fell"},
-        {"fall_time", "fall time [s]"},
-        {"distance_forward_m", "forward distance [m]"},
-        {"zmp_inside_fraction", "single support with model ZMP ≥ 1 cm inside"},
-        {"max_loop_gap_m", "largest loop gap [m]"}};
-    for (const auto& [key, label] : crows) {
-      h << "<tr><td>" << label << "</td><td>"
-        << Num(sum.value(key, nlohmann::json())) << "</td><td>"
-        << Num(other.value(key, nlohmann::json())) << "</td></tr>";
-    }
-    h << "</table>";
-    for (const Plot& p : compared) {
-      h << "<h3>" << Html(p.title) << "</h3><img src='report/" << p.file
-        << "'>";
-    }
+// the compared run, side by side: a table, then the overlaid curves
+void ComparedSection(const Run& a, const Run& b,
+                     const std::vector<Plot>& compared, report::Page* page) {
+  page->Raw("<h2>Compared with " + report::Escape(b.name) + " (" +
+            report::Escape(b.dir) + ")</h2>");
+  const std::pair<const char*, const char*> keys[] = {
+      {"fell", "fell"},
+      {"fall_time", "fall time [s]"},
+      {"distance_forward_m", "forward distance [m]"},
+      {"zmp_inside_fraction", "single support with model ZMP ≥ 1 cm inside"},
+      {"max_loop_gap_m", "largest loop gap [m]"}};
+  std::vector<std::vector<Cell>> rows;
+  for (const auto& [key, label] : keys) {
+    rows.push_back({{label},
+                    {Num(a.sum.value(key, nlohmann::json()))},
+                    {Num(b.sum.value(key, nlohmann::json()))}});
   }
+  page->Table({"figure", a.name, b.name}, rows);
+  for (const Plot& p : compared) {
+    page->Heading(3, p.title);
+    page->Image("report/" + p.file);
+  }
+}
 
-  // motor sizing: the thesis's question (§4.1), per joint
-  if (sum.contains("joints")) {
-    h << "<h2>Motor demand against rating</h2><p>Peak |motor torque| / rated "
-         "torque per joint (Table 2.1/2.2); for the screw joints the motor "
-         "torque follows eq 4.4 from the screw force. Above 1 the motor is "
-         "over its continuous rating.</p><table><tr><th>joint</th><th>peak "
-         "|torque| [N m]</th><th>peak demand / rated</th></tr>";
-    std::vector<std::pair<double, std::string>> order;
-    for (const auto& [name, v] : sum["joints"].items()) {
-      order.push_back({v.value("peak_rated_ratio", 0.0), name});
-    }
-    std::sort(order.rbegin(), order.rend());
-    for (const auto& [ratio, name] : order) {
-      const auto& v = sum["joints"][name];
-      h << "<tr><td>" << Html(name) << "</td><td>" << Num(v["peak_torque_nm"])
-        << "</td><td class='" << (ratio > 1 ? "bad" : "") << "'>"
-        << Num(v["peak_rated_ratio"], "%.3f") << "</td></tr>";
-    }
-    h << "</table>";
-    const motor_load::ScrewDrive drive;
-    h << "<p>Eq 4.4 check: 1000 N of screw force needs "
-      << Num(nlohmann::json(motor_load::MotorTorque(drive, 1000.0)), "%.7f")
-      << " N m at the motor (lead 2 mm, η 0.9, A = 1/5.8).</p>";
+// motor sizing: the thesis's question (§4.1), per joint
+void MotorSection(const Run& run, report::Page* page) {
+  const nlohmann::json& joints = run.sum["joints"];
+  page->Heading(2, "Motor demand against rating");
+  page->Paragraph(
+      "Peak |motor torque| / rated torque per joint (Table 2.1/2.2); for the "
+      "screw joints the motor torque follows eq 4.4 from the screw force. "
+      "Above 1 the motor is over its continuous rating.");
+  std::vector<std::pair<double, std::string>> order;
+  for (const auto& [name, v] : joints.items()) {
+    order.push_back({v.value("peak_rated_ratio", 0.0), name});
   }
+  std::sort(order.rbegin(), order.rend());
+  std::vector<std::vector<Cell>> rows;
+  for (const auto& [ratio, name] : order) {
+    const nlohmann::json& v = joints[name];
+    rows.push_back(
+        {{report::Escape(name)},
+         {Num(v["peak_torque_nm"])},
+         {Num(v["peak_rated_ratio"], "%.3f"), ratio > 1 ? "bad" : ""}});
+  }
+  page->Table({"joint", "peak |torque| [N m]", "peak demand / rated"}, rows);
+  const motor_load::ScrewDrive drive;
+  page->Paragraph(
+      "Eq 4.4 check: 1000 N of screw force needs " +
+      report::Format(motor_load::MotorTorque(drive, 1000.0), "%.7f") +
+      " N m at the motor (lead 2 mm, η 0.9, A = 1/5.8).");
+}
+
+void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
+  // the run (and the compared one)
+  const Run run = ReadRun(run_dir, "");
+  const bool compare = !compare_dir.empty();
+  const Run other = compare ? ReadRun(compare_dir, "--compare ") : Run{};
+  const std::string img = run_dir + "/report";
+  mkdir(img.c_str(), 0755);
+
+  // the plots
+  std::vector<Plot> plots = TimePlots(run);
+  plots.insert(plots.begin(), TopView(run));
+  const std::vector<Plot> compared =
+      compare ? ComparedPlots(run, other) : std::vector<Plot>{};
+  report::RunGnuplot(img + "/plots.gp",
+                     report::GnuplotPreamble() +
+                         report::GnuplotPlots(run.csv, img, plots) +
+                         report::GnuplotPlots(run.csv, img, compared),
+                     img + "/gnuplot.log", "report");
+
+  // the page: summary, compared run, motor table, plots
+  report::Page page("KUBIR-Sim: " + run.name, "KUBIR-Sim run: " + run.name);
+  SummarySection(run, &page);
+  if (compare) ComparedSection(run, other, compared, &page);
+  if (run.sum.contains("joints")) MotorSection(run, &page);
   for (const Plot& p : plots) {
-    h << "<h2>" << Html(p.title) << "</h2><img src='report/" << p.file << "'>";
+    page.Heading(2, p.file == "path.png" ? "Top view" : p.title);
+    page.Image("report/" + p.file);
   }
-  h << "<p style='color:#888'>Made by <code>kubir report</code> from log.csv "
-       "and "
-       "summary.json.</p></body></html>\n";
   const std::string out = run_dir + "/report.html";
-  std::ofstream(out + ".partial") << h.str();
-  if (std::rename((out + ".partial").c_str(), out.c_str()) != 0) {
-    throw Error("report: cannot write '" + out + "'");
-  }
+  page.Write(out,
+             "Made by <code>kubir report</code> from log.csv and "
+             "summary.json.",
+             "report");
   std::fprintf(stderr, "kubir report: wrote %s (%zu plots)\n", out.c_str(),
                plots.size() + compared.size());
 }

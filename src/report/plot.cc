@@ -1,0 +1,64 @@
+// gnuplot scripts for the HTML pages (see plot.h)
+#include "report/plot.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "sim/mujoco_handles.h"
+
+namespace kubir::report {
+
+std::string GnuplotPreamble() {
+  return "set datafile separator ','\n"
+         "set terminal pngcairo size 1000,420 font 'sans,10' noenhanced\n"
+         "set grid lc rgb '#dddddd'\nset key outside right top\n"
+         "set border lc rgb '#555555'\n";
+}
+
+std::string GnuplotPlots(const std::string& csv, const std::string& dir,
+                         const std::vector<Plot>& plots) {
+  std::ostringstream g;
+  for (const Plot& p : plots) {
+    g << "set output '" << dir << "/" << p.file << "'\n";
+    g << "set title '" << p.title << "'\nset xlabel '" << p.xlabel
+      << "'\nset ylabel '" << p.ylabel << "'\n";
+    // back to the defaults, then this plot's own settings
+    g << "set autoscale y\nunset arrow\nunset logscale y\n" << p.extra << "\n";
+    if (p.equal_axes) g << "set size ratio -1\n";
+    g << "plot ";
+    for (size_t i = 0; i < p.series.size(); ++i) {
+      const Series& s = p.series[i];
+      g << (i ? ", " : "") << "'" << (s.csv.empty() ? csv : s.csv)
+        << "' using (column('" << (s.xcol.empty() ? p.xcol : s.xcol)
+        << "')):(column('" << s.col << "')) with " << s.style << " title '"
+        << s.title << "'";
+    }
+    g << "\n";
+    if (p.equal_axes) g << "set size noratio\n";
+  }
+  return g.str();
+}
+
+void CheckGnuplot(const std::string& who) {
+  if (std::system("gnuplot --version >/dev/null 2>&1") != 0) {
+    throw Error(who +
+                ": cannot run gnuplot (is gnuplot installed? "
+                "scripts/install-deps.sh installs it)");
+  }
+}
+
+void RunGnuplot(const std::string& script_path, const std::string& script,
+                const std::string& log_path, const std::string& who) {
+  std::ofstream out(script_path);
+  out << script;
+  out.close();
+  if (!out) throw Error(who + ": cannot write '" + script_path + "'");
+  const std::string cmd = "gnuplot '" + script_path + "' 2>'" + log_path + "'";
+  if (std::system(cmd.c_str()) != 0) {
+    throw Error(who + ": gnuplot failed (is gnuplot installed?), see '" +
+                log_path + "'");
+  }
+}
+
+}  // namespace kubir::report
