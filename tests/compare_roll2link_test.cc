@@ -8,8 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "analytic/cubic.h"
 #include "analytic/roll2link.h"
+#include "compare/roll2link_rig.h"
+#include "compare/tolerances.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
 
@@ -19,21 +20,20 @@ namespace {
 using roll2link::Convention;
 using roll2link::kDeg;
 
-// the same rigid-body equations on both sides: round-off only
-constexpr double kInverseRelTol = 1e-9;
-// forward tracking, analytic tau on the simulated state: the forward solve
-// (Cholesky of a 2x2 M) and round-off only
-constexpr double kForwardRelTol = 1e-6;
-// ZMP from the base reaction vs eq 5.7: round-off on y = tau1 / F_z [m]
-constexpr double kZmpTol = 1e-9;
+// inverse dynamics, forward tracking and ZMP: round-off only (the reasons
+// are in compare/tolerances.h, shared with `kubir thesis`)
+constexpr double kInverseRelTol = tolerance::kRoll2LinkInverseRel;
+constexpr double kForwardRelTol = tolerance::kRoll2LinkForwardRel;
+constexpr double kZmpTol = tolerance::kRoll2LinkZmp;  // [m]
 // the model's masses and inertias are Table 5.1's to the digits written
 constexpr double kParamTol = 1e-12;
 
-constexpr double kHa = 0.10;       // O1 above the ground in the rig [m]
-constexpr double kSample = 0.005;  // thesis sample step [s]
-constexpr double kDuration = 1.0;  // [s]
+using roll2link_rig::BaseZmp;
+using roll2link_rig::kDuration;
+using roll2link_rig::kSample;
+using roll2link_rig::ModelOffset;
 
-std::string BenchPath() { return SourceDir() + "/model/bench/roll2link.xml"; }
+std::string BenchPath() { return roll2link_rig::ModelPath(); }
 
 struct Case {
   const char* name;
@@ -48,42 +48,11 @@ const Case kCases[] = {
     {"V, I2 case (theta2 -> +10 deg)", Convention::kV, 10 * kDeg},
 };
 
-// model theta1 (convention V) from the analytic one
-double ModelOffset(Convention c) {
-  return c == Convention::kH ? -90 * kDeg : 0.0;
-}
-
-roll2link::Params TableParams() {
-  roll2link::Params p;
-  p.h_a = kHa;
-  return p;
-}
+roll2link::Params TableParams() { return roll2link_rig::RigParams(); }
 
 // the analytic trajectory state at t (eq 5.19)
 roll2link::State Trajectory(const Case& c, double t) {
-  const cubic::Cubic q1(0, kDuration, 0, 10 * kDeg),
-      q2(0, kDuration, 0, c.theta2_final);
-  roll2link::State s;
-  const cubic::Sample a = q1.At(t), b = q2.At(t);
-  s.q << a.pos, b.pos;
-  s.qd << a.vel, b.vel;
-  s.qdd << a.acc, b.acc;
-  return s;
-}
-
-// ZMP on the ground from the world's wrench on link 1 (needs
-// mj_rnePostConstraint): y = (M_A,x - h_a F_y) / F_z at the ankle A
-void BaseZmp(const mjModel* m, const mjData* d, double* y, double* fz) {
-  const int b = mj_name2id(m, mjOBJ_BODY, "link1");
-  const mjtNum* f = d->cfrc_int + 6 * b;  // (torque, force) at subtree com
-  const mjtNum* c = d->subtree_com + 3 * m->body_rootid[b];
-  const mjtNum* a = d->xanchor + 3 * m->body_jntadr[b];
-  mjtNum ca[3], mA[3];
-  mju_sub3(ca, c, a);
-  mju_cross(mA, ca, f + 3);
-  mju_addTo3(mA, f);
-  *fz = f[5];
-  *y = (mA[0] - a[2] * f[4]) / f[5];
+  return roll2link_rig::Trajectory(c.theta2_final, t);
 }
 
 class Roll2LinkTest : public ::testing::Test {
@@ -154,8 +123,8 @@ TEST_F(Roll2LinkTest, ForwardTrackingActuatorForces) {
   DataPtr data = MakeData(m);
   mjData* d = data.get();
   const roll2link::Params p = TableParams();
-  // PD around the analytic feed-forward [N m/rad, N m s/rad]
-  constexpr double kp = 400, kd = 40;
+  // PD around the analytic feed-forward
+  constexpr double kp = roll2link_rig::kKp, kd = roll2link_rig::kKd;
   for (const Case& c : kCases) {
     mj_resetData(m, d);
     d->qpos[0] = ModelOffset(c.convention);

@@ -6,55 +6,28 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 #include "analytic/roll_load.h"
+#include "compare/roll_load_rig.h"
+#include "compare/tolerances.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir {
 namespace {
 
-// the same statics two ways: round-off only (relative to the largest torque)
-constexpr double kTrueRelTol = 1e-9;
+// the same statics two ways (compare/tolerances.h)
+constexpr double kTrueRelTol = tolerance::kRollLoadTrueRel;
 // the ctrl that holds: qacc of a static balance with a 4x4 M, round-off
 constexpr double kHoldAccTol = 1e-9;  // [rad/s^2]
 constexpr int kSteps = 4;             // grid steps per angle (5^4 poses)
 constexpr double kDeg = M_PI / 180;
 
-// MJCF of the chain: each link a body on a hinge about +x; inertias only
-// keep the tensors valid (statics)
-std::string ChainXml(const roll_load::Chain& c) {
-  std::ostringstream x;
-  x.precision(17);
-  x << "<mujoco model='roll_load'><option gravity='0 0 " << -c.g
-    << "'/><worldbody>";
-  x << "<body name='l0' pos='0 0 " << c.ankle_height << "'>";
-  for (int i = 0; i < 4; ++i) {
-    const roll_load::Link& l = c.link[i];
-    const double dir = l.hangs ? -1 : 1;
-    if (i > 0) {
-      const roll_load::Link& p = c.link[i - 1];
-      x << "<body name='l" << i << "' pos='0 " << p.lateral << " "
-        << (p.hangs ? -1 : 1) * p.length << "'>";
-    }
-    x << "<joint name='theta" << i + 1 << "' type='hinge' axis='1 0 0'/>"
-      << "<inertial pos='0 0 " << dir * l.lever << "' mass='" << l.mass
-      << "' diaginertia='0.01 0.01 0.01'/>";
-  }
-  x << "</body></body></body></body></worldbody><actuator>";
-  for (int i = 0; i < 4; ++i) {
-    x << "<motor joint='theta" << i + 1 << "' gear='1'/>";
-  }
-  x << "</actuator></mujoco>";
-  return x.str();
-}
-
 TEST(CompareRollLoad, StaticHoldsOverTheThesisRanges) {
   InstallMujocoHandlers();
   const roll_load::Chain c = roll_load::DefaultChain();
-  ModelPtr model = LoadModelFromString(ChainXml(c), "roll load rig");
+  ModelPtr model = LoadModelFromString(RollLoadRigXml(c), "roll load rig");
   const mjModel* m = model.get();
   DataPtr data = MakeData(m);
   mjData* d = data.get();

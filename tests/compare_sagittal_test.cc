@@ -11,34 +11,28 @@
 #include "analytic/cubic.h"
 #include "analytic/planar_tree.h"
 #include "compare/closed_chain_id.h"
+#include "compare/rigid_variant.h"
+#include "compare/sagittal_map.h"
+#include "compare/tolerances.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/mujoco_handles.h"
-#include "compare/rigid_variant.h"
-#include "compare/sagittal_map.h"
 
 namespace kubir {
 namespace {
 
-// rigid variant: the same rigid-body dynamics two ways; what is left is
-// round-off and the J' qvel central difference (~1e-10)
-constexpr double kRigidRelTol = 1e-6;
+// rigid variant, massless linkage, real linkage masses, lumped linkage
+// parts: the reasons are in compare/tolerances.h (shared with `kubir thesis`)
+constexpr double kRigidRelTol = tolerance::kSagittalRigidRel;
 // tree COMs vs the model's link COMs: same geometry, round-off only [m]
 constexpr double kComTol = 1e-12;
 // linkage model with massless housings and nuts: exact virtual work
 // tau = F dd/dq, so only round-off and the J' qvel difference remain
 constexpr double kMasslessLinkageRelTol = 1e-6;
-// Linkage model with its real housings (0.9 kg) and nuts (0.15 kg), 6.3 kg
-// in all, vs the rigid tree, which lacks them: compared as the joint torque
-// equivalent |F_sim - F_ana| dd/dq. Bound: their weight, 6.3 kg * 9.81 =
-// 62 N, at up to 0.15 m horizontal lever from a joint (measured 7.4 N m)
-constexpr double kMissingLinkageTorqueTol = 6.3 * 9.81 * 0.15;  // [N m]
-// the same tree with each housing and nut frozen into the link that carries
-// it: what is left is their own motion relative to that link, bounded by six
-// loops x (housing 0.9 kg * g * 0.08 m COM * sin 5 deg of pivot travel + nut
-// 0.15 kg * g * 0.05 m of slide travel) = 0.81 N m (measured 0.36 N m)
+constexpr double kMissingLinkageTorqueTol =
+    tolerance::kMissingLinkageTorque;  // [N m]
 constexpr double kLumpedLinkageTorqueTol =
-    6 * (0.9 * 9.81 * 0.08 * 0.0872 + 0.15 * 9.81 * 0.05);  // [N m]
+    tolerance::kLumpedLinkageTorque;  // [N m]
 
 constexpr double kDuration = 0.5;  // [s] of the cubic motion
 constexpr double kSample = 0.01;   // [s] between compared samples

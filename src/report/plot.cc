@@ -16,23 +16,34 @@ std::string GnuplotPreamble() {
          "set border lc rgb '#555555'\n";
 }
 
+namespace {
+
+// a gnuplot single-quoted string: a quote inside is written twice
+std::string Quote(const std::string& s) {
+  std::string o = "'";
+  for (char c : s) o += c == '\'' ? std::string("''") : std::string(1, c);
+  return o + "'";
+}
+
+}  // namespace
+
 std::string GnuplotPlots(const std::string& csv, const std::string& dir,
                          const std::vector<Plot>& plots) {
   std::ostringstream g;
   for (const Plot& p : plots) {
-    g << "set output '" << dir << "/" << p.file << "'\n";
-    g << "set title '" << p.title << "'\nset xlabel '" << p.xlabel
-      << "'\nset ylabel '" << p.ylabel << "'\n";
+    g << "set output " << Quote(dir + "/" + p.file) << "\n";
+    g << "set title " << Quote(p.title) << "\nset xlabel " << Quote(p.xlabel)
+      << "\nset ylabel " << Quote(p.ylabel) << "\n";
     // back to the defaults, then this plot's own settings
     g << "set autoscale y\nunset arrow\nunset logscale y\n" << p.extra << "\n";
     if (p.equal_axes) g << "set size ratio -1\n";
     g << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
       const Series& s = p.series[i];
-      g << (i ? ", " : "") << "'" << (s.csv.empty() ? csv : s.csv)
-        << "' using (column('" << (s.xcol.empty() ? p.xcol : s.xcol)
-        << "')):(column('" << s.col << "')) with " << s.style << " title '"
-        << s.title << "'";
+      g << (i ? ", " : "") << Quote(s.csv.empty() ? csv : s.csv)
+        << " using (column(" << Quote(s.xcol.empty() ? p.xcol : s.xcol)
+        << ")):(column(" << Quote(s.col) << ")) with " << s.style << " title "
+        << Quote(s.title);
     }
     g << "\n";
     if (p.equal_axes) g << "set size noratio\n";
