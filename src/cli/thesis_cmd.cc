@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -91,6 +92,7 @@ double Quantile(std::vector<double> v, double q) {
 
 struct Walk {
   std::string dir, how;  // where, and whether given or run here
+  std::string scenario;  // from its summary.json
   double duration = 0, single_support_s = 0;
   int single_samples = 0;
   bool fell = false;
@@ -153,6 +155,14 @@ Walk AnalyseWalk(const std::string& dir, const std::string& how) {
   w.dir = dir;
   w.how = how;
   CheckRun(dir);
+  try {
+    nlohmann::json sum;
+    std::ifstream(dir + "/summary.json") >> sum;
+    w.fell = sum.value("fell", false);
+    w.scenario = sum.value("scenario", std::string("?"));
+  } catch (const std::exception& e) {
+    throw Error("thesis: '" + dir + "/summary.json': " + e.what());
+  }
   const Table log = ReadLog(dir + "/log.csv");
   ModelPtr model = LoadModel(DefaultModelPath());
   const mjModel* m = model.get();
@@ -224,14 +234,12 @@ Walk ShortWalk(const std::string& out) {
   opt.out_dir = dir;
   opt.duration = kShortWalkDuration;
   Runner runner(LoadScenario(ResolveScenarioPath(kWalkScenario)), opt);
-  const RunSummary s = runner.Run();
-  Walk w = AnalyseWalk(dir, "run here: the first " +
-                                Format(kShortWalkDuration, "%.1f") + " s of " +
-                                kWalkScenario +
-                                " (pass --walk RUN_DIR to use "
-                                "a full run)");
-  w.fell = s.fell;
-  return w;
+  runner.Run();
+  return AnalyseWalk(dir, "run here: the first " +
+                              Format(kShortWalkDuration, "%.1f") + " s of " +
+                              kWalkScenario +
+                              " (pass --walk RUN_DIR to use "
+                              "a full run)");
 }
 
 // ---------------------------------------------------------------- page ----
@@ -548,9 +556,10 @@ void Roll2LinkSection(const Figures& f, const std::string& data,
 void ConclusionSection(const Figures& f, const Walk& w, report::Page* page) {
   page->Raw("<h2 id='conclusions'>The thesis's conclusions, checked</h2>");
   page->Paragraph(
-      "Walk: <code>" + report::Escape(w.dir) + "</code>, " +
-      report::Escape(w.how) + "; " + Format(w.duration, "%.2f") +
-      " s logged, " + Format(w.single_support_s, "%.2f") +
+      "Walk: " + report::Escape(w.scenario) + " in <code>" +
+      report::Escape(w.dir) + "</code>, " + report::Escape(w.how) + "; " +
+      Format(w.duration, "%.2f") + " s logged, " +
+      Format(w.single_support_s, "%.2f") +
       " s of it in single support (exactly one foot in contact)" +
       (w.fell ? ", <span class='bad'>it fell</span>" : "") +
       ". Demand = |motor torque| / rated motor torque (screw motors: eq 4.4 "
