@@ -71,11 +71,12 @@ struct Csv {
   const std::string& Phase(size_t row) const { return log.phases.at(row); }
 };
 
-// a log.csv; an unreadable or damaged file is a test failure (and empty)
-inline Csv ReadCsv(const std::string& path) {
+// a log.csv (or, with log = false, any numeric CSV of the same format); an
+// unreadable or damaged file is a test failure (and empty)
+inline Csv ReadCsv(const std::string& path, bool log = true) {
   Csv csv;
   try {
-    csv.log = ReadLog(path);
+    csv.log = ReadNumericCsv(path, log);
     csv.header = csv.log.columns;
     if (csv.log.has_phase) csv.header.push_back(kPhaseColumn);
   } catch (const std::exception& e) {

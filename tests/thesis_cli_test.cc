@@ -41,7 +41,7 @@ std::string TestDir(const std::string& name) {
 // largest |a - b| over the rows, a and b columns
 double WorstDiff(const Csv& c, const std::string& a, const std::string& b) {
   double worst = 0;
-  for (size_t r = 0; r < c.rows.size(); ++r) {
+  for (size_t r = 0; r < c.size(); ++r) {
     worst = std::max(worst, std::fabs(c.At(r, a) - c.At(r, b)));
   }
   return worst;
@@ -104,10 +104,10 @@ void CheckPageHasEverySectionAndItsPlots(const std::string& out) {
 void CheckPitchLoadsAgreeWithTheSagittalComparison(const std::string& out) {
   for (const char* f :
        {"fig4_4_ankle.csv", "fig4_5_knee.csv", "fig4_6_thigh.csv"}) {
-    const Csv c = ReadCsv(out + "/thesis/" + f);
-    ASSERT_GT(c.rows.size(), 10u) << f;
+    const Csv c = ReadCsv(out + "/thesis/" + f, false);
+    ASSERT_GT(c.size(), 10u) << f;
     double peak = 0, worst_rigid = 0, worst_lumped = 0;
-    for (size_t r = 0; r < c.rows.size(); ++r) {
+    for (size_t r = 0; r < c.size(); ++r) {
       const double arm = c.At(r, "arm");
       peak = std::max(peak, std::fabs(c.At(r, "f_corrected") * arm));
       worst_rigid = std::max(
@@ -134,10 +134,10 @@ void CheckPitchLoadsAgreeWithTheSagittalComparison(const std::string& out) {
 }
 
 void CheckRollLoadsAgreeWithTheTrueBalance(const std::string& out) {
-  const Csv c = ReadCsv(out + "/thesis/fig4_8_roll.csv");
-  ASSERT_GT(c.rows.size(), 10u);
+  const Csv c = ReadCsv(out + "/thesis/fig4_8_roll.csv", false);
+  ASSERT_GT(c.size(), 10u);
   // per pose, relative to its largest torque (as compare_roll_load_test)
-  for (size_t r = 0; r < c.rows.size(); ++r) {
+  for (size_t r = 0; r < c.size(); ++r) {
     double scale = 1, worst = 0;
     for (int k = 1; k <= 4; ++k) {
       const std::string i = std::to_string(k);
@@ -154,9 +154,10 @@ void CheckRollLoadsAgreeWithTheTrueBalance(const std::string& out) {
 
 void CheckTwoLinkBenchmarkAgreesWithTheRollComparison(const std::string& out) {
   for (const char* conv : {"H", "V"}) {
-    const Csv c = ReadCsv(out + "/thesis/fig5_6_roll2link_" + conv + ".csv");
-    ASSERT_EQ(c.rows.size(), 201u) << conv;
-    for (size_t r = 0; r < c.rows.size(); ++r) {
+    const Csv c =
+        ReadCsv(out + "/thesis/fig5_6_roll2link_" + conv + ".csv", false);
+    ASSERT_EQ(c.size(), 201u) << conv;
+    for (size_t r = 0; r < c.size(); ++r) {
       const double norm = std::hypot(c.At(r, "tau1"), c.At(r, "tau2"));
       const double norm_sim =
           std::hypot(c.At(r, "tau1_on_sim"), c.At(r, "tau2_on_sim"));
@@ -177,8 +178,8 @@ void CheckTwoLinkBenchmarkAgreesWithTheRollComparison(const std::string& out) {
 }
 
 void CheckCubicPrintedAndGeneralFormsAgree(const std::string& out) {
-  const Csv c = ReadCsv(out + "/thesis/fig5_3_cubic.csv");
-  ASSERT_EQ(c.rows.size(), 201u);
+  const Csv c = ReadCsv(out + "/thesis/fig5_3_cubic.csv", false);
+  ASSERT_EQ(c.size(), 201u);
   for (const char* k : {"pos", "vel", "acc"}) {
     EXPECT_LT(WorstDiff(c, std::string(k) + "_printed", k), kCubicFormsTol)
         << k;

@@ -32,7 +32,8 @@ std::string ReadText(const std::string& path) {
 
 // the header line's names; checks the header
 std::vector<std::string> ParseHeader(const std::string& path,
-                                     const std::string& line) {
+                                     const std::string& line,
+                                     bool require_time = true) {
   std::vector<std::string> cols;
   size_t at = 0;
   while (true) {
@@ -41,7 +42,7 @@ std::vector<std::string> ParseHeader(const std::string& path,
     if (comma == std::string::npos) break;
     at = comma + 1;
   }
-  if (cols.front() != "time") {
+  if (require_time && cols.front() != "time") {
     throw Error("'" + path + "':1: the header does not start with 'time'");
   }
   for (size_t i = 0; i < cols.size(); ++i) {
@@ -95,12 +96,14 @@ std::vector<std::string> ReadLogHeader(const std::string& path) {
   return ParseHeader(path, HeaderLine(path, line + "\n"));
 }
 
-LogTable ReadLog(const std::string& path) {
+LogTable ReadLog(const std::string& path) { return ReadNumericCsv(path, true); }
+
+LogTable ReadNumericCsv(const std::string& path, bool require_time) {
   LogTable log;
   log.path = path;
   const std::string text = ReadText(path);
   const std::string header = HeaderLine(path, text);
-  log.columns = ParseHeader(path, header);
+  log.columns = ParseHeader(path, header, require_time);
   log.has_phase = log.columns.size() > 1 && log.columns.back() == kPhaseColumn;
   if (log.has_phase) log.columns.pop_back();
   const size_t nc = log.columns.size();

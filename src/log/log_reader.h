@@ -47,6 +47,10 @@ std::vector<std::string> ReadLogHeader(const std::string& path);
 // row cut short (no newline). A log with a header and no rows is valid.
 LogTable ReadLog(const std::string& path);
 
+// Any numeric CSV of the same format (e.g. the figure data `kubir thesis`
+// writes), the same checks; `require_time` false drops the "time"-first rule.
+LogTable ReadNumericCsv(const std::string& path, bool require_time = false);
+
 }  // namespace kubir
 
 #endif  // KUBIR_LOG_LOG_READER_H_
