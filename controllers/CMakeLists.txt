@@ -6,7 +6,11 @@ function(kubir_add_controller name)
   add_library(${name} MODULE ${ARGN})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(${name} PRIVATE kubir_analytic mujoco::mujoco Eigen3::Eigen)
-  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${KUBIR_PLUGIN_DIR})
+  # hidden by default, the static libraries' symbols too: only
+  # KUBIR_REGISTER_CONTROLLER's entry points are exported (controller.h)
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${KUBIR_PLUGIN_DIR}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  target_link_options(${name} PRIVATE -Wl,--exclude-libs,ALL)
   kubir_target_defaults(${name})
 endfunction()
 

@@ -12,8 +12,23 @@
 // controllers/CMakeLists.txt does this) and put its folder on
 // KUBIR_PLUGIN_PATH; scenarios then select it with `controller: {name: ...}`.
 //
-// Only this header (plus MuJoCo's, Eigen's and sim/balance.h for the
-// BalanceState type) is needed: a plugin links no KUBIR library.
+// Only this header (plus params.h, MuJoCo's, Eigen's and sim/balance.h for
+// the BalanceState type) is needed: a plugin links no KUBIR library. Build
+// plugins with hidden symbols (kubir_add_controller sets
+// CXX_VISIBILITY_PRESET hidden): only the C entry points of
+// KUBIR_REGISTER_CONTROLLER are exported.
+//
+// Standard-library types (std::string, std::vector, std::map in Params and
+// ControllerSetup, exceptions) cross the dlopen boundary. That is sound only
+// when the plugin and the simulator use the same compiler and standard
+// library: the register macro records both (KUBIR_CONTROLLER_TOOLCHAIN) and
+// the runner refuses a plugin built with another one.
+//
+// Exceptions thrown from Reset or Step, of any type, are caught by the runner
+// while the plugin is still loaded and end the run as failed with their
+// message. A crash inside a plugin (a bad pointer, abort) cannot be caught: it
+// ends the simulator process, and the run folder keeps the previous run.
+//
 // Bump kControllerAbiVersion whenever anything in this header changes layout
 // or meaning; the runner refuses plugins built against another version.
 #ifndef KUBIR_CONTROLLERS_CONTROLLER_H_
@@ -21,155 +36,45 @@
 
 #include <mujoco/mujoco.h>
 
-#include <cerrno>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
-#include <map>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "params.h"
 #include "sim/balance.h"
 #include "sim/mujoco_handles.h"  // kubir::Error
 
-#define KUBIR_CONTROLLER_ABI_VERSION 1
+// 2: the toolchain record (kubir_controller_toolchain)
+#define KUBIR_CONTROLLER_ABI_VERSION 2
+
+#define KUBIR_CONTROLLER_STR2(x) #x
+#define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
+
+// The compiler and standard library this header is compiled with, e.g.
+// "gcc 12.2.0; libstdc++ 20220819; cxx11-abi 1".
+#if defined(__clang__)
+#define KUBIR_CONTROLLER_COMPILER "clang " __clang_version__
+#elif defined(__GNUC__)
+#define KUBIR_CONTROLLER_COMPILER "gcc " __VERSION__
+#else
+#define KUBIR_CONTROLLER_COMPILER "unknown compiler"
+#endif
+#if defined(__GLIBCXX__)
+#define KUBIR_CONTROLLER_STDLIB      \
+  "libstdc++ " KUBIR_CONTROLLER_STR( \
+      __GLIBCXX__) "; cxx11-abi " KUBIR_CONTROLLER_STR(_GLIBCXX_USE_CXX11_ABI)
+#elif defined(_LIBCPP_VERSION)
+#define KUBIR_CONTROLLER_STDLIB "libc++ " KUBIR_CONTROLLER_STR(_LIBCPP_VERSION)
+#else
+#define KUBIR_CONTROLLER_STDLIB "unknown standard library"
+#endif
+#define KUBIR_CONTROLLER_TOOLCHAIN \
+  KUBIR_CONTROLLER_COMPILER "; " KUBIR_CONTROLLER_STDLIB
 
 namespace kubir {
 
 constexpr int kControllerAbiVersion = KUBIR_CONTROLLER_ABI_VERSION;
-
-// The scenario's `controller.params`, flattened: nested maps become dotted
-// keys ("gains.kp"), sequences become lists of numbers. Each typed getter
-// throws kubir::Error naming the scenario file, line and parameter. The
-// runner rejects parameters the controller never asked for (typos), so read
-// every parameter you accept in Reset(), even when you keep its default.
-class Params {
- public:
-  struct Value {
-    std::vector<std::string> items;  // one item for a scalar
-    bool is_list = false;
-    int line = 0;  // 1-based line in the scenario file (0: not from a file)
-  };
-
-  Params() = default;
-  explicit Params(std::string origin) : origin_(std::move(origin)) {}
-
-  void Set(const std::string& key, Value v) { values_[key] = std::move(v); }
-  bool Has(const std::string& key) const {
-    used_.insert(key);
-    return values_.count(key) > 0;
-  }
-  const std::map<std::string, Value>& values() const { return values_; }
-  const std::string& origin() const { return origin_; }
-
-  double Double(const std::string& key) const {
-    return ToDouble(key, Scalar(key));
-  }
-  double Double(const std::string& key, double fallback) const {
-    return Has(key) ? Double(key) : fallback;
-  }
-  // a number in [lo, hi]
-  double Double(const std::string& key, double fallback, double lo,
-                double hi) const {
-    double v = Double(key, fallback);
-    if (!(v >= lo && v <= hi)) {
-      Fail(key, "value " + Format(v) + " is outside [" + Format(lo) + ", " +
-                    Format(hi) + "]");
-    }
-    return v;
-  }
-  int Int(const std::string& key, int fallback) const {
-    if (!Has(key)) return fallback;
-    const std::string& s = Scalar(key);
-    char* end = nullptr;
-    errno = 0;
-    long v = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || errno != 0 || v < -2147483647L ||
-        v > 2147483647L) {
-      Fail(key, "expected an integer, got '" + s + "'");
-    }
-    return static_cast<int>(v);
-  }
-  bool Bool(const std::string& key, bool fallback) const {
-    if (!Has(key)) return fallback;
-    const std::string& s = Scalar(key);
-    if (s == "true") return true;
-    if (s == "false") return false;
-    Fail(key, "expected true or false, got '" + s + "'");
-    return false;
-  }
-  std::string String(const std::string& key,
-                     const std::string& fallback) const {
-    return Has(key) ? Scalar(key) : fallback;
-  }
-  // a list of numbers; `size` >= 0 demands that many
-  std::vector<double> List(const std::string& key, int size = -1) const {
-    const Value& v = Get(key);
-    if (!v.is_list) Fail(key, "expected a list of numbers");
-    if (size >= 0 && static_cast<int>(v.items.size()) != size) {
-      Fail(key, "expected " + std::to_string(size) + " numbers, got " +
-                    std::to_string(v.items.size()));
-    }
-    std::vector<double> out;
-    for (const std::string& s : v.items) out.push_back(ToDouble(key, s));
-    return out;
-  }
-
-  // parameters present in the scenario but never read
-  std::vector<std::string> Unused() const {
-    std::vector<std::string> out;
-    for (const auto& [k, v] : values_) {
-      if (!used_.count(k)) out.push_back(k);
-    }
-    return out;
-  }
-  int LineOf(const std::string& key) const {
-    auto it = values_.find(key);
-    return it == values_.end() ? 0 : it->second.line;
-  }
-
-  [[noreturn]] void Fail(const std::string& key,
-                         const std::string& what) const {
-    std::string where = origin_.empty() ? std::string("controller") : origin_;
-    int line = LineOf(key);
-    if (line > 0) where += ":" + std::to_string(line);
-    throw Error(where + ": controller parameter 'controller.params." + key +
-                "': " + what);
-  }
-
- private:
-  const Value& Get(const std::string& key) const {
-    used_.insert(key);
-    auto it = values_.find(key);
-    if (it == values_.end()) Fail(key, "missing (required)");
-    return it->second;
-  }
-  const std::string& Scalar(const std::string& key) const {
-    const Value& v = Get(key);
-    if (v.is_list) Fail(key, "expected a single value, got a list");
-    return v.items.front();
-  }
-  double ToDouble(const std::string& key, const std::string& s) const {
-    char* end = nullptr;
-    errno = 0;
-    double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || errno == ERANGE || !(v - v == 0)) {
-      Fail(key, "expected a finite number, got '" + s + "'");
-    }
-    return v;
-  }
-  static std::string Format(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof(buf), "%g", v);
-    return buf;
-  }
-
-  std::string origin_;
-  std::map<std::string, Value> values_;
-  mutable std::set<std::string> used_;
-};
 
 // Named scalar signals a controller exposes to the log ("sig_<name>" columns)
 // and to video overlays: register pointers to your own members at Reset();
@@ -224,12 +129,15 @@ class Controller {
 
   // Called once per physics step, after positions and velocities of the
   // current state are computed (mj_step1): write d->ctrl (motor torques,
-  // N m). Must not allocate or throw.
+  // N m). Should not allocate; an exception fails the run. A ctrl of +-inf
+  // or beyond +-mjMAXVAL is clamped to the actuator's ctrlrange by the
+  // runner with a warning in summary.json (NaN fails the run).
   virtual void Step(const mjModel* m, mjData* d, const StepContext& ctx) = 0;
 
   // Current phase for logs and video ("" if none). Return nullptr (the
   // default) to declare that this controller has no phases: the log then has
-  // no phase column. Must not contain commas or newlines.
+  // no phase column. Commas, quotes, '%' and control characters are written
+  // to log.csv percent-encoded ("a,b" -> "a%2Cb").
   virtual const char* Phase() const { return nullptr; }
 
   // Optional scene decorations for video (add geoms to scn->geoms).
@@ -244,7 +152,8 @@ class Controller {
 }  // namespace kubir
 
 // The plugin's C entry points. The ABI-version query is unversioned so the
-// runner can always ask; the factory's name carries the version, so a plugin
+// runner can always ask; the toolchain query (ABI >= 2) names the compiler
+// and standard library; the factory's name carries the version, so a plugin
 // of another version cannot be created by mistake.
 #define KUBIR_CONTROLLER_CAT2(a, b) a##b
 #define KUBIR_CONTROLLER_CAT(a, b) KUBIR_CONTROLLER_CAT2(a, b)
@@ -252,8 +161,6 @@ class Controller {
   KUBIR_CONTROLLER_CAT(kubir_controller_create_v, KUBIR_CONTROLLER_ABI_VERSION)
 #define KUBIR_CONTROLLER_DESTROY \
   KUBIR_CONTROLLER_CAT(kubir_controller_destroy_v, KUBIR_CONTROLLER_ABI_VERSION)
-#define KUBIR_CONTROLLER_STR2(x) #x
-#define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
 #define KUBIR_CONTROLLER_FACTORY_NAME \
   "kubir_controller_create_v" KUBIR_CONTROLLER_STR(KUBIR_CONTROLLER_ABI_VERSION)
 #define KUBIR_CONTROLLER_DESTROY_NAME                \
@@ -270,6 +177,10 @@ class Controller {
   extern "C" __attribute__((visibility("default"))) int                  \
   kubir_controller_mujoco_version() {                                    \
     return mjVERSION_HEADER;                                             \
+  }                                                                      \
+  extern "C" __attribute__((visibility("default"))) const char*          \
+  kubir_controller_toolchain() {                                         \
+    return KUBIR_CONTROLLER_TOOLCHAIN;                                   \
   }                                                                      \
   extern "C" __attribute__((visibility("default"))) ::kubir::Controller* \
   KUBIR_CONTROLLER_FACTORY() {                                           \

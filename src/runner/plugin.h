@@ -23,11 +23,26 @@ struct PluginEntry {
 std::vector<PluginEntry> ListPlugins();
 
 // A controller created by a plugin; keeps the library loaded while it lives.
+// Call the controller through Reset/Step/Phase here: they catch whatever the
+// plugin throws while the plugin is still loaded and rethrow it as a
+// kubir::Error holding the message (an exception object whose code lives in
+// the plugin must not outlive the library: the owner's destructor may
+// dlclose it during the unwinding).
 class LoadedController {
  public:
   ~LoadedController();
   LoadedController(const LoadedController&) = delete;
   LoadedController& operator=(const LoadedController&) = delete;
+
+  void Reset(const ControllerSetup& setup);
+  void Step(const mjModel* m, mjData* d, const StepContext& ctx) {
+    try {
+      controller_->Step(m, d, ctx);
+    } catch (...) {
+      Rethrow("Step", ctx.time());
+    }
+  }
+  const char* Phase() const;
 
   Controller* get() const { return controller_; }
   Controller* operator->() const { return controller_; }
@@ -37,6 +52,8 @@ class LoadedController {
  private:
   friend std::unique_ptr<LoadedController> LoadController(const std::string&);
   LoadedController() = default;
+  // the exception in flight as a kubir::Error naming the controller
+  [[noreturn]] void Rethrow(const char* call, double time) const;
   void* handle_ = nullptr;
   Controller* controller_ = nullptr;
   void (*destroy_)(Controller*) = nullptr;
@@ -45,7 +62,9 @@ class LoadedController {
 
 // Finds and loads controller `name`; throws kubir::Error when it is not
 // found (listing the controllers found and the folders searched), is not a
-// KUBIR controller, or was built for another ABI or MuJoCo version.
+// whole ELF shared library (checked before dlopen: mapping a truncated file
+// would crash with SIGBUS), is not a KUBIR controller, or was built for
+// another ABI or MuJoCo version or with another compiler or standard library.
 std::unique_ptr<LoadedController> LoadController(const std::string& name);
 
 }  // namespace kubir

@@ -1,0 +1,81 @@
+// A controller plugin that misbehaves on request, for the runner's
+// reliability tests: it throws (std::runtime_error, its own std::exception,
+// a type not derived from std::exception, kubir::Error) from Reset or Step,
+// raises SIGINT/SIGTERM, writes +-inf or 1e300 as ctrl, or reports a phase
+// with commas and newlines. Otherwise a PD hold of one joint.
+#include <csignal>
+#include <exception>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "controller.h"
+
+namespace {
+
+// an exception whose what() text lives in this library's read-only data
+class PluginError : public std::exception {
+ public:
+  const char* what() const noexcept override {
+    return "faulty plugin: PluginError text kept in the plugin";
+  }
+};
+
+// not derived from std::exception
+struct PluginFault {
+  int code = 7;
+};
+
+class Faulty : public kubir::Controller {
+ public:
+  void Reset(const kubir::ControllerSetup& s) override {
+    fault_ = s.params->String("fault", "none");
+    in_reset_ = s.params->String("in", "step") == "reset";
+    at_ = s.params->Double("at", 0);
+    phase_ = s.params->String("phase", "ok");
+    ctrl_ = s.params->String("ctrl", "pd");
+    const std::string joint = s.params->String("joint", "swing");
+    joint_ = mj_name2id(s.m, mjOBJ_JOINT, joint.c_str());
+    actuator_ = mj_name2id(s.m, mjOBJ_ACTUATOR, joint.c_str());
+    if (joint_ < 0 || actuator_ < 0)
+      s.params->Fail("joint", "no joint/actuator '" + joint + "'");
+    q0_ = s.d->qpos[s.m->jnt_qposadr[joint_]];
+    if (in_reset_) Fault();
+  }
+  void Step(const mjModel* m, mjData* d,
+            const kubir::StepContext& ctx) override {
+    const double q = d->qpos[m->jnt_qposadr[joint_]];
+    const double qd = d->qvel[m->jnt_dofadr[joint_]];
+    double u = 30 * (q0_ - q) - 2 * qd;
+    if (ctx.time() >= at_) {
+      if (!in_reset_ && !done_) {
+        done_ = true;
+        Fault();
+      }
+      if (ctrl_ == "inf") u = std::numeric_limits<double>::infinity();
+      if (ctrl_ == "-inf") u = -std::numeric_limits<double>::infinity();
+      if (ctrl_ == "huge") u = 1e300;
+    }
+    d->ctrl[actuator_] = u;
+  }
+  const char* Phase() const override { return phase_.c_str(); }
+
+ private:
+  void Fault() {
+    if (fault_ == "runtime_error") throw std::runtime_error("faulty: boom");
+    if (fault_ == "custom_std") throw PluginError();
+    if (fault_ == "custom") throw PluginFault();
+    if (fault_ == "kubir_error") throw kubir::Error("faulty: kubir::Error");
+    if (fault_ == "sigint") std::raise(SIGINT);
+    if (fault_ == "sigterm") std::raise(SIGTERM);
+  }
+
+  std::string fault_, phase_, ctrl_;
+  bool in_reset_ = false, done_ = false;
+  double at_ = 0, q0_ = 0;
+  int joint_ = -1, actuator_ = -1;
+};
+
+}  // namespace
+
+KUBIR_REGISTER_CONTROLLER(Faulty)
