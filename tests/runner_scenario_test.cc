@@ -165,6 +165,50 @@ TEST(RunnerScenario, BadTypesAndMissingKeys) {
   ExpectRejected("controller: {name: stand\n", {"bad.yaml", "not valid YAML"});
 }
 
+TEST(RunnerScenario, HostileTextIsRejectedWithItsLine) {
+  // a NUL byte would end the C string a value is read from ("5\0" -> 5)
+  ExpectRejected(
+      std::string("controller: {name: stand}\nduration: 5") + '\0' + "\n",
+      {"bad.yaml:2", "NUL byte"});
+  ExpectRejected("controller: {name: stand}\nname: caf\xe9\n",
+                 {"bad.yaml:2", "not valid UTF-8"});
+  ExpectRejected("controller: {name: stand}\nname: \xed\xa0\x80\n",
+                 {"bad.yaml:2", "not valid UTF-8"});  // a surrogate
+  // hex floats and other strtod extensions are not numbers of a scenario
+  ExpectRejected("controller: {name: stand}\nduration: 0x1p1\n",
+                 {"bad.yaml:2", "'duration'", "plain decimal"});
+  ExpectRejected("controller: {name: stand}\nduration: 1e\n",
+                 {"bad.yaml:2", "'duration'"});
+  ExpectRejected("controller: {name: stand}\nduration: 1e400\n",
+                 {"bad.yaml:2", "'duration'"});
+  ExpectRejected("controller: {name: stand}\nduration: {}\n",
+                 {"bad.yaml:2", "'duration'", "expected a number"});
+  ExpectRejected("controller: {name: stand, params: {kp: {}}}\n",
+                 {"bad.yaml:1", "'controller.params.kp'", "no value"});
+  // duplicate keys: yaml-cpp keeps both and the first would win
+  ExpectRejected(
+      "controller: {name: stand}\nduration: 1\nduration: 2\n",
+      {"bad.yaml:3", "'duration'", "duplicate key (first at line 2)"});
+  ExpectRejected(
+      "controller:\n  name: stand\n  params:\n    gains: {kp: 1, kp: 2}\n",
+      {"bad.yaml:4", "'controller.params.gains.kp'", "duplicate key"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: a, body: b, "
+      "force: [1, 0, 0], start: 0, duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].body'", "duplicate key"});
+  ExpectRejected("controller: {name: stand}\n---\nduration: 2\n",
+                 {"bad.yaml:3", "second YAML document"});
+  // controller parameters read through Params are as strict
+  Scenario s = ParseScenario(
+      "controller:\n  name: stand\n  params: {a: 0x10, b: inf, c: .5, d: "
+      "-2e-3}\n",
+      "p.yaml", SourceDir());
+  EXPECT_THROW(s.params.Double("a"), Error);
+  EXPECT_THROW(s.params.Double("b"), Error);
+  EXPECT_DOUBLE_EQ(s.params.Double("c"), 0.5);
+  EXPECT_DOUBLE_EQ(s.params.Double("d"), -2e-3);
+}
+
 TEST(RunnerScenario, ControllerParameterGettersNameTheParameter) {
   Scenario s = ParseScenario(
       "controller:\n  name: stand\n  params:\n    kp: abc\n    n: 2.5\n",

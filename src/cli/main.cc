@@ -1,5 +1,6 @@
 // kubir: the KUBIR-Sim command line.
 #include <algorithm>
+#include <csignal>
 #include <cstdio>
 #include <utility>
 #include <vector>
@@ -30,8 +31,9 @@ Registration::Registration(int order, Registrar fn) {
 
 void RegisterAll(CLI::App& app) {
   auto& r = Registry();
-  std::stable_sort(r.begin(), r.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(r.begin(), r.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first;
+  });
   for (auto& [order, fn] : r) fn(app);
 }
 
@@ -42,6 +44,8 @@ int ExitCode() { return ExitCodeStore(); }
 
 int main(int argc, char** argv) {
   kubir::InstallMujocoHandlers();
+  // a file-size limit becomes a write error the run reports, not a core dump
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       "KUBIR-Sim: a MuJoCo walking simulator for the 25-DOF KUBIR biped"};
   app.require_subcommand(1);
@@ -57,6 +61,9 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kubir: internal error: %s\n", e.what());
+    return 2;
+  } catch (...) {
+    std::fprintf(stderr, "kubir: internal error: unknown exception\n");
     return 2;
   }
   return kubir::cli::ExitCode();

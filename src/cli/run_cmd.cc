@@ -21,7 +21,8 @@ namespace {
 struct RunArgs {
   std::string scenario;
   std::string out = "runs/latest";
-  double duration = -1;
+  std::string duration;  // checked by Duration()
+  bool duration_given = false;
   std::string video;
   kubir::cli::VideoCliArgs vid;  // video options (src/cli/render_cmd.cc)
 };
@@ -31,23 +32,53 @@ kubir::Scenario Load(const std::string& name) {
   return kubir::LoadScenario(kubir::ResolveScenarioPath(n));
 }
 
+// --duration: a plain decimal number of seconds in (0, kMaxRunDuration]
+double Duration(const std::string& text, bool given, const char* command) {
+  if (!given) return -1;
+  double v = 0;
+  if (!kubir::ParseDecimal(text, &v) || !(v > 0) ||
+      v > kubir::kMaxRunDuration) {
+    char range[48];
+    std::snprintf(range, sizeof(range), "(0, %g]", kubir::kMaxRunDuration);
+    throw kubir::Error(std::string(command) + ": --duration '" + text +
+                       "': expected a number of seconds in " + range);
+  }
+  return v;
+}
+
 void Run(const RunArgs& a) {
+  if (a.out.empty()) {
+    throw kubir::Error("kubir run: --out '': expected an output folder");
+  }
+  const double duration = Duration(a.duration, a.duration_given, "kubir run");
   kubir::Scenario sc = Load(a.scenario);
   kubir::RunOptions opt;
   opt.out_dir = a.out;
-  opt.duration = a.duration;
+  opt.duration = duration;
   opt.video_file = a.video;
   opt.progress = isatty(fileno(stderr));
+  opt.handle_signals = true;
   // video: the renderer's observer (src/runner/video_observer.h)
   kubir::InstallVideoObserver(kubir::cli::ToOverrides(a.vid));
   if (!a.vid.frames.empty()) {
     if (!a.video.empty())
-      throw kubir::Error("kubir run: give --video FILE or --frames DIR, not both");
+      throw kubir::Error(
+          "kubir run: give --video FILE or --frames DIR, not both");
     kubir::cli::MakeFramesDir(a.vid.frames);
     opt.video_file = a.vid.frames;
   }
   kubir::Runner runner(sc, opt);
-  kubir::RunSummary s = runner.Run();
+  kubir::RunSummary s;
+  try {
+    s = runner.Run();
+  } catch (const kubir::RunInterrupted& e) {
+    // a handled signal: the run ended as "interrupted"; exit as the signal
+    std::fprintf(stderr, "kubir: %s\n", e.what());
+    kubir::cli::SetExitCode(128 + e.signal());
+    return;
+  }
+  for (const std::string& w : s.control_warnings)
+    std::fprintf(stderr, "kubir run: warning: %s\n", w.c_str());
   std::fprintf(stderr,
                "kubir run %s: %s at t = %.3f s, %lld steps, %.3g steps/s "
                "(%.2fx real time), "
@@ -76,7 +107,7 @@ void List() {
 
 struct BenchArgs {
   std::string scenario;
-  double duration = 5;
+  std::string duration = "5";
   int repeats = 3;
 };
 
@@ -102,6 +133,7 @@ double BareStepsPerSecond(const mjModel* m, const mjData* init,
 }
 
 void Bench(const BenchArgs& a) {
+  const double duration = Duration(a.duration, true, "kubir bench");
   kubir::Scenario sc = Load(a.scenario);
   char tmpl[] = "/tmp/kubir_bench_XXXXXX";
   if (!mkdtemp(tmpl))
@@ -113,7 +145,7 @@ void Bench(const BenchArgs& a) {
     std::vector<double> ctrl;
     kubir::RunOptions opt;
     opt.out_dir = dir;
-    opt.duration = a.duration;
+    opt.duration = duration;
     opt.ctrl_record = &ctrl;
     kubir::Runner runner(sc, opt);
     ctrl.reserve(static_cast<size_t>(runner.planned_steps()) *
@@ -138,7 +170,7 @@ void Bench(const BenchArgs& a) {
   std::printf("  ratio runner / bare   %10.3f\n", best_full / best_bare);
   std::printf("  real-time factor      %10.2f\n", rtf);
   // ---- rendering (src/cli/render_cmd.cc) ----
-  kubir::cli::BenchRender(sc, a.duration);
+  kubir::cli::BenchRender(sc, duration);
 }
 
 void Register(CLI::App& app) {
@@ -150,12 +182,15 @@ void Register(CLI::App& app) {
                       kubir::DefaultScenarioName() + ")");
   run->add_option("--out", run_args->out, "output folder")
       ->capture_default_str();
-  run->add_option("--duration", run_args->duration,
-                  "simulated seconds (overrides the scenario)")
-      ->check(CLI::PositiveNumber);
+  CLI::Option* duration = run->add_option(
+      "--duration", run_args->duration,
+      "simulated seconds, at most 3600 (overrides the scenario)");
   run->add_option("--video", run_args->video, "also record a video to FILE");
   kubir::cli::AddVideoCliOptions(run, &run_args->vid);
-  run->callback([run_args] { Run(*run_args); });
+  run->callback([run_args, duration] {
+    run_args->duration_given = duration->count() > 0;
+    Run(*run_args);
+  });
 
   auto* list =
       app.add_subcommand("list", "List the scenarios and controllers found");
@@ -168,8 +203,7 @@ void Register(CLI::App& app) {
   bench
       ->add_option("--duration", bench_args->duration,
                    "simulated seconds per measurement")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->capture_default_str();
   bench
       ->add_option("--repeats", bench_args->repeats,
                    "measurements (the best counts)")

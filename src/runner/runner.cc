@@ -7,14 +7,18 @@
 #include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <random>
 
 #include "controllers/controller.h"
 #include "runner/csv_writer.h"
 #include "runner/plugin.h"
+#include "runner/run_folder.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 
@@ -35,21 +39,59 @@ VideoObserverFactory& VideoFactory() {
   return f;
 }
 
-void MakeDirs(const std::string& dir) {
-  std::string p;
-  for (size_t i = 0; i <= dir.size(); ++i) {
-    if (i == dir.size() || (dir[i] == '/' && i > 0)) {
-      p = dir.substr(0, i);
-      if (mkdir(p.c_str(), 0777) != 0 && errno != EEXIST) {
-        throw Error("output folder '" + dir + "': cannot create '" + p +
-                    "': " + std::strerror(errno));
-      }
+// SIGINT / SIGTERM set a flag the stepping loop reads once per step; the
+// previous handlers come back when the run ends.
+volatile std::sig_atomic_t g_signal = 0;
+
+void OnSignal(int sig) { g_signal = sig; }
+
+class SignalCatcher {
+ public:
+  explicit SignalCatcher(bool enable) : enabled_(enable) {
+    g_signal = 0;
+    if (!enabled_) return;
+    struct sigaction sa;
+    std::memset(&sa, 0, sizeof(sa));
+    sa.sa_handler = OnSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~SignalCatcher() {
+    if (!enabled_) return;
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalCatcher(const SignalCatcher&) = delete;
+  SignalCatcher& operator=(const SignalCatcher&) = delete;
+
+ private:
+  bool enabled_;
+  struct sigaction old_int_, old_term_;
+};
+
+// A phase for a log.csv cell: ',', '"', '%' and control characters
+// percent-encoded ("%2C"), so no phase can add a column or a row. Returns
+// `phase` itself when nothing needs encoding.
+const char* CsvCell(const char* phase, std::string* buf) {
+  const auto special = [](unsigned char c) {
+    return c == ',' || c == '"' || c == '%' || c < 0x20 || c == 0x7f;
+  };
+  const char* p = phase;
+  while (*p && !special(static_cast<unsigned char>(*p))) ++p;
+  if (!*p) return phase;
+  buf->assign(phase, p);
+  for (; *p; ++p) {
+    const unsigned char c = static_cast<unsigned char>(*p);
+    if (special(c)) {
+      char hex[4];
+      std::snprintf(hex, sizeof(hex), "%%%02X", c);
+      *buf += hex;
+    } else {
+      *buf += static_cast<char>(c);
     }
   }
-  struct stat st;
-  if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
-    throw Error("output folder '" + dir + "': not a folder");
-  }
+  return buf->c_str();
 }
 
 std::string ObjName(const mjModel* m, mjtObj type, int id) {
@@ -76,6 +118,9 @@ struct ActuatedJoint {
   int loop = -1;  // index into loops, -1 for a direct joint
   double rated = 0;
   double peak_torque = 0, peak_ratio = 0;
+  // controls the runner clamped (+-inf, beyond +-mjMAXVAL)
+  std::int64_t clamped = 0;
+  double first_clamp_time = 0, first_clamp_value = 0;
 };
 
 }  // namespace
@@ -117,8 +162,16 @@ struct Runner::Impl : public StepContext {
   std::vector<mjtNum> saved_qpos, saved_qvel, saved_act, next_qpos, next_qvel,
       next_act;
   bool has_phase = false;
-  double gap = 0;  // largest loop gap of the last sample [m]
+  std::string phase_buf;  // an escaped phase
+  double gap = 0;         // largest loop gap of the last sample [m]
   std::int64_t log_every = 1, n_steps = 0;
+
+  // one run: outputs, observers, statistics over the samples
+  std::optional<CsvWriter> csv;
+  std::vector<RunObserver*> observers;
+  double x0 = 0;  // pelvis x at the start [m]
+  std::int64_t ss_samples = 0, ss_inside = 0;
+  std::chrono::steady_clock::time_point wall0, last_draw;
 
   // step context
   std::int64_t k = 0;
@@ -145,14 +198,56 @@ struct Runner::Impl : public StepContext {
     return bal;
   }
 
+  // setup stages, in order
   void Setup();
+  void LoadAndConfigureModel();
+  void PlanSteps();
+  void MakeInitialState();
+  void MapActuatedJoints();
+  void FindFeet();
+  void PreparePushes();
+  void CreateController();
+  void CheckInitialState();
   void BuildColumns();
+  void SizeScratch();
+
+  // run stages
+  RunSummary NewSummary() const;
+  void BeginOutputs(const RunFolder* folder, RunObserver* observer);
+  void StepAll(RunSummary* sum);
+  void ControlStep();
+  void SaveState();
+  void CheckDivergence() const;
+  void LogSample(RunSummary* sum);
+  bool FallStep(RunSummary* sum) const;
+  void ShowProgress(std::int64_t step);
+  void ThrowIfSignalled() const;
+  void Summarize(RunSummary* sum, std::int64_t steps);
+  void WriteOutputs(RunFolder* folder, const RunSummary& sum);
+  [[noreturn]] void Fail(RunFolder* folder, const RunSummary& sum);
+
   void FillRow(const mjData* d);
   void ApplyPushes(mjData* d) const;
+  void GuardControls(mjData* d);
   bool CheckFall(const mjData* d, std::string* reason) const;
 };
 
+// ---------------------------------- setup -----------------------------------
+
 void Runner::Impl::Setup() {
+  LoadAndConfigureModel();  // model, integrator, timestep override
+  PlanSteps();              // steps and log period
+  MakeInitialState();       // keyframe, seeded perturbation, closed loops
+  MapActuatedJoints();      // log read-out per actuator
+  FindFeet();               // pelvis, feet, balance probe
+  PreparePushes();          // disturbances on bodies
+  CreateController();       // plugin, Reset, parameter check
+  CheckInitialState();      // no warnings; the initial copy
+  BuildColumns();           // log layout
+  SizeScratch();            // per-sample buffers
+}
+
+void Runner::Impl::LoadAndConfigureModel() {
   model = LoadModel(sc.model);
   mjModel* m = model.get();
   if (m->opt.integrator == mjINT_RK4) {
@@ -171,8 +266,21 @@ void Runner::Impl::Setup() {
     }
     m->opt.timestep = sc.timestep;
   }
-  const double dt = m->opt.timestep;
+}
+
+void Runner::Impl::PlanSteps() {
+  const double dt = model->opt.timestep;
+  if (opt.duration != -1 &&
+      !(opt.duration > 0 && opt.duration <= kMaxRunDuration)) {
+    throw Error("run duration " + FormatDouble(opt.duration) +
+                " s: expected a number in (0, " +
+                FormatDouble(kMaxRunDuration) + "] s");
+  }
   const double duration = opt.duration > 0 ? opt.duration : sc.duration;
+  if (duration < 0.5 * dt) {
+    throw Error("run duration " + FormatDouble(duration) +
+                " s: shorter than one timestep (" + FormatDouble(dt) + " s)");
+  }
   n_steps = std::max<std::int64_t>(1, std::llround(duration / dt));
   log_every = std::llround(sc.log_period / dt);
   if (log_every < 1 || std::fabs(log_every * dt - sc.log_period) >
@@ -181,8 +289,10 @@ void Runner::Impl::Setup() {
         sc.path + ": 'outputs.log_period' " + FormatDouble(sc.log_period) +
         " s is not a whole number of timesteps (" + FormatDouble(dt) + " s)");
   }
+}
 
-  // initial state: keyframe, seeded perturbation, closed loops
+void Runner::Impl::MakeInitialState() {
+  const mjModel* m = model.get();
   data = MakeData(m);
   mjData* d = data.get();
   if (!sc.keyframe.empty()) {
@@ -212,8 +322,11 @@ void Runner::Impl::Setup() {
     if (!loops.empty()) CloseLoops(m, d, loops);
   }
   mj_forward(m, d);
+}
 
-  // actuated joints, named after their actuators
+// actuated joints, named after their actuators
+void Runner::Impl::MapActuatedJoints() {
+  const mjModel* m = model.get();
   for (int a = 0; a < m->nu; ++a) {
     ActuatedJoint aj;
     aj.name = ObjName(m, mjOBJ_ACTUATOR, a);
@@ -242,8 +355,11 @@ void Runner::Impl::Setup() {
     aj.dadr = m->jnt_dofadr[aj.joint];
     joints.push_back(aj);
   }
+}
 
-  // feet, pelvis and the balance probe
+// feet, pelvis and the balance probe
+void Runner::Impl::FindFeet() {
+  const mjModel* m = model.get();
   pelvis = mj_name2id(m, mjOBJ_BODY, "pelvis");
   if (pelvis < 0) pelvis = m->nbody > 1 ? 1 : 0;
   is_foot.assign(m->nbody, 0);
@@ -256,8 +372,10 @@ void Runner::Impl::Setup() {
     }
   }
   if (have_feet) probe = std::make_unique<BalanceProbe>(m);
+}
 
-  // pushes
+void Runner::Impl::PreparePushes() {
+  const mjModel* m = model.get();
   for (const Push& p : sc.pushes) {
     int b = mj_name2id(m, mjOBJ_BODY, p.body.c_str());
     if (b < 0) {
@@ -275,18 +393,19 @@ void Runner::Impl::Setup() {
       pushed_bodies.push_back(b);
     }
   }
+}
 
-  // the controller
+void Runner::Impl::CreateController() {
   ctl = LoadController(sc.controller);
   params = sc.params;
   ControllerSetup setup;
-  setup.m = m;
-  setup.d = d;
+  setup.m = model.get();
+  setup.d = data.get();
   setup.params = &params;
   setup.signals = &signals;
   setup.seed = sc.seed;
   setup.scenario_dir = sc.Dir();
-  ctl->get()->Reset(setup);
+  ctl->Reset(setup);
   for (const std::string& key : params.Unused()) {
     const int line = params.LineOf(key);
     throw Error((sc.path.empty() ? std::string("scenario") : sc.path) +
@@ -294,7 +413,12 @@ void Runner::Impl::Setup() {
                 ": 'controller.params." + key +
                 "': unknown parameter for controller '" + sc.controller + "'");
   }
-  has_phase = ctl->get()->Phase() != nullptr;
+  has_phase = ctl->Phase() != nullptr;
+}
+
+void Runner::Impl::CheckInitialState() {
+  const mjModel* m = model.get();
+  const mjData* d = data.get();
   if (WarningCount(d) > 0) {
     std::string w;
     for (const std::string& s : DescribeWarnings(d)) w += " " + s;
@@ -303,15 +427,6 @@ void Runner::Impl::Setup() {
   }
   initial = MakeData(m);
   mj_copyData(initial.get(), m, d);
-
-  BuildColumns();
-  row.assign(columns.size() - (has_phase ? 1 : 0), 0.0);  // numeric cells
-  saved_qpos.resize(m->nq);
-  saved_qvel.resize(m->nv);
-  saved_act.resize(m->na);
-  next_qpos.resize(m->nq);
-  next_qvel.resize(m->nv);
-  next_act.resize(m->na);
 }
 
 void Runner::Impl::BuildColumns() {
@@ -427,6 +542,42 @@ bool Runner::Impl::CheckFall(const mjData* d, std::string* reason) const {
   return false;
 }
 
+void Runner::Impl::SizeScratch() {
+  const mjModel* m = model.get();
+  row.assign(columns.size() - (has_phase ? 1 : 0), 0.0);  // numeric cells
+  saved_qpos.resize(m->nq);
+  saved_qvel.resize(m->nv);
+  saved_act.resize(m->na);
+  next_qpos.resize(m->nq);
+  next_qvel.resize(m->nv);
+  next_act.resize(m->na);
+}
+
+// ---------------------------------- guards ----------------------------------
+
+// Controls MuJoCo would reject (|u| > mjMAXVAL, inf) are clamped to the
+// actuator's ctrlrange and counted; NaN is left for MuJoCo to reject (the run
+// then fails as diverged).
+void Runner::Impl::GuardControls(mjData* d) {
+  const mjModel* m = model.get();
+  for (ActuatedJoint& j : joints) {
+    double& u = d->ctrl[j.actuator];
+    if (!(std::fabs(u) > mjMAXVAL)) continue;
+    if (!m->actuator_ctrllimited[j.actuator]) {
+      throw Error("controller '" + sc.controller +
+                  "' at t = " + FormatDouble(t) + " s: ctrl " +
+                  FormatDouble(u) + " for actuator '" + j.name +
+                  "', which has no ctrlrange to clamp it to");
+    }
+    if (j.clamped++ == 0) {
+      j.first_clamp_time = t;
+      j.first_clamp_value = u;
+    }
+    u = u > 0 ? m->actuator_ctrlrange[2 * j.actuator + 1]
+              : m->actuator_ctrlrange[2 * j.actuator];
+  }
+}
+
 Runner::Runner(const Scenario& scenario, const RunOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->sc = scenario;
@@ -469,207 +620,305 @@ void DrawProgress(double frac, double t, double total, double rtf) {
   std::fflush(stderr);
 }
 
-void WriteFile(const std::string& path, const std::string& text) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw Error("cannot create '" + path + "': " + std::strerror(errno));
-  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
-  if (std::fclose(f) != 0 || !ok) throw Error("cannot write '" + path + "'");
-}
-
-void Commit(const std::string& from, const std::string& to) {
-  if (std::rename(from.c_str(), to.c_str()) != 0) {
-    throw Error("cannot rename '" + from + "' to '" + to +
-                "': " + std::strerror(errno));
-  }
-}
-
 }  // namespace
+
+// ----------------------------------- run ------------------------------------
 
 RunSummary Runner::Run(RunObserver* observer) {
   Impl& s = *impl_;
-  const mjModel* m = s.model.get();
-  mjData* d = s.data.get();
-  Controller* c = s.ctl->get();
-  RunSummary sum;
-  sum.scenario = s.sc.name;
-  sum.scenario_file = s.sc.path;
-  sum.model = s.sc.model;
-  sum.controller = s.sc.controller;
-  sum.seed = s.sc.seed;
-  sum.timestep = m->opt.timestep;
-
-  // outputs under temporary names; stale finished outputs are removed first
-  const bool files = !s.opt.out_dir.empty();
-  std::string log_path, sum_path;
-  CsvWriter csv;
-  if (files) {
-    MakeDirs(s.opt.out_dir);
-    log_path = s.opt.out_dir + "/log.csv";
-    sum_path = s.opt.out_dir + "/summary.json";
-    std::remove(log_path.c_str());
-    std::remove(sum_path.c_str());
-    csv.Open(log_path + ".partial", s.columns);
-  }
-  std::vector<RunObserver*> observers;
-  if (s.video) observers.push_back(s.video.get());
-  if (observer) observers.push_back(observer);
-  for (RunObserver* o : observers) o->Begin(m, d, s.columns, c);
-
-  const double x0 = d->xpos[3 * s.pelvis];
-  std::int64_t ss_samples = 0, ss_inside = 0;
-  const double total_time = s.n_steps * m->opt.timestep;
-  ClearMujocoWarnings();
-  const int nrow = static_cast<int>(s.row.size());
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto last_draw = wall0;
-  std::int64_t k = 0;
+  RunSummary sum = s.NewSummary();
+  std::optional<RunFolder> folder;
+  if (!s.opt.out_dir.empty()) folder.emplace(s.opt.out_dir);
+  SignalCatcher signals(s.opt.handle_signals);
+  RunFolder* f = folder ? &*folder : nullptr;
   try {
-    for (k = 0; k < s.n_steps; ++k) {
-      // positions, velocities, collisions of the current state
-      mj_step1(m, d);
-      s.k = k;
-      s.t = d->time;
-      s.balance_ready = false;
-      c->Step(m, d, s);
-      if (!s.pushes.empty()) s.ApplyPushes(d);
-      if (s.opt.ctrl_record)
-        s.opt.ctrl_record->insert(s.opt.ctrl_record->end(), d->ctrl,
-                                  d->ctrl + m->nu);
-      const bool sample = k % s.log_every == 0;
-      if (sample) {
-        std::copy(d->qpos, d->qpos + m->nq, s.saved_qpos.begin());
-        std::copy(d->qvel, d->qvel + m->nv, s.saved_qvel.begin());
-        std::copy(d->act, d->act + m->na, s.saved_act.begin());
-      }
-      // actuation, accelerations, constraint forces, then integration
-      mj_step2(m, d);
-
-      // divergence: warnings (MuJoCo resets silently on bad qacc), NaN, time
-      if (WarningCount(d) > 0 || d->time <= s.t) {
-        std::string w;
-        for (const std::string& x : DescribeWarnings(d)) w += " " + x;
-        for (const std::string& x : MujocoWarnings()) w += " [" + x + "]";
-        if (w.empty()) w = " time did not advance";
-        throw Error("scenario '" + s.sc.name +
-                    "': simulation diverged at t = " + FormatDouble(s.t) +
-                    " s (step " + std::to_string(k) + "):" + w);
-      }
-      int bad = -1;
-      const char* what = nullptr;
-      if (!Finite(d->qpos, m->nq, &bad))
-        what = "qpos";
-      else if (!Finite(d->qvel, m->nv, &bad))
-        what = "qvel";
-      else if (!Finite(d->qacc, m->nv, &bad))
-        what = "qacc";
-      if (what) {
-        throw Error("scenario '" + s.sc.name +
-                    "': simulation diverged at t = " + FormatDouble(s.t) +
-                    " s (step " + std::to_string(k) + "): non-finite " + what +
-                    "[" + std::to_string(bad) + "]");
-      }
-
-      if (sample) {
-        // put the state of t_k back while reading out what mj_step2 computed
-        std::copy(d->qpos, d->qpos + m->nq, s.next_qpos.begin());
-        std::copy(d->qvel, d->qvel + m->nv, s.next_qvel.begin());
-        std::copy(d->act, d->act + m->na, s.next_act.begin());
-        const double t_next = d->time;
-        std::copy(s.saved_qpos.begin(), s.saved_qpos.end(), d->qpos);
-        std::copy(s.saved_qvel.begin(), s.saved_qvel.end(), d->qvel);
-        std::copy(s.saved_act.begin(), s.saved_act.end(), d->act);
-        d->time = s.t;
-        if (s.probe) s.probe->Evaluate(m, d, &s.bal);
-        s.FillRow(d);
-        const char* phase = s.has_phase ? c->Phase() : nullptr;
-        if (s.has_phase && !phase) phase = "";
-        if (files) csv.Row(s.row.data(), nrow, phase);
-        for (RunObserver* o : observers)
-          o->Sample(m, d, s.row.data(), s.bal, phase);
-        std::copy(s.next_qpos.begin(), s.next_qpos.end(), d->qpos);
-        std::copy(s.next_qvel.begin(), s.next_qvel.end(), d->qvel);
-        std::copy(s.next_act.begin(), s.next_act.end(), d->act);
-        d->time = t_next;
-        ++sum.samples;
-
-        // balance statistics over the samples
-        if (s.probe) {
-          const int feet_down = (s.bal.feet[0].in_contact ? 1 : 0) +
-                                (s.bal.feet[1].in_contact ? 1 : 0);
-          if (feet_down == 1) {
-            ++ss_samples;
-            if (s.bal.zmp_margin >= kZmpMargin) ++ss_inside;
-          }
-        }
-        sum.max_loop_gap = std::max(sum.max_loop_gap, s.gap);
-      }
-
-      if (!sum.fell && s.CheckFall(d, &sum.fall_reason)) {
-        sum.fell = true;
-        sum.fall_time = s.t;
-        if (s.sc.stop_on_fall) {
-          ++k;
-          break;
-        }
-      }
-      if (s.opt.progress && (k & 255) == 0) {
-        const auto now = std::chrono::steady_clock::now();
-        if (now - last_draw > std::chrono::milliseconds(100)) {
-          last_draw = now;
-          const double wall =
-              std::chrono::duration<double>(now - wall0).count();
-          DrawProgress(static_cast<double>(k) / s.n_steps, d->time, total_time,
-                       wall > 0 ? d->time / wall : 0);
-        }
-      }
-    }
-  } catch (const Error& e) {
-    if (s.opt.progress) std::fprintf(stderr, "\n");
-    if (files) {
-      try {
-        csv.Close();  // keeps log.csv.partial for inspection
-        nlohmann::json j = {
-            {"status", "failed"}, {"scenario", s.sc.name}, {"error", e.what()}};
-        WriteFile(sum_path, j.dump(2) + "\n");
-      } catch (const Error&) {
-        // the divergence is the error to report
-      }
-    }
-    throw;
+    s.BeginOutputs(f, observer);  // log.csv.partial, observers' Begin
+    s.StepAll(&sum);              // the stepping loop, samples, fall
+    s.Summarize(&sum, s.k);       // statistics, observers' Finish
+    s.WriteOutputs(f, sum);       // summary.json, files into the folder
+  } catch (...) {
+    s.Fail(f, sum);  // the failed state, then the error
   }
+  for (RunObserver* o : s.observers) o->End(sum);
+  return sum;
+}
+
+RunSummary Runner::Impl::NewSummary() const {
+  RunSummary sum;
+  sum.scenario = sc.name;
+  sum.scenario_file = sc.path;
+  sum.model = sc.model;
+  sum.controller = sc.controller;
+  sum.seed = sc.seed;
+  sum.timestep = model->opt.timestep;
+  return sum;
+}
+
+void Runner::Impl::BeginOutputs(const RunFolder* folder,
+                                RunObserver* observer) {
+  if (folder) {
+    csv.emplace();
+    csv->Open(folder->Temp(kLogPartial), columns);
+  }
+  observers.clear();
+  if (video) observers.push_back(video.get());
+  if (observer) observers.push_back(observer);
+  for (RunObserver* o : observers)
+    o->Begin(model.get(), data.get(), columns, ctl->get());
+}
+
+void Runner::Impl::StepAll(RunSummary* sum) {
+  const mjModel* m = model.get();
+  mjData* d = data.get();
+  x0 = d->xpos[3 * pelvis];
+  ss_samples = ss_inside = 0;
+  ClearMujocoWarnings();
+  wall0 = last_draw = std::chrono::steady_clock::now();
+  for (k = 0; k < n_steps; ++k) {
+    ThrowIfSignalled();
+    const bool sample = k % log_every == 0;
+    ControlStep();  // mj_step1, controller, pushes
+    if (sample) SaveState();
+    // actuation, accelerations, constraint forces, then integration
+    mj_step2(m, d);
+    CheckDivergence();
+    if (sample) LogSample(sum);
+    if (FallStep(sum)) {
+      ++k;
+      break;
+    }
+    ShowProgress(k);
+  }
+}
+
+// positions, velocities, collisions of the current state; the controller's
+// ctrl; the pushes
+void Runner::Impl::ControlStep() {
+  const mjModel* m = model.get();
+  mjData* d = data.get();
+  mj_step1(m, d);
+  t = d->time;
+  balance_ready = false;
+  ctl->Step(m, d, *this);
+  GuardControls(d);
+  if (!pushes.empty()) ApplyPushes(d);
+  if (opt.ctrl_record)
+    opt.ctrl_record->insert(opt.ctrl_record->end(), d->ctrl, d->ctrl + m->nu);
+}
+
+// the state of t_k, put back by LogSample after mj_step2
+void Runner::Impl::SaveState() {
+  const mjModel* m = model.get();
+  const mjData* d = data.get();
+  std::copy(d->qpos, d->qpos + m->nq, saved_qpos.begin());
+  std::copy(d->qvel, d->qvel + m->nv, saved_qvel.begin());
+  std::copy(d->act, d->act + m->na, saved_act.begin());
+}
+
+// divergence: warnings (MuJoCo resets silently on bad qacc), NaN, time
+void Runner::Impl::CheckDivergence() const {
+  const mjModel* m = model.get();
+  const mjData* d = data.get();
+  if (WarningCount(d) > 0 || d->time <= t) {
+    std::string w;
+    for (const std::string& x : DescribeWarnings(d)) w += " " + x;
+    for (const std::string& x : MujocoWarnings()) w += " [" + x + "]";
+    if (w.empty()) w = " time did not advance";
+    throw Error("scenario '" + sc.name + "': simulation diverged at t = " +
+                FormatDouble(t) + " s (step " + std::to_string(k) + "):" + w);
+  }
+  int bad = -1;
+  const char* what = nullptr;
+  if (!Finite(d->qpos, m->nq, &bad))
+    what = "qpos";
+  else if (!Finite(d->qvel, m->nv, &bad))
+    what = "qvel";
+  else if (!Finite(d->qacc, m->nv, &bad))
+    what = "qacc";
+  if (what) {
+    throw Error("scenario '" + sc.name + "': simulation diverged at t = " +
+                FormatDouble(t) + " s (step " + std::to_string(k) +
+                "): non-finite " + what + "[" + std::to_string(bad) + "]");
+  }
+}
+
+// one log row: the state of t_k put back while reading out what mj_step2
+// computed for it; balance statistics over the samples
+void Runner::Impl::LogSample(RunSummary* sum) {
+  const mjModel* m = model.get();
+  mjData* d = data.get();
+  std::copy(d->qpos, d->qpos + m->nq, next_qpos.begin());
+  std::copy(d->qvel, d->qvel + m->nv, next_qvel.begin());
+  std::copy(d->act, d->act + m->na, next_act.begin());
+  const double t_next = d->time;
+  std::copy(saved_qpos.begin(), saved_qpos.end(), d->qpos);
+  std::copy(saved_qvel.begin(), saved_qvel.end(), d->qvel);
+  std::copy(saved_act.begin(), saved_act.end(), d->act);
+  d->time = t;
+  if (probe) probe->Evaluate(m, d, &bal);
+  FillRow(d);
+  const char* phase = has_phase ? ctl->Phase() : nullptr;
+  if (has_phase && !phase) phase = "";
+  if (csv) {
+    csv->Row(row.data(), static_cast<int>(row.size()),
+             phase ? CsvCell(phase, &phase_buf) : nullptr);
+  }
+  for (RunObserver* o : observers) o->Sample(m, d, row.data(), bal, phase);
+  std::copy(next_qpos.begin(), next_qpos.end(), d->qpos);
+  std::copy(next_qvel.begin(), next_qvel.end(), d->qvel);
+  std::copy(next_act.begin(), next_act.end(), d->act);
+  d->time = t_next;
+  ++sum->samples;
+
+  if (probe) {
+    const int feet_down =
+        (bal.feet[0].in_contact ? 1 : 0) + (bal.feet[1].in_contact ? 1 : 0);
+    if (feet_down == 1) {
+      ++ss_samples;
+      if (bal.zmp_margin >= kZmpMargin) ++ss_inside;
+    }
+  }
+  sum->max_loop_gap = std::max(sum->max_loop_gap, gap);
+}
+
+// the fall, checked every step; true when it ends the run
+bool Runner::Impl::FallStep(RunSummary* sum) const {
+  if (!sum->fell && CheckFall(data.get(), &sum->fall_reason)) {
+    sum->fell = true;
+    sum->fall_time = t;
+    return sc.stop_on_fall;
+  }
+  return false;
+}
+
+void Runner::Impl::ShowProgress(std::int64_t step) {
+  if (opt.progress && (step & 255) == 0) {
+    const mjData* d = data.get();
+    const double total_time = n_steps * model->opt.timestep;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_draw > std::chrono::milliseconds(100)) {
+      last_draw = now;
+      const double wall = std::chrono::duration<double>(now - wall0).count();
+      DrawProgress(static_cast<double>(step) / n_steps, d->time, total_time,
+                   wall > 0 ? d->time / wall : 0);
+    }
+  }
+}
+
+void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
+  const mjModel* m = model.get();
+  mjData* d = data.get();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
           .count();
-  if (s.opt.progress) {
-    DrawProgress(1.0, d->time, total_time, wall > 0 ? d->time / wall : 0);
+  if (opt.progress) {
+    DrawProgress(1.0, d->time, n_steps * m->opt.timestep,
+                 wall > 0 ? d->time / wall : 0);
     std::fprintf(stderr, "\n");
   }
-
-  sum.steps = k;
-  sum.sim_time = d->time - s.initial->time;
-  sum.wall_time = wall;
-  sum.steps_per_s = wall > 0 ? k / wall : 0;
-  sum.realtime_factor = wall > 0 ? sum.sim_time / wall : 0;
+  sum->steps = steps;
+  sum->sim_time = d->time - initial->time;
+  sum->wall_time = wall;
+  sum->steps_per_s = wall > 0 ? steps / wall : 0;
+  sum->realtime_factor = wall > 0 ? sum->sim_time / wall : 0;
   // d->xpos is of the last step's start; run kinematics for the end state
   mj_kinematics(m, d);
-  sum.distance_forward = d->xpos[3 * s.pelvis] - x0;
-  sum.single_support_time = ss_samples * s.log_every * m->opt.timestep;
-  sum.zmp_inside_fraction =
+  sum->distance_forward = d->xpos[3 * pelvis] - x0;
+  sum->single_support_time = ss_samples * log_every * m->opt.timestep;
+  sum->zmp_inside_fraction =
       ss_samples > 0 ? static_cast<double>(ss_inside) / ss_samples : -1;
-  for (const ActuatedJoint& j : s.joints)
-    sum.joints.push_back({j.name, j.peak_torque, j.peak_ratio});
-  sum.warnings = DescribeWarnings(d);
-  for (const std::string& x : MujocoWarnings()) sum.warnings.push_back(x);
-  for (RunObserver* o : observers) o->Finish(&sum);
-
-  if (files) {
-    csv.Close();
-    Commit(log_path + ".partial", log_path);
-    WriteFile(sum_path + ".partial", SummaryJson(sum));
-    Commit(sum_path + ".partial", sum_path);
+  for (const ActuatedJoint& j : joints) {
+    sum->joints.push_back({j.name, j.peak_torque, j.peak_ratio});
+    if (j.clamped > 0) {
+      sum->control_warnings.push_back(
+          "actuator '" + j.name + "': ctrl " +
+          FormatDouble(j.first_clamp_value) +
+          " at t = " + FormatDouble(j.first_clamp_time) +
+          " s clamped to its ctrlrange (" + std::to_string(j.clamped) +
+          " step" + (j.clamped > 1 ? "s" : "") + " clamped)");
+    }
   }
-  for (RunObserver* o : observers) o->End(sum);
-  return sum;
+  sum->warnings = DescribeWarnings(d);
+  for (const std::string& x : MujocoWarnings()) sum->warnings.push_back(x);
+  for (RunObserver* o : observers) o->Finish(sum);
+}
+
+void Runner::Impl::ThrowIfSignalled() const {
+  if (const int sig = g_signal) {
+    throw RunInterrupted(sig, "scenario '" + sc.name + "': interrupted by " +
+                                  (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                                  " at t = " + FormatDouble(data->time) + " s");
+  }
+}
+
+void Runner::Impl::WriteOutputs(RunFolder* folder, const RunSummary& sum) {
+  ThrowIfSignalled();  // a signal after the last step still interrupts
+  if (!folder) return;
+  csv->Close();
+  csv.reset();
+  WriteFile(folder->Temp(kSummaryPartial), SummaryJson(sum));
+  Commit(folder->Temp(kLogPartial), folder->Temp(kLog));
+  Commit(folder->Temp(kSummaryPartial), folder->Temp(kSummary));
+  folder->Complete();
+}
+
+// The run ended without completing: the exception in flight becomes the
+// failed state (summary.json with the status and the error, the log up to
+// its last whole row), then is rethrown naming where that state is.
+void Runner::Impl::Fail(RunFolder* folder, const RunSummary& sum) {
+  if (opt.progress) std::fprintf(stderr, "\n");
+  std::string status = "failed", error;
+  int sig = 0;
+  try {
+    throw;
+  } catch (const RunInterrupted& e) {
+    status = "interrupted";
+    sig = e.signal();
+    error = e.what();
+  } catch (const std::exception& e) {
+    error = e.what();
+  } catch (...) {
+    error = "unknown error";
+  }
+  if (!folder) throw;
+  std::string where;
+  try {
+    try {
+      if (csv) csv->Close();
+    } catch (const Error&) {
+      // a write error: the log keeps what reached the disk
+    }
+    csv.reset();
+    TrimToLastRow(folder->Temp(kLogPartial));
+    std::remove(folder->Temp(kSummaryPartial).c_str());
+    nlohmann::json j = {{"status", status},
+                        {"scenario", sum.scenario},
+                        {"scenario_file", sum.scenario_file},
+                        {"controller", sum.controller},
+                        {"seed", sum.seed},
+                        {"error", error},
+                        {"sim_time", data->time - initial->time},
+                        {"samples", sum.samples},
+                        {"log", kLogPartial}};
+    if (sig) j["signal"] = sig;
+    WriteFile(
+        folder->Temp(kSummary),
+        j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    where = folder->Fail();
+  } catch (const std::exception&) {
+    where = "";  // the disk refused even the failed summary
+  }
+  const std::string note =
+      where.empty() ? " (no failed-run summary could be written; the output "
+                      "folder keeps the previous run)"
+                    : " (failed run in '" + where + "')";
+  if (sig) throw RunInterrupted(sig, error + note);
+  try {
+    throw;
+  } catch (const Error&) {
+    throw Error(error + note);
+  }
+  throw;  // not reached: the try rethrows
 }
 
 std::string SummaryJson(const RunSummary& s) {
@@ -706,9 +955,11 @@ std::string SummaryJson(const RunSummary& s) {
       {"max_loop_gap_m", s.max_loop_gap},
       {"joints", joints},
       {"warnings", s.warnings},
+      {"control_warnings", s.control_warnings},
   };
   for (const auto& [key, text] : s.extra) j[key] = json::parse(text);
-  return j.dump(2) + "\n";
+  // names from the scenario or the model may hold invalid UTF-8: replaced
+  return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace kubir

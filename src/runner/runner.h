@@ -29,9 +29,11 @@ class Controller;
 
 struct RunOptions {
   std::string out_dir;     // where log.csv and summary.json go ("" : no files)
-  double duration = -1;    // overrides the scenario's when > 0 [s]
+  double duration = -1;    // -1: the scenario's; else (0, kMaxRunDuration] [s]
   std::string video_file;  // --video (needs a registered video observer)
   bool progress = false;   // progress bar on stderr
+  // SIGINT / SIGTERM during Run end the run as "interrupted" (RunInterrupted)
+  bool handle_signals = false;
   // bench: the ctrl of every step, appended (nu values per step)
   std::vector<double>* ctrl_record = nullptr;
 };
@@ -61,6 +63,8 @@ struct RunSummary {
   double max_loop_gap = 0;          // [m]
   std::vector<JointPeak> joints;
   std::vector<std::string> warnings;  // MuJoCo warnings (a run with any fails)
+  // controls of +-inf or beyond +-mjMAXVAL the runner clamped, per actuator
+  std::vector<std::string> control_warnings;
   // observers' additions to summary.json: (top-level key, JSON text), e.g.
   // ("video", "{...}"), filled in RunObserver::Finish
   std::vector<std::pair<std::string, std::string>> extra;
@@ -92,6 +96,17 @@ using VideoObserverFactory = std::function<std::unique_ptr<RunObserver>(
     const Scenario& scenario, const VideoOptions& video)>;
 void SetVideoObserverFactory(VideoObserverFactory factory);
 
+// Thrown by Run when a handled signal ended the run (exit 128 + signal).
+class RunInterrupted : public Error {
+ public:
+  RunInterrupted(int signal, const std::string& what)
+      : Error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 class Runner {
  public:
   // Loads the model, creates the controller and the initial state; throws
@@ -101,9 +116,16 @@ class Runner {
   Runner(const Runner&) = delete;
   Runner& operator=(const Runner&) = delete;
 
-  // Runs to the end (or the fall, if the scenario stops on a fall). Throws
-  // kubir::Error on divergence; outputs are then left as *.partial and a
-  // summary.json with "status": "failed".
+  // Runs to the end (or the fall, if the scenario stops on a fall). The
+  // files are written into a fresh folder next to out_dir and moved into
+  // out_dir when the run is complete (log.csv, summary.json with status
+  // "completed"; the previous run's files there are replaced). Any failure
+  // (divergence, a controller exception, a write error, a handled signal)
+  // throws kubir::Error (RunInterrupted for a signal) after leaving a
+  // failed run: summary.json with status "failed" or "interrupted" and the
+  // error, and log.csv.partial up to its last whole row. It goes into
+  // out_dir unless out_dir holds a complete run, which is kept: then into
+  // out_dir + ".failed". The error message names the folder.
   RunSummary Run(RunObserver* observer = nullptr);
 
   const mjModel* model() const;

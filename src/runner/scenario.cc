@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <sstream>
 
 #include "sim/mujoco_handles.h"
@@ -101,11 +102,11 @@ class Reader {
                 double hi, bool lo_open = false) const {
     if (!n.IsScalar()) Fail(n, path, "expected a number");
     const std::string& s = n.Scalar();
-    char* end = nullptr;
-    errno = 0;
-    double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
-      Fail(n, path, "expected a finite number, got '" + s + "'");
+    double v = 0;
+    if (!ParseDecimal(s, &v)) {
+      Fail(n, path,
+           "expected a finite number, got '" + s +
+               "' (plain decimal notation only)");
     }
     if (v > hi || v < lo || (lo_open && v == lo)) {
       Fail(n, path,
@@ -159,6 +160,8 @@ class Reader {
   void Flatten(const YAML::Node& n, const std::string& key, Params* out) const {
     const std::string path = Dotted("controller.params", key);
     if (n.IsMap()) {
+      if (n.size() == 0 && !key.empty())
+        Fail(n, path, "has no value (an empty map)");
       for (auto it = n.begin(); it != n.end(); ++it) {
         Flatten(it->second, Dotted(key, it->first.Scalar()), out);
       }
@@ -179,6 +182,28 @@ class Reader {
       Fail(n, path, "has no value");
     }
     out->Set(key, std::move(v));
+  }
+
+  // no map anywhere below `n` names a key twice (yaml-cpp keeps both and
+  // lookups find the first)
+  void NoDuplicateKeys(const YAML::Node& n, const std::string& path) const {
+    if (n.IsSequence()) {
+      for (size_t i = 0; i < n.size(); ++i)
+        NoDuplicateKeys(n[i], path + "[" + std::to_string(i) + "]");
+    }
+    if (!n.IsMap()) return;
+    std::map<std::string, int> seen;  // key -> 0-based line
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key =
+          it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+      const auto [at, fresh] = seen.emplace(key, it->first.Mark().line);
+      if (!fresh) {
+        Fail(it->first, Dotted(path, key),
+             "duplicate key (first at line " + std::to_string(at->second + 1) +
+                 ")");
+      }
+      NoDuplicateKeys(it->second, Dotted(path, key));
+    }
   }
 
   static std::string Dotted(const std::string& a, const std::string& b) {
@@ -252,6 +277,42 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// The text is UTF-8 without NUL bytes (YAML's own rule; a NUL would end the
+// C strings the values are read from).
+void CheckText(const std::string& text, const std::string& origin) {
+  int line = 1;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if (c == 0) {
+      throw Error(origin + ":" + std::to_string(line) +
+                  ": a NUL byte (not a text file?)");
+    }
+    // the length of a UTF-8 sequence from its first byte, 0 if invalid
+    const int len = c < 0x80                ? 1
+                    : c >= 0xc2 && c < 0xe0 ? 2
+                    : c >= 0xe0 && c < 0xf0 ? 3
+                    : c >= 0xf0 && c < 0xf5 ? 4
+                                            : 0;
+    bool ok = len > 0 && i + len <= text.size();
+    for (int k = 1; ok && k < len; ++k)
+      ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
+    if (ok && len == 3) {  // no overlong forms, no surrogates
+      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0);
+    }
+    if (ok && len == 4) {  // no overlong forms, nothing past U+10FFFF
+      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
+      ok = !(c == 0xf0 && c1 < 0x90) && !(c == 0xf4 && c1 >= 0x90);
+    }
+    if (!ok) {
+      throw Error(origin + ":" + std::to_string(line) +
+                  ": not valid UTF-8 (byte " + std::to_string(i) + ")");
+    }
+    i += len;
+  }
+}
+
 }  // namespace
 
 std::string Scenario::Dir() const { return dir.empty() ? SourceDir() : dir; }
@@ -259,14 +320,21 @@ std::string Scenario::Dir() const { return dir.empty() ? SourceDir() : dir; }
 Scenario ParseScenario(const std::string& text, const std::string& origin,
                        const std::string& dir) {
   Reader r(origin);
+  CheckText(text, origin);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (docs.size() > 1) {
+      r.Fail(docs[1], "(top level)",
+             "a second YAML document: a scenario file holds one");
+    }
+    if (!docs.empty()) root = docs[0];
   } catch (const YAML::ParserException& e) {
     throw Error(origin + ":" + std::to_string(e.mark.line + 1) +
                 ": not valid YAML: " + e.msg);
   }
   if (!root.IsMap()) r.Fail(root, "(top level)", "expected a map of keys");
+  r.NoDuplicateKeys(root, "");
   r.Map(root, "",
         {"name", "description", "model", "timestep", "duration", "initial",
          "seed", "controller", "disturbances", "terrain", "outputs", "fall"});
@@ -282,9 +350,10 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   // 10 us .. 10 ms: the linkage loops need dt well under 10 ms
   if (root["timestep"])
     s.timestep = r.Number(root["timestep"], "timestep", 1e-5, 0.01);
-  // one hour of sim time bounds a run's disk use (~1 GB log)
-  if (root["duration"])
-    s.duration = r.Number(root["duration"], "duration", 0, 3600, true);
+  if (root["duration"]) {
+    s.duration =
+        r.Number(root["duration"], "duration", 0, kMaxRunDuration, true);
+  }
   if (const YAML::Node n = root["initial"]) {
     r.Map(n, "initial", {"keyframe", "qpos_noise"});
     if (n["keyframe"]) s.keyframe = r.Name(n["keyframe"], "initial.keyframe");

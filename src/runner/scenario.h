@@ -8,9 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "controllers/controller.h"
+#include "controllers/params.h"
 
 namespace kubir {
+
+// The longest run, from the command line or a scenario [s]: one hour of sim
+// time bounds a run's disk use (~1 GB log).
+constexpr double kMaxRunDuration = 3600;
 
 // a timed push: force (and torque) on `body` at its COM, world frame,
 // during [start, start + duration)

@@ -1,0 +1,192 @@
+// summary.json says what log.csv holds: every figure of a walking run is
+// recomputed from the log (samples, single-support time, ZMP-inside
+// fraction, loop gap, joint peaks, distance), and a fall by a non-foot
+// contact is caught while foot contacts are not falls.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "runner/runner.h"
+#include "runner/scenario.h"
+#include "sim/handlers.h"
+#include "sim/mujoco_handles.h"
+#include "test_util.h"
+
+namespace kubir {
+namespace {
+
+namespace fs = std::filesystem;
+using kubir::testing::Csv;
+using kubir::testing::ReadCsv;
+using kubir::testing::ReadFile;
+
+// the ZMP counts as inside at this margin (scenarios/README.md: 1 cm)
+constexpr double kZmpInsideMargin = 0.01;
+// a sum of a few thousand sample periods, against the runner's product
+constexpr double kTimeRoundoff = 1e-9;
+// |ctrl force| / rated through the gear, against the runner's own division
+constexpr double kRatioRoundoff = 1e-12;
+// the end state is one log period after the last row: the pelvis moves at
+// most this fast while walking [m/s]
+constexpr double kMaxPelvisSpeed = 2.0;
+// a walking run long enough for several single-support phases [s]
+constexpr double kWalkSeconds = 4.0;
+
+std::string FreshDir(const std::string& name) {
+  const std::string d =
+      std::string(KUBIR_BINARY_DIR) + "/runner_summary_out/" + name;
+  fs::remove_all(d);
+  return d;
+}
+
+class RunnerSummary : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    InstallMujocoHandlers();
+    ClearMujocoWarnings();
+    setenv("KUBIR_PLUGIN_PATH", KUBIR_TEST_PLUGIN_DIR, 1);
+  }
+};
+
+TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
+  const std::string out = FreshDir("walk_forward_4s");
+  const Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward"));
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.duration = kWalkSeconds;
+  Runner runner(sc, opt);
+  const RunSummary s = runner.Run();
+  ASSERT_FALSE(s.fell) << s.fall_reason;
+  const mjModel* m = runner.model();
+  const Csv csv = ReadCsv(out + "/log.csv");
+  const nlohmann::json j =
+      nlohmann::json::parse(ReadFile(out + "/summary.json"));
+  const double dt = j["timestep"];
+  const std::int64_t log_every = std::llround(sc.log_period / dt);
+
+  EXPECT_EQ(j["samples"], csv.rows.size());
+  EXPECT_EQ(j["steps"], std::llround(kWalkSeconds / dt));
+  EXPECT_NEAR(j["sim_time"].get<double>(), kWalkSeconds, kTimeRoundoff);
+  EXPECT_EQ(j["fell"], false);
+
+  // balance statistics over the single-support samples
+  std::int64_t single = 0, inside = 0, doubles = 0;
+  double gap = 0;
+  for (size_t r = 0; r < csv.rows.size(); ++r) {
+    const int feet = static_cast<int>(csv.At(r, "left_contact") +
+                                      csv.At(r, "right_contact"));
+    doubles += feet == 2;
+    if (feet == 1) {
+      ++single;
+      inside += csv.At(r, "zmp_margin") >= kZmpInsideMargin;
+    }
+    gap = std::max(gap, csv.At(r, "max_loop_gap"));
+  }
+  ASSERT_GT(single, 0);   // the run walks: single support happens
+  ASSERT_GT(doubles, 0);  // and double support, which must not count
+  EXPECT_NEAR(j["single_support_time_s"].get<double>(), single * log_every * dt,
+              kTimeRoundoff);
+  EXPECT_EQ(j["zmp_inside_fraction"].get<double>(),
+            static_cast<double>(inside) / single);
+  EXPECT_EQ(j["max_loop_gap_m"].get<double>(), gap);
+
+  // joint peaks: |J_tau|, and |motor| / rated (logged for linkage joints,
+  // through the gear for direct ones)
+  ASSERT_EQ(j["joints"].size(), static_cast<size_t>(m->nu));
+  for (int a = 0; a < m->nu; ++a) {
+    const std::string name = mj_id2name(m, mjOBJ_ACTUATOR, a);
+    SCOPED_TRACE(name);
+    const bool linkage = std::find(csv.header.begin(), csv.header.end(),
+                                   name + "_rated_ratio") != csv.header.end();
+    const int rid =
+        mj_name2id(m, mjOBJ_NUMERIC, ("rated_torque/" + name).c_str());
+    const double rated = rid >= 0 ? m->numeric_data[m->numeric_adr[rid]] : 0.0;
+    double peak_tau = 0, peak_ratio = 0;
+    for (size_t r = 0; r < csv.rows.size(); ++r) {
+      const double tau = csv.At(r, name + "_tau");
+      peak_tau = std::max(peak_tau, std::fabs(tau));
+      if (linkage) {
+        peak_ratio = std::max(peak_ratio, csv.At(r, name + "_rated_ratio"));
+      } else if (rated > 0) {
+        peak_ratio = std::max(peak_ratio,
+                              std::fabs(tau / m->actuator_gear[6 * a]) / rated);
+      }
+    }
+    const nlohmann::json& jj = j["joints"][name];
+    EXPECT_EQ(jj["peak_torque_nm"].get<double>(), peak_tau);
+    EXPECT_NEAR(jj["peak_rated_ratio"].get<double>(), peak_ratio,
+                kRatioRoundoff * std::max(1.0, peak_ratio));
+  }
+
+  // pelvis x, end minus start; the end state is one period past the last row
+  const double logged =
+      csv.At(csv.rows.size() - 1, "qpos_0") - csv.At(0, "qpos_0");
+  EXPECT_GT(logged, 0.1);  // it walked forward
+  EXPECT_NEAR(j["distance_forward_m"].get<double>(), logged,
+              kMaxPelvisSpeed * sc.log_period);
+}
+
+// A rig with feet resting on the floor from the start and a hand that drops
+// onto it: the hand's contact is the fall, the feet's are not; the pelvis
+// stays far above the fall height (it slides sideways only: a body welded to
+// the world would not collide with the floor at all).
+constexpr const char* kHandDrop = R"(<mujoco model="hand_drop">
+  <option timestep="0.001"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="pelvis" pos="0 0 1">
+      <joint name="sideways" type="slide" axis="1 0 0"/>
+      <geom type="sphere" size="0.1" mass="5"/>
+      <body name="left_foot" pos="0 0.1 -0.951">
+        <geom name="left_sole" type="box" size="0.1 0.05 0.05" mass="1"/>
+      </body>
+      <body name="right_foot" pos="0 -0.1 -0.951">
+        <geom name="right_sole" type="box" size="0.1 0.05 0.05" mass="1"/>
+      </body>
+      <body name="hand" pos="0.5 0 -0.7">
+        <joint name="hand" type="slide" axis="0 0 1"/>
+        <geom type="sphere" size="0.05" mass="0.5"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor name="hand" joint="hand" gear="1"/>
+  </actuator>
+</mujoco>
+)";
+
+TEST_F(RunnerSummary, ANonFootContactIsAFallAndFootContactsAreNot) {
+  const std::string dir = FreshDir("hand_drop");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/hand_drop.xml") << kHandDrop;
+  const Scenario sc = ParseScenario(
+      "model: hand_drop.xml\nduration: 1\n"
+      "controller:\n  name: test_hold\n  params: {joint: hand, kp: 0, kd: 0}\n",
+      "hand_drop.yaml", dir);
+  RunOptions opt;
+  opt.out_dir = dir + "/run";
+  Runner runner(sc, opt);
+  const RunSummary s = runner.Run();
+  ASSERT_TRUE(s.fell);
+  EXPECT_EQ(s.fall_reason, "body 'hand' touches the ground");
+  // free fall of the sphere's 0.25 m to the floor: sqrt(2 h / g) = 0.226 s
+  const double drop = std::sqrt(2 * 0.25 / 9.81);
+  // contact starts within the geoms' margin before touching; one step late
+  // at most
+  constexpr double kContactWindow = 0.01;
+  EXPECT_NEAR(s.fall_time, drop, kContactWindow);
+  // the feet touched the floor from the first sample
+  const Csv csv = ReadCsv(dir + "/run/log.csv");
+  ASSERT_FALSE(csv.rows.empty());
+  EXPECT_EQ(csv.At(0, "left_contact"), 1);
+  EXPECT_EQ(csv.At(0, "right_contact"), 1);
+}
+
+}  // namespace
+}  // namespace kubir
