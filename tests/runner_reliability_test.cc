@@ -261,6 +261,22 @@ TEST_F(RunnerReliability, AFailedRunKeepsThePreviousCompleteRun) {
   ExpectNoTemporaryFolders(out);
 }
 
+// A folder holding only a failed run (or a stray log.csv beside a failed
+// summary) holds no complete run: the next failure replaces it in place.
+TEST_F(RunnerReliability, AFailedRunReplacesAFailedRun) {
+  const std::string out = FreshDir("fail_twice");
+  const Scenario bad = Faulty("fault: runtime_error, at: 0.05");
+  RunError(bad, out);
+  ASSERT_EQ(Summary(out)["status"], "failed");
+  std::ofstream(out + "/log.csv") << "stray\n";
+  const std::string msg = RunError(bad, out);
+  EXPECT_NE(msg.find("failed run in '" + out + "')"), std::string::npos) << msg;
+  EXPECT_FALSE(Exists(out + ".failed"));
+  EXPECT_FALSE(Exists(out + "/log.csv"));
+  EXPECT_EQ(Summary(out)["status"], "failed");
+  ExpectWholeRows(out + "/log.csv.partial", 5);
+}
+
 // RLIMIT_FSIZE stands in for a full disk: the log fits, summary.json (padded
 // by an observer) does not. The run must fail, not look complete.
 class BigSummary : public RunObserver {

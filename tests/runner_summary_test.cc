@@ -188,5 +188,69 @@ TEST_F(RunnerSummary, ANonFootContactIsAFallAndFootContactsAreNot) {
   EXPECT_EQ(csv.At(0, "right_contact"), 1);
 }
 
+// One foot down, a heavy arm held far ahead of it: the model ZMP (the
+// static COM here) lies outside the support polygon while the contact CoP
+// cannot. The margin must be negative and the samples count as outside:
+// a margin taken from the CoP, or without its sign, would count them inside.
+constexpr const char* kArmAhead = R"(<mujoco model="arm_ahead">
+  <option timestep="0.001"/>
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="pelvis" pos="0 0 1">
+      <joint name="sideways" type="slide" axis="1 0 0" damping="50"/>
+      <geom type="sphere" size="0.1" mass="5"/>
+      <body name="left_foot" pos="0 0.1 -0.951">
+        <geom name="left_sole" type="box" size="0.1 0.05 0.05" mass="1"/>
+      </body>
+      <body name="right_foot" pos="0 -0.1 -0.9">
+        <geom name="right_sole" type="box" size="0.1 0.05 0.05" mass="1"/>
+      </body>
+      <body name="arm" pos="0.6 0 0">
+        <geom type="sphere" size="0.05" mass="10"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor name="sideways" joint="sideways" gear="1"/>
+  </actuator>
+</mujoco>
+)";
+
+TEST_F(RunnerSummary, AZmpOutsideTheSupportFootCountsAsOutside) {
+  const std::string dir = FreshDir("arm_ahead");
+  fs::create_directories(dir);
+  std::ofstream(dir + "/arm_ahead.xml") << kArmAhead;
+  const Scenario sc = ParseScenario(
+      "model: arm_ahead.xml\nduration: 0.2\n"
+      "controller:\n  name: test_hold\n  params: {joint: sideways, kp: 2000, "
+      "kd: 100}\n",
+      "arm_ahead.yaml", dir);
+  RunOptions opt;
+  opt.out_dir = dir + "/run";
+  Runner runner(sc, opt);
+  const RunSummary s = runner.Run();
+  ASSERT_FALSE(s.fell) << s.fall_reason;
+  const Csv csv = ReadCsv(dir + "/run/log.csv");
+  ASSERT_EQ(csv.rows.size(), 40u);
+  // the static COM: 10 kg at 0.6 m of 17 kg
+  const double com_x = 10 * 0.6 / 17;
+  // the rig is held still: the ZMP is the COM's projection up to the
+  // holding servo's small accelerations [m]
+  constexpr double kStaticZmp = 0.01;
+  // the sole reaches 0.1 m ahead of the foot: the ZMP is this far outside
+  constexpr double kSoleFront = 0.1;
+  for (size_t r = 0; r < csv.rows.size(); ++r) {
+    SCOPED_TRACE(csv.At(r, "time"));
+    ASSERT_EQ(csv.At(r, "left_contact"), 1);
+    ASSERT_EQ(csv.At(r, "right_contact"), 0);
+    EXPECT_NEAR(csv.At(r, "com_x"), com_x, kStaticZmp);
+    EXPECT_NEAR(csv.At(r, "zmp_x"), com_x, kStaticZmp);
+    EXPECT_LT(csv.At(r, "zmp_margin"), -(com_x - kSoleFront - kStaticZmp));
+    EXPECT_LE(std::fabs(csv.At(r, "cop_x")), kSoleFront + kStaticZmp);
+  }
+  EXPECT_NEAR(s.single_support_time, 0.2, kTimeRoundoff);
+  EXPECT_EQ(s.zmp_inside_fraction, 0.0);
+}
+
 }  // namespace
 }  // namespace kubir

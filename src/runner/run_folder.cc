@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
 
 #include "sim/mujoco_handles.h"
 
@@ -19,6 +21,15 @@ namespace {
 bool Exists(const std::string& path) {
   struct stat st;
   return lstat(path.c_str(), &st) == 0;
+}
+
+// log.csv and a summary.json that says "completed"
+bool HoldsCompleteRun(const std::string& dir) {
+  if (!Exists(dir + "/" + kLog)) return false;
+  std::ifstream in(dir + "/" + kSummary);
+  if (!in) return false;
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_object() && j.contains("status") && j["status"] == "completed";
 }
 
 }  // namespace
@@ -137,10 +148,7 @@ void RunFolder::Complete() {
 // moves the failed run (log.csv.partial, summary.json) to DIR, or to
 // DIR.failed when DIR holds a complete run; returns the folder
 std::string RunFolder::Fail() {
-  std::string dest = dir_;
-  if (Exists(In(dir_, kLog)) && Exists(In(dir_, kSummary))) {
-    dest = dir_ + ".failed";
-  }
+  const std::string dest = HoldsCompleteRun(dir_) ? dir_ + ".failed" : dir_;
   if (!Exists(dest) && std::rename(tmp_.c_str(), dest.c_str()) == 0) {
     tmp_.clear();
     return dest;

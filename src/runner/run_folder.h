@@ -38,8 +38,8 @@ class RunFolder {
   // the previous run's files (kRunFiles)
   void Complete();
   // log.csv.partial and summary.json of the temporary folder go to DIR, or
-  // to DIR.failed when DIR holds a complete run (log.csv and summary.json);
-  // returns the folder they are in
+  // to DIR.failed when DIR holds a complete run (log.csv and a summary.json
+  // with status "completed"); returns the folder they are in
   std::string Fail();
 
  private:

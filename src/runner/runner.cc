@@ -40,10 +40,17 @@ VideoObserverFactory& VideoFactory() {
 }
 
 // SIGINT / SIGTERM set a flag the stepping loop reads once per step; the
-// previous handlers come back when the run ends.
+// previous handlers come back when the run ends. The first signal puts the
+// default action back, so a second one ends a run stuck in a controller.
 volatile std::sig_atomic_t g_signal = 0;
 
-void OnSignal(int sig) { g_signal = sig; }
+void OnSignal(int sig) {
+  g_signal = sig;
+  struct sigaction dfl;
+  std::memset(&dfl, 0, sizeof(dfl));
+  dfl.sa_handler = SIG_DFL;
+  sigaction(sig, &dfl, nullptr);  // async-signal-safe
+}
 
 class SignalCatcher {
  public:
