@@ -91,8 +91,8 @@ void ExpectWholeRows(const std::string& path, size_t min_rows) {
   ASSERT_FALSE(text.empty()) << path;
   EXPECT_EQ(text.back(), '\n') << path;
   const Csv csv = ReadCsv(path);
-  EXPECT_GE(csv.rows.size(), min_rows) << path;
-  for (const auto& row : csv.rows) EXPECT_EQ(row.size(), csv.header.size());
+  // the shared reader fails the test on a row with too few or too many cells
+  EXPECT_GE(csv.size(), min_rows) << path;
 }
 
 // no temporary run folder left next to `dir`
@@ -383,11 +383,9 @@ TEST_F(RunnerReliability, PhaseTextCannotAddColumnsOrRows) {
   const std::string out = FreshDir("phase_escape");
   RunIn(Faulty("phase: \"a,b\\nc%d\\\"e\""), out);
   const Csv csv = ReadCsv(out + "/log.csv");
-  ASSERT_EQ(csv.rows.size(), 20u);
-  for (const auto& row : csv.rows) {
-    ASSERT_EQ(row.size(), csv.header.size());
-    EXPECT_EQ(row.back(), "a%2Cb%0Ac%25d%22e");
-  }
+  ASSERT_EQ(csv.size(), 20u);
+  for (size_t r = 0; r < csv.size(); ++r)
+    EXPECT_EQ(csv.Phase(r), "a%2Cb%0Ac%25d%22e");
 }
 
 TEST_F(RunnerReliability, InfiniteAndHugeControlsAreClampedWithAWarning) {
@@ -410,7 +408,7 @@ TEST_F(RunnerReliability, InfiniteAndHugeControlsAreClampedWithAWarning) {
     EXPECT_EQ(Summary(out)["control_warnings"].size(), 1u);
     const Csv csv = ReadCsv(out + "/log.csv");
     const double limit = std::string(ctrl) == "-inf" ? -5 : 5;
-    EXPECT_EQ(csv.At(csv.rows.size() - 1, "swing_ctrl"), limit);
+    EXPECT_EQ(csv.At(csv.size() - 1, "swing_ctrl"), limit);
   }
   // no ctrlrange to clamp to: the run fails naming the actuator
   const std::string msg =

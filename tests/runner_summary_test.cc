@@ -70,7 +70,7 @@ TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
   const double dt = j["timestep"];
   const std::int64_t log_every = std::llround(sc.log_period / dt);
 
-  EXPECT_EQ(j["samples"], csv.rows.size());
+  EXPECT_EQ(j["samples"], csv.size());
   EXPECT_EQ(j["steps"], std::llround(kWalkSeconds / dt));
   EXPECT_NEAR(j["sim_time"].get<double>(), kWalkSeconds, kTimeRoundoff);
   EXPECT_EQ(j["fell"], false);
@@ -78,7 +78,7 @@ TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
   // balance statistics over the single-support samples
   std::int64_t single = 0, inside = 0, doubles = 0;
   double gap = 0;
-  for (size_t r = 0; r < csv.rows.size(); ++r) {
+  for (size_t r = 0; r < csv.size(); ++r) {
     const int feet = static_cast<int>(csv.At(r, "left_contact") +
                                       csv.At(r, "right_contact"));
     doubles += feet == 2;
@@ -108,7 +108,7 @@ TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
         mj_name2id(m, mjOBJ_NUMERIC, ("rated_torque/" + name).c_str());
     const double rated = rid >= 0 ? m->numeric_data[m->numeric_adr[rid]] : 0.0;
     double peak_tau = 0, peak_ratio = 0;
-    for (size_t r = 0; r < csv.rows.size(); ++r) {
+    for (size_t r = 0; r < csv.size(); ++r) {
       const double tau = csv.At(r, name + "_tau");
       peak_tau = std::max(peak_tau, std::fabs(tau));
       if (linkage) {
@@ -126,7 +126,7 @@ TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
 
   // pelvis x, end minus start; the end state is one period past the last row
   const double logged =
-      csv.At(csv.rows.size() - 1, "qpos_0") - csv.At(0, "qpos_0");
+      csv.At(csv.size() - 1, "qpos_0") - csv.At(0, "qpos_0");
   EXPECT_GT(logged, 0.1);  // it walked forward
   EXPECT_NEAR(j["distance_forward_m"].get<double>(), logged,
               kMaxPelvisSpeed * sc.log_period);
@@ -183,7 +183,7 @@ TEST_F(RunnerSummary, ANonFootContactIsAFallAndFootContactsAreNot) {
   EXPECT_NEAR(s.fall_time, drop, kContactWindow);
   // the feet touched the floor from the first sample
   const Csv csv = ReadCsv(dir + "/run/log.csv");
-  ASSERT_FALSE(csv.rows.empty());
+  ASSERT_GT(csv.size(), 0u);
   EXPECT_EQ(csv.At(0, "left_contact"), 1);
   EXPECT_EQ(csv.At(0, "right_contact"), 1);
 }
@@ -231,7 +231,7 @@ TEST_F(RunnerSummary, AZmpOutsideTheSupportFootCountsAsOutside) {
   const RunSummary s = runner.Run();
   ASSERT_FALSE(s.fell) << s.fall_reason;
   const Csv csv = ReadCsv(dir + "/run/log.csv");
-  ASSERT_EQ(csv.rows.size(), 40u);
+  ASSERT_EQ(csv.size(), 40u);
   // the static COM: 10 kg at 0.6 m of 17 kg
   const double com_x = 10 * 0.6 / 17;
   // the rig is held still: the ZMP is the COM's projection up to the
@@ -239,7 +239,7 @@ TEST_F(RunnerSummary, AZmpOutsideTheSupportFootCountsAsOutside) {
   constexpr double kStaticZmp = 0.01;
   // the sole reaches 0.1 m ahead of the foot: the ZMP is this far outside
   constexpr double kSoleFront = 0.1;
-  for (size_t r = 0; r < csv.rows.size(); ++r) {
+  for (size_t r = 0; r < csv.size(); ++r) {
     SCOPED_TRACE(csv.At(r, "time"));
     ASSERT_EQ(csv.At(r, "left_contact"), 1);
     ASSERT_EQ(csv.At(r, "right_contact"), 0);
