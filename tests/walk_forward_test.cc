@@ -32,9 +32,9 @@ constexpr double kDefaultsDuration = 3.0;
 
 TEST(WalkIk, InverseOfForward) {
   walk::LegDims g;
-  for (int side : {1, -1}) {
+  for (walk::Side side : walk::kSides) {
     walk::LegAngles q;
-    q.yaw = 0.2 * side;
+    q.yaw = 0.2 * walk::LateralSign(side);
     q.roll = 0.05;
     q.thigh = -0.4;
     q.knee = 0.7;
@@ -59,9 +59,9 @@ TEST(WalkIk, MatchesMujocoForwardKinematics) {
   walk::LegDims g;
   const char* names[6] = {"waist_yaw", "waist_roll",  "thigh",
                           "knee",      "ankle_pitch", "ankle_roll"};
-  for (int side : {1, -1}) {
-    const std::string pre = side > 0 ? "left_" : "right_";
-    const Eigen::Vector3d target(0.08, side * 0.13, -0.82);
+  for (walk::Side side : walk::kSides) {
+    const std::string pre = std::string(walk::Name(side)) + "_";
+    const Eigen::Vector3d target(0.08, walk::LateralSign(side) * 0.13, -0.82);
     walk::LegAngles q;
     ASSERT_TRUE(walk::LegInverse(g, side, target, 0.1, &q));
     const double v[6] = {q.yaw,  q.roll,        q.thigh,

@@ -66,22 +66,24 @@ void Gait::Plan(const GaitParams& p, const Footprint feet0[2],
   start.tf = p.start_hold + p.start_time;
   start.com0 = start.com1 = c;
   start.yaw0 = start.yaw1 = yaw;
-  start.swing0 = feet[0];
-  start.swing1 = feet[1];
+  start.feet[0] = feet[0];
+  start.feet[1] = feet[1];
   phases_.push_back(start);
   t = start.tf;
 
   const int total = p.steps + 1;  // the last one closes the feet together
   for (int i = 1; i <= total; ++i) {
     const bool odd = (i % 2) == 1;
-    const int swing = (odd == p.first_swing_right) ? 1 : 0;
-    const int support = 1 - swing;
+    const Side swing_side =
+        (odd == p.first_swing_right) ? Side::kRight : Side::kLeft;
+    const Side stance_side = Other(swing_side);
+    const int swing = Index(swing_side), stance = Index(stance_side);
     const bool closing = i == total;
     const double yaw_i = closing ? yaw : yaw + p.turn;
     if (!closing) path += p.step_length * Dir(yaw_i);
-    const double side = swing == 0 ? 1.0 : -1.0;
     Footprint target;
-    target.p = path + side * 0.5 * p.step_width * Normal(yaw_i);
+    target.p =
+        path + LateralSign(swing_side) * 0.5 * p.step_width * Normal(yaw_i);
     target.yaw = yaw_i;
 
     // double support: COM from where it is to over the support foot
@@ -89,13 +91,13 @@ void Gait::Plan(const GaitParams& p, const Footprint feet0[2],
     ds.kind = PhaseKind::kDouble;
     ds.t0 = t;
     ds.tf = t + p.ds_time;
-    ds.support = support;
+    ds.stance = stance_side;
     ds.com0 = c;
     const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
-    ds.com1 = mid + p.com_shift * (centre(feet[support]) - mid);
+    ds.com1 = mid + p.com_shift * (centre(feet[stance]) - mid);
     ds.yaw0 = ds.yaw1 = yaw;
-    ds.swing0 = feet[0];
-    ds.swing1 = feet[1];
+    ds.feet[0] = feet[0];
+    ds.feet[1] = feet[1];
     phases_.push_back(ds);
     t = ds.tf;
     c = ds.com1;
@@ -105,13 +107,14 @@ void Gait::Plan(const GaitParams& p, const Footprint feet0[2],
     ss.kind = PhaseKind::kSingle;
     ss.t0 = t;
     ss.tf = t + p.ss_time;
-    ss.support = support;
+    ss.stance = stance_side;
     ss.com0 = c;
     ss.com1 = c + p.ss_com_advance * (target.p - feet[swing].p) * 0.5;
-    ss.swing0 = feet[swing];
-    ss.swing1 = target;
+    ss.feet[0] = feet[0];
+    ss.feet[1] = feet[1];
+    ss.swing_to = target;
     ss.yaw0 = yaw;
-    ss.yaw1 = 0.5 * (feet[support].yaw + target.yaw);
+    ss.yaw1 = 0.5 * (feet[stance].yaw + target.yaw);
     ss.lift = static_cast<int>(lift_.size());
     lift_.emplace_back(std::vector<double>{ss.t0, 0.5 * (ss.t0 + ss.tf), ss.tf},
                        std::vector<double>{0.0, p.swing_height, 0.0});
@@ -130,8 +133,8 @@ void Gait::Plan(const GaitParams& p, const Footprint feet0[2],
   stop.com0 = c;
   stop.com1 = 0.5 * (centre(feet[0]) + centre(feet[1]));
   stop.yaw0 = stop.yaw1 = yaw;
-  stop.swing0 = feet[0];
-  stop.swing1 = feet[1];
+  stop.feet[0] = feet[0];
+  stop.feet[1] = feet[1];
   phases_.push_back(stop);
 }
 
@@ -141,7 +144,8 @@ void Gait::At(double t, GaitSample* out) const {
   while (i + 1 < n && t >= phases_[i].tf) ++i;
   const Phase& ph = phases_[i];
   out->phase = i;
-  out->support = -1;
+  out->single_support = false;
+  out->stance = ph.stance;
   out->swing_s = 0;
   if (p_.ds_hermite2 &&
       (ph.kind == PhaseKind::kDouble || ph.kind == PhaseKind::kStop)) {
@@ -158,30 +162,30 @@ void Gait::At(double t, GaitSample* out) const {
   }
   if (ph.kind != PhaseKind::kSingle) {
     // both feet stay where the phase found them
-    const Footprint* f[2] = {&ph.swing0, &ph.swing1};
     for (int k = 0; k < 2; ++k) {
-      out->foot[k] = Eigen::Vector3d(f[k]->p.x(), f[k]->p.y(), sole_z_);
-      out->foot_yaw[k] = f[k]->yaw;
+      out->foot[k] =
+          Eigen::Vector3d(ph.feet[k].p.x(), ph.feet[k].p.y(), sole_z_);
+      out->foot_yaw[k] = ph.feet[k].yaw;
     }
     return;
   }
-  const int support = ph.support, swing = 1 - ph.support;
-  out->support = support;
+  const int stance = Index(ph.stance), swing = Index(Other(ph.stance));
+  out->single_support = true;
   const double span = ph.tf - ph.t0;
   out->swing_s = span > 0 ? (t - ph.t0) / span : 1;
   // stance foot: where it was at the start of the phase
-  const Phase& before = phases_[i - 1];
-  const Footprint& st = support == 0 ? before.swing0 : before.swing1;
-  out->foot[support] = Eigen::Vector3d(st.p.x(), st.p.y(), sole_z_);
-  out->foot_yaw[support] = st.yaw;
+  const Footprint& st = ph.feet[stance];
+  out->foot[stance] = Eigen::Vector3d(st.p.x(), st.p.y(), sole_z_);
+  out->foot_yaw[stance] = st.yaw;
   // swing foot: horizontal eq 5.19 inside the lift, lift in two segments
   const double lift_t0 = ph.t0 + p_.swing_lift_frac * span;
   const double lift_tf = ph.tf - p_.swing_lift_frac * span;
   const double s = cubic::Cubic(lift_t0, lift_tf, 0.0, 1.0).Position(t);
-  const Eigen::Vector2d xy = ph.swing0.p + s * (ph.swing1.p - ph.swing0.p);
+  const Footprint& from = ph.feet[swing];
+  const Eigen::Vector2d xy = from.p + s * (ph.swing_to.p - from.p);
   const double z = sole_z_ + lift_[ph.lift].At(t).pos;
   out->foot[swing] = Eigen::Vector3d(xy.x(), xy.y(), z);
-  out->foot_yaw[swing] = ph.swing0.yaw + s * (ph.swing1.yaw - ph.swing0.yaw);
+  out->foot_yaw[swing] = from.yaw + s * (ph.swing_to.yaw - from.yaw);
 }
 
 const char* Gait::PhaseName(int i) const {
@@ -192,7 +196,7 @@ const char* Gait::PhaseName(int i) const {
     case PhaseKind::kDouble:
       return "double";
     case PhaseKind::kSingle:
-      return ph.support == 0 ? "single_left" : "single_right";
+      return ph.stance == Side::kLeft ? "single_left" : "single_right";
     case PhaseKind::kStop:
       return "stop";
   }

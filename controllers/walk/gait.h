@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analytic/cubic.h"
+#include "side.h"
 
 namespace kubir::walk {
 
@@ -49,11 +50,14 @@ enum class PhaseKind { kStart, kDouble, kSingle, kStop };
 struct Phase {
   PhaseKind kind = PhaseKind::kStart;
   double t0 = 0, tf = 0;
-  int support = 0;  // single support: 0 left, 1 right (the stance foot)
-  int lift = -1;    // index into the lift profiles (single support)
+  // single support: the stance foot; double support: the foot the COM moves
+  // over (the stance foot of the next single support)
+  Side stance = Side::kLeft;
+  int lift = -1;  // index into the lift profiles (single support)
   Eigen::Vector2d com0 = Eigen::Vector2d::Zero(),
                   com1 = Eigen::Vector2d::Zero();
-  Footprint swing0, swing1;   // single support: swing foot from -> to
+  Footprint feet[2];          // both footprints as the phase begins
+  Footprint swing_to;         // single support: where the swing foot lands
   double yaw0 = 0, yaw1 = 0;  // pelvis heading from -> to
 };
 
@@ -63,11 +67,17 @@ struct GaitSample {
   Eigen::Vector2d com_vel = Eigen::Vector2d::Zero();
   double pelvis_z = 0;      // pelvis height
   double yaw = 0;           // pelvis heading
-  Eigen::Vector3d foot[2];  // sole points [0] left, [1] right
+  Eigen::Vector3d foot[2];  // sole points, [Index(side)]
   double foot_yaw[2] = {0, 0};
-  int support = -1;    // -1 double support, else the stance foot
-  int phase = 0;       // index into phases()
-  double swing_s = 0;  // single support progress 0..1
+  bool single_support = false;  // one foot on the ground: `stance`
+  Side stance = Side::kLeft;    // single support only
+  int phase = 0;                // index into phases()
+  double swing_s = 0;           // single support progress 0..1
+
+  // the foot on the ground in single support
+  bool IsStance(Side s) const { return single_support && stance == s; }
+  // the foot in the air in single support
+  bool IsSwing(Side s) const { return single_support && stance != s; }
 };
 
 class Gait {

@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "side.h"
+
 namespace kubir::walk {
 
 // leg dimensions [m] (scripts/gen_model.py: HIP_HALF_WIDTH, HIP_STACK,
@@ -44,12 +46,12 @@ inline Eigen::Matrix3d RotZ(double a) {
 }
 
 // Forward map (the same chain): sole point and foot orientation in the
-// pelvis frame. side: +1 left, -1 right.
-inline void LegForward(const LegDims& g, int side, const LegAngles& q,
+// pelvis frame.
+inline void LegForward(const LegDims& g, Side side, const LegAngles& q,
                        Eigen::Vector3d* sole, Eigen::Matrix3d* foot_rot) {
   const Eigen::Vector3d down(0, 0, -1);
   Eigen::Matrix3d r = RotZ(q.yaw) * RotX(q.roll);
-  Eigen::Vector3d p(0, side * g.hip_half_width, 0);
+  Eigen::Vector3d p(0, LateralSign(side) * g.hip_half_width, 0);
   p += r * (g.stack * down);
   r = r * RotY(q.thigh);
   p += r * (g.thigh * down);
@@ -66,11 +68,11 @@ inline void LegForward(const LegDims& g, int side, const LegAngles& q,
 // knee clamped at `knee_min`) when the point is out of reach. The knee-bent
 // branch (knee > 0) is taken; a straight knee is the singular pose (the
 // two-link solution's Jacobian loses rank), so the caller keeps it bent.
-inline bool LegInverse(const LegDims& g, int side, const Eigen::Vector3d& sole,
+inline bool LegInverse(const LegDims& g, Side side, const Eigen::Vector3d& sole,
                        double yaw, LegAngles* q, double knee_min = 0.0) {
   // ankle point (flat foot: straight above the sole point)
   const Eigen::Vector3d ankle = sole + Eigen::Vector3d(0, 0, g.ankle_to_sole);
-  const Eigen::Vector3d hip(0, side * g.hip_half_width, 0);
+  const Eigen::Vector3d hip(0, LateralSign(side) * g.hip_half_width, 0);
   // into the yawed hip frame
   const Eigen::Vector3d v = RotZ(-yaw) * (ankle - hip);
   // waist roll puts the ankle into the pitch plane (normal Rx(roll) y)

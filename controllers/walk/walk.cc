@@ -35,6 +35,7 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using kubir::ctl::Coordinate;
 using kubir::ctl::Gains;
+using kubir::walk::Side;
 
 constexpr double kGravity = 9.81;
 constexpr double kDegToRad = M_PI / 180.0;
@@ -68,16 +69,17 @@ class Walk : public kubir::Controller {
     ReadGait(p);
     ReadGains(p, m);
     // leg coordinates, and every other actuator held at its initial angle
-    for (int side = 0; side < 2; ++side) {
-      const std::string pre = side == 0 ? "left_" : "right_";
+    for (const Side side : kubir::walk::kSides) {
+      const int i = kubir::walk::Index(side);
+      const std::string pre = std::string(kubir::walk::Name(side)) + "_";
       for (int j = 0; j < 6; ++j) {
-        leg_[side][j] = kubir::ctl::FindCoordinate(m, pre + kLegJoints[j]);
-        const Coordinate& c = leg_[side][j];
+        leg_[i][j] = kubir::ctl::FindCoordinate(m, pre + kLegJoints[j]);
+        const Coordinate& c = leg_[i][j];
         const double gear = m->actuator_gear[6 * c.actuator];
         const Gains direct = j == kAnkleRoll ? ankle_roll_ : leg_joint_;
-        leg_gain_[side][j] =
+        leg_gain_[i][j] =
             c.linkage ? screw_ : Gains{direct.kp / gear, direct.kd / gear};
-        leg_body_[side][j] = m->jnt_bodyid[c.joint];
+        leg_body_[i][j] = m->jnt_bodyid[c.joint];
       }
     }
     others_.clear();
@@ -85,9 +87,8 @@ class Walk : public kubir::Controller {
     other_ref_.clear();
     for (const Coordinate& c : kubir::ctl::AllCoordinates(m)) {
       bool is_leg = false;
-      for (int side = 0; side < 2; ++side) {
-        for (int j = 0; j < 6; ++j)
-          is_leg |= leg_[side][j].actuator == c.actuator;
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 6; ++j) is_leg |= leg_[i][j].actuator == c.actuator;
       }
       if (is_leg) continue;
       const double gear = m->actuator_gear[6 * c.actuator];
@@ -104,18 +105,19 @@ class Walk : public kubir::Controller {
     sole_centre_x_ = m->geom_pos[3 * sole_geom];
     sole_half_[0] = m->geom_size[3 * sole_geom];
     sole_half_[1] = m->geom_size[3 * sole_geom + 1];
-    for (int side = 0; side < 2; ++side) {
-      sole_site_[side] = kubir::ctl::IdOf(
-          m, mjOBJ_SITE, side == 0 ? "left_sole" : "right_sole", "site");
+    for (const Side side : kubir::walk::kSides) {
+      sole_site_[kubir::walk::Index(side)] = kubir::ctl::IdOf(
+          m, mjOBJ_SITE, std::string(kubir::walk::Name(side)) + "_sole",
+          "site");
     }
     // initial footprints, COM and pelvis
     kubir::walk::Footprint feet[2];
     double sole_z = 0;
-    for (int side = 0; side < 2; ++side) {
-      const mjtNum* x = d->site_xpos + 3 * sole_site_[side];
-      const mjtNum* r = d->site_xmat + 9 * sole_site_[side];
-      feet[side].p = Vector2d(x[0], x[1]);
-      feet[side].yaw = std::atan2(r[3], r[0]);
+    for (int i = 0; i < 2; ++i) {
+      const mjtNum* x = d->site_xpos + 3 * sole_site_[i];
+      const mjtNum* r = d->site_xmat + 9 * sole_site_[i];
+      feet[i].p = Vector2d(x[0], x[1]);
+      feet[i].yaw = std::atan2(r[3], r[0]);
       sole_z += 0.5 * x[2];
     }
     const Vector3d com(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
@@ -146,7 +148,7 @@ class Walk : public kubir::Controller {
     kubir::walk::GaitSample gs;
     gait_.At(t, &gs);
     phase_ = gait_.PhaseName(gs.phase);
-    support_sig_ = gs.support;
+    support_sig_ = gs.single_support ? kubir::walk::Index(gs.stance) : -1;
 
     UpdateBalance(d, b, gs, t, dt);
     UpdateFootForce(b, gs, dt);
@@ -162,48 +164,51 @@ class Walk : public kubir::Controller {
     // measured pelvis tilt (roll, pitch) with the planned heading: the swing
     // foot is placed in the world, not where a tilted pelvis would carry it
     const Eigen::Matrix3d tilt = PelvisTilt(d);
-    for (int side = 0; side < 2; ++side) {
-      const bool swing = gs.support == 1 - side && tilt_comp_;
-      Vector3d local = rz.transpose() * (gs.foot[side] - pelvis);
+    for (const Side side : kubir::walk::kSides) {
+      const int i = kubir::walk::Index(side);
+      const bool swing = gs.IsSwing(side) && tilt_comp_;
+      Vector3d local = rz.transpose() * (gs.foot[i] - pelvis);
       if (swing) local = tilt.transpose() * local;
       if (swing) local.z() -= land_depth_ * gs.swing_s * gs.swing_s;
-      local.z() += (side == 0 ? 0.5 : -0.5) * dz_diff_;  // foot-force control
+      // foot-force control: + dz_diff_ raises the left sole
+      local.z() += 0.5 * kubir::walk::LateralSign(side) * dz_diff_;
+      // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
+      // which is what the joints then track
       kubir::walk::LegAngles a;
-      ik_ok_ =
-          kubir::walk::LegInverse(dims_, side == 0 ? 1 : -1, local,
-                                  gs.foot_yaw[side] - gs.yaw, &a, knee_min_) &&
-          ik_ok_;
-      double* q = q_ref_[side].data();
+      kubir::walk::LegInverse(dims_, side, local, gs.foot_yaw[i] - gs.yaw, &a,
+                              knee_min_);
+      double* q = q_ref_[i].data();
       q[kYaw] = a.yaw;
       q[kRoll] = a.roll;
       q[kThigh] = a.thigh;
       q[kKnee] = a.knee;
       q[kAnklePitch] = a.ankle_pitch;
       q[kAnkleRoll] = a.ankle_roll;
-      if (bal_.enabled && gs.support == side) q[kRoll] += roll_off_;
+      if (bal_.enabled && gs.IsStance(side)) q[kRoll] += roll_off_;
     }
-    for (int side = 0; side < 2; ++side) {
-      sole_sig_[side] = d->site_xpos[3 * sole_site_[side] + 2];
-      sole_ref_sig_[side] = gs.foot[side].z();
+    for (int i = 0; i < 2; ++i) {
+      sole_sig_[i] = d->site_xpos[3 * sole_site_[i] + 2];
+      sole_ref_sig_[i] = gs.foot[i].z();
     }
     knee_sig_[0] = q_ref_[0][kKnee];
     knee_sig_[1] = q_ref_[1][kKnee];
 
     // PD + static feed-forward on every leg coordinate
-    for (int side = 0; side < 2; ++side) {
+    for (const Side side : kubir::walk::kSides) {
+      const int i = kubir::walk::Index(side);
       for (int j = 0; j < 6; ++j) {
-        const Coordinate& c = leg_[side][j];
-        const double qr = q_ref_[side][j];
-        const double qd = first_ ? 0.0 : (qr - q_prev_[side][j]) / dt;
-        q_prev_[side][j] = qr;
+        const Coordinate& c = leg_[i][j];
+        const double qr = q_ref_[i][j];
+        const double qd = first_ ? 0.0 : (qr - q_prev_[i][j]) / dt;
+        q_prev_[i][j] = qr;
         const bool ankle = j == kAnkleRoll || j == kAnklePitch;
-        const Vector2d cop = ankle ? AnkleCop(b, gs, side) : b.feet[side].cop;
+        const Vector2d cop = ankle ? AnkleCop(b, gs, side) : b.feet[i].cop;
         const double tau = ff_gain_ * StaticTorque(m, d, b, side, j, cop);
         const double gear = m->actuator_gear[6 * c.actuator];
         const double arm = c.DxDq(c.q(d));
         const double ff = (c.linkage ? tau / arm : tau) / gear;
         d->ctrl[c.actuator] =
-            kubir::ctl::PdJoint(c, d, leg_gain_[side][j], qr, qd, ff);
+            kubir::ctl::PdJoint(c, d, leg_gain_[i][j], qr, qd, ff);
       }
     }
     first_ = false;
@@ -340,11 +345,12 @@ class Walk : public kubir::Controller {
     // hull of both (double support), shrunk by the margin
     Eigen::Vector2d corners[8];
     int n = 0;
-    for (int side = 0; side < 2; ++side) {
-      if (gs.support >= 0 && gs.support != side) continue;
-      const double yaw = gs.foot_yaw[side];
+    for (const Side side : kubir::walk::kSides) {
+      if (gs.IsSwing(side)) continue;
+      const int i = kubir::walk::Index(side);
+      const double yaw = gs.foot_yaw[i];
       const Vector2d centre =
-          gs.foot[side].head<2>() +
+          gs.foot[i].head<2>() +
           sole_centre_x_ * Vector2d(std::cos(yaw), std::sin(yaw));
       kubir::walk::ConvexRegion::Rectangle(
           centre, yaw, std::max(0.0, sole_half_[0] - bal_.zmp_margin),
@@ -395,8 +401,8 @@ class Walk : public kubir::Controller {
     const double total = fl + fr;
     if (!(ff_.gain > 0) || total < kLoadedFoot) return;
     double alpha = 0.5;  // left share
-    if (gs.support >= 0) {
-      alpha = gs.support == 0 ? 1.0 : 0.0;
+    if (gs.single_support) {
+      alpha = gs.stance == Side::kLeft ? 1.0 : 0.0;
     } else {
       const Vector2d a(gs.foot[0].x(), gs.foot[0].y());
       const Vector2d c(gs.foot[1].x(), gs.foot[1].y());
@@ -416,17 +422,17 @@ class Walk : public kubir::Controller {
   // the foot's lateral direction only unless ankle_pitch is set. Off: the
   // measured CoP (the torque that holds the present load).
   Vector2d AnkleCop(const kubir::BalanceState& b,
-                    const kubir::walk::GaitSample& gs, int side) const {
-    const Vector2d cop = b.feet[side].cop;
-    const bool loaded = b.feet[side].force.z() > kLoadedFoot;
+                    const kubir::walk::GaitSample& gs, Side side) const {
+    const int i = kubir::walk::Index(side);
+    const Vector2d cop = b.feet[i].cop;
+    const bool loaded = b.feet[i].force.z() > kLoadedFoot;
     const bool act =
         bal_.enabled && loaded &&
-        (gs.support == side || (gs.support < 0 && bal_.double_support));
+        (gs.IsStance(side) || (!gs.single_support && bal_.double_support));
     if (!act) return cop;
     Vector2d dz = zmp_dcm_ - b.cop;
     if (!bal_.ankle_pitch) {
-      const Vector2d ey(-std::sin(gs.foot_yaw[side]),
-                        std::cos(gs.foot_yaw[side]));
+      const Vector2d ey(-std::sin(gs.foot_yaw[i]), std::cos(gs.foot_yaw[i]));
       dz = ey * ey.dot(dz);
     }
     return cop + bal_.ankle_share * dz;
@@ -436,13 +442,14 @@ class Walk : public kubir::Controller {
   // reaction on this leg's foot and the gravity of the joint's distal
   // subtree, tau = -axis . sum (r - p) x F.
   double StaticTorque(const mjModel* m, const mjData* d,
-                      const kubir::BalanceState& b, int side, int j,
+                      const kubir::BalanceState& b, Side side, int j,
                       const Vector2d& cop_xy) const {
-    const Coordinate& c = leg_[side][j];
-    const int body = leg_body_[side][j];
+    const int i = kubir::walk::Index(side);
+    const Coordinate& c = leg_[i][j];
+    const int body = leg_body_[i][j];
     const Vector3d p(d->xanchor + 3 * c.joint);
     const Vector3d axis(d->xaxis + 3 * c.joint);
-    const kubir::FootContact& f = b.feet[side];
+    const kubir::FootContact& f = b.feet[i];
     Vector3d moment = Vector3d::Zero();
     if (f.in_contact) {
       const Vector3d cop(cop_xy.x(), cop_xy.y(), 0.0);
@@ -504,7 +511,6 @@ class Walk : public kubir::Controller {
   Vector2d com_offset_ = Vector2d::Zero();
   // state
   bool first_ = true;
-  bool ik_ok_ = true;
   std::array<std::array<double, 6>, 2> q_ref_{}, q_prev_{};
   Vector2d zmp_ref_ = Vector2d::Zero();
   Vector2d zmp_cmd_ = Vector2d::Zero(), com_target_ = Vector2d::Zero();
@@ -520,7 +526,8 @@ class Walk : public kubir::Controller {
   double com_ref_[2] = {0, 0};
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
-  double support_sig_ = -1;
+  double support_sig_ =
+      -1;  // logged: -1 double support, 0 left, 1 right stance
 };
 
 }  // namespace
