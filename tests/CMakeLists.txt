@@ -17,6 +17,12 @@ foreach(src ${test_srcs})
     set(libs kubir_runner kubir_render kubir_sim kubir_analytic)
   endif()
   target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
+  if(name MATCHES "^walk_(footstep_plan|gait)_test$")
+    # the walk controller's MuJoCo-free parts, compiled into the test
+    foreach(part footstep_plan gait pattern_generator walk_state)
+      target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/${part}.cc)
+    endforeach()
+  endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
     KUBIR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

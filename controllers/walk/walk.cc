@@ -1,33 +1,40 @@
-// walk: cubic-polynomial gait with ZMP balance feedback on the balance joints
-// (docs/WALKING.md). Per step:
-//   1. gait (gait.h): desired COM ground point, pelvis height and heading,
-//      both sole points, from footstep parameters, by eq 5.19 segments;
-//   2. balance loop (UpdateBalance, AnkleCop): a pendulum reference that
-//      tracks the planned COM with its ZMP kept on the feet (com_zmp.h);
-//      the robot's measured capture point is made to follow it by a
-//      commanded ZMP, which the ankle torques (roll, and pitch) realise
-//      against the measured CoP of the contact forces; the stance waist
-//      roll levels the trunk;
-//   3. leg IK (leg_ik.h) -> joint angles -> screw lengths (four-bar, eq 3.8);
-//   4. PD on each actuated coordinate plus static feed-forward: the joint
+// walk: a footstep plan, a pattern generator and a stabilizer on KUBIR's
+// position-controlled joints (docs/WALKING.md). Per step:
+//   1. walk state machine (walk_state.h): start, double support, single
+//      support, stop; a single support ends at the touchdown detected from
+//      the swing foot's force (early or late against the plan);
+//   2. pattern generator (pattern_generator.h; `cubic`: gait.h) sampled at
+//      the state machine's plan time: COM with rate and acceleration, ZMP,
+//      pelvis height and heading, both sole poses, from the footstep plan
+//      (footstep_plan.h);
+//   3. stabilizer (stabilizer.h): a pendulum reference that tracks the
+//      generator's COM with its ZMP kept on the feet (com_zmp.h); the
+//      robot's measured capture point is made to follow it by a commanded
+//      ZMP, which the ankle torques realise against the measured CoP of the
+//      contact forces; the stance waist roll levels the trunk;
+//   4. leg IK (leg_ik.h) -> joint angles -> screw lengths (four-bar, eq 3.8);
+//   5. PD on each actuated coordinate plus static feed-forward: the joint
 //      torques that balance the ground reaction and the gravity of each
 //      joint's distal subtree (Jacobian-transpose statics), turned into
 //      screw force through the moment arm;
-//   5. landing control: a leg-length difference keeps the split of the
+//   6. landing control: a leg-length difference keeps the split of the
 //      normal forces on plan.
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "com_zmp.h"
 #include "controller.h"
 #include "controller_util.h"
-#include "gait.h"
+#include "footstep_plan.h"
 #include "leg_ik.h"
+#include "pattern_generator.h"
+#include "stabilizer.h"
+#include "walk_state.h"
 
 namespace {
 
@@ -37,28 +44,14 @@ using kubir::ctl::Coordinate;
 using kubir::ctl::Gains;
 using kubir::walk::Side;
 
-constexpr double kGravity = 9.81;
+using kubir::walk::kGravity;
 constexpr double kDegToRad = M_PI / 180.0;
 // the model's six leg joints per side, base to tip
 constexpr const char* kLegJoints[6] = {
     "waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"};
 enum LegJoint { kYaw, kRoll, kThigh, kKnee, kAnklePitch, kAnkleRoll };
-// a foot carries weight (for the ankle offsets) above this normal force [N]
+// a foot carries weight (for the landing control) above this force [N]
 constexpr double kLoadedFoot = 20.0;
-
-struct BalanceGains {
-  bool enabled = true;
-  kubir::walk::ComZmpGains reg;  // COM-ZMP regulator (com_zmp.h)
-  double zmp_margin = 0.02;  // commanded ZMP kept this far inside the feet [m]
-  double vel_filter_tc = 0.01;  // measured COM velocity low-pass [s]
-  double dcm_gain = 1.0;        // capture-point error gain k [-]
-  double ankle_share = 0.7;     // share of the ZMP error the ankle takes [0..1]
-  bool pendulum_reference = true;  // false: the plan is the reference
-  bool ankle_pitch = true;  // the ankle loop also acts along the foot (pitch)
-  bool double_support = true;  // the ankle loop also acts in double support
-  double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
-  double waist_limit = 0.1;    // largest waist roll offset [rad]
-};
 
 class Walk : public kubir::Controller {
  public:
@@ -102,9 +95,11 @@ class Walk : public kubir::Controller {
     pelvis_ = kubir::ctl::BodyId(m, "pelvis");
     // the sole box (foot frame: origin at the ankle) bounds the ZMP
     const int sole_geom = kubir::ctl::IdOf(m, mjOBJ_GEOM, "left_sole", "geom");
-    sole_centre_x_ = m->geom_pos[3 * sole_geom];
-    sole_half_[0] = m->geom_size[3 * sole_geom];
-    sole_half_[1] = m->geom_size[3 * sole_geom + 1];
+    kubir::walk::SoleGeometry sole;
+    sole.centre_x = m->geom_pos[3 * sole_geom];
+    sole.half[0] = m->geom_size[3 * sole_geom];
+    sole.half[1] = m->geom_size[3 * sole_geom + 1];
+    stab_.Configure(bal_, sole);
     for (const Side side : kubir::walk::kSides) {
       sole_site_[kubir::walk::Index(side)] = kubir::ctl::IdOf(
           m, mjOBJ_SITE, std::string(kubir::walk::Name(side)) + "_sole",
@@ -126,15 +121,34 @@ class Walk : public kubir::Controller {
     const double yaw0 = PelvisYaw(d);
     com_offset_ = kubir::walk::RotZ(-yaw0).topLeftCorner<2, 2>() *
                   (com.head<2>() - pel.head<2>());
-    gait_.Plan(gp_, feet, com.head<2>(), pel.z(), sole_z);
+    // the footstep plan: the scenario's list (in the start frame) or the
+    // regular walk of the step parameters
+    if (footsteps_.empty()) {
+      plan_ =
+          kubir::walk::FootstepPlan::FromParams(sp_, feet, gp_.walk_start());
+    } else {
+      const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
+      const Vector2d mid = 0.5 * (feet[0].p + feet[1].p);
+      const Eigen::Matrix2d rot = kubir::walk::RotZ(yaw).topLeftCorner<2, 2>();
+      std::vector<kubir::walk::Footstep> steps = footsteps_;
+      for (kubir::walk::Footstep& f : steps) {
+        f.pose.p = mid + rot * f.pose.p;
+        f.pose.yaw += yaw;
+      }
+      plan_ = kubir::walk::FootstepPlan(feet, gp_.walk_start(), steps);
+    }
+    const std::string bad = plan_.Check();
+    if (!bad.empty()) s.params->Fail("gait.footsteps", bad);
+    kubir::walk::GeneratorStart start;
+    start.com = com.head<2>();
+    start.com_height = std::max(0.3, com.z() - sole_z);
+    start.pelvis_z = pel.z();
+    start.sole_z = sole_z;
+    gen_->Plan(plan_, start);
+    fsm_.Reset(&plan_, touchdown_);
     // state
     first_ = true;
-    com_meas_prev_ = com.head<2>();
-    com_vel_f_.setZero();
-    reg_.Reset(std::sqrt(kGravity / std::max(0.3, com.z() - sole_z)),
-               com.head<2>(), Vector2d::Zero());
-    com_target_ = com.head<2>();
-    roll_off_ = 0;
+    stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
     dz_diff_ = 0;
     phase_ = "start";
     RegisterSignals(s.signals);
@@ -145,19 +159,33 @@ class Walk : public kubir::Controller {
     const double t = ctx.time();
     const double dt = ctx.timestep();
     const kubir::BalanceState& b = ctx.balance();  // before ctrl is written
-    kubir::walk::GaitSample gs;
-    gait_.At(t, &gs);
-    phase_ = gait_.PhaseName(gs.phase);
-    support_sig_ = gs.single_support ? kubir::walk::Index(gs.stance) : -1;
+    // the walk's state from the feet's normal forces, then the reference at
+    // its plan time
+    const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};
+    plan_time_ = fsm_.Step(t, fz);
+    plan_delay_ = fsm_.delay();
+    touchdown_offset_ = fsm_.last_touchdown_offset();
+    gen_->Sample(plan_time_, &ref_);
+    const kubir::walk::Reference& gs = ref_;
+    support_.single = fsm_.single_support();
+    support_.stance = fsm_.stance();
+    phase_ = fsm_.name();
+    support_sig_ = support_.single ? kubir::walk::Index(support_.stance) : -1;
 
-    UpdateBalance(d, b, gs, t, dt);
+    // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
+    const mjtNum* r = d->xmat + 9 * pelvis_;
+    trunk_roll_ = std::asin(std::max(-1.0, std::min(1.0, -r[5])));
+    stab_.Update(dt, b.com.head<2>(), trunk_roll_, gs, support_);
+    com_ref_[0] = gs.com.x();
+    com_ref_[1] = gs.com.y();
     UpdateFootForce(b, gs, dt);
 
-    // pelvis target: the COM target (the regulator's, or the plan's with
-    // the balance loop off) - COM offset
+    // pelvis target: the COM target (the stabilizer's, or the generator's
+    // with the loop off) - COM offset
     const Eigen::Matrix3d rz = kubir::walk::RotZ(gs.yaw);
     const Vector2d off = rz.topLeftCorner<2, 2>() * com_offset_;
-    const Vector3d pelvis(com_target_.x() - off.x(), com_target_.y() - off.y(),
+    const Vector2d& com_target = stab_.com_target();
+    const Vector3d pelvis(com_target.x() - off.x(), com_target.y() - off.y(),
                           gs.pelvis_z);
 
     // leg inverse kinematics, then the balance offsets on the stance leg(s)
@@ -184,7 +212,9 @@ class Walk : public kubir::Controller {
       q[kKnee] = a.knee;
       q[kAnklePitch] = a.ankle_pitch;
       q[kAnkleRoll] = a.ankle_roll;
-      if (bal_.enabled && gs.IsStance(side)) q[kRoll] += roll_off_;
+      if (bal_.enabled && support_.IsStance(side)) {
+        q[kRoll] += stab_.roll_offset();
+      }
     }
     for (int i = 0; i < 2; ++i) {
       sole_sig_[i] = d->site_xpos[3 * sole_site_[i] + 2];
@@ -202,7 +232,8 @@ class Walk : public kubir::Controller {
         const double qd = first_ ? 0.0 : (qr - q_prev_[i][j]) / dt;
         q_prev_[i][j] = qr;
         const bool ankle = j == kAnkleRoll || j == kAnklePitch;
-        const Vector2d cop = ankle ? AnkleCop(b, gs, side) : b.feet[i].cop;
+        const Vector2d cop =
+            ankle ? stab_.AnkleCop(b, gs, support_, side) : b.feet[i].cop;
         const double tau = ff_gain_ * StaticTorque(m, d, b, side, j, cop);
         const double gear = m->actuator_gear[6 * c.actuator];
         const double arm = c.DxDq(c.q(d));
@@ -222,15 +253,27 @@ class Walk : public kubir::Controller {
 
  private:
   void ReadGait(const kubir::Params& p) {
-    kubir::walk::GaitParams& g = gp_;
-    g.steps = p.Int("gait.steps", 10);
-    if (g.steps < 0 || g.steps > 200) p.Fail("gait.steps", "expected 0..200");
-    g.step_length = p.Double("gait.step_length", 0.2, -0.3, 0.3);
-    g.step_width = p.Double("gait.step_width", 0.20, 0.12, 0.4);
-    g.swing_height = p.Double("gait.swing_height", 0.04, 0.0, 0.15);
-    g.ss_time = p.Double("gait.single_support_time", 0.5, 0.1, 10);
-    g.ds_time = p.Double("gait.double_support_time", 1.2, 0.05, 10);
-    g.turn = kDegToRad * p.Double("gait.turn_deg", 0, -30, 30);
+    kubir::walk::StepParams& st = sp_;
+    st.swing_height = p.Double("gait.swing_height", 0.04, 0.0, 0.15);
+    st.ss_time = p.Double("gait.single_support_time", 0.5, 0.1, 10);
+    st.ds_time = p.Double("gait.double_support_time", 1.2, 0.05, 10);
+    ReadFootsteps(p);
+    if (footsteps_.empty()) {
+      st.steps = p.Int("gait.steps", 10);
+      if (st.steps < 0 || st.steps > 200) {
+        p.Fail("gait.steps", "expected 0..200");
+      }
+      st.step_length = p.Double("gait.step_length", 0.2, -0.3, 0.3);
+      st.step_width = p.Double("gait.step_width", 0.20, 0.12, 0.4);
+      st.turn = kDegToRad * p.Double("gait.turn_deg", 0, -30, 30);
+      const std::string first = p.String("gait.first_swing", "right");
+      if (first != "right" && first != "left") {
+        p.Fail("gait.first_swing",
+               "expected 'left' or 'right', got '" + first + "'");
+      }
+      st.first_swing_right = first == "right";
+    }
+    kubir::walk::GeneratorParams& g = gp_;
     g.start_hold = p.Double("gait.start_hold", 0.3, 0, 10);
     g.start_time = p.Double("gait.start_time", 1.0, 0.05, 10);
     g.stop_time = p.Double("gait.stop_time", 0.8, 0.05, 10);
@@ -242,18 +285,54 @@ class Walk : public kubir::Controller {
     if (!g.ds_hermite2 && p.String("gait.com_profile", "") != "cubic") {
       p.Fail("gait.com_profile", "expected 'hermite2' or 'cubic'");
     }
-    const std::string first = p.String("gait.first_swing", "right");
-    if (first != "right" && first != "left") {
-      p.Fail("gait.first_swing",
-             "expected 'left' or 'right', got '" + first + "'");
-    }
-    g.first_swing_right = first == "right";
+    std::string why;
+    gen_ = kubir::walk::MakeGenerator(p.String("gait.generator", "cubic"), g,
+                                      &why);
+    if (!gen_) p.Fail("gait.generator", why);
+    touchdown_.force = p.Double("landing.touchdown_force", 60, 1, 2000);
+    touchdown_.max_late = p.Double("landing.max_late_time", 0.3, 0, 2);
     ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
     ff_.relax = p.Double("landing.relax_time", 0.3, 0.01, 100);
     ff_.limit = p.Double("landing.limit", 0.01, 0, 0.1);
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
     land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
+  }
+
+  // gait.footsteps: a list of maps (flattened to gait.footsteps.<i>.<field>),
+  // poses in the start frame; scenarios/README.md has the schema
+  void ReadFootsteps(const kubir::Params& p) {
+    footsteps_.clear();
+    if (p.Has("gait.footsteps")) {
+      p.Fail("gait.footsteps", "expected a list of maps (side, x, y, ...)");
+    }
+    for (int i = 0;; ++i) {
+      const std::string pre = "gait.footsteps." + std::to_string(i) + ".";
+      bool any = false;
+      for (const auto& kv : p.values()) any |= kv.first.rfind(pre, 0) == 0;
+      if (!any) break;
+      if (i == 0) {
+        // the regular walk's parameters have no meaning beside a list
+        for (const char* k : {"steps", "step_length", "step_width", "turn_deg",
+                              "first_swing"}) {
+          const std::string key = std::string("gait.") + k;
+          if (p.Has(key)) p.Fail(key, "not used with gait.footsteps");
+        }
+      }
+      kubir::walk::Footstep f;
+      const std::string side = p.String(pre + "side", "");
+      if (side != "left" && side != "right") {
+        p.Fail(pre + "side", "expected 'left' or 'right', got '" + side + "'");
+      }
+      f.side = side == "left" ? Side::kLeft : Side::kRight;
+      f.pose.p.x() = p.Double(pre + "x", 0, -100, 100);
+      f.pose.p.y() = p.Double(pre + "y", 0, -100, 100);
+      f.pose.yaw = kDegToRad * p.Double(pre + "yaw_deg", 0, -180, 180);
+      f.height = p.Double(pre + "height", sp_.swing_height, 0.0, 0.15);
+      f.ss_time = p.Double(pre + "single_support_time", sp_.ss_time, 0.1, 10);
+      f.ds_time = p.Double(pre + "double_support_time", sp_.ds_time, 0.05, 10);
+      footsteps_.push_back(f);
+    }
   }
 
   void ReadGains(const kubir::Params& p, const mjModel* m) {
@@ -312,83 +391,6 @@ class Walk : public kubir::Controller {
     return std::atan2(r[3], r[0]);
   }
 
-  // the balance loop (com_zmp.h, docs/WALKING.md): sets com_target_, the
-  // commanded ZMP zmp_dcm_ (used by AnkleCop) and roll_off_
-  void UpdateBalance(const mjData* d, const kubir::BalanceState& b,
-                     const kubir::walk::GaitSample& gs, double t, double dt) {
-    // measured COM and its (low-passed) rate
-    const Vector2d com_meas = b.com.head<2>();
-    const Vector2d v_raw = (com_meas - com_meas_prev_) / dt;
-    com_meas_prev_ = com_meas;
-    com_vel_f_ += std::min(1.0, dt / bal_.vel_filter_tc) * (v_raw - com_vel_f_);
-    // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
-    const mjtNum* r = d->xmat + 9 * pelvis_;
-    trunk_roll_ = std::asin(std::max(-1.0, std::min(1.0, -r[5])));
-
-    // the plan's COM point, rate and acceleration (central difference)
-    constexpr double kH = 1e-3;
-    kubir::walk::GaitSample ahead, behind;
-    gait_.At(t + kH, &ahead);
-    gait_.At(std::max(0.0, t - kH), &behind);
-    const Vector2d plan_a =
-        (ahead.com_vel - behind.com_vel) / (t + kH - std::max(0.0, t - kH));
-    com_ref_[0] = gs.com.x();
-    com_ref_[1] = gs.com.y();
-    if (!bal_.enabled) {
-      com_target_ = gs.com;
-      zmp_ref_ = gs.com - plan_a / (reg_.omega() * reg_.omega());
-      zmp_cmd_ = zmp_ref_;
-      roll_off_ = 0;
-      return;
-    }
-    // where the ZMP may go: the planned stance sole (single support) or the
-    // hull of both (double support), shrunk by the margin
-    Eigen::Vector2d corners[8];
-    int n = 0;
-    for (const Side side : kubir::walk::kSides) {
-      if (gs.IsSwing(side)) continue;
-      const int i = kubir::walk::Index(side);
-      const double yaw = gs.foot_yaw[i];
-      const Vector2d centre =
-          gs.foot[i].head<2>() +
-          sole_centre_x_ * Vector2d(std::cos(yaw), std::sin(yaw));
-      kubir::walk::ConvexRegion::Rectangle(
-          centre, yaw, std::max(0.0, sole_half_[0] - bal_.zmp_margin),
-          std::max(0.0, sole_half_[1] - bal_.zmp_margin), corners + n);
-      n += 4;
-    }
-    region_.SetHull(corners, n);
-    kubir::walk::ComZmpInput in;
-    in.plan_c = gs.com;
-    in.plan_v = gs.com_vel;
-    in.plan_a = plan_a;
-    com_target_ = reg_.Step(dt, in, bal_.reg, region_);
-    Vector2d ref_v = reg_.vel();
-    zmp_ref_ = reg_.wanted_zmp();
-    zmp_cmd_ = reg_.zmp();
-    const double w = reg_.omega();
-    if (!bal_.pendulum_reference) {
-      // the plan itself as the reference (its implied ZMP clamped): for
-      // comparison only, docs/WALKING.md
-      com_target_ = gs.com;
-      ref_v = gs.com_vel;
-      zmp_ref_ = gs.com - plan_a / (w * w);
-      zmp_cmd_ = region_.Clamp(zmp_ref_);
-    }
-    // divergent component of motion (capture point) tracking on the robot:
-    // p = xi - xi_ref'/w + k (xi - xi_ref), realised by the stance ankle
-    const Vector2d xi_m = com_meas + com_vel_f_ / w;
-    const Vector2d xi_ref = com_target_ + ref_v / w;
-    const Vector2d xi_ref_rate = ref_v + w * (com_target_ - zmp_cmd_);
-    zmp_dcm_ =
-        region_.Clamp(xi_m - xi_ref_rate / w + bal_.dcm_gain * (xi_m - xi_ref));
-    // waist roll (the thesis's balance joint) of the stance leg levels the
-    // trunk; + stance waist roll rolls the pelvis by -angle
-    roll_off_ =
-        std::max(-bal_.waist_limit,
-                 std::min(bal_.waist_limit, bal_.roll_kp * trunk_roll_));
-  }
-
   // Foot-force difference control (landing compliance): the leg-length
   // difference dz_diff_ (left minus right, + raises the left sole) moves so
   // that the measured split of the normal forces follows the planned one:
@@ -396,46 +398,23 @@ class Walk : public kubir::Controller {
   // between the feet in double support. Absorbs early or late touch-down and
   // a tilted pelvis (a foot left hanging in double support).
   void UpdateFootForce(const kubir::BalanceState& b,
-                       const kubir::walk::GaitSample& gs, double dt) {
+                       const kubir::walk::Reference& gs, double dt) {
     const double fl = b.feet[0].force.z(), fr = b.feet[1].force.z();
     const double total = fl + fr;
     if (!(ff_.gain > 0) || total < kLoadedFoot) return;
     double alpha = 0.5;  // left share
-    if (gs.single_support) {
-      alpha = gs.stance == Side::kLeft ? 1.0 : 0.0;
+    if (support_.single) {
+      alpha = support_.stance == Side::kLeft ? 1.0 : 0.0;
     } else {
       const Vector2d a(gs.foot[0].x(), gs.foot[0].y());
       const Vector2d c(gs.foot[1].x(), gs.foot[1].y());
       const Vector2d ab = a - c;
-      alpha = std::max(
-          0.0, std::min(1.0, (com_target_ - c).dot(ab) / ab.squaredNorm()));
+      alpha = std::max(0.0, std::min(1.0, (stab_.com_target() - c).dot(ab) /
+                                              ab.squaredNorm()));
     }
     const double e = (fl - fr) - (2 * alpha - 1) * total;
     dz_diff_ += dt * (ff_.gain * e - dz_diff_ / ff_.relax);
     dz_diff_ = std::max(-ff_.limit, std::min(ff_.limit, dz_diff_));
-  }
-
-  // The CoP the ankle feed-forward is computed for. Balance loop on: the
-  // foot's measured CoP moved by the error between the commanded ZMP (the
-  // capture-point law, UpdateBalance) and the measured ZMP (CoP of all
-  // contact forces), so the ankle torque carries the ZMP to the command; in
-  // the foot's lateral direction only unless ankle_pitch is set. Off: the
-  // measured CoP (the torque that holds the present load).
-  Vector2d AnkleCop(const kubir::BalanceState& b,
-                    const kubir::walk::GaitSample& gs, Side side) const {
-    const int i = kubir::walk::Index(side);
-    const Vector2d cop = b.feet[i].cop;
-    const bool loaded = b.feet[i].force.z() > kLoadedFoot;
-    const bool act =
-        bal_.enabled && loaded &&
-        (gs.IsStance(side) || (!gs.single_support && bal_.double_support));
-    if (!act) return cop;
-    Vector2d dz = zmp_dcm_ - b.cop;
-    if (!bal_.ankle_pitch) {
-      const Vector2d ey(-std::sin(gs.foot_yaw[i]), std::cos(gs.foot_yaw[i]));
-      dz = ey * ey.dot(dz);
-    }
-    return cop + bal_.ankle_share * dz;
   }
 
   // Static joint torque for leg joint j: balances the measured ground
@@ -463,17 +442,17 @@ class Walk : public kubir::Controller {
 
   void RegisterSignals(kubir::Signals* s) {
     if (!s) return;
-    s->Add("zmp_ref_x", &zmp_ref_[0]);
-    s->Add("zmp_ref_y", &zmp_ref_[1]);
-    s->Add("zmp_dcm_x", &zmp_dcm_[0]);
-    s->Add("zmp_dcm_y", &zmp_dcm_[1]);
-    s->Add("zmp_cmd_x", &zmp_cmd_[0]);
-    s->Add("zmp_cmd_y", &zmp_cmd_[1]);
+    s->Add("zmp_ref_x", &stab_.zmp_ref()[0]);
+    s->Add("zmp_ref_y", &stab_.zmp_ref()[1]);
+    s->Add("zmp_dcm_x", &stab_.zmp_dcm()[0]);
+    s->Add("zmp_dcm_y", &stab_.zmp_dcm()[1]);
+    s->Add("zmp_cmd_x", &stab_.zmp_cmd()[0]);
+    s->Add("zmp_cmd_y", &stab_.zmp_cmd()[1]);
     s->Add("com_plan_x", &com_ref_[0]);
     s->Add("com_plan_y", &com_ref_[1]);
-    s->Add("com_target_x", &com_target_[0]);
-    s->Add("com_target_y", &com_target_[1]);
-    s->Add("waist_roll_off", &roll_off_);
+    s->Add("com_target_x", &stab_.com_target()[0]);
+    s->Add("com_target_y", &stab_.com_target()[1]);
+    s->Add("waist_roll_off", stab_.roll_offset_ptr());
     s->Add("trunk_roll", &trunk_roll_);
     s->Add("knee_ref_left", &knee_sig_[0]);
     s->Add("knee_ref_right", &knee_sig_[1]);
@@ -483,10 +462,19 @@ class Walk : public kubir::Controller {
     s->Add("sole_z_right", &sole_sig_[1]);
     s->Add("sole_z_ref_left", &sole_ref_sig_[0]);
     s->Add("sole_z_ref_right", &sole_ref_sig_[1]);
+    s->Add("plan_time", &plan_time_);
+    s->Add("plan_delay", &plan_delay_);
+    s->Add("touchdown_offset", &touchdown_offset_);
   }
 
-  kubir::walk::GaitParams gp_;
-  kubir::walk::Gait gait_;
+  kubir::walk::StepParams sp_;
+  kubir::walk::GeneratorParams gp_;
+  std::vector<kubir::walk::Footstep> footsteps_;  // gait.footsteps, if given
+  kubir::walk::FootstepPlan plan_;
+  std::unique_ptr<kubir::walk::PatternGenerator> gen_;
+  kubir::walk::TouchdownParams touchdown_;
+  kubir::walk::WalkStateMachine fsm_;
+  kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
   bool tilt_comp_ = true;
@@ -499,7 +487,7 @@ class Walk : public kubir::Controller {
   double land_depth_ = 0.0;  // swing sole aimed this far below the floor [m]
   Gains screw_, leg_joint_, ankle_roll_, arm_, head_;
   double ff_gain_ = 1;
-  BalanceGains bal_;
+  kubir::walk::StabilizerGains bal_;
   std::array<std::array<Coordinate, 6>, 2> leg_;
   std::array<std::array<Gains, 6>, 2> leg_gain_;
   std::array<std::array<int, 6>, 2> leg_body_;
@@ -512,20 +500,15 @@ class Walk : public kubir::Controller {
   // state
   bool first_ = true;
   std::array<std::array<double, 6>, 2> q_ref_{}, q_prev_{};
-  Vector2d zmp_ref_ = Vector2d::Zero();
-  Vector2d zmp_cmd_ = Vector2d::Zero(), com_target_ = Vector2d::Zero();
-  Vector2d zmp_dcm_ = Vector2d::Zero();
-  Vector2d com_meas_prev_ = Vector2d::Zero(), com_vel_f_ = Vector2d::Zero();
-  kubir::walk::ComZmpRegulator reg_;
-  kubir::walk::ConvexRegion region_;
-  double sole_centre_x_ = 0.04;         // sole centre ahead of the ankle [m]
-  double sole_half_[2] = {0.13, 0.08};  // sole half-length, half-width [m]
-  double roll_off_ = 0, trunk_roll_ = 0;
+  kubir::walk::Reference ref_;
+  kubir::walk::Support support_;
+  double trunk_roll_ = 0;
   const char* phase_ = "start";
   // signal mirrors
   double com_ref_[2] = {0, 0};
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
+  double plan_time_ = 0, plan_delay_ = 0, touchdown_offset_ = 0;
   double support_sig_ =
       -1;  // logged: -1 double support, 0 left, 1 right stance
 };

@@ -155,7 +155,8 @@ class Reader {
     return v;
   }
 
-  // controller.params: nested maps become dotted keys, lists of scalars lists
+  // controller.params: nested maps become dotted keys, lists of scalars
+  // lists, lists of maps dotted keys with the element's index
   void Flatten(const YAML::Node& n, const std::string& key, Params* out) const {
     const std::string path = Dotted("controller.params", key);
     if (n.IsMap()) {
@@ -168,6 +169,14 @@ class Reader {
     v.line = n.Mark().line + 1;
     if (n.IsScalar()) {
       v.items.push_back(n.Scalar());
+    } else if (n.IsSequence() && n.size() > 0 && n[0].IsMap()) {
+      // a list of maps: element i's keys become key.<i>.<field>
+      for (std::size_t i = 0; i < n.size(); ++i) {
+        if (!n[i].IsMap())
+          Fail(n[i], path, "a list of maps must hold only maps");
+        Flatten(n[i], Dotted(key, std::to_string(i)), out);
+      }
+      return;
     } else if (n.IsSequence()) {
       v.is_list = true;
       for (const YAML::Node& e : n) {

@@ -1,0 +1,100 @@
+#include "stabilizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kubir::walk {
+
+// a foot carries weight (for the ankle loop) above this normal force [N]
+constexpr double kLoadedFoot = 20.0;
+
+void Stabilizer::Reset(double omega, const Eigen::Vector2d& com) {
+  com_meas_prev_ = com;
+  com_vel_f_.setZero();
+  reg_.Reset(omega, com, Eigen::Vector2d::Zero());
+  com_target_ = com;
+  zmp_ref_ = zmp_cmd_ = zmp_dcm_ = Eigen::Vector2d::Zero();
+  roll_off_ = 0;
+}
+
+void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
+                        double trunk_roll, const Reference& ref,
+                        const Support& support) {
+  // the measured COM's (low-passed) rate
+  const Eigen::Vector2d v_raw = (com_meas - com_meas_prev_) / dt;
+  com_meas_prev_ = com_meas;
+  com_vel_f_ += std::min(1.0, dt / g_.vel_filter_tc) * (v_raw - com_vel_f_);
+  if (!g_.enabled) {
+    com_target_ = ref.com;
+    zmp_ref_ = ref.zmp;
+    zmp_cmd_ = zmp_ref_;
+    roll_off_ = 0;
+    return;
+  }
+  // where the ZMP may go: the stance sole (single support) or the hull of
+  // both (double support), shrunk by the margin
+  Eigen::Vector2d corners[8];
+  int n = 0;
+  for (const Side side : kSides) {
+    if (support.IsSwing(side)) continue;
+    const int i = Index(side);
+    const double yaw = ref.foot_yaw[i];
+    const Eigen::Vector2d centre =
+        ref.foot[i].head<2>() +
+        sole_.centre_x * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    ConvexRegion::Rectangle(
+        centre, yaw, std::max(0.0, sole_.half[0] - g_.zmp_margin),
+        std::max(0.0, sole_.half[1] - g_.zmp_margin), corners + n);
+    n += 4;
+  }
+  region_.SetHull(corners, n);
+  ComZmpInput in;
+  in.plan_c = ref.com;
+  in.plan_v = ref.com_vel;
+  in.plan_a = ref.com_acc;
+  com_target_ = reg_.Step(dt, in, g_.reg, region_);
+  Eigen::Vector2d ref_v = reg_.vel();
+  zmp_ref_ = reg_.wanted_zmp();
+  zmp_cmd_ = reg_.zmp();
+  const double w = reg_.omega();
+  if (!g_.pendulum_reference) {
+    // the generator's motion itself as the reference (its ZMP clamped): for
+    // comparison only, docs/WALKING.md
+    com_target_ = ref.com;
+    ref_v = ref.com_vel;
+    zmp_ref_ = ref.zmp;
+    zmp_cmd_ = region_.Clamp(zmp_ref_);
+  }
+  // divergent component of motion (capture point) tracking on the robot:
+  // p = xi - xi_ref'/w + k (xi - xi_ref), realised by the stance ankle
+  const Eigen::Vector2d xi_m = com_meas + com_vel_f_ / w;
+  const Eigen::Vector2d xi_ref = com_target_ + ref_v / w;
+  const Eigen::Vector2d xi_ref_rate = ref_v + w * (com_target_ - zmp_cmd_);
+  zmp_dcm_ =
+      region_.Clamp(xi_m - xi_ref_rate / w + g_.dcm_gain * (xi_m - xi_ref));
+  // waist roll (the thesis's balance joint) of the stance leg levels the
+  // trunk; + stance waist roll rolls the pelvis by -angle
+  roll_off_ =
+      std::clamp(g_.roll_kp * trunk_roll, -g_.waist_limit, g_.waist_limit);
+}
+
+Eigen::Vector2d Stabilizer::AnkleCop(const BalanceState& b,
+                                     const Reference& ref,
+                                     const Support& support, Side side) const {
+  const int i = Index(side);
+  const Eigen::Vector2d cop = b.feet[i].cop;
+  const bool loaded = b.feet[i].force.z() > kLoadedFoot;
+  const bool act =
+      g_.enabled && loaded &&
+      (support.IsStance(side) || (!support.single && g_.double_support));
+  if (!act) return cop;
+  Eigen::Vector2d dz = zmp_dcm_ - b.cop;
+  if (!g_.ankle_pitch) {
+    const Eigen::Vector2d ey(-std::sin(ref.foot_yaw[i]),
+                             std::cos(ref.foot_yaw[i]));
+    dz = ey * ey.dot(dz);
+  }
+  return cop + g_.ankle_share * dz;
+}
+
+}  // namespace kubir::walk

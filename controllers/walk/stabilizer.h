@@ -1,0 +1,100 @@
+// The walk's stabilizer (docs/WALKING.md, "Balance loop"): fed by the
+// pattern generator's reference, apart from it.
+//   1. reference: a linear-inverted-pendulum regulator (com_zmp.h) that
+//      tracks the generator's COM with its ZMP kept on the supporting feet;
+//   2. capture-point (DCM) feedback: the robot's measured capture point is
+//      made to follow the reference by a commanded ZMP;
+//   3. realised by the ankle torques (AnkleCop: the CoP the ankle
+//      feed-forward is computed for);
+//   4. the stance waist roll levels the trunk.
+// No MuJoCo: the measured quantities come in as numbers (sim/balance.h's
+// BalanceState holds the contact forces and CoPs).
+#ifndef KUBIR_CONTROLLERS_WALK_STABILIZER_H_
+#define KUBIR_CONTROLLERS_WALK_STABILIZER_H_
+
+#include <Eigen/Core>
+
+#include "com_zmp.h"
+#include "pattern_generator.h"
+#include "side.h"
+#include "sim/balance.h"
+
+namespace kubir::walk {
+
+struct StabilizerGains {
+  bool enabled = true;
+  ComZmpGains reg;           // COM-ZMP regulator (com_zmp.h)
+  double zmp_margin = 0.02;  // commanded ZMP kept this far inside the feet [m]
+  double vel_filter_tc = 0.01;  // measured COM velocity low-pass [s]
+  double dcm_gain = 1.0;        // capture-point error gain k [-]
+  double ankle_share = 0.7;     // share of the ZMP error the ankle takes [0..1]
+  bool pendulum_reference =
+      true;                 // false: the generator's COM is the reference
+  bool ankle_pitch = true;  // the ankle loop also acts along the foot (pitch)
+  bool double_support = true;  // the ankle loop also acts in double support
+  double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
+  double waist_limit = 0.1;    // largest waist roll offset [rad]
+};
+
+// which feet carry the robot (the walk state machine's view)
+struct Support {
+  bool single = false;  // one foot: `stance`; else both
+  Side stance = Side::kLeft;
+  bool IsStance(Side s) const { return single && stance == s; }
+  bool IsSwing(Side s) const { return single && stance != s; }
+};
+
+// the sole rectangle in the foot frame (origin at the sole point)
+struct SoleGeometry {
+  double centre_x = 0.04;         // sole centre ahead of the ankle [m]
+  double half[2] = {0.13, 0.08};  // half-length, half-width [m]
+};
+
+class Stabilizer {
+ public:
+  void Configure(const StabilizerGains& g, const SoleGeometry& sole) {
+    g_ = g;
+    sole_ = sole;
+  }
+  // w = sqrt(g / z_c); the robot at rest with its COM ground point at com
+  void Reset(double omega, const Eigen::Vector2d& com);
+
+  // one control step: measured COM ground point and trunk roll (about +x,
+  // > 0 leaning right), the generator's reference, the feet on the ground
+  void Update(double dt, const Eigen::Vector2d& com_meas, double trunk_roll,
+              const Reference& ref, const Support& support);
+
+  // The CoP the ankle feed-forward of foot `side` is computed for: with the
+  // loop on, the foot's measured CoP moved by ankle_share times the error
+  // between the commanded ZMP and the measured one (CoP of all contacts);
+  // laterally only unless ankle_pitch. Off, or the foot unloaded: its CoP.
+  Eigen::Vector2d AnkleCop(const BalanceState& b, const Reference& ref,
+                           const Support& support, Side side) const;
+
+  const StabilizerGains& gains() const { return g_; }
+  double omega() const { return reg_.omega(); }
+  // COM target for the leg IK
+  const Eigen::Vector2d& com_target() const { return com_target_; }
+  const Eigen::Vector2d& zmp_ref() const { return zmp_ref_; }  // wanted
+  const Eigen::Vector2d& zmp_cmd() const { return zmp_cmd_; }  // clamped
+  const Eigen::Vector2d& zmp_dcm() const { return zmp_dcm_; }  // commanded
+  double roll_offset() const { return roll_off_; }  // stance waist roll
+  const double* roll_offset_ptr() const { return &roll_off_; }
+
+ private:
+  StabilizerGains g_;
+  SoleGeometry sole_;
+  ComZmpRegulator reg_;
+  ConvexRegion region_;
+  Eigen::Vector2d com_meas_prev_ = Eigen::Vector2d::Zero(),
+                  com_vel_f_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com_target_ = Eigen::Vector2d::Zero(),
+                  zmp_ref_ = Eigen::Vector2d::Zero(),
+                  zmp_cmd_ = Eigen::Vector2d::Zero(),
+                  zmp_dcm_ = Eigen::Vector2d::Zero();
+  double roll_off_ = 0;
+};
+
+}  // namespace kubir::walk
+
+#endif  // KUBIR_CONTROLLERS_WALK_STABILIZER_H_
