@@ -5,6 +5,8 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "../controllers/walk/leg_ik.h"
@@ -123,6 +125,52 @@ TEST(WalkForward, DefaultsAreWalkForward) {
   ASSERT_FALSE(logs[0].empty());
   EXPECT_TRUE(logs[0] == logs[1])
       << "the walk plugin's defaults differ from walk_forward.yaml";
+}
+
+// walk_forward's footsteps given as an explicit gait.footsteps list (in the
+// start frame) walk the same walk: the list path of the scenario, the
+// parser's list of maps and the plan's frame change, checked on the log.
+TEST(WalkForward, ExplicitFootstepsAreTheParamsWalk) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  const std::string base = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/";
+  std::ifstream in(ResolveScenarioPath("walk_forward"));
+  std::stringstream yaml;
+  std::string line;
+  while (std::getline(in, line)) {
+    // the regular walk's parameters give way to the list
+    bool regular = false;
+    for (const char* k : {"steps:", "step_length:", "step_width:", "turn_deg:"})
+      regular |= line.find(std::string("      ") + k) == 0;
+    if (regular) continue;
+    yaml << line << "\n";
+    if (line == "    gait:") {
+      yaml << "      footsteps:\n";
+      for (int i = 0; i < 11; ++i) {
+        const bool right = i % 2 == 0;
+        yaml << "        - {side: " << (right ? "right" : "left")
+             << ", x: " << 0.2 * std::min(i + 1, 10)
+             << ", y: " << (right ? -0.1 : 0.1) << "}\n";
+      }
+    }
+  }
+  const std::string file = base + "walk_footsteps.yaml";
+  std::ofstream(file) << yaml.str();
+  std::string logs[2];
+  int i = 0;
+  for (const std::string& path : {ResolveScenarioPath("walk_forward"), file}) {
+    Scenario sc = LoadScenario(path);
+    RunOptions opt;
+    opt.out_dir = base + (i == 0 ? "footsteps_params" : "footsteps_list");
+    opt.duration = kDefaultsDuration;
+    Runner runner(sc, opt);
+    const RunSummary s = runner.Run();
+    EXPECT_FALSE(s.fell) << s.fall_reason;
+    logs[i++] = ReadFile(opt.out_dir + "/log.csv");
+  }
+  ASSERT_FALSE(logs[0].empty());
+  EXPECT_TRUE(logs[0] == logs[1])
+      << "the footstep list walks differently from the step parameters";
 }
 
 }  // namespace

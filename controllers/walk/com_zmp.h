@@ -21,7 +21,7 @@
 //
 // The regulator is the reference side of the balance loop: its COM state and
 // ZMP are what the robot's measured capture point is made to track
-// (walk.cc, UpdateBalance); it does not itself look at the robot.
+// (stabilizer.h, Stabilizer::Update); it does not itself look at the robot.
 //
 // Plain Eigen, no MuJoCo: unit-tested in tests/walk_com_zmp_test.cc.
 #ifndef KUBIR_CONTROLLERS_WALK_COM_ZMP_H_

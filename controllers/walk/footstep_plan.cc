@@ -1,6 +1,7 @@
 #include "footstep_plan.h"
 
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace kubir::walk {
@@ -16,6 +17,12 @@ constexpr double kMinStepWidth = 0.12;
 // the landing sole point at most this far from the stance sole point: the
 // leg (0.88 m) at the walking height reaches about 0.5 m [m]
 constexpr double kMaxStepReach = 0.6;
+
+std::string Metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.3f m", v);
+  return buf;
+}
 
 }  // namespace
 
@@ -73,8 +80,9 @@ Footprint FootstepPlan::FootBefore(int i, Side s) const {
   return f;
 }
 
-std::string FootstepPlan::Check() const {
+std::string FootstepPlan::Check(int* bad_step) const {
   for (int i = 0; i < size(); ++i) {
+    if (bad_step) *bad_step = i;
     const Footstep& s = steps_[i];
     const std::string at = "footstep " + std::to_string(i) + ": ";
     if (!(s.ss_time > 0)) return at + "single_support_time must be > 0";
@@ -87,17 +95,17 @@ std::string FootstepPlan::Check() const {
     const Footprint stance = FootBefore(i, Other(s.side));
     const Eigen::Vector2d d = s.pose.p - stance.p;
     if (d.norm() > kMaxStepReach) {
-      return at + "lands " + std::to_string(d.norm()) +
-             " m from the stance foot (at most " +
-             std::to_string(kMaxStepReach) + ")";
+      return at + "lands " + Metres(d.norm()) +
+             " from the stance foot (at most " + Metres(kMaxStepReach) + ")";
     }
     const double lateral = LateralSign(s.side) * d.dot(Normal(stance.yaw));
     if (lateral < kMinStepWidth) {
-      return at + "lands " + std::to_string(lateral) +
-             " m to its side of the stance foot (at least " +
-             std::to_string(kMinStepWidth) + ")";
+      return at + "lands " + Metres(lateral) +
+             " to its side of the stance foot (at least " +
+             Metres(kMinStepWidth) + ")";
     }
   }
+  if (bad_step) *bad_step = -1;
   return "";
 }
 

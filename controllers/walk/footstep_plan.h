@@ -78,8 +78,9 @@ class FootstepPlan {
   double SingleEnd(int i) const { return t_[i + 1]; }
   double end_time() const { return t_.back(); }
 
-  // "" when every step is usable, else what is wrong (step index, field)
-  std::string Check() const;
+  // "" when every step is usable, else what is wrong, naming the step
+  // (its index also in *bad_step)
+  std::string Check(int* bad_step = nullptr) const;
 
  private:
   void Retime();

@@ -137,8 +137,15 @@ class Walk : public kubir::Controller {
       }
       plan_ = kubir::walk::FootstepPlan(feet, gp_.walk_start(), steps);
     }
-    const std::string bad = plan_.Check();
-    if (!bad.empty()) s.params->Fail("gait.footsteps", bad);
+    int bad_step = -1;
+    const std::string bad = plan_.Check(&bad_step);
+    if (!bad.empty()) {
+      s.params->Fail(
+          footsteps_.empty()
+              ? std::string("gait.step_width")
+              : "gait.footsteps." + std::to_string(bad_step) + ".side",
+          bad);
+    }
     kubir::walk::GeneratorStart start;
     start.com = com.head<2>();
     start.com_height = std::max(0.3, com.z() - sole_z);

@@ -39,13 +39,15 @@ double WalkStateMachine::Step(double t, const double fz[2]) {
     if (can_land && f > p_.force) {
       Touchdown(tau < end ? tau - end : wait_);
     } else if (tau >= end) {
-      // late: hold the plan at the end of the swing
-      wait_ += tau - end;
-      delay_ += tau - end;
-      tau = end;
-      if (wait_ >= p_.max_late) {
+      // late: hold the plan at the end of the swing, for at most max_late
+      const double over = tau - end;
+      if (wait_ + over >= p_.max_late) {
         ++missed_;
         Touchdown(wait_);
+      } else {
+        wait_ += over;
+        delay_ += over;
+        tau = end;
       }
     }
   }
