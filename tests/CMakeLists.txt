@@ -37,7 +37,7 @@ foreach(src ${test_srcs})
   endif()
   if(name MATCHES "^walk_(footstep_plan|gait)_test$")
     # the walk controller's MuJoCo-free parts, compiled into the test
-    foreach(part footstep_plan gait pattern_generator walk_state)
+    foreach(part footstep_plan gait pattern_generator walk_state preview_gait preview_control)
       target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/${part}.cc)
     endforeach()
   endif()

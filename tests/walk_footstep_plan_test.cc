@@ -40,7 +40,7 @@ TEST(FootstepPlan, StraightWalkFromParams) {
       FootstepPlan::FromParams(Straight(), feet, walk_start);
   ASSERT_EQ(plan.size(), 5);  // 4 steps and the closing step
   for (int i = 0; i < plan.size(); ++i) {
-    const Footstep& s = plan.step(i);
+    const PlannedStep& s = plan.step(i);
     // right first, then alternating
     EXPECT_EQ(s.side, i % 2 == 0 ? Side::kRight : Side::kLeft) << i;
     // footprint i on the path point (i + 1) L, the closing one beside the
@@ -83,7 +83,7 @@ TEST(FootstepPlan, TurnOnTheSpotAndLeftFirst) {
   double yaw = 0;
   Footprint f[2] = {feet[0], feet[1]};
   for (int i = 0; i < plan.size(); ++i) {
-    const Footstep& s = plan.step(i);
+    const PlannedStep& s = plan.step(i);
     const double want = i + 1 < plan.size() ? yaw + 0.25 : yaw;
     EXPECT_NEAR(s.pose.yaw, want, kGeomTolerance) << i;
     // on the spot: w/2 from the start point, to its own side
@@ -101,10 +101,10 @@ TEST(FootstepPlan, ReplanKeepsEarlierSteps) {
   Feet(feet);
   FootstepPlan plan = FootstepPlan::FromParams(Straight(), feet, 1.3);
   const FootstepPlan before = plan;
-  Footstep wide = plan.step(2);
+  PlannedStep wide = plan.step(2);
   wide.pose.p.y() += 0.05;
   wide.ss_time = 0.7;
-  Footstep closing = plan.step(3);
+  PlannedStep closing = plan.step(3);
   closing.side = Side::kRight;
   closing.pose.p = Eigen::Vector2d(0.6, -0.1);
   ASSERT_TRUE(plan.Replan(2, {wide, closing}));
@@ -131,7 +131,7 @@ TEST(FootstepPlan, ReplanKeepsEarlierSteps) {
 TEST(FootstepPlan, CheckNamesTheBadStep) {
   Footprint feet[2];
   Feet(feet);
-  std::vector<Footstep> steps(2);
+  std::vector<PlannedStep> steps(2);
   steps[0].side = Side::kRight;
   steps[0].pose.p = Eigen::Vector2d(0.2, -0.1);
   steps[1].side = Side::kLeft;

@@ -3,7 +3,9 @@
 // on the stance foot, the swing foot, replanning, touchdown events.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,8 +35,16 @@ constexpr double kZmpMargin = 0.02;
 // 1 ns before the swing's end the sole is down to rounding: the lift's
 // slope is zero there [m]
 constexpr double kLandedHeight = 1e-9;
+// the preview servo's samples obey the trapezoid rule up to the held jerk's
+// term dt^2 |u| / 12 (8e-6 for |u| < 100 m/s^3 on this walk; the rate of
+// the acceleration is exact) [m/s, m/s^2]
+constexpr double kPreviewDerivative = 1e-5;
+// its ZMP is c - c'' z_c / g by construction: rounding only [m]
+constexpr double kPreviewCartTable = 1e-12;
 // the pendulum length of the test [m]
 constexpr double kComHeight = 1.03;
+// control step of the tests [s]
+constexpr double kDt = 0.001;
 
 struct Walk {
   FootstepPlan plan;
@@ -128,7 +138,7 @@ TEST(CubicGait, SwingFootLiftsAndLandsOnTheFootstep) {
   Walk w;
   MakeWalk(&w);
   for (int i = 0; i < w.plan.size(); ++i) {
-    const Footstep& s = w.plan.step(i);
+    const PlannedStep& s = w.plan.step(i);
     const int sw = Index(s.side);
     const double t0 = w.plan.SingleStart(i), tf = w.plan.SingleEnd(i);
     Reference a, mid, b;
@@ -155,7 +165,8 @@ TEST(CubicGait, ReplanKeepsTheMotionBeforeTheStep) {
   MakeWalk(&w);
   Walk old;
   MakeWalk(&old);
-  std::vector<Footstep> rest(w.plan.steps().begin() + 2, w.plan.steps().end());
+  std::vector<PlannedStep> rest(w.plan.steps().begin() + 2,
+                                w.plan.steps().end());
   rest[0].pose.p.x() += 0.05;
   ASSERT_TRUE(w.plan.Replan(2, rest));
   w.gait.Replan(w.plan, 2, MeasuredState{});
@@ -175,18 +186,76 @@ TEST(CubicGait, ReplanKeepsTheMotionBeforeTheStep) {
   EXPECT_TRUE(moved);
 }
 
+// The preview generator on a dynamic walk (0.25 m steps, 0.6 s single and
+// 0.2 s double support): its ZMP, p = c - c'' z_c / g of the servo's cart,
+// stays on the stance sole (shrunk by the stabilizer's margin) in every
+// single support, and its rate and acceleration are the derivatives of its
+// position (the servo's samples, 1 ms apart).
+TEST(PreviewGait, ZmpOnTheStanceFootAndConsistentDerivatives) {
+  Footprint feet[2];
+  feet[0].p = Eigen::Vector2d(0.0, 0.1);
+  feet[1].p = Eigen::Vector2d(0.0, -0.1);
+  StepParams sp;
+  sp.steps = 6;
+  sp.step_length = 0.25;
+  sp.ss_time = 0.6;
+  sp.ds_time = 0.2;
+  const GeneratorParams g;
+  const FootstepPlan plan = FootstepPlan::FromParams(sp, feet, g.walk_start());
+  GeneratorStart s;
+  s.com = Eigen::Vector2d(0.04, 0.0);
+  s.com_height = kComHeight;
+  s.dt = kDt;
+  std::string why;
+  std::unique_ptr<PatternGenerator> gen = MakeGenerator("preview", g, &why);
+  ASSERT_NE(gen, nullptr) << why;
+  gen->Plan(plan, s);
+  Reference prev, r;
+  int single = 0;
+  double worst_margin = 1e9;
+  for (int k = 0; k * kDt < gen->end_time(); ++k) {
+    prev = r;
+    gen->Sample(k * kDt, &r);
+    if (k > 0) {
+      // the cart's sampled state: c(k) - c(k-1) = dt (v(k) + v(k-1)) / 2 up
+      // to the jerk's dt^3 term
+      EXPECT_NEAR(
+          ((r.com - prev.com) / kDt - 0.5 * (r.com_vel + prev.com_vel)).norm(),
+          0.0, kPreviewDerivative)
+          << k;
+      EXPECT_NEAR(
+          ((r.com_vel - prev.com_vel) / kDt - 0.5 * (r.com_acc + prev.com_acc))
+              .norm(),
+          0.0, kPreviewDerivative)
+          << k;
+    }
+    EXPECT_NEAR((r.zmp - (r.com - r.com_acc * kComHeight / kGravity)).norm(),
+                0.0, kPreviewCartTable);
+    if (!r.single_support()) continue;
+    ++single;
+    const int st = Index(r.stance);
+    const double yaw = r.foot_yaw[st];
+    const Eigen::Vector2d ex(std::cos(yaw), std::sin(yaw)), ey(-ex.y(), ex.x());
+    const Eigen::Vector2d d = r.zmp - r.foot[st].head<2>();
+    worst_margin =
+        std::min({worst_margin,
+                  kSoleHalfLength - kZmpMargin - std::abs(d.dot(ex) - 0.04),
+                  kSoleHalfWidth - kZmpMargin - std::abs(d.dot(ey))});
+  }
+  EXPECT_GE(single, 7 * 600 - 7);
+  EXPECT_GE(worst_margin, 0.0);
+}
+
 TEST(PatternGenerator, Names) {
   std::string why;
   EXPECT_NE(MakeGenerator("cubic", GeneratorParams{}, &why), nullptr);
-  EXPECT_EQ(MakeGenerator("preview", GeneratorParams{}, &why), nullptr);
-  EXPECT_NE(why.find("preview"), std::string::npos);
+  EXPECT_NE(MakeGenerator("preview", GeneratorParams{}, &why), nullptr);
   EXPECT_EQ(MakeGenerator("linear", GeneratorParams{}, &why), nullptr);
   EXPECT_NE(why.find("'linear'"), std::string::npos);
 }
 
 // --- the state machine, on forces made up by the test ----------------------
 
-constexpr double kDt = 0.001;
 // an event is seen at the first control step after it [s]
 constexpr double kEventTolerance = 1.5 * kDt;
 constexpr double kLoaded = 400, kAir = 0;  // foot normal forces [N]

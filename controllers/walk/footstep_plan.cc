@@ -27,7 +27,7 @@ std::string Metres(double v) {
 }  // namespace
 
 FootstepPlan::FootstepPlan(const Footprint initial[2], double walk_start,
-                           std::vector<Footstep> steps)
+                           std::vector<PlannedStep> steps)
     : walk_start_(walk_start), steps_(std::move(steps)) {
   initial_[0] = initial[0];
   initial_[1] = initial[1];
@@ -40,7 +40,7 @@ FootstepPlan FootstepPlan::FromParams(const StepParams& p,
   Footprint feet[2] = {initial[0], initial[1]};
   double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
   Eigen::Vector2d path = 0.5 * (feet[0].p + feet[1].p);
-  std::vector<Footstep> steps;
+  std::vector<PlannedStep> steps;
   const int total = p.steps + 1;  // the last one closes the feet together
   for (int i = 1; i <= total; ++i) {
     const bool odd = (i % 2) == 1;
@@ -49,7 +49,7 @@ FootstepPlan FootstepPlan::FromParams(const StepParams& p,
     const bool closing = i == total;
     const double yaw_i = closing ? yaw : yaw + p.turn;
     if (!closing) path += p.step_length * Dir(yaw_i);
-    Footstep s;
+    PlannedStep s;
     s.side = swing;
     s.pose.p = path + LateralSign(swing) * 0.5 * p.step_width * Normal(yaw_i);
     s.pose.yaw = yaw_i;
@@ -64,7 +64,7 @@ FootstepPlan FootstepPlan::FromParams(const StepParams& p,
   return FootstepPlan(initial, walk_start, std::move(steps));
 }
 
-bool FootstepPlan::Replan(int from, const std::vector<Footstep>& new_steps) {
+bool FootstepPlan::Replan(int from, const std::vector<PlannedStep>& new_steps) {
   if (from < 0 || from > size()) return false;
   steps_.resize(from);
   steps_.insert(steps_.end(), new_steps.begin(), new_steps.end());
@@ -83,7 +83,7 @@ Footprint FootstepPlan::FootBefore(int i, Side s) const {
 std::string FootstepPlan::Check(int* bad_step) const {
   for (int i = 0; i < size(); ++i) {
     if (bad_step) *bad_step = i;
-    const Footstep& s = steps_[i];
+    const PlannedStep& s = steps_[i];
     const std::string at = "footstep " + std::to_string(i) + ": ";
     if (!(s.ss_time > 0)) return at + "single_support_time must be > 0";
     if (!(s.ds_time > 0)) return at + "double_support_time must be > 0";
@@ -111,7 +111,7 @@ std::string FootstepPlan::Check(int* bad_step) const {
 
 void FootstepPlan::Retime() {
   t_.assign(1, walk_start_);
-  for (const Footstep& s : steps_)
+  for (const PlannedStep& s : steps_)
     t_.push_back(t_.back() + s.ds_time + s.ss_time);
 }
 

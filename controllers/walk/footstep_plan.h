@@ -23,7 +23,7 @@ struct Footprint {
 
 // One step: a double support (the COM moves over the foot that stays), then
 // a single support in which `side` swings to `pose`.
-struct Footstep {
+struct PlannedStep {
   Side side = Side::kRight;  // the swing foot
   Footprint pose;            // where its sole point lands (world frame)
   double height = 0.04;      // sole lift at mid-swing [m]
@@ -48,7 +48,7 @@ class FootstepPlan {
   FootstepPlan() = default;
   // initial footprints, the time the first double support begins, the steps
   FootstepPlan(const Footprint initial[2], double walk_start,
-               std::vector<Footstep> steps);
+               std::vector<PlannedStep> steps);
 
   // `p.steps` steps along a path that advances `step_length` along the
   // heading and turns `turn` per step, footprints +-step_width/2 off it,
@@ -59,11 +59,11 @@ class FootstepPlan {
   // keeps steps [0, from) and their times; the steps from `from` on become
   // `new_steps`. Returns false (and changes nothing) when from is outside
   // [0, size()].
-  bool Replan(int from, const std::vector<Footstep>& new_steps);
+  bool Replan(int from, const std::vector<PlannedStep>& new_steps);
 
   int size() const { return static_cast<int>(steps_.size()); }
-  const std::vector<Footstep>& steps() const { return steps_; }
-  const Footstep& step(int i) const { return steps_[i]; }
+  const std::vector<PlannedStep>& steps() const { return steps_; }
+  const PlannedStep& step(int i) const { return steps_[i]; }
   const Footprint& initial(Side s) const { return initial_[Index(s)]; }
 
   // where foot s stands before step i (i = size(): after the last step)
@@ -87,7 +87,7 @@ class FootstepPlan {
 
   Footprint initial_[2];
   double walk_start_ = 0;
-  std::vector<Footstep> steps_;
+  std::vector<PlannedStep> steps_;
   std::vector<double> t_{0.0};  // DoubleStart(i), i = 0..size()
 };
 

@@ -68,7 +68,7 @@ void CubicGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   phases_.push_back(start_phase);
 
   for (int i = 0; i < plan.size(); ++i) {
-    const Footstep& step = plan.step(i);
+    const PlannedStep& step = plan.step(i);
     const Side stance_side = Other(step.side);
     const int swing = Index(step.side), stance = Index(stance_side);
 

@@ -1,6 +1,7 @@
 #include "pattern_generator.h"
 
 #include "gait.h"
+#include "preview_gait.h"
 
 namespace kubir::walk {
 
@@ -22,13 +23,8 @@ std::unique_ptr<PatternGenerator> MakeGenerator(const std::string& name,
                                                 const GeneratorParams& p,
                                                 std::string* error) {
   if (name == "cubic") return std::make_unique<CubicGait>(p);
-  if (name == "preview") {
-    *error =
-        "'preview' (ZMP preview control) is not built into this walk "
-        "controller yet; use 'cubic'";
-  } else {
-    *error = "expected 'cubic' or 'preview', got '" + name + "'";
-  }
+  if (name == "preview") return std::make_unique<PreviewGait>(p);
+  *error = "expected 'cubic' or 'preview', got '" + name + "'";
   return nullptr;
 }
 

@@ -4,7 +4,7 @@
 // height and heading, both sole poses and the planned phase. The controller
 // takes every derivative from here (no finite differences of the plan).
 //   cubic:   the thesis's eq 5.19 gait (gait.h)
-//   preview: ZMP preview control (not in this build: MakeGenerator says so)
+//   preview: ZMP preview control on the cart-table model (preview_gait.h)
 // Plain Eigen, no MuJoCo.
 #ifndef KUBIR_CONTROLLERS_WALK_PATTERN_GENERATOR_H_
 #define KUBIR_CONTROLLERS_WALK_PATTERN_GENERATOR_H_
@@ -42,6 +42,11 @@ struct GeneratorParams {
   // double-support COM transfer: two Hermite segments of constant
   // acceleration (true) or one eq 5.19 segment (false)
   bool ds_hermite2 = true;
+  // preview generator (preview_control.h): horizon, ZMP error and jerk
+  // increment weights (hrpsys-base: 1.6 s, 1, 1e-6)
+  double preview_time = 1.6;
+  double preview_q = 1.0;
+  double preview_r = 1e-6;
 
   // the first double support begins after the start phase
   double walk_start() const { return start_hold + start_time; }
@@ -53,6 +58,7 @@ struct GeneratorStart {
   double com_height = 1.0;  // COM above the soles: the pendulum length [m]
   double pelvis_z = 0;      // pelvis height
   double sole_z = 0;        // sole points' height (the floor)
+  double dt = 0.001;        // control step (the preview servo's sample) [s]
 };
 
 // the robot's measured state, for generators that replan from it
@@ -103,8 +109,8 @@ class PatternGenerator {
   virtual double end_time() const = 0;
 };
 
-// "cubic" (or "preview" once it is built in); null with *error set
-// otherwise
+// "cubic" or "preview"; null with *error set otherwise (also when the
+// preview servo refuses its parameters)
 std::unique_ptr<PatternGenerator> MakeGenerator(const std::string& name,
                                                 const GeneratorParams& p,
                                                 std::string* error);

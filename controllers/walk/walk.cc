@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -130,8 +131,8 @@ class Walk : public kubir::Controller {
       const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
       const Vector2d mid = 0.5 * (feet[0].p + feet[1].p);
       const Eigen::Matrix2d rot = kubir::walk::RotZ(yaw).topLeftCorner<2, 2>();
-      std::vector<kubir::walk::Footstep> steps = footsteps_;
-      for (kubir::walk::Footstep& f : steps) {
+      std::vector<kubir::walk::PlannedStep> steps = footsteps_;
+      for (kubir::walk::PlannedStep& f : steps) {
         f.pose.p = mid + rot * f.pose.p;
         f.pose.yaw += yaw;
       }
@@ -151,7 +152,12 @@ class Walk : public kubir::Controller {
     start.com_height = std::max(0.3, com.z() - sole_z);
     start.pelvis_z = pel.z();
     start.sole_z = sole_z;
-    gen_->Plan(plan_, start);
+    start.dt = m->opt.timestep;
+    try {
+      gen_->Plan(plan_, start);
+    } catch (const std::exception& e) {
+      s.params->Fail("gait.generator", e.what());
+    }
     fsm_.Reset(&plan_, touchdown_);
     // state
     first_ = true;
@@ -292,9 +298,14 @@ class Walk : public kubir::Controller {
     if (!g.ds_hermite2 && p.String("gait.com_profile", "") != "cubic") {
       p.Fail("gait.com_profile", "expected 'hermite2' or 'cubic'");
     }
+    const std::string generator = p.String("gait.generator", "cubic");
+    if (generator == "preview") {
+      g.preview_time = p.Double("gait.preview_time", g.preview_time, 0.01, 5);
+      g.preview_q = p.Double("gait.preview_q", g.preview_q, 1e-12, 1e12);
+      g.preview_r = p.Double("gait.preview_r", g.preview_r, 1e-12, 1e12);
+    }
     std::string why;
-    gen_ = kubir::walk::MakeGenerator(p.String("gait.generator", "cubic"), g,
-                                      &why);
+    gen_ = kubir::walk::MakeGenerator(generator, g, &why);
     if (!gen_) p.Fail("gait.generator", why);
     touchdown_.force = p.Double("landing.touchdown_force", 60, 1, 2000);
     touchdown_.max_late = p.Double("landing.max_late_time", 0.3, 0, 2);
@@ -326,7 +337,7 @@ class Walk : public kubir::Controller {
           if (p.Has(key)) p.Fail(key, "not used with gait.footsteps");
         }
       }
-      kubir::walk::Footstep f;
+      kubir::walk::PlannedStep f;
       const std::string side = p.String(pre + "side", "");
       if (side != "left" && side != "right") {
         p.Fail(pre + "side", "expected 'left' or 'right', got '" + side + "'");
@@ -476,7 +487,7 @@ class Walk : public kubir::Controller {
 
   kubir::walk::StepParams sp_;
   kubir::walk::GeneratorParams gp_;
-  std::vector<kubir::walk::Footstep> footsteps_;  // gait.footsteps, if given
+  std::vector<kubir::walk::PlannedStep> footsteps_;  // gait.footsteps, if given
   kubir::walk::FootstepPlan plan_;
   std::unique_ptr<kubir::walk::PatternGenerator> gen_;
   kubir::walk::TouchdownParams touchdown_;

@@ -1,0 +1,75 @@
+#include "preview_gait.h"
+
+#include <cmath>
+
+namespace kubir::walk {
+
+namespace {
+
+Eigen::Vector2d Centre(const Footprint& f, double ahead) {
+  return f.p + ahead * Eigen::Vector2d(std::cos(f.yaw), std::sin(f.yaw));
+}
+
+}  // namespace
+
+ZmpPlan PreviewGait::MakeZmpPlan(const FootstepPlan& plan) const {
+  ZmpPlan z;
+  z.start = start_.com;
+  z.start_hold = plan.walk_start();
+  for (int i = 0; i < plan.size(); ++i) {
+    const PlannedStep& s = plan.step(i);
+    const Eigen::Vector2d c =
+        Centre(plan.FootBefore(i, Other(s.side)), p_.foot_centre_x);
+    Footstep sup;  // preview_control.h: a support of the ZMP reference
+    sup.x = c.x();
+    sup.y = c.y();
+    sup.side = Index(Other(s.side));
+    sup.t_single = s.ss_time;
+    sup.t_double = s.ds_time;
+    z.supports.push_back(sup);
+  }
+  const int n = plan.size();
+  z.end = 0.5 * (Centre(plan.FootBefore(n, Side::kLeft), p_.foot_centre_x) +
+                 Centre(plan.FootBefore(n, Side::kRight), p_.foot_centre_x));
+  z.end_transfer = p_.stop_time;
+  z.transfer = ZmpTransfer::kLinear;
+  return z;
+}
+
+void PreviewGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
+  start_ = start;
+  feet_.Plan(plan, start);
+  PreviewParams pp;
+  pp.dt = start.dt;
+  pp.z_c = start.com_height;
+  pp.g = kGravity;
+  pp.preview_time = p_.preview_time;
+  pp.q = p_.preview_q;
+  pp.r = p_.preview_r;
+  servo_ = std::make_unique<PreviewGenerator>(pp);
+  servo_->Reset(start.com);
+  zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
+}
+
+void PreviewGait::Replan(const FootstepPlan& plan, int /*from*/,
+                         const MeasuredState& /*now*/) {
+  feet_.Plan(plan, start_);
+  zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
+}
+
+void PreviewGait::Sample(double t, Reference* out) {
+  feet_.At(t, out);
+  const double dt = servo_->params().dt;
+  // sample k is the state at k dt: step until it is the one at t
+  while ((servo_->step_count() + 0.5) * dt <= t) {
+    const double t0 = servo_->step_count() * dt;
+    servo_->StepWith([&](int j) { return zmp_->At(t0 + j * dt); });
+  }
+  const CartTableSample& s = servo_->sample();
+  out->com = s.c;
+  out->com_vel = s.c_dot;
+  out->com_acc = s.c_ddot;
+  out->zmp = s.p;
+}
+
+}  // namespace kubir::walk
