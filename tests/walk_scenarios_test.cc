@@ -44,6 +44,16 @@ constexpr double kStartEnd = 1.2;  // [s]
 // moment arm); 19 deg measured [deg]
 constexpr double kMinKneeDeg = 15.0;
 
+// walk_preview's first 8 s: the start and 8 steps of 0.25 m at 0.8 s (the
+// full run falls at 18.35 s, docs/WALKING.md); measured 2.05 m, ZMP 0.999
+constexpr double kPreviewDuration = 8.0;
+constexpr int kMinPreviewSteps = 8;
+// 8 steps of 0.25 m put the pelvis about 1.9 m ahead; 1.5 m still proves
+// the steps were taken forward [m]
+constexpr double kMinPreviewDistance = 1.5;
+// the issue's drift bound for walk_preview [m]
+constexpr double kMaxPreviewDrift = 0.1;
+
 RunSummary RunScenario(const std::string& name, double duration,
                        std::string* out, bool balance = true) {
   InstallMujocoHandlers();
@@ -131,6 +141,21 @@ TEST(WalkScenarios, TurnInPlaceTurns) {
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
   EXPECT_GT(FinalYawDeg(ReadCsv(dir + "/log.csv")), kMinTurnDeg);
+}
+
+// the preview generator's dynamic walk, its first 8 steps against the
+// issue's criteria
+TEST(WalkScenarios, PreviewShortWalk) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_preview", kPreviewDuration, &dir);
+  const Log log = ReadCsv(dir + "/log.csv");
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  EXPECT_GE(StepsTaken(log), kMinPreviewSteps);
+  EXPECT_GT(s.distance_forward, kMinPreviewDistance);
+  EXPECT_LT(std::abs(LateralDrift(log)), kMaxPreviewDrift);
+  EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
 }
 
 // the full walk_forward against every criterion of the issue
