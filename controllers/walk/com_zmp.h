@@ -32,6 +32,8 @@
 #include <array>
 #include <cmath>
 
+#include "analytic/support_polygon.h"
+
 namespace kubir::walk {
 
 // A convex polygon in the ground plane (counter-clockwise, at most 8 corners).
@@ -39,30 +41,13 @@ class ConvexRegion {
  public:
   static constexpr int kMax = 8;
 
-  // the convex hull of the given points (gift wrapping; n <= kMax)
+  // the convex hull of the given points (n <= kMax; the support polygon's
+  // one hull, analytic/support_polygon.h)
   void SetHull(const Eigen::Vector2d* pts, int n) {
-    size_ = 0;
-    if (n <= 0) return;
-    int start = 0;
-    for (int i = 1; i < n; ++i) {
-      if (pts[i].x() < pts[start].x() ||
-          (pts[i].x() == pts[start].x() && pts[i].y() < pts[start].y())) {
-        start = i;
-      }
-    }
-    int cur = start;
-    do {
-      corner_[size_++] = pts[cur];
-      int next = (cur + 1) % n;
-      for (int i = 0; i < n; ++i) {
-        const Eigen::Vector2d a = pts[next] - pts[cur], b = pts[i] - pts[cur];
-        const double cross = a.x() * b.y() - a.y() * b.x();
-        // i is clockwise of cur->next, or collinear and farther: take it
-        if (cross < 0 || (cross == 0 && b.squaredNorm() > a.squaredNorm()))
-          next = i;
-      }
-      cur = next;
-    } while (cur != start && size_ < kMax);
+    std::array<Eigen::Vector2d, kMax> sorted;
+    n = std::clamp(n, 0, kMax);
+    std::copy(pts, pts + n, sorted.begin());
+    size_ = support::ConvexHull(sorted.data(), n, corner_.data());
   }
 
   // a foot sole rectangle: centre, heading, half-length and half-width
@@ -75,12 +60,10 @@ class ConvexRegion {
     out[3] = c + hx * ex - hy * ey;
   }
 
-  // signed distance of p inside the region (< 0 outside; for an outside
-  // point, minus the distance to the nearest edge line)
+  // signed distance of p inside the region (< 0 outside: minus the distance
+  // to the nearest edge); -1e30 for a region of fewer than 3 corners
   double Margin(const Eigen::Vector2d& p) const {
-    double best = 1e30;
-    for (int i = 0; i < size_; ++i) best = std::min(best, EdgeDistance(i, p));
-    return size_ >= 3 ? best : -1e30;
+    return size_ >= 3 ? support::SignedMargin(p, corner_.data(), size_) : -1e30;
   }
 
   // the nearest point of the region to p (p itself when inside)
@@ -109,15 +92,6 @@ class ConvexRegion {
   const Eigen::Vector2d& corner(int i) const { return corner_[i]; }
 
  private:
-  // distance of p inside edge i (left of the counter-clockwise edge)
-  double EdgeDistance(int i, const Eigen::Vector2d& p) const {
-    const Eigen::Vector2d a = corner_[i], b = corner_[(i + 1) % size_];
-    const Eigen::Vector2d ab = b - a;
-    const double len = ab.norm();
-    if (len <= 0) return 1e30;
-    return (ab.x() * (p.y() - a.y()) - ab.y() * (p.x() - a.x())) / len;
-  }
-
   std::array<Eigen::Vector2d, kMax> corner_{};
   int size_ = 0;
 };
