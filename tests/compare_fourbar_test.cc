@@ -13,10 +13,10 @@
 
 #include "analytic/fourbar.h"
 #include "compare/closed_chain_id.h"
+#include "compare/rigid_variant.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/mujoco_handles.h"
-#include "compare/rigid_variant.h"
 
 namespace kubir {
 namespace {

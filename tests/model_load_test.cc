@@ -45,11 +45,12 @@ TEST_F(ModelTest, LoadsAndStepsWithoutWarnings) {
 }
 
 TEST_F(ModelTest, Has25ActuatedJointsWithExpectedNamesAndGroups) {
-  std::set<std::string> expected = {"neck_pitch", "left_eye_yaw", "right_eye_yaw"};
+  std::set<std::string> expected = {"neck_pitch", "left_eye_yaw",
+                                    "right_eye_yaw"};
   for (const char* side : {"left", "right"}) {
-    for (const char* j : {"waist_yaw", "waist_roll", "thigh", "knee",
-                          "ankle_pitch", "ankle_roll", "armpit", "shoulder",
-                          "elbow", "wrist", "hand"}) {
+    for (const char* j :
+         {"waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch",
+          "ankle_roll", "armpit", "shoulder", "elbow", "wrist", "hand"}) {
       expected.insert(std::string(side) + "_" + j);
     }
   }
@@ -99,7 +100,7 @@ TEST_F(ModelTest, TotalMassAndPartSplit) {
   for (const char* side : {"left", "right"}) {
     const std::string s(side);
     EXPECT_NEAR(subtree(s + "_foot"), 3.0, kPartTolerance);
-    EXPECT_NEAR(subtree(s + "_ankle_link") , 3.0, kPartTolerance);
+    EXPECT_NEAR(subtree(s + "_ankle_link"), 3.0, kPartTolerance);
     EXPECT_NEAR(subtree(s + "_shank_link") - subtree(s + "_ankle_link"), 3.0,
                 kPartTolerance);
     EXPECT_NEAR(subtree(s + "_thigh_link") - subtree(s + "_shank_link"), 5.0,
@@ -131,12 +132,15 @@ TEST_F(ModelTest, RatedDataForEveryActuator) {
     const bool servo = rated[0] > 1.0;
     const double factor =
         Numeric(m_.get(), servo ? "servo_peak_factor" : "peak_factor").at(0);
-    EXPECT_NEAR(m_->actuator_ctrlrange[2 * a + 1], rated[0] * factor, 1e-9) << name;
-    EXPECT_NEAR(m_->actuator_ctrlrange[2 * a], -rated[0] * factor, 1e-9) << name;
+    EXPECT_NEAR(m_->actuator_ctrlrange[2 * a + 1], rated[0] * factor, 1e-9)
+        << name;
+    EXPECT_NEAR(m_->actuator_ctrlrange[2 * a], -rated[0] * factor, 1e-9)
+        << name;
   }
   // Table 2.1: knee and ankle pitch 0.181 N m, thigh 0.077 N m
   EXPECT_DOUBLE_EQ(Numeric(m_.get(), "rated_torque/left_knee").at(0), 0.181);
-  EXPECT_DOUBLE_EQ(Numeric(m_.get(), "rated_torque/right_ankle_pitch").at(0), 0.181);
+  EXPECT_DOUBLE_EQ(Numeric(m_.get(), "rated_torque/right_ankle_pitch").at(0),
+                   0.181);
   EXPECT_DOUBLE_EQ(Numeric(m_.get(), "rated_torque/left_thigh").at(0), 0.077);
 }
 
@@ -149,9 +153,9 @@ TEST_F(ModelTest, LinkageGearIsScrewForcePerMotorTorque) {
 }
 
 TEST_F(ModelTest, SensorsAndCameras) {
-  for (const char* s : {"left_ankle_force", "left_ankle_torque",
-                        "right_ankle_force", "right_ankle_torque", "imu_gyro",
-                        "imu_accel"}) {
+  for (const char* s :
+       {"left_ankle_force", "left_ankle_torque", "right_ankle_force",
+        "right_ankle_torque", "imu_gyro", "imu_accel"}) {
     EXPECT_GE(mj_name2id(m_.get(), mjOBJ_SENSOR, s), 0) << s;
   }
   for (const char* c : {"left_eye", "right_eye", "track", "side", "front"}) {
@@ -160,7 +164,8 @@ TEST_F(ModelTest, SensorsAndCameras) {
   // the eye cameras ride on the eye-yaw joints
   const int cam = RequireId(m_.get(), mjOBJ_CAMERA, "left_eye");
   const int body = m_->cam_bodyid[cam];
-  EXPECT_EQ(m_->body_jntadr[body], RequireId(m_.get(), mjOBJ_JOINT, "left_eye_yaw"));
+  EXPECT_EQ(m_->body_jntadr[body],
+            RequireId(m_.get(), mjOBJ_JOINT, "left_eye_yaw"));
   // one jointpos sensor per actuated joint
   for (const std::string& j : ActuatedJoints(m_.get())) {
     EXPECT_GE(mj_name2id(m_.get(), mjOBJ_SENSOR, (j + "_pos").c_str()), 0) << j;

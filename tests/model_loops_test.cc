@@ -14,7 +14,8 @@ namespace {
 
 // issue: every loop closed at qpos0 and `stand`
 constexpr double kClosedGap = 1e-6;  // [m]
-// issue: largest loop gap while standing under load (solref 2 dt, solimp 0.9999)
+// issue: largest loop gap while standing under load (solref 2 dt, solimp
+// 0.9999)
 constexpr double kStandingGap = 50e-6;  // [m]
 // issue: closed-form screw length vs the simulated slide
 constexpr double kLengthTolerance = 1e-6;  // [m]
@@ -42,7 +43,8 @@ class LoopTest : public ::testing::Test {
 TEST_F(LoopTest, ClosedAtReferencePoseAndStand) {
   mj_forward(m_.get(), d_.get());
   for (const LinkageLoop& l : loops_) {
-    EXPECT_LT(LoopGap(m_.get(), d_.get(), l), kClosedGap) << l.joint << " qpos0";
+    EXPECT_LT(LoopGap(m_.get(), d_.get(), l), kClosedGap)
+        << l.joint << " qpos0";
     // the reference pose is the intended geometry: slide = closed-form d
     EXPECT_NEAR(ScrewLength(m_.get(), d_.get(), l), ScrewLengthAt(l, 0.0),
                 kLengthTolerance)
@@ -50,7 +52,8 @@ TEST_F(LoopTest, ClosedAtReferencePoseAndStand) {
   }
   ResetToKeyframe(m_.get(), d_.get(), "stand");
   for (const LinkageLoop& l : loops_) {
-    EXPECT_LT(LoopGap(m_.get(), d_.get(), l), kClosedGap) << l.joint << " stand";
+    EXPECT_LT(LoopGap(m_.get(), d_.get(), l), kClosedGap)
+        << l.joint << " stand";
   }
 }
 
@@ -70,7 +73,8 @@ TEST_F(LoopTest, ClosedFormLengthAndMomentArmOverTheFullRange) {
       };
       const double d = slide_at(q);
       worst_len = std::max(worst_len, std::fabs(d - ScrewLengthAt(l, q)));
-      const double fd = (slide_at(q + kFdStep) - slide_at(q - kFdStep)) / (2 * kFdStep);
+      const double fd =
+          (slide_at(q + kFdStep) - slide_at(q - kFdStep)) / (2 * kFdStep);
       const double arm = MomentArmAt(l, q);
       worst_arm = std::max(worst_arm, std::fabs(fd - arm) / std::fabs(arm));
     }

@@ -43,7 +43,8 @@ class KeyframeHold {
   void Apply(const mjModel*, mjData* d) const {
     for (size_t a = 0; a < targets_.size(); ++a) {
       const Target& t = targets_[a];
-      const double u = t.kp * (t.ref - d->qpos[t.qadr]) - t.kd * d->qvel[t.vadr];
+      const double u =
+          t.kp * (t.ref - d->qpos[t.qadr]) - t.kd * d->qvel[t.vadr];
       d->ctrl[a] = std::clamp(u, t.lo, t.hi);
     }
   }

@@ -3,7 +3,6 @@
 #ifndef KUBIR_TESTS_MUJOCO_FIXTURE_H_
 #define KUBIR_TESTS_MUJOCO_FIXTURE_H_
 
-
 #include <string>
 #include <vector>
 

@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "log/log_writer.h"
+#include "mujoco_fixture.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
-#include "mujoco_fixture.h"
 #include "sim/handlers.h"
 #include "test_util.h"
 

@@ -125,8 +125,7 @@ TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
   }
 
   // pelvis x, end minus start; the end state is one period past the last row
-  const double logged =
-      csv.At(csv.size() - 1, "qpos_0") - csv.At(0, "qpos_0");
+  const double logged = csv.At(csv.size() - 1, "qpos_0") - csv.At(0, "qpos_0");
   EXPECT_GT(logged, 0.1);  // it walked forward
   EXPECT_NEAR(j["distance_forward_m"].get<double>(), logged,
               kMaxPelvisSpeed * sc.log_period);

@@ -2,7 +2,8 @@
 
 namespace kubir::zmp {
 
-Result ModelZmp(const std::vector<BodyState>& bodies, double g, double ground_z) {
+Result ModelZmp(const std::vector<BodyState>& bodies, double g,
+                double ground_z) {
   double num_x = 0, num_y = 0, den = 0;
   for (const BodyState& b : bodies) {
     const double w = b.mass * (b.com_acc.z() + g);

@@ -4,17 +4,18 @@
 #define KUBIR_ANALYTIC_ZMP_H_
 
 #include <Eigen/Core>
-
 #include <vector>
 
 namespace kubir::zmp {
 
 // one rigid body: world frame, z up
 struct BodyState {
-  double mass = 0;                            // m_i [kg]
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();      // (x_i, y_i, z_i) [m]
-  Eigen::Vector3d com_acc = Eigen::Vector3d::Zero();  // COM acceleration [m/s^2]
-  Eigen::Vector3d T = Eigen::Vector3d::Zero();        // I w' + w x I w about the COM [N m]
+  double mass = 0;                                // m_i [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  // (x_i, y_i, z_i) [m]
+  Eigen::Vector3d com_acc =
+      Eigen::Vector3d::Zero();  // COM acceleration [m/s^2]
+  Eigen::Vector3d T =
+      Eigen::Vector3d::Zero();  // I w' + w x I w about the COM [N m]
 };
 
 struct Result {

@@ -78,11 +78,13 @@ nlohmann::json ModelInfo(const std::string& path, const mjModel* m, mjData* d,
 }
 
 void PrintTable(const nlohmann::json& j) {
-  std::printf("model      %s (pose: %s)\n", j["model"].get<std::string>().c_str(),
+  std::printf("model      %s (pose: %s)\n",
+              j["model"].get<std::string>().c_str(),
               j["pose"].get<std::string>().c_str());
-  std::printf("dof        nq %d, nv %d, actuators %d, actuated robot joints %d\n",
-              j["nq"].get<int>(), j["nv"].get<int>(), j["nu"].get<int>(),
-              j["actuated_joints"].get<int>());
+  std::printf(
+      "dof        nq %d, nv %d, actuators %d, actuated robot joints %d\n",
+      j["nq"].get<int>(), j["nv"].get<int>(), j["nu"].get<int>(),
+      j["actuated_joints"].get<int>());
   std::printf("mass       %.3f kg\n", j["total_mass_kg"].get<double>());
   std::printf("height     %.4f m\n", j["height_m"].get<double>());
   std::printf("timestep   %g s\n\n", j["timestep"].get<double>());
@@ -91,7 +93,9 @@ void PrintTable(const nlohmann::json& j) {
     for (const auto& n : list) std::printf(" %s", n.get<std::string>().c_str());
     std::printf("\n");
   }
-  std::printf("\nfour-bar loops        q[deg]  beta[deg]  d[m]      d_analytic[m]  arm[m]    gap[m]\n");
+  std::printf(
+      "\nfour-bar loops        q[deg]  beta[deg]  d[m]      d_analytic[m]  "
+      "arm[m]    gap[m]\n");
   for (const auto& l : j["fourbar_loops"]) {
     std::printf("  %-20s %7.2f  %8.2f  %.6f  %.6f       %.5f  %.2e\n",
                 l["joint"].get<std::string>().c_str(),
@@ -102,15 +106,18 @@ void PrintTable(const nlohmann::json& j) {
                 l["moment_arm_m"].get<double>(), l["loop_gap_m"].get<double>());
   }
   std::printf("  largest loop gap %.3e m\n", j["max_loop_gap_m"].get<double>());
-  std::printf("\nactuators            joint                 gear       ctrl range [N m]    rated [N m]\n");
+  std::printf(
+      "\nactuators            joint                 gear       ctrl range [N "
+      "m]    rated [N m]\n");
   for (const auto& a : j["actuators"]) {
-    std::printf("  %-18s %-20s %9.2f  [%7.4f, %7.4f]  %s\n",
-                a["name"].get<std::string>().c_str(),
-                a["joint"].get<std::string>().c_str(), a["gear"].get<double>(),
-                a["ctrl_min"].get<double>(), a["ctrl_max"].get<double>(),
-                a.contains("rated_motor_torque_Nm")
-                    ? std::to_string(a["rated_motor_torque_Nm"].get<double>()).c_str()
-                    : "-");
+    std::printf(
+        "  %-18s %-20s %9.2f  [%7.4f, %7.4f]  %s\n",
+        a["name"].get<std::string>().c_str(),
+        a["joint"].get<std::string>().c_str(), a["gear"].get<double>(),
+        a["ctrl_min"].get<double>(), a["ctrl_max"].get<double>(),
+        a.contains("rated_motor_torque_Nm")
+            ? std::to_string(a["rated_motor_torque_Nm"].get<double>()).c_str()
+            : "-");
   }
 }
 
@@ -124,7 +131,8 @@ void PrintKeyframe(const mjModel* m, mjData* d, const std::string& name,
     const std::string s(side);
     d->qpos[m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, s + "_thigh")]] = -k / 2;
     d->qpos[m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, s + "_knee")]] = k;
-    d->qpos[m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, s + "_ankle_pitch")]] = -k / 2;
+    d->qpos[m->jnt_qposadr[RequireId(m, mjOBJ_JOINT, s + "_ankle_pitch")]] =
+        -k / 2;
   }
   const double gap = CloseLoops(m, d, FindLinkageLoops(m));
   double zmin, zmax;
@@ -157,7 +165,8 @@ void Register(CLI::App& app) {
                    "Keyframe to evaluate ('qpos0' for the reference pose)")
       ->capture_default_str();
   info->callback([opts] {
-    const std::string path = opts->path.empty() ? DefaultModelPath() : opts->path;
+    const std::string path =
+        opts->path.empty() ? DefaultModelPath() : opts->path;
     ModelPtr m = LoadModel(path);
     DataPtr d = MakeData(m.get());
     std::string pose = opts->key;
@@ -174,8 +183,8 @@ void Register(CLI::App& app) {
       PrintTable(j);
     }
     if (WarningCount(d.get()) > 0) {
-      throw Error("model file '" + path + "': MuJoCo warned: " +
-                  DescribeWarnings(d.get())[0]);
+      throw Error("model file '" + path +
+                  "': MuJoCo warned: " + DescribeWarnings(d.get())[0]);
     }
   });
 
@@ -189,7 +198,8 @@ void Register(CLI::App& app) {
   auto* key = model->add_subcommand(
       "keyframe", "Print a closed-loop bent-knee keyframe for scene.xml");
   key->add_option("MODEL", kopts->path, "MJCF file (default: model/scene.xml)");
-  key->add_option("--name", kopts->name, "Keyframe name")->capture_default_str();
+  key->add_option("--name", kopts->name, "Keyframe name")
+      ->capture_default_str();
   key->add_option("--knee", kopts->knee_deg, "Knee flexion [deg]")
       ->check(CLI::Range(0.0, 110.0))
       ->capture_default_str();
@@ -197,7 +207,8 @@ void Register(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.01))
       ->capture_default_str();
   key->callback([kopts] {
-    const std::string path = kopts->path.empty() ? DefaultModelPath() : kopts->path;
+    const std::string path =
+        kopts->path.empty() ? DefaultModelPath() : kopts->path;
     ModelPtr m = LoadModel(path);
     DataPtr d = MakeData(m.get());
     PrintKeyframe(m.get(), d.get(), kopts->name, kopts->knee_deg, kopts->sink);

@@ -5,7 +5,6 @@
 #define KUBIR_CLI_REGISTRY_H_
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace kubir::cli {
@@ -27,8 +26,8 @@ int ExitCode();
 
 #define KUBIR_CLI_CONCAT2(a, b) a##b
 #define KUBIR_CLI_CONCAT(a, b) KUBIR_CLI_CONCAT2(a, b)
-#define KUBIR_CLI_COMMAND(order, fn)                         \
-  static ::kubir::cli::Registration KUBIR_CLI_CONCAT(        \
-      kubir_cli_registration_, __LINE__)(order, fn)
+#define KUBIR_CLI_COMMAND(order, fn)                                          \
+  static ::kubir::cli::Registration KUBIR_CLI_CONCAT(kubir_cli_registration_, \
+                                                     __LINE__)(order, fn)
 
 #endif  // KUBIR_CLI_REGISTRY_H_

@@ -7,7 +7,8 @@
 namespace {
 
 void Register(CLI::App& app) {
-  auto* cmd = app.add_subcommand("version", "Print the KUBIR-Sim and MuJoCo versions");
+  auto* cmd =
+      app.add_subcommand("version", "Print the KUBIR-Sim and MuJoCo versions");
   cmd->callback([] {
     std::printf("kubir-sim 0.1.0\nMuJoCo library %d, header %d\n", mj_version(),
                 mjVERSION_HEADER);

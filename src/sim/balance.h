@@ -16,9 +16,10 @@ namespace kubir {
 // per-foot contact summary
 struct FootContact {
   bool in_contact = false;
-  int contacts = 0;                               // number of contact points
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // world frame, on the foot [N]
-  Eigen::Vector2d cop = Eigen::Vector2d::Zero();    // foot's own CoP (ground) [m]
+  int contacts = 0;  // number of contact points
+  Eigen::Vector3d force =
+      Eigen::Vector3d::Zero();  // world frame, on the foot [N]
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();  // foot's own CoP (ground) [m]
 };
 
 struct BalanceState {
@@ -28,7 +29,7 @@ struct BalanceState {
   double fz_contact = 0;                          // total normal contact force
   Eigen::Vector3d com = Eigen::Vector3d::Zero();  // whole-body COM
   std::array<FootContact, 2> feet;                // [0] left, [1] right
-  bool non_foot_ground_contact = false;           // a non-foot geom touches the floor
+  bool non_foot_ground_contact = false;  // a non-foot geom touches the floor
   // support polygon: convex hull of the foot soles in contact (ground plane)
   int polygon_size = 0;
   std::array<Eigen::Vector2d, 16> polygon;

@@ -25,9 +25,9 @@ void OnWarning(const char* msg) {
 }
 
 const char* const kWarningNames[mjNWARNING] = {
-    "mjWARN_INERTIA",  "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
-    "mjWARN_VGEOMFULL", "mjWARN_BADQPOS",    "mjWARN_BADQVEL",
-    "mjWARN_BADQACC",  "mjWARN_BADCTRL"};
+    "mjWARN_INERTIA",   "mjWARN_CONTACTFULL", "mjWARN_CNSTRFULL",
+    "mjWARN_VGEOMFULL", "mjWARN_BADQPOS",     "mjWARN_BADQVEL",
+    "mjWARN_BADQACC",   "mjWARN_BADCTRL"};
 
 }  // namespace
 

@@ -57,7 +57,8 @@ std::vector<LinkageLoop> FindLinkageLoops(const mjModel* m) {
     l.geom = {fb[0], fb[1], fb[2], fb[3]};
     l.beta0 = fb[4];
     l.sign = fb[5];
-    if (m->jnt_type[l.screw] != mjJNT_SLIDE || m->jnt_type[l.hinge] != mjJNT_HINGE) {
+    if (m->jnt_type[l.screw] != mjJNT_SLIDE ||
+        m->jnt_type[l.hinge] != mjJNT_HINGE) {
       throw Error("model: linkage '" + name + "' needs a hinge and a slide '" +
                   name + "_screw'");
     }

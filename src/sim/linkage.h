@@ -13,14 +13,14 @@
 namespace kubir {
 
 struct LinkageLoop {
-  std::string joint;      // passive hinge, e.g. "left_knee"
-  int hinge = -1;         // joint id of the passive hinge
-  int pivot = -1;         // joint id of the screw-housing hinge
-  int screw = -1;         // joint id of the slide (qpos = screw length d)
-  int eq = -1;            // equality (connect) id closing the loop
-  int actuator = -1;      // actuator driving the slide
-  fourbar::Geometry geom; // a2, a3, a4, alpha
-  double beta0 = 0;       // beta = beta0 + sign * q
+  std::string joint;       // passive hinge, e.g. "left_knee"
+  int hinge = -1;          // joint id of the passive hinge
+  int pivot = -1;          // joint id of the screw-housing hinge
+  int screw = -1;          // joint id of the slide (qpos = screw length d)
+  int eq = -1;             // equality (connect) id closing the loop
+  int actuator = -1;       // actuator driving the slide
+  fourbar::Geometry geom;  // a2, a3, a4, alpha
+  double beta0 = 0;        // beta = beta0 + sign * q
   double sign = 1;
   double rated_torque = 0;  // rated motor torque [N m]
 };

@@ -18,8 +18,9 @@ std::vector<double> RequireNumeric(const mjModel* m, const std::string& name,
     throw Error("model: missing <custom><numeric name=\"" + name + "\">");
   }
   if (static_cast<int>(v.size()) != size) {
-    throw Error("model: numeric '" + name + "' has " + std::to_string(v.size()) +
-                " values, expected " + std::to_string(size));
+    throw Error("model: numeric '" + name + "' has " +
+                std::to_string(v.size()) + " values, expected " +
+                std::to_string(size));
   }
   return v;
 }
@@ -32,12 +33,11 @@ std::string Name(const mjModel* m, mjtObj type, int id) {
 int RequireId(const mjModel* m, mjtObj type, const std::string& name) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) {
-    static const char* kinds[] = {"unknown", "body", "xbody", "joint", "dof",
-                                  "geom", "site", "camera", "light", "mesh",
-                                  "skin", "hfield", "texture", "material",
-                                  "pair", "exclude", "equality", "tendon",
-                                  "actuator", "sensor", "numeric", "text",
-                                  "tuple", "key"};
+    static const char* kinds[] = {
+        "unknown",  "body",     "xbody",   "joint",   "dof",      "geom",
+        "site",     "camera",   "light",   "mesh",    "skin",     "hfield",
+        "texture",  "material", "pair",    "exclude", "equality", "tendon",
+        "actuator", "sensor",   "numeric", "text",    "tuple",    "key"};
     const char* kind =
         (type >= 0 && type < static_cast<int>(sizeof(kinds) / sizeof(kinds[0])))
             ? kinds[type]

@@ -9,8 +9,8 @@
 namespace kubir {
 
 std::string JointGroup(const std::string& joint) {
-  static const char* const kLeg[] = {"waist_yaw", "waist_roll", "thigh",
-                                     "knee", "ankle_pitch", "ankle_roll"};
+  static const char* const kLeg[] = {"waist_yaw", "waist_roll",  "thigh",
+                                     "knee",      "ankle_pitch", "ankle_roll"};
   static const char* const kArm[] = {"armpit", "shoulder", "elbow", "wrist",
                                      "hand"};
   if (joint == "neck_pitch" || joint == "left_eye_yaw" ||
@@ -38,7 +38,8 @@ std::vector<std::string> ActuatedJoints(const mjModel* m) {
     // a linkage actuator drives `<joint>_screw`: report the hinge
     const std::string suffix = "_screw";
     if (joint.size() > suffix.size() &&
-        joint.compare(joint.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        joint.compare(joint.size() - suffix.size(), suffix.size(), suffix) ==
+            0) {
       joint.resize(joint.size() - suffix.size());
     }
     out.push_back(joint);
@@ -52,7 +53,8 @@ double TotalMass(const mjModel* m) {
   return total;
 }
 
-void RobotZExtent(const mjModel* m, const mjData* d, double* zmin, double* zmax) {
+void RobotZExtent(const mjModel* m, const mjData* d, double* zmin,
+                  double* zmax) {
   double lo = 1e30, hi = -1e30;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] == 0) continue;  // floor and other world geoms

@@ -23,7 +23,8 @@ double TotalMass(const mjModel* m);
 // the lowest, world bodies excluded) at the pose in d (needs mj_kinematics)
 double RobotHeight(const mjModel* m, const mjData* d);
 // lowest and highest z of any robot geom
-void RobotZExtent(const mjModel* m, const mjData* d, double* zmin, double* zmax);
+void RobotZExtent(const mjModel* m, const mjData* d, double* zmin,
+                  double* zmax);
 
 // sets qpos to keyframe `name` (throws kubir::Error if absent), zero qvel,
 // and runs mj_forward
