@@ -1,8 +1,12 @@
 // `kubir report`: plots and report.html for a finished run, the --compare
-// page, and clear errors for folders that are not finished runs.
+// page, and clear errors for folders that are not finished runs (failed,
+// interrupted, a log cut inside a row, a log without samples), none of which
+// leaves a report.html behind.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <fstream>
 #include <string>
 
 #include "test_util.h"
@@ -28,6 +32,31 @@ class ReportCli : public ::testing::Test {
     ok_ =
         RunKubir("run walk_forward --duration 2 --out " + on_).status == 0 &&
         RunKubir("run walk_no_balance --duration 2 --out " + off_).status == 0;
+  }
+  // a copy of the balance-on run in a folder of this test's own, holding
+  // an old report.html; `log` and `summary` replace the run's files if set
+  static std::string CopyRun(const std::string& test, const std::string* log,
+                             const std::string* summary) {
+    const std::string dir = on_ + "_" + test;
+    mkdir(dir.c_str(), 0755);
+    Write(dir + "/log.csv", log ? *log : ReadFile(on_ + "/log.csv"));
+    Write(dir + "/summary.json",
+          summary ? *summary : ReadFile(on_ + "/summary.json"));
+    Write(dir + "/report.html", "<html>an old report</html>\n");
+    return dir;
+  }
+  static void Write(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+  }
+  // a refused report: non-zero exit, one line naming the folder, no page
+  static void ExpectRefused(const Result& r, const std::string& dir) {
+    EXPECT_NE(r.status, 0) << r.out;
+    EXPECT_EQ(CountLines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find("'" + dir + "'"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no report written"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("gnuplot"), std::string::npos) << r.out;
+    EXPECT_FALSE(Exists(dir + "/report.html")) << "the old report survived";
+    EXPECT_FALSE(Exists(dir + "/report.html.partial"));
   }
   static std::string on_, off_;
   static bool ok_;
@@ -88,6 +117,103 @@ TEST_F(ReportCli, CompareWithNotARunIsOneClearError) {
   EXPECT_EQ(CountLines(r.out), 1) << r.out;
   EXPECT_NE(r.out.find("--compare '/nonexistent/other'"), std::string::npos)
       << r.out;
+}
+
+TEST_F(ReportCli, FailedRunIsRefusedWithItsReason) {
+  ASSERT_TRUE(ok_);
+  const std::string reason =
+      "scenario 'walk_forward': simulation diverged at t = 1.23 s (step "
+      "1230): non-finite qacc[7]";
+  const std::string sum =
+      "{\"status\": \"failed\", \"scenario\": "
+      "\"walk_forward\", \"error\": \"" +
+      reason + "\"}\n";
+  const std::string dir = CopyRun("failed", nullptr, &sum);
+  const Result r = RunKubir("report " + dir);
+  ExpectRefused(r, dir);
+  EXPECT_NE(r.out.find("'status' is \"failed\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("without a fall"), std::string::npos) << r.out;
+}
+
+TEST_F(ReportCli, InterruptedRunIsRefusedWithItsReason) {
+  ASSERT_TRUE(ok_);
+  const std::string sum =
+      "{\"status\": \"interrupted\", \"scenario\": \"walk_forward\", "
+      "\"error\": \"scenario 'walk_forward': interrupted by SIGINT\", "
+      "\"signal\": 2}\n";
+  const std::string dir = CopyRun("interrupted", nullptr, &sum);
+  const Result r = RunKubir("report " + dir);
+  ExpectRefused(r, dir);
+  EXPECT_NE(r.out.find("'status' is \"interrupted\""), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("interrupted by SIGINT"), std::string::npos) << r.out;
+}
+
+TEST_F(ReportCli, SummaryWithoutStatusIsRefused) {
+  ASSERT_TRUE(ok_);
+  const std::string sum = "{\"scenario\": \"walk_forward\", \"fell\": false}\n";
+  const std::string dir = CopyRun("no_status", nullptr, &sum);
+  const Result r = RunKubir("report " + dir);
+  ExpectRefused(r, dir);
+  EXPECT_NE(r.out.find("'status' is null (no reason given)"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(ReportCli, LogCutInsideARowIsRefusedNamingTheRow) {
+  ASSERT_TRUE(ok_);
+  const std::string log = ReadFile(on_ + "/log.csv");
+  const int lines = CountLines(log);
+  ASSERT_GT(lines, 3);
+  // the last row cut in its middle, as a run killed mid-write leaves it
+  const size_t last = log.rfind('\n', log.size() - 2) + 1;
+  const std::string cut = log.substr(0, last + (log.size() - last) / 2);
+  const std::string dir = CopyRun("cut", &cut, nullptr);
+  const Result r = RunKubir("report " + dir);
+  ExpectRefused(r, dir);
+  EXPECT_NE(r.out.find("log.csv is damaged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("log.csv':" + std::to_string(lines) +
+                       ": the last row is cut short"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("without a fall"), std::string::npos) << r.out;
+}
+
+TEST_F(ReportCli, LogShorterThanTheSummaryIsRefused) {
+  ASSERT_TRUE(ok_);
+  const std::string log = ReadFile(on_ + "/log.csv");
+  // whole rows, but the last one missing
+  const std::string shorter =
+      log.substr(0, log.rfind('\n', log.size() - 2) + 1);
+  const std::string dir = CopyRun("short", &shorter, nullptr);
+  const Result r = RunKubir("report " + dir);
+  ExpectRefused(r, dir);
+  EXPECT_NE(r.out.find("has " + std::to_string(CountLines(shorter) - 1) +
+                       " rows, summary.json 'samples' says " +
+                       std::to_string(CountLines(log) - 1)),
+            std::string::npos)
+      << r.out;
+}
+
+TEST_F(ReportCli, HeaderOnlyLogSaysThereAreNoSamples) {
+  ASSERT_TRUE(ok_);
+  const std::string log = ReadFile(on_ + "/log.csv");
+  const std::string header = log.substr(0, log.find('\n') + 1);
+  const std::string dir = CopyRun("header_only", &header, nullptr);
+  const Result r = RunKubir("report " + dir);
+  ExpectRefused(r, dir);
+  EXPECT_NE(r.out.find("has a header and no samples"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(ReportCli, RerunReplacesTheOldReport) {
+  ASSERT_TRUE(ok_);
+  const std::string dir = CopyRun("rerun", nullptr, nullptr);
+  const Result r = RunKubir("report " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string html = ReadFile(dir + "/report.html");
+  EXPECT_EQ(html.find("an old report"), std::string::npos);
+  EXPECT_NE(html.find("Completed without a fall"), std::string::npos);
 }
 
 }  // namespace

@@ -1,10 +1,14 @@
 // kubir report RUN_DIR [--compare OTHER_RUN]: plots (gnuplot) and an HTML
 // page for a finished run, made from its log.csv and summary.json; with
-// --compare, a second run's figures and curves beside it.
+// --compare, a second run's figures and curves beside it. A run that failed
+// or was interrupted, or whose log is damaged or empty, gets no report: one
+// error naming why, exit 1, and no report.html left in its folder.
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -13,6 +17,8 @@
 
 #include "analytic/motor_load.h"
 #include "cli/registry.h"
+#include "log/log_reader.h"
+#include "log/log_writer.h"
 #include "report/page.h"
 #include "report/plot.h"
 #include "sim/mujoco_handles.h"
@@ -24,22 +30,6 @@ namespace {
 using report::Cell;
 using report::Plot;
 using report::Series;
-
-// the column names of a log.csv (throws naming the file)
-std::vector<std::string> ReadHeader(const std::string& csv) {
-  std::ifstream in(csv);
-  if (!in) throw Error("report: cannot read '" + csv + "'");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream ss(line);
-  std::string c;
-  while (std::getline(ss, c, ',')) cols.push_back(c);
-  if (cols.empty() || cols[0] != "time") {
-    throw Error("report: '" + csv + "' does not start with a 'time' column");
-  }
-  return cols;
-}
 
 bool Has(const std::vector<std::string>& cols, const std::string& c) {
   return std::find(cols.begin(), cols.end(), c) != cols.end();
@@ -71,22 +61,62 @@ struct Run {
   std::vector<std::string> cols;
 };
 
-// throws naming the folder if it is not a finished run
+// throws naming the folder if it is not a finished run: no summary, a
+// failed or interrupted run (its reason from summary.json), a log that is
+// damaged or cut inside a row, a log without samples, or a log and summary
+// that do not agree on the sample count
 Run ReadRun(const std::string& run_dir, const std::string& what) {
   Run r;
   r.dir = run_dir;
   r.csv = run_dir + "/log.csv";
   const std::string sum_path = run_dir + "/summary.json";
-  if (!Exists(r.csv) || !Exists(sum_path)) {
-    throw Error("report: " + what + "'" + run_dir +
-                "' is not a finished run (needs log.csv and summary.json)");
+  const std::string who = "report: " + what + "'" + run_dir + "'";
+  const std::string none = "; no report written";
+  if (!Exists(sum_path)) {
+    throw Error(who +
+                " is not a finished run (needs log.csv and summary.json)");
   }
   try {
     std::ifstream(sum_path) >> r.sum;
   } catch (const std::exception& e) {
     throw Error("report: '" + sum_path + "': " + e.what());
   }
-  r.cols = ReadHeader(r.csv);
+  if (!r.sum.is_object()) {
+    throw Error("report: '" + sum_path + "': not a JSON object");
+  }
+  // only a completed run has figures to report (fell or not)
+  const nlohmann::json status = r.sum.value("status", nlohmann::json());
+  if (status != "completed") {
+    const nlohmann::json error = r.sum.value("error", nlohmann::json());
+    throw Error(who + " holds no finished run: summary.json 'status' is " +
+                status.dump() + " (" +
+                (error.is_string() ? error.get<std::string>()
+                                   : std::string("no reason given")) +
+                ")" + none);
+  }
+  if (!Exists(r.csv)) {
+    throw Error(who +
+                " is not a finished run (needs log.csv and summary.json)");
+  }
+  LogTable log;
+  try {
+    log = ReadLog(r.csv);
+  } catch (const Error& e) {
+    throw Error(who + ": log.csv is damaged: " + e.what() + none);
+  }
+  if (log.rows() == 0) {
+    throw Error(who + ": '" + r.csv +
+                "' has a header and no samples: nothing to plot" + none);
+  }
+  const nlohmann::json samples = r.sum.value("samples", nlohmann::json());
+  if (samples.is_number_integer() &&
+      samples.get<long long>() != static_cast<long long>(log.rows())) {
+    throw Error(who + ": '" + r.csv + "' has " + std::to_string(log.rows()) +
+                " rows, summary.json 'samples' says " + samples.dump() +
+                " (not the same run?)" + none);
+  }
+  r.cols = log.columns;
+  if (log.has_phase) r.cols.push_back(kPhaseColumn);
   r.name = Text(r.sum.value("scenario", nlohmann::json()));
   return r;
 }
@@ -296,6 +326,15 @@ void MotorSection(const Run& run, report::Page* page) {
 }
 
 void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
+  // an earlier report in this folder goes first: a report that fails leaves
+  // none, never an old one that looks new (the page is written under a
+  // temporary name and renamed at the end)
+  const std::string out = run_dir + "/report.html";
+  if (std::remove(out.c_str()) != 0 && errno != ENOENT) {
+    throw Error("report: cannot remove the earlier '" + out +
+                "': " + std::strerror(errno));
+  }
+
   // the run (and the compared one)
   const Run run = ReadRun(run_dir, "");
   const bool compare = !compare_dir.empty();
@@ -323,7 +362,6 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
     page.Heading(2, p.file == "path.png" ? "Top view" : p.title);
     page.Image("report/" + p.file);
   }
-  const std::string out = run_dir + "/report.html";
   page.Write(out,
              "Made by <code>kubir report</code> from log.csv and "
              "summary.json.",

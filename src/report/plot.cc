@@ -1,6 +1,8 @@
 // gnuplot scripts for the HTML pages (see plot.h)
 #include "report/plot.h"
 
+#include <sys/wait.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -66,10 +68,23 @@ void RunGnuplot(const std::string& script_path, const std::string& script,
   out.close();
   if (!out) throw Error(who + ": cannot write '" + script_path + "'");
   const std::string cmd = "gnuplot '" + script_path + "' 2>'" + log_path + "'";
-  if (std::system(cmd.c_str()) != 0) {
-    throw Error(who + ": gnuplot failed (is gnuplot installed?), see '" +
-                log_path + "'");
+  const int status = std::system(cmd.c_str());
+  if (status == 0) return;
+  // the shell's "not found" (127), else gnuplot's last message (the error
+  // that stopped it)
+  if (status == -1 || (WIFEXITED(status) && WEXITSTATUS(status) == 127)) {
+    throw Error(who +
+                ": cannot run gnuplot (is gnuplot installed? "
+                "scripts/install-deps.sh installs it)");
   }
+  std::ifstream log(log_path);
+  std::string line, last;
+  while (std::getline(log, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+  }
+  throw Error(who + ": gnuplot failed on '" + script_path + "'" +
+              (last.empty() ? std::string() : ": " + last) +
+              " (its messages: '" + log_path + "')");
 }
 
 }  // namespace kubir::report
