@@ -293,8 +293,9 @@ FallCheck RecomputeFall(const RunFiles& f) {
   return fc;
 }
 
-// Every figure of summary.json, recomputed from log.csv and the model.
-void ExpectSummaryFromLog(const RunFiles& f) {
+// Every figure of summary.json, recomputed from log.csv and the model; the
+// balance counts into `counts`.
+void ExpectSummaryFromLog(const RunFiles& f, BalanceCounts* counts) {
   const json& s = f.sum;
   const Csv& log = f.log;
   ASSERT_GT(log.size(), 1u);
@@ -320,6 +321,7 @@ void ExpectSummaryFromLog(const RunFiles& f) {
 
   // balance: single support and the ZMP inside, over the samples
   const BalanceCounts c = CheckBalanceColumns(f);
+  *counts = c;
   EXPECT_EQ(s["single_support_time_s"].get<double>(), c.single * every * dt);
   if (c.single == 0) {
     EXPECT_TRUE(s["zmp_inside_fraction"].is_null());
@@ -411,11 +413,11 @@ TEST(SummaryFigures, WalkWithPushEveryFigureFromTheLog) {
       ReadText(SourceDir() + "/scenarios/walk_forward.yaml") + kWalkPush,
       "walk_forward_push");
   const RunFiles f = RunInto(sc, "walk_push_figures", kWalkDuration);
-  ExpectSummaryFromLog(f);
+  BalanceCounts c;
+  ExpectSummaryFromLog(f, &c);
   EXPECT_EQ(f.ret.samples, f.sum["samples"].get<std::int64_t>());
 
   // the run can tell the mutants the review found from the real thing:
-  const BalanceCounts c = CheckBalanceColumns(f);
   // double support is no single support: both occur, with different
   // fractions of the ZMP inside
   EXPECT_GT(c.both, 0);
@@ -448,7 +450,8 @@ TEST(SummaryFigures, FallByANonFootContactNamesTheBody) {
       "    duration: 0.3\n";
   const Scenario sc = FromText(text, "stand_tipped");
   const RunFiles f = RunInto(sc, "stand_non_foot_fall", -1);
-  ExpectSummaryFromLog(f);
+  BalanceCounts c;
+  ExpectSummaryFromLog(f, &c);
   ASSERT_TRUE(f.sum["fell"].get<bool>());
   const FallCheck fall = RecomputeFall(f);
   ASSERT_GE(fall.first_row, 0);
@@ -462,8 +465,11 @@ TEST(SummaryFigures, FallByANonFootContactNamesTheBody) {
       << "not a fall by height";
 }
 
-// the push tests' controls: walk_push without its push, the balance loop
-// on and off, for as long as the push tests run, does not fall
+// The push tests' control (WalkScenarios.PushFallsWithoutBalance): the
+// same walk, balance loop off, without the push, for as long, does not
+// fall, so the fall there is the push's. (With the loop on, walk_push
+// without its push is walk_forward, which WalkScenarios.WalkForwardFull runs
+// for 24 s and asserts does not fall.)
 std::string WithoutPush(const std::string& text) {
   const size_t from = text.find("disturbances:");
   const size_t to = text.find("outputs:");
@@ -473,23 +479,16 @@ std::string WithoutPush(const std::string& text) {
   return text.substr(0, from) + text.substr(to);
 }
 
-TEST(SummaryFigures, PushControlWithBalanceDoesNotFall) {
-  const std::string text =
-      WithoutPush(ReadText(SourceDir() + "/scenarios/walk_push.yaml"));
-  const RunFiles f = RunInto(FromText(text, "walk_push_no_push"),
-                             "push_control_balance_on", kPushTestDuration);
-  EXPECT_FALSE(f.sum["fell"].get<bool>()) << f.sum["fall_reason"];
-  EXPECT_TRUE(f.sc.pushes.empty());
-}
-
 TEST(SummaryFigures, PushControlWithoutBalanceDoesNotFall) {
   std::string text =
       WithoutPush(ReadText(SourceDir() + "/scenarios/walk_push.yaml"));
   text = Replace(text, "enabled: true", "enabled: false");
   const RunFiles f = RunInto(FromText(text, "walk_push_no_push_no_balance"),
                              "push_control_balance_off", kPushTestDuration);
-  EXPECT_FALSE(f.sum["fell"].get<bool>()) << f.sum["fall_reason"];
   EXPECT_TRUE(f.sc.pushes.empty());
+  EXPECT_FALSE(f.sum["fell"].get<bool>()) << f.sum["fall_reason"];
+  EXPECT_NEAR(f.sum["sim_time"].get<double>(), kPushTestDuration,
+              kTimeRounding);
 }
 
 }  // namespace

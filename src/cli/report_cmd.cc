@@ -375,7 +375,9 @@ void Register(CLI::App& app) {
   auto compare_dir = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
       "report",
-      "Plots and an HTML page (report.html) for a finished run folder");
+      "Plots and an HTML page (report.html) for a completed run folder; a "
+      "failed or interrupted run, or a damaged or empty log, is refused "
+      "(exit 1) and leaves no report.html");
   cmd->add_option("RUN_DIR", *run_dir, "Folder written by `kubir run`")
       ->required();
   cmd->add_option("--compare", *compare_dir,
