@@ -49,10 +49,6 @@ target_link_libraries(kubir_report PUBLIC kubir_sim)
 # the command line
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(kubir ${cli_srcs})
-<<<<<<< HEAD
-target_link_libraries(kubir PRIVATE kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
-=======
-target_link_libraries(kubir PRIVATE kubir_report kubir_compare kubir_runner kubir_render kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
->>>>>>> h3-thesis
+target_link_libraries(kubir PRIVATE kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(kubir PROPERTIES ENABLE_EXPORTS ON)
 kubir_target_defaults(kubir)
