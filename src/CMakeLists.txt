@@ -42,6 +42,11 @@ target_link_libraries(kubir_render PUBLIC kubir_log kubir_sim PkgConfig::OSMESA 
 kubir_area_library(kubir_runner runner)
 target_link_libraries(kubir_runner PUBLIC kubir_log kubir_sim kubir_render yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 
+# sweeps: sweep files, points run as `kubir run` processes, the table,
+# the Slurm job-array backend
+kubir_area_library(kubir_sweep sweep)
+target_link_libraries(kubir_sweep PUBLIC kubir_runner kubir_log kubir_sim yaml-cpp nlohmann_json::nlohmann_json)
+
 # HTML pages and gnuplot plots of `kubir report` and `kubir thesis`
 kubir_area_library(kubir_report report)
 target_link_libraries(kubir_report PUBLIC kubir_sim)
@@ -49,6 +54,6 @@ target_link_libraries(kubir_report PUBLIC kubir_sim)
 # the command line
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(kubir ${cli_srcs})
-target_link_libraries(kubir PRIVATE kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kubir PRIVATE kubir_sweep kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(kubir PROPERTIES ENABLE_EXPORTS ON)
 kubir_target_defaults(kubir)

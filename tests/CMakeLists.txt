@@ -17,6 +17,8 @@ foreach(src ${test_srcs})
     set(libs kubir_log)
   elseif(name MATCHES "^render_")
     set(libs kubir_render)
+  elseif(name MATCHES "^sweep_")
+    set(libs kubir_sweep kubir_runner kubir_render kubir_log kubir_sim kubir_analytic)
   elseif(name STREQUAL "walk_preview_control_test")
     # pure math: compiles its source itself, Eigen only; Eigen's asserts on
     # (-UNDEBUG) with EIGEN_RUNTIME_NO_MALLOC so the test can forbid the heap

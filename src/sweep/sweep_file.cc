@@ -1,0 +1,526 @@
+#include "sweep/sweep_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "runner/scenario.h"
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+
+namespace {
+
+// more points than this is a typo in a range, not a study
+constexpr long kMaxPoints = 100000;
+
+std::string Stem(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  size_t dot = base.find_last_of('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+std::string Folder(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// shortest text that reads back to the same double
+std::string FormatDouble(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+bool ParseDouble(const std::string& s, double* v) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  *v = std::strtod(s.c_str(), &end);
+  return *end == '\0' && errno != ERANGE && std::isfinite(*v) &&
+         s.find_first_of("xXpP") == std::string::npos;
+}
+
+bool IsInteger(const std::string& s) {
+  if (s.empty()) return false;
+  size_t i = (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  if (i == s.size()) return false;
+  return std::all_of(s.begin() + i, s.end(),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
+enum class Kind { kBool, kNumber, kText, kList, kMap, kNull };
+
+Kind KindOf(const YAML::Node& n) {
+  if (n.IsMap()) return Kind::kMap;
+  if (n.IsSequence()) return Kind::kList;
+  if (!n.IsScalar()) return Kind::kNull;
+  const std::string& s = n.Scalar();
+  if (n.Tag() == "!") return Kind::kText;  // quoted
+  if (s == "true" || s == "false") return Kind::kBool;
+  double v;
+  if (ParseDouble(s, &v)) return Kind::kNumber;
+  return Kind::kText;
+}
+
+const char* KindName(Kind k) {
+  switch (k) {
+    case Kind::kBool:
+      return "true/false";
+    case Kind::kNumber:
+      return "a number";
+    case Kind::kText:
+      return "text";
+    case Kind::kList:
+      return "a list";
+    case Kind::kMap:
+      return "a map";
+    case Kind::kNull:
+      return "empty";
+  }
+  return "?";
+}
+
+// a value as one CSV/JSON-friendly line: "0.2", "[0, 60, 0]"
+std::string InlineText(const YAML::Node& n) {
+  if (n.IsSequence()) {
+    std::string s = "[";
+    for (size_t i = 0; i < n.size(); ++i)
+      s += (i ? ", " : "") + InlineText(n[i]);
+    return s + "]";
+  }
+  if (n.IsMap()) return "{...}";
+  return n.IsScalar() ? n.Scalar() : "";
+}
+
+struct Axis {
+  std::string path;
+  int line = 0;  // 0-based
+  std::vector<PathSegment> segments;
+  std::vector<YAML::Node> values;
+};
+
+class SweepReader {
+ public:
+  SweepReader(std::string origin, std::string dir)
+      : origin_(std::move(origin)), dir_(std::move(dir)) {}
+
+  [[noreturn]] void Fail(int line0, const std::string& key,
+                         const std::string& what) const {
+    std::string where = origin_;
+    if (line0 >= 0) where += ":" + std::to_string(line0 + 1);
+    throw Error(where + ": '" + key + "': " + what);
+  }
+  [[noreturn]] void Fail(const YAML::Node& n, const std::string& key,
+                         const std::string& what) const {
+    Fail(n.Mark().line, key, what);
+  }
+
+  void Keys(const YAML::Node& n, const std::string& at,
+            std::initializer_list<const char*> allowed) const {
+    if (!n.IsMap()) Fail(n, at, "expected a map of keys");
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (std::none_of(allowed.begin(), allowed.end(),
+                       [&](const char* a) { return key == a; })) {
+        std::string list;
+        for (const char* a : allowed)
+          list += std::string(list.empty() ? "" : ", ") + a;
+        Fail(it->first, at.empty() ? key : at + "." + key,
+             "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  double Number(const YAML::Node& n, const std::string& key) const {
+    double v;
+    if (!n.IsScalar() || !ParseDouble(n.Scalar(), &v))
+      Fail(n, key, "expected a finite number, got '" + InlineText(n) + "'");
+    return v;
+  }
+
+  long Count(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar() || !IsInteger(n.Scalar()))
+      Fail(n, key, "expected a whole number, got '" + InlineText(n) + "'");
+    const long v = std::strtol(n.Scalar().c_str(), nullptr, 10);
+    if (v < 1 || v > kMaxPoints)
+      Fail(n, key,
+           "value " + n.Scalar() + " is outside [1, " +
+               std::to_string(kMaxPoints) + "] (an axis needs values)");
+    return v;
+  }
+
+  // the node at `segs` in the base tree, or a message saying where the
+  // path leaves it
+  YAML::Node Find(const YAML::Node& root, const std::vector<PathSegment>& segs,
+                  const YAML::Node& at, const std::string& path) const {
+    YAML::Node cur = YAML::Clone(root);
+    std::string walked;
+    for (const PathSegment& s : segs) {
+      if (s.key.empty()) {
+        if (!cur.IsSequence())
+          Fail(at, path, "'" + walked + "' is not a list in the base scenario");
+        if (s.index >= static_cast<int>(cur.size()))
+          Fail(at, path,
+               "'" + walked + "' has " + std::to_string(cur.size()) +
+                   " entries in the base scenario " + base_ + "; [" +
+                   std::to_string(s.index) + "] is not one of them");
+        cur = cur[s.index];
+        walked += "[" + std::to_string(s.index) + "]";
+      } else {
+        walked += (walked.empty() ? "" : ".") + s.key;
+        if (!cur.IsMap() || !cur[s.key])
+          Fail(at, path,
+               "not in the base scenario " + base_ + " ('" + walked +
+                   "' is missing; a swept key must be written in the base)");
+        cur = cur[s.key];
+      }
+    }
+    return cur;
+  }
+
+  // the value's type against the base's value at the same path
+  void CheckType(const YAML::Node& base, const YAML::Node& v,
+                 const std::string& path, const YAML::Node& at) const {
+    const Kind kb = KindOf(base), kv = KindOf(v);
+    if (kb == Kind::kMap)
+      Fail(at, path, "is a map in the base scenario; sweep one of its keys");
+    if (kb == Kind::kText && kv != Kind::kList && kv != Kind::kMap) return;
+    if (kb != kv)
+      Fail(v.IsDefined() ? v : at, path,
+           "value '" + InlineText(v) + "' is " + KindName(kv) +
+               ", the base scenario has " + KindName(kb) + " ('" +
+               InlineText(base) + "')");
+    if (kb == Kind::kList) {
+      if (base.size() != v.size())
+        Fail(v, path,
+             "value '" + InlineText(v) + "' has " + std::to_string(v.size()) +
+                 " entries, the base scenario's has " +
+                 std::to_string(base.size()));
+      for (size_t i = 0; i < v.size(); ++i)
+        CheckType(base[i], v[i], path + "[" + std::to_string(i) + "]", at);
+    }
+  }
+
+  Axis ReadAxis(const YAML::Node& n, size_t k, const YAML::Node& base) const {
+    const std::string at = "axes[" + std::to_string(k) + "]";
+    Keys(n, at, {"path", "values", "range", "random"});
+    Axis a;
+    a.line = n.Mark().line;
+    if (!n["path"] || !n["path"].IsScalar() || n["path"].Scalar().empty())
+      Fail(n, at + ".path", "required: a dotted path into the scenario");
+    a.path = n["path"].Scalar();
+    try {
+      a.segments = ParsePath(a.path);
+    } catch (const Error& e) {
+      Fail(n["path"], at + ".path", e.what());
+    }
+    const YAML::Node target = Find(base, a.segments, n["path"], a.path);
+    const int given = !!n["values"] + !!n["range"] + !!n["random"];
+    if (given != 1) Fail(n, at, "give exactly one of values, range, random");
+    const bool integer = target.IsScalar() && IsInteger(target.Scalar());
+    if (n["values"]) {
+      const YAML::Node& vs = n["values"];
+      if (!vs.IsSequence())
+        Fail(vs, at + ".values", "expected a list of values");
+      if (vs.size() == 0)
+        Fail(vs, at + ".values", "empty: an axis needs at least one value");
+      for (size_t i = 0; i < vs.size(); ++i) {
+        CheckType(target, vs[i], a.path, vs[i]);
+        a.values.push_back(YAML::Clone(vs[i]));
+      }
+    } else if (n["range"]) {
+      const YAML::Node& r = n["range"];
+      Keys(r, at + ".range", {"start", "stop", "count"});
+      for (const char* k2 : {"start", "stop", "count"})
+        if (!r[k2]) Fail(r, at + ".range." + k2, "required");
+      const double start = Number(r["start"], at + ".range.start");
+      const double stop = Number(r["stop"], at + ".range.stop");
+      const long count = Count(r["count"], at + ".range.count");
+      for (long i = 0; i < count; ++i) {
+        const double v = count == 1 ? start
+                         : i == count - 1
+                             ? stop
+                             : start + (stop - start) * static_cast<double>(i) /
+                                           static_cast<double>(count - 1);
+        a.values.push_back(YAML::Node(FormatDouble(v)));
+        CheckType(target, a.values.back(), a.path, r);
+      }
+    } else {
+      const YAML::Node& r = n["random"];
+      Keys(r, at + ".random", {"min", "max", "count", "seed"});
+      for (const char* k2 : {"min", "max", "count"})
+        if (!r[k2]) Fail(r, at + ".random." + k2, "required");
+      const double lo = Number(r["min"], at + ".random.min");
+      const double hi = Number(r["max"], at + ".random.max");
+      if (hi < lo) Fail(r["max"], at + ".random.max", "is below min");
+      const long count = Count(r["count"], at + ".random.count");
+      std::uint64_t seed = 0;
+      if (r["seed"]) {
+        if (!r["seed"].IsScalar() || !IsInteger(r["seed"].Scalar()) ||
+            r["seed"].Scalar()[0] == '-')
+          Fail(r["seed"], at + ".random.seed",
+               "expected a non-negative integer");
+        seed = std::strtoull(r["seed"].Scalar().c_str(), nullptr, 10);
+      }
+      // mt19937_64's output is fixed by the standard; the mapping to
+      // [lo, hi] is ours, so draws are the same with any library
+      std::mt19937_64 rng(seed);
+      for (long i = 0; i < count; ++i) {
+        const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+        std::string text;
+        if (integer) {
+          const double ilo = std::ceil(lo), ihi = std::floor(hi);
+          if (ihi < ilo)
+            Fail(r, at + ".random", "no whole number in [min, max]");
+          text = FormatDouble(
+              std::min(ihi, ilo + std::floor(u * (ihi - ilo + 1))));
+        } else {
+          text = FormatDouble(lo + u * (hi - lo));
+        }
+        a.values.push_back(YAML::Node(text));
+        CheckType(target, a.values.back(), a.path, r);
+      }
+    }
+    return a;
+  }
+
+  std::string origin_, dir_, base_;
+};
+
+void Assign(YAML::Node root, const std::vector<PathSegment>& segs,
+            const YAML::Node& value) {
+  std::vector<YAML::Node> chain{root};
+  for (size_t i = 0; i + 1 < segs.size(); ++i) {
+    const PathSegment& s = segs[i];
+    chain.push_back(s.key.empty() ? chain.back()[s.index]
+                                  : chain.back()[s.key]);
+  }
+  YAML::Node parent = chain.back();
+  const PathSegment& last = segs.back();
+  if (last.key.empty())
+    parent[last.index] = YAML::Clone(value);
+  else
+    parent[last.key] = YAML::Clone(value);
+}
+
+std::string ResolveBase(const std::string& base, const std::string& dir) {
+  if (!base.empty() && base[0] != '/' && base.find('/') != std::string::npos) {
+    std::ifstream f(dir + "/" + base);
+    if (f) return dir + "/" + base;
+  }
+  if (base.size() > 5 && base.compare(base.size() - 5, 5, ".yaml") == 0 &&
+      base[0] != '/') {
+    std::ifstream f(dir + "/" + base);
+    if (f) return dir + "/" + base;
+  }
+  return ResolveScenarioPath(base);
+}
+
+}  // namespace
+
+std::vector<PathSegment> ParsePath(const std::string& path) {
+  std::vector<PathSegment> out;
+  size_t i = 0;
+  auto bad = [&](const std::string& why) -> Error {
+    return Error("bad path '" + path + "': " + why);
+  };
+  if (path.empty()) throw bad("empty");
+  while (i < path.size()) {
+    if (path[i] == '[') {
+      size_t close = path.find(']', i);
+      if (close == std::string::npos) throw bad("'[' without ']'");
+      const std::string num = path.substr(i + 1, close - i - 1);
+      if (num.empty() ||
+          !std::all_of(num.begin(), num.end(),
+                       [](char c) { return c >= '0' && c <= '9'; }) ||
+          num.size() > 6)
+        throw bad("index '" + num + "' is not a whole number");
+      if (out.empty()) throw bad("starts with an index");
+      PathSegment s;
+      s.index = std::atoi(num.c_str());
+      out.push_back(s);
+      i = close + 1;
+      if (i < path.size() && path[i] == '.') {
+        ++i;
+        if (i == path.size()) throw bad("ends with '.'");
+      } else if (i < path.size() && path[i] != '[') {
+        throw bad("expected '.' or '[' after ']'");
+      }
+    } else {
+      size_t end = path.find_first_of(".[", i);
+      if (end == std::string::npos) end = path.size();
+      PathSegment s;
+      s.key = path.substr(i, end - i);
+      if (s.key.empty()) throw bad("empty key");
+      for (char c : s.key) {
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' ||
+              c == '-'))
+          throw bad(std::string("character '") + c + "' in a key");
+      }
+      out.push_back(s);
+      i = end;
+      if (i < path.size() && path[i] == '.') {
+        ++i;
+        if (i == path.size()) throw bad("ends with '.'");
+      }
+    }
+  }
+  return out;
+}
+
+Sweep ParseSweep(const std::string& text, const std::string& origin,
+                 const std::string& dir) {
+  SweepReader rd(origin, dir);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    rd.Fail(e.mark.line, "", "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) rd.Fail(root, "", "a sweep file is a map of keys");
+  rd.Keys(root, "", {"name", "description", "base", "mode", "set", "axes"});
+  Sweep sw;
+  sw.path = origin;
+  sw.name = Stem(origin);
+  if (root["name"]) {
+    if (!root["name"].IsScalar() || root["name"].Scalar().empty())
+      rd.Fail(root["name"], "name", "expected a non-empty name");
+    sw.name = root["name"].Scalar();
+  }
+  if (root["description"] && !root["description"].IsScalar())
+    rd.Fail(root["description"], "description", "expected a text value");
+  if (!root["base"] || !root["base"].IsScalar())
+    rd.Fail(root, "base", "required: the base scenario (a name or a file)");
+  try {
+    sw.base_path = ResolveBase(root["base"].Scalar(), dir);
+  } catch (const Error& e) {
+    rd.Fail(root["base"], "base", e.what());
+  }
+  // the base must be a valid scenario on its own
+  const Scenario base_sc = LoadScenario(sw.base_path);
+  YAML::Node base;
+  {
+    std::ifstream in(sw.base_path);
+    std::stringstream s;
+    s << in.rdbuf();
+    base = YAML::Load(s.str());
+  }
+  rd.base_ = Stem(sw.base_path) + ".yaml";
+  // the point's scenario is written elsewhere: pin its model and name
+  base["model"] = base_sc.model;
+  base["name"] = base_sc.name;
+
+  sw.mode = "grid";
+  if (root["mode"]) {
+    sw.mode = root["mode"].IsScalar() ? root["mode"].Scalar() : "";
+    if (sw.mode != "grid" && sw.mode != "zip")
+      rd.Fail(root["mode"], "mode",
+              "expected grid (every combination) or zip (axes side by side)");
+  }
+  // `set`: one value for every point
+  if (root["set"]) {
+    const YAML::Node& set = root["set"];
+    if (!set.IsMap()) rd.Fail(set, "set", "expected a map of path: value");
+    for (auto it = set.begin(); it != set.end(); ++it) {
+      const std::string p = it->first.Scalar();
+      std::vector<PathSegment> segs;
+      try {
+        segs = ParsePath(p);
+      } catch (const Error& e) {
+        rd.Fail(it->first, "set." + p, e.what());
+      }
+      const YAML::Node target = rd.Find(base, segs, it->first, p);
+      rd.CheckType(target, it->second, p, it->second);
+      Assign(base, segs, it->second);
+    }
+  }
+  const YAML::Node& axes = root["axes"];
+  if (!axes || !axes.IsSequence() || axes.size() == 0)
+    rd.Fail(axes ? axes : root, "axes",
+            "required: a list of at least one axis");
+  std::vector<Axis> ax;
+  for (size_t k = 0; k < axes.size(); ++k) {
+    ax.push_back(rd.ReadAxis(axes[k], k, base));
+    for (size_t j = 0; j + 1 < ax.size(); ++j)
+      if (ax[j].path == ax.back().path)
+        rd.Fail(ax.back().line, ax.back().path, "swept by two axes");
+    sw.axes.push_back(ax.back().path);
+  }
+  // the points: zip walks the axes side by side, grid every combination
+  // (the first axis slowest)
+  long n = 1;
+  if (sw.mode == "zip") {
+    n = static_cast<long>(ax[0].values.size());
+    for (const Axis& a : ax)
+      if (static_cast<long>(a.values.size()) != n)
+        rd.Fail(a.line, a.path,
+                "has " + std::to_string(a.values.size()) +
+                    " values, the first axis " + std::to_string(n) +
+                    " (zip needs axes of one length)");
+  } else {
+    for (const Axis& a : ax) {
+      n *= static_cast<long>(a.values.size());
+      if (n > kMaxPoints)
+        rd.Fail(
+            a.line, a.path,
+            "the grid has more than " + std::to_string(kMaxPoints) + " points");
+    }
+  }
+  for (long i = 0; i < n; ++i) {
+    SweepPoint p;
+    p.index = static_cast<int>(i);
+    YAML::Node tree = YAML::Clone(base);
+    long rest = i;
+    std::vector<size_t> pick(ax.size());
+    for (size_t k = ax.size(); k-- > 0;) {
+      if (sw.mode == "zip") {
+        pick[k] = static_cast<size_t>(i);
+      } else {
+        pick[k] = static_cast<size_t>(rest % ax[k].values.size());
+        rest /= static_cast<long>(ax[k].values.size());
+      }
+    }
+    for (size_t k = 0; k < ax.size(); ++k) {
+      const YAML::Node& v = ax[k].values[pick[k]];
+      Assign(tree, ax[k].segments, v);
+      p.values.push_back(InlineText(v));
+    }
+    YAML::Emitter out;
+    out << tree;
+    p.scenario_yaml = std::string(out.c_str()) + "\n";
+    // each point must be a valid scenario before anything runs
+    try {
+      ParseScenario(p.scenario_yaml, origin + " point " + std::to_string(i),
+                    Folder(sw.base_path));
+    } catch (const Error& e) {
+      std::string vals;
+      for (size_t k = 0; k < ax.size(); ++k)
+        vals += (k ? ", " : "") + ax[k].path + " = " + p.values[k];
+      throw Error(origin + ": point " + std::to_string(i) + " (" + vals +
+                  "): " + e.what());
+    }
+    sw.points.push_back(std::move(p));
+  }
+  return sw;
+}
+
+Sweep LoadSweep(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error("cannot read sweep file '" + path + "'");
+  std::stringstream s;
+  s << in.rdbuf();
+  return ParseSweep(s.str(), path, Folder(path));
+}
+
+}  // namespace kubir

@@ -1,0 +1,48 @@
+// Sweep files (scenarios/sweeps/*.yaml): a base scenario and axes of dotted
+// paths into it, expanded into one scenario text per point. The schema is in
+// scenarios/README.md; every key, path and value is checked here, before
+// anything runs.
+#ifndef KUBIR_SWEEP_SWEEP_FILE_H_
+#define KUBIR_SWEEP_SWEEP_FILE_H_
+
+#include <string>
+#include <vector>
+
+namespace kubir {
+
+// one point of a sweep: its axis values (as YAML text, one per axis) and the
+// complete scenario it runs
+struct SweepPoint {
+  int index = 0;
+  std::vector<std::string> values;  // per axis, e.g. "0.2" or "[0, 60, 0]"
+  std::string scenario_yaml;        // the base with every path applied
+};
+
+struct Sweep {
+  std::string path;               // the sweep file
+  std::string name;               // `name`, default the file stem
+  std::string base_path;          // the base scenario file, resolved
+  std::string mode;               // "grid" or "zip"
+  std::vector<std::string> axes;  // the axes' dotted paths, in file order
+  std::vector<SweepPoint> points;
+};
+
+// Parses a sweep file, applies every point's values to the base scenario's
+// YAML tree and checks each resulting scenario with the scenario parser;
+// throws kubir::Error naming the file, line and key on any fault.
+Sweep LoadSweep(const std::string& path);
+// Same, from text (`origin` names it in messages, `dir` resolves `base`).
+Sweep ParseSweep(const std::string& text, const std::string& origin,
+                 const std::string& dir);
+
+// "controller.params.gait.step_length", "disturbances[0].force[1]", "seed":
+// one segment per key or index; throws on a malformed path.
+struct PathSegment {
+  std::string key;  // empty for an index
+  int index = -1;
+};
+std::vector<PathSegment> ParsePath(const std::string& path);
+
+}  // namespace kubir
+
+#endif  // KUBIR_SWEEP_SWEEP_FILE_H_

@@ -1,0 +1,233 @@
+// Sweep files: axes expanded into points (grid, zip, range, random), dotted
+// paths applied to the base scenario, and every bad input one error naming
+// the file, the line and the key before anything runs.
+#include "sweep/sweep_file.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+
+#include "runner/scenario.h"
+#include "sim/mujoco_handles.h"
+
+namespace {
+
+using kubir::ParseSweep;
+using kubir::Sweep;
+
+const std::string kDir = std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps";
+
+Sweep Parse(const std::string& text) {
+  return ParseSweep(text, "t.yaml", kDir);
+}
+
+// the error of a sweep text that must not parse ("" if it parsed)
+std::string ErrorOf(const std::string& text) {
+  try {
+    Parse(text);
+  } catch (const kubir::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+kubir::Scenario PointScenario(const Sweep& s, int i) {
+  return kubir::ParseScenario(s.points.at(static_cast<size_t>(i)).scenario_yaml,
+                              "point", kDir);
+}
+
+TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
+  const Sweep s = Parse(
+      "base: walk_forward\n"
+      "set: {duration: 2}\n"
+      "axes:\n"
+      "  - path: controller.params.gait.step_length\n"
+      "    values: [0.1, 0.3]\n"
+      "  - path: seed\n"
+      "    values: [4, 5, 6]\n");
+  ASSERT_EQ(s.points.size(), 6u);
+  EXPECT_EQ(s.mode, "grid");
+  EXPECT_EQ(s.axes.size(), 2u);
+  for (int i = 0; i < 6; ++i) {
+    const kubir::Scenario sc = PointScenario(s, i);
+    EXPECT_EQ(sc.duration, 2);
+    EXPECT_EQ(sc.name, "walk_forward");
+    EXPECT_EQ(sc.seed, static_cast<std::uint64_t>(4 + i % 3)) << i;
+    EXPECT_EQ(sc.params.Double("gait.step_length", 0, 0, 1), i < 3 ? 0.1 : 0.3)
+        << i;
+    EXPECT_EQ(s.points[static_cast<size_t>(i)].values[1],
+              std::to_string(4 + i % 3));
+  }
+}
+
+TEST(SweepFile, ZipWalksAxesSideBySide) {
+  const Sweep s = Parse(
+      "base: walk_forward\n"
+      "mode: zip\n"
+      "axes:\n"
+      "  - path: controller.params.gait.step_length\n"
+      "    values: [0.1, 0.3]\n"
+      "  - path: seed\n"
+      "    values: [7, 8]\n");
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(PointScenario(s, 1).seed, 8u);
+  EXPECT_EQ(PointScenario(s, 1).params.Double("gait.step_length", 0, 0, 1),
+            0.3);
+  const std::string e = ErrorOf(
+      "base: walk_forward\nmode: zip\naxes:\n"
+      "  - path: seed\n    values: [1, 2]\n"
+      "  - path: duration\n    values: [1, 2, 3]\n");
+  EXPECT_NE(e.find("t.yaml:6: 'duration'"), std::string::npos) << e;
+  EXPECT_NE(e.find("one length"), std::string::npos) << e;
+}
+
+TEST(SweepFile, RangeHitsBothEnds) {
+  const Sweep s = Parse(
+      "base: walk_forward\naxes:\n"
+      "  - path: controller.params.gait.step_length\n"
+      "    range: {start: 0.1, stop: 0.3, count: 5}\n");
+  ASSERT_EQ(s.points.size(), 5u);
+  EXPECT_EQ(s.points[0].values[0], "0.1");
+  EXPECT_EQ(s.points[4].values[0], "0.3");
+  EXPECT_EQ(s.points[2].values[0], "0.2");
+}
+
+TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
+  const std::string text =
+      "base: walk_forward\naxes:\n"
+      "  - path: controller.params.gait.step_length\n"
+      "    random: {min: 0.1, max: 0.2, count: 20, seed: 3}\n"
+      "  - path: seed\n"
+      "    random: {min: 0, max: 4, count: 10}\n";
+  const Sweep a = Parse(text), b = Parse(text);
+  ASSERT_EQ(a.points.size(), 200u);
+  std::set<std::string> lengths, seeds;
+  for (size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].scenario_yaml, b.points[i].scenario_yaml);
+    const double v = std::stod(a.points[i].values[0]);
+    EXPECT_GE(v, 0.1);
+    EXPECT_LE(v, 0.2);
+    lengths.insert(a.points[i].values[0]);
+    // `seed` is an integer in the base: whole-number draws
+    const std::string& sd = a.points[i].values[1];
+    EXPECT_EQ(sd.find_first_not_of("01234"), std::string::npos) << sd;
+    seeds.insert(sd);
+  }
+  EXPECT_EQ(lengths.size(), 20u);  // distinct draws
+  EXPECT_GE(seeds.size(), 3u);     // not one value repeated
+  const Sweep c = Parse(
+      "base: walk_forward\naxes:\n"
+      "  - path: controller.params.gait.step_length\n"
+      "    random: {min: 0.1, max: 0.2, count: 20, seed: 4}\n");
+  EXPECT_NE(c.points[0].values[0], a.points[0].values[0]);
+}
+
+TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
+  const Sweep s = Parse(
+      "base: walk_push\naxes:\n"
+      "  - path: disturbances[0].force\n"
+      "    values: [[0, 40, 0], [0, -80, 0]]\n"
+      "  - path: disturbances[0].start\n"
+      "    values: [11.9]\n");
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.points[1].values[0], "[0, -80, 0]");
+  const kubir::Scenario sc = PointScenario(s, 1);
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  EXPECT_EQ(sc.pushes[0].force.y(), -80);
+  EXPECT_EQ(sc.pushes[0].start, 11.9);
+  const Sweep one = Parse(
+      "base: walk_push\naxes:\n"
+      "  - path: disturbances[0].force[1]\n    values: [25]\n");
+  EXPECT_EQ(PointScenario(one, 0).pushes[0].force.y(), 25);
+}
+
+struct BadCase {
+  const char* what;
+  const char* text;
+  const char* expect;  // in the message
+};
+
+TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
+  const BadCase cases[] = {
+      {"unknown top key", "base: walk_forward\naxis: []\n",
+       "t.yaml:2: 'axis': unknown key"},
+      {"unknown axis key",
+       "base: walk_forward\naxes:\n  - path: seed\n    valuez: [1]\n",
+       "t.yaml:4: 'axes[0].valuez': unknown key"},
+      {"path not in the scenario",
+       "base: walk_forward\naxes:\n"
+       "  - path: controller.params.gait.step_lenght\n    values: [0.2]\n",
+       "t.yaml:3: 'controller.params.gait.step_lenght': not in the base"},
+      {"index beyond the list",
+       "base: walk_push\naxes:\n"
+       "  - path: disturbances[1].start\n    values: [1]\n",
+       "t.yaml:3: 'disturbances[1].start'"},
+      {"bad path syntax",
+       "base: walk_forward\naxes:\n  - path: gait..x\n    values: [1]\n",
+       "empty key"},
+      {"number given text",
+       "base: walk_forward\naxes:\n"
+       "  - path: controller.params.gait.step_length\n"
+       "    values: [0.2, long]\n",
+       "t.yaml:4: 'controller.params.gait.step_length': value 'long' is text"},
+      {"bool given a number",
+       "base: walk_forward\naxes:\n"
+       "  - path: controller.params.balance.enabled\n    values: [1]\n",
+       "value '1' is a number, the base scenario has true/false"},
+      {"list of the wrong length",
+       "base: walk_push\naxes:\n"
+       "  - path: disturbances[0].force\n    values: [[0, 60]]\n",
+       "has 2 entries, the base scenario's has 3"},
+      {"a map swept whole",
+       "base: walk_forward\naxes:\n"
+       "  - path: controller.params.gait\n    values: [1]\n",
+       "is a map in the base scenario"},
+      {"empty axis",
+       "base: walk_forward\naxes:\n  - path: seed\n    values: []\n",
+       "t.yaml:4: 'axes[0].values': empty"},
+      {"zero count",
+       "base: walk_forward\naxes:\n  - path: duration\n"
+       "    range: {start: 1, stop: 2, count: 0}\n",
+       "'axes[0].range.count': value 0 is outside"},
+      {"no axes", "base: walk_forward\naxes: []\n", "'axes': required"},
+      {"no base", "axes:\n  - path: seed\n    values: [1]\n", "'base'"},
+      {"unknown base", "base: no_such_scenario\naxes: []\n",
+       "no_such_scenario"},
+      {"two sources",
+       "base: walk_forward\naxes:\n  - path: seed\n    values: [1]\n"
+       "    range: {start: 1, stop: 2, count: 2}\n",
+       "exactly one of values, range, random"},
+      {"a point the scenario refuses",
+       "base: walk_forward\naxes:\n  - path: duration\n    values: [2, -1]\n",
+       "point 1 (duration = -1)"},
+      {"seed not whole",
+       "base: walk_forward\naxes:\n  - path: seed\n    values: [1.5]\n",
+       "'seed'"},
+  };
+  for (const BadCase& c : cases) {
+    const std::string e = ErrorOf(c.text);
+    EXPECT_NE(e.find(c.expect), std::string::npos)
+        << c.what << ": got '" << e << "'";
+    EXPECT_EQ(e.find('\n'), std::string::npos) << c.what << ": " << e;
+  }
+}
+
+TEST(SweepFile, PathGrammar) {
+  const auto segs = kubir::ParsePath("disturbances[0].force[2]");
+  ASSERT_EQ(segs.size(), 4u);
+  EXPECT_EQ(segs[0].key, "disturbances");
+  EXPECT_EQ(segs[1].index, 0);
+  EXPECT_EQ(segs[2].key, "force");
+  EXPECT_EQ(segs[3].index, 2);
+  for (const char* bad : {"", "a.", "[0]", "a[x]", "a[0]b", "a[", "a b"})
+    EXPECT_THROW(kubir::ParsePath(bad), kubir::Error) << bad;
+}
+
+TEST(SweepFile, ShippedQuickSweepHasFourPoints) {
+  const Sweep s = kubir::LoadSweep(kDir + "/quick.yaml");
+  ASSERT_EQ(s.points.size(), 4u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(PointScenario(s, i).duration, 2);
+}
+
+}  // namespace
