@@ -1,0 +1,189 @@
+// `kubir sweep` on this machine: quick.yaml's four points as run folders,
+// each the very run `kubir run` makes alone; resume; collect; a failing
+// point that ends only itself; and every bad input one error before any run.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <string>
+
+#include "test_util.h"
+
+namespace {
+
+using kubir::testing::CountLines;
+using kubir::testing::Exists;
+using kubir::testing::ReadFile;
+using kubir::testing::RunCommand;
+using kubir::testing::RunKubir;
+using Result = kubir::testing::CommandResult;
+
+const std::string kQuick =
+    std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps/quick.yaml";
+
+std::string Base() {
+  // one folder per process: ctest runs the tests in parallel processes
+  return std::string(KUBIR_BINARY_DIR) + "/sweep_test_out/" +
+         std::to_string(getpid()) + "_";
+}
+
+std::string WriteFile(const std::string& path, const std::string& text) {
+  RunCommand("mkdir -p $(dirname " + path + ")");
+  FILE* f = std::fopen(path.c_str(), "w");
+  std::fputs(text.c_str(), f);
+  std::fclose(f);
+  return path;
+}
+
+// (one test: ctest runs each test in its own process, so a shared set-up
+// would run the sweep once per test)
+TEST(SweepCli, RunsEveryPointAsTheRunAloneAndWritesTheTable) {
+  const std::string dir = Base() + "quick";
+  const Result first =
+      RunKubir("sweep " + kQuick + " --out " + dir + " --jobs 2");
+  ASSERT_EQ(first.status, 0) << first.out;
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  ASSERT_EQ(CountLines(csv), 5) << csv;
+  EXPECT_EQ(csv.rfind("index,controller.params.balance.enabled,"
+                      "controller.params.gait.pelvis_drop,status,",
+                      0),
+            0u)
+      << csv;
+  for (const char* col :
+       {"fell", "fall_time_s", "distance_m", "speed_mps", "zmp_inside_fraction",
+        "max_loop_gap_m", "peak_ratio_left_knee", "wall_time_s"})
+    EXPECT_NE(csv.find(col), std::string::npos) << col;
+  // the grid's order: balance slowest
+  EXPECT_NE(csv.find("\n0,true,0.03,completed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n3,false,0.04,completed,"), std::string::npos) << csv;
+  EXPECT_TRUE(Exists(dir + "/sweep.json"));
+  EXPECT_FALSE(Exists(dir + "/sweep.csv.partial"));
+  for (const char* p : {"0000", "0001", "0002", "0003"}) {
+    EXPECT_TRUE(Exists(dir + "/runs/" + p + "/log.csv")) << p;
+    EXPECT_TRUE(Exists(dir + "/runs/" + p + "/scenario.yaml")) << p;
+  }
+  // a point is the run `kubir run` makes of the same scenario alone
+  const std::string alone = Base() + "alone";
+  const Result r = RunKubir("run walk_forward --duration 2 --out " + alone);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string a = ReadFile(alone + "/log.csv");
+  ASSERT_FALSE(a.empty());
+  EXPECT_TRUE(a == ReadFile(dir + "/runs/0000/log.csv"));
+  // and the point's own scenario file runs it again
+  const std::string again = Base() + "again";
+  const Result r2 =
+      RunKubir("run " + dir + "/runs/0002/scenario.yaml --out " + again);
+  ASSERT_EQ(r2.status, 0) << r2.out;
+  EXPECT_TRUE(ReadFile(again + "/log.csv") ==
+              ReadFile(dir + "/runs/0002/log.csv"));
+  // balance off differs from on: the axis reached the run
+  EXPECT_FALSE(ReadFile(dir + "/runs/0002/log.csv") == a);
+}
+
+TEST(SweepCli, ResumeSkipsCompletePointsAndRerunsTheRest) {
+  const std::string f = WriteFile(Base() + "resume/sweep.yaml",
+                                  "base: walk_forward\n"
+                                  "set: {duration: 0.2}\n"
+                                  "axes:\n"
+                                  "  - path: seed\n"
+                                  "    values: [1, 2, 3, 4]\n");
+  const std::string dir = Base() + "resume/out";
+  Result r = RunKubir("sweep " + f + " --out " + dir + " --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("4 run now, 0 already done"), std::string::npos)
+      << r.out;
+  const std::string log1 = ReadFile(dir + "/runs/0001/log.csv");
+  r = RunKubir("sweep " + f + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("0 run now, 4 already done"), std::string::npos)
+      << r.out;
+  // a failed point (its summary says so) and a missing one run again
+  WriteFile(dir + "/runs/0001/summary.json", "{\"status\": \"failed\"}\n");
+  std::remove((dir + "/runs/0003/summary.json").c_str());
+  r = RunKubir("sweep " + f + " --out " + dir + " --jobs 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 run now, 2 already done"), std::string::npos)
+      << r.out;
+  EXPECT_TRUE(ReadFile(dir + "/runs/0001/log.csv") == log1);
+  // a point whose scenario changed (an edited sweep file) runs again
+  WriteFile(f,
+            "base: walk_forward\nset: {duration: 0.2}\n"
+            "axes:\n  - path: seed\n    values: [1, 2, 3, 5]\n");
+  r = RunKubir("sweep " + f + " --out " + dir + " --jobs 1");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("1 run now, 3 already done"), std::string::npos)
+      << r.out;
+  EXPECT_NE(ReadFile(dir + "/runs/0003/scenario.yaml").find("seed: 5"),
+            std::string::npos);
+  // the table is rebuilt from the folders alone
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  std::remove((dir + "/sweep.csv").c_str());
+  r = RunKubir("sweep collect " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(ReadFile(dir + "/sweep.csv"), csv);
+}
+
+TEST(SweepCliPoints, AFailingPointEndsOnlyItself) {
+  const std::string f = WriteFile(Base() + "fail/sweep.yaml",
+                                  "base: walk_forward\n"
+                                  "set: {duration: 0.1}\n"
+                                  "axes:\n"
+                                  "  - path: controller.params.balance.com_kp\n"
+                                  "    values: [2.4, 0.5, 3]\n");
+  const std::string dir = Base() + "fail/out";
+  const Result r = RunKubir("sweep " + f + " --out " + dir + " --jobs 2");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2 completed"), std::string::npos) << r.out;
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  EXPECT_NE(csv.find("\n0,2.4,completed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,0.5,failed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,3,completed,"), std::string::npos) << csv;
+  // the point's own message is kept beside it
+  EXPECT_NE(ReadFile(dir + "/runs/0001/run.log").find("com_kp"),
+            std::string::npos);
+}
+
+// each bad input: one line, non-zero, and no sweep folder
+void ExpectRefused(const std::string& args, const std::string& dir,
+                   const std::string& expect, const std::string& env = "") {
+  const Result r =
+      RunCommand(env + std::string(KUBIR_BINARY_DIR) + "/kubir sweep " + args);
+  EXPECT_NE(r.status, 0) << args;
+  EXPECT_EQ(CountLines(r.out), 1) << r.out;
+  EXPECT_NE(r.out.find(expect), std::string::npos) << r.out;
+  EXPECT_FALSE(Exists(dir + "/runs")) << args;
+}
+
+TEST(SweepCliBadInput, OneClearErrorBeforeAnyRun) {
+  const std::string b = Base() + "bad";
+  const std::string dir = b + "/out";
+  ExpectRefused(WriteFile(b + "/path.yaml",
+                          "base: walk_forward\naxes:\n"
+                          "  - path: controller.params.gait.no_such\n"
+                          "    values: [1]\n") +
+                    " --out " + dir,
+                dir, "path.yaml:3: 'controller.params.gait.no_such'");
+  ExpectRefused(WriteFile(b + "/type.yaml",
+                          "base: walk_forward\naxes:\n"
+                          "  - path: duration\n    values: [2, [1, 2]]\n") +
+                    " --out " + dir,
+                dir, "type.yaml:4: 'duration': value '[1, 2]' is a list");
+  ExpectRefused(WriteFile(b + "/empty.yaml",
+                          "base: walk_forward\naxes:\n"
+                          "  - path: seed\n    values: []\n") +
+                    " --out " + dir,
+                dir, "empty.yaml:4: 'axes[0].values': empty");
+  // a folder below a plain file cannot be made (root ignores permissions)
+  const std::string file = WriteFile(b + "/plain", "x\n");
+  ExpectRefused(kQuick + " --out " + file + "/sub", file + "/sub",
+                file + "/sub");
+  ExpectRefused(kQuick + " --out " + dir + " --slurm", dir,
+                "sbatch is not on PATH", "PATH=/nonexistent ");
+  ExpectRefused(kQuick + " --out " + dir + " --task 4", dir,
+                "the sweep has 4 points");
+  const Result r = RunKubir("sweep collect " + b + "/nothing");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("not a sweep folder"), std::string::npos) << r.out;
+}
+
+}  // namespace
