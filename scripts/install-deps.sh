@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox
   clang clang-format libclang-rt-14-dev ninja-build python3
+  slurm-wlm munge
 )
 
 missing=()
