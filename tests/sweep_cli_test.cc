@@ -57,7 +57,10 @@ TEST(SweepCli, RunsEveryPointAsTheRunAloneAndWritesTheTable) {
   EXPECT_NE(csv.find("\n0,true,0.03,completed,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n3,false,0.04,completed,"), std::string::npos) << csv;
   EXPECT_TRUE(Exists(dir + "/sweep.json"));
-  EXPECT_FALSE(Exists(dir + "/sweep.csv.partial"));
+  // no temporary file left behind
+  EXPECT_EQ(RunCommand("ls -a " + dir + " " + dir + "/runs/0000")
+                .out.find(".partial"),
+            std::string::npos);
   for (const char* p : {"0000", "0001", "0002", "0003"}) {
     EXPECT_TRUE(Exists(dir + "/runs/" + p + "/log.csv")) << p;
     EXPECT_TRUE(Exists(dir + "/runs/" + p + "/scenario.yaml")) << p;
@@ -141,6 +144,27 @@ TEST(SweepCliPoints, AFailingPointEndsOnlyItself) {
   // the point's own message is kept beside it
   EXPECT_NE(ReadFile(dir + "/runs/0001/run.log").find("com_kp"),
             std::string::npos);
+}
+
+// SIGTERM: no new point starts, the running one is handed the signal, the
+// table is written, exit 130
+TEST(SweepCliPoints, InterruptStopsTheSweep) {
+  const std::string f = WriteFile(Base() + "stop/sweep.yaml",
+                                  "base: walk_forward\n"
+                                  "set: {duration: 60}\n"
+                                  "axes:\n"
+                                  "  - path: seed\n"
+                                  "    values: [1, 2]\n");
+  const std::string dir = Base() + "stop/out";
+  const Result r = RunCommand(std::string(KUBIR_BINARY_DIR) + "/kubir sweep " +
+                              f + " --out " + dir +
+                              " --jobs 1 & p=$!; sleep 3; kill -TERM $p; "
+                              "wait $p; echo exit=$?");
+  EXPECT_NE(r.out.find("exit=130"), std::string::npos) << r.out;
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  // 60 s of walk and stand cannot have completed in 3 s; the second never started
+  EXPECT_EQ(csv.find(",completed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1,2,not run,"), std::string::npos) << csv;
 }
 
 // each bad input: one line, non-zero, and no sweep folder

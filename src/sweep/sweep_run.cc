@@ -33,9 +33,10 @@ std::string ReadText(const std::string& path, bool* ok = nullptr) {
   return s.str();
 }
 
-// writes `text` to path.partial, then renames it over path
+// writes `text` to path.partial.PID, then renames it over path (the pid:
+// Slurm tasks of one sweep may write the same file at once)
 void WriteWhole(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".partial";
+  const std::string tmp = path + ".partial." + std::to_string(getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;
@@ -103,7 +104,13 @@ void PrepareSweepDir(const Sweep& sweep, const std::string& dir) {
   const json j = {{"sweep", sweep.name},     {"file", sweep.path},
                   {"base", sweep.base_path}, {"mode", sweep.mode},
                   {"axes", sweep.axes},      {"points", pts}};
-  WriteWhole(dir + "/points.json", j.dump(1) + "\n");
+  const std::string text = j.dump(1) + "\n";
+  bool ok = false;
+  if (ReadText(dir + "/points.json", &ok) != text || !ok)
+    WriteWhole(dir + "/points.json", text);
+  // writable, even when nothing is to be written
+  WriteWhole(dir + "/runs/.writable", "");
+  std::remove((dir + "/runs/.writable").c_str());
 }
 
 bool PointComplete(const Sweep& sweep, int index, const std::string& dir) {
