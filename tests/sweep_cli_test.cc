@@ -162,7 +162,8 @@ TEST(SweepCliPoints, InterruptStopsTheSweep) {
                               "wait $p; echo exit=$?");
   EXPECT_NE(r.out.find("exit=130"), std::string::npos) << r.out;
   const std::string csv = ReadFile(dir + "/sweep.csv");
-  // 60 s of walk and stand cannot have completed in 3 s; the second never started
+  // 60 s of walk and stand cannot have completed in 3 s; the second
+  // never started
   EXPECT_EQ(csv.find(",completed,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n1,2,not run,"), std::string::npos) << csv;
 }
