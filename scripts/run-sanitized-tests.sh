@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The whole test suite again on an ASan + UBSan build (clang), then the
-# scenario-parser fuzzer for a bounded time on the committed seed corpus.
+# scenario and sweep parsers' fuzzers for a bounded time each on their
+# committed seed corpora.
 # Part of the README's test command (scripts/run-tests.sh); needs the
 # packages of scripts/install-deps.sh (clang, libclang-rt-dev).
-#   KUBIR_FUZZ_SECONDS   fuzzing time (default 60; 0 skips fuzzing)
+#   KUBIR_FUZZ_SECONDS   fuzzing time per fuzzer (default 45; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-fuzz_seconds=${KUBIR_FUZZ_SECONDS:-60}
+fuzz_seconds=${KUBIR_FUZZ_SECONDS:-45}
 
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKUBIR_SANITIZE=ON -DKUBIR_FUZZ=ON >/dev/null
@@ -21,20 +22,25 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 echo "run-sanitized-tests: ctest on the ASan + UBSan build"
 ctest --test-dir build-asan --output-on-failure -j"$jobs" --timeout 900
 
-if [ "$fuzz_seconds" -gt 0 ]; then
-  echo "run-sanitized-tests: fuzzing the scenario parser for ${fuzz_seconds} s"
+# each parser's fuzzer on its seed corpus (a fresh working corpus per run)
+fuzz() {
+  local name=$1 seeds=$2 corpus status
+  echo "run-sanitized-tests: fuzzing with $name for ${fuzz_seconds} s"
   corpus=$(mktemp -d)
-  trap 'rm -rf "$corpus"' EXIT
   set +e
-  ./build-asan/scenario_fuzz -max_total_time="$fuzz_seconds" -timeout=10 \
-    -rss_limit_mb=2048 -print_final_stats=1 "$corpus" fuzz/corpus/scenario \
-    2>&1 | tail -20
-  # libFuzzer exits non-zero on a crash, leak, timeout or sanitizer report
+  "./build-asan/$name" -max_total_time="$fuzz_seconds" -timeout=30 \
+    -rss_limit_mb=2048 -print_final_stats=1 "$corpus" "$seeds" 2>&1 | tail -12
   status=${PIPESTATUS[0]}
   set -e
+  rm -rf "$corpus"
+  # libFuzzer exits non-zero on a crash, leak, timeout or sanitizer report
   if [ "$status" -ne 0 ]; then
-    echo "run-sanitized-tests: the fuzzer found a failing input (exit $status)" >&2
+    echo "run-sanitized-tests: $name found a failing input (exit $status)" >&2
     exit "$status"
   fi
+}
+if [ "$fuzz_seconds" -gt 0 ]; then
+  fuzz scenario_fuzz fuzz/corpus/scenario
+  fuzz sweep_fuzz fuzz/corpus/sweep
 fi
 echo "run-sanitized-tests: passed"

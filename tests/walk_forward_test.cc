@@ -90,7 +90,9 @@ TEST(WalkForward, ShortWalkThroughRunner) {
   ClearMujocoWarnings();
   Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward"));
   RunOptions opt;
-  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/walk_forward";
+  // its own folder: walk_scenarios_test writes walk_test_out/walk_forward
+  opt.out_dir = std::string(KUBIR_BINARY_DIR) +
+                "/walk_test_out/walk_forward_short_runner";
   opt.duration = kShortDuration;
   Runner runner(sc, opt);
   RunSummary s = runner.Run();

@@ -1,0 +1,4 @@
+base: walk_forward
+axes:
+  - path: controller.params.nosuch
+    values: [1]
