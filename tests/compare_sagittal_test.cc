@@ -63,18 +63,6 @@ struct Motion {
   }
 };
 
-// a body's world pose, kept fixed while the motion is prescribed
-struct BodyPose {
-  mjtNum pos[3], mat[9];
-};
-
-BodyPose PoseOf(const mjData* d, int body) {
-  BodyPose p;
-  mju_copy3(p.pos, d->xpos + 3 * body);
-  mju_copy(p.mat, d->xmat + 9 * body, 9);
-  return p;
-}
-
 // prescribes the motion at time t on d: pitch joints from the cubics, all
 // other robot joints 0, the support foot at the given pose
 void Prescribe(const mjModel* m, mjData* d, const SagittalMap& map,

@@ -21,6 +21,19 @@
 
 namespace kubir {
 
+// a body's world pose (position, rotation matrix), e.g. the pose a fixed
+// body is held at while a motion is prescribed
+struct BodyPose {
+  mjtNum pos[3], mat[9];
+};
+
+inline BodyPose PoseOf(const mjData* d, int body) {
+  BodyPose p;
+  mju_copy3(p.pos, d->xpos + 3 * body);
+  mju_copy(p.mat, d->xmat + 9 * body, 9);
+  return p;
+}
+
 class ClosedChainId {
  public:
   // connects: equality ids (mjEQ_CONNECT); fixed_body: a body held at its

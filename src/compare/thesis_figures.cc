@@ -35,18 +35,6 @@ std::string Num(double v) {
   return std::string(b, r.ptr);
 }
 
-// a body's world pose, held fixed while the robot is posed
-struct BodyPose {
-  mjtNum pos[3], mat[9];
-};
-
-BodyPose PoseOf(const mjData* d, int body) {
-  BodyPose p;
-  mju_copy3(p.pos, d->xpos + 3 * body);
-  mju_copy(p.mat, d->xmat + 9 * body, 9);
-  return p;
-}
-
 // tree angles q1..q7 of the pose in d (compare_sagittal_test's mapping)
 Eigen::VectorXd TreeAngles(const mjModel* m, const mjData* d,
                            const SagittalMap& map,

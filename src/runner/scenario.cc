@@ -29,19 +29,6 @@ bool EndsWith(const std::string& s, const std::string& tail) {
          s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-std::string Stem(const std::string& path) {
-  size_t slash = path.find_last_of('/');
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  size_t dot = base.find_last_of('.');
-  return dot == std::string::npos ? base : base.substr(0, dot);
-}
-
-std::string Folder(const std::string& path) {
-  size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
 std::string Join(const std::string& a, const std::string& b) {
   if (b.empty() || b[0] == '/' || a.empty()) return b;
   return a + "/" + b;
@@ -324,6 +311,19 @@ void CheckText(const std::string& text, const std::string& origin) {
 
 }  // namespace
 
+std::string PathStem(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  size_t dot = base.find_last_of('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
+}
+
+std::string PathFolder(const std::string& path) {
+  size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return ".";
+  return slash == 0 ? "/" : path.substr(0, slash);
+}
+
 std::string Scenario::Dir() const { return dir.empty() ? SourceDir() : dir; }
 
 Scenario ParseScenario(const std::string& text, const std::string& origin,
@@ -351,7 +351,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   Scenario s;
   s.path = origin;
   s.dir = dir;
-  s.name = root["name"] ? r.Name(root["name"], "name") : Stem(origin);
+  s.name = root["name"] ? r.Name(root["name"], "name") : PathStem(origin);
   if (root["description"])
     s.description = r.String(root["description"], "description");
   s.model =
@@ -416,7 +416,7 @@ Scenario LoadScenario(const std::string& path) {
     throw Error("scenario file '" + path + "': not found or not readable");
   std::stringstream text;
   text << in.rdbuf();
-  return ParseScenario(text.str(), path, Folder(path));
+  return ParseScenario(text.str(), path, PathFolder(path));
 }
 
 std::vector<std::string> ListScenarios() {

@@ -74,6 +74,11 @@ std::string ResolveScenarioPath(const std::string& name_or_path);
 // Scenario files in <source>/scenarios, sorted by name.
 std::vector<std::string> ListScenarios();
 
+// A file path's name without folder and extension ("a/b.yaml" -> "b"), and
+// its folder ("a/b.yaml" -> "a", "b.yaml" -> ".").
+std::string PathStem(const std::string& path);
+std::string PathFolder(const std::string& path);
+
 // The scenario `kubir run` uses without an argument.
 std::string DefaultScenarioName();
 

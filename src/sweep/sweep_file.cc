@@ -22,19 +22,6 @@ namespace {
 // more points than this is a typo in a range, not a study
 constexpr long kMaxPoints = 100000;
 
-std::string Stem(const std::string& path) {
-  size_t slash = path.find_last_of('/');
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  size_t dot = base.find_last_of('.');
-  return dot == std::string::npos ? base : base.substr(0, dot);
-}
-
-std::string Folder(const std::string& path) {
-  size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
-
 // shortest text that reads back to the same double
 std::string FormatDouble(double v) {
   char buf[64];
@@ -392,7 +379,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
   rd.Keys(root, "", {"name", "description", "base", "mode", "set", "axes"});
   Sweep sw;
   sw.path = origin;
-  sw.name = Stem(origin);
+  sw.name = PathStem(origin);
   if (root["name"]) {
     if (!root["name"].IsScalar() || root["name"].Scalar().empty())
       rd.Fail(root["name"], "name", "expected a non-empty name");
@@ -416,7 +403,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     s << in.rdbuf();
     base = YAML::Load(s.str());
   }
-  rd.base_ = Stem(sw.base_path) + ".yaml";
+  rd.base_ = PathStem(sw.base_path) + ".yaml";
   // the point's scenario is written elsewhere: pin its model and name
   base["model"] = base_sc.model;
   base["name"] = base_sc.name;
@@ -502,7 +489,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     // each point must be a valid scenario before anything runs
     try {
       ParseScenario(p.scenario_yaml, origin + " point " + std::to_string(i),
-                    Folder(sw.base_path));
+                    PathFolder(sw.base_path));
     } catch (const Error& e) {
       std::string vals;
       for (size_t k = 0; k < ax.size(); ++k)
@@ -520,7 +507,7 @@ Sweep LoadSweep(const std::string& path) {
   if (!in) throw Error("cannot read sweep file '" + path + "'");
   std::stringstream s;
   s << in.rdbuf();
-  return ParseSweep(s.str(), path, Folder(path));
+  return ParseSweep(s.str(), path, PathFolder(path));
 }
 
 }  // namespace kubir
