@@ -1,16 +1,14 @@
 # libFuzzer targets (-DKUBIR_FUZZ=ON, clang): one executable per parser.
 # Run: build-asan/scenario_fuzz fuzz/corpus/scenario, build-asan/sweep_fuzz
 # fuzz/corpus/sweep (docs/FUZZING.md).
-add_executable(scenario_fuzz scenario_fuzz.cc)
-target_link_libraries(scenario_fuzz PRIVATE kubir_runner)
-target_include_directories(scenario_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
-kubir_target_defaults(scenario_fuzz)
-target_compile_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
-target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
+function(kubir_add_fuzzer name library)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE ${library})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  kubir_target_defaults(${name})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
 
-add_executable(sweep_fuzz sweep_fuzz.cc)
-target_link_libraries(sweep_fuzz PRIVATE kubir_sweep)
-target_include_directories(sweep_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/src)
-kubir_target_defaults(sweep_fuzz)
-target_compile_options(sweep_fuzz PRIVATE -fsanitize=fuzzer)
-target_link_options(sweep_fuzz PRIVATE -fsanitize=fuzzer)
+kubir_add_fuzzer(scenario_fuzz kubir_runner)
+kubir_add_fuzzer(sweep_fuzz kubir_sweep)
