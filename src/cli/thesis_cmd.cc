@@ -564,8 +564,9 @@ void ConclusionSection(const Figures& f, const Walk& w, report::Page* page) {
       (w.fell ? ", <span class='bad'>it fell</span>" : "") +
       ". Demand = |motor torque| / rated motor torque (screw motors: eq 4.4 "
       "from the screw force; roll motors: joint torque / reduction), over "
-      "the single-support samples. No dynamic-walk scenario exists yet "
-      "(scenarios/); when one does, pass its run with --walk.");
+      "the single-support samples. The dynamic walk (walk_preview) does "
+      "not yet meet its criteria (docs/WALKING.md); pass any run with "
+      "--walk to see its demand.");
   std::vector<std::vector<Cell>> rows;
   for (const MotorDemand& m : w.motors) {
     const auto cell = [](double v) {
