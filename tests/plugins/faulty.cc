@@ -10,6 +10,7 @@
 #include <string>
 
 #include "controller.h"
+#include "held_joint.h"
 
 namespace {
 
@@ -34,19 +35,12 @@ class Faulty : public kubir::Controller {
     at_ = s.params->Double("at", 0);
     phase_ = s.params->String("phase", "ok");
     ctrl_ = s.params->String("ctrl", "pd");
-    const std::string joint = s.params->String("joint", "swing");
-    joint_ = mj_name2id(s.m, mjOBJ_JOINT, joint.c_str());
-    actuator_ = mj_name2id(s.m, mjOBJ_ACTUATOR, joint.c_str());
-    if (joint_ < 0 || actuator_ < 0)
-      s.params->Fail("joint", "no joint/actuator '" + joint + "'");
-    q0_ = s.d->qpos[s.m->jnt_qposadr[joint_]];
+    held_.Find(s);
     if (in_reset_) Fault();
   }
   void Step(const mjModel* m, mjData* d,
             const kubir::StepContext& ctx) override {
-    const double q = d->qpos[m->jnt_qposadr[joint_]];
-    const double qd = d->qvel[m->jnt_dofadr[joint_]];
-    double u = 30 * (q0_ - q) - 2 * qd;
+    double u = held_.Pd(m, d, 30, 2);
     if (ctx.time() >= at_) {
       if (!in_reset_ && !done_) {
         done_ = true;
@@ -56,7 +50,7 @@ class Faulty : public kubir::Controller {
       if (ctrl_ == "-inf") u = -std::numeric_limits<double>::infinity();
       if (ctrl_ == "huge") u = 1e300;
     }
-    d->ctrl[actuator_] = u;
+    d->ctrl[held_.actuator()] = u;
   }
   const char* Phase() const override { return phase_.c_str(); }
 
@@ -72,8 +66,8 @@ class Faulty : public kubir::Controller {
 
   std::string fault_, phase_, ctrl_;
   bool in_reset_ = false, done_ = false;
-  double at_ = 0, q0_ = 0;
-  int joint_ = -1, actuator_ = -1;
+  kubir::test::HeldJoint held_;
+  double at_ = 0;
 };
 
 }  // namespace

@@ -1,12 +1,13 @@
 // A tiny controller plugin built from tests/ exactly as a user would build
-// one: it includes only controllers/controller.h and links no KUBIR library.
-// PD hold of every actuated joint at its initial angle, found by name.
+// one: it includes only controllers/controller.h (and the tests' header-only
+// held_joint.h) and links no KUBIR library.
+// PD hold of one joint (the `joint` parameter) at its initial angle.
 #include <cmath>
 #include <limits>
-#include <string>
 #include <vector>
 
 #include "controller.h"
+#include "held_joint.h"
 
 namespace {
 
@@ -16,24 +17,17 @@ class TestHold : public kubir::Controller {
     kp_ = s.params->Double("kp", 20, 0, 1e4);
     kd_ = s.params->Double("kd", 2, 0, 1e3);
     nan_at_ = s.params->Double("nan_at", -1);  // write NaN ctrl from then on
-    const std::string joint = s.params->String("joint", "swing");
-    joint_ = mj_name2id(s.m, mjOBJ_JOINT, joint.c_str());
-    actuator_ = mj_name2id(s.m, mjOBJ_ACTUATOR, joint.c_str());
-    if (joint_ < 0 || actuator_ < 0)
-      s.params->Fail("joint", "no joint/actuator '" + joint + "'");
-    q0_ = s.d->qpos[s.m->jnt_qposadr[joint_]];
+    held_.Find(s);
     use_balance_ = s.params->Bool("balance", false);
     s.signals->Add("steps", &steps_);
     if (use_balance_) s.signals->Add("com_z", &com_z_);
-    s.signals->Add("q_ref", &q0_);
+    s.signals->Add("q_ref", held_.target());
   }
   void Step(const mjModel* m, mjData* d,
             const kubir::StepContext& ctx) override {
-    const double q = d->qpos[m->jnt_qposadr[joint_]];
-    const double qd = d->qvel[m->jnt_dofadr[joint_]];
-    d->ctrl[actuator_] = kp_ * (q0_ - q) - kd_ * qd;
+    d->ctrl[held_.actuator()] = held_.Pd(m, d, kp_, kd_);
     if (nan_at_ >= 0 && ctx.time() >= nan_at_) {
-      d->ctrl[actuator_] = std::numeric_limits<double>::quiet_NaN();
+      d->ctrl[held_.actuator()] = std::numeric_limits<double>::quiet_NaN();
     }
     steps_ = static_cast<double>(ctx.step());
     if (use_balance_) com_z_ = ctx.balance().com[2];
@@ -41,9 +35,9 @@ class TestHold : public kubir::Controller {
   const char* Phase() const override { return "hold"; }
 
  private:
-  double kp_ = 0, kd_ = 0, nan_at_ = -1, q0_ = 0, steps_ = 0, com_z_ = 0;
+  kubir::test::HeldJoint held_;
+  double kp_ = 0, kd_ = 0, nan_at_ = -1, steps_ = 0, com_z_ = 0;
   bool use_balance_ = false;
-  int joint_ = -1, actuator_ = -1;
 };
 
 }  // namespace
