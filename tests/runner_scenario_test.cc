@@ -198,6 +198,10 @@ TEST(RunnerScenario, HostileTextIsRejectedWithItsLine) {
       {"bad.yaml:3", "'disturbances[0].body'", "duplicate key"});
   ExpectRejected("controller: {name: stand}\n---\nduration: 2\n",
                  {"bad.yaml:3", "second YAML document"});
+  // a stream starting with ',': yaml-cpp 0.7's LoadAll never returns on it
+  // (found by fuzz/scenario_fuzz.cc); rejected, and at once
+  ExpectRejected(",\n", {"bad.yaml:1", "expected a map of keys"});
+  ExpectRejected(", b.name: x\nname: b\n", {"bad.yaml:1"});
   // controller parameters read through Params are as strict
   Scenario s = ParseScenario(
       "controller:\n  name: stand\n  params: {a: 0x10, b: inf, c: .5, d: "

@@ -204,6 +204,12 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
       {"seed not whole",
        "base: walk_forward\naxes:\n  - path: seed\n    values: [1.5]\n",
        "'seed'"},
+      {"a second document",
+       "base: walk_forward\naxes:\n  - path: seed\n    values: [1]\n"
+       "---\nbase: stand\n",
+       "t.yaml:6: a second YAML document: a sweep file holds one"},
+      {"not UTF-8", "base: walk_forward\nname: \xff\n",
+       "t.yaml:2: not valid UTF-8"},
   };
   for (const BadCase& c : cases) {
     const std::string e = ErrorOf(c.text);

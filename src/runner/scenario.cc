@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 
+#include "runner/yaml_document.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir {
@@ -273,42 +274,6 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
-// The text is UTF-8 without NUL bytes (YAML's own rule; a NUL would end the
-// C strings the values are read from).
-void CheckText(const std::string& text, const std::string& origin) {
-  int line = 1;
-  for (size_t i = 0; i < text.size();) {
-    const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') ++line;
-    if (c == 0) {
-      throw Error(origin + ":" + std::to_string(line) +
-                  ": a NUL byte (not a text file?)");
-    }
-    // the length of a UTF-8 sequence from its first byte, 0 if invalid
-    const int len = c < 0x80                ? 1
-                    : c >= 0xc2 && c < 0xe0 ? 2
-                    : c >= 0xe0 && c < 0xf0 ? 3
-                    : c >= 0xf0 && c < 0xf5 ? 4
-                                            : 0;
-    bool ok = len > 0 && i + len <= text.size();
-    for (int k = 1; ok && k < len; ++k)
-      ok = (static_cast<unsigned char>(text[i + k]) & 0xc0) == 0x80;
-    if (ok && len == 3) {  // no overlong forms, no surrogates
-      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
-      ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 >= 0xa0);
-    }
-    if (ok && len == 4) {  // no overlong forms, nothing past U+10FFFF
-      const unsigned char c1 = static_cast<unsigned char>(text[i + 1]);
-      ok = !(c == 0xf0 && c1 < 0x90) && !(c == 0xf4 && c1 >= 0x90);
-    }
-    if (!ok) {
-      throw Error(origin + ":" + std::to_string(line) +
-                  ": not valid UTF-8 (byte " + std::to_string(i) + ")");
-    }
-    i += len;
-  }
-}
-
 }  // namespace
 
 std::string PathStem(const std::string& path) {
@@ -329,19 +294,7 @@ std::string Scenario::Dir() const { return dir.empty() ? SourceDir() : dir; }
 Scenario ParseScenario(const std::string& text, const std::string& origin,
                        const std::string& dir) {
   Reader r(origin);
-  CheckText(text, origin);
-  YAML::Node root;
-  try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (docs.size() > 1) {
-      r.Fail(docs[1], "(top level)",
-             "a second YAML document: a scenario file holds one");
-    }
-    if (!docs.empty()) root = docs[0];
-  } catch (const YAML::ParserException& e) {
-    throw Error(origin + ":" + std::to_string(e.mark.line + 1) +
-                ": not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = LoadYamlDocument(text, origin, "a scenario file");
   if (!root.IsMap()) r.Fail(root, "(top level)", "expected a map of keys");
   r.NoDuplicateKeys(root, "");
   r.Map(root, "",

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "runner/scenario.h"
+#include "runner/yaml_document.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir {
@@ -369,12 +370,7 @@ std::vector<PathSegment> ParsePath(const std::string& path) {
 Sweep ParseSweep(const std::string& text, const std::string& origin,
                  const std::string& dir) {
   SweepReader rd(origin, dir);
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    rd.Fail(e.mark.line, "", "not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = LoadYamlDocument(text, origin, "a sweep file");
   if (!root.IsMap()) rd.Fail(root, "", "a sweep file is a map of keys");
   rd.Keys(root, "", {"name", "description", "base", "mode", "set", "axes"});
   Sweep sw;

@@ -1,0 +1,3 @@
+, b.aname:ae
+na: bn!me~aean
+m: b
