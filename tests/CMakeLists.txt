@@ -38,10 +38,8 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE ${libs} kubir_sim GTest::gtest)
   endif()
   if(name MATCHES "^walk_(footstep_plan|gait)_test$")
-    # the walk controller's MuJoCo-free parts, compiled into the test
-    foreach(part footstep_plan gait pattern_generator walk_state preview_gait preview_control)
-      target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/${part}.cc)
-    endforeach()
+    # the walk controller's MuJoCo-free parts (controllers/walk/CMakeLists.txt)
+    target_link_libraries(${name} PRIVATE walk_core)
   endif()
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE

@@ -1,1 +1,14 @@
-kubir_add_controller(walk walk.cc gait.cc footstep_plan.cc pattern_generator.cc walk_state.cc stabilizer.cc preview_gait.cc preview_control.cc)
+# The walk controller's MuJoCo-free parts (footstep plan, generators, state
+# machine), compiled once: linked into the plugin and into the tests that
+# check them without MuJoCo (tests/walk_footstep_plan_test, walk_gait_test).
+add_library(walk_core STATIC footstep_plan.cc gait.cc pattern_generator.cc
+  walk_state.cc preview_gait.cc preview_control.cc)
+target_include_directories(walk_core PUBLIC ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(walk_core PUBLIC kubir_analytic Eigen3::Eigen)
+# PIC and hidden, as the plugin's own code: only its entry points are exported
+set_target_properties(walk_core PROPERTIES POSITION_INDEPENDENT_CODE ON
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+kubir_target_defaults(walk_core)
+
+kubir_add_controller(walk walk.cc stabilizer.cc)
+target_link_libraries(walk PRIVATE walk_core)
