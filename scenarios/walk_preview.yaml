@@ -1,7 +1,8 @@
 # Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.6 s
 # single, 0.2 s double support), the COM by ZMP preview control on the
-# cart-table model (gait.generator: preview); otherwise walk_forward's gains
-# and stabilizer. docs/WALKING.md has what it gives.
+# cart-table model (gait.generator: preview); the footsteps after each
+# touchdown move by its measured landing error (landing.replan); otherwise
+# walk_forward's gains and stabilizer. docs/WALKING.md has what it gives.
 name: walk_preview
 description: 20 steps of 0.25 m at 0.8 s per step, ZMP preview control
 model: model/scene.xml
@@ -40,6 +41,7 @@ controller:
       force_gain: 2.0e-4
       relax_time: 0.3
       limit: 0.01
+      replan: true
     balance:
       enabled: true
       capture_gain: 1.0

@@ -2,6 +2,7 @@
 // footsteps and times from the step parameters, replanning, the checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -126,6 +127,44 @@ TEST(FootstepPlan, ReplanKeepsEarlierSteps) {
   // from the end: appends
   ASSERT_TRUE(plan.Replan(4, {before.step(4)}));
   EXPECT_EQ(plan.size(), 5);
+}
+
+// a landing error moves the later steps along the landed foot's heading,
+// not sideways; the step itself takes the measured pose; times stay
+TEST(FootstepPlan, LandCarriesTheErrorAlongTheHeading) {
+  Footprint feet[2];
+  Feet(feet);
+  FootstepPlan plan = FootstepPlan::FromParams(Straight(), feet, 1.3);
+  const FootstepPlan before = plan;
+  Footprint landed;
+  landed.p = before.step(1).pose.p + Eigen::Vector2d(0.012, 0.003);
+  landed.yaw = 0.02;
+  ASSERT_TRUE(plan.Land(1, landed));
+  ASSERT_EQ(plan.size(), before.size());
+  EXPECT_EQ(plan.step(0).pose.p, before.step(0).pose.p);
+  EXPECT_EQ(plan.step(1).pose.p, landed.p);
+  EXPECT_EQ(plan.step(1).pose.yaw, landed.yaw);
+  // the error (12, 3) mm projected on the heading 0.02 rad
+  const Eigen::Vector2d ahead(std::cos(0.02), std::sin(0.02));
+  const double along = 0.012 * ahead.x() + 0.003 * ahead.y();
+  for (int i = 2; i < plan.size(); ++i) {
+    const Eigen::Vector2d moved = plan.step(i).pose.p - before.step(i).pose.p;
+    EXPECT_NEAR(moved.x(), along * ahead.x(), kGeomTolerance) << i;
+    EXPECT_NEAR(moved.y(), along * ahead.y(), kGeomTolerance) << i;
+    EXPECT_EQ(plan.step(i).pose.yaw, before.step(i).pose.yaw) << i;
+  }
+  for (int i = 0; i <= plan.size(); ++i) {
+    EXPECT_EQ(plan.DoubleStart(std::min(i, plan.size())),
+              before.DoubleStart(std::min(i, before.size())));
+  }
+  EXPECT_EQ(plan.Check(), "");
+  // out of range: nothing changes
+  const FootstepPlan kept = plan;
+  EXPECT_FALSE(plan.Land(plan.size(), landed));
+  EXPECT_FALSE(plan.Land(-1, landed));
+  for (int i = 0; i < plan.size(); ++i) {
+    EXPECT_EQ(plan.step(i).pose.p, kept.step(i).pose.p);
+  }
 }
 
 TEST(FootstepPlan, CheckNamesTheBadStep) {

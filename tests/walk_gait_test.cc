@@ -265,6 +265,9 @@ constexpr double kLoaded = 400, kAir = 0;  // foot normal forces [N]
 struct StateRun {
   double plan_time = 0;
   double single_end = 0;  // the state's end of the first single support
+  int landings = 0;       // control steps that reported a landed step
+  int landed = -1;        // the step they reported
+  double landed_at = 0;   // when
 };
 
 StateRun RunTo(WalkStateMachine* fsm, const FootstepPlan& plan,
@@ -277,6 +280,11 @@ StateRun RunTo(WalkStateMachine* fsm, const FootstepPlan& plan,
     double fz[2] = {kLoaded, kLoaded};
     if (t >= plan.SingleStart(0) && t < touchdown) fz[sw] = kAir;
     out.plan_time = fsm->Step(t, fz);
+    if (fsm->landed_step() >= 0) {
+      ++out.landings;
+      out.landed = fsm->landed_step();
+      out.landed_at = t;
+    }
     if (was_single && !fsm->single_support() && out.single_end == 0) {
       out.single_end = t;
     }
@@ -297,6 +305,11 @@ TEST(WalkStateMachine, EarlyTouchdownEndsSingleSupport) {
   EXPECT_EQ(fsm.step(), 1);
   EXPECT_EQ(fsm.early_touchdowns(), 1);
   EXPECT_NEAR(fsm.last_touchdown_offset(), -0.05, kEventTolerance);
+  // step 0's landing is reported once, at the touchdown (the walk replans
+  // the footsteps from it)
+  EXPECT_EQ(r.landings, 1);
+  EXPECT_EQ(r.landed, 0);
+  EXPECT_NEAR(r.landed_at, end - 0.05, kEventTolerance);
   // the plan runs on the clock
   EXPECT_EQ(fsm.delay(), 0.0);
   EXPECT_NEAR(r.plan_time, end + 0.1, kEventTolerance);
@@ -312,6 +325,8 @@ TEST(WalkStateMachine, LateTouchdownHoldsThePlan) {
   EXPECT_NEAR(r.single_end, end + 0.1, kEventTolerance);
   EXPECT_EQ(fsm.late_touchdowns(), 1);
   EXPECT_EQ(fsm.missed_touchdowns(), 0);
+  EXPECT_EQ(r.landings, 1);
+  EXPECT_NEAR(r.landed_at, end + 0.1, kEventTolerance);
   // the plan waited 0.1 s at the end of the swing
   EXPECT_NEAR(fsm.delay(), 0.1, kEventTolerance);
   EXPECT_NEAR(r.plan_time, end + 0.1, kEventTolerance);
@@ -325,8 +340,10 @@ TEST(WalkStateMachine, NoTouchdownWaitsAtMostMaxLate) {
   p.max_late = 0.2;
   fsm.Reset(&w.plan, p);
   const double end = w.plan.SingleEnd(0);
-  RunTo(&fsm, w.plan, 1e9, end + 0.5);
+  const StateRun r = RunTo(&fsm, w.plan, 1e9, end + 0.5);
   EXPECT_EQ(fsm.missed_touchdowns(), 1);
+  // given up, not landed: nothing to replan from
+  EXPECT_EQ(r.landings, 0);
   EXPECT_NEAR(fsm.delay(), 0.2, kEventTolerance);
 }
 

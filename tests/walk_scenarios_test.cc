@@ -45,7 +45,8 @@ constexpr double kStartEnd = 1.2;  // [s]
 constexpr double kMinKneeDeg = 15.0;
 
 // walk_preview's first 8 s: the start and 8 steps of 0.25 m at 0.8 s (the
-// full run falls at 18.35 s, docs/WALKING.md); measured 2.05 m, ZMP 0.999
+// full run is `kubir run walk_preview`, docs/WALKING.md); measured 2.13 m,
+// ZMP 0.992
 constexpr double kPreviewDuration = 8.0;
 constexpr int kMinPreviewSteps = 8;
 // 8 steps of 0.25 m put the pelvis about 1.9 m ahead; 1.5 m still proves

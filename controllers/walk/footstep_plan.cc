@@ -72,6 +72,16 @@ bool FootstepPlan::Replan(int from, const std::vector<PlannedStep>& new_steps) {
   return true;
 }
 
+bool FootstepPlan::Land(int i, const Footprint& measured) {
+  if (i < 0 || i >= size()) return false;
+  const Eigen::Vector2d ahead = Dir(measured.yaw);
+  const Eigen::Vector2d shift =
+      ahead.dot(measured.p - steps_[i].pose.p) * ahead;
+  steps_[i].pose = measured;
+  for (int k = i + 1; k < size(); ++k) steps_[k].pose.p += shift;
+  return true;
+}
+
 Footprint FootstepPlan::FootBefore(int i, Side s) const {
   Footprint f = initial_[Index(s)];
   for (int k = 0; k < i && k < size(); ++k) {

@@ -61,6 +61,13 @@ class FootstepPlan {
   // [0, size()].
   bool Replan(int from, const std::vector<PlannedStep>& new_steps);
 
+  // Step i's foot came down at `measured`: that becomes its pose, and every
+  // later step moves by the landing error's component along the landed
+  // foot's heading (the step lengths are kept; the lateral places stay, so
+  // a sideways landing error does not carry on). Times are kept. Returns
+  // false (and changes nothing) when i is outside [0, size()).
+  bool Land(int i, const Footprint& measured);
+
   int size() const { return static_cast<int>(steps_.size()); }
   const std::vector<PlannedStep>& steps() const { return steps_; }
   const PlannedStep& step(int i) const { return steps_[i]; }

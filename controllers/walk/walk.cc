@@ -178,6 +178,19 @@ class Walk : public kubir::Controller {
     plan_time_ = fsm_.Step(t, fz);
     plan_delay_ = fsm_.delay();
     touchdown_offset_ = fsm_.last_touchdown_offset();
+    if (replan_on_landing_ && fsm_.landed_step() >= 0) {
+      // the footsteps from the measured landing on (FootstepPlan::Land)
+      const int k = fsm_.landed_step();
+      const int site = sole_site_[kubir::walk::Index(plan_.step(k).side)];
+      kubir::walk::Footprint landed;
+      landed.p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+      landed.yaw =
+          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]);
+      plan_.Land(k, landed);
+      kubir::walk::MeasuredState now;
+      now.com = b.com.head<2>();
+      gen_->Replan(plan_, k, now);
+    }
     gen_->Sample(plan_time_, &ref_);
     const kubir::walk::Reference& gs = ref_;
     support_.single = fsm_.single_support();
@@ -309,6 +322,7 @@ class Walk : public kubir::Controller {
     if (!gen_) p.Fail("gait.generator", why);
     touchdown_.force = p.Double("landing.touchdown_force", 60, 1, 2000);
     touchdown_.max_late = p.Double("landing.max_late_time", 0.3, 0, 2);
+    replan_on_landing_ = p.Bool("landing.replan", false);
     ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
     ff_.relax = p.Double("landing.relax_time", 0.3, 0.01, 100);
     ff_.limit = p.Double("landing.limit", 0.01, 0, 0.1);
@@ -496,6 +510,8 @@ class Walk : public kubir::Controller {
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
   bool tilt_comp_ = true;
+  // the footsteps after a touchdown move by its landing error
+  bool replan_on_landing_ = false;
   struct {
     double gain = 2e-4;  // leg-length rate per N of force-split error [m/(N s)]
     double relax = 0.3;  // return to equal legs [s]

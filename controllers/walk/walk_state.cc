@@ -9,6 +9,7 @@ void WalkStateMachine::Reset(const FootstepPlan* plan,
   state_ = PhaseKind::kStart;
   stance_ = plan->size() > 0 ? Other(plan->step(0).side) : Side::kLeft;
   step_ = 0;
+  landed_ = -1;
   armed_ = false;
   delay_ = wait_ = last_offset_ = 0;
   early_ = late_ = missed_ = 0;
@@ -16,6 +17,7 @@ void WalkStateMachine::Reset(const FootstepPlan* plan,
 
 double WalkStateMachine::Step(double t, const double fz[2]) {
   double tau = t - delay_;
+  landed_ = -1;
   const FootstepPlan& plan = *plan_;
   if (state_ == PhaseKind::kStart && tau >= plan.walk_start()) {
     state_ = plan.size() > 0 ? PhaseKind::kDouble : PhaseKind::kStop;
@@ -37,13 +39,13 @@ double WalkStateMachine::Step(double t, const double fz[2]) {
     // a foot that never left the floor counts from the planned end
     const bool can_land = (armed_ && share >= p_.min_swing) || tau >= end;
     if (can_land && f > p_.force) {
-      Touchdown(tau < end ? tau - end : wait_);
+      Touchdown(tau < end ? tau - end : wait_, true);
     } else if (tau >= end) {
       // late: hold the plan at the end of the swing, for at most max_late
       const double over = tau - end;
       if (wait_ + over >= p_.max_late) {
         ++missed_;
-        Touchdown(wait_);
+        Touchdown(wait_, false);
       } else {
         wait_ += over;
         delay_ += over;
@@ -54,8 +56,9 @@ double WalkStateMachine::Step(double t, const double fz[2]) {
   return tau;
 }
 
-void WalkStateMachine::Touchdown(double offset) {
+void WalkStateMachine::Touchdown(double offset, bool landed) {
   last_offset_ = offset;
+  if (landed) landed_ = step_;
   if (offset < 0) ++early_;
   if (offset > 0) ++late_;
   ++step_;

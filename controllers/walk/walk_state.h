@@ -41,17 +41,21 @@ class WalkStateMachine {
   int early_touchdowns() const { return early_; }
   int late_touchdowns() const { return late_; }
   int missed_touchdowns() const { return missed_; }  // waited max_late
+  // the footstep whose foot came down in the last Step() (its force passed
+  // `force`), else -1; a touchdown given up after max_late does not count
+  int landed_step() const { return landed_; }
   // the last touchdown's plan time minus its planned time [s]
   double last_touchdown_offset() const { return last_offset_; }
 
  private:
-  void Touchdown(double offset);
+  void Touchdown(double offset, bool landed);
 
   const FootstepPlan* plan_ = nullptr;
   TouchdownParams p_;
   PhaseKind state_ = PhaseKind::kStart;
   Side stance_ = Side::kLeft;
   int step_ = 0;
+  int landed_ = -1;
   bool armed_ = false;  // the swing foot has been in the air
   double delay_ = 0, wait_ = 0, last_offset_ = 0;
   int early_ = 0, late_ = 0, missed_ = 0;
