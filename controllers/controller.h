@@ -46,7 +46,8 @@
 #include "sim/mujoco_handles.h"  // kubir::Error
 
 // 2: the toolchain record (kubir_controller_toolchain)
-#define KUBIR_CONTROLLER_ABI_VERSION 2
+// 3: Controller::SummaryEntries
+#define KUBIR_CONTROLLER_ABI_VERSION 3
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
@@ -139,6 +140,15 @@ class Controller {
   // no phase column. Commas, quotes, '%' and control characters are written
   // to log.csv percent-encoded ("a,b" -> "a%2Cb").
   virtual const char* Phase() const { return nullptr; }
+
+  // Optional figures of the controller's own for summary.json, added when a
+  // run completes: (top-level key, JSON text) pairs, e.g. ("generator",
+  // "\"preview\""). A key summary.json already has is overwritten, so use
+  // names of your own.
+  virtual void SummaryEntries(
+      std::vector<std::pair<std::string, std::string>>* entries) const {
+    (void)entries;
+  }
 
   // Optional scene decorations for video (add geoms to scn->geoms).
   virtual void Decorate(const mjModel* m, const mjData* d,

@@ -71,6 +71,17 @@ TEST_F(ReportCli, WritesPageAndPlots) {
   const std::string html = ReadFile(on_ + "/report.html");
   EXPECT_NE(html.find("walk_forward"), std::string::npos);
   EXPECT_NE(html.find("Motor demand against rating"), std::string::npos);
+  // the contact-based and the planned single-support figures, both, and
+  // the walk's generator
+  for (const char* row :
+       {"single-support time (one foot in contact) [s]",
+        "planned single-support time [s]",
+        "planned single support with model ZMP ≥ 1 cm inside",
+        "mean forward speed, first lift-off to last touchdown [m/s]"}) {
+    EXPECT_NE(html.find(row), std::string::npos) << row;
+  }
+  EXPECT_NE(html.find("<td>pattern generator</td><td>cubic</td>"),
+            std::string::npos);
   for (const char* png :
        {"path.png", "balance_y.png", "zmp_margin.png", "rated_ratio.png"}) {
     EXPECT_TRUE(Exists(on_ + "/report/" + png)) << png;

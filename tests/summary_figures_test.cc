@@ -330,6 +330,48 @@ void ExpectSummaryFromLog(const RunFiles& f, BalanceCounts* counts) {
               static_cast<double>(c.single_inside) / c.single);
   }
 
+  // the plan's single support (the controller's signal, when it has one)
+  // and the model ZMP inside over it
+  const int plan_col = FindColumn(log.header, "sig_planned_single_support");
+  if (plan_col < 0) {
+    EXPECT_TRUE(s["planned_single_support_time_s"].is_null());
+    EXPECT_TRUE(s["zmp_inside_planned_single_support_fraction"].is_null());
+  } else {
+    std::int64_t planned = 0, planned_inside = 0;
+    for (size_t r = 0; r < log.size(); ++r) {
+      if (log.Num(r, plan_col) > 0.5) {
+        ++planned;
+        planned_inside += log.At(r, "zmp_margin") >= kInsideMargin;
+      }
+    }
+    EXPECT_EQ(s["planned_single_support_time_s"].get<double>(),
+              planned * every * dt);
+    if (planned == 0) {
+      EXPECT_TRUE(s["zmp_inside_planned_single_support_fraction"].is_null());
+    } else {
+      EXPECT_EQ(s["zmp_inside_planned_single_support_fraction"].get<double>(),
+                static_cast<double>(planned_inside) / planned);
+    }
+  }
+
+  // mean forward speed: pelvis x from the first lift-off (a row with one
+  // foot down after one with two) to the last touchdown (two after one)
+  int lift = -1, land = -1, feet_before = -1;
+  for (size_t r = 0; r < log.size(); ++r) {
+    const int feet = static_cast<int>(log.At(r, "left_contact") +
+                                      log.At(r, "right_contact"));
+    if (feet_before == 2 && feet == 1 && lift < 0) lift = static_cast<int>(r);
+    if (feet_before == 1 && feet == 2) land = static_cast<int>(r);
+    feet_before = feet;
+  }
+  if (lift >= 0 && land > lift) {
+    EXPECT_EQ(s["mean_forward_speed_mps"].get<double>(),
+              (log.At(land, "qpos_0") - log.At(lift, "qpos_0")) /
+                  (log.At(land, "time") - log.At(lift, "time")));
+  } else {
+    EXPECT_TRUE(s["mean_forward_speed_mps"].is_null());
+  }
+
   // distance: pelvis x (the free joint's qpos_0) from the first row to the
   // end state, up to one log period after the last row
   const double x_last = log.At(last, "qpos_0") - log.At(0, "qpos_0");
@@ -430,6 +472,44 @@ TEST(SummaryFigures, WalkWithPushEveryFigureFromTheLog) {
   EXPECT_GT(c.zmp_cop_apart, 0);
   EXPECT_LT(f.sum["zmp_inside_fraction"].get<double>(), 1.0);
   EXPECT_FALSE(f.sum["fell"].get<bool>()) << f.sum["fall_reason"];
+  // the walk controller names its generator; walk_forward's default
+  EXPECT_EQ(f.sum.value("generator", ""), "cubic");
+}
+
+// walk_preview's start and first steps: the plan's single supports are
+// the preview walk's own times, which the contact-based figure is not (a
+// foot lands early and the plan's single support runs on)
+constexpr double kPreviewDuration = 3.0;
+// walk_preview.yaml: the first double support starts at 1.3 s, then 0.2 s
+// double and 0.6 s single support per step [s]
+constexpr double kPreviewWalkStart = 1.3, kPreviewDouble = 0.2,
+                 kPreviewSingle = 0.6;
+// a plan boundary falls on a row within the rounding of the sampled time:
+// one row either way at each end of a single support [rows]
+constexpr int kBoundaryRows = 1;
+TEST(SummaryFigures, PreviewWalkPlannedSingleSupport) {
+  const Scenario sc = FromText(
+      ReadText(SourceDir() + "/scenarios/walk_preview.yaml"), "walk_preview");
+  const RunFiles f = RunInto(sc, "walk_preview_figures", kPreviewDuration);
+  BalanceCounts c;
+  ExpectSummaryFromLog(f, &c);
+  EXPECT_EQ(f.sum.value("generator", ""), "preview");
+  ASSERT_FALSE(f.sum["fell"].get<bool>()) << f.sum["fall_reason"];
+  // the single supports of the plan up to 3 s: [1.5, 2.1) and [2.3, 2.9)
+  double want = 0;
+  int boundaries = 0;
+  for (double t0 = kPreviewWalkStart + kPreviewDouble; t0 < kPreviewDuration;
+       t0 += kPreviewDouble + kPreviewSingle) {
+    want += std::min(kPreviewSingle, kPreviewDuration - t0);
+    boundaries += 2;
+  }
+  EXPECT_NEAR(f.sum["planned_single_support_time_s"].get<double>(), want,
+              boundaries * kBoundaryRows * f.sc.log_period + kTimeRounding);
+  // the contact-based time is another figure
+  EXPECT_NE(f.sum["planned_single_support_time_s"].get<double>(),
+            f.sum["single_support_time_s"].get<double>());
+  // first lift-off to last touchdown: the robot walks forward
+  EXPECT_GT(f.sum["mean_forward_speed_mps"].get<double>(), 0.0);
 }
 
 // A push on the standing robot's trunk tips it sideways; with the pelvis

@@ -46,7 +46,7 @@ constexpr double kMinKneeDeg = 15.0;
 
 // walk_preview's first 8 s: the start and 8 steps of 0.25 m at 0.8 s (the
 // full run is `kubir run walk_preview`, docs/WALKING.md); measured 2.13 m,
-// ZMP 0.992
+// ZMP 0.995 of the planned single support (0.992 contact-based)
 constexpr double kPreviewDuration = 8.0;
 constexpr int kMinPreviewSteps = 8;
 // 8 steps of 0.25 m put the pelvis about 1.9 m ahead; 1.5 m still proves
@@ -156,6 +156,8 @@ TEST(WalkScenarios, PreviewShortWalk) {
   EXPECT_GE(StepsTaken(log), kMinPreviewSteps);
   EXPECT_GT(s.distance_forward, kMinPreviewDistance);
   EXPECT_LT(std::abs(LateralDrift(log)), kMaxPreviewDrift);
+  // the criterion is over the planned single-support time
+  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
 }
 

@@ -27,6 +27,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "controller.h"
@@ -197,6 +198,7 @@ class Walk : public kubir::Controller {
     support_.stance = fsm_.stance();
     phase_ = fsm_.name();
     support_sig_ = support_.single ? kubir::walk::Index(support_.stance) : -1;
+    planned_single_ = gs.single_support() ? 1 : 0;
 
     // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
     const mjtNum* r = d->xmat + 9 * pelvis_;
@@ -276,6 +278,11 @@ class Walk : public kubir::Controller {
   }
 
   const char* Phase() const override { return phase_; }
+
+  void SummaryEntries(std::vector<std::pair<std::string, std::string>>* entries)
+      const override {
+    entries->emplace_back("generator", std::string("\"") + gen_->name() + "\"");
+  }
 
  private:
   void ReadGait(const kubir::Params& p) {
@@ -497,6 +504,8 @@ class Walk : public kubir::Controller {
     s->Add("plan_time", &plan_time_);
     s->Add("plan_delay", &plan_delay_);
     s->Add("touchdown_offset", &touchdown_offset_);
+    // the runner's planned single-support figures (summary.json)
+    s->Add("planned_single_support", &planned_single_);
   }
 
   kubir::walk::StepParams sp_;
@@ -543,6 +552,7 @@ class Walk : public kubir::Controller {
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
   double plan_time_ = 0, plan_delay_ = 0, touchdown_offset_ = 0;
+  double planned_single_ = 0;  // 1 in the plan's single support, else 0
   double support_sig_ =
       -1;  // logged: -1 double support, 0 left, 1 right stance
 };

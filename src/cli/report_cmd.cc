@@ -255,8 +255,15 @@ void SummarySection(const Run& run, report::Page* page) {
   const std::pair<const char*, const char*> keys[] = {
       {"sim_time", "simulated time [s]"},
       {"distance_forward_m", "forward distance [m]"},
-      {"single_support_time_s", "single-support time [s]"},
+      {"generator", "pattern generator"},
+      {"mean_forward_speed_mps",
+       "mean forward speed, first lift-off to last touchdown [m/s]"},
+      {"single_support_time_s",
+       "single-support time (one foot in contact) [s]"},
       {"zmp_inside_fraction", "single support with model ZMP ≥ 1 cm inside"},
+      {"planned_single_support_time_s", "planned single-support time [s]"},
+      {"zmp_inside_planned_single_support_fraction",
+       "planned single support with model ZMP ≥ 1 cm inside"},
       {"max_loop_gap_m", "largest loop gap [m]"},
       {"realtime_factor", "real-time factor"},
       {"sim_steps_per_s", "steps per wall second"},
@@ -281,7 +288,10 @@ void ComparedSection(const Run& a, const Run& b,
       {"fell", "fell"},
       {"fall_time", "fall time [s]"},
       {"distance_forward_m", "forward distance [m]"},
+      {"mean_forward_speed_mps", "mean forward speed [m/s]"},
       {"zmp_inside_fraction", "single support with model ZMP ≥ 1 cm inside"},
+      {"zmp_inside_planned_single_support_fraction",
+       "planned single support with model ZMP ≥ 1 cm inside"},
       {"max_loop_gap_m", "largest loop gap [m]"}};
   std::vector<std::vector<Cell>> rows;
   for (const auto& [key, label] : keys) {

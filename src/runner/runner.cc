@@ -179,6 +179,12 @@ struct Runner::Impl : public StepContext {
   std::vector<RunObserver*> observers;
   double x0 = 0;  // pelvis x at the start [m]
   std::int64_t ss_samples = 0, ss_inside = 0;
+  // the controller's plan (signal `planned_single_support`), and the walk's
+  // first lift-off and last touchdown (time, pelvis x) for its mean speed
+  const double* plan_single = nullptr;
+  std::int64_t pss_samples = 0, pss_inside = 0;
+  int feet_down_prev = -1, pelvis_qx = -1;
+  double lift_t = -1, lift_x = 0, land_t = -1, land_x = 0;
   std::chrono::steady_clock::time_point wall0, last_draw;
 
   // step context
@@ -422,6 +428,10 @@ void Runner::Impl::CreateController() {
                 "': unknown parameter for controller '" + sc.controller + "'");
   }
   has_phase = ctl->Phase() != nullptr;
+  plan_single = nullptr;
+  for (const auto& [name, ptr] : signals.entries()) {
+    if (name == "planned_single_support") plan_single = ptr;
+  }
 }
 
 void Runner::Impl::CheckInitialState() {
@@ -665,6 +675,15 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   mjData* d = data.get();
   x0 = d->xpos[3 * pelvis];
   ss_samples = ss_inside = 0;
+  pss_samples = pss_inside = 0;
+  feet_down_prev = -1;
+  lift_t = land_t = -1;
+  // the pelvis's free joint gives its x at every sample
+  pelvis_qx = -1;
+  if (m->body_jntnum[pelvis] > 0 &&
+      m->jnt_type[m->body_jntadr[pelvis]] == mjJNT_FREE) {
+    pelvis_qx = m->jnt_qposadr[m->body_jntadr[pelvis]];
+  }
   ClearMujocoWarnings();
   wall0 = last_draw = std::chrono::steady_clock::now();
   for (k = 0; k < n_steps; ++k) {
@@ -770,6 +789,22 @@ void Runner::Impl::LogSample(RunSummary* sum) {
       ++ss_samples;
       if (bal.zmp_margin >= kZmpMargin) ++ss_inside;
     }
+    if (plan_single && *plan_single > 0.5) {
+      ++pss_samples;
+      if (bal.zmp_margin >= kZmpMargin) ++pss_inside;
+    }
+    if (pelvis_qx >= 0) {
+      const double x = row[1 + pelvis_qx];  // the sample's qpos
+      if (feet_down_prev == 2 && feet_down == 1 && lift_t < 0) {
+        lift_t = t;
+        lift_x = x;
+      }
+      if (feet_down_prev == 1 && feet_down == 2) {
+        land_t = t;
+        land_x = x;
+      }
+    }
+    feet_down_prev = feet_down;
   }
   sum->max_loop_gap = std::max(sum->max_loop_gap, gap);
 }
@@ -821,6 +856,14 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
   sum->single_support_time = ss_samples * log_every * m->opt.timestep;
   sum->zmp_inside_fraction =
       ss_samples > 0 ? static_cast<double>(ss_inside) / ss_samples : -1;
+  sum->speed_time = lift_t >= 0 && land_t > lift_t ? land_t - lift_t : -1;
+  sum->mean_forward_speed =
+      sum->speed_time > 0 ? (land_x - lift_x) / sum->speed_time : 0;
+  sum->planned_single_support_time =
+      plan_single ? pss_samples * log_every * m->opt.timestep : -1;
+  sum->zmp_inside_planned_fraction =
+      pss_samples > 0 ? static_cast<double>(pss_inside) / pss_samples : -1;
+  ctl->get()->SummaryEntries(&sum->extra);
   for (const ActuatedJoint& j : joints) {
     sum->joints.push_back({j.name, j.peak_torque, j.peak_ratio});
     if (j.clamped > 0) {
@@ -946,6 +989,14 @@ std::string SummaryJson(const RunSummary& s) {
       {"single_support_time_s", s.single_support_time},
       {"zmp_inside_fraction",
        num_or_null(s.zmp_inside_fraction, s.zmp_inside_fraction >= 0)},
+      {"mean_forward_speed_mps",
+       num_or_null(s.mean_forward_speed, s.speed_time > 0)},
+      {"planned_single_support_time_s",
+       num_or_null(s.planned_single_support_time,
+                   s.planned_single_support_time >= 0)},
+      {"zmp_inside_planned_single_support_fraction",
+       num_or_null(s.zmp_inside_planned_fraction,
+                   s.zmp_inside_planned_fraction >= 0)},
       {"max_loop_gap_m", s.max_loop_gap},
       {"joints", joints},
       {"warnings", s.warnings},

@@ -60,7 +60,15 @@ struct RunSummary {
   double distance_forward = 0;      // pelvis x, end minus start [m]
   double single_support_time = 0;   // [s] over the samples
   double zmp_inside_fraction = -1;  // < 0: no single support at all
-  double max_loop_gap = 0;          // [m]
+  // from the first lift-off (two feet -> one) to the last touchdown (one ->
+  // two), pelvis x over time [m/s]; < 0 time: none
+  double mean_forward_speed = 0;
+  double speed_time = -1;
+  // samples the controller's `planned_single_support` signal marks (> 0.5);
+  // < 0: the controller has no such signal
+  double planned_single_support_time = -1;
+  double zmp_inside_planned_fraction = -1;  // < 0: none, or no signal
+  double max_loop_gap = 0;                  // [m]
   std::vector<JointPeak> joints;
   std::vector<std::string> warnings;  // MuJoCo warnings (a run with any fails)
   // controls of +-inf or beyond +-mjMAXVAL the runner clamped, per actuator
