@@ -1,6 +1,7 @@
 // The walk scenarios in ctest: walk_forward and walk_no_balance in full,
-// turn_in_place and walk_push shortened (the full runs are
-// `kubir run <name>`, docs/WALKING.md).
+// turn_in_place, walk_push, walk_preview, walk_fast, walk_fastest and the
+// no-stabilizer twins shortened (the full runs are `kubir run <name>`,
+// docs/WALKING.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,6 +55,19 @@ constexpr int kMinPreviewSteps = 8;
 constexpr double kMinPreviewDistance = 1.5;
 // the issue's drift bound for walk_preview [m]
 constexpr double kMaxPreviewDrift = 0.1;
+
+// walk_fast's first 6 s: the start and 7 steps of 0.25 m at 0.6 s;
+// measured 2.05 m, 0.436 m/s, ZMP 0.996 of the planned single support (the
+// full run: 5.25 m, 0.456 m/s, 0.998)
+constexpr double kFastDuration = 6.0;
+// the issue's speed for walk_fast [m/s]
+constexpr double kMinFastSpeed = 0.4;
+// walk_fastest's first 8 s (11 steps of 0.3 m at 0.5 s); measured 4.32 m,
+// 0.646 m/s, ZMP 0.988 (the full run: 0.637 m/s, 0.992); the first steps
+// are its worst (0.980 by 5 s), so the short run keeps 8 s
+constexpr double kFastestDuration = 8.0;
+// the anchors' best sample, which walk_fastest beats [m/s]
+constexpr double kAnchorBestSpeed = 0.5;
 
 RunSummary RunScenario(const std::string& name, double duration,
                        std::string* out, bool balance = true) {
@@ -159,6 +173,53 @@ TEST(WalkScenarios, PreviewShortWalk) {
   // the issue's criterion is over the planned single-support time
   EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
+}
+
+// the walk the issue asks for at >= 0.4 m/s, its first 7 steps
+TEST(WalkScenarios, FastShortWalk) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_fast", kFastDuration, &dir);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  EXPECT_LT(std::abs(LateralDrift(ReadCsv(dir + "/log.csv"))),
+            kMaxPreviewDrift);
+  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
+  EXPECT_GE(s.mean_forward_speed, kMinFastSpeed);
+}
+
+// the same walk with the stabilizer off misses the ZMP criterion
+// (measured 0.857 by 6 s, 0.855 in full)
+TEST(WalkScenarios, FastWithoutStabilizerMissesZmpCriterion) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_fast_no_stabilizer", kFastDuration, &dir);
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_GE(s.zmp_inside_planned_fraction, 0.0);
+  EXPECT_LT(s.zmp_inside_planned_fraction, kMinZmpInside);
+}
+
+// walk_preview with the stabilizer off meets the ZMP criterion on flat
+// ground (measured 1.000 by 8 s and in full, docs/WALKING.md): what the
+// issue expected to fail does not, and this pins it
+TEST(WalkScenarios, PreviewWithoutStabilizerStillMeetsZmpCriterion) {
+  std::string dir;
+  RunSummary s =
+      RunScenario("walk_preview_no_stabilizer", kPreviewDuration, &dir);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
+}
+
+// the fastest walk found, its first 11 steps
+TEST(WalkScenarios, FastestShortWalk) {
+  std::string dir;
+  RunSummary s = RunScenario("walk_fastest", kFastestDuration, &dir);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  EXPECT_LT(std::abs(LateralDrift(ReadCsv(dir + "/log.csv"))),
+            kMaxPreviewDrift);
+  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
+  EXPECT_GT(s.mean_forward_speed, kAnchorBestSpeed);
 }
 
 // the full walk_forward against every criterion of the issue
