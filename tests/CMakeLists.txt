@@ -39,7 +39,7 @@ foreach(src ${test_srcs})
   endif()
   if(name MATCHES "^walk_(footstep_plan|gait)_test$")
     # the walk controller's MuJoCo-free parts, compiled into the test
-    foreach(part footstep_plan gait pattern_generator walk_state preview_gait preview_control)
+    foreach(part footstep_plan gait pattern_generator walk_state preview_gait preview_control stabilizer)
       target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/${part}.cc)
     endforeach()
   endif()

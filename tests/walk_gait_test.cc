@@ -12,6 +12,7 @@
 #include "../controllers/walk/footstep_plan.h"
 #include "../controllers/walk/gait.h"
 #include "../controllers/walk/pattern_generator.h"
+#include "../controllers/walk/stabilizer.h"
 #include "../controllers/walk/walk_state.h"
 
 namespace kubir::walk {
@@ -358,6 +359,78 @@ TEST(WalkStateMachine, LoadBeforeMidSwingIsNoTouchdown) {
   const StateRun r = RunTo(&fsm, w.plan, t0 + 0.25 * ss, t0 + ss);
   EXPECT_NEAR(r.single_end, t0 + TouchdownParams{}.min_swing * ss,
               kEventTolerance);
+}
+
+// --- the stabilizer's saturation terms, on made-up measurements -----------
+
+// the same arithmetic in both stabilizers, one adds a product: rounding [m]
+constexpr double kStabRounding = 1e-12;
+// the measured COM moved sideways in one control step: its rate (low-passed
+// over 10 ms) puts the capture-point command about 65 times as far aside:
+// 2 mm gives 0.13 m, past the sole's 6 cm (0.08 m less the 2 cm margin);
+// 1 cm gives 0.65 m; 0.1 mm gives 7 mm, inside [m]
+constexpr double kOutside = 0.002, kFarOff = 0.01, kInside = 1e-4;
+
+// one Update of two stabilizers alike but for the excess gains
+struct StabPair {
+  Stabilizer with, without;
+};
+
+void StepPair(StabPair* p, const StabilizerGains& g,
+              const Eigen::Vector2d& moved) {
+  StabilizerGains off = g;
+  off.com_excess_gain = 0;
+  off.waist_excess_gain = 0;
+  p->with.Configure(g, SoleGeometry{});
+  p->without.Configure(off, SoleGeometry{});
+  const double omega = std::sqrt(kGravity / kComHeight);
+  const Eigen::Vector2d com(0.04, 0.1);  // over the left sole's centre
+  p->with.Reset(omega, com);
+  p->without.Reset(omega, com);
+  Reference ref;
+  ref.kind = PhaseKind::kSingle;
+  ref.stance = Side::kLeft;
+  ref.com = com;
+  ref.zmp = com;
+  ref.foot[0] = Eigen::Vector3d(0.0, 0.1, 0.0);
+  ref.foot[1] = Eigen::Vector3d(0.1, -0.1, 0.05);
+  Support sup;
+  sup.single = true;
+  sup.stance = Side::kLeft;
+  p->with.Update(kDt, com + moved, 0.0, ref, sup);
+  p->without.Update(kDt, com + moved, 0.0, ref, sup);
+}
+
+// the capture-point command beyond the sole (the ankle saturated) moves
+// the COM target and the stance waist roll by their gains
+TEST(Stabilizer, SaturationGoesToTheComAndTheWaistRoll) {
+  StabilizerGains g;
+  g.roll_kp = 0;
+  g.com_excess_gain = -0.25;
+  g.waist_excess_gain = -5;
+  g.waist_limit = 1.0;  // not reached: the gain alone shows
+  StabPair p;
+  StepPair(&p, g, Eigen::Vector2d(0.0, kOutside));
+  const Eigen::Vector2d ex = p.with.zmp_excess();
+  // the command is clamped alike; the excess is what the clamp removed
+  EXPECT_GT(ex.norm(), kStabRounding);
+  EXPECT_EQ(p.with.zmp_dcm(), p.without.zmp_dcm());
+  EXPECT_EQ(p.without.zmp_excess(), ex);
+  const Eigen::Vector2d d = p.with.com_target() - p.without.com_target();
+  EXPECT_NEAR(d.x(), -0.25 * ex.x(), kStabRounding);
+  EXPECT_NEAR(d.y(), -0.25 * ex.y(), kStabRounding);
+  EXPECT_NEAR(p.with.roll_offset(), -5 * ex.y(), kStabRounding);
+  EXPECT_EQ(p.without.roll_offset(), 0.0);
+  // the waist roll stays within its limit
+  g.waist_limit = 0.1;
+  StepPair(&p, g, Eigen::Vector2d(0.0, kFarOff));
+  EXPECT_EQ(p.with.roll_offset(), -0.1);
+  // a command inside the sole: nothing moves, bit for bit
+  g.waist_limit = 1.0;
+  StepPair(&p, g, Eigen::Vector2d(0.0, kInside));
+  EXPECT_EQ(p.with.zmp_excess(), Eigen::Vector2d::Zero());
+  EXPECT_EQ(p.with.com_target(), p.without.com_target());
+  EXPECT_EQ(p.with.roll_offset(), 0.0);
 }
 
 }  // namespace

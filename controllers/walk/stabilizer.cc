@@ -13,7 +13,7 @@ void Stabilizer::Reset(double omega, const Eigen::Vector2d& com) {
   com_vel_f_.setZero();
   reg_.Reset(omega, com, Eigen::Vector2d::Zero());
   com_target_ = com;
-  zmp_ref_ = zmp_cmd_ = zmp_dcm_ = Eigen::Vector2d::Zero();
+  zmp_ref_ = zmp_cmd_ = zmp_dcm_ = zmp_excess_ = Eigen::Vector2d::Zero();
   roll_off_ = 0;
 }
 
@@ -28,6 +28,7 @@ void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
     com_target_ = ref.com;
     zmp_ref_ = ref.zmp;
     zmp_cmd_ = zmp_ref_;
+    zmp_excess_.setZero();
     roll_off_ = 0;
     return;
   }
@@ -70,12 +71,22 @@ void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
   const Eigen::Vector2d xi_m = com_meas + com_vel_f_ / w;
   const Eigen::Vector2d xi_ref = com_target_ + ref_v / w;
   const Eigen::Vector2d xi_ref_rate = ref_v + w * (com_target_ - zmp_cmd_);
-  zmp_dcm_ =
-      region_.Clamp(xi_m - xi_ref_rate / w + g_.dcm_gain * (xi_m - xi_ref));
+  const Eigen::Vector2d p_dcm =
+      xi_m - xi_ref_rate / w + g_.dcm_gain * (xi_m - xi_ref);
+  zmp_dcm_ = region_.Clamp(p_dcm);
+  zmp_excess_ = p_dcm - zmp_dcm_;
+  // where the ankle saturates, the COM target takes a share of the excess
+  // (a gain of 0 leaves everything bit for bit)
+  if (g_.com_excess_gain != 0) com_target_ += g_.com_excess_gain * zmp_excess_;
   // waist roll (the thesis's balance joint) of the stance leg levels the
-  // trunk; + stance waist roll rolls the pelvis by -angle
-  roll_off_ =
-      std::clamp(g_.roll_kp * trunk_roll, -g_.waist_limit, g_.waist_limit);
+  // trunk, and takes a share of the lateral excess (along the pelvis
+  // heading's left); + stance waist roll rolls the pelvis by -angle
+  double roll = g_.roll_kp * trunk_roll;
+  if (g_.waist_excess_gain != 0) {
+    const Eigen::Vector2d left(-std::sin(ref.yaw), std::cos(ref.yaw));
+    roll += g_.waist_excess_gain * left.dot(zmp_excess_);
+  }
+  roll_off_ = std::clamp(roll, -g_.waist_limit, g_.waist_limit);
 }
 
 Eigen::Vector2d Stabilizer::AnkleCop(const BalanceState& b,

@@ -34,6 +34,12 @@ struct StabilizerGains {
   bool double_support = true;  // the ankle loop also acts in double support
   double roll_kp = 0.5;        // stance waist roll per rad of trunk roll
   double waist_limit = 0.1;    // largest waist roll offset [rad]
+  // where the ankle saturates: the part of the capture-point command the
+  // feet cannot take (beyond the support region), `excess`, also goes to
+  //   the stance waist roll: + waist_excess_gain * lateral excess [rad/m]
+  //   the COM target: + com_excess_gain * excess [m/m]
+  double waist_excess_gain = 0;
+  double com_excess_gain = 0;
 };
 
 // which feet carry the robot (the walk state machine's view)
@@ -78,6 +84,8 @@ class Stabilizer {
   const Eigen::Vector2d& zmp_ref() const { return zmp_ref_; }  // wanted
   const Eigen::Vector2d& zmp_cmd() const { return zmp_cmd_; }  // clamped
   const Eigen::Vector2d& zmp_dcm() const { return zmp_dcm_; }  // commanded
+  // the capture-point command beyond the support region (0 inside)
+  const Eigen::Vector2d& zmp_excess() const { return zmp_excess_; }
   double roll_offset() const { return roll_off_; }  // stance waist roll
   const double* roll_offset_ptr() const { return &roll_off_; }
 
@@ -91,7 +99,8 @@ class Stabilizer {
   Eigen::Vector2d com_target_ = Eigen::Vector2d::Zero(),
                   zmp_ref_ = Eigen::Vector2d::Zero(),
                   zmp_cmd_ = Eigen::Vector2d::Zero(),
-                  zmp_dcm_ = Eigen::Vector2d::Zero();
+                  zmp_dcm_ = Eigen::Vector2d::Zero(),
+                  zmp_excess_ = Eigen::Vector2d::Zero();
   double roll_off_ = 0;
 };
 

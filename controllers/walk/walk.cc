@@ -411,6 +411,10 @@ class Walk : public kubir::Controller {
     bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
     bal_.waist_limit =
         kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
+    bal_.waist_excess_gain =
+        p.Double("balance.waist_excess_gain", bal_.waist_excess_gain, -50, 50);
+    bal_.com_excess_gain =
+        p.Double("balance.com_excess_gain", bal_.com_excess_gain, -2, 2);
   }
 
   static double ScrewGear(const mjModel* m) {
