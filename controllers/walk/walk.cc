@@ -27,6 +27,7 @@
 #include <exception>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "controller.h"
@@ -178,12 +179,26 @@ class Walk : public kubir::Controller {
     plan_time_ = fsm_.Step(t, fz);
     plan_delay_ = fsm_.delay();
     touchdown_offset_ = fsm_.last_touchdown_offset();
+    if (replan_on_landing_ && fsm_.landed_step() >= 0) {
+      // the footsteps from the measured landing on (FootstepPlan::Land)
+      const int k = fsm_.landed_step();
+      const int site = sole_site_[kubir::walk::Index(plan_.step(k).side)];
+      kubir::walk::Footprint landed;
+      landed.p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+      landed.yaw =
+          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]);
+      plan_.Land(k, landed);
+      kubir::walk::MeasuredState now;
+      now.com = b.com.head<2>();
+      gen_->Replan(plan_, k, now);
+    }
     gen_->Sample(plan_time_, &ref_);
     const kubir::walk::Reference& gs = ref_;
     support_.single = fsm_.single_support();
     support_.stance = fsm_.stance();
     phase_ = fsm_.name();
     support_sig_ = support_.single ? kubir::walk::Index(support_.stance) : -1;
+    planned_single_ = gs.single_support() ? 1 : 0;
 
     // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
     const mjtNum* r = d->xmat + 9 * pelvis_;
@@ -264,6 +279,11 @@ class Walk : public kubir::Controller {
 
   const char* Phase() const override { return phase_; }
 
+  void SummaryEntries(std::vector<std::pair<std::string, std::string>>* entries)
+      const override {
+    entries->emplace_back("generator", std::string("\"") + gen_->name() + "\"");
+  }
+
  private:
   void ReadGait(const kubir::Params& p) {
     kubir::walk::StepParams& st = sp_;
@@ -309,6 +329,7 @@ class Walk : public kubir::Controller {
     if (!gen_) p.Fail("gait.generator", why);
     touchdown_.force = p.Double("landing.touchdown_force", 60, 1, 2000);
     touchdown_.max_late = p.Double("landing.max_late_time", 0.3, 0, 2);
+    replan_on_landing_ = p.Bool("landing.replan", false);
     ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
     ff_.relax = p.Double("landing.relax_time", 0.3, 0.01, 100);
     ff_.limit = p.Double("landing.limit", 0.01, 0, 0.1);
@@ -390,6 +411,10 @@ class Walk : public kubir::Controller {
     bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
     bal_.waist_limit =
         kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
+    bal_.waist_excess_gain =
+        p.Double("balance.waist_excess_gain", bal_.waist_excess_gain, -50, 50);
+    bal_.com_excess_gain =
+        p.Double("balance.com_excess_gain", bal_.com_excess_gain, -2, 2);
   }
 
   static double ScrewGear(const mjModel* m) {
@@ -483,6 +508,8 @@ class Walk : public kubir::Controller {
     s->Add("plan_time", &plan_time_);
     s->Add("plan_delay", &plan_delay_);
     s->Add("touchdown_offset", &touchdown_offset_);
+    // the runner's planned single-support figures (summary.json)
+    s->Add("planned_single_support", &planned_single_);
   }
 
   kubir::walk::StepParams sp_;
@@ -496,6 +523,8 @@ class Walk : public kubir::Controller {
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
   bool tilt_comp_ = true;
+  // the footsteps after a touchdown move by its landing error
+  bool replan_on_landing_ = false;
   struct {
     double gain = 2e-4;  // leg-length rate per N of force-split error [m/(N s)]
     double relax = 0.3;  // return to equal legs [s]
@@ -527,6 +556,7 @@ class Walk : public kubir::Controller {
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
   double plan_time_ = 0, plan_delay_ = 0, touchdown_offset_ = 0;
+  double planned_single_ = 0;  // 1 in the plan's single support, else 0
   double support_sig_ =
       -1;  // logged: -1 double support, 0 left, 1 right stance
 };
