@@ -46,7 +46,8 @@
 #include "sim/mujoco_handles.h"  // kubir::Error
 
 // 2: the toolchain record (kubir_controller_toolchain)
-#define KUBIR_CONTROLLER_ABI_VERSION 2
+// 3: StepContext::contacts() (the balance read-out without the model ZMP)
+#define KUBIR_CONTROLLER_ABI_VERSION 3
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
@@ -117,6 +118,12 @@ class StepContext {
   // d->ctrl, i.e. the previous step's command unless you already wrote new
   // values: call it before writing ctrl (a sensor's one-step latency).
   virtual const BalanceState& balance() const = 0;
+  // The cheap part of balance(): feet contacts (forces, CoPs), the contact
+  // CoP, the support polygon and the COM, without the model ZMP (zmp,
+  // fz_model and zmp_margin are 0). Same state and ctrl as balance(), at
+  // most once per step, shared with it: a later balance() in the same step
+  // only adds the ZMP (mj_rnePostConstraint and eq 5.7 over every body).
+  virtual const BalanceState& contacts() const = 0;
 };
 
 class Controller {

@@ -280,6 +280,39 @@ TEST_F(RunnerRun, ControllerSeesTheBalanceStateOnDemand) {
   }
 }
 
+// contacts() (the balance read-out without the model ZMP) and balance()
+// share one evaluation per step and leave the simulation as it was
+TEST_F(RunnerRun, ContactsAndBalanceShareOneReadOut) {
+  const auto run = [&](const std::string& name, const std::string& reads) {
+    Scenario sc = ParseScenario(
+        "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
+        "controller:\n  name: test_hold\n  params: {joint: neck_pitch, " +
+            reads + "}\n",
+        name + ".yaml", SourceDir());
+    RunIn(sc, OutDir(name));
+    return ReadCsv(OutDir(name) + "/log.csv");
+  };
+  const Csv bal = run("read_balance", "balance: true");
+  const Csv con = run("read_contacts", "contacts: true");
+  const Csv both = run("read_both", "contacts: true, balance: true");
+  ASSERT_EQ(bal.size(), 10u);
+  ASSERT_EQ(con.size(), bal.size());
+  ASSERT_EQ(both.size(), bal.size());
+  for (size_t r = 0; r < bal.size(); ++r) {
+    for (const char* c : {"time", "qpos_2", "com_z", "zmp_x", "zmp_margin",
+                          "cop_x", "left_fz", "sig_com_z"}) {
+      EXPECT_EQ(con.At(r, c), bal.At(r, c)) << r << " " << c;
+      EXPECT_EQ(both.At(r, c), bal.At(r, c)) << r << " " << c;
+    }
+    // contacts() leaves the model ZMP out; balance() after it adds it
+    EXPECT_EQ(con.At(r, "sig_contacts_zmp_x"), 0.0) << r;
+    EXPECT_EQ(both.At(r, "sig_contacts_zmp_x"), 0.0) << r;
+    EXPECT_EQ(both.At(r, "sig_balance_zmp_x"), bal.At(r, "sig_balance_zmp_x"))
+        << r;
+    EXPECT_NE(bal.At(r, "sig_balance_zmp_x"), 0.0) << r;
+  }
+}
+
 TEST_F(RunnerRun, PushesAndTimestepOverride) {
   const std::string push =
       "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: "

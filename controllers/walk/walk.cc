@@ -171,7 +171,7 @@ class Walk : public kubir::Controller {
             const kubir::StepContext& ctx) override {
     const double t = ctx.time();
     const double dt = ctx.timestep();
-    const kubir::BalanceState& b = ctx.balance();  // before ctrl is written
+    const kubir::BalanceState& b = ctx.contacts();  // before ctrl is written
     // the walk's state from the feet's normal forces, then the reference at
     // its plan time
     const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};

@@ -184,14 +184,16 @@ struct Runner::Impl : public StepContext {
   // step context
   std::int64_t k = 0;
   double t = 0;
-  mutable bool balance_ready = false;
+  // what of bal this step's controller read-out holds
+  enum class Ready { kNone, kContacts, kBalance };
+  mutable Ready ready = Ready::kNone;
   mutable BalanceState bal;
 
   double time() const override { return t; }
   std::int64_t step() const override { return k; }
   double timestep() const override { return model->opt.timestep; }
-  const BalanceState& balance() const override {
-    if (!balance_ready) {
+  const BalanceState& contacts() const override {
+    if (ready == Ready::kNone) {
       if (probe) {
         mjData* d = data.get();
         // the accelerations and contact forces of the current state, for the
@@ -199,9 +201,17 @@ struct Runner::Impl : public StepContext {
         mj_fwdActuation(model.get(), d);
         mj_fwdAcceleration(model.get(), d);
         mj_fwdConstraint(model.get(), d);
-        probe->Evaluate(model.get(), d, &bal);
+        probe->EvaluateContacts(model.get(), d, &bal);
       }
-      balance_ready = true;
+      ready = Ready::kContacts;
+    }
+    return bal;
+  }
+  const BalanceState& balance() const override {
+    contacts();
+    if (ready == Ready::kContacts) {
+      if (probe) probe->EvaluateZmp(model.get(), data.get(), &bal);
+      ready = Ready::kBalance;
     }
     return bal;
   }
@@ -691,7 +701,7 @@ void Runner::Impl::ControlStep() {
   mjData* d = data.get();
   mj_step1(m, d);
   t = d->time;
-  balance_ready = false;
+  ready = Ready::kNone;
   ctl->Step(m, d, *this);
   GuardControls(d);
   if (!pushes.empty()) ApplyPushes(d);

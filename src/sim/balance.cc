@@ -54,7 +54,12 @@ BalanceProbe::BalanceProbe(const mjModel* m) {
 }
 
 void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
-  // body accelerations (cacc) and contact forces of the last forward pass
+  EvaluateContacts(m, d, out);
+  EvaluateZmp(m, d, out);
+}
+
+void BalanceProbe::EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out) {
+  // body accelerations (cacc) of the last forward pass
   mj_rnePostConstraint(m, d);
 
   // model ZMP, eq 5.7: every body's COM acceleration and angular momentum rate
@@ -82,6 +87,15 @@ void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
   const zmp::Result z = zmp::ModelZmp(bodies_, -m->opt.gravity[2], 0.0);
   out->zmp = z.p;
   out->fz_model = z.fz;
+  out->zmp_margin =
+      support::SignedMargin(out->zmp, out->polygon.data(), out->polygon_size);
+}
+
+void BalanceProbe::EvaluateContacts(const mjModel* m, const mjData* d,
+                                    BalanceState* out) const {
+  out->zmp = Vector2d::Zero();
+  out->fz_model = 0;
+  out->zmp_margin = 0;
   out->com = Map<const Vector3d>(d->subtree_com);
 
   // contacts: per-foot force and centre of pressure on the plane z = 0
@@ -146,8 +160,6 @@ void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
     }
   }
   out->polygon_size = support::ConvexHull(pts, n, out->polygon.data());
-  out->zmp_margin =
-      support::SignedMargin(out->zmp, out->polygon.data(), out->polygon_size);
 }
 
 }  // namespace kubir

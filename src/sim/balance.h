@@ -42,8 +42,18 @@ class BalanceProbe {
  public:
   explicit BalanceProbe(const mjModel* m);
   // Needs mj_forward (or mj_step) done on d, and calls mj_rnePostConstraint
-  // on d (fills cacc / cfrc_ext). Does not allocate.
+  // on d (fills cacc / cfrc_ext). Does not allocate. The same as
+  // EvaluateContacts then EvaluateZmp.
   void Evaluate(const mjModel* m, mjData* d, BalanceState* out);
+
+  // The cheap part: feet (forces, CoPs), the contact CoP, the support
+  // polygon and the COM from the constraint forces of the last forward pass
+  // on d; no mj_rnePostConstraint. Sets zmp, fz_model and zmp_margin to 0.
+  void EvaluateContacts(const mjModel* m, const mjData* d,
+                        BalanceState* out) const;
+  // The model ZMP (eq 5.7) and its margin in out->polygon: calls
+  // mj_rnePostConstraint on d. Needs EvaluateContacts of the same state.
+  void EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out);
 
   int foot_body(int side) const { return foot_body_[side]; }
 

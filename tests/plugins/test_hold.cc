@@ -23,8 +23,12 @@ class TestHold : public kubir::Controller {
       s.params->Fail("joint", "no joint/actuator '" + joint + "'");
     q0_ = s.d->qpos[s.m->jnt_qposadr[joint_]];
     use_balance_ = s.params->Bool("balance", false);
+    // contacts(): read first (before balance(), if both)
+    use_contacts_ = s.params->Bool("contacts", false);
     s.signals->Add("steps", &steps_);
-    if (use_balance_) s.signals->Add("com_z", &com_z_);
+    if (use_balance_ || use_contacts_) s.signals->Add("com_z", &com_z_);
+    if (use_contacts_) s.signals->Add("contacts_zmp_x", &contacts_zmp_x_);
+    if (use_balance_) s.signals->Add("balance_zmp_x", &balance_zmp_x_);
     s.signals->Add("q_ref", &q0_);
   }
   void Step(const mjModel* m, mjData* d,
@@ -36,13 +40,21 @@ class TestHold : public kubir::Controller {
       d->ctrl[actuator_] = std::numeric_limits<double>::quiet_NaN();
     }
     steps_ = static_cast<double>(ctx.step());
-    if (use_balance_) com_z_ = ctx.balance().com[2];
+    if (use_contacts_) {
+      com_z_ = ctx.contacts().com[2];
+      contacts_zmp_x_ = ctx.contacts().zmp[0];
+    }
+    if (use_balance_) {
+      com_z_ = ctx.balance().com[2];
+      balance_zmp_x_ = ctx.balance().zmp[0];
+    }
   }
   const char* Phase() const override { return "hold"; }
 
  private:
   double kp_ = 0, kd_ = 0, nan_at_ = -1, q0_ = 0, steps_ = 0, com_z_ = 0;
-  bool use_balance_ = false;
+  double contacts_zmp_x_ = 0, balance_zmp_x_ = 0;
+  bool use_balance_ = false, use_contacts_ = false;
   int joint_ = -1, actuator_ = -1;
 };
 
