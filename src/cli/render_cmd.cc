@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -28,8 +29,9 @@ namespace kubir::cli {
 
 namespace {
 
-constexpr int kBenchFastFrames = 60;    // per size, fast preset
-constexpr int kBenchPrettyFrames = 15;  // pretty is several times slower
+constexpr int kBenchFastFrames = 60;       // per size, fast preset
+constexpr int kBenchPrettyFrames = 15;     // pretty is several times slower
+constexpr double kBenchPrettyVideo = 2.0;  // [s] simulated, pretty video
 
 }  // namespace
 
@@ -91,33 +93,41 @@ void BenchRender(const Scenario& sc, double duration) {
     }
   }
 
-  // the whole `kubir run --video`: simulation, rendering, encoding
+  // the whole `kubir run --video`: simulation, rendering, encoding; the
+  // pretty preset on a shorter stretch (several times slower)
   char tmpl[] = "/tmp/kubir_bench_video_XXXXXX";
   if (!mkdtemp(tmpl)) throw Error("bench: cannot create a temporary folder");
   const std::string dir = tmpl;
   const std::string video = dir + "/bench.mp4";
-  InstallVideoObserver();
-  RunOptions opt;
-  opt.duration = duration;
-  opt.video_file = video;
-  Scenario s = sc;
-  s.video.width = 1280, s.video.height = 720, s.video.fps = 30;
-  s.video.camera = "track";
-  const auto t0 = std::chrono::steady_clock::now();
-  RunSummary sum;
-  {
-    Runner runner(s, opt);
-    sum = runner.Run();
+  for (const char* preset : {"fast", "pretty"}) {
+    const bool fast = std::string(preset) == "fast";
+    VideoOverrides o;
+    o.preset = preset;
+    InstallVideoObserver(o);
+    RunOptions opt;
+    opt.duration = fast ? duration : std::min(duration, kBenchPrettyVideo);
+    opt.video_file = video;
+    Scenario s = sc;
+    s.video.width = 1280, s.video.height = 720, s.video.fps = 30;
+    s.video.camera = "track";
+    const auto t0 = std::chrono::steady_clock::now();
+    RunSummary sum;
+    {
+      Runner runner(s, opt);
+      sum = runner.Run();
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+            .count();
+    std::remove(video.c_str());
+    std::printf(
+        "  video %-6s 1280x720 30 fps, %.1f s simulated: %.2fx real time "
+        "(simulation + rendering + encoding, %.1f s wall)\n",
+        preset, sum.sim_time, wall > 0 ? sum.sim_time / wall : 0.0, wall);
+    std::fflush(stdout);
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-          .count();
-  std::remove(video.c_str());
+  InstallVideoObserver();
   rmdir(dir.c_str());
-  std::printf(
-      "  video fast 1280x720 30 fps, %.1f s simulated: %.2fx real time "
-      "(simulation + rendering + encoding, %.1f s wall)\n",
-      sum.sim_time, wall > 0 ? sum.sim_time / wall : 0.0, wall);
 }
 
 namespace {

@@ -1,4 +1,4 @@
-// kubir run / list / bench: scenarios with controller plugins.
+// kubir run / list: scenarios with controller plugins (bench: bench_cmd.cc).
 #include <unistd.h>
 
 #include <chrono>
@@ -105,74 +105,6 @@ void List() {
   }
 }
 
-struct BenchArgs {
-  std::string scenario;
-  std::string duration = "5";
-  int repeats = 3;
-};
-
-// bare mj_step on the runner's model from the runner's initial state,
-// replaying the ctrl the runner's controller produced: the same trajectory
-double BareStepsPerSecond(const mjModel* m, const mjData* init,
-                          const std::vector<double>& ctrl, std::int64_t steps) {
-  kubir::DataPtr d = kubir::MakeData(m);
-  mj_copyData(d.get(), m, init);
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t k = 0; k < steps; ++k) {
-    const double* u = ctrl.data() + k * m->nu;
-    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = u[i];
-    mj_step(m, d.get());
-  }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-          .count();
-  if (kubir::WarningCount(d.get()) > 0) {
-    throw kubir::Error("bench: the bare mj_step replay raised MuJoCo warnings");
-  }
-  return steps / wall;
-}
-
-void Bench(const BenchArgs& a) {
-  const double duration = Duration(a.duration, true, "kubir bench");
-  kubir::Scenario sc = Load(a.scenario);
-  char tmpl[] = "/tmp/kubir_bench_XXXXXX";
-  if (!mkdtemp(tmpl))
-    throw kubir::Error("bench: cannot create a temporary folder");
-  const std::string dir = tmpl;
-  double best_full = 0, best_bare = 0, rtf = 0;
-  std::int64_t steps = 0;
-  for (int r = 0; r < a.repeats; ++r) {
-    std::vector<double> ctrl;
-    kubir::RunOptions opt;
-    opt.out_dir = dir;
-    opt.duration = duration;
-    opt.ctrl_record = &ctrl;
-    kubir::Runner runner(sc, opt);
-    ctrl.reserve(static_cast<size_t>(runner.planned_steps()) *
-                 runner.model()->nu);
-    kubir::RunSummary s = runner.Run();
-    steps = s.steps;
-    if (s.steps_per_s > best_full) {
-      best_full = s.steps_per_s;
-      rtf = s.realtime_factor;
-    }
-    best_bare = std::max(
-        best_bare, BareStepsPerSecond(runner.model(), runner.initial_data(),
-                                      ctrl, s.steps));
-  }
-  for (const char* f : {"/log.csv", "/summary.json"})
-    std::remove((dir + f).c_str());
-  rmdir(dir.c_str());
-  std::printf("bench %s: %lld steps, best of %d\n", sc.name.c_str(),
-              static_cast<long long>(steps), a.repeats);
-  std::printf("  bare mj_step          %10.0f steps/s\n", best_bare);
-  std::printf("  runner (ctrl + log)   %10.0f steps/s\n", best_full);
-  std::printf("  ratio runner / bare   %10.3f\n", best_full / best_bare);
-  std::printf("  real-time factor      %10.2f\n", rtf);
-  // ---- rendering (src/cli/render_cmd.cc) ----
-  kubir::cli::BenchRender(sc, duration);
-}
-
 void Register(CLI::App& app) {
   auto run_args = std::make_shared<RunArgs>();
   auto* run = app.add_subcommand(
@@ -195,21 +127,6 @@ void Register(CLI::App& app) {
   auto* list =
       app.add_subcommand("list", "List the scenarios and controllers found");
   list->callback([] { List(); });
-
-  auto bench_args = std::make_shared<BenchArgs>();
-  auto* bench = app.add_subcommand(
-      "bench", "Bare mj_step vs the full runner, steps per second");
-  bench->add_option("scenario", bench_args->scenario, "scenario file or name");
-  bench
-      ->add_option("--duration", bench_args->duration,
-                   "simulated seconds per measurement")
-      ->capture_default_str();
-  bench
-      ->add_option("--repeats", bench_args->repeats,
-                   "measurements (the best counts)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 100));
-  bench->callback([bench_args] { Bench(*bench_args); });
 }
 
 }  // namespace

@@ -284,6 +284,7 @@ void Runner::Impl::LoadAndConfigureModel() {
     }
     m->opt.timestep = sc.timestep;
   }
+  if (opt.edit_model) opt.edit_model(m);
 }
 
 void Runner::Impl::PlanSteps() {

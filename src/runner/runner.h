@@ -36,6 +36,9 @@ struct RunOptions {
   bool handle_signals = false;
   // bench: the ctrl of every step, appended (nu values per step)
   std::vector<double>* ctrl_record = nullptr;
+  // bench: edits of the loaded model's options (solver choices), applied
+  // after the scenario's timestep override
+  std::function<void(mjModel*)> edit_model;
 };
 
 struct JointPeak {
