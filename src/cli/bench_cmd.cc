@@ -118,19 +118,30 @@ struct BareResult {
   mjData* data = nullptr;
 };
 
-// bare mj_step on the runner's model from the runner's initial state,
-// replaying the ctrl the runner's controller produced: the same trajectory
-// while the replay follows the run (Measurement::drift). `out` (if given)
-// is stepped instead of a fresh copy (its timers).
+// bare mj_step from each of the run's recorded states (the inputs of its
+// mj_step2: RunOptions::step_record), so it steps exactly the run's
+// trajectory; copying them in costs ~1 % of a step. `d` is stepped (its
+// timers).
 BareResult BareSteps(const mjModel* m, const mjData* init,
-                     const std::vector<double>& ctrl, std::int64_t steps,
+                     const std::vector<double>& rec, std::int64_t steps,
                      mjData* d) {
   mj_copyData(d, m, init);
   for (mjTimerStat& t : d->timer) t = mjTimerStat{};
+  const int n = StepRecordSize(m);
+  const auto put = [](const double*& p, mjtNum* to, int count) {
+    std::copy(p, p + count, to);
+    p += count;
+  };
   const auto t0 = Clock::now();
   for (std::int64_t k = 0; k < steps; ++k) {
-    const double* u = ctrl.data() + k * m->nu;
-    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = u[i];
+    const double* p = rec.data() + k * n;
+    d->time = *p++;
+    put(p, d->qpos, m->nq);
+    put(p, d->qvel, m->nv);
+    put(p, d->act, m->na);
+    put(p, d->qacc_warmstart, m->nv);
+    put(p, d->ctrl, m->nu);
+    put(p, d->xfrc_applied, 6 * m->nbody);
     mj_step(m, d);
   }
   BareResult r;
@@ -143,7 +154,7 @@ BareResult BareSteps(const mjModel* m, const mjData* init,
 struct Measurement {
   double full = 0, bare = 0;  // steps per second
   bool bare_warned = false;
-  double drift = 0;  // largest |qpos| difference, run vs replay, at the end
+  double drift = 0;  // largest |qpos| difference, run vs bare, at the end
   double iterations = 0, contacts = 0;  // per sample, mean
   RunSummary summary;
 };
@@ -155,11 +166,11 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
   RunOptions opt;
   opt.out_dir = dir;
   opt.duration = duration;
-  opt.ctrl_record = &ctrl;
+  opt.step_record = &ctrl;
   opt.edit_model = edit;
   Runner runner(sc, opt);
   const mjModel* m = runner.model();
-  ctrl.reserve(static_cast<size_t>(runner.planned_steps()) * m->nu);
+  ctrl.reserve(static_cast<size_t>(runner.planned_steps()) * StepRecordSize(m));
   StepStats stats;
   Measurement r;
   r.summary = runner.Run(&stats);
@@ -254,10 +265,10 @@ void Stages(const Scenario& sc, double duration) {
   RunOptions opt;
   opt.out_dir = dir.path();
   opt.duration = duration;
-  opt.ctrl_record = &ctrl;
+  opt.step_record = &ctrl;
   Runner runner(sc, opt);
   ctrl.reserve(static_cast<size_t>(runner.planned_steps()) *
-               runner.model()->nu);
+               StepRecordSize(runner.model()));
   StepStats stats;
   mjcb_time = MicroSeconds;
   const RunSummary sum = runner.Run(&stats);

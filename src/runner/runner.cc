@@ -234,6 +234,7 @@ struct Runner::Impl : public StepContext {
   void BeginOutputs(const RunFolder* folder, RunObserver* observer);
   void StepAll(RunSummary* sum);
   void ControlStep();
+  void RecordStep(const mjData* d) const;
   void SaveState();
   void CheckDivergence() const;
   void LogSample(RunSummary* sum);
@@ -706,8 +707,20 @@ void Runner::Impl::ControlStep() {
   ctl->Step(m, d, *this);
   GuardControls(d);
   if (!pushes.empty()) ApplyPushes(d);
-  if (opt.ctrl_record)
-    opt.ctrl_record->insert(opt.ctrl_record->end(), d->ctrl, d->ctrl + m->nu);
+  if (opt.step_record) RecordStep(d);
+}
+
+// bench: what mj_step2 starts from (RunOptions::step_record)
+void Runner::Impl::RecordStep(const mjData* d) const {
+  const mjModel* m = model.get();
+  std::vector<double>& r = *opt.step_record;
+  r.push_back(d->time);
+  r.insert(r.end(), d->qpos, d->qpos + m->nq);
+  r.insert(r.end(), d->qvel, d->qvel + m->nv);
+  r.insert(r.end(), d->act, d->act + m->na);
+  r.insert(r.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  r.insert(r.end(), d->ctrl, d->ctrl + m->nu);
+  r.insert(r.end(), d->xfrc_applied, d->xfrc_applied + 6 * m->nbody);
 }
 
 // the state of t_k, put back by LogSample after mj_step2

@@ -34,8 +34,10 @@ struct RunOptions {
   bool progress = false;   // progress bar on stderr
   // SIGINT / SIGTERM during Run end the run as "interrupted" (RunInterrupted)
   bool handle_signals = false;
-  // bench: the ctrl of every step, appended (nu values per step)
-  std::vector<double>* ctrl_record = nullptr;
+  // bench: the inputs of every step's mj_step2, appended (StepRecordSize
+  // values per step, in this order: time, qpos, qvel, act, qacc_warmstart,
+  // ctrl, xfrc_applied), so a bare mj_step can be timed on the run's states
+  std::vector<double>* step_record = nullptr;
   // bench: edits of the loaded model's options (solver choices), applied
   // after the scenario's timestep override
   std::function<void(mjModel*)> edit_model;
@@ -140,6 +142,11 @@ class Runner {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// values per step in RunOptions::step_record
+inline int StepRecordSize(const mjModel* m) {
+  return 1 + m->nq + 2 * m->nv + m->na + m->nu + 6 * m->nbody;
+}
 
 // summary.json's text
 std::string SummaryJson(const RunSummary& s);
