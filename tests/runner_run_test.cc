@@ -313,6 +313,57 @@ TEST_F(RunnerRun, ContactsAndBalanceShareOneReadOut) {
   }
 }
 
+// RunOptions::step_record holds all that mj_step2 starts from: a bare
+// mj_step from step k's record lands on step k+1's recorded state (the
+// bench's reference steps the run's own trajectory), with the controller's
+// extra constraint solve (balance) and a push in the run
+TEST_F(RunnerRun, StepRecordReproducesTheRun) {
+  // mj_step and the runner's mj_step1 + mj_step2 from the same inputs agree
+  // to the last bit or two (1 ulp seen, cause inside MuJoCo not found);
+  // a missed input (the push's 30 N on xfrc_applied) is orders larger
+  constexpr double kStepRoundOff = 1e-12;
+  Scenario sc = ParseScenario(
+      "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
+      "controller:\n  name: test_hold\n  params: {joint: neck_pitch, "
+      "balance: true}\n"
+      "disturbances: [{body: pelvis, force: [30, 0, 0], start: 0.01, "
+      "duration: 0.02}]\n",
+      "record.yaml", SourceDir());
+  std::vector<double> rec;
+  RunOptions opt;
+  opt.step_record = &rec;
+  Runner runner(sc, opt);
+  const mjModel* m = runner.model();
+  const RunSummary s = runner.Run();
+  const size_t n = StepRecordSize(m);
+  ASSERT_EQ(rec.size(), n * s.steps);
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  mj_copyData(d, m, runner.initial_data());
+  for (std::int64_t k = 0; k + 1 < s.steps; ++k) {
+    const double* p = rec.data() + k * n;
+    d->time = *p++;
+    std::copy(p, p + m->nq, d->qpos);
+    std::copy(p + m->nq, p + m->nq + m->nv, d->qvel);
+    p += m->nq + m->nv;
+    std::copy(p, p + m->na, d->act);
+    std::copy(p + m->na, p + m->na + m->nv, d->qacc_warmstart);
+    p += m->na + m->nv;
+    std::copy(p, p + m->nu, d->ctrl);
+    std::copy(p + m->nu, p + m->nu + 6 * m->nbody, d->xfrc_applied);
+    mj_step(m, d);
+    // the record is taken after mj_step1, which normalizes the free joint's
+    // quaternion in qpos
+    mj_normalizeQuat(m, d->qpos);
+    const double* next = rec.data() + (k + 1) * n;
+    ASSERT_EQ(d->time, next[0]) << k;
+    for (int i = 0; i < m->nq; ++i)
+      ASSERT_NEAR(d->qpos[i], next[1 + i], kStepRoundOff) << k;
+    for (int i = 0; i < m->nv; ++i)
+      ASSERT_NEAR(d->qvel[i], next[1 + m->nq + i], kStepRoundOff) << k;
+  }
+}
+
 TEST_F(RunnerRun, PushesAndTimestepOverride) {
   const std::string push =
       "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: "
