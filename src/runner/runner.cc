@@ -190,14 +190,16 @@ struct Runner::Impl : public StepContext {
   // step context
   std::int64_t k = 0;
   double t = 0;
-  mutable bool balance_ready = false;
+  // what of bal this step's controller read-out holds
+  enum class Ready { kNone, kContacts, kBalance };
+  mutable Ready ready = Ready::kNone;
   mutable BalanceState bal;
 
   double time() const override { return t; }
   std::int64_t step() const override { return k; }
   double timestep() const override { return model->opt.timestep; }
-  const BalanceState& balance() const override {
-    if (!balance_ready) {
+  const BalanceState& contacts() const override {
+    if (ready == Ready::kNone) {
       if (probe) {
         mjData* d = data.get();
         // the accelerations and contact forces of the current state, for the
@@ -205,9 +207,17 @@ struct Runner::Impl : public StepContext {
         mj_fwdActuation(model.get(), d);
         mj_fwdAcceleration(model.get(), d);
         mj_fwdConstraint(model.get(), d);
-        probe->Evaluate(model.get(), d, &bal);
+        probe->EvaluateContacts(model.get(), d, &bal);
       }
-      balance_ready = true;
+      ready = Ready::kContacts;
+    }
+    return bal;
+  }
+  const BalanceState& balance() const override {
+    contacts();
+    if (ready == Ready::kContacts) {
+      if (probe) probe->EvaluateZmp(model.get(), data.get(), &bal);
+      ready = Ready::kBalance;
     }
     return bal;
   }
@@ -230,6 +240,7 @@ struct Runner::Impl : public StepContext {
   void BeginOutputs(const RunFolder* folder, RunObserver* observer);
   void StepAll(RunSummary* sum);
   void ControlStep();
+  void RecordStep(const mjData* d) const;
   void SaveState();
   void CheckDivergence() const;
   void LogSample(RunSummary* sum);
@@ -280,6 +291,7 @@ void Runner::Impl::LoadAndConfigureModel() {
     }
     m->opt.timestep = sc.timestep;
   }
+  if (opt.edit_model) opt.edit_model(m);
 }
 
 void Runner::Impl::PlanSteps() {
@@ -710,12 +722,24 @@ void Runner::Impl::ControlStep() {
   mjData* d = data.get();
   mj_step1(m, d);
   t = d->time;
-  balance_ready = false;
+  ready = Ready::kNone;
   ctl->Step(m, d, *this);
   GuardControls(d);
   if (!pushes.empty()) ApplyPushes(d);
-  if (opt.ctrl_record)
-    opt.ctrl_record->insert(opt.ctrl_record->end(), d->ctrl, d->ctrl + m->nu);
+  if (opt.step_record) RecordStep(d);
+}
+
+// bench: what mj_step2 starts from (RunOptions::step_record)
+void Runner::Impl::RecordStep(const mjData* d) const {
+  const mjModel* m = model.get();
+  std::vector<double>& r = *opt.step_record;
+  r.push_back(d->time);
+  r.insert(r.end(), d->qpos, d->qpos + m->nq);
+  r.insert(r.end(), d->qvel, d->qvel + m->nv);
+  r.insert(r.end(), d->act, d->act + m->na);
+  r.insert(r.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  r.insert(r.end(), d->ctrl, d->ctrl + m->nu);
+  r.insert(r.end(), d->xfrc_applied, d->xfrc_applied + 6 * m->nbody);
 }
 
 // the state of t_k, put back by LogSample after mj_step2
