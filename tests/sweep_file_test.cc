@@ -230,4 +230,76 @@ TEST(SweepFile, ShippedQuickSweepHasFourPoints) {
   for (int i = 0; i < 4; ++i) EXPECT_EQ(PointScenario(s, i).duration, 2);
 }
 
+// the point counts docs/SWEEPS.md gives for the shipped study sweeps
+TEST(SweepFile, ShippedStudySweepsExpandToTheirDocumentedPoints) {
+  const Sweep push = kubir::LoadSweep(kDir + "/push_map.yaml");
+  EXPECT_EQ(push.points.size(), 20u);
+  EXPECT_EQ(push.axes.size(), 2u);
+  const kubir::Scenario p7 = PointScenario(push, 7);  // -60 N at 12.1 s
+  ASSERT_EQ(p7.pushes.size(), 1u);
+  EXPECT_EQ(p7.pushes[0].force[1], -60);
+  EXPECT_EQ(p7.pushes[0].start, 12.1);
+
+  const Sweep step = kubir::LoadSweep(kDir + "/design_step.yaml");
+  EXPECT_EQ(step.points.size(), 16u);
+  const kubir::Scenario s5 = PointScenario(step, 5);  // 0.2 m, 0.5 s
+  EXPECT_EQ(s5.params.Double("gait.step_length", 0, 0, 1), 0.2);
+  EXPECT_EQ(s5.params.Double("gait.single_support_time", 0, 0, 10), 0.5);
+  EXPECT_EQ(s5.params.Int("gait.steps", 0), 6);
+
+  const Sweep lead = kubir::LoadSweep(kDir + "/screw_lead.yaml");
+  ASSERT_EQ(lead.points.size(), 3u);
+  const double leads[] = {0.001, 0.002, 0.004};
+  for (int i = 0; i < 3; ++i) {
+    const kubir::Scenario sc = PointScenario(lead, i);
+    ASSERT_EQ(sc.overrides.motors.size(), 1u);
+    EXPECT_EQ(sc.overrides.motors[0].group, "screw");
+    EXPECT_EQ(sc.overrides.motors[0].screw_lead, leads[i]);
+  }
+}
+
+// model_overrides keys have documented defaults: a sweep reaches them
+// without the base writing them; their groups are checked against the model
+// before anything runs
+TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
+  const Sweep s = Parse(
+      "base: walk_forward\n"
+      "set: {model_overrides.body_mass_scale: 0.9}\n"
+      "axes:\n"
+      "  - path: model_overrides.motors.knee.rating_scale\n"
+      "    values: [1, 2]\n");
+  ASSERT_EQ(s.points.size(), 2u);
+  const kubir::Scenario sc = PointScenario(s, 1);
+  EXPECT_EQ(sc.overrides.body_mass_scale, 0.9);
+  ASSERT_EQ(sc.overrides.motors.size(), 1u);
+  EXPECT_EQ(sc.overrides.motors[0].rating_scale, 2);
+
+  const std::string group = ErrorOf(
+      "base: walk_forward\naxes:\n"
+      "  - path: model_overrides.motors.kne.rating_scale\n"
+      "    values: [2]\n");
+  EXPECT_NE(group.find("point 0"), std::string::npos) << group;
+  EXPECT_NE(group.find("no actuator group 'kne'"), std::string::npos) << group;
+  const std::string field = ErrorOf(
+      "base: walk_forward\naxes:\n"
+      "  - path: model_overrides.motors.knee.lead\n"
+      "    values: [0.001]\n");
+  EXPECT_NE(field.find("'model_overrides.motors.knee.lead': unknown key"),
+            std::string::npos)
+      << field;
+  const std::string type = ErrorOf(
+      "base: walk_forward\naxes:\n"
+      "  - path: model_overrides.body_mass_scale\n"
+      "    values: [heavy]\n");
+  EXPECT_NE(type.find("t.yaml:4: 'model_overrides.body_mass_scale': value "
+                      "'heavy' is text"),
+            std::string::npos)
+      << type;
+  // not a leaf of model_overrides: the ordinary rule (written in the base)
+  const std::string map = ErrorOf(
+      "base: walk_forward\naxes:\n"
+      "  - path: model_overrides.motors\n    values: [1]\n");
+  EXPECT_NE(map.find("not in the base"), std::string::npos) << map;
+}
+
 }  // namespace

@@ -22,6 +22,7 @@
 #include "runner/run_folder.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
+#include "sim/model_overrides.h"
 
 namespace kubir {
 
@@ -131,6 +132,35 @@ struct ActuatedJoint {
   double first_clamp_time = 0, first_clamp_value = 0;
 };
 
+// summary.json's `model_overrides`: the scenario's entries and what each
+// actuator they name became
+std::string OverridesJson(const ModelOverrides& asked,
+                          const AppliedOverrides& o) {
+  nlohmann::json motors = nlohmann::json::object();
+  for (const MotorOverride& mo : asked.motors) {
+    motors[mo.group] = {{"rating_scale", mo.rating_scale},
+                        {"ctrlrange_scale", mo.ctrlrange_scale}};
+    if (mo.screw_lead > 0) motors[mo.group]["screw_lead_m"] = mo.screw_lead;
+  }
+  nlohmann::json acts = nlohmann::json::object();
+  for (const OverriddenActuator& a : o.actuators) {
+    nlohmann::json j = {{"rated_torque_nm", a.rated_torque},
+                        {"ctrl_min", a.ctrl_min},
+                        {"ctrl_max", a.ctrl_max},
+                        {"gear", a.gear}};
+    if (a.screw_lead > 0) {
+      j["screw_lead_m"] = a.screw_lead;
+      j["screw_armature_kg"] = a.screw_armature;
+    }
+    acts[a.name] = j;
+  }
+  return nlohmann::json({{"motors", motors},
+                         {"actuators", acts},
+                         {"body_mass_scale", o.body_mass_scale},
+                         {"total_mass_kg", o.total_mass}})
+      .dump();
+}
+
 }  // namespace
 
 void SetVideoObserverFactory(VideoObserverFactory factory) {
@@ -149,6 +179,7 @@ struct Runner::Impl : public StepContext {
   std::vector<ActuatedJoint> joints;
   std::unique_ptr<BalanceProbe> probe;
   std::unique_ptr<RunObserver> video;
+  AppliedOverrides overridden;  // the scenario's model_overrides, applied
 
   // pushes, precomputed
   struct ActivePush {
@@ -274,6 +305,9 @@ void Runner::Impl::LoadAndConfigureModel() {
     }
     m->opt.timestep = sc.timestep;
   }
+  // design-study overrides (ratings, screw lead, masses), before anything
+  // reads the model
+  overridden = ApplyModelOverrides(m, sc.overrides, sc.path);
 }
 
 void Runner::Impl::PlanSteps() {
@@ -644,6 +678,9 @@ RunSummary Runner::Impl::NewSummary() const {
   sum.controller = sc.controller;
   sum.seed = sc.seed;
   sum.timestep = model->opt.timestep;
+  if (!sc.overrides.Empty())
+    sum.extra.emplace_back("model_overrides",
+                           OverridesJson(sc.overrides, overridden));
   return sum;
 }
 

@@ -273,6 +273,54 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// `model_overrides`: the values are checked here, the groups against the
+// model when it is loaded (ApplyModelOverrides)
+void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
+  r.Map(n, "model_overrides", {"motors", "body_mass_scale"});
+  if (const YAML::Node b = n["body_mass_scale"]) {
+    // a tenth to ten times the mass: a design variant, not another robot
+    s->overrides.body_mass_scale =
+        r.Number(b, "model_overrides.body_mass_scale", 0.1, 10);
+    s->overrides.body_mass_line = b.Mark().line + 1;
+  }
+  const YAML::Node ms = n["motors"];
+  if (!ms) return;
+  if (!ms.IsMap() || ms.size() == 0)
+    r.Fail(ms, "model_overrides.motors",
+           "expected a map of group: {rating_scale, ctrlrange_scale, "
+           "screw_lead}");
+  for (auto it = ms.begin(); it != ms.end(); ++it) {
+    MotorOverride mo;
+    mo.group = it->first.Scalar();
+    mo.line = it->first.Mark().line + 1;
+    const std::string path = "model_overrides.motors." + mo.group;
+    const bool name_ok =
+        !mo.group.empty() &&
+        std::all_of(mo.group.begin(), mo.group.end(), [](char c) {
+          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+        });
+    if (!name_ok)
+      r.Fail(it->first, path,
+             "expected a group name (all, leg, arm, head, a joint kind such "
+             "as knee, or an actuator such as left_knee)");
+    const YAML::Node e = it->second;
+    r.Map(e, path, {"rating_scale", "ctrlrange_scale", "screw_lead"});
+    if (e.size() == 0) r.Fail(e, path, "has no value (an empty map)");
+    // 1/100 .. 100 times the motor: a design range, not a typo
+    if (e["rating_scale"])
+      mo.rating_scale =
+          r.Number(e["rating_scale"], path + ".rating_scale", 0.01, 100);
+    if (e["ctrlrange_scale"])
+      mo.ctrlrange_scale =
+          r.Number(e["ctrlrange_scale"], path + ".ctrlrange_scale", 0.01, 100);
+    // 0.2 .. 50 mm: the leads ball screws are made with
+    if (e["screw_lead"])
+      mo.screw_lead =
+          r.Number(e["screw_lead"], path + ".screw_lead", 0.0002, 0.05);
+    s->overrides.motors.push_back(mo);
+  }
+}
+
 // The text is UTF-8 without NUL bytes (YAML's own rule; a NUL would end the
 // C strings the values are read from).
 void CheckText(const std::string& text, const std::string& origin) {
@@ -346,7 +394,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   r.NoDuplicateKeys(root, "");
   r.Map(root, "",
         {"name", "description", "model", "timestep", "duration", "initial",
-         "seed", "controller", "disturbances", "terrain", "outputs", "fall"});
+         "seed", "controller", "disturbances", "terrain", "outputs", "fall",
+         "model_overrides"});
 
   Scenario s;
   s.path = origin;
@@ -401,6 +450,8 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
     }
     if (f["stop"]) s.stop_on_fall = r.Bool(f["stop"], "fall.stop");
   }
+  if (root["model_overrides"])
+    ReadModelOverrides(r, root["model_overrides"], &s);
   if (s.log_period > s.duration) {
     const YAML::Node o = root["outputs"];
     r.Fail(o && o["log_period"] ? o["log_period"].Mark().line : -1,

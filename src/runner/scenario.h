@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/params.h"
+#include "sim/model_overrides.h"
 
 namespace kubir {
 
@@ -55,6 +56,8 @@ struct Scenario {
   VideoOptions video;
   double fall_height = 0.55;  // pelvis below this height [m] = fell
   bool stop_on_fall = true;
+  // `model_overrides`: applied to the compiled model by the runner
+  ModelOverrides overrides;
 
   // `dir`, or the source dir when empty
   std::string Dir() const;

@@ -9,10 +9,13 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "runner/scenario.h"
+#include "sim/model_overrides.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir {
@@ -88,6 +91,17 @@ std::string InlineText(const YAML::Node& n) {
   }
   if (n.IsMap()) return "{...}";
   return n.IsScalar() ? n.Scalar() : "";
+}
+
+// `model_overrides.body_mass_scale` and `model_overrides.motors.G.F`: their
+// defaults are documented (scale 1, the model's lead), so a sweep may set
+// them without the base writing them (the scenario parser checks G and F)
+bool IsOverridePath(const std::vector<PathSegment>& segs) {
+  for (const PathSegment& s : segs)
+    if (s.key.empty()) return false;
+  if (segs.empty() || segs[0].key != "model_overrides") return false;
+  return (segs.size() == 2 && segs[1].key == "body_mass_scale") ||
+         (segs.size() == 4 && segs[1].key == "motors");
 }
 
 struct Axis {
@@ -166,6 +180,8 @@ class SweepReader {
         walked += "[" + std::to_string(s.index) + "]";
       } else {
         walked += (walked.empty() ? "" : ".") + s.key;
+        if ((!cur.IsMap() || !cur[s.key]) && IsOverridePath(segs))
+          return YAML::Node("1");  // a number, written by Assign
         if (!cur.IsMap() || !cur[s.key])
           Fail(at, path,
                "not in the base scenario " + base_ + " ('" + walked +
@@ -464,6 +480,10 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
             "the grid has more than " + std::to_string(kMaxPoints) + " points");
     }
   }
+  // model_overrides' groups are the model's to know: each distinct set of
+  // them is applied to a copy of the model before anything runs
+  std::map<std::string, ModelPtr> models;
+  std::set<std::string> checked;
   for (long i = 0; i < n; ++i) {
     SweepPoint p;
     p.index = static_cast<int>(i);
@@ -488,8 +508,26 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     p.scenario_yaml = std::string(out.c_str()) + "\n";
     // each point must be a valid scenario before anything runs
     try {
-      ParseScenario(p.scenario_yaml, origin + " point " + std::to_string(i),
-                    PathFolder(sw.base_path));
+      const Scenario sc =
+          ParseScenario(p.scenario_yaml, origin + " point " + std::to_string(i),
+                        PathFolder(sw.base_path));
+      if (!sc.overrides.Empty()) {
+        std::string key = sc.model;
+        for (const MotorOverride& mo : sc.overrides.motors)
+          key += "|" + mo.group + (mo.rating_scale != 1 ? "r" : "") +
+                 (mo.ctrlrange_scale != 1 ? "c" : "") +
+                 (mo.screw_lead > 0 ? "l" : "");
+        if (checked.insert(key).second) {
+          ModelPtr& loaded = models[sc.model];
+          if (!loaded) loaded = LoadModel(sc.model);
+          ModelPtr copy(mj_copyModel(nullptr, loaded.get()));
+          if (!copy) throw Error("cannot copy the model '" + sc.model + "'");
+          // the lines are the point's generated text's: not shown
+          ModelOverrides o = sc.overrides;
+          for (MotorOverride& mo : o.motors) mo.line = 0;
+          ApplyModelOverrides(copy.get(), o, "its scenario");
+        }
+      }
     } catch (const Error& e) {
       std::string vals;
       for (size_t k = 0; k < ax.size(); ++k)
