@@ -206,9 +206,76 @@ TEST(SweepCliBadInput, OneClearErrorBeforeAnyRun) {
                 "sbatch is not on PATH", "PATH=/nonexistent ");
   ExpectRefused(kQuick + " --out " + dir + " --task 4", dir,
                 "the sweep has 4 points");
+  // a model-override group the model lacks: refused with the point, before
+  // any run (the groups are checked against the loaded model)
+  ExpectRefused(WriteFile(b + "/group.yaml",
+                          "base: walk_forward\naxes:\n"
+                          "  - path: model_overrides.motors.kne.rating_scale\n"
+                          "    values: [2]\n") +
+                    " --out " + dir,
+                dir, "no actuator group 'kne'");
   const Result r = RunKubir("sweep collect " + b + "/nothing");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("not a sweep folder"), std::string::npos) << r.out;
+}
+
+// `kubir report DIR` on a sweep folder: the page, the heat map over the two
+// axes and the figures against the numeric axis, from a 4-point sweep whose
+// fall threshold makes two points fall at once (1.5 m is above the pelvis)
+TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
+  const std::string b = Base() + "report";
+  const std::string f =
+      WriteFile(b + "/sweep.yaml",
+                "base: walk_forward\n"
+                "set: {duration: 0.2}\n"
+                "axes:\n"
+                "  - path: fall.pelvis_min_height\n"
+                "    values: [0.6, 1.5]\n"
+                "  - path: controller.params.gait.pelvis_drop\n"
+                "    values: [0.03, 0.04]\n");
+  const std::string dir = b + "/out";
+  const Result s = RunKubir("sweep " + f + " --out " + dir + " --jobs 2");
+  ASSERT_EQ(s.status, 0) << s.out;
+  const Result r = RunKubir("report " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string page = ReadFile(dir + "/report.html");
+  ASSERT_FALSE(page.empty());
+  EXPECT_NE(page.find("report/heat01.png"), std::string::npos);
+  EXPECT_NE(page.find("report/axis1_knee.png"), std::string::npos);
+  EXPECT_NE(page.find("4 points"), std::string::npos);
+  // every plot the page shows is a PNG
+  for (const char* png : {"heat01.png", "axis0_knee.png", "axis1_knee.png",
+                          "axis1_speed_mps.png"}) {
+    const std::string img = ReadFile(dir + "/report/" + png);
+    ASSERT_GT(img.size(), 1000u) << png;
+    EXPECT_EQ(img.substr(1, 3), "PNG") << png;
+  }
+  // the heat map's cells are the table's outcomes: recovered where the
+  // point did not fall (sweep.csv's fell column, row by row)
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  const std::string heat = ReadFile(dir + "/report/heat01.csv");
+  EXPECT_EQ(CountLines(heat), 5) << heat;
+  int fell = 0;
+  for (int i = 0; i < 4; ++i) {
+    const size_t row = csv.find("\n" + std::to_string(i) + ",");
+    ASSERT_NE(row, std::string::npos) << csv;
+    const bool f_i =
+        csv.compare(csv.find("completed,", row) + 10, 4, "true") == 0;
+    fell += f_i;
+    // grid order: height (x) slowest, drop (y)
+    const std::string cell = std::to_string(i / 2) + "," +
+                             std::to_string(i % 2) + "," + (f_i ? "0" : "1") +
+                             ",1\n";
+    EXPECT_NE(heat.find(cell), std::string::npos) << cell << heat;
+  }
+  EXPECT_EQ(fell, 2);  // the 1.5 m threshold: both of its points
+  // sweep.json names each point's folder relative to DIR
+  EXPECT_NE(ReadFile(dir + "/sweep.json").find("\"dir\": \"runs/0003\""),
+            std::string::npos);
+  // --compare makes no sense for a sweep
+  const Result c = RunKubir("report " + dir + " --compare " + dir);
+  EXPECT_NE(c.status, 0);
+  EXPECT_NE(c.out.find("sweep folder"), std::string::npos) << c.out;
 }
 
 }  // namespace

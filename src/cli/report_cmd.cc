@@ -21,7 +21,9 @@
 #include "log/log_writer.h"
 #include "report/page.h"
 #include "report/plot.h"
+#include "report/sweep_report.h"
 #include "sim/mujoco_handles.h"
+#include "sweep/sweep_run.h"
 
 namespace kubir::cli {
 
@@ -325,7 +327,24 @@ void MotorSection(const Run& run, report::Page* page) {
       " N m at the motor (lead 2 mm, η 0.9, A = 1/5.8).");
 }
 
+// a sweep folder (DIR/points.json): its table rebuilt from the run folders,
+// then the heat maps and figures against the axes
+void MakeSweepReport(const std::string& dir, const std::string& compare_dir) {
+  if (!compare_dir.empty())
+    throw Error("report: '" + dir +
+                "' is a sweep folder: --compare takes two run folders");
+  CollectSweep(dir);
+  const std::vector<std::string> plots = report::WriteSweepReport(dir);
+  std::fprintf(stderr,
+               "kubir report: wrote %s/report.html (sweep, %zu plots)\n",
+               dir.c_str(), plots.size());
+}
+
 void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
+  if (Exists(run_dir + "/points.json")) {
+    MakeSweepReport(run_dir, compare_dir);
+    return;
+  }
   // an earlier report in this folder goes first: a report that fails leaves
   // none, never an old one that looks new (the page is written under a
   // temporary name and renamed at the end)
@@ -375,10 +394,12 @@ void Register(CLI::App& app) {
   auto compare_dir = std::make_shared<std::string>();
   auto* cmd = app.add_subcommand(
       "report",
-      "Plots and an HTML page (report.html) for a completed run folder; a "
-      "failed or interrupted run, or a damaged or empty log, is refused "
-      "(exit 1) and leaves no report.html");
-  cmd->add_option("RUN_DIR", *run_dir, "Folder written by `kubir run`")
+      "Plots and an HTML page (report.html) for a completed run folder, or "
+      "for a sweep folder (heat maps over its axes); a failed or interrupted "
+      "run, or a damaged or empty log, is refused (exit 1) and leaves no "
+      "report.html");
+  cmd->add_option("RUN_DIR", *run_dir,
+                  "Folder written by `kubir run` (or `kubir sweep --out`)")
       ->required();
   cmd->add_option("--compare", *compare_dir,
                   "Another finished run to set beside it (e.g. the same walk "

@@ -37,15 +37,19 @@ std::string GnuplotPlots(const std::string& csv, const std::string& dir,
     g << "set title " << Quote(p.title) << "\nset xlabel " << Quote(p.xlabel)
       << "\nset ylabel " << Quote(p.ylabel) << "\n";
     // back to the defaults, then this plot's own settings
-    g << "set autoscale y\nunset arrow\nunset logscale y\n" << p.extra << "\n";
+    g << "set autoscale y\nunset arrow\nunset logscale y\n"
+      << "set autoscale x\nunset label\nset xtics autofreq\nset ytics "
+         "autofreq\n"
+      << p.extra << "\n";
     if (p.equal_axes) g << "set size ratio -1\n";
     g << "plot ";
     for (size_t i = 0; i < p.series.size(); ++i) {
       const Series& s = p.series[i];
       g << (i ? ", " : "") << Quote(s.csv.empty() ? csv : s.csv)
         << " using (column(" << Quote(s.xcol.empty() ? p.xcol : s.xcol)
-        << ")):(column(" << Quote(s.col) << ")) with " << s.style << " title "
-        << Quote(s.title);
+        << ")):(column(" << Quote(s.col) << "))";
+      if (!s.zcol.empty()) g << ":(column(" << Quote(s.zcol) << "))";
+      g << " with " << s.style << " title " << Quote(s.title);
     }
     g << "\n";
     if (p.equal_axes) g << "set size noratio\n";

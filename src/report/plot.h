@@ -15,6 +15,7 @@ struct Series {
   std::string col, title, csv = "";
   std::string style = "lines lw 1.5";  // gnuplot `with` clause
   std::string xcol = "";               // empty: the plot's
+  std::string zcol = "";  // a third column (`with image`: the colour)
 };
 
 // one PNG: `extra` holds extra gnuplot commands (reference lines, ranges)
