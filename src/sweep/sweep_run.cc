@@ -167,6 +167,7 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
                  running, res.failed, eta);
   };
   std::map<pid_t, int> running;
+  std::map<pid_t, std::chrono::steady_clock::time_point> started;
   size_t next = 0;
   bool forwarded = false;
   draw(0);
@@ -208,6 +209,7 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
         _exit(127);
       }
       running[pid] = i;
+      started[pid] = std::chrono::steady_clock::now();
       draw(static_cast<int>(running.size()));
     }
     if (g_stop_signal && !forwarded) {
@@ -225,6 +227,10 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
     if (it == running.end()) continue;
     const int i = it->second;
     running.erase(it);
+    res.point_wall_time += std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - started[pid])
+                               .count();
+    started.erase(pid);
     ++res.ran;
     if (!PointComplete(sweep, i, opt.out_dir)) ++res.failed;
     draw(static_cast<int>(running.size()));
@@ -316,7 +322,7 @@ std::vector<SweepRow> CollectSweep(const std::string& dir) {
     for (const std::string& v : r.values) csv += "," + CsvField(v);
     csv += "," + r.status;
     json jr = {{"index", r.index},
-               {"dir", PointDir("runs", r.index).substr(1)},
+               {"dir", PointDir("", r.index).substr(1)},
                {"status", r.status}};
     json vals = json::object();
     for (size_t k = 0; k < axes.size() && k < r.values.size(); ++k)

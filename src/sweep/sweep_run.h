@@ -28,6 +28,9 @@ struct SweepRunResult {
   int failed = 0;   // of those run now: not complete
   bool interrupted = false;
   double wall_time = 0;  // [s]
+  // [s] the points' processes, fork to exit, summed (with one job, the
+  // sweep's own cost is wall_time minus this)
+  double point_wall_time = 0;
 };
 
 // DIR/runs/NNNN
