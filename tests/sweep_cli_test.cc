@@ -5,7 +5,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "test_util.h"
 
@@ -25,6 +29,17 @@ std::string Base() {
   // one folder per process: ctest runs the tests in parallel processes
   return std::string(KUBIR_BINARY_DIR) + "/sweep_test_out/" +
          std::to_string(getpid()) + "_";
+}
+
+// a CSV line's cells (the table has no quoted cells in these tests)
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  for (size_t c = line.find(','); c != std::string::npos;
+       at = c + 1, c = line.find(',', at))
+    out.push_back(line.substr(at, c - at));
+  out.push_back(line.substr(at));
+  return out;
 }
 
 std::string WriteFile(const std::string& path, const std::string& text) {
@@ -269,6 +284,36 @@ TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
     EXPECT_NE(heat.find(cell), std::string::npos) << cell << heat;
   }
   EXPECT_EQ(fell, 2);  // the 1.5 m threshold: both of its points
+  // the screw demand columns are the log's: point 1's knee, recomputed
+  const std::vector<std::string> head = Split(csv.substr(0, csv.find('\n')));
+  const size_t row1 = csv.find("\n1,") + 1;
+  const std::vector<std::string> cells =
+      Split(csv.substr(row1, csv.find('\n', row1) - row1));
+  ASSERT_EQ(head.size(), cells.size());
+  const kubir::testing::Csv log =
+      kubir::testing::ReadCsv(dir + "/runs/0001/log.csv");
+  std::vector<double> ratio;
+  for (size_t i = 0; i < log.size(); ++i)
+    ratio.push_back(log.At(i, "left_knee_rated_ratio"));
+  ASSERT_FALSE(ratio.empty());
+  std::sort(ratio.begin(), ratio.end());
+  const double p95 = ratio[static_cast<size_t>(std::ceil(
+                               0.95 * static_cast<double>(ratio.size()))) -
+                           1];
+  const double over =
+      static_cast<double>(std::count_if(ratio.begin(), ratio.end(),
+                                        [](double v) { return v > 1; })) /
+      static_cast<double>(ratio.size());
+  for (size_t c = 0; c < head.size(); ++c) {
+    if (head[c] == "p95_ratio_left_knee") {
+      EXPECT_EQ(std::strtod(cells[c].c_str(), nullptr), p95);
+    }
+    if (head[c] == "over_rated_fraction_left_knee") {
+      EXPECT_EQ(std::strtod(cells[c].c_str(), nullptr), over);
+    }
+  }
+  EXPECT_NE(csv.find(",p95_ratio_left_knee,"), std::string::npos);
+  EXPECT_NE(csv.find(",over_rated_fraction_right_thigh,"), std::string::npos);
   // sweep.json names each point's folder relative to DIR
   EXPECT_NE(ReadFile(dir + "/sweep.json").find("\"dir\": \"runs/0003\""),
             std::string::npos);

@@ -81,10 +81,19 @@ double OutcomeOf(const Point& p, const Outcome& o, bool* has) {
     *has = p.fig.count(o.key) > 0;
     return FigureOr(p, o.key, NAN);
   }
-  const std::string l = "peak_ratio_left_" + o.key,
-                    r = "peak_ratio_right_" + o.key;
+  // "knee" -> peak_ratio_*, "p95:knee" -> p95_ratio_*
+  const bool p95 = o.key.rfind("p95:", 0) == 0;
+  const std::string stat = p95 ? "p95_ratio_" : "peak_ratio_";
+  const std::string joint = p95 ? o.key.substr(4) : o.key;
+  const std::string l = stat + "left_" + joint, r = stat + "right_" + joint;
   *has = p.fig.count(l) || p.fig.count(r);
   return std::max(FigureOr(p, l, 0), FigureOr(p, r, 0));
+}
+
+// an outcome's key as a file and column name ("p95:knee" -> "p95_knee")
+std::string Slug(std::string key) {
+  std::replace(key.begin(), key.end(), ':', '_');
+  return key;
 }
 
 std::string Num(double v) {
@@ -207,6 +216,13 @@ std::vector<Plot> AgainstAxis(const std::vector<SweepAxis>& axes,
        true},
       {"ankle_pitch", "Peak ankle-pitch motor demand / rated",
        "peak |motor| / rated", true},
+      {"p95:knee", "Knee motor demand / rated, 95th percentile of the run",
+       "95th pct |motor| / rated", true},
+      {"p95:thigh", "Thigh motor demand / rated, 95th percentile of the run",
+       "95th pct |motor| / rated", true},
+      {"p95:ankle_pitch",
+       "Ankle-pitch motor demand / rated, 95th percentile of the run",
+       "95th pct |motor| / rated", true},
       {"speed_mps", "Mean forward speed", "speed [m/s]", false}};
   // the combinations of the other axes' values, in first-seen order
   std::vector<std::string> combos;
@@ -241,7 +257,7 @@ std::vector<Plot> AgainstAxis(const std::vector<SweepAxis>& axes,
     if (p.fell) fell_rows.push_back({x, line});
   }
   std::string header = "x";
-  for (const Outcome& o : outcomes) header += "," + o.key;
+  for (const Outcome& o : outcomes) header += "," + Slug(o.key);
   header += "\n";
   const std::string stem = "axis" + std::to_string(a);
   std::vector<std::string> files;
@@ -263,7 +279,7 @@ std::vector<Plot> AgainstAxis(const std::vector<SweepAxis>& axes,
     if (!has[o]) continue;
     const Outcome& oc = outcomes[o];
     Plot p;
-    p.file = stem + "_" + oc.key + ".png";
+    p.file = stem + "_" + Slug(oc.key) + ".png";
     p.title = oc.title + " against " + Short(axes[a].path);
     p.ylabel = oc.ylabel;
     p.xcol = "x";
@@ -284,12 +300,12 @@ std::vector<Plot> AgainstAxis(const std::vector<SweepAxis>& axes,
       const std::string title = !curves             ? "every point"
                                 : combos[s].empty() ? Short(axes[a].path)
                                                     : combos[s];
-      p.series.push_back({oc.key, title, files[s],
+      p.series.push_back({Slug(oc.key), title, files[s],
                           curves ? "linespoints lw 1.5 pt 7" : "points pt 7"});
     }
     if (!fell_rows.empty())
-      p.series.push_back({oc.key, "fell (run ended at the fall)", fell_csv,
-                          "points pt 2 ps 2 lw 2 lc rgb 'black'"});
+      p.series.push_back({Slug(oc.key), "fell (run ended at the fall)",
+                          fell_csv, "points pt 2 ps 2 lw 2 lc rgb 'black'"});
     plots.push_back(p);
   }
   return plots;
@@ -391,7 +407,8 @@ std::vector<std::string> WriteSweepReport(const std::string& dir) {
         {p.completed ? (p.fell ? "yes" : "no") : "–", p.fell ? "bad" : ""});
     r.push_back(
         {p.fig.count("speed_mps") ? Format(p.fig.at("speed_mps")) : "–"});
-    for (const char* k : {"knee", "thigh", "ankle_pitch"}) {
+    for (const char* k : {"knee", "thigh", "ankle_pitch", "p95:knee",
+                          "p95:thigh", "p95:ankle_pitch"}) {
       bool h = false;
       const double v = OutcomeOf(p, {k, "", "", true}, &h);
       r.push_back({h ? Format(v, "%.3f") : "–", v > 1 ? "bad" : ""});
@@ -399,8 +416,11 @@ std::vector<std::string> WriteSweepReport(const std::string& dir) {
     rows.push_back(r);
   }
   page.Paragraph(
-      "Peak motor demand / rated: the larger of the two sides, over the run "
-      "(to the fall when it fell). Above 1 the motor is over its rating.");
+      "Screw motors' demand |motor| / rated (eq 4.4, Table 2.1), the larger "
+      "of the two sides, over the logged samples of the run (to the fall "
+      "when it fell): the peak (4 is the ctrl limit, rated x peak_factor; "
+      "touch-down impacts reach it) and the 95th percentile. Above 1 the "
+      "motor is over its rating.");
   page.Table(header, rows);
   for (const Plot& p : heat) {
     page.Heading(2, p.title);
