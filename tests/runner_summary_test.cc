@@ -119,6 +119,23 @@ TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
       }
     }
     const nlohmann::json& jj = j["joints"][name];
+    if (linkage) {
+      // the 95th percentile (nearest rank; the runner's histogram gives its
+      // bin's upper edge) and the share above rated, of the logged ratios
+      std::vector<double> ratio;
+      for (size_t r = 0; r < csv.size(); ++r)
+        ratio.push_back(csv.At(r, name + "_rated_ratio"));
+      std::sort(ratio.begin(), ratio.end());
+      const double p95 = ratio[(95 * ratio.size() + 99) / 100 - 1];
+      EXPECT_LE(p95, jj["p95_rated_ratio"].get<double>() + kRatioRoundoff);
+      EXPECT_LE(jj["p95_rated_ratio"].get<double>(),
+                p95 + kRatioBin + kRatioRoundoff);
+      const double over =
+          static_cast<double>(std::count_if(ratio.begin(), ratio.end(),
+                                            [](double v) { return v > 1; })) /
+          static_cast<double>(ratio.size());
+      EXPECT_EQ(jj["over_rated_fraction"].get<double>(), over);
+    }
     EXPECT_EQ(jj["peak_torque_nm"].get<double>(), peak_tau);
     EXPECT_NEAR(jj["peak_rated_ratio"].get<double>(), peak_ratio,
                 kRatioRoundoff * std::max(1.0, peak_ratio));

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "runner/runner.h"
 #include "test_util.h"
 
 namespace {
@@ -21,6 +22,9 @@ using kubir::testing::ReadFile;
 using kubir::testing::RunCommand;
 using kubir::testing::RunKubir;
 using Result = kubir::testing::CommandResult;
+
+// a bin edge (b + 1) * kRatioBin against the ratio it holds: round-off
+constexpr double kBinRoundoff = 1e-12;
 
 const std::string kQuick =
     std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps/quick.yaml";
@@ -284,7 +288,8 @@ TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
     EXPECT_NE(heat.find(cell), std::string::npos) << cell << heat;
   }
   EXPECT_EQ(fell, 2);  // the 1.5 m threshold: both of its points
-  // the screw demand columns are the log's: point 1's knee, recomputed
+  // the motor demand columns are the run's: point 1's knee, recomputed
+  // from its log
   const std::vector<std::string> head = Split(csv.substr(0, csv.find('\n')));
   const size_t row1 = csv.find("\n1,") + 1;
   const std::vector<std::string> cells =
@@ -297,16 +302,18 @@ TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
     ratio.push_back(log.At(i, "left_knee_rated_ratio"));
   ASSERT_FALSE(ratio.empty());
   std::sort(ratio.begin(), ratio.end());
-  const double p95 = ratio[static_cast<size_t>(std::ceil(
-                               0.95 * static_cast<double>(ratio.size()))) -
-                           1];
+  // nearest rank, 1-based: ceil(0.95 n)
+  const double p95 = ratio[(95 * ratio.size() + 99) / 100 - 1];
   const double over =
       static_cast<double>(std::count_if(ratio.begin(), ratio.end(),
                                         [](double v) { return v > 1; })) /
       static_cast<double>(ratio.size());
   for (size_t c = 0; c < head.size(); ++c) {
     if (head[c] == "p95_ratio_left_knee") {
-      EXPECT_EQ(std::strtod(cells[c].c_str(), nullptr), p95);
+      // the runner's histogram reports the bin's upper edge
+      const double cell = std::strtod(cells[c].c_str(), nullptr);
+      EXPECT_LE(p95, cell + kBinRoundoff);
+      EXPECT_LE(cell, p95 + kubir::kRatioBin + kBinRoundoff);
     }
     if (head[c] == "over_rated_fraction_left_knee") {
       EXPECT_EQ(std::strtod(cells[c].c_str(), nullptr), over);

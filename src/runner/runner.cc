@@ -127,10 +127,35 @@ struct ActuatedJoint {
   int loop = -1;  // index into loops, -1 for a direct joint
   double rated = 0;
   double peak_torque = 0, peak_ratio = 0;
+  // |motor| / rated over the samples, in kRatioBin bins, and above rated
+  std::vector<std::uint32_t> ratio_bins;
+  std::int64_t ratio_samples = 0, over_rated = 0;
   // controls the runner clamped (+-inf, beyond +-mjMAXVAL)
   std::int64_t clamped = 0;
   double first_clamp_time = 0, first_clamp_value = 0;
 };
+
+// one sample's |motor| / rated into the joint's histogram
+void CountRatio(ActuatedJoint* j, double ratio) {
+  if (j->ratio_bins.empty()) j->ratio_bins.assign(kRatioBins, 0);
+  const double b = std::floor(ratio / kRatioBin);
+  ++j->ratio_bins[b < kRatioBins ? static_cast<size_t>(b) : kRatioBins - 1];
+  ++j->ratio_samples;
+  j->over_rated += ratio > 1;
+}
+
+// the nearest-rank `percent` percentile of the histogram, as its bin's
+// upper edge
+double RatioPercentile(const ActuatedJoint& j, int percent) {
+  if (j.ratio_samples == 0) return 0;
+  const std::int64_t rank = (percent * j.ratio_samples + 99) / 100;
+  std::int64_t seen = 0;
+  for (int b = 0; b < kRatioBins; ++b) {
+    seen += j.ratio_bins[b];
+    if (seen >= rank) return (b + 1) * kRatioBin;
+  }
+  return kRatioBins * kRatioBin;
+}
 
 // summary.json's `model_overrides`: the scenario's entries and what each
 // actuator they name became
@@ -531,8 +556,11 @@ void Runner::Impl::FillRow(const mjData* d) {
       *r++ = tau;
     }
     j.peak_torque = std::max(j.peak_torque, std::fabs(tau));
-    if (j.rated > 0)
-      j.peak_ratio = std::max(j.peak_ratio, std::fabs(motor) / j.rated);
+    if (j.rated > 0) {
+      const double ratio = std::fabs(motor) / j.rated;
+      j.peak_ratio = std::max(j.peak_ratio, ratio);
+      CountRatio(&j, ratio);
+    }
   }
   if (probe) {
     *r++ = bal.zmp[0];
@@ -859,7 +887,11 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
   sum->zmp_inside_fraction =
       ss_samples > 0 ? static_cast<double>(ss_inside) / ss_samples : -1;
   for (const ActuatedJoint& j : joints) {
-    sum->joints.push_back({j.name, j.peak_torque, j.peak_ratio});
+    sum->joints.push_back(
+        {j.name, j.peak_torque, j.peak_ratio, RatioPercentile(j, 95),
+         j.ratio_samples > 0 ? static_cast<double>(j.over_rated) /
+                                   static_cast<double>(j.ratio_samples)
+                             : 0.0});
     if (j.clamped > 0) {
       sum->control_warnings.push_back(
           "actuator '" + j.name + "': ctrl " +
@@ -960,7 +992,9 @@ std::string SummaryJson(const RunSummary& s) {
   json joints = json::object();
   for (const JointPeak& j : s.joints) {
     joints[j.joint] = {{"peak_torque_nm", j.peak_torque},
-                       {"peak_rated_ratio", j.peak_rated_ratio}};
+                       {"peak_rated_ratio", j.peak_rated_ratio},
+                       {"p95_rated_ratio", j.p95_rated_ratio},
+                       {"over_rated_fraction", j.over_rated_fraction}};
   }
   json j = {
       {"status", "completed"},

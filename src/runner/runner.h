@@ -38,10 +38,19 @@ struct RunOptions {
   std::vector<double>* ctrl_record = nullptr;
 };
 
+// resolution of JointPeak::p95_rated_ratio (a histogram of the ratio over
+// [0, kRatioBins * kRatioBin); larger ratios fall in the last bin)
+constexpr double kRatioBin = 1e-3;
+constexpr int kRatioBins = 10000;
+
 struct JointPeak {
   std::string joint;
   double peak_torque = 0;       // largest |joint torque| [N m] over the samples
   double peak_rated_ratio = 0;  // largest |motor torque| / rated (0: no rating)
+  // over the samples: the 95th percentile (nearest rank, rounded up to
+  // kRatioBin) of |motor torque| / rated, and the share above rated
+  double p95_rated_ratio = 0;
+  double over_rated_fraction = 0;
 };
 
 struct RunSummary {

@@ -18,7 +18,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "log/log_reader.h"
 #include "log/progress.h"
 #include "sim/mujoco_handles.h"
 
@@ -85,43 +84,6 @@ std::string CsvField(const std::string& s) {
   std::string q = "\"";
   for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
-}
-
-// the screw motors' demand over a completed run's samples, from its log:
-// per linkage joint J (log column J_rated_ratio), the 95th percentile of
-// |motor| / rated and the share of samples above rated; empty when the log
-// cannot be read
-std::map<std::string, std::pair<double, double>> ScrewDemand(
-    const std::string& log_path) {
-  std::map<std::string, std::pair<double, double>> out;
-  LogTable t;
-  try {
-    t = ReadLog(log_path);
-  } catch (const Error&) {
-    return out;
-  }
-  if (t.rows() == 0) return out;
-  const std::string tail = "_rated_ratio";
-  std::vector<double> v(t.rows());
-  for (size_t c = 0; c < t.columns.size(); ++c) {
-    const std::string& name = t.columns[c];
-    if (name.size() <= tail.size() ||
-        name.compare(name.size() - tail.size(), tail.size(), tail) != 0)
-      continue;
-    size_t over = 0;
-    for (size_t r = 0; r < t.rows(); ++r) {
-      v[r] = t.row(r)[c];
-      over += v[r] > 1;
-    }
-    // the nearest-rank 95th percentile
-    const size_t rank =
-        static_cast<size_t>(std::ceil(0.95 * static_cast<double>(v.size()))) -
-        1;
-    std::nth_element(v.begin(), v.begin() + rank, v.end());
-    out[name.substr(0, name.size() - tail.size())] = {
-        v[rank], static_cast<double>(over) / static_cast<double>(t.rows())};
-  }
-  return out;
 }
 
 volatile sig_atomic_t g_stop_signal = 0;
@@ -323,18 +285,6 @@ std::vector<SweepRow> CollectSweep(const std::string& dir) {
     rows.push_back(r);
     sums.push_back(j);
   }
-  // the screw motors' demand from each completed run's log
-  std::vector<std::map<std::string, std::pair<double, double>>> demand;
-  std::vector<std::string> screws;  // first-seen order, sorted below
-  for (const SweepRow& r : rows) {
-    demand.push_back(r.status == "completed"
-                         ? ScrewDemand(PointDir(dir, r.index) + "/log.csv")
-                         : std::map<std::string, std::pair<double, double>>{});
-    for (const auto& [jn, d] : demand.back())
-      if (std::find(screws.begin(), screws.end(), jn) == screws.end())
-        screws.push_back(jn);
-  }
-  std::sort(screws.begin(), screws.end());
   // the figures, in one column order for every row
   for (size_t k = 0; k < rows.size(); ++k) {
     const json& j = sums[k];
@@ -359,17 +309,16 @@ std::vector<SweepRow> CollectSweep(const std::string& dir) {
         v = Cell(j["joints"][jn], "peak_rated_ratio");
       f.emplace_back("peak_ratio_" + jn, v);
     }
-    for (const std::string& jn : screws) {
-      const auto it = demand[k].find(jn);
-      f.emplace_back("p95_ratio_" + jn, it == demand[k].end()
-                                            ? ""
-                                            : FormatDouble(it->second.first));
-    }
-    for (const std::string& jn : screws) {
-      const auto it = demand[k].find(jn);
-      f.emplace_back(
-          "over_rated_fraction_" + jn,
-          it == demand[k].end() ? "" : FormatDouble(it->second.second));
+    // the motors' demand over the run: 95th percentile, share above rated
+    for (const char* stat : {"p95_rated_ratio", "over_rated_fraction"}) {
+      const std::string col =
+          stat[0] == 'p' ? "p95_ratio_" : "over_rated_fraction_";
+      for (const std::string& jn : joints) {
+        std::string v;
+        if (j.contains("joints") && j["joints"].contains(jn))
+          v = Cell(j["joints"][jn], stat);
+        f.emplace_back(col + jn, v);
+      }
     }
     f.emplace_back("wall_time_s", Cell(j, "wall_time_s"));
   }
