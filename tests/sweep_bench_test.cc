@@ -6,6 +6,7 @@
 // the points, writing their scenarios, forking, the table), measured as the
 // sweep's wall time minus its points' processes (one job).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -26,12 +27,24 @@ constexpr int kPoints = 16;
 struct Timing {
   double total = 0;   // [s] load + run + table
   double points = 0;  // [s] the points' processes, summed
+  // CPU time [s] of the sweep itself and of its points' processes: the
+  // sweep's cost without the other users of a shared machine
+  double self_cpu = 0, points_cpu = 0;
 };
+
+double CpuSeconds(int who) {
+  rusage u;
+  getrusage(who, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec +
+         1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // the sweep as `kubir sweep` runs it: load and check, the folder, the
 // points, the table
 Timing TimeSweep(const std::string& file, const std::string& dir, int jobs) {
   RunCommand("rm -rf " + dir);
+  const double self0 = CpuSeconds(RUSAGE_SELF),
+               kids0 = CpuSeconds(RUSAGE_CHILDREN);
   const auto t0 = std::chrono::steady_clock::now();
   const kubir::Sweep sw = kubir::LoadSweep(file);
   kubir::PrepareSweepDir(sw, dir);
@@ -45,6 +58,8 @@ Timing TimeSweep(const std::string& file, const std::string& dir, int jobs) {
   t.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
                 .count();
   t.points = r.point_wall_time;
+  t.self_cpu = CpuSeconds(RUSAGE_SELF) - self0;
+  t.points_cpu = CpuSeconds(RUSAGE_CHILDREN) - kids0;
   EXPECT_EQ(r.ran, static_cast<int>(sw.points.size()));
   EXPECT_EQ(r.failed, 0);
   return t;
@@ -96,8 +111,14 @@ TEST(SweepBench, DISABLED_JobsSpeedupAndOverhead) {
       "cost %.2f s = %.1f %%)\n",
       one.total, one.points, one.total - one.points,
       100 * (one.total - one.points) / one.points);
-  std::printf("  --jobs 2: %.2f s; speed-up %.2fx\n", two.total,
-              one.total / two.total);
+  std::printf("  --jobs 1 CPU: sweep %.2f s, points %.2f s: %.1f %%\n",
+              one.self_cpu, one.points_cpu,
+              100 * one.self_cpu / one.points_cpu);
+  std::printf(
+      "  --jobs 2: %.2f s; speed-up %.2fx (points running at once on "
+      "average: %.2f; CPU per point %.3f s, with one job %.3f s)\n",
+      two.total, one.total / two.total, two.points / two.total,
+      two.points_cpu / kPoints, one.points_cpu / kPoints);
   if (getloadavg(load, 3) > 0)
     std::printf("  load average after: %.2f %.2f %.2f\n", load[0], load[1],
                 load[2]);
