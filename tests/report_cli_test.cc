@@ -216,4 +216,25 @@ TEST_F(ReportCli, RerunReplacesTheOldReport) {
   EXPECT_NE(html.find("Completed without a fall"), std::string::npos);
 }
 
+// a run with model_overrides says so beside its motor table (the ratings
+// there are the overridden ones)
+TEST(ReportCliOverrides, ARunWithModelOverridesSaysSo) {
+  const std::string dir = std::string(KUBIR_BINARY_DIR) + "/report_test_out/" +
+                          std::to_string(getpid()) + "_overrides";
+  mkdir(dir.c_str(), 0755);
+  const std::string scenario = dir + "/design.yaml";
+  std::ofstream(scenario) << "name: design\nduration: 0.2\ninitial:\n"
+                             "  keyframe: stand\ncontroller:\n  name: stand\n"
+                             "model_overrides:\n  motors:\n"
+                             "    knee: {rating_scale: 1.5}\n";
+  const Result run = RunKubir("run " + scenario + " --out " + dir + "/run");
+  ASSERT_EQ(run.status, 0) << run.out;
+  const Result rep = RunKubir("report " + dir + "/run");
+  ASSERT_EQ(rep.status, 0) << rep.out;
+  const std::string page = ReadFile(dir + "/run/report.html");
+  EXPECT_NE(page.find("changed by the scenario's model_overrides"),
+            std::string::npos);
+  EXPECT_NE(page.find("rating_scale"), std::string::npos);
+}
+
 }  // namespace

@@ -320,6 +320,20 @@ void MotorSection(const Run& run, report::Page* page) {
          {Num(v["peak_rated_ratio"], "%.3f"), ratio > 1 ? "bad" : ""}});
   }
   page->Table({"joint", "peak |torque| [N m]", "peak demand / rated"}, rows);
+  if (run.sum.contains("model_overrides")) {
+    // the ratings and leads above are the overridden ones
+    page->Paragraph(
+        "This run's model was changed by the scenario's model_overrides "
+        "(ratings, ctrl ranges, screw leads, masses; summary.json lists each "
+        "changed actuator): " +
+        report::Escape(run.sum["model_overrides"]
+                           .value("motors", nlohmann::json::object())
+                           .dump()) +
+        ", body mass x " +
+        Num(run.sum["model_overrides"].value("body_mass_scale",
+                                             nlohmann::json(1.0))) +
+        ". The check below is the model's own lead.");
+  }
   const motor_load::ScrewDrive drive;
   page->Paragraph(
       "Eq 4.4 check: 1000 N of screw force needs " +
