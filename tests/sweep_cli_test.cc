@@ -262,6 +262,20 @@ TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
   EXPECT_NE(page.find("report/heat01.png"), std::string::npos);
   EXPECT_NE(page.find("report/axis1_knee.png"), std::string::npos);
   EXPECT_NE(page.find("4 points"), std::string::npos);
+  // the table: a header cell for every cell of a row
+  const size_t table = page.find("<table>");
+  ASSERT_NE(table, std::string::npos);
+  const std::string first_row = page.substr(
+      table, page.find("</tr>", page.find("</tr>", table) + 5) - table);
+  size_t th = 0, td = 0;
+  for (size_t at = first_row.find("<th>"); at != std::string::npos;
+       at = first_row.find("<th>", at + 1))
+    ++th;
+  for (size_t at = first_row.find("<td"); at != std::string::npos;
+       at = first_row.find("<td", at + 1))
+    ++td;
+  EXPECT_EQ(th, 12u);  // point, 2 axes, status, fell, speed, 6 demands
+  EXPECT_EQ(td, th);
   // every plot the page shows is a PNG
   for (const char* png : {"heat01.png", "axis0_knee.png", "axis1_knee.png",
                           "axis1_speed_mps.png"}) {

@@ -395,7 +395,8 @@ std::vector<std::string> WriteSweepReport(const std::string& dir) {
   std::vector<std::string> header = {"point"};
   for (const SweepAxis& a : axes) header.push_back(Short(a.path));
   for (const char* h :
-       {"status", "fell", "speed [m/s]", "knee", "thigh", "ankle pitch"})
+       {"status", "fell", "speed [m/s]", "peak knee", "peak thigh",
+        "peak ankle pitch", "p95 knee", "p95 thigh", "p95 ankle pitch"})
     header.push_back(h);
   std::vector<std::vector<Cell>> rows;
   for (const Point& p : pts) {
