@@ -5,8 +5,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "runner/runner.h"
 #include "test_util.h"
 
 namespace {
@@ -18,6 +23,9 @@ using kubir::testing::RunCommand;
 using kubir::testing::RunKubir;
 using Result = kubir::testing::CommandResult;
 
+// a bin edge (b + 1) * kRatioBin against the ratio it holds: round-off
+constexpr double kBinRoundoff = 1e-12;
+
 const std::string kQuick =
     std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps/quick.yaml";
 
@@ -25,6 +33,17 @@ std::string Base() {
   // one folder per process: ctest runs the tests in parallel processes
   return std::string(KUBIR_BINARY_DIR) + "/sweep_test_out/" +
          std::to_string(getpid()) + "_";
+}
+
+// a CSV line's cells (the table has no quoted cells in these tests)
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> out;
+  size_t at = 0;
+  for (size_t c = line.find(','); c != std::string::npos;
+       at = c + 1, c = line.find(',', at))
+    out.push_back(line.substr(at, c - at));
+  out.push_back(line.substr(at));
+  return out;
 }
 
 std::string WriteFile(const std::string& path, const std::string& text) {
@@ -206,9 +225,123 @@ TEST(SweepCliBadInput, OneClearErrorBeforeAnyRun) {
                 "sbatch is not on PATH", "PATH=/nonexistent ");
   ExpectRefused(kQuick + " --out " + dir + " --task 4", dir,
                 "the sweep has 4 points");
+  // a model-override group the model lacks: refused with the point, before
+  // any run (the groups are checked against the loaded model)
+  ExpectRefused(WriteFile(b + "/group.yaml",
+                          "base: walk_forward\naxes:\n"
+                          "  - path: model_overrides.motors.kne.rating_scale\n"
+                          "    values: [2]\n") +
+                    " --out " + dir,
+                dir, "no actuator group 'kne'");
   const Result r = RunKubir("sweep collect " + b + "/nothing");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.out.find("not a sweep folder"), std::string::npos) << r.out;
+}
+
+// `kubir report DIR` on a sweep folder: the page, the heat map over the two
+// axes and the figures against the numeric axis, from a 4-point sweep whose
+// fall threshold makes two points fall at once (1.5 m is above the pelvis)
+TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
+  const std::string b = Base() + "report";
+  const std::string f =
+      WriteFile(b + "/sweep.yaml",
+                "base: walk_forward\n"
+                "set: {duration: 0.2}\n"
+                "axes:\n"
+                "  - path: fall.pelvis_min_height\n"
+                "    values: [0.6, 1.5]\n"
+                "  - path: controller.params.gait.pelvis_drop\n"
+                "    values: [0.03, 0.04]\n");
+  const std::string dir = b + "/out";
+  const Result s = RunKubir("sweep " + f + " --out " + dir + " --jobs 2");
+  ASSERT_EQ(s.status, 0) << s.out;
+  const Result r = RunKubir("report " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string page = ReadFile(dir + "/report.html");
+  ASSERT_FALSE(page.empty());
+  EXPECT_NE(page.find("report/heat01.png"), std::string::npos);
+  EXPECT_NE(page.find("report/axis1_knee.png"), std::string::npos);
+  EXPECT_NE(page.find("4 points"), std::string::npos);
+  // the table: a header cell for every cell of a row
+  const size_t table = page.find("<table>");
+  ASSERT_NE(table, std::string::npos);
+  const std::string first_row = page.substr(
+      table, page.find("</tr>", page.find("</tr>", table) + 5) - table);
+  size_t th = 0, td = 0;
+  for (size_t at = first_row.find("<th>"); at != std::string::npos;
+       at = first_row.find("<th>", at + 1))
+    ++th;
+  for (size_t at = first_row.find("<td"); at != std::string::npos;
+       at = first_row.find("<td", at + 1))
+    ++td;
+  EXPECT_EQ(th, 12u);  // point, 2 axes, status, fell, speed, 6 demands
+  EXPECT_EQ(td, th);
+  // every plot the page shows is a PNG
+  for (const char* png : {"heat01.png", "axis0_knee.png", "axis1_knee.png",
+                          "axis1_speed_mps.png"}) {
+    const std::string img = ReadFile(dir + "/report/" + png);
+    ASSERT_GT(img.size(), 1000u) << png;
+    EXPECT_EQ(img.substr(1, 3), "PNG") << png;
+  }
+  // the heat map's cells are the table's outcomes: recovered where the
+  // point did not fall (sweep.csv's fell column, row by row)
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  const std::string heat = ReadFile(dir + "/report/heat01.csv");
+  EXPECT_EQ(CountLines(heat), 5) << heat;
+  int fell = 0;
+  for (int i = 0; i < 4; ++i) {
+    const size_t row = csv.find("\n" + std::to_string(i) + ",");
+    ASSERT_NE(row, std::string::npos) << csv;
+    const bool f_i =
+        csv.compare(csv.find("completed,", row) + 10, 4, "true") == 0;
+    fell += f_i;
+    // grid order: height (x) slowest, drop (y)
+    const std::string cell = std::to_string(i / 2) + "," +
+                             std::to_string(i % 2) + "," + (f_i ? "0" : "1") +
+                             ",1\n";
+    EXPECT_NE(heat.find(cell), std::string::npos) << cell << heat;
+  }
+  EXPECT_EQ(fell, 2);  // the 1.5 m threshold: both of its points
+  // the motor demand columns are the run's: point 1's knee, recomputed
+  // from its log
+  const std::vector<std::string> head = Split(csv.substr(0, csv.find('\n')));
+  const size_t row1 = csv.find("\n1,") + 1;
+  const std::vector<std::string> cells =
+      Split(csv.substr(row1, csv.find('\n', row1) - row1));
+  ASSERT_EQ(head.size(), cells.size());
+  const kubir::testing::Csv log =
+      kubir::testing::ReadCsv(dir + "/runs/0001/log.csv");
+  std::vector<double> ratio;
+  for (size_t i = 0; i < log.size(); ++i)
+    ratio.push_back(log.At(i, "left_knee_rated_ratio"));
+  ASSERT_FALSE(ratio.empty());
+  std::sort(ratio.begin(), ratio.end());
+  // nearest rank, 1-based: ceil(0.95 n)
+  const double p95 = ratio[(95 * ratio.size() + 99) / 100 - 1];
+  const double over =
+      static_cast<double>(std::count_if(ratio.begin(), ratio.end(),
+                                        [](double v) { return v > 1; })) /
+      static_cast<double>(ratio.size());
+  for (size_t c = 0; c < head.size(); ++c) {
+    if (head[c] == "p95_ratio_left_knee") {
+      // the runner's histogram reports the bin's upper edge
+      const double cell = std::strtod(cells[c].c_str(), nullptr);
+      EXPECT_LE(p95, cell + kBinRoundoff);
+      EXPECT_LE(cell, p95 + kubir::kRatioBin + kBinRoundoff);
+    }
+    if (head[c] == "over_rated_fraction_left_knee") {
+      EXPECT_EQ(std::strtod(cells[c].c_str(), nullptr), over);
+    }
+  }
+  EXPECT_NE(csv.find(",p95_ratio_left_knee,"), std::string::npos);
+  EXPECT_NE(csv.find(",over_rated_fraction_right_thigh,"), std::string::npos);
+  // sweep.json names each point's folder relative to DIR
+  EXPECT_NE(ReadFile(dir + "/sweep.json").find("\"dir\": \"runs/0003\""),
+            std::string::npos);
+  // --compare makes no sense for a sweep
+  const Result c = RunKubir("report " + dir + " --compare " + dir);
+  EXPECT_NE(c.status, 0);
+  EXPECT_NE(c.out.find("sweep folder"), std::string::npos) << c.out;
 }
 
 }  // namespace

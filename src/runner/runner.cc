@@ -22,6 +22,7 @@
 #include "runner/run_folder.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
+#include "sim/model_overrides.h"
 
 namespace kubir {
 
@@ -126,10 +127,64 @@ struct ActuatedJoint {
   int loop = -1;  // index into loops, -1 for a direct joint
   double rated = 0;
   double peak_torque = 0, peak_ratio = 0;
+  // |motor| / rated over the samples, in kRatioBin bins, and above rated
+  std::vector<std::uint32_t> ratio_bins;
+  std::int64_t ratio_samples = 0, over_rated = 0;
   // controls the runner clamped (+-inf, beyond +-mjMAXVAL)
   std::int64_t clamped = 0;
   double first_clamp_time = 0, first_clamp_value = 0;
 };
+
+// one sample's |motor| / rated into the joint's histogram
+void CountRatio(ActuatedJoint* j, double ratio) {
+  if (j->ratio_bins.empty()) j->ratio_bins.assign(kRatioBins, 0);
+  const double b = std::floor(ratio / kRatioBin);
+  ++j->ratio_bins[b < kRatioBins ? static_cast<size_t>(b) : kRatioBins - 1];
+  ++j->ratio_samples;
+  j->over_rated += ratio > 1;
+}
+
+// the nearest-rank `percent` percentile of the histogram, as its bin's
+// upper edge
+double RatioPercentile(const ActuatedJoint& j, int percent) {
+  if (j.ratio_samples == 0) return 0;
+  const std::int64_t rank = (percent * j.ratio_samples + 99) / 100;
+  std::int64_t seen = 0;
+  for (int b = 0; b < kRatioBins; ++b) {
+    seen += j.ratio_bins[b];
+    if (seen >= rank) return (b + 1) * kRatioBin;
+  }
+  return kRatioBins * kRatioBin;
+}
+
+// summary.json's `model_overrides`: the scenario's entries and what each
+// actuator they name became
+std::string OverridesJson(const ModelOverrides& asked,
+                          const AppliedOverrides& o) {
+  nlohmann::json motors = nlohmann::json::object();
+  for (const MotorOverride& mo : asked.motors) {
+    motors[mo.group] = {{"rating_scale", mo.rating_scale},
+                        {"ctrlrange_scale", mo.ctrlrange_scale}};
+    if (mo.screw_lead > 0) motors[mo.group]["screw_lead_m"] = mo.screw_lead;
+  }
+  nlohmann::json acts = nlohmann::json::object();
+  for (const OverriddenActuator& a : o.actuators) {
+    nlohmann::json j = {{"rated_torque_nm", a.rated_torque},
+                        {"ctrl_min", a.ctrl_min},
+                        {"ctrl_max", a.ctrl_max},
+                        {"gear", a.gear}};
+    if (a.screw_lead > 0) {
+      j["screw_lead_m"] = a.screw_lead;
+      j["screw_armature_kg"] = a.screw_armature;
+    }
+    acts[a.name] = j;
+  }
+  return nlohmann::json({{"motors", motors},
+                         {"actuators", acts},
+                         {"body_mass_scale", o.body_mass_scale},
+                         {"total_mass_kg", o.total_mass}})
+      .dump();
+}
 
 }  // namespace
 
@@ -149,6 +204,7 @@ struct Runner::Impl : public StepContext {
   std::vector<ActuatedJoint> joints;
   std::unique_ptr<BalanceProbe> probe;
   std::unique_ptr<RunObserver> video;
+  AppliedOverrides overridden;  // the scenario's model_overrides, applied
 
   // pushes, precomputed
   struct ActivePush {
@@ -291,6 +347,9 @@ void Runner::Impl::LoadAndConfigureModel() {
     }
     m->opt.timestep = sc.timestep;
   }
+  // design-study overrides (ratings, screw lead, masses), before anything
+  // reads the model
+  overridden = ApplyModelOverrides(m, sc.overrides, sc.path);
   if (opt.edit_model) opt.edit_model(m);
 }
 
@@ -519,8 +578,11 @@ void Runner::Impl::FillRow(const mjData* d) {
       *r++ = tau;
     }
     j.peak_torque = std::max(j.peak_torque, std::fabs(tau));
-    if (j.rated > 0)
-      j.peak_ratio = std::max(j.peak_ratio, std::fabs(motor) / j.rated);
+    if (j.rated > 0) {
+      const double ratio = std::fabs(motor) / j.rated;
+      j.peak_ratio = std::max(j.peak_ratio, ratio);
+      CountRatio(&j, ratio);
+    }
   }
   if (probe) {
     *r++ = bal.zmp[0];
@@ -666,6 +728,9 @@ RunSummary Runner::Impl::NewSummary() const {
   sum.controller = sc.controller;
   sum.seed = sc.seed;
   sum.timestep = model->opt.timestep;
+  if (!sc.overrides.Empty())
+    sum.extra.emplace_back("model_overrides",
+                           OverridesJson(sc.overrides, overridden));
   return sum;
 }
 
@@ -889,7 +954,11 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
       pss_samples > 0 ? static_cast<double>(pss_inside) / pss_samples : -1;
   ctl->get()->SummaryEntries(&sum->extra);
   for (const ActuatedJoint& j : joints) {
-    sum->joints.push_back({j.name, j.peak_torque, j.peak_ratio});
+    sum->joints.push_back(
+        {j.name, j.peak_torque, j.peak_ratio, RatioPercentile(j, 95),
+         j.ratio_samples > 0 ? static_cast<double>(j.over_rated) /
+                                   static_cast<double>(j.ratio_samples)
+                             : 0.0});
     if (j.clamped > 0) {
       sum->control_warnings.push_back(
           "actuator '" + j.name + "': ctrl " +
@@ -990,7 +1059,9 @@ std::string SummaryJson(const RunSummary& s) {
   json joints = json::object();
   for (const JointPeak& j : s.joints) {
     joints[j.joint] = {{"peak_torque_nm", j.peak_torque},
-                       {"peak_rated_ratio", j.peak_rated_ratio}};
+                       {"peak_rated_ratio", j.peak_rated_ratio},
+                       {"p95_rated_ratio", j.p95_rated_ratio},
+                       {"over_rated_fraction", j.over_rated_fraction}};
   }
   json j = {
       {"status", "completed"},

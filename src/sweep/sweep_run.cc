@@ -6,9 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -167,6 +169,7 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
                  running, res.failed, eta);
   };
   std::map<pid_t, int> running;
+  std::map<pid_t, std::chrono::steady_clock::time_point> started;
   size_t next = 0;
   bool forwarded = false;
   draw(0);
@@ -208,6 +211,7 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
         _exit(127);
       }
       running[pid] = i;
+      started[pid] = std::chrono::steady_clock::now();
       draw(static_cast<int>(running.size()));
     }
     if (g_stop_signal && !forwarded) {
@@ -225,6 +229,10 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
     if (it == running.end()) continue;
     const int i = it->second;
     running.erase(it);
+    res.point_wall_time += std::chrono::duration<double>(
+                               std::chrono::steady_clock::now() - started[pid])
+                               .count();
+    started.erase(pid);
     ++res.ran;
     if (!PointComplete(sweep, i, opt.out_dir)) ++res.failed;
     draw(static_cast<int>(running.size()));
@@ -301,6 +309,17 @@ std::vector<SweepRow> CollectSweep(const std::string& dir) {
         v = Cell(j["joints"][jn], "peak_rated_ratio");
       f.emplace_back("peak_ratio_" + jn, v);
     }
+    // the motors' demand over the run: 95th percentile, share above rated
+    for (const char* stat : {"p95_rated_ratio", "over_rated_fraction"}) {
+      const std::string col =
+          stat[0] == 'p' ? "p95_ratio_" : "over_rated_fraction_";
+      for (const std::string& jn : joints) {
+        std::string v;
+        if (j.contains("joints") && j["joints"].contains(jn))
+          v = Cell(j["joints"][jn], stat);
+        f.emplace_back(col + jn, v);
+      }
+    }
     f.emplace_back("wall_time_s", Cell(j, "wall_time_s"));
   }
   // sweep.csv
@@ -316,7 +335,7 @@ std::vector<SweepRow> CollectSweep(const std::string& dir) {
     for (const std::string& v : r.values) csv += "," + CsvField(v);
     csv += "," + r.status;
     json jr = {{"index", r.index},
-               {"dir", PointDir("runs", r.index).substr(1)},
+               {"dir", PointDir("", r.index).substr(1)},
                {"status", r.status}};
     json vals = json::object();
     for (size_t k = 0; k < axes.size() && k < r.values.size(); ++k)
