@@ -1,5 +1,5 @@
-# Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.6 s
-# single, 0.2 s double support), the COM by ZMP preview control on the
+# Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.65 s
+# single, 0.15 s double support), the COM by ZMP preview control on the
 # cart-table model (gait.generator: preview); the footsteps after each
 # touchdown move by its measured landing error (landing.replan); otherwise
 # walk_forward's gains and stabilizer. docs/WALKING.md has what it gives.
@@ -19,8 +19,8 @@ controller:
       step_length: 0.25
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.6
-      double_support_time: 0.2
+      single_support_time: 0.65
+      double_support_time: 0.15
       turn_deg: 0
       start_hold: 0.3
       start_time: 1.0

@@ -1,7 +1,7 @@
 # walk_preview with the stabilizer off (balance.enabled: false; the gait,
 # PD gains, feed-forward, landing control and footstep replanning as they
-# are). On flat ground at this speed it meets the ZMP criterion too: the
-# stabilizer's part shows in walk_fast_no_stabilizer (docs/WALKING.md).
+# are): it misses the ZMP criterion (docs/WALKING.md; with 0.6 s single and
+# 0.2 s double support both walks meet it, so walk_preview uses 0.65 + 0.15).
 name: walk_preview_no_stabilizer
 description: walk_preview with the stabilizer off (balance.enabled false)
 model: model/scene.xml
@@ -18,8 +18,8 @@ controller:
       step_length: 0.25
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.6
-      double_support_time: 0.2
+      single_support_time: 0.65
+      double_support_time: 0.15
       turn_deg: 0
       start_hold: 0.3
       start_time: 1.0

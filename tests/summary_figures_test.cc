@@ -480,10 +480,10 @@ TEST(SummaryFigures, WalkWithPushEveryFigureFromTheLog) {
 // the preview walk's own times, which the contact-based figure is not (a
 // foot lands early and the plan's single support runs on)
 constexpr double kPreviewDuration = 3.0;
-// walk_preview.yaml: the first double support starts at 1.3 s, then 0.2 s
-// double and 0.6 s single support per step [s]
-constexpr double kPreviewWalkStart = 1.3, kPreviewDouble = 0.2,
-                 kPreviewSingle = 0.6;
+// walk_preview.yaml: the first double support starts at 1.3 s, then 0.15 s
+// double and 0.65 s single support per step [s]
+constexpr double kPreviewWalkStart = 1.3, kPreviewDouble = 0.15,
+                 kPreviewSingle = 0.65;
 // a plan boundary falls on a row within the rounding of the sampled time:
 // one row either way at each end of a single support [rows]
 constexpr int kBoundaryRows = 1;
@@ -495,7 +495,7 @@ TEST(SummaryFigures, PreviewWalkPlannedSingleSupport) {
   ExpectSummaryFromLog(f, &c);
   EXPECT_EQ(f.sum.value("generator", ""), "preview");
   ASSERT_FALSE(f.sum["fell"].get<bool>()) << f.sum["fall_reason"];
-  // the single supports of the plan up to 3 s: [1.5, 2.1) and [2.3, 2.9)
+  // the single supports of the plan up to 3 s: [1.45, 2.1), [2.25, 2.9)
   double want = 0;
   int boundaries = 0;
   for (double t0 = kPreviewWalkStart + kPreviewDouble; t0 < kPreviewDuration;

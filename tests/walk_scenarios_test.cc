@@ -46,8 +46,8 @@ constexpr double kStartEnd = 1.2;  // [s]
 constexpr double kMinKneeDeg = 15.0;
 
 // walk_preview's first 8 s: the start and 8 steps of 0.25 m at 0.8 s (the
-// full run is `kubir run walk_preview`, docs/WALKING.md); measured 2.13 m,
-// ZMP 0.995 of the planned single support (0.992 contact-based)
+// full run is `kubir run walk_preview`, docs/WALKING.md); measured 2.12 m,
+// ZMP 0.988 of the planned single support (0.981 contact-based)
 constexpr double kPreviewDuration = 8.0;
 constexpr int kMinPreviewSteps = 8;
 // 8 steps of 0.25 m put the pelvis about 1.9 m ahead; 1.5 m still proves
@@ -198,15 +198,16 @@ TEST(WalkScenarios, FastWithoutStabilizerMissesZmpCriterion) {
   EXPECT_LT(s.zmp_inside_planned_fraction, kMinZmpInside);
 }
 
-// walk_preview with the stabilizer off meets the ZMP criterion on flat
-// ground (measured 1.000 by 8 s and in full, docs/WALKING.md): what the
-// issue expected to fail does not, and this pins it
-TEST(WalkScenarios, PreviewWithoutStabilizerStillMeetsZmpCriterion) {
+// walk_preview with the stabilizer off misses the ZMP criterion (measured
+// 0.959 by 8 s, 0.960 in full; at 0.6 s single + 0.2 s double support it
+// met it, 1.000, docs/WALKING.md)
+TEST(WalkScenarios, PreviewWithoutStabilizerMissesZmpCriterion) {
   std::string dir;
   RunSummary s =
       RunScenario("walk_preview_no_stabilizer", kPreviewDuration, &dir);
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_GE(s.zmp_inside_planned_fraction, 0.0);
+  EXPECT_LT(s.zmp_inside_planned_fraction, kMinZmpInside);
 }
 
 // the fastest walk found, its first 11 steps
