@@ -2,8 +2,8 @@
 # The whole test suite again on an ASan + UBSan build (clang), then the
 # scenario and sweep parsers' fuzzers for a bounded time each on their
 # committed seed corpora.
-# Part of the README's test command (scripts/run-tests.sh); needs the
-# packages of scripts/install-deps.sh (clang, libclang-rt-dev).
+# The last part of the README's test command (scripts/run-tests.sh); needs
+# the packages of scripts/install-deps.sh (clang, libclang-rt-dev).
 #   KUBIR_FUZZ_SECONDS   fuzzing time per fuzzer (default 45; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +28,9 @@ fuzz() {
   echo "run-sanitized-tests: fuzzing with $name for ${fuzz_seconds} s"
   corpus=$(mktemp -d)
   set +e
-  "./build-asan/$name" -max_total_time="$fuzz_seconds" -timeout=30 \
+  # a fixed seed: the same mutations on every run (how many fit in the time
+  # depends on the machine)
+  "./build-asan/$name" -seed=1 -max_total_time="$fuzz_seconds" -timeout=30 \
     -rss_limit_mb=2048 -print_final_stats=1 "$corpus" "$seeds" 2>&1 | tail -12
   status=${PIPESTATUS[0]}
   set -e
