@@ -199,7 +199,7 @@ TEST(WalkScenarios, FastWithoutStabilizerMissesZmpCriterion) {
 }
 
 // walk_preview with the stabilizer off misses the ZMP criterion (measured
-// 0.959 by 8 s, 0.960 in full; at 0.6 s single + 0.2 s double support it
+// 0.959 by 8 s, 0.963 in full; at 0.6 s single + 0.2 s double support it
 // met it, 1.000, docs/WALKING.md)
 TEST(WalkScenarios, PreviewWithoutStabilizerMissesZmpCriterion) {
   std::string dir;
