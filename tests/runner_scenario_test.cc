@@ -202,6 +202,24 @@ TEST(RunnerScenario, HostileTextIsRejectedWithItsLine) {
   // (found by fuzz/scenario_fuzz.cc); rejected, and at once
   ExpectRejected(",\n", {"bad.yaml:1", "expected a map of keys"});
   ExpectRejected(", b.name: x\nname: b\n", {"bad.yaml:1"});
+  // an alias inside its own anchor: the tree would contain itself, and the
+  // checks below would recurse until the stack ran out (found by the fuzzer)
+  ExpectRejected("name: x\ncontroller: &c {name: stand, params: {p: *c}}\n",
+                 {"bad.yaml:2", "contains itself"});
+  ExpectRejected("&BB\n: &B\nB: *BB\n: &B\nB: *BB\n", {"contains itself"});
+  // aliases of aliases: a few lines that would be a huge tree
+  std::string laughs = "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 7; ++i) {
+    const std::string p = "a" + std::to_string(i - 1);
+    laughs += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [*" + p +
+              ", *" + p + ", *" + p + ", *" + p + ", *" + p + ", *" + p +
+              ", *" + p + ", *" + p + ", *" + p + ", *" + p + "]\n";
+  }
+  ExpectRejected(laughs, {"more than 100000 values"});
+  // nesting past any scenario's
+  ExpectRejected(
+      "name: x\nseed: " + std::string(100, '[') + std::string(100, ']') + "\n",
+      {"bad.yaml:2", "nested deeper than 64 levels"});
   // controller parameters read through Params are as strict
   Scenario s = ParseScenario(
       "controller:\n  name: stand\n  params: {a: 0x10, b: inf, c: .5, d: "

@@ -158,69 +158,64 @@ TEST(WalkScenarios, TurnInPlaceTurns) {
   EXPECT_GT(FinalYawDeg(ReadCsv(dir + "/log.csv")), kMinTurnDeg);
 }
 
-// the preview generator's dynamic walk, its first 8 steps against the
-// issue's criteria
-TEST(WalkScenarios, PreviewShortWalk) {
+// a dynamic walk's short run against the issue's criteria: no fall, no
+// MuJoCo warning, loop gap, lateral drift, the ZMP on the planned single
+// support; returns the log for the walk's own checks
+Log ExpectDynamicWalkCriteria(const std::string& scenario, double duration,
+                              RunSummary* s) {
   std::string dir;
-  RunSummary s = RunScenario("walk_preview", kPreviewDuration, &dir);
-  const Log log = ReadCsv(dir + "/log.csv");
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  *s = RunScenario(scenario, duration, &dir);
+  Log log = ReadCsv(dir + "/log.csv");
+  EXPECT_FALSE(s->fell) << scenario << ": " << s->fall_reason;
+  EXPECT_TRUE(s->warnings.empty()) << scenario;
+  EXPECT_LT(s->max_loop_gap, kMaxLoopGap) << scenario;
+  EXPECT_LT(std::abs(LateralDrift(log)), kMaxPreviewDrift) << scenario;
+  // the issue's criterion is over the planned single-support time
+  EXPECT_GE(s->zmp_inside_planned_fraction, kMinZmpInside) << scenario;
+  return log;
+}
+
+// a walk with its stabilizer off misses the ZMP criterion (a fall would
+// count too, but none of them falls)
+void ExpectMissesZmpCriterion(const std::string& scenario, double duration) {
+  std::string dir;
+  RunSummary s = RunScenario(scenario, duration, &dir);
+  EXPECT_TRUE(s.warnings.empty()) << scenario;
+  EXPECT_GE(s.zmp_inside_planned_fraction, 0.0) << scenario;
+  EXPECT_LT(s.zmp_inside_planned_fraction, kMinZmpInside) << scenario;
+}
+
+// the preview generator's dynamic walk, its first 8 steps
+TEST(WalkScenarios, PreviewShortWalk) {
+  RunSummary s;
+  const Log log =
+      ExpectDynamicWalkCriteria("walk_preview", kPreviewDuration, &s);
   EXPECT_GE(StepsTaken(log), kMinPreviewSteps);
   EXPECT_GT(s.distance_forward, kMinPreviewDistance);
-  EXPECT_LT(std::abs(LateralDrift(log)), kMaxPreviewDrift);
-  // the issue's criterion is over the planned single-support time
-  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
 }
 
 // the walk the issue asks for at >= 0.4 m/s, its first 7 steps
 TEST(WalkScenarios, FastShortWalk) {
-  std::string dir;
-  RunSummary s = RunScenario("walk_fast", kFastDuration, &dir);
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
-  EXPECT_LT(std::abs(LateralDrift(ReadCsv(dir + "/log.csv"))),
-            kMaxPreviewDrift);
-  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
+  RunSummary s;
+  ExpectDynamicWalkCriteria("walk_fast", kFastDuration, &s);
   EXPECT_GE(s.mean_forward_speed, kMinFastSpeed);
-}
-
-// the same walk with the stabilizer off misses the ZMP criterion
-// (measured 0.857 by 6 s, 0.855 in full)
-TEST(WalkScenarios, FastWithoutStabilizerMissesZmpCriterion) {
-  std::string dir;
-  RunSummary s = RunScenario("walk_fast_no_stabilizer", kFastDuration, &dir);
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_GE(s.zmp_inside_planned_fraction, 0.0);
-  EXPECT_LT(s.zmp_inside_planned_fraction, kMinZmpInside);
-}
-
-// walk_preview with the stabilizer off misses the ZMP criterion (measured
-// 0.959 by 8 s, 0.963 in full; at 0.6 s single + 0.2 s double support it
-// met it, 1.000, docs/WALKING.md)
-TEST(WalkScenarios, PreviewWithoutStabilizerMissesZmpCriterion) {
-  std::string dir;
-  RunSummary s =
-      RunScenario("walk_preview_no_stabilizer", kPreviewDuration, &dir);
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_GE(s.zmp_inside_planned_fraction, 0.0);
-  EXPECT_LT(s.zmp_inside_planned_fraction, kMinZmpInside);
 }
 
 // the fastest walk found, its first 11 steps
 TEST(WalkScenarios, FastestShortWalk) {
-  std::string dir;
-  RunSummary s = RunScenario("walk_fastest", kFastestDuration, &dir);
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
-  EXPECT_LT(std::abs(LateralDrift(ReadCsv(dir + "/log.csv"))),
-            kMaxPreviewDrift);
-  EXPECT_GE(s.zmp_inside_planned_fraction, kMinZmpInside);
+  RunSummary s;
+  ExpectDynamicWalkCriteria("walk_fastest", kFastestDuration, &s);
   EXPECT_GT(s.mean_forward_speed, kAnchorBestSpeed);
+}
+
+// the stabilizer off: walk_fast misses the ZMP criterion (measured 0.857 by
+// 6 s, 0.855 in full), and so does walk_preview (0.959 by 8 s, 0.963 in
+// full; at 0.6 s single + 0.2 s double support it met it, 1.000,
+// docs/WALKING.md)
+TEST(WalkScenarios, WithoutStabilizerDynamicWalksMissZmpCriterion) {
+  ExpectMissesZmpCriterion("walk_fast_no_stabilizer", kFastDuration);
+  ExpectMissesZmpCriterion("walk_preview_no_stabilizer", kPreviewDuration);
 }
 
 // the full walk_forward against every criterion of the issue

@@ -3,6 +3,7 @@
 #include <yaml-cpp/eventhandler.h>
 
 #include <sstream>
+#include <vector>
 
 #include "sim/mujoco_handles.h"  // kubir::Error
 
@@ -51,6 +52,54 @@ std::string At(const std::string& origin, int line) {
   return origin + ":" + std::to_string(line + 1) + ": ";
 }
 
+// deeper than any scenario or sweep file nests (they nest 5 levels)
+constexpr int kMaxDepth = 64;
+// more nodes than a file of this size holds unless aliases multiply them
+constexpr long kMaxNodes = 100000;
+
+// Aliases make the document a graph: a node that holds itself (an alias
+// inside its own anchor) would send every walk over it round forever, and
+// aliases of aliases can multiply a small file into a huge tree. Both are
+// refused, as is nesting past kMaxDepth.
+class TreeCheck {
+ public:
+  explicit TreeCheck(const std::string& origin) : origin_(origin) {}
+  void Walk(const YAML::Node& n) {
+    if (++nodes_ > kMaxNodes) {
+      throw Error(At(origin_, n.Mark().line) + "more than " +
+                  std::to_string(kMaxNodes) +
+                  " values (aliases repeating aliases?)");
+    }
+    for (const YAML::Node& up : path_) {
+      if (up.is(n)) {
+        throw Error(At(origin_, n.Mark().line) +
+                    "a value that contains itself (an alias inside its own "
+                    "anchor)");
+      }
+    }
+    if (static_cast<int>(path_.size()) >= kMaxDepth) {
+      throw Error(At(origin_, n.Mark().line) + "nested deeper than " +
+                  std::to_string(kMaxDepth) + " levels");
+    }
+    if (!n.IsMap() && !n.IsSequence()) return;
+    path_.push_back(n);
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (n.IsMap()) {
+        Walk(it->first);
+        Walk(it->second);
+      } else {
+        Walk(*it);
+      }
+    }
+    path_.pop_back();
+  }
+
+ private:
+  const std::string& origin_;
+  std::vector<YAML::Node> path_;
+  long nodes_ = 0;
+};
+
 }  // namespace
 
 void CheckText(const std::string& text, const std::string& origin) {
@@ -96,6 +145,7 @@ YAML::Node LoadYamlDocument(const std::string& text, const std::string& origin,
     // an empty first document is the caller's error to name (it expects a
     // map); yaml-cpp's endless run of empty documents (issue 1040) is one
     if (!root || root.IsNull()) return root;
+    TreeCheck(origin).Walk(root);
     // at most two documents are asked for: the second is the error
     std::istringstream in(text);
     YAML::Parser parser(in);
