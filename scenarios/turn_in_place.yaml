@@ -1,9 +1,11 @@
-# Turn in place: 10 steps of 0 m with a 15 deg heading change per step (waist
-# yaw), then a closing step; otherwise walk_forward's gait and gains.
+# Turn in place: 18 steps of 0 m with turn_deg 15 (each footprint 15 deg past
+# the heading midway between the feet, so the heading grows by 10 deg a step),
+# then a closing step: 180.8 deg planned; otherwise walk_forward's gait and
+# gains. docs/WALKING.md has the heading reached.
 name: turn_in_place
-description: turn in place, 15 deg per step through the waist yaw joints
+description: turn in place by 180 deg, 18 steps through the waist yaw joints
 model: model/scene.xml
-duration: 24.0
+duration: 40.0
 initial:
   keyframe: stand
 seed: 1
@@ -11,7 +13,7 @@ controller:
   name: walk
   params:
     gait:
-      steps: 10
+      steps: 18
       step_length: 0.0
       step_width: 0.20
       swing_height: 0.04

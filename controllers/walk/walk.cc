@@ -24,8 +24,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +38,7 @@
 #include "leg_ik.h"
 #include "pattern_generator.h"
 #include "stabilizer.h"
+#include "velocity_command.h"
 #include "walk_state.h"
 
 namespace {
@@ -102,6 +105,9 @@ class Walk : public kubir::Controller {
     sole.half[0] = m->geom_size[3 * sole_geom];
     sole.half[1] = m->geom_size[3 * sole_geom + 1];
     stab_.Configure(bal_, sole);
+    cmd_.sole_centre_x = sole.centre_x;
+    cmd_.sole_half_length = sole.half[0];
+    cmd_.sole_half_width = sole.half[1];
     for (const Side side : kubir::walk::kSides) {
       sole_site_[kubir::walk::Index(side)] = kubir::ctl::IdOf(
           m, mjOBJ_SITE, std::string(kubir::walk::Name(side)) + "_sole",
@@ -123,9 +129,21 @@ class Walk : public kubir::Controller {
     const double yaw0 = PelvisYaw(d);
     com_offset_ = kubir::walk::RotZ(-yaw0).topLeftCorner<2, 2>() *
                   (com.head<2>() - pel.head<2>());
-    // the footstep plan: the scenario's list (in the start frame) or the
-    // regular walk of the step parameters
-    if (footsteps_.empty()) {
+    // the footstep plan: the scenario's list (in the start frame), the
+    // command's first footsteps (velocity_command.h) or the regular walk of
+    // the step parameters
+    bout_t0_ = 0;
+    planned_from_ = -1;
+    walks_ = 1;
+    if (command_mode_) {
+      // the command in force when the walk begins
+      const kubir::walk::VelocityCommand v = command_.At(gp_.walk_start());
+      plan_ = kubir::walk::FootstepPlan(
+          feet, gp_.walk_start(),
+          kubir::walk::CommandStepper(cmd_).Plan(
+              feet, kubir::walk::CommandStepper::FirstSwing(v, first_swing_),
+              v));
+    } else if (footsteps_.empty()) {
       plan_ =
           kubir::walk::FootstepPlan::FromParams(sp_, feet, gp_.walk_start());
     } else {
@@ -144,7 +162,7 @@ class Walk : public kubir::Controller {
     if (!bad.empty()) {
       s.params->Fail(
           footsteps_.empty()
-              ? std::string("gait.step_width")
+              ? std::string(command_mode_ ? "gait.command" : "gait.step_width")
               : "gait.footsteps." + std::to_string(bad_step) + ".side",
           bad);
     }
@@ -154,6 +172,7 @@ class Walk : public kubir::Controller {
     start.pelvis_z = pel.z();
     start.sole_z = sole_z;
     start.dt = m->opt.timestep;
+    start_ = start;
     try {
       gen_->Plan(plan_, start);
     } catch (const std::exception& e) {
@@ -165,6 +184,12 @@ class Walk : public kubir::Controller {
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
     dz_diff_ = 0;
     phase_ = "start";
+    pelvis_start_ = pel.head<2>();
+    pelvis_end_ = pelvis_start_;
+    yaw_start_ = yaw0;
+    yaw_turned_ = 0;
+    feet_yaw_start_ = 0.5 * (feet[0].yaw + feet[1].yaw);
+    feet_yaw_turned_ = 0;
     RegisterSignals(s.signals);
   }
 
@@ -176,7 +201,9 @@ class Walk : public kubir::Controller {
     // the walk's state from the feet's normal forces, then the reference at
     // its plan time
     const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};
-    plan_time_ = fsm_.Step(t, fz);
+    double local = fsm_.Step(t - bout_t0_, fz);
+    if (command_mode_ && StartOnCommand(t)) local = fsm_.Step(t - bout_t0_, fz);
+    plan_time_ = bout_t0_ + local;
     plan_delay_ = fsm_.delay();
     touchdown_offset_ = fsm_.last_touchdown_offset();
     if (replan_on_landing_ && fsm_.landed_step() >= 0) {
@@ -185,14 +212,21 @@ class Walk : public kubir::Controller {
       const int site = sole_site_[kubir::walk::Index(plan_.step(k).side)];
       kubir::walk::Footprint landed;
       landed.p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+      // the measured heading next to the planned one (a walk that turns
+      // past +-180 deg keeps its headings continuous)
+      const double planned = plan_.step(k).pose.yaw;
       landed.yaw =
-          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]);
+          planned + std::remainder(std::atan2(d->site_xmat[9 * site + 3],
+                                              d->site_xmat[9 * site]) -
+                                       planned,
+                                   2 * M_PI);
       plan_.Land(k, landed);
       kubir::walk::MeasuredState now;
       now.com = b.com.head<2>();
       gen_->Replan(plan_, k, now);
     }
-    gen_->Sample(plan_time_, &ref_);
+    if (command_mode_) PlanFromCommand(t, b);
+    gen_->Sample(local, &ref_);
     const kubir::walk::Reference& gs = ref_;
     support_.single = fsm_.single_support();
     support_.stance = fsm_.stance();
@@ -271,6 +305,7 @@ class Walk : public kubir::Controller {
       }
     }
     first_ = false;
+    TrackPose(d);
     for (size_t i = 0; i < others_.size(); ++i) {
       d->ctrl[others_[i].actuator] =
           kubir::ctl::Pd(others_[i], d, other_gain_[i], other_ref_[i]);
@@ -282,16 +317,32 @@ class Walk : public kubir::Controller {
   void SummaryEntries(std::vector<std::pair<std::string, std::string>>* entries)
       const override {
     entries->emplace_back("generator", std::string("\"") + gen_->name() + "\"");
+    // where the walk ended against where it began: pelvis position, and the
+    // heading turned (unwrapped) of the pelvis and of the feet's mean
+    char buf[256];
+    std::snprintf(buf, sizeof(buf),
+                  "{\"pelvis_start_m\": [%.4f, %.4f], \"pelvis_end_m\": "
+                  "[%.4f, %.4f], \"offset_m\": %.4f, \"pelvis_turned_deg\": "
+                  "%.2f, \"feet_turned_deg\": %.2f}",
+                  pelvis_start_.x(), pelvis_start_.y(), pelvis_end_.x(),
+                  pelvis_end_.y(), (pelvis_end_ - pelvis_start_).norm(),
+                  yaw_turned_ / kDegToRad, feet_yaw_turned_ / kDegToRad);
+    entries->emplace_back("walk_end", buf);
+    if (command_mode_) {
+      entries->emplace_back("command_walks", std::to_string(walks_));
+    }
   }
 
  private:
   void ReadGait(const kubir::Params& p) {
+    generator_name_ = p.String("gait.generator", "cubic");
     kubir::walk::StepParams& st = sp_;
     st.swing_height = p.Double("gait.swing_height", 0.04, 0.0, 0.15);
     st.ss_time = p.Double("gait.single_support_time", 0.5, 0.1, 10);
     st.ds_time = p.Double("gait.double_support_time", 1.2, 0.05, 10);
     ReadFootsteps(p);
-    if (footsteps_.empty()) {
+    ReadCommand(p);
+    if (footsteps_.empty() && !command_mode_) {
       st.steps = p.Int("gait.steps", 10);
       if (st.steps < 0 || st.steps > 200) {
         p.Fail("gait.steps", "expected 0..200");
@@ -318,9 +369,10 @@ class Walk : public kubir::Controller {
     if (!g.ds_hermite2 && p.String("gait.com_profile", "") != "cubic") {
       p.Fail("gait.com_profile", "expected 'hermite2' or 'cubic'");
     }
-    const std::string generator = p.String("gait.generator", "cubic");
+    const std::string& generator = generator_name_;
     if (generator == "preview") {
       g.preview_time = p.Double("gait.preview_time", g.preview_time, 0.01, 5);
+      cmd_.lookahead_time = g.preview_time;
       g.preview_q = p.Double("gait.preview_q", g.preview_q, 1e-12, 1e12);
       g.preview_r = p.Double("gait.preview_r", g.preview_r, 1e-12, 1e12);
     }
@@ -371,6 +423,142 @@ class Walk : public kubir::Controller {
       f.ss_time = p.Double(pre + "single_support_time", sp_.ss_time, 0.1, 10);
       f.ds_time = p.Double(pre + "double_support_time", sp_.ds_time, 0.05, 10);
       footsteps_.push_back(f);
+    }
+  }
+
+  // gait.command: a list of maps (flattened to gait.command.<i>.<field>), the
+  // commanded velocities in time (velocity_command.h, scenarios/README.md)
+  void ReadCommand(const kubir::Params& p) {
+    command_mode_ = false;
+    cmd_ = kubir::walk::CommandStepParams();
+    if (p.Has("gait.command")) {
+      p.Fail("gait.command", "expected a list of maps (t, vx, vy, ...)");
+    }
+    std::vector<kubir::walk::CommandPoint> points;
+    for (int i = 0;; ++i) {
+      const std::string pre = "gait.command." + std::to_string(i) + ".";
+      std::string any;  // one of the item's keys, for its line
+      for (const auto& kv : p.values()) {
+        if (any.empty() && kv.first.rfind(pre, 0) == 0) any = kv.first;
+      }
+      if (any.empty()) break;
+      kubir::walk::CommandPoint c;
+      if (!p.Has(pre + "t")) {
+        p.Fail(any, "this item has no 't' (its start time, required)");
+      }
+      c.t = p.Double(pre + "t", 0, 0, 3600);
+      if (i > 0 && !(c.t > points.back().t)) {
+        p.Fail(pre + "t", "must be later than gait.command." +
+                              std::to_string(i - 1) + ".t");
+      }
+      c.v.vx = p.Double(pre + "vx", 0, -1, 1);
+      c.v.vy = p.Double(pre + "vy", 0, -0.5, 0.5);
+      c.v.wz = kDegToRad * p.Double(pre + "yaw_rate_deg", 0, -90, 90);
+      c.ramp = p.Double(pre + "ramp", 0, 0, 3600);
+      points.push_back(c);
+    }
+    if (points.empty()) return;
+    command_mode_ = true;
+    if (!footsteps_.empty()) {
+      p.Fail("gait.command.0.t", "not used with gait.footsteps");
+    }
+    // footsteps come from the command: a walk's own parameters mean nothing
+    for (const char* k : {"steps", "step_length", "turn_deg"}) {
+      const std::string key = std::string("gait.") + k;
+      if (p.Has(key)) p.Fail(key, "not used with gait.command");
+    }
+    int bad = -1;
+    const std::string why = kubir::walk::CommandSchedule::Check(points, &bad);
+    if (!why.empty()) p.Fail("gait.command." + std::to_string(bad) + ".t", why);
+    command_ = kubir::walk::CommandSchedule(points);
+    kubir::walk::CommandStepParams& c = cmd_;
+    c.step_width = p.Double("gait.step_width", 0.20, 0.12, 0.4);
+    c.max_forward = p.Double("gait.max_step_length", c.max_forward, 0, 0.3);
+    c.max_backward = p.Double("gait.max_back_step", c.max_backward, 0, 0.3);
+    c.max_side = p.Double("gait.max_side_step", c.max_side, 0, 0.2);
+    c.max_turn = kDegToRad * p.Double("gait.max_turn_deg", 20, 0, 45);
+    c.clearance = p.Double("gait.sole_clearance", c.clearance, 0, 0.1);
+    c.swing_height = sp_.swing_height;
+    c.ss_time = sp_.ss_time;
+    c.ds_time = sp_.ds_time;
+    const std::string first = p.String("gait.first_swing", "right");
+    if (first != "right" && first != "left") {
+      p.Fail("gait.first_swing",
+             "expected 'left' or 'right', got '" + first + "'");
+    }
+    first_swing_ = first == "right" ? Side::kRight : Side::kLeft;
+  }
+
+  // Walking on command, at each lift-off: the footsteps after the swing
+  // that begins, from the command in force (it is taken to hold). A zero
+  // command plans the closing step, or none, and the walk ends standing.
+  void PlanFromCommand(double t, const kubir::BalanceState& b) {
+    if (!fsm_.single_support() || fsm_.step() == planned_from_) return;
+    const int k = fsm_.step();
+    planned_from_ = k;
+    const kubir::walk::Footprint feet[2] = {
+        plan_.FootBefore(k + 1, Side::kLeft),
+        plan_.FootBefore(k + 1, Side::kRight)};
+    const Side next = kubir::walk::Other(plan_.step(k).side);
+    plan_.Replan(k + 1, kubir::walk::CommandStepper(cmd_).Plan(feet, next,
+                                                               command_.At(t)));
+    kubir::walk::MeasuredState now;
+    now.com = b.com.head<2>();
+    gen_->Replan(plan_, k + 1, now);
+  }
+
+  // Standing after a walk and commanded to move: a new walk from the feet
+  // where they stand (a fresh plan, generator and state machine on a clock
+  // that starts now; no start hold, the pelvis already at walking height,
+  // `gait.start_time` before the first double support). True when it began.
+  bool StartOnCommand(double t) {
+    if (fsm_.state() != kubir::walk::PhaseKind::kStop) return false;
+    if (t - bout_t0_ - fsm_.delay() < gen_->end_time()) return false;
+    const kubir::walk::VelocityCommand v = command_.At(t);
+    if (v.IsZero()) return false;
+    const kubir::walk::Footprint feet[2] = {
+        plan_.FootBefore(plan_.size(), Side::kLeft),
+        plan_.FootBefore(plan_.size(), Side::kRight)};
+    kubir::walk::GeneratorParams g = gp_;
+    g.start_hold = 0;
+    g.pelvis_drop = 0;
+    std::string why;
+    gen_ = kubir::walk::MakeGenerator(generator_name_, g, &why);
+    if (!gen_) throw std::runtime_error("gait.generator: " + why);
+    kubir::walk::GeneratorStart start = start_;
+    start.com = ref_.com;
+    start.pelvis_z = ref_.pelvis_z;
+    plan_ = kubir::walk::FootstepPlan(
+        feet, g.walk_start(),
+        kubir::walk::CommandStepper(cmd_).Plan(
+            feet, kubir::walk::CommandStepper::FirstSwing(v, first_swing_), v));
+    gen_->Plan(plan_, start);
+    fsm_.Reset(&plan_, touchdown_);
+    bout_t0_ = t;
+    planned_from_ = -1;
+    ++walks_;
+    return true;
+  }
+
+  // the pelvis position and the unwrapped headings, for summary.json
+  void TrackPose(const mjData* d) {
+    pelvis_end_ = Vector2d(d->xpos[3 * pelvis_], d->xpos[3 * pelvis_ + 1]);
+    const double yaw = PelvisYaw(d);
+    yaw_turned_ += std::remainder(yaw - (yaw_start_ + yaw_turned_), 2 * M_PI);
+    double fy[2];
+    for (int i = 0; i < 2; ++i) {
+      fy[i] = std::atan2(d->site_xmat[9 * sole_site_[i] + 3],
+                         d->site_xmat[9 * sole_site_[i]]);
+    }
+    // the mean of the two headings, by the half of their (wrapped) difference
+    const double feet = fy[1] + 0.5 * std::remainder(fy[0] - fy[1], 2 * M_PI);
+    feet_yaw_turned_ +=
+        std::remainder(feet - (feet_yaw_start_ + feet_yaw_turned_), 2 * M_PI);
+    if (command_mode_) {
+      const kubir::walk::VelocityCommand v = command_.At(d->time);
+      cmd_sig_[0] = v.vx;
+      cmd_sig_[1] = v.vy;
+      cmd_sig_[2] = v.wz;
     }
   }
 
@@ -510,12 +698,33 @@ class Walk : public kubir::Controller {
     s->Add("touchdown_offset", &touchdown_offset_);
     // the runner's planned single-support figures (summary.json)
     s->Add("planned_single_support", &planned_single_);
+    if (command_mode_) {
+      s->Add("cmd_vx", &cmd_sig_[0]);
+      s->Add("cmd_vy", &cmd_sig_[1]);
+      s->Add("cmd_yaw_rate", &cmd_sig_[2]);
+    }
   }
 
   kubir::walk::StepParams sp_;
   kubir::walk::GeneratorParams gp_;
   std::vector<kubir::walk::PlannedStep> footsteps_;  // gait.footsteps, if given
   kubir::walk::FootstepPlan plan_;
+  // walking on command (gait.command): the schedule, the stepping limits;
+  // each walk from standing runs on its own clock from bout_t0_
+  bool command_mode_ = false;
+  kubir::walk::CommandSchedule command_;
+  kubir::walk::CommandStepParams cmd_;
+  Side first_swing_ = Side::kRight;
+  std::string generator_name_;
+  kubir::walk::GeneratorStart start_;
+  double bout_t0_ = 0;
+  int planned_from_ = -1;  // the lift-off the footsteps were last planned at
+  int walks_ = 1;          // walks from standing so far
+  double cmd_sig_[3] = {0, 0, 0};
+  // summary.json: start and end of the pelvis, headings turned
+  Vector2d pelvis_start_ = Vector2d::Zero(), pelvis_end_ = Vector2d::Zero();
+  double yaw_start_ = 0, yaw_turned_ = 0;
+  double feet_yaw_start_ = 0, feet_yaw_turned_ = 0;
   std::unique_ptr<kubir::walk::PatternGenerator> gen_;
   kubir::walk::TouchdownParams touchdown_;
   kubir::walk::WalkStateMachine fsm_;

@@ -1,0 +1,65 @@
+# Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.65 s
+# single, 0.15 s double support), the COM by ZMP preview control on the
+# cart-table model (gait.generator: preview); the footsteps after each
+# touchdown move by its measured landing error (landing.replan); otherwise
+# walk_forward's gains and stabilizer. docs/WALKING.md has what it gives.
+name: walk_command
+description: 20 steps of 0.25 m at 0.8 s per step, ZMP preview control
+model: model/scene.xml
+duration: 52.0
+initial:
+  keyframe: stand
+seed: 1
+controller:
+  name: walk
+  params:
+    gait:
+      generator: preview
+      command:
+        - {t: 0, vx: 0.25}
+        - {t: 8.2, vx: 0}
+        - {t: 11.5, vy: 0.05}
+        - {t: 14.7, vy: 0}
+        - {t: 17.5, yaw_rate_deg: 9.375}
+        - {t: 36.6, yaw_rate_deg: 0}
+        - {t: 40.0, vx: 0.25}
+        - {t: 48.0, vx: 0}
+      step_width: 0.20
+      swing_height: 0.04
+      single_support_time: 0.65
+      double_support_time: 0.15
+      start_hold: 0.3
+      start_time: 1.0
+      stop_time: 0.8
+      pelvis_drop: 0.03
+      com_shift: 1.0
+      com_profile: hermite2
+      knee_min_deg: 15
+      swing_lift_fraction: 0.05
+      land_depth: 0.0
+    gains:
+      screw_kp: 8.0e5
+      screw_kd: 6.0e4
+      leg_kp: 6000
+      leg_kd: 300
+      feedforward: 1.0
+    landing:
+      force_gain: 2.0e-4
+      relax_time: 0.3
+      limit: 0.01
+      replan: true
+    balance:
+      enabled: true
+      capture_gain: 1.0
+      ankle_share: 0.7
+      ankle_pitch: true
+      double_support: true
+      com_kp: 2.4
+      com_kd: 0.7
+      zmp_margin: 0.02
+      roll_kp: 0.5
+      waist_limit_deg: 6
+outputs:
+  log_period: 0.005
+fall:
+  pelvis_min_height: 0.6
