@@ -1,10 +1,23 @@
-# Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.65 s
-# single, 0.15 s double support), the COM by ZMP preview control on the
-# cart-table model (gait.generator: preview); the footsteps after each
-# touchdown move by its measured landing error (landing.replan); otherwise
-# walk_forward's gains and stabilizer. docs/WALKING.md has what it gives.
+# Walking on a velocity command (issue 13): forward 2 m, stop, four side steps
+# to the left, a 180 deg turn in place, back 2 m. The footsteps come from the
+# command in force at each lift-off (gait.command, scenarios/README.md); a
+# zero command closes the feet and the robot stands; a command from standing
+# starts a new walk. walk_preview's pace (0.65 s single, 0.15 s double
+# support, 0.8 s a step), preview generator, stabilizer and landing.replan.
+# The times are those of the steps: the first lift-off at 1.45 s, then one
+# every 0.8 s, each planning the step after it; a walk from standing lifts
+# off 1.15 s after it starts.
+#   0 s      0.25 m/s: 0.2 m a step; zero by the 10th lift-off: ten steps
+#            and the closing one
+#   11.5 s   0.05 m/s left: the left foot 8 cm out, the right one beside it,
+#            twice; zero between the 3rd and 4th lift-off: four steps
+#   17.5 s   9.375 deg/s: the left foot opens 15 deg, the right one closes
+#            parallel; zero between the 23rd and 24th lift-off: 12 pairs,
+#            180 deg
+#   40 s     0.25 m/s again (now towards the start): ten steps and closing
+# docs/WALKING.md ("Walking on command") has what it gives.
 name: walk_command
-description: 20 steps of 0.25 m at 0.8 s per step, ZMP preview control
+description: forward 2 m, stop, 4 side steps left, turn 180 deg, back 2 m on a velocity command
 model: model/scene.xml
 duration: 52.0
 initial:
