@@ -38,6 +38,9 @@ constexpr double kStandTolerance = 0.05;
 constexpr int kSideSteps = 4;
 // the walks forward and back: ten steps, then the closing one
 constexpr int kStraightSteps = 11;
+// the cubic walk on command: two steps of 0.1 m/s x 1.7 s, then standing
+constexpr double kCubicDuration = 10.0;  // [s]
+constexpr double kCubicForward = 0.34;   // [m]
 // the bound for the end of walk_command [m]
 constexpr double kMaxEndOffset = 0.3;
 // the heading the full runs must reach: 180 deg commanded, hrpsys-base's
@@ -177,6 +180,54 @@ TEST(WalkCommand, DISABLED_TurnInPlaceFull) {
   EXPECT_LE(end["feet_turned_deg"].get<double>(), kMaxTurnDeg);
   EXPECT_GE(end["pelvis_turned_deg"].get<double>(), kMinTurnDeg);
   EXPECT_LT(end["offset_m"].get<double>(), kStandTolerance);
+}
+
+// walk_forward (the cubic generator, 1.7 s a step) on a command that starts
+// after the walk would: the first walk stands (no step), the command starts
+// a second one from standing, which stops again
+TEST(WalkCommand, CubicWalkStartsFromStandingAndStops) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  std::ifstream in(ResolveScenarioPath("walk_forward"));
+  std::stringstream yaml;
+  std::string text;
+  while (std::getline(in, text)) {
+    bool regular = false;
+    for (const char* k : {"steps:", "step_length:", "turn_deg:"})
+      regular |= text.find(std::string("      ") + k) == 0;
+    if (regular) continue;
+    yaml << text << "\n";
+    // from 3 s 0.1 m/s (0.17 m a step), zero from 6 s: the new walk lifts
+    // off at 5.2 s and 6.9 s, so two steps and the closing one
+    if (text == "    gait:") {
+      yaml << "      command:\n        - {t: 3, vx: 0.1}\n"
+           << "        - {t: 6, vx: 0}\n";
+    }
+  }
+  const std::string dir =
+      std::string(KUBIR_BINARY_DIR) + "/walk_command_test_out";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/walk_command_cubic.yaml";
+  std::ofstream(file) << yaml.str();
+  Scenario sc = LoadScenario(file);
+  RunOptions opt;
+  opt.out_dir = dir + "/cubic";
+  opt.duration = kCubicDuration;
+  Runner runner(sc, opt);
+  const RunSummary s = runner.Run();
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
+  const kubir::testing::Csv log =
+      kubir::testing::ReadCsv(opt.out_dir + "/log.csv");
+  const auto walks = Walks(log);
+  ASSERT_EQ(walks.size(), 2u);
+  EXPECT_EQ(SingleSupports(walks[0]), 0);
+  EXPECT_EQ(SingleSupports(walks[1]), 3);
+  EXPECT_EQ(walks[1].back().phase, "stop");
+  const int x = log.Col("qpos_0");
+  EXPECT_NEAR(log.Num(log.size() - 1, x) - log.Num(walks[1].front().first, x),
+              kCubicForward, kStandTolerance);
 }
 
 // walk_command.yaml with its command list's line `from` replaced by `to`
