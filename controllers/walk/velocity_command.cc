@@ -56,7 +56,8 @@ std::string CommandSchedule::Check(const std::vector<CommandPoint>& points,
 }
 
 VelocityCommand CommandSchedule::At(double t) const {
-  // the last item that has begun by t
+  // the last item that has begun by t (while the constructor fills from_,
+  // only the items before the one being filled count)
   int i = -1;
   while (i + 1 < static_cast<int>(points_.size()) && points_[i + 1].t <= t &&
          i + 1 < static_cast<int>(from_.size())) {

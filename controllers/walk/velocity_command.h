@@ -119,7 +119,8 @@ class CommandStepper {
   CommandStepParams p_;
 };
 
-// the feet count as side by side within these (no closing step)
+// the feet count as side by side within these (no closing step): a
+// landing misses its target by millimetres, a smaller step is not worth it
 constexpr double kStandPosTolerance = 0.005;  // [m]
 constexpr double kStandYawTolerance = 0.01;   // [rad]
 
