@@ -13,6 +13,10 @@ endif()
 option(KUBIR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(KUBIR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(KUBIR_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# warnings are errors in CI and for developers (scripts/run-sanitized-tests.sh
+# turns it on); off for a user's build, so that a newer compiler's new warning
+# does not stop the main job
+option(KUBIR_WERROR "Treat compiler warnings as errors" OFF)
 
 # third-party packages: Debian 12 only (scripts/install-deps.sh installs them)
 find_package(mujoco 2.2.2 REQUIRED)
@@ -38,9 +42,13 @@ find_package(Threads REQUIRED)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(KUBIR_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
-# warnings as errors on our own targets only (third-party headers are SYSTEM)
+# warnings on our own targets only (third-party headers are SYSTEM), as
+# errors with KUBIR_WERROR
 function(kubir_target_defaults target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(KUBIR_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(KUBIR_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)

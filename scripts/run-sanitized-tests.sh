@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite again on an ASan + UBSan build (clang), then the
-# scenario and sweep parsers' fuzzers for a bounded time each on their
-# committed seed corpora.
+# The whole test suite on an ASan + UBSan build (clang, warnings as errors),
+# then the scenario and sweep parsers' fuzzers for a bounded time each on
+# their committed seed corpora.
 # The last part of the README's test command (scripts/run-tests.sh); needs
 # the packages of scripts/install-deps.sh (clang, libclang-rt-dev).
 #   KUBIR_FUZZ_SECONDS   fuzzing time per fuzzer (default 45; 0 skips fuzzing)
@@ -11,7 +11,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 fuzz_seconds=${KUBIR_FUZZ_SECONDS:-45}
 
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKUBIR_SANITIZE=ON -DKUBIR_FUZZ=ON >/dev/null
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKUBIR_SANITIZE=ON -DKUBIR_FUZZ=ON \
+  -DKUBIR_WERROR=ON >/dev/null
 cmake --build build-asan -j"$jobs"
 
 # any report fails the run; leaks inside Mesa's own libraries are suppressed
