@@ -45,6 +45,30 @@ std::string FreshDir(const std::string& name) {
   return d;
 }
 
+// a run of the MJCF text `xml`, written as <name>.xml into a fresh folder,
+// for `duration` seconds with the test_hold plugin and its `params` (YAML
+// flow map); the run's folder is <folder>/run
+struct TinyRun {
+  std::string folder;
+  RunSummary summary;
+};
+TinyRun RunTinyModel(const std::string& name, const char* xml,
+                     const std::string& duration, const std::string& params) {
+  TinyRun r;
+  r.folder = FreshDir(name);
+  fs::create_directories(r.folder);
+  std::ofstream(r.folder + "/" + name + ".xml") << xml;
+  const Scenario sc = ParseScenario(
+      "model: " + name + ".xml\nduration: " + duration +
+          "\ncontroller:\n  name: test_hold\n  params: " + params + "\n",
+      name + ".yaml", r.folder);
+  RunOptions opt;
+  opt.out_dir = r.folder + "/run";
+  Runner runner(sc, opt);
+  r.summary = runner.Run();
+  return r;
+}
+
 class RunnerSummary : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -178,17 +202,9 @@ constexpr const char* kHandDrop = R"(<mujoco model="hand_drop">
 )";
 
 TEST_F(RunnerSummary, ANonFootContactIsAFallAndFootContactsAreNot) {
-  const std::string dir = FreshDir("hand_drop");
-  fs::create_directories(dir);
-  std::ofstream(dir + "/hand_drop.xml") << kHandDrop;
-  const Scenario sc = ParseScenario(
-      "model: hand_drop.xml\nduration: 1\n"
-      "controller:\n  name: test_hold\n  params: {joint: hand, kp: 0, kd: 0}\n",
-      "hand_drop.yaml", dir);
-  RunOptions opt;
-  opt.out_dir = dir + "/run";
-  Runner runner(sc, opt);
-  const RunSummary s = runner.Run();
+  const TinyRun run =
+      RunTinyModel("hand_drop", kHandDrop, "1", "{joint: hand, kp: 0, kd: 0}");
+  const RunSummary& s = run.summary;
   ASSERT_TRUE(s.fell);
   EXPECT_EQ(s.fall_reason, "body 'hand' touches the ground");
   // free fall of the sphere's 0.25 m to the floor: sqrt(2 h / g) = 0.226 s
@@ -198,7 +214,7 @@ TEST_F(RunnerSummary, ANonFootContactIsAFallAndFootContactsAreNot) {
   constexpr double kContactWindow = 0.01;
   EXPECT_NEAR(s.fall_time, drop, kContactWindow);
   // the feet touched the floor from the first sample
-  const Csv csv = ReadCsv(dir + "/run/log.csv");
+  const Csv csv = ReadCsv(run.folder + "/run/log.csv");
   ASSERT_GT(csv.size(), 0u);
   EXPECT_EQ(csv.At(0, "left_contact"), 1);
   EXPECT_EQ(csv.At(0, "right_contact"), 1);
@@ -233,20 +249,11 @@ constexpr const char* kArmAhead = R"(<mujoco model="arm_ahead">
 )";
 
 TEST_F(RunnerSummary, AZmpOutsideTheSupportFootCountsAsOutside) {
-  const std::string dir = FreshDir("arm_ahead");
-  fs::create_directories(dir);
-  std::ofstream(dir + "/arm_ahead.xml") << kArmAhead;
-  const Scenario sc = ParseScenario(
-      "model: arm_ahead.xml\nduration: 0.2\n"
-      "controller:\n  name: test_hold\n  params: {joint: sideways, kp: 2000, "
-      "kd: 100}\n",
-      "arm_ahead.yaml", dir);
-  RunOptions opt;
-  opt.out_dir = dir + "/run";
-  Runner runner(sc, opt);
-  const RunSummary s = runner.Run();
+  const TinyRun run = RunTinyModel("arm_ahead", kArmAhead, "0.2",
+                                   "{joint: sideways, kp: 2000, kd: 100}");
+  const RunSummary& s = run.summary;
   ASSERT_FALSE(s.fell) << s.fall_reason;
-  const Csv csv = ReadCsv(dir + "/run/log.csv");
+  const Csv csv = ReadCsv(run.folder + "/run/log.csv");
   ASSERT_EQ(csv.size(), 40u);
   // the static COM: 10 kg at 0.6 m of 17 kg
   const double com_x = 10 * 0.6 / 17;
