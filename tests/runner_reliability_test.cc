@@ -37,12 +37,7 @@ using kubir::testing::RunKubir;
 
 // each test's own folder under the build tree, emptied first
 std::string FreshDir(const std::string& name) {
-  const std::string d =
-      std::string(KUBIR_BINARY_DIR) + "/runner_reliability_out/" + name;
-  fs::remove_all(d);
-  fs::remove_all(d + ".failed");
-  fs::create_directories(fs::path(d).parent_path());
-  return d;
+  return kubir::testing::FreshOutDir("runner_reliability_out", name);
 }
 
 // a pendulum scenario driven by tests/plugins/faulty.cc: 0.2 s, a log row

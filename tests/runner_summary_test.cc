@@ -39,10 +39,7 @@ constexpr double kMaxPelvisSpeed = 2.0;
 constexpr double kWalkSeconds = 4.0;
 
 std::string FreshDir(const std::string& name) {
-  const std::string d =
-      std::string(KUBIR_BINARY_DIR) + "/runner_summary_out/" + name;
-  fs::remove_all(d);
-  return d;
+  return kubir::testing::FreshOutDir("runner_summary_out", name);
 }
 
 // a run of the MJCF text `xml`, written as <name>.xml into a fresh folder,

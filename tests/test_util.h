@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -30,6 +31,18 @@ inline std::string ReadFile(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// <build>/<area>/<name>, emptied: the folder and a failed run's
+// <name>.failed beside it are removed, the parent folder made
+inline std::string FreshOutDir(const std::string& area,
+                               const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string d = std::string(KUBIR_BINARY_DIR) + "/" + area + "/" + name;
+  fs::remove_all(d);
+  fs::remove_all(d + ".failed");
+  fs::create_directories(fs::path(d).parent_path());
+  return d;
 }
 
 inline int CountLines(const std::string& s) {
