@@ -364,6 +364,66 @@ TEST_F(RunnerRun, StepRecordReproducesTheRun) {
   }
 }
 
+// an impulse is its force over the duration (the same log); a push at a
+// point adds the force's moment about the body's COM, (R point) x f, with R
+// the body's orientation at that step
+TEST_F(RunnerRun, ImpulseAndPointPushes) {
+  // the recomputed moment against the runner's, both from the same state
+  constexpr double kMomentRoundOff = 1e-12;
+  const std::string head =
+      "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
+      "controller:\n  name: test_hold\n  params: {joint: neck_pitch}\n";
+  auto run = [&](const std::string& push, std::vector<double>* rec) {
+    Scenario sc = ParseScenario(head + "disturbances: [" + push + "]\n",
+                                "p.yaml", SourceDir());
+    RunOptions opt;
+    opt.step_record = rec;
+    Runner runner(sc, opt);
+    runner.Run();
+    return ModelPtr(mj_copyModel(nullptr, runner.model()));
+  };
+  std::vector<double> by_force, by_impulse, at_point;
+  // 1/32 s: the quotient is exact in binary
+  run("{body: trunk, force: [32, -16, 0], start: 0.01, duration: 0.03125}",
+      &by_force);
+  run("{body: trunk, impulse: [1, -0.5, 0], start: 0.01, duration: 0.03125}",
+      &by_impulse);
+  ModelPtr model =
+      run("{body: trunk, force: [30, -20, 0], point: [0.05, 0.1, 0.3], start: "
+          "0.01, duration: 0.02}",
+          &at_point);
+  EXPECT_EQ(by_force, by_impulse);
+  const mjModel* m = model.get();
+  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  ASSERT_GE(trunk, 0);
+  const size_t n = StepRecordSize(m);
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  int pushed = 0;
+  for (size_t k = 0; (k + 1) * n <= at_point.size(); ++k) {
+    const double* p = at_point.data() + k * n;
+    std::copy(p + 1, p + 1 + m->nq, d->qpos);
+    mj_kinematics(m, d);
+    const double* x = p + 1 + m->nq + m->nv + m->na + m->nv + m->nu + 6 * trunk;
+    if (x[0] == 0) {
+      for (int i = 0; i < 6; ++i) EXPECT_EQ(x[i], 0.0) << k;
+      continue;
+    }
+    ++pushed;
+    const double f[3] = {30, -20, 0}, point[3] = {0.05, 0.1, 0.3};
+    double r[3], tau[3];
+    mju_rotVecMat(r, point, d->xmat + 9 * trunk);
+    mju_cross(tau, r, f);
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(x[i], f[i]) << k;
+    for (int i = 0; i < 3; ++i)
+      EXPECT_NEAR(x[3 + i], tau[i], kMomentRoundOff) << k;
+    // not the zero moment of a push at the COM
+    EXPECT_GT(std::abs(tau[0]) + std::abs(tau[1]), 1.0) << k;
+  }
+  // 0.02 s at the model's step: a push in the record at all
+  EXPECT_GT(pushed, 5);
+}
+
 TEST_F(RunnerRun, PushesAndTimestepOverride) {
   const std::string push =
       "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: "

@@ -90,6 +90,65 @@ fall: {pelvis_min_height: 0.4, stop: false}
   EXPECT_FALSE(s.stop_on_fall);
 }
 
+// `impulse` [N s] over `duration` is the force impulse / duration; `point`
+// is a body-frame offset from the body's COM
+TEST(RunnerScenario, ImpulseAndPointPushes) {
+  Scenario s = ParseScenario(
+      "controller: {name: stand}\ndisturbances:\n"
+      "  - {body: trunk, impulse: [40, -30, 0], point: [0, 0, 0.2], start: 1, "
+      "duration: 0.2}\n"
+      "  - {body: trunk, force: [0, 10, 0], start: 2, duration: 0.1}\n",
+      "imp.yaml", SourceDir());
+  ASSERT_EQ(s.pushes.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.pushes[0].force[0], 200);
+  EXPECT_DOUBLE_EQ(s.pushes[0].force[1], -150);
+  EXPECT_DOUBLE_EQ(s.pushes[0].force[2], 0);
+  EXPECT_DOUBLE_EQ(s.pushes[0].point[2], 0.2);
+  EXPECT_TRUE(s.pushes[1].point.isZero(0));
+}
+
+TEST(RunnerScenario, BadImpulsesAndPoints) {
+  // both a force and an impulse
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, force: "
+      "[1,0,0], impulse: [1,0,0], start: 0, duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].impulse'", "not both"});
+  // neither
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, start: 0, "
+      "duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].force'", "'impulse'"});
+  // an impulse whose force over the duration exceeds the force bound
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, impulse: "
+      "[0,100,0], start: 0, duration: 0.001}\n",
+      {"bad.yaml:3", "'disturbances[0].impulse'", "above 5000 N"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n\n  - {body: trunk, "
+      "impulse: [0,2000,0], start: 0, duration: 1}\n",
+      {"bad.yaml:4", "'disturbances[0].impulse[1]'", "outside"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, impulse: "
+      "[0,1,0], start: 0, duration: 0}\n",
+      {"bad.yaml:3", "'disturbances[0].duration'", "outside"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, impulse: "
+      "[0,1,0], start: 0}\n",
+      {"bad.yaml:3", "'disturbances[0].duration'", "missing"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, impulse: "
+      "[0,1,0], point: [0, 3, 0], start: 0, duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].point[1]'", "outside"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, impulse: "
+      "[0,1,0], point: [0, 0], start: 0, duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].point'", "3 numbers"});
+  ExpectRejected(
+      "controller: {name: stand}\ndisturbances:\n  - {body: trunk, impulse: "
+      "[0,x,0], start: 0, duration: 1}\n",
+      {"bad.yaml:3", "'disturbances[0].impulse[1]'", "finite number"});
+}
+
 TEST(RunnerScenario, DefaultsFromAMinimalFile) {
   Scenario s = ParseScenario(kMinimal, "min.yaml", SourceDir());
   EXPECT_EQ(s.name, "min");

@@ -210,6 +210,8 @@ struct Runner::Impl : public StepContext {
   struct ActivePush {
     int body;
     double f[6];
+    double point[3];  // body frame, from the COM; zero: at the COM
+    bool at_com;
     double start, end;
   };
   std::vector<ActivePush> pushes;
@@ -470,6 +472,8 @@ void Runner::Impl::PreparePushes() {
     ActivePush ap{b,
                   {p.force[0], p.force[1], p.force[2], p.torque[0], p.torque[1],
                    p.torque[2]},
+                  {p.point[0], p.point[1], p.point[2]},
+                  p.point.isZero(0),
                   p.start,
                   p.start + p.duration};
     pushes.push_back(ap);
@@ -608,7 +612,14 @@ void Runner::Impl::ApplyPushes(mjData* d) const {
     std::fill(d->xfrc_applied + 6 * b, d->xfrc_applied + 6 * b + 6, 0.0);
   for (const ActivePush& p : pushes) {
     if (d->time >= p.start && d->time < p.end) {
-      for (int i = 0; i < 6; ++i) d->xfrc_applied[6 * p.body + i] += p.f[i];
+      double* x = d->xfrc_applied + 6 * p.body;
+      for (int i = 0; i < 6; ++i) x[i] += p.f[i];
+      if (p.at_com) continue;
+      // the moment of the force about the COM: (R point) x f
+      double r[3], tau[3];
+      mju_rotVecMat(r, p.point, d->xmat + 9 * p.body);
+      mju_cross(tau, r, p.f);
+      for (int i = 0; i < 3; ++i) x[3 + i] += tau[i];
     }
   }
 }

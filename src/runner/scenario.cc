@@ -255,21 +255,42 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   for (size_t i = 0; i < n.size(); ++i) {
     const YAML::Node e = n[i];
     const std::string path = "disturbances[" + std::to_string(i) + "]";
-    r.Map(e, path, {"type", "body", "force", "torque", "start", "duration"});
+    r.Map(e, path,
+          {"type", "body", "force", "impulse", "point", "torque", "start",
+           "duration"});
     if (e["type"] && r.String(e["type"], path + ".type") != "push") {
       r.Fail(e["type"], path + ".type", "only 'push' is available");
     }
-    for (const char* req : {"body", "force", "start", "duration"}) {
+    if (e["force"] && e["impulse"]) {
+      r.Fail(e["impulse"], path + ".impulse",
+             "give either 'force' or 'impulse', not both");
+    }
+    if (!e["force"] && !e["impulse"])
+      r.Fail(e, path + ".force", "missing (required, or 'impulse')");
+    for (const char* req : {"body", "start", "duration"}) {
       if (!e[req]) r.Fail(e, path + "." + req, "missing (required)");
     }
     Push p;
     p.line = e.Mark().line + 1;
     p.body = r.Name(e["body"], path + ".body");
-    // 5 kN / 1 kN m: far beyond any sensible push on a 92 kg robot
-    p.force = r.Vec3(e["force"], path + ".force", 5000);
-    if (e["torque"]) p.torque = r.Vec3(e["torque"], path + ".torque", 1000);
     p.start = r.Number(e["start"], path + ".start", 0, 3600);
     p.duration = r.Number(e["duration"], path + ".duration", 0, 3600, true);
+    // 5 kN / 1 kN m: far beyond any sensible push on a 92 kg robot
+    constexpr double kMaxForce = 5000;
+    if (e["force"]) p.force = r.Vec3(e["force"], path + ".force", kMaxForce);
+    if (e["impulse"]) {
+      // 1000 N s: 11 m/s on 92 kg, far beyond any push a robot recovers
+      const Eigen::Vector3d j = r.Vec3(e["impulse"], path + ".impulse", 1000);
+      p.force = j / p.duration;
+      if (p.force.cwiseAbs().maxCoeff() > kMaxForce) {
+        r.Fail(e["impulse"], path + ".impulse",
+               "gives a force above " + FormatNumber(kMaxForce) + " N over " +
+                   FormatNumber(p.duration) + " s (a longer duration?)");
+      }
+    }
+    // 2 m: no body of the robot is larger
+    if (e["point"]) p.point = r.Vec3(e["point"], path + ".point", 2);
+    if (e["torque"]) p.torque = r.Vec3(e["torque"], path + ".torque", 1000);
     s->pushes.push_back(p);
   }
 }

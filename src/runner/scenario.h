@@ -17,12 +17,14 @@ namespace kubir {
 // time bounds a run's disk use (~1 GB log).
 constexpr double kMaxRunDuration = 3600;
 
-// a timed push: force (and torque) on `body` at its COM, world frame,
-// during [start, start + duration)
+// a timed push: force (and torque) on `body`, world frame, during
+// [start, start + duration); applied at `point` (body frame, from the body's
+// COM), so a non-zero point adds the force's moment about the COM
 struct Push {
   std::string body;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // [m], body frame
   double start = 0;                                  // [s]
   double duration = 0;                               // [s]
   int line = 0;
