@@ -12,7 +12,7 @@ void Stabilizer::Reset(double omega, const Eigen::Vector2d& com) {
   com_meas_prev_ = com;
   com_vel_f_.setZero();
   reg_.Reset(omega, com, Eigen::Vector2d::Zero());
-  com_target_ = com;
+  com_target_ = xi_meas_ = xi_ref_ = com;
   zmp_ref_ = zmp_cmd_ = zmp_dcm_ = zmp_excess_ = Eigen::Vector2d::Zero();
   roll_off_ = 0;
 }
@@ -70,6 +70,8 @@ void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
   // p = xi - xi_ref'/w + k (xi - xi_ref), realised by the stance ankle
   const Eigen::Vector2d xi_m = com_meas + com_vel_f_ / w;
   const Eigen::Vector2d xi_ref = com_target_ + ref_v / w;
+  xi_meas_ = xi_m;
+  xi_ref_ = xi_ref;
   const Eigen::Vector2d xi_ref_rate = ref_v + w * (com_target_ - zmp_cmd_);
   const Eigen::Vector2d p_dcm =
       xi_m - xi_ref_rate / w + g_.dcm_gain * (xi_m - xi_ref);

@@ -86,6 +86,9 @@ class Stabilizer {
   const Eigen::Vector2d& zmp_dcm() const { return zmp_dcm_; }  // commanded
   // the capture-point command beyond the support region (0 inside)
   const Eigen::Vector2d& zmp_excess() const { return zmp_excess_; }
+  // the last Update's capture points: measured and the reference's
+  const Eigen::Vector2d& xi_meas() const { return xi_meas_; }
+  const Eigen::Vector2d& xi_ref() const { return xi_ref_; }
   double roll_offset() const { return roll_off_; }  // stance waist roll
   const double* roll_offset_ptr() const { return &roll_off_; }
 
@@ -101,6 +104,8 @@ class Stabilizer {
                   zmp_cmd_ = Eigen::Vector2d::Zero(),
                   zmp_dcm_ = Eigen::Vector2d::Zero(),
                   zmp_excess_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d xi_meas_ = Eigen::Vector2d::Zero(),
+                  xi_ref_ = Eigen::Vector2d::Zero();
   double roll_off_ = 0;
 };
 

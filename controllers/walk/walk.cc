@@ -36,6 +36,7 @@
 #include "leg_ik.h"
 #include "pattern_generator.h"
 #include "stabilizer.h"
+#include "step_adjust.h"
 #include "walk_state.h"
 
 namespace {
@@ -154,12 +155,15 @@ class Walk : public kubir::Controller {
     start.pelvis_z = pel.z();
     start.sole_z = sole_z;
     start.dt = m->opt.timestep;
+    gen_start_ = start;
     try {
       gen_->Plan(plan_, start);
     } catch (const std::exception& e) {
       s.params->Fail("gait.generator", e.what());
     }
     fsm_.Reset(&plan_, touchdown_);
+    adjust_.Reset(adjust_params_);
+    stand_steps_ = 0;
     // state
     first_ = true;
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
@@ -176,6 +180,7 @@ class Walk : public kubir::Controller {
     // the walk's state from the feet's normal forces, then the reference at
     // its plan time
     const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};
+    if (stand_step_.enabled && fsm_.step() >= plan_.size()) StandStep(d, t, fz);
     plan_time_ = fsm_.Step(t, fz);
     plan_delay_ = fsm_.delay();
     touchdown_offset_ = fsm_.last_touchdown_offset();
@@ -191,6 +196,16 @@ class Walk : public kubir::Controller {
       kubir::walk::MeasuredState now;
       now.com = b.com.head<2>();
       gen_->Replan(plan_, k, now);
+    }
+    // step adjustment (step_adjust.h): the capture-point error of the last
+    // step moves the current footstep
+    const int adjusted =
+        adjust_.Update(plan_time_, fsm_.step(),
+                       stab_.xi_meas() - stab_.xi_ref(), stab_.omega(), &plan_);
+    if (adjusted >= 0) {
+      kubir::walk::MeasuredState now;
+      now.com = b.com.head<2>();
+      gen_->Replan(plan_, adjusted, now);
     }
     gen_->Sample(plan_time_, &ref_);
     const kubir::walk::Reference& gs = ref_;
@@ -282,6 +297,14 @@ class Walk : public kubir::Controller {
   void SummaryEntries(std::vector<std::pair<std::string, std::string>>* entries)
       const override {
     entries->emplace_back("generator", std::string("\"") + gen_->name() + "\"");
+    if (adjust_params_.enabled) {
+      entries->emplace_back("step_adjust_steps",
+                            std::to_string(adjust_.adjusted_steps()));
+      entries->emplace_back("step_adjust_clamped_steps",
+                            std::to_string(adjust_.clamped_steps()));
+      entries->emplace_back("stand_step_triggers",
+                            std::to_string(stand_steps_));
+    }
   }
 
  private:
@@ -336,6 +359,87 @@ class Walk : public kubir::Controller {
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
     land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
+    ReadStepAdjust(p);
+  }
+
+  // Standing (every planned step taken): when the capture point error
+  // passes stand_step.threshold, a new plan from now: the foot on the side
+  // the capture point went (the less loaded one for a push along the feet)
+  // steps, in place as planned and moved by the step adjustment, then the
+  // other foot closes beside it; a new generator from the reference's
+  // state, at the pelvis height it had (no start phase motion).
+  void StandStep(const mjData* d, double t, const double fz[2]) {
+    const Vector2d e = stab_.xi_meas() - stab_.xi_ref();
+    if (!(e.norm() > stand_step_.threshold)) return;
+    kubir::walk::Footprint feet[2];
+    for (int i = 0; i < 2; ++i) {
+      const int site = sole_site_[i];
+      feet[i].p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+      feet[i].yaw =
+          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]);
+    }
+    const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
+    const double lateral = Vector2d(-std::sin(yaw), std::cos(yaw)).dot(e);
+    Side first = lateral >= 0 ? Side::kLeft : Side::kRight;
+    if (std::abs(lateral) < stand_step_.along_share * e.norm()) {
+      first = fz[0] < fz[1] ? Side::kLeft : Side::kRight;
+    }
+    std::vector<kubir::walk::PlannedStep> steps(2);
+    const Side sides[2] = {first, kubir::walk::Other(first)};
+    for (int k = 0; k < 2; ++k) {
+      steps[k].side = sides[k];
+      steps[k].pose = feet[kubir::walk::Index(sides[k])];
+      steps[k].height = sp_.swing_height;
+      steps[k].ss_time = stand_step_.ss_time;
+      steps[k].ds_time = stand_step_.ds_time;
+    }
+    kubir::walk::GeneratorParams g = gp_;
+    g.start_hold = t;
+    g.start_time = stand_step_.lead_time;
+    g.pelvis_drop = 0;
+    std::string why;
+    auto gen = kubir::walk::MakeGenerator(gen_->name(), g, &why);
+    if (!gen) return;  // refused at Reset already if it could be
+    plan_ = kubir::walk::FootstepPlan(feet, g.walk_start(), steps);
+    kubir::walk::GeneratorStart start = gen_start_;
+    start.com = stab_.com_target();
+    start.pelvis_z = ref_.pelvis_z;
+    gen->Plan(plan_, start);
+    gen_ = std::move(gen);
+    fsm_.Reset(&plan_, touchdown_);
+    adjust_.Reset(adjust_params_);
+    ++stand_steps_;
+  }
+
+  // step_adjust.*: off by default (the walks log as before)
+  void ReadStepAdjust(const kubir::Params& p) {
+    kubir::walk::StepAdjustParams& a = adjust_params_;
+    a.enabled = p.Bool("step_adjust.enabled", false);
+    a.threshold = p.Double("step_adjust.threshold", a.threshold, 0, 0.5);
+    a.max_forward = p.Double("step_adjust.max_forward", a.max_forward, 0, 0.6);
+    a.max_backward =
+        p.Double("step_adjust.max_backward", a.max_backward, 0, 0.6);
+    // 0.18 m: the soles (0.16 m wide) 2 cm apart; less lets them touch
+    a.min_width = p.Double("step_adjust.min_width", a.min_width, 0.18, 0.6);
+    a.max_width = p.Double("step_adjust.max_width", a.max_width, 0.18, 0.6);
+    if (a.max_width < a.min_width)
+      p.Fail("step_adjust.max_width", "must be >= step_adjust.min_width");
+    a.max_reach = p.Double("step_adjust.max_reach", a.max_reach, 0.18, 0.6);
+    if (a.max_reach < a.min_width)
+      p.Fail("step_adjust.max_reach", "must be >= step_adjust.min_width");
+    a.latest_swing = p.Double("step_adjust.latest_swing", a.latest_swing, 0, 1);
+    // stand_step.*: steps from standing (needs step_adjust.enabled)
+    stand_step_.enabled = p.Bool("stand_step.enabled", false);
+    if (stand_step_.enabled && !a.enabled)
+      p.Fail("stand_step.enabled", "needs step_adjust.enabled: true");
+    stand_step_.threshold =
+        p.Double("stand_step.threshold", stand_step_.threshold, 0, 0.5);
+    stand_step_.ss_time =
+        p.Double("stand_step.single_support_time", stand_step_.ss_time, 0.1, 2);
+    stand_step_.ds_time = p.Double("stand_step.double_support_time",
+                                   stand_step_.ds_time, 0.05, 2);
+    stand_step_.lead_time =
+        p.Double("stand_step.lead_time", stand_step_.lead_time, 0.05, 1);
   }
 
   // gait.footsteps: a list of maps (flattened to gait.footsteps.<i>.<field>),
@@ -510,6 +614,11 @@ class Walk : public kubir::Controller {
     s->Add("touchdown_offset", &touchdown_offset_);
     // the runner's planned single-support figures (summary.json)
     s->Add("planned_single_support", &planned_single_);
+    if (adjust_params_.enabled) {
+      // only with step adjustment on: the other walks' logs stay as they were
+      s->Add("step_adjust_x", &adjust_.offset()[0]);
+      s->Add("step_adjust_y", &adjust_.offset()[1]);
+    }
   }
 
   kubir::walk::StepParams sp_;
@@ -519,6 +628,18 @@ class Walk : public kubir::Controller {
   std::unique_ptr<kubir::walk::PatternGenerator> gen_;
   kubir::walk::TouchdownParams touchdown_;
   kubir::walk::WalkStateMachine fsm_;
+  kubir::walk::StepAdjustParams adjust_params_;
+  kubir::walk::StepAdjuster adjust_;
+  struct {
+    bool enabled = false;
+    double threshold = 0.05;   // capture-point error that starts steps [m]
+    double along_share = 0.3;  // lateral error below this share: along
+    double ss_time = 0.5;      // the recovery steps' single support [s]
+    double ds_time = 0.1;      // and double support [s]
+    double lead_time = 0.05;   // from the trigger to the first double [s]
+  } stand_step_;
+  int stand_steps_ = 0;  // stand_step triggers so far
+  kubir::walk::GeneratorStart gen_start_;
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;

@@ -1,0 +1,107 @@
+#include "step_adjust.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace kubir::walk {
+
+namespace {
+
+// a landing moved by less than this is left as it is (the generators replan
+// from scratch on a change) [m]
+constexpr double kMinMove = 1e-3;
+// a landing within this of a limit is inside it (the frame change rounds)
+// [m]
+constexpr double kLimitRoundOff = 1e-9;
+
+Eigen::Vector2d Dir(double yaw) { return {std::cos(yaw), std::sin(yaw)}; }
+Eigen::Vector2d Normal(double yaw) { return {-std::sin(yaw), std::cos(yaw)}; }
+
+}  // namespace
+
+Footprint ClampLanding(const StepAdjustParams& p, Side swing,
+                       const Footprint& stance, const Footprint& landing,
+                       bool* clamped) {
+  const Eigen::Vector2d ahead = Dir(stance.yaw);
+  const Eigen::Vector2d side = LateralSign(swing) * Normal(stance.yaw);
+  const Eigen::Vector2d d = landing.p - stance.p;
+  double along = d.dot(ahead);
+  double lateral = d.dot(side);
+  const double along0 = along, lateral0 = lateral;
+  along = std::clamp(along, -p.max_backward, p.max_forward);
+  lateral = std::clamp(lateral, p.min_width, p.max_width);
+  // the reach: the lateral place is kept (it keeps the feet apart), the
+  // along part shortened
+  if (std::hypot(along, lateral) > p.max_reach) {
+    const double room =
+        std::sqrt(std::max(0.0, p.max_reach * p.max_reach - lateral * lateral));
+    along = std::clamp(along, -room, room);
+  }
+  if (clamped) {
+    *clamped = std::abs(along - along0) > kLimitRoundOff ||
+               std::abs(lateral - lateral0) > kLimitRoundOff;
+  }
+  Footprint out = landing;
+  out.p = stance.p + along * ahead + lateral * side;
+  return out;
+}
+
+Footprint AdjustLanding(const StepAdjustParams& p, Side swing,
+                        const Footprint& stance, const Footprint& planned,
+                        const Eigen::Vector2d& xi_error, double omega,
+                        double t_remaining, bool* clamped) {
+  Footprint target = planned;
+  target.p += std::exp(omega * std::max(0.0, t_remaining)) * xi_error;
+  return ClampLanding(p, swing, stance, target, clamped);
+}
+
+int StepAdjuster::Update(double t, int step, const Eigen::Vector2d& xi_error,
+                         double omega, FootstepPlan* plan) {
+  if (!p_.enabled || step < 0 || step >= plan->size()) return -1;
+  if (step != step_) {
+    step_ = step;
+    planned_ = plan->step(step).pose;
+    moved_ = cut_ = false;
+  }
+  const PlannedStep& s = plan->step(step);
+  if (t > plan->SingleStart(step) + p_.latest_swing * s.ss_time) return -1;
+  // once moved, the landing follows the error (no jump back at the
+  // threshold)
+  if (!moved_ && !(xi_error.norm() > p_.threshold)) return -1;
+  bool cut = false;
+  const Footprint stance = plan->FootBefore(step, Other(s.side));
+  const Footprint target =
+      AdjustLanding(p_, s.side, stance, planned_, xi_error, omega,
+                    plan->SingleEnd(step) - t, &cut);
+  if ((target.p - s.pose.p).norm() < kMinMove) return -1;
+  // the new steps: this one moved, the later ones where they were planned
+  // (the path), each within reach of the foot it steps from
+  std::vector<PlannedStep> steps(plan->steps().begin() + step,
+                                 plan->steps().end());
+  steps[0].pose = target;
+  Footprint feet[2] = {plan->FootBefore(step, Side::kLeft),
+                       plan->FootBefore(step, Side::kRight)};
+  feet[Index(s.side)] = target;
+  const int last = plan->size() - 1 - step;
+  for (int j = 1; j < static_cast<int>(steps.size()); ++j) {
+    PlannedStep& n = steps[j];
+    if (j == last) {
+      // the closing step stays beside the step before it
+      const int i = step + j;
+      n.pose.p = steps[j - 1].pose.p +
+                 (plan->step(i).pose.p - plan->step(i - 1).pose.p);
+    }
+    n.pose = ClampLanding(p_, n.side, feet[Index(Other(n.side))], n.pose);
+    feet[Index(n.side)] = n.pose;
+  }
+  plan->Replan(step, steps);
+  if (!moved_) ++adjusted_;
+  if (cut && !cut_) ++clamped_;
+  moved_ = true;
+  cut_ = cut_ || cut;
+  offset_ = target.p - planned_.p;
+  return step;
+}
+
+}  // namespace kubir::walk

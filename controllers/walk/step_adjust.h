@@ -1,0 +1,98 @@
+// Step adjustment (docs/WALKING.md, "Push recovery"): when the measured
+// capture point leaves a region around the reference's, the landing of the
+// step being swung (or about to be) moves by the capture-point error
+// carried to its touchdown, e exp(w T), so the capture point ends where the
+// plan had it relative to the new support foot (the pendulum's capture
+// point diverges from the ZMP as exp(w t); hrpsys-base's AutoBalancer moves
+// its footsteps the same way). The landing is kept inside what the legs
+// reach without crossing or touching each other: along the stance foot's
+// heading within [-max_backward, max_forward], to the swing side at least
+// min_width (the feet are 0.16 m wide) and at most max_width, and within
+// max_reach. A push towards the stance side cannot be caught by the swing
+// foot (no cross-over): its landing stops at min_width beside the stance
+// foot, a short step, and the next step of the other leg, adjusted in its
+// turn, goes wide. Later steps keep their planned places (the path), but
+// the plan's last step (the closing one) keeps its place beside the step
+// before it.
+// Plain Eigen, no MuJoCo: tests/walk_step_adjust_test.cc.
+#ifndef KUBIR_CONTROLLERS_WALK_STEP_ADJUST_H_
+#define KUBIR_CONTROLLERS_WALK_STEP_ADJUST_H_
+
+#include <Eigen/Core>
+
+#include "footstep_plan.h"
+#include "side.h"
+
+namespace kubir::walk {
+
+struct StepAdjustParams {
+  bool enabled = false;
+  // capture-point error (measured - reference) below this: no change [m]
+  double threshold = 0.03;
+  // the landing sole point from the stance sole point, stance frame [m]:
+  // the leg at walking height reaches about 0.5 m (footstep_plan.cc)
+  double max_forward = 0.45;
+  double max_backward = 0.3;
+  // lateral, to the swing side: the soles are 0.16 m wide, 2 cm apart
+  double min_width = 0.18;
+  double max_width = 0.45;
+  double max_reach = 0.5;
+  // no change after this share of the swing (the foot is near the floor)
+  double latest_swing = 0.7;
+};
+
+// the swing foot's landing moved by the capture-point error `xi_error`
+// carried `t_remaining` to the touchdown, inside the reach of a foot of
+// `swing` from `stance`; *clamped is set when a limit cut the move
+Footprint AdjustLanding(const StepAdjustParams& p, Side swing,
+                        const Footprint& stance, const Footprint& planned,
+                        const Eigen::Vector2d& xi_error, double omega,
+                        double t_remaining, bool* clamped = nullptr);
+
+// `landing` inside the reach of a foot of `swing` from `stance` (the limits
+// above); *clamped when it had to move
+Footprint ClampLanding(const StepAdjustParams& p, Side swing,
+                       const Footprint& stance, const Footprint& landing,
+                       bool* clamped = nullptr);
+
+// Keeps the plan's step `step` (the one being swung or about to be) where
+// the capture point says, once per control step; remembers each step's
+// planned landing, so the move is always from the plan, not from the last
+// move.
+class StepAdjuster {
+ public:
+  void Reset(const StepAdjustParams& p) {
+    p_ = p;
+    step_ = -1;
+    adjusted_ = 0;
+    clamped_ = 0;
+  }
+  const StepAdjustParams& params() const { return p_; }
+
+  // At plan time t, with the current footstep `step` of `plan`, the capture
+  // point error and w: changes the plan (FootstepPlan::Replan, from `step`
+  // on: step `step` moved, the later ones at their planned places, the last
+  // beside the one before it, each kept within reach of the foot it steps
+  // from) and returns `step`, or returns
+  // -1 when nothing changed.
+  int Update(double t, int step, const Eigen::Vector2d& xi_error, double omega,
+             FootstepPlan* plan);
+
+  // the last step's move from its planned landing [m] (0: none)
+  const Eigen::Vector2d& offset() const { return offset_; }
+  int adjusted_steps() const { return adjusted_; }  // steps moved so far
+  int clamped_steps() const { return clamped_; }    // of them, cut by a limit
+
+ private:
+  StepAdjustParams p_;
+  int step_ = -1;       // the step whose planned landing is in planned_
+  Footprint planned_;   // its landing before any move
+  bool moved_ = false;  // step_ has been moved
+  bool cut_ = false;    // and a limit cut the move
+  Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  int adjusted_ = 0, clamped_ = 0;
+};
+
+}  // namespace kubir::walk
+
+#endif  // KUBIR_CONTROLLERS_WALK_STEP_ADJUST_H_

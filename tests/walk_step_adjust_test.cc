@@ -1,0 +1,210 @@
+// The walk controller's step adjustment (controllers/walk/step_adjust.h): the
+// landing moves by the capture-point error carried to the touchdown, within
+// the legs' reach and never across the stance foot; later steps keep the
+// path; nothing changes inside the dead band or late in the swing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "../controllers/walk/footstep_plan.h"
+#include "../controllers/walk/step_adjust.h"
+
+namespace kubir::walk {
+namespace {
+
+// positions are a few sums and products: rounding only [m]
+constexpr double kGeomTolerance = 1e-12;
+// w = sqrt(9.81 / 1.0): the pendulum of a 1 m COM height [1/s]
+const double kOmega = std::sqrt(9.81);
+
+Footprint At(double x, double y, double yaw = 0) {
+  Footprint f;
+  f.p = Eigen::Vector2d(x, y);
+  f.yaw = yaw;
+  return f;
+}
+
+StepAdjustParams On() {
+  StepAdjustParams p;
+  p.enabled = true;
+  return p;
+}
+
+// a straight walk: 4 steps of 0.2 m, right first, 0.15 + 0.65 s
+FootstepPlan Walk() {
+  StepParams s;
+  s.steps = 4;
+  s.step_length = 0.2;
+  s.step_width = 0.2;
+  s.ss_time = 0.65;
+  s.ds_time = 0.15;
+  Footprint feet[2] = {At(0, 0.1), At(0, -0.1)};
+  return FootstepPlan::FromParams(s, feet, 1.0);
+}
+
+TEST(StepAdjust, LandingMovesByTheErrorCarriedToTouchdown) {
+  const StepAdjustParams p = On();
+  const Footprint stance = At(0, 0.1);      // left foot
+  const Footprint planned = At(0.2, -0.1);  // right foot's plan
+  const Eigen::Vector2d e(0.02, -0.01);
+  const double t = 0.3;
+  bool cut = true;
+  const Footprint f =
+      AdjustLanding(p, Side::kRight, stance, planned, e, kOmega, t, &cut);
+  const double gain = std::exp(kOmega * t);
+  EXPECT_NEAR(f.p.x(), 0.2 + gain * 0.02, kGeomTolerance);
+  EXPECT_NEAR(f.p.y(), -0.1 - gain * 0.01, kGeomTolerance);
+  EXPECT_FALSE(cut);
+  // at the touchdown the error is moved as it is
+  const Footprint now =
+      AdjustLanding(p, Side::kRight, stance, planned, e, kOmega, 0, &cut);
+  EXPECT_NEAR(now.p.x(), 0.22, kGeomTolerance);
+}
+
+TEST(StepAdjust, NoCrossOverAndTheReachIsKept) {
+  const StepAdjustParams p = On();
+  const Footprint stance = At(0, 0.1, 0);  // left foot
+  bool cut = false;
+  // a push to the left (the stance side): the right foot would cross over
+  Footprint f = AdjustLanding(p, Side::kRight, stance, At(0.2, -0.1),
+                              Eigen::Vector2d(0, 0.3), kOmega, 0.2, &cut);
+  EXPECT_TRUE(cut);
+  EXPECT_NEAR(f.p.y(), 0.1 - p.min_width, kGeomTolerance);
+  EXPECT_NEAR(f.p.x(), 0.2, kGeomTolerance);  // the along part untouched
+  // a left foot stepping from a right stance: its side is +y
+  f = AdjustLanding(p, Side::kLeft, At(0, -0.1), At(0.2, 0.1),
+                    Eigen::Vector2d(0, -0.3), kOmega, 0.2, &cut);
+  EXPECT_TRUE(cut);
+  EXPECT_NEAR(f.p.y(), -0.1 + p.min_width, kGeomTolerance);
+  // far forward: the step length stops at max_forward, then the reach
+  f = AdjustLanding(p, Side::kRight, stance, At(0.2, -0.1),
+                    Eigen::Vector2d(1.0, 0), kOmega, 0.2, &cut);
+  EXPECT_TRUE(cut);
+  const Eigen::Vector2d d = f.p - stance.p;
+  EXPECT_LE(d.x(), p.max_forward + kGeomTolerance);
+  EXPECT_LE(d.norm(), p.max_reach + kGeomTolerance);
+  EXPECT_NEAR(d.y(), -0.2, kGeomTolerance);  // the width kept
+  // backwards and wide
+  f = AdjustLanding(p, Side::kRight, stance, At(0.2, -0.1),
+                    Eigen::Vector2d(-1.0, -1.0), kOmega, 0.2, &cut);
+  EXPECT_NEAR(f.p.y(), 0.1 - p.max_width, kGeomTolerance);
+  EXPECT_GE(f.p.x() - stance.p.x(), -p.max_backward - kGeomTolerance);
+  EXPECT_LE((f.p - stance.p).norm(), p.max_reach + kGeomTolerance);
+  // a turned stance foot: the limits in its frame (heading +90 deg: its
+  // right is +x)
+  f = AdjustLanding(p, Side::kRight, At(0, 0, M_PI / 2), At(0.2, 0.2),
+                    Eigen::Vector2d(-0.5, 0), kOmega, 0, &cut);
+  EXPECT_TRUE(cut);
+  EXPECT_NEAR(f.p.x(), p.min_width, kGeomTolerance);
+  EXPECT_NEAR(f.p.y(), 0.2, kGeomTolerance);
+}
+
+TEST(StepAdjust, AdjusterMovesTheCurrentStepAndKeepsThePath) {
+  FootstepPlan plan = Walk();
+  const FootstepPlan before = plan;
+  StepAdjuster a;
+  a.Reset(On());
+  const int k = 1;  // the left foot's first step, from the right at 0.2 m
+  const double t = plan.SingleStart(k) + 0.1;
+  // inside the dead band: nothing
+  EXPECT_EQ(a.Update(t, k, Eigen::Vector2d(0.02, 0.0), kOmega, &plan), -1);
+  EXPECT_EQ(plan.step(k).pose.p, before.step(k).pose.p);
+  // a forward error: step k moves ahead, the others stay on the path
+  const Eigen::Vector2d e(0.035, 0.0);
+  ASSERT_EQ(a.Update(t, k, e, kOmega, &plan), k);
+  const double gain = std::exp(kOmega * (plan.SingleEnd(k) - t));
+  EXPECT_NEAR(plan.step(k).pose.p.x(), before.step(k).pose.p.x() + gain * 0.035,
+              kGeomTolerance);
+  for (int i = 0; i < plan.size(); ++i) {
+    if (i != k) {
+      EXPECT_EQ(plan.step(i).pose.p, before.step(i).pose.p) << i;
+    }
+    EXPECT_EQ(plan.SingleStart(i), before.SingleStart(i)) << i;
+  }
+  EXPECT_EQ(plan.Check(), "");
+  EXPECT_EQ(a.adjusted_steps(), 1);
+  // the move is from the plan, not from the last move: the same error
+  // later leaves it where the carried error says
+  const double t2 = t + 0.1;
+  ASSERT_EQ(a.Update(t2, k, e, kOmega, &plan), k);
+  const double gain2 = std::exp(kOmega * (plan.SingleEnd(k) - t2));
+  EXPECT_NEAR(plan.step(k).pose.p.x(),
+              before.step(k).pose.p.x() + gain2 * 0.035, kGeomTolerance);
+  EXPECT_EQ(a.adjusted_steps(), 1);  // still the same step
+  // late in the swing: no change
+  const double late = plan.SingleStart(k) + 0.8 * plan.step(k).ss_time;
+  EXPECT_EQ(a.Update(late, k, Eigen::Vector2d(0.3, 0), kOmega, &plan), -1);
+}
+
+TEST(StepAdjust, LaterStepsStayWithinReach) {
+  FootstepPlan plan = Walk();
+  StepAdjuster a;
+  a.Reset(On());
+  const int k = 0;  // the right foot's first step
+  // far back and wide: clamped; the next (left) step stays on the path
+  // unless it would be out of the right foot's reach
+  ASSERT_EQ(a.Update(plan.SingleStart(k), k, Eigen::Vector2d(-0.4, -0.4),
+                     kOmega, &plan),
+            k);
+  EXPECT_EQ(a.clamped_steps(), 1);
+  const StepAdjustParams p = On();
+  for (int i = 1; i < plan.size(); ++i) {
+    const Footprint st = plan.FootBefore(i, Other(plan.step(i).side));
+    bool cut = true;
+    ClampLanding(p, plan.step(i).side, st, plan.step(i).pose, &cut);
+    EXPECT_FALSE(cut) << i;  // already inside
+  }
+  EXPECT_EQ(plan.Check(), "");
+}
+
+// a two-step plan in place (the stand_step mode's): the first step moved,
+// the closing step lands beside it where it was planned to be beside the
+// first
+TEST(StepAdjust, ClosingStepFollows) {
+  Footprint feet[2] = {At(0, 0.1), At(0, -0.1)};
+  std::vector<PlannedStep> steps(2);
+  steps[0].side = Side::kRight;
+  steps[0].pose = feet[1];
+  steps[1].side = Side::kLeft;
+  steps[1].pose = feet[0];
+  for (PlannedStep& s : steps) {
+    s.ss_time = 0.5;
+    s.ds_time = 0.1;
+  }
+  FootstepPlan plan(feet, 2.0, steps);
+  StepAdjuster a;
+  a.Reset(On());
+  const double t = plan.SingleEnd(0);  // at the touchdown: e moved as it is
+  ASSERT_EQ(a.Update(plan.SingleStart(0), 0, Eigen::Vector2d(0.04, -0.03),
+                     kOmega, &plan),
+            0);
+  ASSERT_EQ(a.Update(t - 0.5 * 0.5 + 1e-9, 0, Eigen::Vector2d(0.04, -0.03),
+                     kOmega, &plan),
+            0);
+  const Eigen::Vector2d moved = plan.step(0).pose.p;
+  EXPECT_GT(moved.x(), 0.04);
+  EXPECT_LT(moved.y(), -0.1 - 0.03);
+  EXPECT_NEAR(plan.step(1).pose.p.x(), moved.x(), kGeomTolerance);
+  EXPECT_NEAR(plan.step(1).pose.p.y(), moved.y() + 0.2, kGeomTolerance);
+  EXPECT_EQ(plan.Check(), "");
+}
+
+TEST(StepAdjust, OffDoesNothing) {
+  FootstepPlan plan = Walk();
+  const FootstepPlan before = plan;
+  StepAdjuster a;
+  a.Reset(StepAdjustParams());  // enabled = false
+  EXPECT_EQ(a.Update(plan.SingleStart(0), 0, Eigen::Vector2d(0.3, 0.3), kOmega,
+                     &plan),
+            -1);
+  EXPECT_EQ(plan.step(0).pose.p, before.step(0).pose.p);
+  // a step outside the plan
+  a.Reset(On());
+  EXPECT_EQ(a.Update(0, plan.size(), Eigen::Vector2d(0.3, 0), kOmega, &plan),
+            -1);
+  EXPECT_EQ(a.Update(0, -1, Eigen::Vector2d(0.3, 0), kOmega, &plan), -1);
+}
+
+}  // namespace
+}  // namespace kubir::walk
