@@ -106,19 +106,29 @@ TEST(StepAdjust, AdjusterMovesTheCurrentStepAndKeepsThePath) {
   StepAdjuster a;
   a.Reset(On());
   const int k = 1;  // the left foot's first step, from the right at 0.2 m
-  const double t = plan.SingleStart(k) + 0.1;
+  const double t = plan.SingleStart(k) + 0.3;
   // inside the dead band: nothing
   EXPECT_EQ(a.Update(t, k, Eigen::Vector2d(0.02, 0.0), kOmega, &plan), -1);
   EXPECT_EQ(plan.step(k).pose.p, before.step(k).pose.p);
-  // a forward error: step k moves ahead, the others stay on the path
-  const Eigen::Vector2d e(0.035, 0.0);
+  // a forward error: step k moves ahead, the later ones with it (the step
+  // lengths kept), the earlier ones stay
+  const Eigen::Vector2d e(0.06, 0.0);
   ASSERT_EQ(a.Update(t, k, e, kOmega, &plan), k);
   const double gain = std::exp(kOmega * (plan.SingleEnd(k) - t));
-  EXPECT_NEAR(plan.step(k).pose.p.x(), before.step(k).pose.p.x() + gain * 0.035,
+  EXPECT_NEAR(plan.step(k).pose.p.x(), before.step(k).pose.p.x() + gain * 0.06,
               kGeomTolerance);
+  const double moved = plan.step(k).pose.p.x() - before.step(k).pose.p.x();
   for (int i = 0; i < plan.size(); ++i) {
-    if (i != k) {
+    if (i < k) {
       EXPECT_EQ(plan.step(i).pose.p, before.step(i).pose.p) << i;
+    }
+    if (i > k) {
+      EXPECT_NEAR(plan.step(i).pose.p.x(), before.step(i).pose.p.x() + moved,
+                  kGeomTolerance)
+          << i;
+      EXPECT_NEAR(plan.step(i).pose.p.y(), before.step(i).pose.p.y(),
+                  kGeomTolerance)
+          << i;
     }
     EXPECT_EQ(plan.SingleStart(i), before.SingleStart(i)) << i;
   }
@@ -129,8 +139,8 @@ TEST(StepAdjust, AdjusterMovesTheCurrentStepAndKeepsThePath) {
   const double t2 = t + 0.1;
   ASSERT_EQ(a.Update(t2, k, e, kOmega, &plan), k);
   const double gain2 = std::exp(kOmega * (plan.SingleEnd(k) - t2));
-  EXPECT_NEAR(plan.step(k).pose.p.x(),
-              before.step(k).pose.p.x() + gain2 * 0.035, kGeomTolerance);
+  EXPECT_NEAR(plan.step(k).pose.p.x(), before.step(k).pose.p.x() + gain2 * 0.06,
+              kGeomTolerance);
   EXPECT_EQ(a.adjusted_steps(), 1);  // still the same step
   // late in the swing: no change
   const double late = plan.SingleStart(k) + 0.8 * plan.step(k).ss_time;
@@ -176,18 +186,42 @@ TEST(StepAdjust, ClosingStepFollows) {
   StepAdjuster a;
   a.Reset(On());
   const double t = plan.SingleEnd(0);  // at the touchdown: e moved as it is
-  ASSERT_EQ(a.Update(plan.SingleStart(0), 0, Eigen::Vector2d(0.04, -0.03),
+  ASSERT_EQ(a.Update(plan.SingleStart(0), 0, Eigen::Vector2d(0.05, -0.04),
                      kOmega, &plan),
             0);
-  ASSERT_EQ(a.Update(t - 0.5 * 0.5 + 1e-9, 0, Eigen::Vector2d(0.04, -0.03),
+  ASSERT_EQ(a.Update(t - 0.5 * 0.5 + 1e-9, 0, Eigen::Vector2d(0.05, -0.04),
                      kOmega, &plan),
             0);
   const Eigen::Vector2d moved = plan.step(0).pose.p;
-  EXPECT_GT(moved.x(), 0.04);
-  EXPECT_LT(moved.y(), -0.1 - 0.03);
+  EXPECT_GT(moved.x(), 0.05);
+  EXPECT_LT(moved.y(), -0.1 - 0.04);
   EXPECT_NEAR(plan.step(1).pose.p.x(), moved.x(), kGeomTolerance);
   EXPECT_NEAR(plan.step(1).pose.p.y(), moved.y() + 0.2, kGeomTolerance);
   EXPECT_EQ(plan.Check(), "");
+}
+
+// single_only: no move in the double support before the swing (the error
+// would be carried a whole step); gain scales the move
+TEST(StepAdjust, DoubleSupportAndGain) {
+  FootstepPlan plan = Walk();
+  const FootstepPlan before = plan;
+  StepAdjuster a;
+  StepAdjustParams single = On();
+  single.single_only = true;
+  a.Reset(single);
+  const int k = 1;
+  const double ds = 0.5 * (plan.DoubleStart(k) + plan.SingleStart(k));
+  const Eigen::Vector2d e(0.06, 0.0);
+  EXPECT_EQ(a.Update(ds, k, e, kOmega, &plan), -1);
+  EXPECT_EQ(plan.step(k).pose.p, before.step(k).pose.p);
+  StepAdjustParams p = On();
+  p.single_only = false;
+  p.gain = 0.3;
+  a.Reset(p);
+  ASSERT_EQ(a.Update(ds, k, e, kOmega, &plan), k);
+  const double carried = 0.3 * std::exp(kOmega * (plan.SingleEnd(k) - ds));
+  EXPECT_NEAR(plan.step(k).pose.p.x(),
+              before.step(k).pose.p.x() + carried * 0.06, kGeomTolerance);
 }
 
 TEST(StepAdjust, OffDoesNothing) {

@@ -52,34 +52,53 @@ Footprint AdjustLanding(const StepAdjustParams& p, Side swing,
                         const Eigen::Vector2d& xi_error, double omega,
                         double t_remaining, bool* clamped) {
   Footprint target = planned;
-  target.p += std::exp(omega * std::max(0.0, t_remaining)) * xi_error;
+  target.p += p.gain * std::exp(omega * std::max(0.0, t_remaining)) * xi_error;
   return ClampLanding(p, swing, stance, target, clamped);
+}
+
+bool StepAdjuster::Open(double t, int step, const FootstepPlan& plan) {
+  if (!p_.enabled || step < 0 || step >= plan.size()) return false;
+  if (step != step_) {
+    step_ = step;
+    planned_ = plan.step(step).pose;
+    moved_ = cut_ = false;
+  }
+  if (p_.single_only && t < plan.SingleStart(step)) return false;
+  return t <=
+         plan.SingleStart(step) + p_.latest_swing * plan.step(step).ss_time;
 }
 
 int StepAdjuster::Update(double t, int step, const Eigen::Vector2d& xi_error,
                          double omega, FootstepPlan* plan) {
-  if (!p_.enabled || step < 0 || step >= plan->size()) return -1;
-  if (step != step_) {
-    step_ = step;
-    planned_ = plan->step(step).pose;
-    moved_ = cut_ = false;
-  }
-  const PlannedStep& s = plan->step(step);
-  if (t > plan->SingleStart(step) + p_.latest_swing * s.ss_time) return -1;
+  error_ = xi_error;
+  if (!Open(t, step, *plan)) return -1;
   // once moved, the landing follows the error (no jump back at the
   // threshold)
   if (!moved_ && !(xi_error.norm() > p_.threshold)) return -1;
+  const PlannedStep& s = plan->step(step);
   bool cut = false;
   const Footprint stance = plan->FootBefore(step, Other(s.side));
   const Footprint target =
       AdjustLanding(p_, s.side, stance, planned_, xi_error, omega,
                     plan->SingleEnd(step) - t, &cut);
+  return Move(step, target, cut, plan);
+}
+
+int StepAdjuster::Move(int step, const Footprint& target, bool cut,
+                       FootstepPlan* plan) {
+  const PlannedStep& s = plan->step(step);
   if ((target.p - s.pose.p).norm() < kMinMove) return -1;
   // the new steps: this one moved, the later ones where they were planned
-  // (the path), each within reach of the foot it steps from
+  // moved by the move's part along the heading (the step lengths kept, as
+  // FootstepPlan::Land does; the lateral places are the path's), each
+  // within reach of the foot it steps from
   std::vector<PlannedStep> steps(plan->steps().begin() + step,
                                  plan->steps().end());
+  const Eigen::Vector2d ahead = Dir(planned_.yaw);
+  const Eigen::Vector2d along =
+      ahead.dot(target.p - s.pose.p) * ahead;  // from the last move
   steps[0].pose = target;
+  for (size_t j = 1; j < steps.size(); ++j) steps[j].pose.p += along;
   Footprint feet[2] = {plan->FootBefore(step, Side::kLeft),
                        plan->FootBefore(step, Side::kRight)};
   feet[Index(s.side)] = target;

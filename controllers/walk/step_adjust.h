@@ -11,9 +11,10 @@
 // max_reach. A push towards the stance side cannot be caught by the swing
 // foot (no cross-over): its landing stops at min_width beside the stance
 // foot, a short step, and the next step of the other leg, adjusted in its
-// turn, goes wide. Later steps keep their planned places (the path), but
-// the plan's last step (the closing one) keeps its place beside the step
-// before it.
+// turn, goes wide. Later steps move by the move's part along the heading
+// (the step lengths kept, as FootstepPlan::Land does for landing errors)
+// and keep their lateral places (the path); the plan's last step (the
+// closing one) keeps its place beside the step before it.
 // Plain Eigen, no MuJoCo: tests/walk_step_adjust_test.cc.
 #ifndef KUBIR_CONTROLLERS_WALK_STEP_ADJUST_H_
 #define KUBIR_CONTROLLERS_WALK_STEP_ADJUST_H_
@@ -27,18 +28,27 @@ namespace kubir::walk {
 
 struct StepAdjustParams {
   bool enabled = false;
-  // capture-point error (measured - reference) below this: no change [m]
-  double threshold = 0.03;
+  // capture-point error (measured - reference) below this: no change [m];
+  // an unpushed walk_preview stays below 0.02 in single and 0.04 in
+  // double support (the landings)
+  double threshold = 0.05;
   // the landing sole point from the stance sole point, stance frame [m]:
-  // the leg at walking height reaches about 0.5 m (footstep_plan.cc)
+  // footstep_plan.cc allows 0.6 m of reach; 0.55 keeps 5 cm of it
   double max_forward = 0.45;
-  double max_backward = 0.3;
+  double max_backward = 0.45;
   // lateral, to the swing side: the soles are 0.16 m wide, 2 cm apart
   double min_width = 0.18;
   double max_width = 0.45;
-  double max_reach = 0.5;
+  double max_reach = 0.55;
   // no change after this share of the swing (the foot is near the floor)
   double latest_swing = 0.7;
+  // the move is gain times the carried error (1: the pendulum's prediction
+  // with the ZMP held where the plan has it)
+  double gain = 1.0;
+  // true: moves only in single support, not in the double support before
+  // it, where the error is carried a whole step (tried on push_walk: no
+  // better, docs/WALKING.md)
+  bool single_only = false;
 };
 
 // the swing foot's landing moved by the capture-point error `xi_error`
@@ -71,25 +81,34 @@ class StepAdjuster {
 
   // At plan time t, with the current footstep `step` of `plan`, the capture
   // point error and w: changes the plan (FootstepPlan::Replan, from `step`
-  // on: step `step` moved, the later ones at their planned places, the last
+  // on: step `step` moved, the later ones along with it (heading part
+  // only), the last
   // beside the one before it, each kept within reach of the foot it steps
   // from) and returns `step`, or returns
   // -1 when nothing changed.
   int Update(double t, int step, const Eigen::Vector2d& xi_error, double omega,
              FootstepPlan* plan);
 
+  // the capture-point error of the last Update [m]
+  const Eigen::Vector2d& error() const { return error_; }
   // the last step's move from its planned landing [m] (0: none)
   const Eigen::Vector2d& offset() const { return offset_; }
   int adjusted_steps() const { return adjusted_; }  // steps moved so far
   int clamped_steps() const { return clamped_; }    // of them, cut by a limit
 
  private:
+  // moves `step` to `target` (cut: a limit cut it), the later steps with it
+  int Move(int step, const Footprint& target, bool cut, FootstepPlan* plan);
+  // false when `step` cannot move at t (off, outside the plan, too late)
+  bool Open(double t, int step, const FootstepPlan& plan);
+
   StepAdjustParams p_;
   int step_ = -1;       // the step whose planned landing is in planned_
   Footprint planned_;   // its landing before any move
   bool moved_ = false;  // step_ has been moved
   bool cut_ = false;    // and a limit cut the move
   Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d error_ = Eigen::Vector2d::Zero();
   int adjusted_ = 0, clamped_ = 0;
 };
 

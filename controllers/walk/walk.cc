@@ -362,15 +362,18 @@ class Walk : public kubir::Controller {
     ReadStepAdjust(p);
   }
 
-  // Standing (every planned step taken): when the capture point error
-  // passes stand_step.threshold, a new plan from now: the foot on the side
+  // Standing (every planned step taken): when the capture-point command
+  // lies beyond the support region (the feet) by more than
+  // stand_step.threshold, a new plan from now: the foot on the side
   // the capture point went (the less loaded one for a push along the feet)
   // steps, in place as planned and moved by the step adjustment, then the
   // other foot closes beside it; a new generator from the reference's
   // state, at the pelvis height it had (no start phase motion).
   void StandStep(const mjData* d, double t, const double fz[2]) {
+    // the ankles cannot take the capture-point command: it is beyond the
+    // support region by more than the threshold
+    if (!(stab_.zmp_excess().norm() > stand_step_.threshold)) return;
     const Vector2d e = stab_.xi_meas() - stab_.xi_ref();
-    if (!(e.norm() > stand_step_.threshold)) return;
     kubir::walk::Footprint feet[2];
     for (int i = 0; i < 2; ++i) {
       const int site = sole_site_[i];
@@ -428,6 +431,8 @@ class Walk : public kubir::Controller {
     if (a.max_reach < a.min_width)
       p.Fail("step_adjust.max_reach", "must be >= step_adjust.min_width");
     a.latest_swing = p.Double("step_adjust.latest_swing", a.latest_swing, 0, 1);
+    a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
+    a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
     // stand_step.*: steps from standing (needs step_adjust.enabled)
     stand_step_.enabled = p.Bool("stand_step.enabled", false);
     if (stand_step_.enabled && !a.enabled)
@@ -618,6 +623,8 @@ class Walk : public kubir::Controller {
       // only with step adjustment on: the other walks' logs stay as they were
       s->Add("step_adjust_x", &adjust_.offset()[0]);
       s->Add("step_adjust_y", &adjust_.offset()[1]);
+      s->Add("capture_error_x", &adjust_.error()[0]);
+      s->Add("capture_error_y", &adjust_.error()[1]);
     }
   }
 
@@ -632,7 +639,7 @@ class Walk : public kubir::Controller {
   kubir::walk::StepAdjuster adjust_;
   struct {
     bool enabled = false;
-    double threshold = 0.05;   // capture-point error that starts steps [m]
+    double threshold = 0.02;   // command beyond the feet that steps [m]
     double along_share = 0.3;  // lateral error below this share: along
     double ss_time = 0.5;      // the recovery steps' single support [s]
     double ds_time = 0.1;      // and double support [s]

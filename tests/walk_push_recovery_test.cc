@@ -1,0 +1,112 @@
+// Push recovery by stepping (docs/WALKING.md, "Push recovery"): the
+// push_standing_forward and _backward are recovered by stand_step and end
+// standing, and the same pushes tip the robot over with stepping off (the
+// ankle alone). ctest runs forward; backward is DISABLED_ (about 6 s of
+// wall time: --gtest_also_run_disabled_tests).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "runner/runner.h"
+#include "runner/scenario.h"
+#include "sim/handlers.h"
+#include "test_util.h"
+
+namespace kubir {
+namespace {
+
+// the floor for the standing pushes fore and aft [N s]
+constexpr double kMinForeAftImpulse = 40;
+// standing again: the pelvis moves less than this over the last 0.5 s of
+// the run (a robot still stepping or tipping moves decimetres) [m]
+constexpr double kStillDistance = 0.02;
+constexpr double kStillWindow = 0.5;  // [s]
+// both feet loaded at the end: each carries more than this [N] (92 kg:
+// 900 N in all; a foot in the air carries none)
+constexpr double kLoadedFoot = 100;
+// the runs: the standing push at 4.0 s, its steps done and the robot
+// still by 6.5 s (measured: 5.4 s stop, still by 6.2 s at 40 N s); with
+// stepping off the fall comes 1.3-2.5 s after the push (docs/WALKING.md)
+constexpr double kStandingDuration = 7.5;
+
+std::string OutDir(const std::string& name, bool stepping) {
+  return std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
+         (stepping ? "" : "_no_stepping");
+}
+
+RunSummary RunPush(const std::string& name, bool stepping, double duration,
+                   Scenario* out_sc) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  Scenario sc = LoadScenario(ResolveScenarioPath(name));
+  if (!stepping) {
+    for (const char* k : {"step_adjust.enabled", "stand_step.enabled"}) {
+      if (sc.params.Has(k))
+        sc.params.Set(k, Params::Value{{"false"}, false, 0});
+    }
+  }
+  RunOptions opt;
+  opt.out_dir = OutDir(name, stepping);
+  opt.duration = duration > 0 ? duration : sc.duration;
+  *out_sc = sc;
+  Runner runner(sc, opt);
+  return runner.Run();
+}
+
+double Impulse(const Push& p) { return p.force.norm() * p.duration; }
+
+// recovered by stepping: no fall, steps taken, standing at the end
+void ExpectRecoveredStanding(const std::string& name, double min_impulse) {
+  Scenario sc;
+  const RunSummary s = RunPush(name, true, kStandingDuration, &sc);
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  EXPECT_GE(Impulse(sc.pushes[0]), min_impulse);
+  EXPECT_FALSE(s.fell) << name << ": " << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  const testing::Csv log = testing::ReadCsv(OutDir(name, true) + "/log.csv");
+  ASSERT_GT(log.size(), 100u);
+  // a step was taken after the push: a sole off the floor
+  bool stepped = false;
+  for (size_t r = 0; r < log.size(); ++r) {
+    if (log.At(r, "time") < sc.pushes[0].start) continue;
+    stepped |= log.At(r, "sig_sole_z_left") > 0.01 ||
+               log.At(r, "sig_sole_z_right") > 0.01;
+  }
+  EXPECT_TRUE(stepped) << name;
+  // standing again: the plan's stop phase, still, both feet loaded
+  const size_t last = log.size() - 1;
+  EXPECT_EQ(log.Phase(last), "stop") << name;
+  size_t back = last;
+  while (back > 0 &&
+         log.At(back, "time") > log.At(last, "time") - kStillWindow) {
+    --back;
+  }
+  const double moved =
+      std::hypot(log.At(last, "qpos_0") - log.At(back, "qpos_0"),
+                 log.At(last, "qpos_1") - log.At(back, "qpos_1"));
+  EXPECT_LT(moved, kStillDistance) << name;
+  EXPECT_GT(log.At(last, "left_fz"), kLoadedFoot) << name;
+  EXPECT_GT(log.At(last, "right_fz"), kLoadedFoot) << name;
+}
+
+// the same push with stepping off: the ankle alone does not recover it
+void ExpectFallsWithoutStepping(const std::string& name) {
+  Scenario sc;
+  const RunSummary s = RunPush(name, false, kStandingDuration, &sc);
+  EXPECT_TRUE(s.fell) << name;
+  EXPECT_GT(s.fall_time, sc.pushes[0].start) << name;
+}
+
+TEST(PushRecovery, StandingForwardRecoveredByStepping) {
+  ExpectRecoveredStanding("push_standing_forward", kMinForeAftImpulse);
+}
+TEST(PushRecovery, StandingForwardFallsWithoutStepping) {
+  ExpectFallsWithoutStepping("push_standing_forward");
+}
+TEST(PushRecovery, DISABLED_StandingBackward) {
+  ExpectRecoveredStanding("push_standing_backward", kMinForeAftImpulse);
+  ExpectFallsWithoutStepping("push_standing_backward");
+}
+}  // namespace
+}  // namespace kubir
