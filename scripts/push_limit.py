@@ -1,4 +1,4 @@
-#!/ usr / bin / env python3
+#!/usr/bin/env python3
 """The largest push impulse the robot recovers, by bisection (docs/WALKING.md,
 "Push recovery").
 
@@ -33,8 +33,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
 DIRECTIONS = {"+x": (1, 0), "-x": (-1, 0), "+y": (0, 1), "-y": (0, -1)}
-#the walk base 's stride: step 8' s double support starts at 7.7 s(plan
-#time), two steps of 0.8 s
+# the walk base's stride: step 8's double support starts at 7.7 s (plan
+# time), two steps of 0.8 s
 STRIDE_START = 7.7
 STRIDE = 1.6
 PHASES = 10
