@@ -3,9 +3,8 @@
 // step being swung (or about to be) moves by the capture-point error
 // carried to its touchdown, e exp(w T), so the capture point ends where the
 // plan had it relative to the new support foot (the pendulum's capture
-// point diverges from the ZMP as exp(w t); hrpsys-base's AutoBalancer moves
-// its footsteps the same way). The landing is kept inside what the legs
-// reach without crossing or touching each other: along the stance foot's
+// point diverges from the ZMP as exp(w t)). The landing is kept inside what the
+// legs reach without crossing or touching each other: along the stance foot's
 // heading within [-max_backward, max_forward], to the swing side at least
 // min_width (the feet are 0.16 m wide) and at most max_width, and within
 // max_reach. A push towards the stance side cannot be caught by the swing
