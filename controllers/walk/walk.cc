@@ -38,6 +38,7 @@
 #include "leg_ik.h"
 #include "pattern_generator.h"
 #include "stabilizer.h"
+#include "step_adjust.h"
 #include "velocity_command.h"
 #include "walk_state.h"
 
@@ -179,6 +180,8 @@ class Walk : public kubir::Controller {
       s.params->Fail("gait.generator", e.what());
     }
     fsm_.Reset(&plan_, touchdown_);
+    adjust_.Reset(adjust_params_);
+    stand_steps_ = 0;
     // state
     first_ = true;
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
@@ -201,6 +204,11 @@ class Walk : public kubir::Controller {
     // the walk's state from the feet's normal forces, then the reference at
     // its plan time
     const double fz[2] = {b.feet[0].force.z(), b.feet[1].force.z()};
+    // plan times are on the current walk's clock (it restarts when a
+    // command walk starts again from standing: bout_t0_)
+    if (stand_step_.enabled && fsm_.step() >= plan_.size()) {
+      StandStep(d, t - bout_t0_, fz);
+    }
     double local = fsm_.Step(t - bout_t0_, fz);
     if (command_mode_ && StartOnCommand(t)) local = fsm_.Step(t - bout_t0_, fz);
     plan_time_ = bout_t0_ + local;
@@ -226,6 +234,17 @@ class Walk : public kubir::Controller {
       gen_->Replan(plan_, k, now);
     }
     if (command_mode_) PlanFromCommand(t, b);
+    // step adjustment (step_adjust.h): the capture-point error of the last
+    // step moves the current footstep (after the command's replan, which
+    // would undo it)
+    const int adjusted =
+        adjust_.Update(local, fsm_.step(), stab_.xi_meas() - stab_.xi_ref(),
+                       stab_.omega(), &plan_);
+    if (adjusted >= 0) {
+      kubir::walk::MeasuredState now;
+      now.com = b.com.head<2>();
+      gen_->Replan(plan_, adjusted, now);
+    }
     gen_->Sample(local, &ref_);
     const kubir::walk::Reference& gs = ref_;
     support_.single = fsm_.single_support();
@@ -331,6 +350,14 @@ class Walk : public kubir::Controller {
     if (command_mode_) {
       entries->emplace_back("command_walks", std::to_string(walks_));
     }
+    if (adjust_params_.enabled) {
+      entries->emplace_back("step_adjust_steps",
+                            std::to_string(adjust_.adjusted_steps()));
+      entries->emplace_back("step_adjust_clamped_steps",
+                            std::to_string(adjust_.clamped_steps()));
+      entries->emplace_back("stand_step_triggers",
+                            std::to_string(stand_steps_));
+    }
   }
 
  private:
@@ -388,6 +415,92 @@ class Walk : public kubir::Controller {
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
     land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
+    ReadStepAdjust(p);
+  }
+
+  // Standing (every planned step taken): when the capture-point command
+  // lies beyond the support region (the feet) by more than
+  // stand_step.threshold, a new plan from now: the foot on the side
+  // the capture point went (the less loaded one for a push along the feet)
+  // steps, in place as planned and moved by the step adjustment, then the
+  // other foot closes beside it; a new generator from the reference's
+  // state, at the pelvis height it had (no start phase motion).
+  void StandStep(const mjData* d, double t, const double fz[2]) {
+    // the ankles cannot take the capture-point command: it is beyond the
+    // support region by more than the threshold
+    if (!(stab_.zmp_excess().norm() > stand_step_.threshold)) return;
+    const Vector2d e = stab_.xi_meas() - stab_.xi_ref();
+    kubir::walk::Footprint feet[2];
+    for (int i = 0; i < 2; ++i) {
+      const int site = sole_site_[i];
+      feet[i].p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+      feet[i].yaw =
+          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]);
+    }
+    const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
+    const double lateral = Vector2d(-std::sin(yaw), std::cos(yaw)).dot(e);
+    Side first = lateral >= 0 ? Side::kLeft : Side::kRight;
+    if (std::abs(lateral) < stand_step_.along_share * e.norm()) {
+      first = fz[0] < fz[1] ? Side::kLeft : Side::kRight;
+    }
+    std::vector<kubir::walk::PlannedStep> steps(2);
+    const Side sides[2] = {first, kubir::walk::Other(first)};
+    for (int k = 0; k < 2; ++k) {
+      steps[k].side = sides[k];
+      steps[k].pose = feet[kubir::walk::Index(sides[k])];
+      steps[k].height = sp_.swing_height;
+      steps[k].ss_time = stand_step_.ss_time;
+      steps[k].ds_time = stand_step_.ds_time;
+    }
+    kubir::walk::GeneratorParams g = gp_;
+    g.start_hold = t;
+    g.start_time = stand_step_.lead_time;
+    g.pelvis_drop = 0;
+    std::string why;
+    auto gen = kubir::walk::MakeGenerator(gen_->name(), g, &why);
+    if (!gen) return;  // refused at Reset already if it could be
+    plan_ = kubir::walk::FootstepPlan(feet, g.walk_start(), steps);
+    kubir::walk::GeneratorStart start = start_;
+    start.com = stab_.com_target();
+    start.pelvis_z = ref_.pelvis_z;
+    gen->Plan(plan_, start);
+    gen_ = std::move(gen);
+    fsm_.Reset(&plan_, touchdown_);
+    adjust_.Reset(adjust_params_);
+    ++stand_steps_;
+  }
+
+  // step_adjust.*: off by default (the walks log as before)
+  void ReadStepAdjust(const kubir::Params& p) {
+    kubir::walk::StepAdjustParams& a = adjust_params_;
+    a.enabled = p.Bool("step_adjust.enabled", false);
+    a.threshold = p.Double("step_adjust.threshold", a.threshold, 0, 0.5);
+    a.max_forward = p.Double("step_adjust.max_forward", a.max_forward, 0, 0.6);
+    a.max_backward =
+        p.Double("step_adjust.max_backward", a.max_backward, 0, 0.6);
+    // 0.18 m: the soles (0.16 m wide) 2 cm apart; less lets them touch
+    a.min_width = p.Double("step_adjust.min_width", a.min_width, 0.18, 0.6);
+    a.max_width = p.Double("step_adjust.max_width", a.max_width, 0.18, 0.6);
+    if (a.max_width < a.min_width)
+      p.Fail("step_adjust.max_width", "must be >= step_adjust.min_width");
+    a.max_reach = p.Double("step_adjust.max_reach", a.max_reach, 0.18, 0.6);
+    if (a.max_reach < a.min_width)
+      p.Fail("step_adjust.max_reach", "must be >= step_adjust.min_width");
+    a.latest_swing = p.Double("step_adjust.latest_swing", a.latest_swing, 0, 1);
+    a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
+    a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
+    // stand_step.*: steps from standing (needs step_adjust.enabled)
+    stand_step_.enabled = p.Bool("stand_step.enabled", false);
+    if (stand_step_.enabled && !a.enabled)
+      p.Fail("stand_step.enabled", "needs step_adjust.enabled: true");
+    stand_step_.threshold =
+        p.Double("stand_step.threshold", stand_step_.threshold, 0, 0.5);
+    stand_step_.ss_time =
+        p.Double("stand_step.single_support_time", stand_step_.ss_time, 0.1, 2);
+    stand_step_.ds_time = p.Double("stand_step.double_support_time",
+                                   stand_step_.ds_time, 0.05, 2);
+    stand_step_.lead_time =
+        p.Double("stand_step.lead_time", stand_step_.lead_time, 0.05, 1);
   }
 
   // gait.footsteps: a list of maps (flattened to gait.footsteps.<i>.<field>),
@@ -703,6 +816,13 @@ class Walk : public kubir::Controller {
       s->Add("cmd_vy", &cmd_sig_[1]);
       s->Add("cmd_yaw_rate", &cmd_sig_[2]);
     }
+    if (adjust_params_.enabled) {
+      // only with step adjustment on: the other walks' logs stay as they were
+      s->Add("step_adjust_x", &adjust_.offset()[0]);
+      s->Add("step_adjust_y", &adjust_.offset()[1]);
+      s->Add("capture_error_x", &adjust_.error()[0]);
+      s->Add("capture_error_y", &adjust_.error()[1]);
+    }
   }
 
   kubir::walk::StepParams sp_;
@@ -728,6 +848,17 @@ class Walk : public kubir::Controller {
   std::unique_ptr<kubir::walk::PatternGenerator> gen_;
   kubir::walk::TouchdownParams touchdown_;
   kubir::walk::WalkStateMachine fsm_;
+  kubir::walk::StepAdjustParams adjust_params_;
+  kubir::walk::StepAdjuster adjust_;
+  struct {
+    bool enabled = false;
+    double threshold = 0.02;   // command beyond the feet that steps [m]
+    double along_share = 0.3;  // lateral error below this share: along
+    double ss_time = 0.5;      // the recovery steps' single support [s]
+    double ds_time = 0.1;      // and double support [s]
+    double lead_time = 0.05;   // from the trigger to the first double [s]
+  } stand_step_;
+  int stand_steps_ = 0;  // stand_step triggers so far
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
