@@ -97,7 +97,7 @@ TEST(RunnerScenario, DefaultsFromAMinimalFile) {
   EXPECT_EQ(s.timestep, 0);  // the model's
   EXPECT_DOUBLE_EQ(s.log_period, 0.005);
   EXPECT_TRUE(s.pushes.empty());
-  EXPECT_EQ(s.terrain, "flat");
+  EXPECT_TRUE(s.terrain.Flat());
 }
 
 TEST(RunnerScenario, UnknownKeysNameFileKeyAndLine) {
@@ -158,7 +158,7 @@ TEST(RunnerScenario, BadTypesAndMissingKeys) {
   ExpectRejected("controller: {name: stand}\ndisturbances: {body: trunk}\n",
                  {"'disturbances'", "list"});
   ExpectRejected("controller: {name: stand}\nterrain: stairs\n",
-                 {"'terrain'", "only 'flat'"});
+                 {"'terrain'", "expected 'flat' or a list of parts"});
   ExpectRejected("controller: {name: stand}\nmodel: no/such/model.xml\n",
                  {"'model'", "not found"});
   ExpectRejected("- a\n- b\n", {"expected a map"});

@@ -27,7 +27,12 @@ struct Replay {
   int time_col;
 
   explicit Replay(const std::string& run_dir) : run(ReadRunFolder(run_dir)) {
-    m = LoadModel(run.model);
+    if (!run.model_mjb.empty()) {
+      m = ModelPtr(mj_loadModel(run.model_mjb.c_str(), nullptr));
+      if (!m) throw Error("'" + run.model_mjb + "': MuJoCo cannot load it");
+    } else {
+      m = LoadModel(run.model);
+    }
     time_col = RequireColumn(run.log.columns, "time", "video");
   }
   const double* row(size_t i) const { return run.log.row(i); }
@@ -63,6 +68,9 @@ RunFolder ReadRunFolder(const std::string& run_dir) {
   if (!std::ifstream(log_path)) {
     throw Error("run folder '" + run_dir + "': no log.csv");
   }
+  // the model that ran, when the folder keeps it (runner/run_folder.h)
+  if (std::ifstream(run_dir + "/model.mjb"))
+    run.model_mjb = run_dir + "/model.mjb";
   run.log = ReadLog(log_path);
   if (run.log.rows() == 0) throw Error("'" + log_path + "': no samples");
   return run;

@@ -15,7 +15,10 @@ namespace kubir::render {
 // A finished run folder read back.
 struct RunFolder {
   std::string model;  // summary.json's model path
-  LogTable log;       // log.csv (at least one row)
+  // the run's own model.mjb (the model that ran: terrain and overrides
+  // included), "" for a run folder written before it existed
+  std::string model_mjb;
+  LogTable log;  // log.csv (at least one row)
 };
 // Throws kubir::Error naming the folder or file: no summary.json, a run
 // that did not complete, no log.csv or a bad one, no samples.

@@ -140,6 +140,8 @@ void RunFolder::Complete() {
   // the old summary first: DIR never pairs the new log with it
   for (const char* f : kRunFiles) std::remove(In(dir_, f).c_str());
   Commit(Temp(kLog), In(dir_, kLog));
+  for (const char* f : {kModelXml, kModelMjb})
+    if (Exists(Temp(f))) Commit(Temp(f), In(dir_, f));
   Commit(Temp(kSummary), In(dir_, kSummary));
   rmdir(tmp_.c_str());
   tmp_.clear();
@@ -156,7 +158,7 @@ std::string RunFolder::Fail() {
   try {
     MakeDirs(dest);
     for (const char* f : kRunFiles) std::remove(In(dest, f).c_str());
-    for (const char* f : {kLogPartial, kSummary}) {
+    for (const char* f : {kLogPartial, kModelXml, kModelMjb, kSummary}) {
       if (Exists(Temp(f))) Commit(Temp(f), In(dest, f));
     }
   } catch (const Error&) {

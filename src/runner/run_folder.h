@@ -13,10 +13,14 @@ inline constexpr const char* kLog = "log.csv";
 inline constexpr const char* kLogPartial = "log.csv.partial";
 inline constexpr const char* kSummary = "summary.json";
 inline constexpr const char* kSummaryPartial = "summary.json.partial";
+// the model that ran, self-contained (sim/model_xml.h)
+inline constexpr const char* kModelXml = "model.xml";
+inline constexpr const char* kModelMjb = "model.mjb";  // the same, exact
 // files describing a run: replaced or removed together when a run lands
 // (report.html is `kubir report`'s, made from the old run's files)
-inline constexpr const char* kRunFiles[] = {kLog, kLogPartial, kSummary,
-                                            kSummaryPartial, "report.html"};
+inline constexpr const char* kRunFiles[] = {
+    kLog,      kLogPartial, kSummary,     kSummaryPartial,
+    kModelXml, kModelMjb,   "report.html"};
 
 // The folder a run writes into: a fresh temporary folder next to the output
 // folder DIR (".<name>.run-XXXXXX"; inside DIR when its parent is not

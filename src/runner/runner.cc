@@ -20,9 +20,13 @@
 #include "log/progress.h"
 #include "runner/plugin.h"
 #include "runner/run_folder.h"
+#include "runner/terrain_monitor.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/model_overrides.h"
+#include "sim/model_xml.h"
+#include "sim/terrain.h"
+#include "sim/terrain_geoms.h"
 
 namespace kubir {
 
@@ -205,6 +209,10 @@ struct Runner::Impl : public StepContext {
   std::unique_ptr<BalanceProbe> probe;
   std::unique_ptr<RunObserver> video;
   AppliedOverrides overridden;  // the scenario's model_overrides, applied
+  std::string model_xml;        // the model that runs (run folder model.xml)
+  std::string model_mjb;        // the same, exact (model.mjb)
+  int terrain_boxes = 0;
+  std::unique_ptr<TerrainMonitor> terrain;
 
   // pushes, precomputed
   struct ActivePush {
@@ -283,6 +291,7 @@ struct Runner::Impl : public StepContext {
   void LoadAndConfigureModel();
   void PlanSteps();
   void MakeInitialState();
+  void StandOnTerrain(const mjModel* m, mjData* d) const;
   void MapActuatedJoints();
   void FindFeet();
   void PreparePushes();
@@ -329,7 +338,13 @@ void Runner::Impl::Setup() {
 }
 
 void Runner::Impl::LoadAndConfigureModel() {
-  model = LoadModel(sc.model);
+  // the scene, with the terrain's geoms merged in (flat: as it is)
+  if (sc.terrain.Flat()) {
+    model = LoadModel(sc.model);
+  } else {
+    model = LoadModelWithTerrain(sc.model, sc.terrain, sc.seed);
+    terrain_boxes = static_cast<int>(TerrainBoxes(sc.terrain, sc.seed).size());
+  }
   mjModel* m = model.get();
   if (m->opt.integrator == mjINT_RK4) {
     throw Error("model '" + sc.model +
@@ -351,6 +366,9 @@ void Runner::Impl::LoadAndConfigureModel() {
   // reads the model
   overridden = ApplyModelOverrides(m, sc.overrides, sc.path);
   if (opt.edit_model) opt.edit_model(m);
+  // the model as it now is, before anything else compiles XML
+  model_xml = SaveLastModelXml(m);
+  model_mjb = ModelBinary(m);
 }
 
 void Runner::Impl::PlanSteps() {
@@ -393,6 +411,7 @@ void Runner::Impl::MakeInitialState() {
     }
     mj_resetDataKeyframe(m, d, key);
   }
+  if (!sc.terrain.Flat()) StandOnTerrain(m, d);
   loops = FindLinkageLoops(m);
   if (sc.qpos_noise > 0) {
     std::mt19937_64 rng(sc.seed);
@@ -407,6 +426,23 @@ void Runner::Impl::MakeInitialState() {
     if (!loops.empty()) CloseLoops(m, d, loops);
   }
   mj_forward(m, d);
+}
+
+// the robot starts standing on the ground under its soles: the root is
+// raised by the highest terrain under the sole sites (a start on a landing)
+void Runner::Impl::StandOnTerrain(const mjModel* m, mjData* d) const {
+  if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) return;
+  mj_kinematics(m, d);
+  const std::vector<TerrainBox> boxes = TerrainBoxesFromModel(m);
+  double top = 0;
+  for (const char* site : {"left_sole", "right_sole"}) {
+    const int id = mj_name2id(m, mjOBJ_SITE, site);
+    if (id < 0) continue;
+    top = std::max(
+        top, SurfaceAt(boxes, d->site_xpos[3 * id], d->site_xpos[3 * id + 1])
+                 .height);
+  }
+  d->qpos[m->jnt_qposadr[0] + 2] += top;
 }
 
 // actuated joints, named after their actuators
@@ -457,6 +493,7 @@ void Runner::Impl::FindFeet() {
     }
   }
   if (have_feet) probe = std::make_unique<BalanceProbe>(m);
+  terrain = std::make_unique<TerrainMonitor>(m);
 }
 
 void Runner::Impl::PreparePushes() {
@@ -737,6 +774,8 @@ RunSummary Runner::Impl::NewSummary() const {
 void Runner::Impl::BeginOutputs(const RunFolder* folder,
                                 RunObserver* observer) {
   if (folder) {
+    WriteFile(folder->Temp(kModelXml), model_xml);
+    WriteFile(folder->Temp(kModelMjb), model_mjb);
     csv.emplace();
     csv->Open(folder->Temp(kLogPartial), columns);
   }
@@ -751,6 +790,7 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   const mjModel* m = model.get();
   mjData* d = data.get();
   x0 = d->xpos[3 * pelvis];
+  terrain->Start(m, d);
   ss_samples = ss_inside = 0;
   pss_samples = pss_inside = 0;
   feet_down_prev = -1;
@@ -857,6 +897,7 @@ void Runner::Impl::LogSample(RunSummary* sum) {
   std::copy(saved_act.begin(), saved_act.end(), d->act);
   d->time = t;
   if (probe) probe->Evaluate(m, d, &bal);
+  if (probe) terrain->Sample(m, d, bal, t);
   FillRow(d);
   const char* phase = has_phase ? ctl->Phase() : nullptr;
   if (has_phase && !phase) phase = "";
@@ -952,6 +993,8 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
       plan_single ? pss_samples * log_every * m->opt.timestep : -1;
   sum->zmp_inside_planned_fraction =
       pss_samples > 0 ? static_cast<double>(pss_inside) / pss_samples : -1;
+  sum->extra.emplace_back("terrain",
+                          terrain->Json(m, d, sc.terrain, terrain_boxes));
   ctl->get()->SummaryEntries(&sum->extra);
   for (const ActuatedJoint& j : joints) {
     sum->joints.push_back(

@@ -322,6 +322,111 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// `terrain`: `flat`, or a list of parts (sim/terrain.h); each part's
+// values are checked here, with the part's index in the key path
+void ReadTerrain(const Reader& r, const YAML::Node& n, Scenario* s) {
+  if (n.IsScalar()) {
+    if (n.Scalar() != "flat")
+      r.Fail(n, "terrain",
+             "'" + n.Scalar() +
+                 "': expected 'flat' or a list of parts (slope, stairs, "
+                 "rough, platform)");
+    return;
+  }
+  if (!n.IsSequence() || n.size() == 0)
+    r.Fail(n, "terrain", "expected 'flat' or a non-empty list of parts");
+  // 64 parts, 20000 boxes: a course, not a city (each box is a geom that
+  // every contact pass tests)
+  constexpr size_t kMaxParts = 64;
+  if (n.size() > kMaxParts) r.Fail(n, "terrain", "more than 64 parts");
+  size_t boxes = 0;
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node e = n[i];
+    const std::string path = "terrain[" + std::to_string(i) + "]";
+    if (!e.IsMap()) r.Fail(e, path, "expected a map with a 'type'");
+    if (!e["type"]) r.Fail(e, path + ".type", "missing (required)");
+    const std::string type = r.Name(e["type"], path + ".type");
+    TerrainPart p;
+    p.line = e.Mark().line + 1;
+    auto num = [&](const char* key, double lo, double hi, double* v,
+                   bool lo_open = false) {
+      if (e[key]) *v = r.Number(e[key], path + "." + key, lo, hi, lo_open);
+    };
+    // positions within 100 m of the start, sizes up to 100 m: a course
+    if (type == "slope") {
+      p.kind = TerrainKind::kSlope;
+      r.Map(e, path,
+            {"type", "start", "length", "angle_deg", "landing", "width", "y"});
+      if (!e["angle_deg"]) r.Fail(e, path + ".angle_deg", "missing (required)");
+      // 45 degrees: steeper is a wall for a walking robot
+      p.angle_deg = r.Number(e["angle_deg"], path + ".angle_deg", -45, 45);
+      if (p.angle_deg == 0)
+        r.Fail(e["angle_deg"], path + ".angle_deg",
+               "0 is no slope (leave the part out)");
+      num("start", -100, 100, &p.start);
+      num("length", 0, 100, &p.length, true);
+      num("landing", 0, 100, &p.landing, true);
+    } else if (type == "stairs") {
+      p.kind = TerrainKind::kStairs;
+      r.Map(e, path,
+            {"type", "start", "rise", "run", "count", "landing", "up", "down",
+             "width", "y"});
+      num("start", -100, 100, &p.start);
+      // 0.5 m: a step higher than KUBIR's shank is no stair
+      num("rise", 0, 0.5, &p.rise, true);
+      num("run", 0, 10, &p.run, true);
+      if (e["count"]) p.count = r.Integer(e["count"], path + ".count", 1, 100);
+      num("landing", 0, 100, &p.landing, true);
+      if (e["up"]) p.up = r.Bool(e["up"], path + ".up");
+      if (e["down"]) p.down = r.Bool(e["down"], path + ".down");
+      if (!p.up && p.down)
+        r.Fail(e["down"], path + ".down",
+               "a descending stair ('up: false') has no second descent");
+    } else if (type == "rough") {
+      p.kind = TerrainKind::kRough;
+      r.Map(
+          e, path,
+          {"type", "start", "length", "width", "tile", "height", "level", "y"});
+      num("start", -100, 100, &p.start);
+      num("length", 0, 100, &p.length, true);
+      // 1 cm .. 10 m tiles; heights up to 0.3 m
+      num("tile", 0.01, 10, &p.tile);
+      num("height", 0, 0.3, &p.height);
+      p.level = p.height;
+      if (e["level"]) {
+        p.level = r.Number(e["level"], path + ".level", 0, 1);
+        if (p.level < p.height)
+          r.Fail(e["level"], path + ".level",
+                 "value " + e["level"].Scalar() +
+                     " is below 'height' (a tile would lie under the floor)");
+      }
+    } else if (type == "platform") {
+      p.kind = TerrainKind::kPlatform;
+      r.Map(e, path, {"type", "x", "y", "size_x", "size_y", "height"});
+      if (!e["height"]) r.Fail(e, path + ".height", "missing (required)");
+      num("x", -100, 100, &p.x);
+      num("size_x", 0, 100, &p.size_x, true);
+      num("size_y", 0, 100, &p.size_y, true);
+      p.height = r.Number(e["height"], path + ".height", 0, 2, true);
+    } else {
+      r.Fail(e["type"], path + ".type",
+             "'" + type + "': expected slope, stairs, rough or platform");
+    }
+    if (p.kind != TerrainKind::kPlatform) num("width", 0, 100, &p.width, true);
+    num("y", -100, 100, &p.y);
+    if (p.kind == TerrainKind::kRough) {
+      boxes += static_cast<size_t>(std::ceil(p.length / p.tile - 1e-9) *
+                                   std::ceil(p.width / p.tile - 1e-9));
+    } else {
+      boxes += p.kind == TerrainKind::kStairs ? 2 * p.count : 2;
+    }
+    constexpr size_t kMaxBoxes = 20000;
+    if (boxes > kMaxBoxes)
+      r.Fail(e, path, "the terrain would have more than 20000 boxes");
+    s->terrain.parts.push_back(p);
+  }
+}
+
 }  // namespace
 
 std::string PathStem(const std::string& path) {
@@ -387,13 +492,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   }
 
   if (root["disturbances"]) ReadDisturbances(r, root["disturbances"], &s);
-  if (root["terrain"]) {
-    s.terrain = r.Name(root["terrain"], "terrain");
-    if (s.terrain != "flat") {
-      r.Fail(root["terrain"], "terrain",
-             "'" + s.terrain + "': only 'flat' is available");
-    }
-  }
+  if (root["terrain"]) ReadTerrain(r, root["terrain"], &s);
   if (root["outputs"]) ReadOutputs(r, root["outputs"], &s);
   if (const YAML::Node f = root["fall"]) {
     r.Map(f, "fall", {"pelvis_min_height", "stop"});

@@ -10,6 +10,7 @@
 
 #include "controllers/params.h"
 #include "sim/model_overrides.h"
+#include "sim/terrain.h"
 
 namespace kubir {
 
@@ -51,7 +52,7 @@ struct Scenario {
   std::string controller;  // plugin name
   Params params;           // controller.params, flattened
   std::vector<Push> pushes;
-  std::string terrain = "flat";
+  Terrain terrain;            // `terrain`: no parts = the flat floor
   double log_period = 0.005;  // [s] of sim time
   VideoOptions video;
   double fall_height = 0.55;  // pelvis below this height [m] = fell

@@ -48,6 +48,10 @@ BalanceProbe::BalanceProbe(const mjModel* m) {
     }
   }
   floor_geom_ = mj_name2id(m, mjOBJ_GEOM, "floor");
+  // terrain (sim/terrain.h): every geom of the world body is ground
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == 0 && g != floor_geom_) terrain_ = true;
+  }
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_mass[b] > 0) bodies_.emplace_back();
   }
@@ -101,15 +105,15 @@ void BalanceProbe::EvaluateContacts(const mjModel* m, const mjData* d,
   // contacts: per-foot force and centre of pressure on the plane z = 0
   for (FootContact& f : out->feet) f = FootContact();
   out->non_foot_ground_contact = false;
-  double mx[2] = {0, 0}, my[2] = {0, 0};
+  double mx[2] = {0, 0}, my[2] = {0, 0}, hz[2] = {0, 0};
   for (int i = 0; i < d->ncon; ++i) {
     const mjContact& c = d->contact[i];
     int other;
     double sign;  // the force of mj_contactForce acts on geom2 along +normal
-    if (c.geom1 == floor_geom_) {
+    if (IsGround(m, c.geom1)) {
       other = c.geom2;
       sign = 1;
-    } else if (c.geom2 == floor_geom_) {
+    } else if (IsGround(m, c.geom2)) {
       other = c.geom1;
       sign = -1;
     } else {
@@ -132,6 +136,18 @@ void BalanceProbe::EvaluateContacts(const mjModel* m, const mjData* d,
     // moment of F at c.pos about the ground point: x = px - pz Fx/Fz
     mx[side] += c.pos[0] * F.z() - c.pos[2] * F.x();
     my[side] += c.pos[1] * F.z() - c.pos[2] * F.y();
+    hz[side] += c.pos[2] * F.z();
+  }
+  // on terrain each foot's CoP is taken on the horizontal plane at its
+  // contacts' force-weighted height h, not on z = 0: m_h = m + h F_xy
+  if (terrain_) {
+    for (int s = 0; s < 2; ++s) {
+      const FootContact& f = out->feet[s];
+      if (f.force.z() <= 0) continue;
+      const double h = hz[s] / f.force.z();
+      mx[s] += h * f.force.x();
+      my[s] += h * f.force.y();
+    }
   }
   out->fz_contact = 0;
   double tx = 0, ty = 0;

@@ -60,6 +60,11 @@ class BalanceProbe {
  private:
   std::array<int, 2> foot_body_{-1, -1};
   int floor_geom_ = -1;
+  bool terrain_ = false;  // the world has geoms besides the floor
+  // the ground: the floor, and on terrain every geom of the world body
+  bool IsGround(const mjModel* m, int g) const {
+    return g == floor_geom_ || (terrain_ && m->geom_bodyid[g] == 0);
+  }
   std::vector<zmp::BodyState> bodies_;  // scratch, sized at construction
   // sole rectangle corners in each foot's frame (from the sole geom)
   std::array<std::array<Eigen::Vector3d, 4>, 2> sole_corners_;
