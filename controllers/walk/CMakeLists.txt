@@ -3,7 +3,8 @@
 # plugin and into the tests that check them without a simulation
 # (tests/walk_footstep_plan_test, walk_gait_test).
 add_library(walk_core STATIC footstep_plan.cc gait.cc pattern_generator.cc
-  walk_state.cc preview_gait.cc preview_control.cc stabilizer.cc)
+  walk_state.cc preview_gait.cc preview_control.cc stabilizer.cc
+  terrain_steps.cc)
 target_include_directories(walk_core PUBLIC ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(walk_core PUBLIC kubir_analytic mujoco::mujoco Eigen3::Eigen)
 # PIC and hidden, as the plugin's own code: only its entry points are exported

@@ -78,6 +78,10 @@ struct Reference {
   double pelvis_z = 0;      // pelvis height
   double yaw = 0;           // pelvis heading
   Eigen::Vector3d foot[2];  // sole points, [Index(side)]
+  // the ground's normal under each sole (+z on the flat floor; set by the
+  // terrain wrapper, terrain_steps.h): the sole is turned onto it
+  Eigen::Vector3d foot_normal[2] = {Eigen::Vector3d::UnitZ(),
+                                    Eigen::Vector3d::UnitZ()};
   double foot_yaw[2] = {0, 0};
   PhaseKind kind = PhaseKind::kStart;
   // single support: the stance foot; double support: the foot the COM moves

@@ -35,7 +35,9 @@
 #include "footstep_plan.h"
 #include "leg_ik.h"
 #include "pattern_generator.h"
+#include "sim/terrain_geoms.h"
 #include "stabilizer.h"
+#include "terrain_steps.h"
 #include "walk_state.h"
 
 namespace {
@@ -154,6 +156,13 @@ class Walk : public kubir::Controller {
     start.pelvis_z = pel.z();
     start.sole_z = sole_z;
     start.dt = m->opt.timestep;
+    // known terrain (the model's terrain_* geoms): footholds, pelvis level,
+    // swing apex and sole tilt from it (terrain_steps.h)
+    std::vector<kubir::TerrainBox> ground = kubir::TerrainBoxesFromModel(m);
+    if (!ground.empty()) {
+      gen_ = std::make_unique<kubir::walk::TerrainGait>(
+          std::move(gen_), std::move(ground), terrain_);
+    }
     try {
       gen_->Plan(plan_, start);
     } catch (const std::exception& e) {
@@ -231,8 +240,9 @@ class Walk : public kubir::Controller {
       // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
       // which is what the joints then track
       kubir::walk::LegAngles a;
-      kubir::walk::LegInverse(dims_, side, local, gs.foot_yaw[i] - gs.yaw, &a,
-                              knee_min_);
+      kubir::walk::LegInverseOnSurface(
+          dims_, side, local, gs.foot_yaw[i] - gs.yaw,
+          rz.transpose() * gs.foot_normal[i], &a, knee_min_);
       double* q = q_ref_[i].data();
       q[kYaw] = a.yaw;
       q[kRoll] = a.roll;
@@ -336,6 +346,9 @@ class Walk : public kubir::Controller {
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
     land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
+    terrain_.clearance = p.Double("terrain.clearance", 0.05, 0, 0.3);
+    terrain_.lift = p.Double("terrain.lift_fraction", 0.25, 0.05, 0.45);
+    terrain_.reach = p.Double("terrain.edge_reach", 0.0, 0, 0.3);
   }
 
   // gait.footsteps: a list of maps (flattened to gait.footsteps.<i>.<field>),
@@ -522,6 +535,7 @@ class Walk : public kubir::Controller {
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
+  kubir::walk::TerrainStepParams terrain_;  // terrain.* (terrain_steps.h)
   bool tilt_comp_ = true;
   // the footsteps after a touchdown move by its landing error
   bool replan_on_landing_ = false;

@@ -1,0 +1,116 @@
+// The walk on known terrain (controllers/walk/terrain_steps.h): footholds at
+// the ground's height, the swing sole above every edge on its path by the
+// clearance, the pelvis following the stance level, the sole turned onto a
+// slope by the leg IK; on no terrain the wrapper changes nothing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "../controllers/walk/footstep_plan.h"
+#include "../controllers/walk/gait.h"
+#include "../controllers/walk/terrain_steps.h"
+
+namespace kubir::walk {
+namespace {
+
+// closed-form positions: rounding only [m]
+constexpr double kGeomTol = 1e-12;
+// the IK's forward check of a tilted sole: rounding of the trigonometry
+constexpr double kIkTol = 1e-9;
+// plan-time sampling of the swing [s]
+constexpr double kDt = 0.001;
+
+// a 0.15 m step whose riser is at x = 0.35 (the first tread of stairs_up)
+TerrainBox Step() {
+  TerrainBox b;
+  b.center = Eigen::Vector3d(0.35 + 0.5, 0, 0.05);
+  b.half = Eigen::Vector3d(0.5, 1.0, 0.1);
+  return b;
+}
+
+struct Walk {
+  FootstepPlan plan;
+  std::unique_ptr<TerrainGait> gait;
+};
+
+Walk StepUp(const TerrainStepParams& p) {
+  Footprint feet[2];
+  feet[0].p = Eigen::Vector2d(0.0, 0.1);
+  feet[1].p = Eigen::Vector2d(0.0, -0.1);
+  std::vector<PlannedStep> steps(2);
+  steps[0].side = Side::kRight;
+  steps[0].pose.p = Eigen::Vector2d(0.46, -0.1);
+  steps[1].side = Side::kLeft;
+  steps[1].pose.p = Eigen::Vector2d(0.46, 0.1);
+  Walk w;
+  GeneratorParams g;
+  w.plan = FootstepPlan(feet, g.walk_start(), steps);
+  w.gait = std::make_unique<TerrainGait>(std::make_unique<CubicGait>(g),
+                                         std::vector<TerrainBox>{Step()}, p);
+  GeneratorStart st;
+  st.pelvis_z = 0.97;
+  w.gait->Plan(w.plan, st);
+  return w;
+}
+
+TEST(TerrainSteps, FootholdsApexAndPelvisLevel) {
+  TerrainStepParams p;
+  Walk w = StepUp(p);
+  // the apex: the step's top + clearance (the path crosses the edge)
+  EXPECT_NEAR(w.gait->apex(0), 0.15 + p.clearance, kGeomTol);
+  Reference r;
+  // while the sole moves across, it is at the apex; at every instant it is
+  // above the ground under its whole length
+  double lowest_across = 1;
+  for (double t = w.plan.SingleStart(0); t < w.plan.SingleEnd(0); t += kDt) {
+    w.gait->Sample(t, &r);
+    const Eigen::Vector3d& sw = r.foot[Index(Side::kRight)];
+    if (sw.x() > kGeomTol && sw.x() < 0.46 - kGeomTol)
+      lowest_across = std::min(lowest_across, sw.z());
+    const double under =
+        MaxHeightAlong({Step()}, {sw.x() - p.heel, sw.y()},
+                       {sw.x() + p.toe, sw.y()}, p.half_width, p.spacing);
+    EXPECT_GE(sw.z(), under - kGeomTol) << t;
+    // the stance foot stays on the floor, the pelvis at its level
+    EXPECT_NEAR(r.foot[Index(Side::kLeft)].z(), 0, kGeomTol);
+    EXPECT_NEAR(r.pelvis_z, 0.97 - GeneratorParams{}.pelvis_drop, kGeomTol);
+  }
+  EXPECT_GE(lowest_across, 0.15 + p.clearance - kGeomTol);
+  // landed: on the tread
+  w.gait->Sample(w.plan.SingleEnd(0) + 1e-9, &r);
+  EXPECT_NEAR(r.foot[Index(Side::kRight)].z(), 0.15, kGeomTol);
+  // the pelvis rises to the tread's level in the single support on it
+  // (step 1: the left foot follows), not before
+  w.gait->Sample(w.plan.SingleStart(1), &r);
+  EXPECT_NEAR(r.pelvis_z, 0.97 - GeneratorParams{}.pelvis_drop, kGeomTol);
+  w.gait->Sample(w.plan.SingleEnd(1), &r);
+  EXPECT_NEAR(r.pelvis_z, 0.97 - GeneratorParams{}.pelvis_drop + 0.15,
+              kGeomTol);
+  EXPECT_NEAR(r.foot[Index(Side::kRight)].z(), 0.15, kGeomTol);
+}
+
+TEST(TerrainSteps, SoleTurnedOntoTheSurface) {
+  LegDims g;
+  const double th = 15 * M_PI / 180;
+  const Eigen::Vector3d n(-std::sin(th), 0, std::cos(th));  // rising along x
+  const Eigen::Vector3d sole(0.05, 0.1, -0.9);
+  LegAngles q;
+  ASSERT_TRUE(LegInverseOnSurface(g, Side::kLeft, sole, 0, n, &q, 0.1));
+  Eigen::Vector3d at;
+  Eigen::Matrix3d rot;
+  LegForward(g, Side::kLeft, q, &at, &rot);
+  EXPECT_NEAR((at - sole).norm(), 0, kIkTol);
+  EXPECT_NEAR((rot.col(2) - n).norm(), 0, kIkTol);
+  // +z: LegInverse itself
+  LegAngles flat, same;
+  LegInverse(g, Side::kLeft, sole, 0.1, &flat, 0.1);
+  LegInverseOnSurface(g, Side::kLeft, sole, 0.1, Eigen::Vector3d::UnitZ(),
+                      &same, 0.1);
+  EXPECT_EQ(flat.knee, same.knee);
+  EXPECT_EQ(flat.ankle_pitch, same.ankle_pitch);
+}
+
+}  // namespace
+}  // namespace kubir::walk
