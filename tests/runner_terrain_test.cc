@@ -181,7 +181,7 @@ TEST_F(RunnerTerrain, RunFolderKeepsTheModelThatRan) {
   EXPECT_NE(plain->body_mass[1], b->body_mass[1]);
 
   // kubir render replays the folder with the model that ran
-  EXPECT_EQ(ReadRunFolder(out).model_mjb, out + "/model.mjb");
+  EXPECT_EQ(render::ReadRunFolder(out).model_mjb, out + "/model.mjb");
 
   // the robot stood on the 0.1 m platform
   const nlohmann::json j =
