@@ -1,9 +1,8 @@
-// The terrain scenarios in ctest, shortened to what the walk achieves so far
-// (docs/TERRAIN.md has the full runs and where each one falls):
-// stairs_up's first two treads (0.30 m) with no contact but the soles', the
-// pelvis at the climbed height, and rough.yaml in full. The other
-// full criteria are the DISABLED_ tests below: they fail today (measured,
-// docs/TERRAIN.md), and are kept to be enabled when the walk meets them.
+// The terrain scenarios with the criteria: stairs_up (no fall, no
+// contact but the soles', the pelvis at the climbed height) and rough (no
+// fall, 2.8 m) in full, in ctest. stairs_down and the slopes fail them today
+// (measured, docs/TERRAIN.md): their tests are DISABLED_, kept to be enabled
+// when the walk meets them.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -17,10 +16,6 @@
 namespace kubir {
 namespace {
 
-// stairs_up through step 4 (2.4 s per step from 1.3 s: the left foot joins
-// the right on the second tread at 10.9 s; 11.4 s: both feet on it)
-constexpr double kTwoTreads = 11.4;
-constexpr double kTwoTreadsHeight = 0.30;  // [m]
 // the bounds: pelvis at the expected height, stance slip per step
 constexpr double kPelvisTol = 0.02;  // [m]
 constexpr double kMaxSlip = 0.01;    // [m]
@@ -56,14 +51,11 @@ void ExpectClimbed(const nlohmann::json& j, double height) {
               kPelvisTol);
 }
 
-TEST(WalkTerrain, StairsUpFirstTwoTreads) {
-  ExpectClimbed(RunTerrain("stairs_up", kTwoTreads), kTwoTreadsHeight);
-}
-
-// the criteria on the full runs (fail today: docs/TERRAIN.md)
-TEST(WalkTerrain, DISABLED_StairsUp) {
+// stairs_up in full (28 s simulated, ~5 s of wall time): 0.75 m climbed
+TEST(WalkTerrain, StairsUp) {
   ExpectClimbed(RunTerrain("stairs_up", -1), 0.75);
 }
+// the criteria on the other full runs (fail today: docs/TERRAIN.md)
 TEST(WalkTerrain, DISABLED_StairsDown) {
   ExpectClimbed(RunTerrain("stairs_down", -1), -0.75);
 }

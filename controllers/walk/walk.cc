@@ -159,7 +159,8 @@ class Walk : public kubir::Controller {
     // known terrain (the model's terrain_* geoms): footholds, pelvis level,
     // swing apex and sole tilt from it (terrain_steps.h)
     std::vector<kubir::TerrainBox> ground = kubir::TerrainBoxesFromModel(m);
-    if (!ground.empty()) {
+    on_terrain_ = !ground.empty();
+    if (on_terrain_) {
       gen_ = std::make_unique<kubir::walk::TerrainGait>(
           std::move(gen_), std::move(ground), terrain_);
     }
@@ -487,7 +488,11 @@ class Walk : public kubir::Controller {
     const kubir::FootContact& f = b.feet[i];
     Vector3d moment = Vector3d::Zero();
     if (f.in_contact) {
-      const Vector3d cop(cop_xy.x(), cop_xy.y(), 0.0);
+      // on the floor z = 0; on terrain the sole's own height (a CoP taken at
+      // z = 0 under a foot 0.5 m up misplaces the friction's moment)
+      const double cop_z =
+          on_terrain_ ? d->site_xpos[3 * sole_site_[i] + 2] : 0.0;
+      const Vector3d cop(cop_xy.x(), cop_xy.y(), cop_z);
       moment += (cop - p).cross(f.force);
     }
     const Vector3d com(d->subtree_com + 3 * body);
@@ -536,6 +541,7 @@ class Walk : public kubir::Controller {
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
   kubir::walk::TerrainStepParams terrain_;  // terrain.* (terrain_steps.h)
+  bool on_terrain_ = false;                 // the model has terrain_* geoms
   bool tilt_comp_ = true;
   // the footsteps after a touchdown move by its landing error
   bool replan_on_landing_ = false;
