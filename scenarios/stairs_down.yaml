@@ -1,11 +1,12 @@
 # Stairs down (issue 14): from a landing at 0.75 m, 5 steps of 0.15 m
 # rise and 0.30 m run down to the floor, step-to (the right foot leads, the
-# left joins it on every tread), walk_forward's static gait and stabilizer;
+# left joins it on every tread; 0.8 + 1.6 s per step, the pelvis 6 cm
+# lower than on the flat, as stairs_up), walk_forward's gait and stabilizer;
 # the robot starts standing on the landing. docs/TERRAIN.md has the results.
 name: stairs_down
 description: 5 stairs of 0.15 m down, step-to, cubic gait
 model: model/scene.xml
-duration: 25.0
+duration: 28.0
 initial:
   keyframe: stand
 terrain:
@@ -28,11 +29,11 @@ controller:
         - {side: left, x: 1.560, y: 0.10}
       swing_height: 0.04
       single_support_time: 0.80
-      double_support_time: 1.20
+      double_support_time: 1.60
       start_hold: 0.3
       start_time: 1.0
       stop_time: 0.8
-      pelvis_drop: 0.03
+      pelvis_drop: 0.06
       com_shift: 1.0
       com_profile: hermite2
       knee_min_deg: 15

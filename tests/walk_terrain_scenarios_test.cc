@@ -1,6 +1,7 @@
 // The terrain scenarios with the criteria: stairs_up (no fall, no
 // contact but the soles', the pelvis at the climbed height) and rough (no
-// fall, 2.8 m) in full, in ctest. stairs_down and the slopes fail them today
+// fall, 2.8 m) in full, in ctest. stairs_down (a heel's side face on the
+// tread above) and the slopes (falls, slip) fail them today
 // (measured, docs/TERRAIN.md): their tests are DISABLED_, kept to be enabled
 // when the walk meets them.
 #include <gtest/gtest.h>
