@@ -37,8 +37,10 @@
 #include "footstep_plan.h"
 #include "leg_ik.h"
 #include "pattern_generator.h"
+#include "sim/terrain_geoms.h"
 #include "stabilizer.h"
 #include "step_adjust.h"
+#include "terrain_steps.h"
 #include "velocity_command.h"
 #include "walk_state.h"
 
@@ -174,6 +176,11 @@ class Walk : public kubir::Controller {
     start.sole_z = sole_z;
     start.dt = m->opt.timestep;
     start_ = start;
+    // known terrain (the model's terrain_* geoms): footholds, pelvis level,
+    // swing apex and sole tilt from it (terrain_steps.h)
+    ground_ = kubir::TerrainBoxesFromModel(m);
+    on_terrain_ = !ground_.empty();
+    gen_ = OnTerrain(std::move(gen_));
     try {
       gen_->Plan(plan_, start);
     } catch (const std::exception& e) {
@@ -284,8 +291,9 @@ class Walk : public kubir::Controller {
       // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
       // which is what the joints then track
       kubir::walk::LegAngles a;
-      kubir::walk::LegInverse(dims_, side, local, gs.foot_yaw[i] - gs.yaw, &a,
-                              knee_min_);
+      kubir::walk::LegInverseOnSurface(
+          dims_, side, local, gs.foot_yaw[i] - gs.yaw,
+          rz.transpose() * gs.foot_normal[i], &a, knee_min_);
       double* q = q_ref_[i].data();
       q[kYaw] = a.yaw;
       q[kRoll] = a.roll;
@@ -415,6 +423,9 @@ class Walk : public kubir::Controller {
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
     land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
+    terrain_.clearance = p.Double("terrain.clearance", 0.05, 0, 0.3);
+    terrain_.lift = p.Double("terrain.lift_fraction", 0.25, 0.05, 0.45);
+    terrain_.reach = p.Double("terrain.edge_reach", 0.0, 0, 0.3);
     ReadStepAdjust(p);
   }
 
@@ -459,6 +470,7 @@ class Walk : public kubir::Controller {
     std::string why;
     auto gen = kubir::walk::MakeGenerator(gen_->name(), g, &why);
     if (!gen) return;  // refused at Reset already if it could be
+    gen = OnTerrain(std::move(gen));
     plan_ = kubir::walk::FootstepPlan(feet, g.walk_start(), steps);
     kubir::walk::GeneratorStart start = start_;
     start.com = stab_.com_target();
@@ -638,6 +650,7 @@ class Walk : public kubir::Controller {
     std::string why;
     gen_ = kubir::walk::MakeGenerator(generator_name_, g, &why);
     if (!gen_) throw std::runtime_error("gait.generator: " + why);
+    gen_ = OnTerrain(std::move(gen_));
     kubir::walk::GeneratorStart start = start_;
     start.com = ref_.com;
     start.pelvis_z = ref_.pelvis_z;
@@ -673,6 +686,14 @@ class Walk : public kubir::Controller {
       cmd_sig_[1] = v.vy;
       cmd_sig_[2] = v.wz;
     }
+  }
+
+  // `gen` on the known terrain (terrain_steps.h) when the model has one
+  std::unique_ptr<kubir::walk::PatternGenerator> OnTerrain(
+      std::unique_ptr<kubir::walk::PatternGenerator> gen) const {
+    if (!on_terrain_ || !gen) return gen;
+    return std::make_unique<kubir::walk::TerrainGait>(std::move(gen), ground_,
+                                                      terrain_);
   }
 
   void ReadGains(const kubir::Params& p, const mjModel* m) {
@@ -775,7 +796,11 @@ class Walk : public kubir::Controller {
     const kubir::FootContact& f = b.feet[i];
     Vector3d moment = Vector3d::Zero();
     if (f.in_contact) {
-      const Vector3d cop(cop_xy.x(), cop_xy.y(), 0.0);
+      // on the floor z = 0; on terrain the sole's own height (a CoP taken at
+      // z = 0 under a foot 0.5 m up misplaces the friction's moment)
+      const double cop_z =
+          on_terrain_ ? d->site_xpos[3 * sole_site_[i] + 2] : 0.0;
+      const Vector3d cop(cop_xy.x(), cop_xy.y(), cop_z);
       moment += (cop - p).cross(f.force);
     }
     const Vector3d com(d->subtree_com + 3 * body);
@@ -862,6 +887,9 @@ class Walk : public kubir::Controller {
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
+  kubir::walk::TerrainStepParams terrain_;  // terrain.* (terrain_steps.h)
+  bool on_terrain_ = false;                 // the model has terrain_* geoms
+  std::vector<kubir::TerrainBox> ground_;   // those geoms
   bool tilt_comp_ = true;
   // the footsteps after a touchdown move by its landing error
   bool replan_on_landing_ = false;
