@@ -230,6 +230,8 @@ TEST_F(RunnerReliability, AFailedRunKeepsThePreviousCompleteRun) {
   const std::string sum = ReadFile(out + "/summary.json");
   ASSERT_FALSE(log.empty());
   std::ofstream(out + "/report.html") << "old report\n";
+  fs::create_directories(out + "/report");
+  std::ofstream(out + "/report/plot.svg") << "old plot\n";
 
   // a controller exception mid-run
   const std::string msg =
@@ -239,6 +241,7 @@ TEST_F(RunnerReliability, AFailedRunKeepsThePreviousCompleteRun) {
   EXPECT_EQ(ReadFile(out + "/log.csv"), log);
   EXPECT_EQ(ReadFile(out + "/summary.json"), sum);
   EXPECT_TRUE(Exists(out + "/report.html"));  // still the old run's
+  EXPECT_TRUE(Exists(out + "/report/plot.svg"));
   EXPECT_EQ(Summary(out + ".failed")["status"], "failed");
   ExpectWholeRows(out + ".failed/log.csv.partial", 5);
 
@@ -253,7 +256,19 @@ TEST_F(RunnerReliability, AFailedRunKeepsThePreviousCompleteRun) {
   EXPECT_NE(ReadFile(out + "/log.csv"), log);
   EXPECT_EQ(Summary(out)["status"], "completed");
   EXPECT_FALSE(Exists(out + "/report.html"));
+  EXPECT_FALSE(Exists(out + "/report"));  // its plots with it
   ExpectNoTemporaryFolders(out);
+}
+
+// A report/ folder with no report.html beside it is not a `kubir report`
+// page's: a run landing in the folder leaves it.
+TEST_F(RunnerReliability, ACompleteRunKeepsAReportFolderWithoutItsPage) {
+  const std::string out = FreshDir("foreign_report");
+  RunIn(Faulty(""), out);
+  fs::create_directories(out + "/report");
+  std::ofstream(out + "/report/notes.txt") << "mine\n";
+  RunIn(Faulty("phase: second"), out);
+  EXPECT_EQ(ReadFile(out + "/report/notes.txt"), "mine\n");
 }
 
 // A folder holding only a failed run (or a stray log.csv beside a failed

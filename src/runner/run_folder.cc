@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -131,6 +132,19 @@ RunFolder::~RunFolder() {
 
 // the complete run (log.csv, summary.json in the temporary folder) lands
 // in DIR, replacing the previous run's files
+namespace {
+// removes the previous run's files in `dir` (kRunFiles) and the plots of a
+// `kubir report` page made from them (report/, when report.html is there:
+// a report/ folder without it is not the page's and stays)
+void RemoveRunFiles(const std::string& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir + "/report.html", ec)) {
+    std::filesystem::remove_all(dir + "/report", ec);
+  }
+  for (const char* f : kRunFiles) std::remove((dir + "/" + f).c_str());
+}
+}  // namespace
+
 void RunFolder::Complete() {
   if (!Exists(dir_) && std::rename(tmp_.c_str(), dir_.c_str()) == 0) {
     tmp_.clear();
@@ -138,7 +152,7 @@ void RunFolder::Complete() {
   }
   MakeDirs(dir_);
   // the old summary first: DIR never pairs the new log with it
-  for (const char* f : kRunFiles) std::remove(In(dir_, f).c_str());
+  RemoveRunFiles(dir_);
   Commit(Temp(kLog), In(dir_, kLog));
   for (const char* f : {kModelXml, kModelMjb})
     if (Exists(Temp(f))) Commit(Temp(f), In(dir_, f));
@@ -157,7 +171,7 @@ std::string RunFolder::Fail() {
   }
   try {
     MakeDirs(dest);
-    for (const char* f : kRunFiles) std::remove(In(dest, f).c_str());
+    RemoveRunFiles(dest);
     for (const char* f : {kLogPartial, kModelXml, kModelMjb, kSummary}) {
       if (Exists(Temp(f))) Commit(Temp(f), In(dest, f));
     }

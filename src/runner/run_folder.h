@@ -39,7 +39,8 @@ class RunFolder {
   const std::string& dir() const { return dir_; }
 
   // log.csv and summary.json of the temporary folder land in DIR, replacing
-  // the previous run's files (kRunFiles)
+  // the previous run's files (kRunFiles, and the report/ plots beside a
+  // report.html)
   void Complete();
   // log.csv.partial and summary.json of the temporary folder go to DIR, or
   // to DIR.failed when DIR holds a complete run (log.csv and a summary.json
