@@ -1,6 +1,7 @@
 # Slope down (issue 14): from a landing at 0.54 m, 15 degrees down over
 # 2 m to the floor; walk_forward's 0.2 m steps with the soles turned onto
-# the slope; the robot starts standing on the landing. docs/TERRAIN.md.
+# the slope; the robot starts standing on the landing. docs/TERRAIN.md:
+# it falls at 28.1 s near the end of the ramp: NOT yet met.
 name: slope_down
 description: 15 degree slope down over 2 m, 0.2 m steps, cubic gait
 model: model/scene.xml

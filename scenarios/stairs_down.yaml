@@ -2,7 +2,9 @@
 # rise and 0.30 m run down to the floor, step-to (the right foot leads, the
 # left joins it on every tread; 0.8 + 1.6 s per step, the pelvis 6 cm
 # lower than on the flat, as stairs_up), walk_forward's gait and stabilizer;
-# the robot starts standing on the landing. docs/TERRAIN.md has the results.
+# the robot starts standing on the landing. docs/TERRAIN.md has the results:
+# it walks down without a fall, but a sole's heel face touches the tread
+# above (a fault), so the issue's criterion is NOT yet met.
 name: stairs_down
 description: 5 stairs of 0.15 m down, step-to, cubic gait
 model: model/scene.xml

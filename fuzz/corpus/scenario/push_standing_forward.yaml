@@ -1,0 +1,73 @@
+# Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
+# recovery"): walk_preview's controller standing (no planned steps; one
+# closing step in place ends by 2.9 s), a 0.2 s push of 60 N s forward
+# (+x) on the trunk at 4.0 s (1.5 x the 40 N s the ankle alone recovers).
+# stand_step: when the capture-point command leaves the feet by
+# 2 cm, the foot on the side the capture point went (the less loaded one
+# for a push along the feet) steps where step_adjust puts it and the other
+# closes beside it. With step_adjust and stand_step off (the ankle alone,
+# tests/walk_push_recovery_test.cc) the same push tips it over.
+name: push_standing_forward
+description: standing, 60 N s forward push on the trunk at 4 s, recovered by stepping
+model: model/scene.xml
+duration: 8.0
+initial:
+  keyframe: stand
+seed: 1
+controller:
+  name: walk
+  params:
+    gait:
+      generator: preview
+      steps: 0
+      step_length: 0.25
+      step_width: 0.20
+      swing_height: 0.04
+      single_support_time: 0.65
+      double_support_time: 0.15
+      turn_deg: 0
+      start_hold: 0.3
+      start_time: 1.0
+      stop_time: 0.8
+      pelvis_drop: 0.03
+      com_shift: 1.0
+      com_profile: hermite2
+      knee_min_deg: 15
+      swing_lift_fraction: 0.05
+      land_depth: 0.0
+    gains:
+      screw_kp: 8.0e5
+      screw_kd: 6.0e4
+      leg_kp: 6000
+      leg_kd: 300
+      feedforward: 1.0
+    landing:
+      force_gain: 2.0e-4
+      relax_time: 0.3
+      limit: 0.01
+      replan: true
+    balance:
+      enabled: true
+      capture_gain: 1.0
+      ankle_share: 0.7
+      ankle_pitch: true
+      double_support: true
+      com_kp: 2.4
+      com_kd: 0.7
+      zmp_margin: 0.02
+      roll_kp: 0.5
+      waist_limit_deg: 6
+    step_adjust:
+      enabled: true
+    stand_step:
+      enabled: true
+disturbances:
+  - type: push
+    body: trunk
+    impulse: [60, 0, 0]
+    start: 4.0
+    duration: 0.2
+outputs:
+  log_period: 0.005
+fall:
+  pelvis_min_height: 0.6
