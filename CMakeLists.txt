@@ -43,17 +43,24 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 set(KUBIR_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
 # warnings on our own targets only (third-party headers are SYSTEM), as
-# errors with KUBIR_WERROR
+# errors with KUBIR_WERROR. A test executable's own code (gtest's macros,
+# the checks) is built without the sanitizers' and the fuzzer's
+# instrumentation: it is linked with the sanitizer runtime, and everything it
+# tests (the libraries, plugins and `kubir`) is instrumented. That halves the
+# sanitized build's test compile and keeps the suite's arithmetic fast.
 function(kubir_target_defaults target)
+  cmake_parse_arguments(arg "TEST" "" "" ${ARGN})
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(KUBIR_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(KUBIR_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    if(NOT arg_TEST)
+      target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    endif()
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
-  if(KUBIR_FUZZ)
+  if(KUBIR_FUZZ AND NOT arg_TEST)
     # coverage for the fuzzer's guidance in every library it links
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()

@@ -46,7 +46,7 @@ foreach(src ${test_srcs})
   target_compile_definitions(${name} PRIVATE
     KUBIR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     KUBIR_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  kubir_target_defaults(${name})
+  kubir_target_defaults(${name} TEST)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
