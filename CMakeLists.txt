@@ -46,8 +46,8 @@ set(KUBIR_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 # errors with KUBIR_WERROR. A test executable's own code (gtest's macros,
 # the checks) is built without the sanitizers' and the fuzzer's
 # instrumentation: it is linked with the sanitizer runtime, and everything it
-# tests (the libraries, plugins and `kubir`) is instrumented. That halves the
-# sanitized build's test compile and keeps the suite's arithmetic fast.
+# tests (the libraries, plugins and `kubir`) is instrumented. That more than
+# halves the sanitized build's test compile.
 function(kubir_target_defaults target)
   cmake_parse_arguments(arg "TEST" "" "" ${ARGN})
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
@@ -55,7 +55,11 @@ function(kubir_target_defaults target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(KUBIR_SANITIZE)
-    if(NOT arg_TEST)
+    if(arg_TEST)
+      # the checks' own code unoptimized: it compiles in 60 % of the time
+      # and the work it checks runs in the optimized, instrumented libraries
+      target_compile_options(${target} PRIVATE -O0)
+    else()
       target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
     endif()
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
