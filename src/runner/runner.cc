@@ -211,7 +211,6 @@ struct Runner::Impl : public StepContext {
   AppliedOverrides overridden;  // the scenario's model_overrides, applied
   std::string model_xml;        // the model that runs (run folder model.xml)
   std::string model_mjb;        // the same, exact (model.mjb)
-  int terrain_boxes = 0;
   std::unique_ptr<TerrainMonitor> terrain;
 
   // pushes, precomputed
@@ -345,7 +344,6 @@ void Runner::Impl::LoadAndConfigureModel() {
     model = LoadModel(sc.model);
   } else {
     model = LoadModelWithTerrain(sc.model, sc.terrain, sc.seed);
-    terrain_boxes = static_cast<int>(TerrainBoxes(sc.terrain, sc.seed).size());
   }
   mjModel* m = model.get();
   if (m->opt.integrator == mjINT_RK4) {
@@ -1004,8 +1002,7 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
       plan_single ? pss_samples * log_every * m->opt.timestep : -1;
   sum->zmp_inside_planned_fraction =
       pss_samples > 0 ? static_cast<double>(pss_inside) / pss_samples : -1;
-  sum->extra.emplace_back("terrain",
-                          terrain->Json(m, d, sc.terrain, terrain_boxes));
+  sum->extra.emplace_back("terrain", terrain->Json(m, d, sc.terrain));
   ctl->get()->SummaryEntries(&sum->extra);
   for (const ActuatedJoint& j : joints) {
     sum->joints.push_back(

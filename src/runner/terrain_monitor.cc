@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "sim/terrain_geoms.h"
+
 namespace kubir {
 
 namespace {
@@ -136,27 +138,28 @@ void TerrainMonitor::Sample(const mjModel* m, const mjData* d,
   }
 }
 
-double TerrainMonitor::max_slip() const {
-  double x = 0;
-  for (double s : slips_) x = std::max(x, s);
-  for (int s = 0; s < 2; ++s)
-    if (loaded_[s]) x = std::max(x, slip_now_[s]);
-  return x;
-}
-
-std::string TerrainMonitor::Json(const mjModel* m, const mjData* d,
-                                 const Terrain& terrain, int boxes) const {
-  (void)m;
-  nlohmann::json parts = nlohmann::json::array();
-  for (const TerrainPart& p : terrain.parts) parts.push_back(PartJson(p));
-  nlohmann::json j = {{"parts", parts}, {"boxes", boxes}};
-  if (!ok_) return j.dump();
-  const double sole_z1 = 0.5 * (d->site_xpos[3 * sole_site_[0] + 2] +
-                                d->site_xpos[3 * sole_site_[1] + 2]);
-  // stances still loaded at the end count with what they slipped so far
+std::vector<double> TerrainMonitor::stance_slips() const {
   std::vector<double> all = slips_;
   for (int s = 0; s < 2; ++s)
     if (loaded_[s]) all.push_back(slip_now_[s]);
+  return all;
+}
+
+double TerrainMonitor::max_slip() const {
+  const std::vector<double> all = stance_slips();
+  return all.empty() ? 0 : *std::max_element(all.begin(), all.end());
+}
+
+std::string TerrainMonitor::Json(const mjModel* m, const mjData* d,
+                                 const Terrain& terrain) const {
+  nlohmann::json parts = nlohmann::json::array();
+  for (const TerrainPart& p : terrain.parts) parts.push_back(PartJson(p));
+  nlohmann::json j = {{"parts", parts},
+                      {"boxes", TerrainBoxesFromModel(m).size()}};
+  if (!ok_) return j.dump();
+  const double sole_z1 = 0.5 * (d->site_xpos[3 * sole_site_[0] + 2] +
+                                d->site_xpos[3 * sole_site_[1] + 2]);
+  const std::vector<double> all = stance_slips();
   j.update(
       {{"height_climbed_m", sole_z1 - sole_z0_},
        {"sole_z_start_m", sole_z0_},

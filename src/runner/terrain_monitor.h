@@ -37,10 +37,13 @@ class TerrainMonitor {
   // one logged sample: contacts and foot positions of d, foot loads of bal
   void Sample(const mjModel* m, const mjData* d, const BalanceState& bal,
               double t);
-  // summary.json's `terrain` (JSON), with the end state d (kinematics done)
-  std::string Json(const mjModel* m, const mjData* d, const Terrain& terrain,
-                   int boxes) const;
+  // summary.json's `terrain` (JSON), with the end state d (kinematics done);
+  // its box count is the model's terrain geoms
+  std::string Json(const mjModel* m, const mjData* d,
+                   const Terrain& terrain) const;
 
+  // the largest slip of each stance, finished or (loaded at the end) so far
+  std::vector<double> stance_slips() const;
   double max_slip() const;
   int non_sole_samples() const { return non_sole_samples_; }
   int stub_samples() const { return stub_samples_; }
