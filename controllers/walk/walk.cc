@@ -121,9 +121,8 @@ class Walk : public kubir::Controller {
     double sole_z = 0;
     for (int i = 0; i < 2; ++i) {
       const mjtNum* x = d->site_xpos + 3 * sole_site_[i];
-      const mjtNum* r = d->site_xmat + 9 * sole_site_[i];
       feet[i].p = Vector2d(x[0], x[1]);
-      feet[i].yaw = std::atan2(r[3], r[0]);
+      feet[i].yaw = SiteYaw(d, sole_site_[i]);
       sole_z += 0.5 * x[2];
     }
     const Vector3d com(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
@@ -231,10 +230,7 @@ class Walk : public kubir::Controller {
       // past +-180 deg keeps its headings continuous)
       const double planned = plan_.step(k).pose.yaw;
       landed.yaw =
-          planned + std::remainder(std::atan2(d->site_xmat[9 * site + 3],
-                                              d->site_xmat[9 * site]) -
-                                       planned,
-                                   2 * M_PI);
+          planned + std::remainder(SiteYaw(d, site) - planned, 2 * M_PI);
       plan_.Land(k, landed);
       kubir::walk::MeasuredState now;
       now.com = b.com.head<2>();
@@ -445,8 +441,7 @@ class Walk : public kubir::Controller {
     for (int i = 0; i < 2; ++i) {
       const int site = sole_site_[i];
       feet[i].p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
-      feet[i].yaw =
-          std::atan2(d->site_xmat[9 * site + 3], d->site_xmat[9 * site]);
+      feet[i].yaw = SiteYaw(d, site);
     }
     const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
     const double lateral = Vector2d(-std::sin(yaw), std::cos(yaw)).dot(e);
@@ -673,8 +668,7 @@ class Walk : public kubir::Controller {
     yaw_turned_ += std::remainder(yaw - (yaw_start_ + yaw_turned_), 2 * M_PI);
     double fy[2];
     for (int i = 0; i < 2; ++i) {
-      fy[i] = std::atan2(d->site_xmat[9 * sole_site_[i] + 3],
-                         d->site_xmat[9 * sole_site_[i]]);
+      fy[i] = SiteYaw(d, sole_site_[i]);
     }
     // the mean of the two headings, by the half of their (wrapped) difference
     const double feet = fy[1] + 0.5 * std::remainder(fy[0] - fy[1], 2 * M_PI);
@@ -749,6 +743,12 @@ class Walk : public kubir::Controller {
     Eigen::Matrix3d r;
     for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = d->xmat[9 * pelvis_ + i];
     return kubir::walk::RotZ(-PelvisYaw(d)) * r;
+  }
+
+  // a site's heading (its x axis about world z)
+  static double SiteYaw(const mjData* d, int site) {
+    const mjtNum* r = d->site_xmat + 9 * site;
+    return std::atan2(r[3], r[0]);
   }
 
   double PelvisYaw(const mjData* d) const {
