@@ -48,7 +48,8 @@
 // 2: the toolchain record (kubir_controller_toolchain)
 // 3: Controller::SummaryEntries
 // 4: StepContext::contacts() (the balance read-out without the model ZMP)
-#define KUBIR_CONTROLLER_ABI_VERSION 4
+// 5: BalanceState::ground_z (the plane of the ZMP and CoP on terrain)
+#define KUBIR_CONTROLLER_ABI_VERSION 5
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)

@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "log/log_reader.h"
 #include "render/replay.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
@@ -31,6 +33,12 @@ constexpr double kXmlRelTol = 5e-6;
 // a stand hold on a platform: the feet settle into the contact
 // (penetration ~1 mm under the robot's weight)
 constexpr double kSettleTol = 0.005;
+// eq 5.7 on MuJoCo's own accelerations is the ZMP of the contact forces on
+// the plane it is taken on; the contact CoP is taken on each foot's contact
+// height, so the two differ by the contacts' depth below that plane (sole on
+// a box: ~1 mm, feet at slightly different depths in double support) times
+// F_horizontal / F_z (< 0.3 in a walk) [m]
+constexpr double kZmpCopOnTerrainTol = 3e-4;
 
 class RunnerTerrain : public ::testing::Test {
  protected:
@@ -195,6 +203,41 @@ TEST_F(RunnerTerrain, RunFolderKeepsTheModelThatRan) {
   EXPECT_EQ(t["non_sole_contact_samples"], 0);
   EXPECT_EQ(t["sole_side_contact_samples"], 0);
   EXPECT_TRUE(t["first_fault"].is_null());
+}
+
+// the model ZMP of a walk on a 0.5 m platform is taken on the platform's
+// plane, not z = 0: it coincides with the contact CoP as on the floor (on
+// z = 0 the walk's COM accelerations moved it by a median 2.3 cm, 17 cm at
+// most, from the CoP)
+TEST_F(RunnerTerrain, ModelZmpIsOnTheGroundUnderTheFeet) {
+  const std::string out =
+      std::string(KUBIR_BINARY_DIR) + "/runner_terrain/zmp_platform";
+  fs::remove_all(out);
+  const std::string path = ResolveScenarioPath("walk_forward");
+  const Scenario sc = ParseScenario(
+      ReadFile(path) +
+          "terrain:\n  - {type: platform, x: 1.0, size_x: 6, size_y: 2, "
+          "height: 0.5}\n",
+      path, fs::path(path).parent_path().string());
+  RunOptions opt;
+  opt.out_dir = out;
+  opt.duration = 6;  // the start, two weight shifts and two steps
+  Runner runner(sc, opt);
+  runner.Run();
+  const LogTable log = ReadLog(out + "/log.csv");
+  const int zx = log.Require("zmp_x"), zy = log.Require("zmp_y");
+  const int cx = log.Require("cop_x"), cy = log.Require("cop_y");
+  ASSERT_GT(log.rows(), 1000u);
+  double worst = 0;
+  for (size_t i = 0; i < log.rows(); ++i) {
+    const double* r = log.row(i);
+    worst = std::max(worst, std::hypot(r[zx] - r[cx], r[zy] - r[cy]));
+  }
+  EXPECT_LT(worst, kZmpCopOnTerrainTol);
+  const nlohmann::json j =
+      nlohmann::json::parse(ReadFile(out + "/summary.json"));
+  EXPECT_FALSE(j["fell"].get<bool>());
+  EXPECT_NEAR(j["terrain"]["sole_z_start_m"].get<double>(), 0.5, kSettleTol);
 }
 
 TEST_F(RunnerTerrain, ShinOnAStepIsAFault) {

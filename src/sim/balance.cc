@@ -88,7 +88,10 @@ void BalanceProbe::EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out) {
     const Matrix3d Iw = R * I.asDiagonal() * R.transpose();
     s.T = Iw * dw + w.cross(Iw * w);
   }
-  const zmp::Result z = zmp::ModelZmp(bodies_, -m->opt.gravity[2], 0.0);
+  // on the plane of the contact CoP (ground_z): on terrain the feet stand
+  // above z = 0 and eq 5.7's moment arm z - z0 is measured from their ground
+  const zmp::Result z =
+      zmp::ModelZmp(bodies_, -m->opt.gravity[2], out->ground_z);
   out->zmp = z.p;
   out->fz_model = z.fz;
   out->zmp_margin =
@@ -100,6 +103,7 @@ void BalanceProbe::EvaluateContacts(const mjModel* m, const mjData* d,
   out->zmp = Vector2d::Zero();
   out->fz_model = 0;
   out->zmp_margin = 0;
+  out->ground_z = 0;
   out->com = Map<const Vector3d>(d->subtree_com);
 
   // contacts: per-foot force and centre of pressure on the plane z = 0
@@ -161,6 +165,9 @@ void BalanceProbe::EvaluateContacts(const mjModel* m, const mjData* d,
   }
   out->cop = out->fz_contact > 0 ? Vector2d(tx, ty) / out->fz_contact
                                  : Vector2d(out->com.x(), out->com.y());
+  if (terrain_ && out->fz_contact > 0) {
+    out->ground_z = (hz[0] + hz[1]) / out->fz_contact;
+  }
 
   // support polygon: hull of the sole corners of the feet in contact
   Vector2d pts[8];

@@ -24,6 +24,9 @@ struct FootContact {
 
 struct BalanceState {
   Eigen::Vector2d zmp = Eigen::Vector2d::Zero();  // model ZMP (eq 5.7)
+  // the height of the plane zmp and the CoPs are taken on: 0 on the flat
+  // scene; on terrain the contacts' normal-force-weighted height [m]
+  double ground_z = 0;
   Eigen::Vector2d cop = Eigen::Vector2d::Zero();  // both feet's contact CoP
   double fz_model = 0;                            // sum m(z''+g)
   double fz_contact = 0;                          // total normal contact force
