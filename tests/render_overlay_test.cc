@@ -132,6 +132,30 @@ TEST_F(RenderOverlayTest, SupportPolygonComAndForcesAddGeoms) {
             kMinMarkerPixels);
 }
 
+// on terrain the ground markers lie on the box under them, elsewhere on the
+// plane: a ZMP over a 0.3 m platform, a CoP beside it
+TEST_F(RenderOverlayTest, GroundMarkersLieOnTheTerrainUnderThem) {
+  // a disc's centre is within its lift (<= 4 mm) above the ground [m]
+  constexpr double kLiftTol = 0.005;
+  OverlayStyle style;
+  TerrainBox box;
+  box.center = Eigen::Vector3d(-0.15, -0.6, 0.1);
+  box.half = Eigen::Vector3d(0.1, 0.1, 0.2);  // top at 0.3 m
+  style.terrain.push_back(box);
+  OverlayFlags flags = OverlayFlags::None();
+  flags.zmp = flags.cop = true;
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m_.get(), &scn, MaxOverlayGeoms());
+  ASSERT_EQ(AddOverlayGeoms(s_, flags, style, &scn), 0);
+  ASSERT_EQ(scn.ngeom, 2);
+  EXPECT_NEAR(scn.geoms[0].pos[2], 0.3, kLiftTol);  // ZMP, on the box
+  EXPECT_GT(scn.geoms[0].pos[2], 0.3);
+  EXPECT_NEAR(scn.geoms[1].pos[2], 0.0, kLiftTol);  // CoP, on the floor
+  EXPECT_GT(scn.geoms[1].pos[2], 0.0);
+  mjv_freeScene(&scn);
+}
+
 TEST(RenderOverlayStateTest, CopiesAreTruncatedAndBounded) {
   OverlayState s;
   s.SetPhase("a very long gait phase name that does not fit the buffer");

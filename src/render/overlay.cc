@@ -98,8 +98,12 @@ int MaxOverlayGeoms() {
 int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
                     const OverlayStyle& style, mjvScene* scn) {
   int dropped = 0;
-  const double z0 = style.ground_z;
   const double r = style.marker_radius;
+  // the ground under (x, y): the terrain's top there, else the plane
+  const auto ground = [&style](double x, double y) {
+    return style.terrain.empty() ? style.ground_z
+                                 : SurfaceAt(style.terrain, x, y).height;
+  };
 
   // COM: ball at the COM, a drop line and a disc at its ground projection
   if (flags.com && std::isfinite(s.com[0]) && std::isfinite(s.com[1]) &&
@@ -109,21 +113,23 @@ int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
       const mjtNum size[3] = {kComBallRadius * r, 0, 0};
       InitDecor(g, mjGEOM_SPHERE, size, s.com, style.com_rgba);
     }
-    const double foot[3] = {s.com[0], s.com[1], z0};
+    const double foot[3] = {s.com[0], s.com[1], ground(s.com[0], s.com[1])};
     AddConnector(scn, &dropped, mjGEOM_CAPSULE, 0.5 * style.line_radius, s.com,
                  foot, style.com_rgba);
-    AddDisc(scn, &dropped, s.com[0], s.com[1], z0 + kComDiscLift,
+    AddDisc(scn, &dropped, s.com[0], s.com[1], foot[2] + kComDiscLift,
             kComRadius * r, style.com_rgba);
   }
 
   // model ZMP and contact CoP: discs on the ground, CoP on top
   if (flags.zmp && Finite2(s.zmp)) {
-    AddDisc(scn, &dropped, s.zmp[0], s.zmp[1], z0 + kZmpDiscLift,
-            kZmpRadius * r, style.zmp_rgba);
+    AddDisc(scn, &dropped, s.zmp[0], s.zmp[1],
+            ground(s.zmp[0], s.zmp[1]) + kZmpDiscLift, kZmpRadius * r,
+            style.zmp_rgba);
   }
   if (flags.cop && Finite2(s.cop)) {
-    AddDisc(scn, &dropped, s.cop[0], s.cop[1], z0 + kCopDiscLift,
-            kCopRadius * r, style.cop_rgba);
+    AddDisc(scn, &dropped, s.cop[0], s.cop[1],
+            ground(s.cop[0], s.cop[1]) + kCopDiscLift, kCopRadius * r,
+            style.cop_rgba);
   }
 
   // support polygon outline: one capsule per edge, closed
@@ -133,8 +139,8 @@ int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
     for (int i = 0; i < edges; ++i) {
       const double* p = s.support[i];
       const double* q = s.support[(i + 1) % n];
-      const double a[3] = {p[0], p[1], z0 + kSupportLift};
-      const double b[3] = {q[0], q[1], z0 + kSupportLift};
+      const double a[3] = {p[0], p[1], ground(p[0], p[1]) + kSupportLift};
+      const double b[3] = {q[0], q[1], ground(q[0], q[1]) + kSupportLift};
       AddConnector(scn, &dropped, mjGEOM_CAPSULE, style.line_radius, a, b,
                    style.support_rgba);
     }

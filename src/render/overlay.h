@@ -11,6 +11,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <vector>
+
+#include "analytic/terrain_surface.h"
 
 namespace kubir::render {
 
@@ -63,7 +66,10 @@ struct OverlayFlags {
 
 // Drawing parameters shared by live and replay rendering.
 struct OverlayStyle {
-  double ground_z = 0;           // ground plane height [m]
+  double ground_z = 0;  // ground plane height [m]
+  // terrain boxes (sim/terrain_geoms.h): when there are any, the ground
+  // markers lie on the terrain under them instead of on ground_z
+  std::vector<TerrainBox> terrain;
   double force_scale = 0.001;    // arrow length per newton [m/N]
   double marker_radius = 0.025;  // ZMP / CoP / COM disc radius [m]
   double line_radius = 0.004;    // support polygon capsule radius [m]

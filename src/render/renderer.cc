@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "sim/mujoco_handles.h"
+#include "sim/terrain_geoms.h"
 
 namespace kubir::render {
 
@@ -83,6 +84,7 @@ Renderer::Renderer(const mjModel* m, int width, int height, Quality quality)
   std::fill(std::begin(opt_.sitegroup), std::end(opt_.sitegroup), 0);
   mjv_defaultPerturb(&pert_);
   cam_ = ResolveCamera(m, CameraSpec::Track());
+  style_.terrain = TerrainBoxesFromModel(m);
 
   const size_t n = static_cast<size_t>(width) * height * 3;
   raw_.resize(n);
