@@ -91,6 +91,58 @@ TEST(TerrainSteps, FootholdsApexAndPelvisLevel) {
   EXPECT_NEAR(r.foot[Index(Side::kRight)].z(), 0.15, kGeomTol);
 }
 
+// the step of Step() walked down: from x = 1.0 on its top to x = 1.46 on
+// the floor (the heel 11 cm past its edge at x = 1.35)
+Walk StepDown(const TerrainStepParams& p) {
+  Footprint feet[2];
+  feet[0].p = Eigen::Vector2d(1.0, 0.1);
+  feet[1].p = Eigen::Vector2d(1.0, -0.1);
+  std::vector<PlannedStep> steps(2);
+  steps[0].side = Side::kRight;
+  steps[0].pose.p = Eigen::Vector2d(1.46, -0.1);
+  steps[1].side = Side::kLeft;
+  steps[1].pose.p = Eigen::Vector2d(1.46, 0.1);
+  Walk w;
+  GeneratorParams g;
+  w.plan = FootstepPlan(feet, g.walk_start(), steps);
+  w.gait = std::make_unique<TerrainGait>(std::make_unique<CubicGait>(g),
+                                         std::vector<TerrainBox>{Step()}, p);
+  GeneratorStart st;
+  st.pelvis_z = 0.97;
+  st.sole_z = 0.15;
+  w.gait->Plan(w.plan, st);
+  return w;
+}
+
+// step_down_share = 1: the pelvis goes down the step's 0.15 m in the
+// leading foot's single support (0: in the double support after it); both
+// are down by the trailing foot's single support
+TEST(TerrainSteps, StepDownShareLowersThePelvisInTheSwing) {
+  TerrainStepParams p0, p1;
+  p1.step_down_share = 1;
+  Walk w0 = StepDown(p0), w1 = StepDown(p1);
+  Reference r0, r1;
+  const auto drop = [&](double t) {
+    w0.gait->Sample(t, &r0);
+    w1.gait->Sample(t, &r1);
+    return r1.pelvis_z - r0.pelvis_z;
+  };
+  EXPECT_NEAR(drop(w1.plan.SingleStart(0)), 0, kGeomTol);
+  const double mid =
+      drop(0.5 * (w1.plan.SingleStart(0) + w1.plan.SingleEnd(0)));
+  EXPECT_LT(mid, -kGeomTol);
+  EXPECT_GT(mid, -0.15 + kGeomTol);
+  EXPECT_NEAR(drop(w1.plan.SingleEnd(0)), -0.15, kGeomTol);
+  EXPECT_NEAR(drop(w1.plan.SingleStart(1)), 0, kGeomTol);
+  // share 0: still at the top's level when the leading foot lands
+  w0.gait->Sample(w0.plan.SingleEnd(0), &r0);
+  w0.gait->Sample(w0.plan.SingleStart(0), &r1);
+  EXPECT_NEAR(r0.pelvis_z, r1.pelvis_z, kGeomTol);
+  // the swing lands on the floor either way
+  w1.gait->Sample(w1.plan.SingleEnd(0) + 1e-9, &r1);
+  EXPECT_NEAR(r1.foot[Index(Side::kRight)].z(), 0, kGeomTol);
+}
+
 TEST(TerrainSteps, SoleTurnedOntoTheSurface) {
   LegDims g;
   const double th = 15 * M_PI / 180;

@@ -76,6 +76,7 @@ void TerrainGait::Survey() {
     g.from = Ground(from);
     g.to = Ground(st.pose);
     g.level = Ground(plan_.FootBefore(i, Other(st.side))).height;
+    g.low = g.level - p_.step_down_share * std::max(0.0, g.level - g.to.height);
     // the sole box's path: heel of the start to toe of the end, along
     // the step's direction (the foot's heading when it does not move)
     Eigen::Vector2d dir = st.pose.p - from.p;
@@ -107,6 +108,17 @@ double TerrainGait::LevelAt(double t) const {
     const double next = steps_[i].level;
     const double t0 = next > prev ? plan_.SingleStart(i) : plan_.DoubleStart(i);
     const double t1 = next > prev ? plan_.SingleEnd(i) : plan_.SingleStart(i);
+    // a swing down to a lower foot (step_down_share > 0): on down towards
+    // its level in that single support, from the stance's level (or from
+    // the lower one before it)
+    const double low = steps_[i].low;
+    const double s0 = plan_.SingleStart(i), s1 = plan_.SingleEnd(i);
+    if (low < next && t >= s0) {
+      const double from = next > prev ? prev : next;
+      if (t < s1) return from + (low - from) * Smooth((t - s0) / (s1 - s0));
+      prev = low;
+      continue;
+    }
     if (t < t0) return prev;
     if (t < t1) return prev + (next - prev) * Smooth((t - t0) / (t1 - t0));
     prev = next;

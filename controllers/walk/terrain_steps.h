@@ -8,7 +8,9 @@
 //    in step k's single support (the trailing leg is in the air), down in
 //    the double support before it (the leading leg reaches its lower foot),
 //    beside the cart-table model's horizontal COM (whose height stays the
-//    pendulum's constant);
+//    pendulum's constant); with `step_down_share` a swing that lands lower
+//    than its stance takes the pelvis down in its own single support, so
+//    that the swing leg reaches its lower foot;
 //  - the swing foot lifts straight up to an apex `clearance` above the
 //    highest ground under the sole's path (start, end and every edge in
 //    between), moves across at the apex, and comes straight down:
@@ -39,6 +41,11 @@ struct TerrainStepParams {
   // riser just ahead of the landing toe (or behind the lifting heel) counts
   double reach = 0.0;
   double spacing = 0.01;  // sampling of the ground along the path [m]
+  // a swing that lands lower than its stance foot takes the pelvis this
+  // share of the way down to the landing's level in its own single support
+  // (the stance knee bends) so that the swing leg reaches its lower foot;
+  // the rest in the double support after it, as for any lower stance
+  double step_down_share = 0;
 };
 
 class TerrainGait : public PatternGenerator {
@@ -65,6 +72,7 @@ class TerrainGait : public PatternGenerator {
     SurfacePoint from, to;  // under the swing foot's start and end
     double apex = 0;        // the swing's sole height while across
     double level = 0;       // the stance foot's ground (pelvis follows it)
+    double low = 0;  // the pelvis's level at the end of the single support
   };
   void Survey();
   double LevelAt(double t) const;

@@ -422,6 +422,7 @@ class Walk : public kubir::Controller {
     terrain_.clearance = p.Double("terrain.clearance", 0.05, 0, 0.3);
     terrain_.lift = p.Double("terrain.lift_fraction", 0.25, 0.05, 0.45);
     terrain_.reach = p.Double("terrain.edge_reach", 0.0, 0, 0.3);
+    terrain_.step_down_share = p.Double("terrain.step_down_share", 0, 0, 1);
     ReadStepAdjust(p);
   }
 
