@@ -1,7 +1,12 @@
 # Rough ground (issue 14): 0.3 m tiles with heights 3 cm +- 3 cm drawn
 # from the seed (0 .. 6 cm above the floor) over 3 m; 0.3 m steps, each
 # foot on a tile of its own (the feet at y = +-0.1 m, the tiles split at
-# y = 0), the footholds' heights known. docs/TERRAIN.md has the results.
+# y = 0), the footholds' heights known. A foot that lands on a lower tile
+# than its stance takes the pelvis down in its own swing
+# (terrain.step_down_share: 1): with the pelvis held at the stance's level
+# the leg did not reach a lower tile, the leg IK's nearest pose pulled the
+# foot 2 cm back and its heel face struck the higher tile behind (15
+# samples). docs/TERRAIN.md has the results.
 name: rough
 description: +-3 cm tiles over 3 m, 0.3 m steps, cubic gait
 model: model/scene.xml
@@ -42,6 +47,7 @@ controller:
     terrain:
       clearance: 0.05
       lift_fraction: 0.25
+      step_down_share: 1.0
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

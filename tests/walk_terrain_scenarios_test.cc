@@ -69,11 +69,14 @@ TEST(WalkTerrain, DISABLED_SlopeUpAndDown) {
   }
 }
 // rough.yaml in full (25 s simulated, ~4 s of wall time): the issue's
-// criteria, met
+// criteria, met, and no stub of a sole's side face on a tile edge
 TEST(WalkTerrain, Rough) {
   const nlohmann::json j = RunTerrain("rough", -1);
   EXPECT_FALSE(j["fell"].get<bool>());
   EXPECT_GE(j["distance_forward_m"].get<double>(), kRoughDistance);
+  const nlohmann::json& t = j["terrain"];
+  EXPECT_EQ(t["non_sole_contact_samples"], 0) << t["first_fault"];
+  EXPECT_EQ(t["sole_side_contact_samples"], 0) << t["first_fault"];
 }
 
 }  // namespace
