@@ -2,9 +2,15 @@
 # rise and 0.30 m run down to the floor, step-to (the right foot leads, the
 # left joins it on every tread; 0.8 + 1.6 s per step, the pelvis 6 cm
 # lower than on the flat, as stairs_up), walk_forward's gait and stabilizer;
-# the robot starts standing on the landing. docs/TERRAIN.md has the results:
-# it walks down without a fall, but a sole's heel face touches the tread
-# above (a fault), so the issue's criterion is NOT yet met.
+# the robot starts standing on the landing. Each leading foot takes the
+# pelvis down to its lower tread in its own swing
+# (terrain.step_down_share: 1): with the pelvis held at the stance's level
+# the leg did not reach the tread below, the leg IK's nearest pose pulled
+# the foot back and its heel face hung on the edge above (538 samples).
+# The landing control may move the legs' lengths apart by 2 cm
+# (landing.limit; the flat walk's 1 cm left the leading foot 5-8 mm above
+# its tread while the COM moved over it, and the robot fell). It meets the
+# issue's criterion (docs/TERRAIN.md).
 name: stairs_down
 description: 5 stairs of 0.15 m down, step-to, cubic gait
 model: model/scene.xml
@@ -44,6 +50,7 @@ controller:
     terrain:
       clearance: 0.05
       lift_fraction: 0.25
+      step_down_share: 1.0
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4
@@ -53,7 +60,7 @@ controller:
     landing:
       force_gain: 2.0e-4
       relax_time: 0.3
-      limit: 0.01
+      limit: 0.02
     balance:
       enabled: true
       capture_gain: 1.0

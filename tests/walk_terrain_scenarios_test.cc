@@ -1,9 +1,9 @@
-// The terrain scenarios with the criteria: stairs_up (no fall, no
-// contact but the soles', the pelvis at the climbed height) and rough (no
-// fall, 2.8 m) in full, in ctest. stairs_down (a heel's side face on the
-// tread above) and the slopes (falls, slip) fail them today
-// (measured, docs/TERRAIN.md): their tests are DISABLED_, kept to be enabled
-// when the walk meets them.
+// The terrain scenarios with the criteria: stairs_up and
+// stairs_down (no fall, no contact but the soles', the pelvis at the climbed
+// height) and rough (no fall, 2.8 m, no sole side face on a tile edge) in
+// full, in ctest. The slopes (falls, slip) fail them today (measured,
+// docs/TERRAIN.md): their test is DISABLED_, kept to be enabled when the
+// walk meets it.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -20,8 +20,8 @@ namespace {
 // the bounds: pelvis at the expected height, stance slip per step
 constexpr double kPelvisTol = 0.02;  // [m]
 constexpr double kMaxSlip = 0.01;    // [m]
-// stairs_up.yaml's gait.pelvis_drop: the pelvis lowered from the start
-// pose [m]
+// stairs_up.yaml's and stairs_down.yaml's gait.pelvis_drop: the pelvis lowered
+// from the start pose [m]
 constexpr double kPelvisDrop = 0.06;
 // rough.yaml's bound on the distance walked [m]
 constexpr double kRoughDistance = 2.8;
@@ -56,10 +56,11 @@ void ExpectClimbed(const nlohmann::json& j, double height) {
 TEST(WalkTerrain, StairsUp) {
   ExpectClimbed(RunTerrain("stairs_up", -1), 0.75);
 }
-// the criteria on the other full runs (fail today: docs/TERRAIN.md)
-TEST(WalkTerrain, DISABLED_StairsDown) {
+// stairs_down in full (28 s simulated, ~4 s of wall time): 0.75 m down
+TEST(WalkTerrain, StairsDown) {
   ExpectClimbed(RunTerrain("stairs_down", -1), -0.75);
 }
+// the criteria on the slopes (fail today: docs/TERRAIN.md)
 TEST(WalkTerrain, DISABLED_SlopeUpAndDown) {
   for (const char* name : {"slope_up", "slope_down"}) {
     const nlohmann::json j = RunTerrain(name, -1);
