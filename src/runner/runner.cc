@@ -186,7 +186,8 @@ std::string OverridesJson(const ModelOverrides& asked,
   return nlohmann::json({{"motors", motors},
                          {"actuators", acts},
                          {"body_mass_scale", o.body_mass_scale},
-                         {"total_mass_kg", o.total_mass}})
+                         {"total_mass_kg", o.total_mass},
+                         {"noslip_iterations", o.noslip_iterations}})
       .dump();
 }
 

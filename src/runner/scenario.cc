@@ -298,7 +298,14 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
 // `model_overrides`: the values are checked here, the groups against the
 // model when it is loaded (ApplyModelOverrides)
 void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
-  r.Map(n, "model_overrides", {"motors", "body_mass_scale"});
+  r.Map(n, "model_overrides",
+        {"motors", "body_mass_scale", "noslip_iterations"});
+  if (const YAML::Node ns = n["noslip_iterations"]) {
+    // MuJoCo's noslip pass (docs/TERRAIN.md); 0 turns it off, 1000 is far
+    // past the 20 that remove the slope's creep
+    s->overrides.noslip_iterations =
+        r.Integer(ns, "model_overrides.noslip_iterations", 0, 1000);
+  }
   if (const YAML::Node b = n["body_mass_scale"]) {
     // a tenth to ten times the mass: a design variant, not another robot
     s->overrides.body_mass_scale =

@@ -69,7 +69,9 @@ AppliedOverrides ApplyModelOverrides(mjModel* m, const ModelOverrides& o,
                                      const std::string& origin) {
   AppliedOverrides applied;
   applied.body_mass_scale = o.body_mass_scale;
-  if (o.Empty()) {
+  if (o.noslip_iterations >= 0) m->opt.noslip_iterations = o.noslip_iterations;
+  applied.noslip_iterations = m->opt.noslip_iterations;
+  if (o.motors.empty() && o.body_mass_scale == 1) {
     applied.total_mass = TotalMass(m);
     return applied;
   }

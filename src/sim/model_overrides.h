@@ -1,7 +1,8 @@
 // Model overrides for design studies (scenario key `model_overrides`,
 // scenarios/README.md): motor rating and ctrl-range scale per actuator group,
-// ball-screw lead of the screw actuators, body-mass scale. Applied to the
-// compiled mjModel after load, here and nowhere else.
+// ball-screw lead of the screw actuators, body-mass scale, the contact
+// solver's noslip iterations. Applied to the compiled mjModel after load,
+// here and nowhere else.
 #ifndef KUBIR_SIM_MODEL_OVERRIDES_H_
 #define KUBIR_SIM_MODEL_OVERRIDES_H_
 
@@ -26,8 +27,14 @@ struct ModelOverrides {
   std::vector<MotorOverride> motors;
   double body_mass_scale = 1;  // every body's mass and inertia times this
   int body_mass_line = 0;
+  // mjOption.noslip_iterations: MuJoCo's noslip pass after the main solver,
+  // which removes the creep of its soft friction constraints (a stance sole
+  // sliding below the friction limit: docs/TERRAIN.md); -1: the model's
+  int noslip_iterations = -1;
   // nothing to change: the model stays bit for bit as compiled
-  bool Empty() const { return motors.empty() && body_mass_scale == 1; }
+  bool Empty() const {
+    return motors.empty() && body_mass_scale == 1 && noslip_iterations < 0;
+  }
 };
 
 // an actuator as an override left it (echoed in summary.json)
@@ -43,7 +50,8 @@ struct OverriddenActuator {
 struct AppliedOverrides {
   std::vector<OverriddenActuator> actuators;  // those an entry named
   double body_mass_scale = 1;
-  double total_mass = 0;  // [kg] after the scale
+  double total_mass = 0;      // [kg] after the scale
+  int noslip_iterations = 0;  // m->opt.noslip_iterations as applied
 };
 
 // The actuators of `group`: "all"; "screw" (the ball-screw actuators of the
@@ -65,6 +73,8 @@ std::string KnownGroups(const mjModel* m);
 // armature to armature * (l0 / l)^2 (reflected rotor and screw inertia, both
 // proportional to 1 / lead^2; model/README.md), l0 the model's
 // `screw_lead`. body_mass_scale multiplies every body's mass and inertia.
+// noslip_iterations >= 0 sets m->opt.noslip_iterations (and changes nothing
+// else: an option, not a model constant).
 // Throws kubir::Error naming `origin`, the line and the key for a group the
 // model lacks, an actuator named by two entries, a lead on a group without
 // screw actuators, or a scale of something the model lacks (no rating, no
