@@ -58,9 +58,23 @@ void TerrainGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
 
 void TerrainGait::Replan(const FootstepPlan& plan, int from,
                          const MeasuredState& now) {
-  inner_->Replan(plan, from, now);
-  plan_ = plan;
+  const FootstepPlan kept =
+      p_.keep_footholds ? KeptFootholds(plan, from) : plan;
+  inner_->Replan(kept, from, now);
+  plan_ = kept;
   Survey();
+}
+
+FootstepPlan TerrainGait::KeptFootholds(const FootstepPlan& plan,
+                                        int from) const {
+  const int n = plan.size();
+  if (n != plan_.size() || from < 0 || from >= n) return plan;
+  std::vector<PlannedStep> steps(plan.steps().begin() + from,
+                                 plan.steps().end());
+  for (int k = from + 1; k < n; ++k) steps[k - from].pose = plan_.step(k).pose;
+  FootstepPlan kept = plan;
+  kept.Replan(from, steps);
+  return kept;
 }
 
 // the ground of every footprint, each swing's apex, the support levels
@@ -101,6 +115,7 @@ void TerrainGait::Survey() {
 // need not reach), down to a lower one in the double support before it (the
 // leading leg then reaches its foot at the walking height)
 double TerrainGait::LevelAt(double t) const {
+  if (p_.descend_in_swing > 0) return LevelDescendingInSwing(t);
   const int n = plan_.size();
   double prev = level0_;
   for (int i = 0; i < n; ++i) {
@@ -114,6 +129,39 @@ double TerrainGait::LevelAt(double t) const {
   const double t0 = plan_.end_time(), t1 = inner_->end_time();
   if (t1 <= t0) return level_end_;
   return prev + (level_end_ - prev) * Smooth((t - t0) / (t1 - t0));
+}
+
+// LevelAt with a lower stance reached in the single support of the swing
+// that lands on it (step i - 1's swing puts down step i's stance foot): on a
+// 15 deg descent the swing foot lands 5.4 cm below the stance foot, out of
+// the leg's reach from the upper level (docs/TERRAIN.md). A higher stance is
+// reached as in LevelAt, in its own single support. Each step's change is
+// its own eq 5.19 ramp; the ramps add up where their windows meet.
+double TerrainGait::LevelDescendingInSwing(double t) const {
+  const int n = plan_.size();
+  double level = level0_, prev = level0_;
+  for (int i = 0; i < n; ++i) {
+    const double next = steps_[i].level;
+    const double d = next - prev;
+    prev = next;
+    if (d >= 0 || i == 0) {
+      // up (or the first step): as LevelAt
+      const double t0 = d >= 0 ? plan_.SingleStart(i) : plan_.DoubleStart(i);
+      const double t1 = d >= 0 ? plan_.SingleEnd(i) : plan_.SingleStart(i);
+      level += d * Smooth((t - t0) / (t1 - t0));
+      continue;
+    }
+    const double f = p_.descend_in_swing;
+    level += f * d *
+             Smooth((t - plan_.SingleStart(i - 1)) /
+                    (plan_.SingleEnd(i - 1) - plan_.SingleStart(i - 1)));
+    level += (1 - f) * d *
+             Smooth((t - plan_.DoubleStart(i)) /
+                    (plan_.SingleStart(i) - plan_.DoubleStart(i)));
+  }
+  const double t0 = plan_.end_time(), t1 = inner_->end_time();
+  if (t1 <= t0) return t < t0 ? level : level + level_end_ - prev;
+  return level + (level_end_ - prev) * Smooth((t - t0) / (t1 - t0));
 }
 
 void TerrainGait::Sample(double t, Reference* out) {

@@ -39,6 +39,13 @@ struct TerrainStepParams {
   // riser just ahead of the landing toe (or behind the lifting heel) counts
   double reach = 0.0;
   double spacing = 0.01;  // sampling of the ground along the path [m]
+  // a replan from step `from` (a measured landing, landing.replan) keeps the
+  // later footholds where they were planned (KeptFootholds)
+  bool keep_footholds = false;
+  // share of the pelvis's way down to a lower stance made in the single
+  // support of the swing that lands on it, the rest in the double support
+  // after that landing (LevelDescendingInSwing); 0: all in the double support
+  double descend_in_swing = 0;
 };
 
 class TerrainGait : public PatternGenerator {
@@ -57,6 +64,13 @@ class TerrainGait : public PatternGenerator {
   // that normal) is below the ground under it (a sole across an edge or a
   // kink rests on it instead of cutting into it)
   SurfacePoint Ground(const Footprint& f) const;
+  // `plan` with the steps after `from` put back where the current plan has
+  // them (the footholds chosen for the terrain), step `from` and the times
+  // as `plan` has them; `plan` itself when the two plans differ in size or
+  // `from` is outside them. FootstepPlan::Land moves every later step by the
+  // landing error: on a 15 deg ramp that error is 6 mm short per step and
+  // adds up (6 cm at the top, a heel off the ramp's edge: docs/TERRAIN.md)
+  FootstepPlan KeptFootholds(const FootstepPlan& plan, int from) const;
   // step i's swing apex (sole point height) [m]
   double apex(int i) const { return steps_[i].apex; }
 
@@ -68,6 +82,7 @@ class TerrainGait : public PatternGenerator {
   };
   void Survey();
   double LevelAt(double t) const;
+  double LevelDescendingInSwing(double t) const;
 
   std::unique_ptr<PatternGenerator> inner_;
   std::vector<TerrainBox> boxes_;

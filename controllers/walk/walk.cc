@@ -422,6 +422,8 @@ class Walk : public kubir::Controller {
     terrain_.clearance = p.Double("terrain.clearance", 0.05, 0, 0.3);
     terrain_.lift = p.Double("terrain.lift_fraction", 0.25, 0.05, 0.45);
     terrain_.reach = p.Double("terrain.edge_reach", 0.0, 0, 0.3);
+    terrain_.keep_footholds = p.Bool("terrain.keep_footholds", false);
+    terrain_.descend_in_swing = p.Double("terrain.descend_in_swing", 0, 0, 1);
     ReadStepAdjust(p);
   }
 
