@@ -71,3 +71,5 @@ outputs:
   log_period: 0.005
 fall:
   pelvis_min_height: 0.6
+model_overrides:
+  noslip_iterations: 20

@@ -47,6 +47,7 @@ controller:
     terrain:
       clearance: 0.05
       lift_fraction: 0.25
+      keep_footholds: true
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4
@@ -56,6 +57,7 @@ controller:
     landing:
       force_gain: 2.0e-4
       relax_time: 0.3
+      replan: true
       limit: 0.01
     balance:
       enabled: true
@@ -72,3 +74,5 @@ outputs:
   log_period: 0.005
 fall:
   pelvis_min_height: 0.6
+model_overrides:
+  noslip_iterations: 20
