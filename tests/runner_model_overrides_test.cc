@@ -70,6 +70,12 @@ TEST_F(RunnerOverrides, ParsingIsStrict) {
   EXPECT_EQ(ok.overrides.motors[0].line, 9);
   EXPECT_EQ(ok.overrides.motors[1].ctrlrange_scale, 2);
   EXPECT_EQ(ok.overrides.body_mass_scale, 0.9);
+  EXPECT_EQ(ok.overrides.noslip_iterations, -1);  // not given: the model's
+  const Scenario noslip =
+      ParseScenario(StandWith("model_overrides:\n  noslip_iterations: 20\n"),
+                    "design.yaml", SourceDir());
+  EXPECT_EQ(noslip.overrides.noslip_iterations, 20);
+  EXPECT_FALSE(noslip.overrides.Empty());
 
   struct Bad {
     const char *yaml, *expect;
@@ -90,6 +96,14 @@ TEST_F(RunnerOverrides, ParsingIsStrict) {
       {"model_overrides:\n  body_mass_scale: 0\n",
        "design.yaml:8: 'model_overrides.body_mass_scale': value 0 is outside"},
       {"model_overrides:\n  mass: 2\n", "'model_overrides.mass': unknown key"},
+      {"model_overrides:\n  noslip_iterations: 2.5\n",
+       "design.yaml:8: 'model_overrides.noslip_iterations': expected an "
+       "integer, got '2.5'"},
+      {"model_overrides:\n  noslip_iterations: -1\n",
+       "design.yaml:8: 'model_overrides.noslip_iterations': value -1 is "
+       "outside"},
+      {"model_overrides:\n  noslip_iterations: 5000\n",
+       "'model_overrides.noslip_iterations': value 5000 is outside"},
       {"model_overrides:\n  motors: {}\n", "'model_overrides.motors'"},
   };
   for (const Bad& b : bad) {

@@ -126,6 +126,22 @@ TEST_F(ModelOverridesTest, NoOverrideLeavesTheModelAsCompiled) {
   EXPECT_EQ(std::memcmp(m_->buffer, base_->buffer, m_->nbuffer), 0);
 }
 
+TEST_F(ModelOverridesTest, NoslipIterationsSetTheOptionAndNothingElse) {
+  ASSERT_EQ(base_->opt.noslip_iterations, 0);  // kubir.xml: MuJoCo's default
+  ModelOverrides o;
+  o.noslip_iterations = 20;
+  EXPECT_FALSE(o.Empty());
+  const AppliedOverrides r = ApplyModelOverrides(m_.get(), o, "t.yaml");
+  EXPECT_EQ(m_->opt.noslip_iterations, 20);
+  EXPECT_EQ(r.noslip_iterations, 20);
+  // no model constant changes (no mj_setConst for an option)
+  ASSERT_EQ(m_->nbuffer, base_->nbuffer);
+  EXPECT_EQ(std::memcmp(m_->buffer, base_->buffer, m_->nbuffer), 0);
+  mjOption opt = m_->opt;
+  opt.noslip_iterations = base_->opt.noslip_iterations;
+  EXPECT_EQ(std::memcmp(&opt, &base_->opt, sizeof(mjOption)), 0);
+}
+
 // the message for `o`, or "" when it was accepted
 std::string ErrorOf(mjModel* m, const ModelOverrides& o) {
   try {

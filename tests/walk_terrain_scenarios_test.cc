@@ -1,11 +1,13 @@
 // The terrain scenarios with the criteria: stairs_up (no fall, no
-// contact but the soles', the pelvis at the climbed height) and rough (no
+// contact but the soles', the pelvis at the climbed height), slope_up (no
+// fall, slip < 1 cm per stance, the ramp's 0.536 m climbed) and rough (no
 // fall, 2.8 m) in full, in ctest. stairs_down (a heel's side face on the
-// tread above) and the slopes (falls, slip) fail them today
+// tread above) and slope_down (slip up to 1.4 cm) fail them today
 // (measured, docs/TERRAIN.md): their tests are DISABLED_, kept to be enabled
 // when the walk meets them.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -23,6 +25,8 @@ constexpr double kMaxSlip = 0.01;    // [m]
 // stairs_up.yaml's gait.pelvis_drop: the pelvis lowered from the start
 // pose [m]
 constexpr double kPelvisDrop = 0.06;
+// slope_up.yaml: 2 m of ramp at 15 deg [m]
+const double kSlopeRise = 2.0 * std::tan(15 * M_PI / 180);
 // rough.yaml's bound on the distance walked [m]
 constexpr double kRoughDistance = 2.8;
 
@@ -60,13 +64,22 @@ TEST(WalkTerrain, StairsUp) {
 TEST(WalkTerrain, DISABLED_StairsDown) {
   ExpectClimbed(RunTerrain("stairs_down", -1), -0.75);
 }
-TEST(WalkTerrain, DISABLED_SlopeUpAndDown) {
-  for (const char* name : {"slope_up", "slope_down"}) {
-    const nlohmann::json j = RunTerrain(name, -1);
-    EXPECT_FALSE(j["fell"].get<bool>()) << name;
-    EXPECT_LT(j["terrain"]["max_stance_slip_m"].get<double>(), kMaxSlip)
-        << name;
-  }
+// no fall, every stance's slip under the bound, the ramp's height climbed
+// (the soles end on the top), only the soles on the ground
+void ExpectSlope(const nlohmann::json& j, double height) {
+  EXPECT_FALSE(j["fell"].get<bool>());
+  const nlohmann::json& t = j["terrain"];
+  EXPECT_LT(t["max_stance_slip_m"].get<double>(), kMaxSlip);
+  EXPECT_NEAR(t["height_climbed_m"].get<double>(), height, kPelvisTol);
+  EXPECT_EQ(t["non_sole_contact_samples"], 0) << t["first_fault"];
+}
+// slope_up in full (32 s simulated, ~3 s of wall time)
+TEST(WalkTerrain, SlopeUp) {
+  ExpectSlope(RunTerrain("slope_up", -1), kSlopeRise);
+}
+// slope_down walks down without a fall but slips 1.4 cm on one landing
+TEST(WalkTerrain, DISABLED_SlopeDown) {
+  ExpectSlope(RunTerrain("slope_down", -1), -kSlopeRise);
 }
 // rough.yaml in full (25 s simulated, ~4 s of wall time): the issue's
 // criteria, met

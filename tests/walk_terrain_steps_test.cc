@@ -91,6 +91,105 @@ TEST(TerrainSteps, FootholdsApexAndPelvisLevel) {
   EXPECT_NEAR(r.foot[Index(Side::kRight)].z(), 0.15, kGeomTol);
 }
 
+// four steps of 0.2 m on the floor under a far-off box (terrain present,
+// the ground flat where the feet go)
+Walk FourSteps(const TerrainStepParams& p) {
+  Footprint feet[2];
+  feet[0].p = Eigen::Vector2d(0.0, 0.1);
+  feet[1].p = Eigen::Vector2d(0.0, -0.1);
+  std::vector<PlannedStep> steps(4);
+  for (int i = 0; i < 4; ++i) {
+    steps[i].side = i % 2 ? Side::kLeft : Side::kRight;
+    steps[i].pose.p = Eigen::Vector2d(0.2 * (i + 1), i % 2 ? 0.1 : -0.1);
+  }
+  TerrainBox far;
+  far.center = Eigen::Vector3d(10, 0, 0.05);
+  far.half = Eigen::Vector3d(0.5, 1.0, 0.1);
+  Walk w;
+  GeneratorParams g;
+  w.plan = FootstepPlan(feet, g.walk_start(), steps);
+  w.gait = std::make_unique<TerrainGait>(std::make_unique<CubicGait>(g),
+                                         std::vector<TerrainBox>{far}, p);
+  GeneratorStart st;
+  st.pelvis_z = 0.97;
+  w.gait->Plan(w.plan, st);
+  return w;
+}
+
+TEST(TerrainSteps, KeptFootholdsUndoTheLandingShift) {
+  // step 1 lands 3 cm short: Land moves steps 2 and 3 back with it
+  constexpr double kShort = 0.03;
+  for (const bool keep : {false, true}) {
+    TerrainStepParams p;
+    p.keep_footholds = keep;
+    Walk w = FourSteps(p);
+    FootstepPlan landed = w.plan;
+    Footprint at = landed.step(1).pose;
+    at.p.x() -= kShort;
+    ASSERT_TRUE(landed.Land(1, at));
+    const FootstepPlan kept = w.gait->KeptFootholds(landed, 1);
+    ASSERT_EQ(kept.size(), 4);
+    EXPECT_NEAR((kept.step(1).pose.p - at.p).norm(), 0, kGeomTol);
+    for (int k = 2; k < 4; ++k) {
+      EXPECT_NEAR((kept.step(k).pose.p - w.plan.step(k).pose.p).norm(), 0,
+                  kGeomTol);
+    }
+    for (int k = 0; k <= 4; ++k)
+      EXPECT_EQ(kept.DoubleStart(k), w.plan.DoubleStart(k));
+    // Replan uses them only with keep_footholds: step 2's swing ends on
+    // its planned foothold, or 3 cm short with the shift
+    w.gait->Replan(landed, 1, MeasuredState());
+    Reference r;
+    w.gait->Sample(w.plan.SingleEnd(2) - 1e-9, &r);
+    const double x = r.foot[Index(Side::kRight)].x();
+    EXPECT_NEAR(x, keep ? 0.6 : 0.6 - kShort, 1e-6) << keep;
+  }
+  // a plan of another size (or a step outside it) comes back unchanged
+  TerrainStepParams p;
+  Walk w = FourSteps(p);
+  FootstepPlan other = w.plan;
+  other.Replan(2, {});
+  EXPECT_EQ(w.gait->KeptFootholds(other, 1).size(), 2);
+  EXPECT_EQ(w.gait->KeptFootholds(w.plan, 4).size(), 4);
+}
+
+TEST(TerrainSteps, DescendInSwingLowersThePelvisBeforeTheLanding) {
+  // the feet start on a 0.15 m platform ending at x = 0.25; step 0 (right)
+  // comes down to the floor, step 1 (left) follows
+  TerrainBox top;
+  top.center = Eigen::Vector3d(-0.25, 0, 0.05);
+  top.half = Eigen::Vector3d(0.5, 1.0, 0.1);
+  const double base = 0.97 - GeneratorParams{}.pelvis_drop;
+  for (const double f : {0.0, 0.5, 1.0}) {
+    TerrainStepParams p;
+    p.descend_in_swing = f;
+    Footprint feet[2];
+    feet[0].p = Eigen::Vector2d(0.0, 0.1);
+    feet[1].p = Eigen::Vector2d(0.0, -0.1);
+    std::vector<PlannedStep> steps(2);
+    steps[0].side = Side::kRight;
+    steps[0].pose.p = Eigen::Vector2d(0.46, -0.1);
+    steps[1].side = Side::kLeft;
+    steps[1].pose.p = Eigen::Vector2d(0.46, 0.1);
+    GeneratorParams g;
+    const FootstepPlan plan(feet, g.walk_start(), steps);
+    TerrainGait gait(std::make_unique<CubicGait>(g), {top}, p);
+    GeneratorStart st;
+    st.pelvis_z = 0.97;
+    gait.Plan(plan, st);
+    Reference r;
+    // the right swing's start: still at the platform's level
+    gait.Sample(plan.SingleStart(0), &r);
+    EXPECT_NEAR(r.pelvis_z, base, kGeomTol) << f;
+    // its landing: the share f of the 0.15 m made
+    gait.Sample(plan.SingleEnd(0), &r);
+    EXPECT_NEAR(r.pelvis_z, base - f * 0.15, kGeomTol) << f;
+    // the double support after it: all the way down
+    gait.Sample(plan.SingleStart(1), &r);
+    EXPECT_NEAR(r.pelvis_z, base - 0.15, kGeomTol) << f;
+  }
+}
+
 TEST(TerrainSteps, SoleTurnedOntoTheSurface) {
   LegDims g;
   const double th = 15 * M_PI / 180;
