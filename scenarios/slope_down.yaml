@@ -1,7 +1,9 @@
 # Slope down (issue 14): from a landing at 0.54 m, 15 degrees down over
 # 2 m to the floor; walk_forward's 0.2 m steps with the soles turned onto
-# the slope; the robot starts standing on the landing. docs/TERRAIN.md:
-# it falls at 28.1 s near the end of the ramp: NOT yet met.
+# the slope; the robot starts standing on the landing. With MuJoCo's noslip
+# pass (model_overrides; docs/TERRAIN.md) it walks down without a fall, but
+# the largest stance slip is 14.2 mm (a landing at the ramp's foot; 7-9 mm
+# on the ramp's landings): the 1 cm bound is NOT met (10 deg meets it).
 name: slope_down
 description: 15 degree slope down over 2 m, 0.2 m steps, cubic gait
 model: model/scene.xml

@@ -1,8 +1,11 @@
 # Slope up (issue 14): 15 degrees over 2 m (0.54 m up), then a landing;
-# 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the slope, the
-# pelvis following the stance foot's ground. docs/TERRAIN.md has the results:
-# it climbs the ramp and then falls at 28.6 s at its top, and the stance
-# foot slips 1.0-1.7 cm per step: NOT yet met (5 deg is walked in full).
+# 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the
+# slope, the pelvis following the stance foot's ground. Met (docs/TERRAIN.md):
+# no fall, the largest stance slip 9.8 mm. Two things make it: MuJoCo's
+# noslip pass (model_overrides: the soft friction constraints let a sole
+# creep 1.2-1.7 cm per stance at a force well inside the friction cone), and
+# the landing replan with the footholds kept (terrain.keep_footholds: each
+# landing fell 6 mm further short, 6 cm at the top, a heel on the ramp's edge).
 name: slope_up
 description: 15 degree slope up over 2 m, 0.2 m steps, cubic gait
 model: model/scene.xml
