@@ -58,9 +58,23 @@ void TerrainGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
 
 void TerrainGait::Replan(const FootstepPlan& plan, int from,
                          const MeasuredState& now) {
-  inner_->Replan(plan, from, now);
-  plan_ = plan;
+  const FootstepPlan kept =
+      p_.keep_footholds ? KeptFootholds(plan, from) : plan;
+  inner_->Replan(kept, from, now);
+  plan_ = kept;
   Survey();
+}
+
+FootstepPlan TerrainGait::KeptFootholds(const FootstepPlan& plan,
+                                        int from) const {
+  const int n = plan.size();
+  if (n != plan_.size() || from < 0 || from >= n) return plan;
+  std::vector<PlannedStep> steps(plan.steps().begin() + from,
+                                 plan.steps().end());
+  for (int k = from + 1; k < n; ++k) steps[k - from].pose = plan_.step(k).pose;
+  FootstepPlan kept = plan;
+  kept.Replan(from, steps);
+  return kept;
 }
 
 // the ground of every footprint, each swing's apex, the support levels

@@ -46,6 +46,9 @@ struct TerrainStepParams {
   // (the stance knee bends) so that the swing leg reaches its lower foot;
   // the rest in the double support after it, as for any lower stance
   double step_down_share = 0;
+  // a replan from step `from` (a measured landing, landing.replan) keeps the
+  // later footholds where they were planned (KeptFootholds)
+  bool keep_footholds = false;
 };
 
 class TerrainGait : public PatternGenerator {
@@ -64,6 +67,13 @@ class TerrainGait : public PatternGenerator {
   // that normal) is below the ground under it (a sole across an edge or a
   // kink rests on it instead of cutting into it)
   SurfacePoint Ground(const Footprint& f) const;
+  // `plan` with the steps after `from` put back where the current plan has
+  // them (the footholds chosen for the terrain), step `from` and the times
+  // as `plan` has them; `plan` itself when the two plans differ in size or
+  // `from` is outside them. FootstepPlan::Land moves every later step by the
+  // landing error: on a 15 deg ramp that error is 6 mm short per step and
+  // adds up (6 cm at the top, a heel off the ramp's edge: docs/TERRAIN.md)
+  FootstepPlan KeptFootholds(const FootstepPlan& plan, int from) const;
   // step i's swing apex (sole point height) [m]
   double apex(int i) const { return steps_[i].apex; }
 

@@ -423,6 +423,7 @@ class Walk : public kubir::Controller {
     terrain_.lift = p.Double("terrain.lift_fraction", 0.25, 0.05, 0.45);
     terrain_.reach = p.Double("terrain.edge_reach", 0.0, 0, 0.3);
     terrain_.step_down_share = p.Double("terrain.step_down_share", 0, 0, 1);
+    terrain_.keep_footholds = p.Bool("terrain.keep_footholds", false);
     ReadStepAdjust(p);
   }
 
