@@ -65,6 +65,10 @@ struct GeneratorStart {
 struct MeasuredState {
   Eigen::Vector2d com = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_vel = Eigen::Vector2d::Zero();
+  // true: the generator's COM restarts from com, com_vel where it can (the
+  // preview generator; the cubic gait ignores it): step adjustment's
+  // re-base at an adjusted touchdown (step_adjust.h)
+  bool rebase = false;
 };
 
 // the reference motion at one instant (world frame)

@@ -167,6 +167,24 @@ void PreviewGenerator::Reset(const Eigen::Vector2d& c0) {
   prev_ = now_;
 }
 
+void PreviewGenerator::SetState(const Eigen::Vector2d& c,
+                                const Eigen::Vector2d& c_dot,
+                                const Eigen::Vector2d& c_ddot) {
+  x_.row(0) = c.transpose();
+  x_.row(1) = c_dot.transpose();
+  x_.row(2) = c_ddot.transpose();
+  // the sample before under zero jerk: x = A x_prev
+  u_.setZero();
+  x_prev_ = model_.a.inverse() * x_;
+  dx_ = x_ - x_prev_;
+  Publish(&now_);
+  prev_ = now_;
+  prev_.c = x_prev_.row(0).transpose();
+  prev_.c_dot = x_prev_.row(1).transpose();
+  prev_.c_ddot = x_prev_.row(2).transpose();
+  prev_.p = (model_.c * x_prev_).transpose();
+}
+
 const CartTableSample& PreviewGenerator::Step(
     const Eigen::Ref<const Eigen::Matrix2Xd>& ref) {
   if (ref.cols() < n_ + 1) {

@@ -131,6 +131,12 @@ class PreviewGenerator {
   // at rest at c0 (c' = c'' = 0, jerk 0)
   void Reset(const Eigen::Vector2d& c0);
 
+  // the cart moved to (c, c', c'') at the current sample, as if it had come
+  // there with zero jerk (the servo's increment and jerk restart from it);
+  // the sample count is kept. For a generator re-based on a measured state.
+  void SetState(const Eigen::Vector2d& c, const Eigen::Vector2d& c_dot,
+                const Eigen::Vector2d& c_ddot);
+
   // one sample forward (class comment); throws std::invalid_argument if ref
   // has fewer than N + 1 columns
   const CartTableSample& Step(const Eigen::Ref<const Eigen::Matrix2Xd>& ref);

@@ -52,9 +52,15 @@ void PreviewGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
 }
 
 void PreviewGait::Replan(const FootstepPlan& plan, int /*from*/,
-                         const MeasuredState& /*now*/) {
+                         const MeasuredState& now) {
   feet_.Plan(plan, start_);
   zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
+  if (!now.rebase) return;
+  // the cart from the measured COM and rate, its ZMP on the reference's now
+  // (c'' = (c - p_ref) g / z_c: no ZMP error to start with)
+  const PreviewParams& pp = servo_->params();
+  const Eigen::Vector2d p_ref = zmp_->At(servo_->step_count() * pp.dt);
+  servo_->SetState(now.com, now.com_vel, (now.com - p_ref) * pp.g / pp.z_c);
 }
 
 void PreviewGait::Sample(double t, Reference* out) {

@@ -91,6 +91,12 @@ void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
   roll_off_ = std::clamp(roll, -g_.waist_limit, g_.waist_limit);
 }
 
+void Stabilizer::Rebase(const Eigen::Vector2d& com) {
+  reg_.Reset(reg_.omega(), com, com_vel_f_);
+  com_target_ = com;
+  xi_ref_ = xi_meas_ = com + com_vel_f_ / reg_.omega();
+}
+
 Eigen::Vector2d Stabilizer::AnkleCop(const BalanceState& b,
                                      const Reference& ref,
                                      const Support& support, Side side) const {

@@ -70,6 +70,12 @@ class Stabilizer {
   void Update(double dt, const Eigen::Vector2d& com_meas, double trunk_roll,
               const Reference& ref, const Support& support);
 
+  // the reference restarted from the robot: the pendulum at the measured
+  // COM ground point `com` with the measured (low-passed) rate, so the
+  // capture-point error starts again from zero (step adjustment's re-base at
+  // an adjusted touchdown, step_adjust.h)
+  void Rebase(const Eigen::Vector2d& com);
+
   // The CoP the ankle feed-forward of foot `side` is computed for: with the
   // loop on, the foot's measured CoP moved by ankle_share times the error
   // between the commanded ZMP and the measured one (CoP of all contacts);
@@ -89,6 +95,8 @@ class Stabilizer {
   // the last Update's capture points: measured and the reference's
   const Eigen::Vector2d& xi_meas() const { return xi_meas_; }
   const Eigen::Vector2d& xi_ref() const { return xi_ref_; }
+  // the measured COM rate (low-passed) of the last Update
+  const Eigen::Vector2d& com_vel_meas() const { return com_vel_f_; }
   double roll_offset() const { return roll_off_; }  // stance waist roll
   const double* roll_offset_ptr() const { return &roll_off_; }
 

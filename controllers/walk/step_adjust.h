@@ -48,6 +48,11 @@ struct StepAdjustParams {
   // it, where the error is carried a whole step (tried on push_walk: no
   // better, docs/WALKING.md)
   bool single_only = false;
+  // true: at the touchdown of a moved step the reference (the generator's
+  // COM and the stabilizer's pendulum) restarts from the measured COM
+  // state, so the next step is measured against where the robot is, not
+  // against a reference that moved with the new footsteps
+  bool rebase = true;
 };
 
 // the swing foot's landing moved by the capture-point error `xi_error`
@@ -73,6 +78,7 @@ class StepAdjuster {
   void Reset(const StepAdjustParams& p) {
     p_ = p;
     step_ = -1;
+    moved_ = cut_ = false;
     adjusted_ = 0;
     clamped_ = 0;
   }
@@ -92,6 +98,8 @@ class StepAdjuster {
   const Eigen::Vector2d& error() const { return error_; }
   // the last step's move from its planned landing [m] (0: none)
   const Eigen::Vector2d& offset() const { return offset_; }
+  // step `step` is the one in hand and it was moved
+  bool Moved(int step) const { return step == step_ && moved_; }
   int adjusted_steps() const { return adjusted_; }  // steps moved so far
   int clamped_steps() const { return clamped_; }    // of them, cut by a limit
 

@@ -188,6 +188,7 @@ class Walk : public kubir::Controller {
     fsm_.Reset(&plan_, touchdown_);
     adjust_.Reset(adjust_params_);
     stand_steps_ = 0;
+    rebases_ = 0;
     // state
     first_ = true;
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
@@ -235,6 +236,18 @@ class Walk : public kubir::Controller {
       kubir::walk::MeasuredState now;
       now.com = b.com.head<2>();
       gen_->Replan(plan_, k, now);
+    }
+    if (adjust_params_.rebase && fsm_.landed_step() >= 0 &&
+        adjust_.Moved(fsm_.landed_step())) {
+      // a moved step came down: the reference restarts from the robot
+      // (step_adjust.h `rebase`)
+      kubir::walk::MeasuredState now;
+      now.com = b.com.head<2>();
+      now.com_vel = stab_.com_vel_meas();
+      now.rebase = true;
+      gen_->Replan(plan_, fsm_.landed_step(), now);
+      stab_.Rebase(now.com);
+      ++rebases_;
     }
     if (command_mode_) PlanFromCommand(t, b);
     // step adjustment (step_adjust.h): the capture-point error of the last
@@ -361,6 +374,7 @@ class Walk : public kubir::Controller {
                             std::to_string(adjust_.clamped_steps()));
       entries->emplace_back("stand_step_triggers",
                             std::to_string(stand_steps_));
+      entries->emplace_back("step_adjust_rebases", std::to_string(rebases_));
     }
   }
 
@@ -496,6 +510,7 @@ class Walk : public kubir::Controller {
     a.latest_swing = p.Double("step_adjust.latest_swing", a.latest_swing, 0, 1);
     a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
     a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
+    a.rebase = p.Bool("step_adjust.rebase", a.rebase);
     // stand_step.*: steps from standing (needs step_adjust.enabled)
     stand_step_.enabled = p.Bool("stand_step.enabled", false);
     if (stand_step_.enabled && !a.enabled)
@@ -884,6 +899,7 @@ class Walk : public kubir::Controller {
     double lead_time = 0.05;   // from the trigger to the first double [s]
   } stand_step_;
   int stand_steps_ = 0;  // stand_step triggers so far
+  int rebases_ = 0;      // re-based references at moved touchdowns so far
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
