@@ -1,13 +1,20 @@
 // The walk controller's step adjustment (controllers/walk/step_adjust.h): the
 // landing moves by the capture-point error carried to the touchdown, within
 // the legs' reach and never across the stance foot; later steps keep the
-// path; nothing changes inside the dead band or late in the swing.
+// path; nothing changes inside the dead band or late in the swing; at a
+// moved step's touchdown the reference is re-based on the measured state
+// (the preview generator's cart, the stabilizer's pendulum).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "../controllers/walk/footstep_plan.h"
+#include "../controllers/walk/pattern_generator.h"
+#include "../controllers/walk/preview_control.h"
+#include "../controllers/walk/stabilizer.h"
 #include "../controllers/walk/step_adjust.h"
 
 namespace kubir::walk {
@@ -17,6 +24,19 @@ namespace {
 constexpr double kGeomTolerance = 1e-12;
 // w = sqrt(9.81 / 1.0): the pendulum of a 1 m COM height [1/s]
 const double kOmega = std::sqrt(9.81);
+// the preview servo's and the stabilizer's sample [s]
+constexpr double kDt = 0.001;
+// one sample after a re-base the cart is where its state carried it: the
+// acceleration's dt^2/2 |a| (|a| < 10 m/s^2 here: 5e-6 m) and the jerk's
+// dt^3/6 |u| (|u| < 1e3 m/s^3: 2e-7 m) [m]
+constexpr double kOneSample = 1e-5;
+// the re-base moves the reference by centimetres: without it the cart is
+// farther than this from the measured state [m]
+constexpr double kFarFromMeasured = 0.02;
+// one stabilizer step after its re-base the capture-point error is the
+// velocity filter's lag over one step (the measured rate is low-passed with
+// 10 ms: 0.1 of the rate change) over w: below 1 mm here [m]
+constexpr double kRebasedError = 1e-3;
 
 Footprint At(double x, double y, double yaw = 0) {
   Footprint f;
@@ -238,6 +258,90 @@ TEST(StepAdjust, OffDoesNothing) {
   EXPECT_EQ(a.Update(0, plan.size(), Eigen::Vector2d(0.3, 0), kOmega, &plan),
             -1);
   EXPECT_EQ(a.Update(0, -1, Eigen::Vector2d(0.3, 0), kOmega, &plan), -1);
+}
+
+TEST(StepAdjust, PreviewSetStateIsTheNewSample) {
+  PreviewParams pp;
+  pp.dt = kDt;
+  pp.z_c = 1.0;
+  PreviewGenerator g(pp);
+  g.Reset(Eigen::Vector2d(0.1, 0.2));
+  for (int k = 0; k < 10; ++k) {
+    g.StepWith([](int) { return Eigen::Vector2d(0.1, 0.2); });
+  }
+  const Eigen::Vector2d c(0.3, -0.1), v(0.2, -0.4), a(1.0, -2.0);
+  g.SetState(c, v, a);
+  EXPECT_EQ(g.step_count(), 10);
+  EXPECT_EQ(g.sample().c, c);
+  EXPECT_EQ(g.sample().c_dot, v);
+  EXPECT_EQ(g.sample().c_ddot, a);
+  EXPECT_NEAR((g.sample().p - (c - a * pp.z_c / pp.g)).norm(), 0.0,
+              kGeomTolerance);
+  // the next sample goes on from it
+  g.StepWith([&](int) { return Eigen::Vector2d(c - a * pp.z_c / pp.g); });
+  EXPECT_NEAR((g.sample().c - (c + kDt * v)).norm(), 0.0, kOneSample);
+}
+
+// the preview generator's Replan with `rebase`: the cart from the measured
+// COM state; without it, from where the plan had it
+TEST(StepAdjust, PreviewGaitRebasesOnTheMeasuredState) {
+  const FootstepPlan plan = Walk();
+  GeneratorParams g;
+  GeneratorStart start;
+  start.com = Eigen::Vector2d(0.04, 0.0);
+  start.com_height = 1.0;
+  start.dt = kDt;
+  std::string why;
+  for (const bool rebase : {false, true}) {
+    std::unique_ptr<PatternGenerator> gen = MakeGenerator("preview", g, &why);
+    ASSERT_NE(gen, nullptr) << why;
+    gen->Plan(plan, start);
+    Reference r;
+    const int k1 = static_cast<int>(
+        std::lround((plan.SingleStart(1) + 0.2) / kDt));  // mid single support
+    for (int k = 0; k <= k1; ++k) gen->Sample(k * kDt, &r);
+    MeasuredState now;
+    now.com = r.com + Eigen::Vector2d(0.03, -0.05);
+    now.com_vel = r.com_vel + Eigen::Vector2d(0.1, -0.3);
+    now.rebase = rebase;
+    gen->Replan(plan, 1, now);
+    gen->Sample((k1 + 1) * kDt, &r);
+    const double off = (r.com - (now.com + kDt * now.com_vel)).norm();
+    if (rebase) {
+      EXPECT_LT(off, kOneSample);
+      // its ZMP on the reference's: the support foot's centre
+      EXPECT_NEAR((r.com_vel - now.com_vel).norm(), 0.0,
+                  kDt * r.com_acc.norm() + kOneSample);
+    } else {
+      EXPECT_GT(off, kFarFromMeasured);
+    }
+  }
+}
+
+TEST(StepAdjust, StabilizerRebaseZeroesTheCaptureError) {
+  StabilizerGains gains;
+  Stabilizer st;
+  st.Configure(gains, SoleGeometry());
+  st.Reset(kOmega, Eigen::Vector2d::Zero());
+  Reference ref;
+  ref.foot[0] = Eigen::Vector3d(0, 0.1, 0);
+  ref.foot[1] = Eigen::Vector3d(0, -0.1, 0);
+  ref.kind = PhaseKind::kDouble;
+  Support both;
+  // the robot drifts sideways at 0.3 m/s while the reference stands
+  const Eigen::Vector2d v(0, -0.3);
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();
+  for (int k = 0; k < 200; ++k) {
+    com += kDt * v;
+    st.Update(kDt, com, 0, ref, both);
+  }
+  EXPECT_GT((st.xi_meas() - st.xi_ref()).norm(), 0.05);
+  st.Rebase(com);
+  EXPECT_EQ(st.xi_meas(), st.xi_ref());
+  EXPECT_EQ(st.com_target(), com);
+  com += kDt * v;
+  st.Update(kDt, com, 0, ref, both);
+  EXPECT_LT((st.xi_meas() - st.xi_ref()).norm(), kRebasedError);
 }
 
 }  // namespace
