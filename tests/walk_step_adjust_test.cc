@@ -303,13 +303,13 @@ TEST(StepAdjust, PreviewGaitRebasesOnTheMeasuredState) {
     MeasuredState now;
     now.com = r.com + Eigen::Vector2d(0.03, -0.05);
     now.com_vel = r.com_vel + Eigen::Vector2d(0.1, -0.3);
+    now.zmp = r.zmp;
     now.rebase = rebase;
     gen->Replan(plan, 1, now);
     gen->Sample((k1 + 1) * kDt, &r);
     const double off = (r.com - (now.com + kDt * now.com_vel)).norm();
     if (rebase) {
       EXPECT_LT(off, kOneSample);
-      // its ZMP on the reference's: the support foot's centre
       EXPECT_NEAR((r.com_vel - now.com_vel).norm(), 0.0,
                   kDt * r.com_acc.norm() + kOneSample);
     } else {

@@ -65,10 +65,12 @@ struct GeneratorStart {
 struct MeasuredState {
   Eigen::Vector2d com = Eigen::Vector2d::Zero();
   Eigen::Vector2d com_vel = Eigen::Vector2d::Zero();
-  // true: the generator's COM restarts from com, com_vel where it can (the
-  // preview generator; the cubic gait ignores it): step adjustment's
-  // re-base at an adjusted touchdown (step_adjust.h)
+  // true: the generator restarts from this state where it can (the
+  // preview generator; the cubic gait ignores it): its COM from com,
+  // com_vel, its ZMP (reference and cart) from zmp, the measured one, at the
+  // touchdown of step `from` (step adjustment's re-base, step_adjust.h)
   bool rebase = false;
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
 };
 
 // the reference motion at one instant (world frame)

@@ -21,8 +21,9 @@ ZmpPlan PreviewGait::MakeZmpPlan(const FootstepPlan& plan) const {
     const Eigen::Vector2d c =
         Centre(plan.FootBefore(i, Other(s.side)), p_.foot_centre_x);
     Footstep sup;  // preview_control.h: a support of the ZMP reference
-    sup.x = c.x();
-    sup.y = c.y();
+    const Eigen::Vector2d at = i == rebased_step_ ? rebased_zmp_ : c;
+    sup.x = at.x();
+    sup.y = at.y();
     sup.side = Index(Other(s.side));
     sup.t_single = s.ss_time;
     sup.t_double = s.ds_time;
@@ -38,6 +39,7 @@ ZmpPlan PreviewGait::MakeZmpPlan(const FootstepPlan& plan) const {
 
 void PreviewGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   start_ = start;
+  rebased_step_ = -1;
   feet_.Plan(plan, start);
   PreviewParams pp;
   pp.dt = start.dt;
@@ -51,16 +53,20 @@ void PreviewGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
 }
 
-void PreviewGait::Replan(const FootstepPlan& plan, int /*from*/,
+void PreviewGait::Replan(const FootstepPlan& plan, int from,
                          const MeasuredState& now) {
   feet_.Plan(plan, start_);
+  if (now.rebase) {
+    // the ZMP reference leaves step `from`'s support from the measured ZMP
+    rebased_step_ = from;
+    rebased_zmp_ = now.zmp;
+  }
   zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
   if (!now.rebase) return;
-  // the cart from the measured COM and rate, its ZMP on the reference's now
-  // (c'' = (c - p_ref) g / z_c: no ZMP error to start with)
+  // the cart from the measured COM and rate, its ZMP on the measured one
+  // (c'' = (c - p) g / z_c)
   const PreviewParams& pp = servo_->params();
-  const Eigen::Vector2d p_ref = zmp_->At(servo_->step_count() * pp.dt);
-  servo_->SetState(now.com, now.com_vel, (now.com - p_ref) * pp.g / pp.z_c);
+  servo_->SetState(now.com, now.com_vel, (now.com - now.zmp) * pp.g / pp.z_c);
 }
 
 void PreviewGait::Sample(double t, Reference* out) {

@@ -37,6 +37,12 @@ class PreviewGait : public PatternGenerator {
   CubicGait feet_;  // feet, pelvis, heading and phases
   std::unique_ptr<PreviewGenerator> servo_;
   std::unique_ptr<ZmpReference> zmp_;
+  // after a re-base at the touchdown of step rebased_step_ (MeasuredState
+  // rebase): the ZMP reference leaves the support before it from
+  // rebased_zmp_, the measured ZMP the cart started on, not from that
+  // support's centre (which the robot has already left)
+  int rebased_step_ = -1;
+  Eigen::Vector2d rebased_zmp_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace kubir::walk

@@ -245,6 +245,7 @@ class Walk : public kubir::Controller {
       now.com = b.com.head<2>();
       now.com_vel = stab_.com_vel_meas();
       now.rebase = true;
+      now.zmp = b.cop;
       gen_->Replan(plan_, fsm_.landed_step(), now);
       stab_.Rebase(now.com);
       ++rebases_;
