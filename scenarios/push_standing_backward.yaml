@@ -1,15 +1,14 @@
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one
-# closing step in place ends by 2.9 s), a 0.2 s push of 52 N s backward
-# (-x) on the trunk at 4.0 s: 1.3 x the 40 N s the ankle alone recovers,
-# the largest stepping recovers (1.5 x, 60 N s, falls).
+# closing step in place ends by 2.9 s), a 0.2 s push of 60 N s backward
+# (-x) on the trunk at 4.0 s (1.5 x the 40 N s the ankle alone recovers).
 # stand_step: when the capture-point command leaves the feet by
 # 2 cm, the foot on the side the capture point went (the less loaded one
 # for a push along the feet) steps where step_adjust puts it and the other
 # closes beside it. With step_adjust and stand_step off (the ankle alone,
 # tests/walk_push_recovery_test.cc) the same push tips it over.
 name: push_standing_backward
-description: standing, 52 N s backward push on the trunk at 4 s, recovered by stepping
+description: standing, 60 N s backward push on the trunk at 4 s, recovered by stepping
 model: model/scene.xml
 duration: 8.0
 initial:
@@ -65,7 +64,7 @@ controller:
 disturbances:
   - type: push
     body: trunk
-    impulse: [-52, 0, 0]
+    impulse: [-60, 0, 0]
     start: 4.0
     duration: 0.2
 outputs:

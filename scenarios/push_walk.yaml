@@ -1,9 +1,11 @@
 # Walking push (issue 13; docs/WALKING.md, "Push recovery"): walk_preview
 # (20 x 0.25 m, 0.15 + 0.65 s per step) with step adjustment on, and a
 # 30 N s push along -y on the trunk at 8.1-8.3 s: mid single support of step
-# 8, the right foot swinging, so the push is towards the swing side. The
-# issue asks for it to be recovered; it is NOT yet: it falls at 11.06 s
-# (12.84 s with step_adjust off). docs/WALKING.md says why.
+# 8, the right foot swinging, so the push is towards the swing side. Step
+# adjustment moves the right foot's landing out and, at its touchdown,
+# re-bases the reference on the measured state (step_adjust.rebase): the
+# walk goes on to the end. With step_adjust off it falls at 12.84 s, with
+# rebase off at 11.06 s (tests/walk_push_recovery_test.cc).
 name: push_walk
 description: walk_preview, 30 N s sideways push towards the swing side mid single support, step adjustment on
 model: model/scene.xml

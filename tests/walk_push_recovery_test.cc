@@ -1,10 +1,14 @@
 // Push recovery by stepping (docs/WALKING.md, "Push recovery"): the
-// push_standing_forward and _backward are recovered by stand_step and end
-// standing, and the same pushes tip the robot over with stepping off (the
-// ankle alone). ctest runs forward; backward is DISABLED_ (about 6 s of
+// push_standing_forward and _backward (60 N s each, 1.5 x the ankle's 40)
+// are recovered by stand_step and end standing, and the same pushes tip the
+// robot over with stepping off (the ankle alone); push_walk (30 N s
+// sideways towards the swing side) is recovered by step adjustment with
+// its re-base, and falls without stepping and without the re-base. ctest
+// runs forward; backward and push_walk are DISABLED_ (about 6 s and 10 s of
 // wall time: --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,6 +22,11 @@ namespace {
 
 // the floor for the standing pushes fore and aft [N s]
 constexpr double kMinForeAftImpulse = 40;
+// its push walking sideways [N s]
+constexpr double kMinSidewaysImpulse = 30;
+// a landing moved by the step adjustment: more than a few centimetres
+// (push_walk's moves 0.2 m; an unpushed walk moves none) [m]
+constexpr double kMovedLanding = 0.05;
 // standing again: the pelvis moves less than this over the last 0.5 s of
 // the run (a robot still stepping or tipping moves decimetres) [m]
 constexpr double kStillDistance = 0.02;
@@ -35,8 +44,9 @@ std::string OutDir(const std::string& name, bool stepping) {
          (stepping ? "" : "_no_stepping");
 }
 
+// stepping false: step_adjust and stand_step off; `off` more keys set false
 RunSummary RunPush(const std::string& name, bool stepping, double duration,
-                   Scenario* out_sc) {
+                   Scenario* out_sc, const std::string& off = "") {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
   Scenario sc = LoadScenario(ResolveScenarioPath(name));
@@ -46,8 +56,9 @@ RunSummary RunPush(const std::string& name, bool stepping, double duration,
         sc.params.Set(k, Params::Value{{"false"}, false, 0});
     }
   }
+  if (!off.empty()) sc.params.Set(off, Params::Value{{"false"}, false, 0});
   RunOptions opt;
-  opt.out_dir = OutDir(name, stepping);
+  opt.out_dir = OutDir(name, stepping) + (off.empty() ? "" : "_" + off);
   opt.duration = duration > 0 ? duration : sc.duration;
   *out_sc = sc;
   Runner runner(sc, opt);
@@ -107,6 +118,33 @@ TEST(PushRecovery, StandingForwardFallsWithoutStepping) {
 TEST(PushRecovery, DISABLED_StandingBackward) {
   ExpectRecoveredStanding("push_standing_backward", kMinForeAftImpulse);
   ExpectFallsWithoutStepping("push_standing_backward");
+}
+
+// push_walk: the 30 N s sideways push towards the swing side in mid
+// single support; the walk goes on to its end, a landing moved outwards
+TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
+  Scenario sc;
+  const RunSummary s = RunPush("push_walk", true, 0, &sc);
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  const testing::Csv log =
+      testing::ReadCsv(OutDir("push_walk", true) + "/log.csv");
+  double outwards = 0;  // the push is along -y: the right foot steps out
+  for (size_t r = 0; r < log.size(); ++r) {
+    outwards = std::min(outwards, log.At(r, "sig_step_adjust_y"));
+  }
+  EXPECT_LT(outwards, -kMovedLanding);
+  // without stepping, and with stepping but no re-base, it falls
+  Scenario off;
+  const RunSummary no_step = RunPush("push_walk", false, 0, &off);
+  EXPECT_TRUE(no_step.fell);
+  EXPECT_GT(no_step.fall_time, off.pushes[0].start);
+  const RunSummary no_rebase =
+      RunPush("push_walk", true, 0, &off, "step_adjust.rebase");
+  EXPECT_TRUE(no_rebase.fell);
+  EXPECT_GT(no_rebase.fall_time, off.pushes[0].start);
 }
 }  // namespace
 }  // namespace kubir
