@@ -262,6 +262,7 @@ class Walk : public kubir::Controller {
       now.com = b.com.head<2>();
       gen_->Replan(plan_, adjusted, now);
     }
+    if (!fsm_.single_support()) delay_at_liftoff_ = fsm_.delay();
     gen_->Sample(local, &ref_);
     const kubir::walk::Reference& gs = ref_;
     support_.single = fsm_.single_support();
@@ -296,6 +297,12 @@ class Walk : public kubir::Controller {
       Vector3d local = rz.transpose() * (gs.foot[i] - pelvis);
       if (swing) local = tilt.transpose() * local;
       if (swing) local.z() -= land_depth_ * gs.swing_s * gs.swing_s;
+      // a late touchdown with step adjustment on: the sole goes on down
+      // (step_adjust.late_descent) until the foot finds the floor (the
+      // reference is held at the swing's end, already double support)
+      if (late_descent_ > 0 && support_.IsSwing(side)) {
+        local.z() -= late_descent_ * (fsm_.delay() - delay_at_liftoff_);
+      }
       // foot-force control: + dz_diff_ raises the left sole
       local.z() += 0.5 * kubir::walk::LateralSign(side) * dz_diff_;
       // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
@@ -512,6 +519,8 @@ class Walk : public kubir::Controller {
     a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
     a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
     a.rebase = p.Bool("step_adjust.rebase", a.rebase);
+    late_descent_ =
+        a.enabled ? p.Double("step_adjust.late_descent", 0.1, 0, 1) : 0;
     // stand_step.*: steps from standing (needs step_adjust.enabled)
     stand_step_.enabled = p.Bool("stand_step.enabled", false);
     if (stand_step_.enabled && !a.enabled)
@@ -900,7 +909,10 @@ class Walk : public kubir::Controller {
     double lead_time = 0.05;   // from the trigger to the first double [s]
   } stand_step_;
   int stand_steps_ = 0;  // stand_step triggers so far
-  int rebases_ = 0;      // re-based references at moved touchdowns so far
+  int rebases_ = 0;
+  // step_adjust.late_descent [m/s] (0: off), and the state machine's total
+  // late wait when the current swing began
+  double late_descent_ = 0, delay_at_liftoff_ = 0;      // re-based references at moved touchdowns so far
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
