@@ -4,8 +4,9 @@
 // robot over with stepping off (the ankle alone); push_walk (30 N s
 // sideways towards the swing side) is recovered by step adjustment with
 // its re-base, and falls without stepping and without the re-base. ctest
-// runs forward; backward and push_walk are DISABLED_ (about 6 s and 10 s of
-// wall time: --gtest_also_run_disabled_tests).
+// runs forward; backward, push_walk and a late backward push walking are
+// DISABLED_ (about 4, 11 and 6 s of wall time:
+// --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,6 +23,10 @@ namespace {
 
 // the floor for the standing pushes fore and aft [N s]
 constexpr double kMinForeAftImpulse = 40;
+// walking: phase 4 of scripts/push_limit.py (7.7 + 4 x 0.16 s) [s], and
+// the late swing's descent, step_adjust.late_descent's default [m/s]
+constexpr double kLatePushStart = 8.34;
+constexpr double kLateDescent = 0.1;
 // its push walking sideways [N s]
 constexpr double kMinSidewaysImpulse = 30;
 // a landing moved by the step adjustment: more than a few centimetres
@@ -146,5 +151,39 @@ TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
   EXPECT_TRUE(no_rebase.fell);
   EXPECT_GT(no_rebase.fall_time, off.pushes[0].start);
 }
+// The walking push-limit base (scenarios/push_limit/walk.yaml) with step
+// adjustment, pushed 40 N s backward at 8.34 s (phase 4: 75 % of a swing,
+// too late to move that foot): the next swing lands late with the trunk
+// pitched back; the sole going on down (step_adjust.late_descent) finds the
+// floor, held at the floor it does not (the fall comes at 10.59 s)
+RunSummary RunLateBackward(double late_descent) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  Scenario sc = LoadScenario(std::string(KUBIR_SOURCE_DIR) +
+                             "/scenarios/push_limit/walk.yaml");
+  sc.params.Set("step_adjust.enabled", Params::Value{{"true"}, false, 0});
+  sc.params.Set("step_adjust.late_descent",
+                Params::Value{{std::to_string(late_descent)}, false, 0});
+  EXPECT_EQ(sc.pushes.size(), 1u);
+  sc.pushes[0].start = kLatePushStart;
+  sc.pushes[0].force =
+      Eigen::Vector3d(-kMinForeAftImpulse / sc.pushes[0].duration, 0, 0);
+  RunOptions opt;
+  opt.out_dir = std::string(KUBIR_BINARY_DIR) +
+                "/walk_test_out/push_late_backward_" +
+                std::to_string(late_descent);
+  opt.duration = sc.duration;
+  Runner runner(sc, opt);
+  return runner.Run();
+}
+
+TEST(PushRecovery, DISABLED_WalkBackwardLateInTheSwing) {
+  const RunSummary on = RunLateBackward(kLateDescent);
+  EXPECT_FALSE(on.fell) << on.fall_reason;
+  const RunSummary off = RunLateBackward(0);
+  EXPECT_TRUE(off.fell);
+  EXPECT_GT(off.fall_time, kLatePushStart);
+}
+
 }  // namespace
 }  // namespace kubir

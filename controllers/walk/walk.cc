@@ -912,7 +912,9 @@ class Walk : public kubir::Controller {
   int rebases_ = 0;
   // step_adjust.late_descent [m/s] (0: off), and the state machine's total
   // late wait when the current swing began
-  double late_descent_ = 0, delay_at_liftoff_ = 0;      // re-based references at moved touchdowns so far
+  double late_descent_ = 0,
+         delay_at_liftoff_ =
+             0;  // re-based references at moved touchdowns so far
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
