@@ -252,11 +252,14 @@ class Walk : public kubir::Controller {
     }
     if (command_mode_) PlanFromCommand(t, b);
     // step adjustment (step_adjust.h): the capture-point error of the last
-    // step moves the current footstep (after the command's replan, which
-    // would undo it)
-    const int adjusted =
-        adjust_.Update(local, fsm_.step(), stab_.xi_meas() - stab_.xi_ref(),
-                       stab_.omega(), &plan_);
+    // step (measured against the generator's plan, or the stabilizer's
+    // pendulum: step_adjust.error_from) moves the current footstep (after
+    // the command's replan, which would undo it)
+    const Vector2d xi_ref =
+        adjust_from_plan_ ? Vector2d(ref_.com + ref_.com_vel / stab_.omega())
+                          : stab_.xi_ref();
+    const int adjusted = adjust_.Update(
+        local, fsm_.step(), stab_.xi_meas() - xi_ref, stab_.omega(), &plan_);
     if (adjusted >= 0) {
       kubir::walk::MeasuredState now;
       now.com = b.com.head<2>();
@@ -519,6 +522,15 @@ class Walk : public kubir::Controller {
     a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
     a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
     a.rebase = p.Bool("step_adjust.rebase", a.rebase);
+    // the capture-point error against the generator's plan (its COM and
+    // rate) or against the stabilizer's pendulum, which leaves the plan
+    // where its ZMP is clamped to the feet and is what the ankle follows
+    const std::string from = p.String("step_adjust.error_from", "plan");
+    if (from != "plan" && from != "pendulum") {
+      p.Fail("step_adjust.error_from",
+             "expected 'plan' or 'pendulum', got '" + from + "'");
+    }
+    adjust_from_plan_ = from == "plan";
     late_descent_ =
         a.enabled ? p.Double("step_adjust.late_descent", 0.1, 0, 1) : 0;
     // stand_step.*: steps from standing (needs step_adjust.enabled)
@@ -910,6 +922,7 @@ class Walk : public kubir::Controller {
   } stand_step_;
   int stand_steps_ = 0;  // stand_step triggers so far
   int rebases_ = 0;
+  bool adjust_from_plan_ = false;  // step_adjust.error_from: plan
   // step_adjust.late_descent [m/s] (0: off), and the state machine's total
   // late wait when the current swing began
   double late_descent_ = 0,
