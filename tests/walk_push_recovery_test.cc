@@ -153,9 +153,9 @@ TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
 }
 // The walking push-limit base (scenarios/push_limit/walk.yaml) with step
 // adjustment, pushed 40 N s backward at 8.34 s (phase 4: 75 % of a swing,
-// too late to move that foot): the next swing lands late with the trunk
-// pitched back; the sole going on down (step_adjust.late_descent) finds the
-// floor, held at the floor it does not (the fall comes at 10.59 s)
+// too late to move that foot): the next swing foot hangs above the floor
+// past its planned end; going on down (step_adjust.late_descent) it finds
+// the floor, held at the floor it does not and the walk falls
 RunSummary RunLateBackward(double late_descent) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
