@@ -5,7 +5,7 @@
 # adjustment moves the right foot's landing out and, at its touchdown,
 # re-bases the reference on the measured state (step_adjust.rebase): the
 # walk goes on to the end. With step_adjust off it falls at 12.84 s, with
-# rebase off at 11.06 s (tests/walk_push_recovery_test.cc).
+# rebase off at 11.77 s (tests/walk_push_recovery_test.cc).
 name: push_walk
 description: walk_preview, 30 N s sideways push towards the swing side mid single support, step adjustment on
 model: model/scene.xml
