@@ -1,10 +1,15 @@
 // Push recovery by stepping (docs/WALKING.md, "Push recovery"): the
-// push_standing_forward and _backward are recovered by stand_step and end
-// standing, and the same pushes tip the robot over with stepping off (the
-// ankle alone). ctest runs forward; backward is DISABLED_ (about 6 s of
-// wall time: --gtest_also_run_disabled_tests).
+// push_standing_forward and _backward (60 N s each, 1.5 x the ankle's 40)
+// are recovered by stand_step and end standing, and the same pushes tip the
+// robot over with stepping off (the ankle alone); push_walk (30 N s
+// sideways towards the swing side) is recovered by step adjustment with
+// its re-base, and falls without stepping and without the re-base. ctest
+// runs forward; backward, push_walk and a late backward push walking are
+// DISABLED_ (about 4, 11 and 6 s of wall time:
+// --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -18,6 +23,15 @@ namespace {
 
 // the floor for the standing pushes fore and aft [N s]
 constexpr double kMinForeAftImpulse = 40;
+// walking: phase 4 of scripts/push_limit.py (7.7 + 4 x 0.16 s) [s], and
+// the late swing's descent, step_adjust.late_descent's default [m/s]
+constexpr double kLatePushStart = 8.34;
+constexpr double kLateDescent = 0.1;
+// its push walking sideways [N s]
+constexpr double kMinSidewaysImpulse = 30;
+// a landing moved by the step adjustment: more than a few centimetres
+// (push_walk's moves 0.2 m; an unpushed walk moves none) [m]
+constexpr double kMovedLanding = 0.05;
 // standing again: the pelvis moves less than this over the last 0.5 s of
 // the run (a robot still stepping or tipping moves decimetres) [m]
 constexpr double kStillDistance = 0.02;
@@ -35,8 +49,9 @@ std::string OutDir(const std::string& name, bool stepping) {
          (stepping ? "" : "_no_stepping");
 }
 
+// stepping false: step_adjust and stand_step off; `off` more keys set false
 RunSummary RunPush(const std::string& name, bool stepping, double duration,
-                   Scenario* out_sc) {
+                   Scenario* out_sc, const std::string& off = "") {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
   Scenario sc = LoadScenario(ResolveScenarioPath(name));
@@ -46,8 +61,9 @@ RunSummary RunPush(const std::string& name, bool stepping, double duration,
         sc.params.Set(k, Params::Value{{"false"}, false, 0});
     }
   }
+  if (!off.empty()) sc.params.Set(off, Params::Value{{"false"}, false, 0});
   RunOptions opt;
-  opt.out_dir = OutDir(name, stepping);
+  opt.out_dir = OutDir(name, stepping) + (off.empty() ? "" : "_" + off);
   opt.duration = duration > 0 ? duration : sc.duration;
   *out_sc = sc;
   Runner runner(sc, opt);
@@ -108,5 +124,66 @@ TEST(PushRecovery, DISABLED_StandingBackward) {
   ExpectRecoveredStanding("push_standing_backward", kMinForeAftImpulse);
   ExpectFallsWithoutStepping("push_standing_backward");
 }
+
+// push_walk: the 30 N s sideways push towards the swing side in mid
+// single support; the walk goes on to its end, a landing moved outwards
+TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
+  Scenario sc;
+  const RunSummary s = RunPush("push_walk", true, 0, &sc);
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  const testing::Csv log =
+      testing::ReadCsv(OutDir("push_walk", true) + "/log.csv");
+  double outwards = 0;  // the push is along -y: the right foot steps out
+  for (size_t r = 0; r < log.size(); ++r) {
+    outwards = std::min(outwards, log.At(r, "sig_step_adjust_y"));
+  }
+  EXPECT_LT(outwards, -kMovedLanding);
+  // without stepping, and with stepping but no re-base, it falls
+  Scenario off;
+  const RunSummary no_step = RunPush("push_walk", false, 0, &off);
+  EXPECT_TRUE(no_step.fell);
+  EXPECT_GT(no_step.fall_time, off.pushes[0].start);
+  const RunSummary no_rebase =
+      RunPush("push_walk", true, 0, &off, "step_adjust.rebase");
+  EXPECT_TRUE(no_rebase.fell);
+  EXPECT_GT(no_rebase.fall_time, off.pushes[0].start);
+}
+// The walking push-limit base (scenarios/push_limit/walk.yaml) with step
+// adjustment, pushed 40 N s backward at 8.34 s (phase 4: 75 % of a swing,
+// too late to move that foot): the next swing foot hangs above the floor
+// past its planned end; going on down (step_adjust.late_descent) it finds
+// the floor, held at the floor it does not and the walk falls
+RunSummary RunLateBackward(double late_descent) {
+  InstallMujocoHandlers();
+  ClearMujocoWarnings();
+  Scenario sc = LoadScenario(std::string(KUBIR_SOURCE_DIR) +
+                             "/scenarios/push_limit/walk.yaml");
+  sc.params.Set("step_adjust.enabled", Params::Value{{"true"}, false, 0});
+  sc.params.Set("step_adjust.late_descent",
+                Params::Value{{std::to_string(late_descent)}, false, 0});
+  EXPECT_EQ(sc.pushes.size(), 1u);
+  sc.pushes[0].start = kLatePushStart;
+  sc.pushes[0].force =
+      Eigen::Vector3d(-kMinForeAftImpulse / sc.pushes[0].duration, 0, 0);
+  RunOptions opt;
+  opt.out_dir = std::string(KUBIR_BINARY_DIR) +
+                "/walk_test_out/push_late_backward_" +
+                std::to_string(late_descent);
+  opt.duration = sc.duration;
+  Runner runner(sc, opt);
+  return runner.Run();
+}
+
+TEST(PushRecovery, DISABLED_WalkBackwardLateInTheSwing) {
+  const RunSummary on = RunLateBackward(kLateDescent);
+  EXPECT_FALSE(on.fell) << on.fall_reason;
+  const RunSummary off = RunLateBackward(0);
+  EXPECT_TRUE(off.fell);
+  EXPECT_GT(off.fall_time, kLatePushStart);
+}
+
 }  // namespace
 }  // namespace kubir

@@ -188,6 +188,7 @@ class Walk : public kubir::Controller {
     fsm_.Reset(&plan_, touchdown_);
     adjust_.Reset(adjust_params_);
     stand_steps_ = 0;
+    rebases_ = 0;
     // state
     first_ = true;
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
@@ -236,18 +237,35 @@ class Walk : public kubir::Controller {
       now.com = b.com.head<2>();
       gen_->Replan(plan_, k, now);
     }
+    if (adjust_params_.rebase && fsm_.landed_step() >= 0 &&
+        adjust_.Moved(fsm_.landed_step())) {
+      // a moved step came down: the reference restarts from the robot
+      // (step_adjust.h `rebase`)
+      kubir::walk::MeasuredState now;
+      now.com = b.com.head<2>();
+      now.com_vel = stab_.com_vel_meas();
+      now.rebase = true;
+      now.zmp = b.cop;
+      gen_->Replan(plan_, fsm_.landed_step(), now);
+      stab_.Rebase(now.com);
+      ++rebases_;
+    }
     if (command_mode_) PlanFromCommand(t, b);
     // step adjustment (step_adjust.h): the capture-point error of the last
-    // step moves the current footstep (after the command's replan, which
-    // would undo it)
-    const int adjusted =
-        adjust_.Update(local, fsm_.step(), stab_.xi_meas() - stab_.xi_ref(),
-                       stab_.omega(), &plan_);
+    // step (measured against the generator's plan, or the stabilizer's
+    // pendulum: step_adjust.error_from) moves the current footstep (after
+    // the command's replan, which would undo it)
+    const Vector2d xi_ref =
+        adjust_from_plan_ ? Vector2d(ref_.com + ref_.com_vel / stab_.omega())
+                          : stab_.xi_ref();
+    const int adjusted = adjust_.Update(
+        local, fsm_.step(), stab_.xi_meas() - xi_ref, stab_.omega(), &plan_);
     if (adjusted >= 0) {
       kubir::walk::MeasuredState now;
       now.com = b.com.head<2>();
       gen_->Replan(plan_, adjusted, now);
     }
+    if (!fsm_.single_support()) delay_at_liftoff_ = fsm_.delay();
     gen_->Sample(local, &ref_);
     const kubir::walk::Reference& gs = ref_;
     support_.single = fsm_.single_support();
@@ -282,6 +300,12 @@ class Walk : public kubir::Controller {
       Vector3d local = rz.transpose() * (gs.foot[i] - pelvis);
       if (swing) local = tilt.transpose() * local;
       if (swing) local.z() -= land_depth_ * gs.swing_s * gs.swing_s;
+      // a late touchdown with step adjustment on: the sole goes on down
+      // (step_adjust.late_descent) until the foot finds the floor (the
+      // reference is held at the swing's end, already double support)
+      if (late_descent_ > 0 && support_.IsSwing(side)) {
+        local.z() -= late_descent_ * (fsm_.delay() - delay_at_liftoff_);
+      }
       // foot-force control: + dz_diff_ raises the left sole
       local.z() += 0.5 * kubir::walk::LateralSign(side) * dz_diff_;
       // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
@@ -361,6 +385,7 @@ class Walk : public kubir::Controller {
                             std::to_string(adjust_.clamped_steps()));
       entries->emplace_back("stand_step_triggers",
                             std::to_string(stand_steps_));
+      entries->emplace_back("step_adjust_rebases", std::to_string(rebases_));
     }
   }
 
@@ -498,6 +523,18 @@ class Walk : public kubir::Controller {
     a.latest_swing = p.Double("step_adjust.latest_swing", a.latest_swing, 0, 1);
     a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
     a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
+    a.rebase = p.Bool("step_adjust.rebase", a.rebase);
+    // the capture-point error against the generator's plan (its COM and
+    // rate) or against the stabilizer's pendulum, which leaves the plan
+    // where its ZMP is clamped to the feet and is what the ankle follows
+    const std::string from = p.String("step_adjust.error_from", "plan");
+    if (from != "plan" && from != "pendulum") {
+      p.Fail("step_adjust.error_from",
+             "expected 'plan' or 'pendulum', got '" + from + "'");
+    }
+    adjust_from_plan_ = from == "plan";
+    late_descent_ =
+        a.enabled ? p.Double("step_adjust.late_descent", 0.1, 0, 1) : 0;
     // stand_step.*: steps from standing (needs step_adjust.enabled)
     stand_step_.enabled = p.Bool("stand_step.enabled", false);
     if (stand_step_.enabled && !a.enabled)
@@ -886,6 +923,13 @@ class Walk : public kubir::Controller {
     double lead_time = 0.05;   // from the trigger to the first double [s]
   } stand_step_;
   int stand_steps_ = 0;  // stand_step triggers so far
+  int rebases_ = 0;
+  bool adjust_from_plan_ = false;  // step_adjust.error_from: plan
+  // step_adjust.late_descent [m/s] (0: off), and the state machine's total
+  // late wait when the current swing began
+  double late_descent_ = 0,
+         delay_at_liftoff_ =
+             0;  // re-based references at moved touchdowns so far
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
