@@ -4,8 +4,8 @@
 // robot over with stepping off (the ankle alone); push_walk (30 N s
 // sideways towards the swing side) is recovered by step adjustment with
 // its re-base, and falls without stepping and without the re-base. ctest
-// runs forward; backward, push_walk and a late backward push walking are
-// DISABLED_ (about 4, 11 and 6 s of wall time:
+// runs forward; backward, sideways, push_walk and a late backward push
+// walking are DISABLED_ (about 4, 8, 11 and 6 s of wall time:
 // --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 
@@ -43,6 +43,9 @@ constexpr double kLoadedFoot = 100;
 // still by 6.5 s (measured: 5.4 s stop, still by 6.2 s at 40 N s); with
 // stepping off the fall comes 1.3-2.5 s after the push (docs/WALKING.md)
 constexpr double kStandingDuration = 7.5;
+// sideways the body still sways after the closing step: the pelvis moves
+// 2.1 cm over 7.0-7.5 s and 0.8 cm over 7.5-8.0 s (measured at 48 N s)
+constexpr double kSidewaysStandingDuration = 8.0;
 
 std::string OutDir(const std::string& name, bool stepping) {
   return std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
@@ -73,9 +76,10 @@ RunSummary RunPush(const std::string& name, bool stepping, double duration,
 double Impulse(const Push& p) { return p.force.norm() * p.duration; }
 
 // recovered by stepping: no fall, steps taken, standing at the end
-void ExpectRecoveredStanding(const std::string& name, double min_impulse) {
+void ExpectRecoveredStanding(const std::string& name, double min_impulse,
+                             double duration = kStandingDuration) {
   Scenario sc;
-  const RunSummary s = RunPush(name, true, kStandingDuration, &sc);
+  const RunSummary s = RunPush(name, true, duration, &sc);
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_GE(Impulse(sc.pushes[0]), min_impulse);
   EXPECT_FALSE(s.fell) << name << ": " << s.fall_reason;
@@ -123,6 +127,15 @@ TEST(PushRecovery, StandingForwardFallsWithoutStepping) {
 TEST(PushRecovery, DISABLED_StandingBackward) {
   ExpectRecoveredStanding("push_standing_backward", kMinForeAftImpulse);
   ExpectFallsWithoutStepping("push_standing_backward");
+}
+// sideways: 48 N s, beyond the ankle's 46 N s but short of the issue's
+// 1.5 x (docs/WALKING.md, "Sideways")
+TEST(PushRecovery, DISABLED_StandingSideways) {
+  for (const char* name : {"push_standing_left", "push_standing_right"}) {
+    ExpectRecoveredStanding(name, kMinSidewaysImpulse,
+                            kSidewaysStandingDuration);
+    ExpectFallsWithoutStepping(name);
+  }
 }
 
 // push_walk: the 30 N s sideways push towards the swing side in mid
