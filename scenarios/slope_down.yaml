@@ -1,13 +1,16 @@
 # Slope down (issue 14): from a landing at 0.54 m, 15 degrees down over
 # 2 m to the floor; walk_forward's 0.2 m steps with the soles turned onto
 # the slope; the robot starts standing on the landing. With MuJoCo's noslip
-# pass (model_overrides; docs/TERRAIN.md) it walks down without a fall, but
-# the largest stance slip is 14.2 mm (a landing at the ramp's foot; 7-9 mm
-# on the ramp's landings): the 1 cm bound is NOT met (10 deg meets it).
+# pass (model_overrides; docs/TERRAIN.md) and the swing's descent over 35 %
+# of the swing (terrain.lift_fraction; the sole comes down at up to 1.3 m/s
+# instead of 1.8, the knee overshoots its 15 deg minimum to -5.7 deg instead
+# of -11) it walks down without a fall, the largest stance slip 6.1 mm
+# (14.2 mm with 0.25). The touchdowns wait for the lower foot (0.7 s in
+# all): 33 s lets the stop end.
 name: slope_down
-description: 15 degree slope down over 2 m, 0.2 m steps, cubic gait
+description: 15 degree slope down over 2 m, 0.2 m steps, cubic gait, slow descent of the swing
 model: model/scene.xml
-duration: 32.0
+duration: 33.0
 initial:
   keyframe: stand
 terrain:
@@ -47,7 +50,7 @@ controller:
       land_depth: 0.0
     terrain:
       clearance: 0.05
-      lift_fraction: 0.25
+      lift_fraction: 0.35
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

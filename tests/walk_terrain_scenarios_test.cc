@@ -1,10 +1,8 @@
 // The terrain scenarios with the criteria: stairs_up and
 // stairs_down (no fall, no contact but the soles', the pelvis at the climbed
 // height), slope_up (no fall, slip < 1 cm per stance, the ramp's 0.536 m
-// climbed) and rough (no fall, 2.8 m, no sole side face on a tile edge) in
-// full, in ctest. slope_down (slip up to 1.4 cm) fails them today (measured,
-// docs/TERRAIN.md): its test is DISABLED_, kept to be enabled when the walk
-// meets it.
+// climbed), slope_down (the same, the ramp's 0.536 m down) and rough (no
+// fall, 2.8 m, no sole side face on a tile edge) in full, in ctest.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -77,8 +75,8 @@ void ExpectSlope(const nlohmann::json& j, double height) {
 TEST(WalkTerrain, SlopeUp) {
   ExpectSlope(RunTerrain("slope_up", -1), kSlopeRise);
 }
-// slope_down walks down without a fall but slips 1.4 cm on one landing
-TEST(WalkTerrain, DISABLED_SlopeDown) {
+// slope_down in full (33 s simulated, ~4 s of wall time)
+TEST(WalkTerrain, SlopeDown) {
   ExpectSlope(RunTerrain("slope_down", -1), -kSlopeRise);
 }
 // rough.yaml in full (25 s simulated, ~4 s of wall time): the issue's
