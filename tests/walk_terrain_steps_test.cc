@@ -35,15 +35,17 @@ struct Walk {
   std::unique_ptr<TerrainGait> gait;
 };
 
-Walk StepUp(const TerrainStepParams& p) {
+// both feet from x = x0 to x = x1 over Step(), the right foot first, the
+// soles starting at height sole_z
+Walk TwoSteps(double x0, double x1, double sole_z, const TerrainStepParams& p) {
   Footprint feet[2];
-  feet[0].p = Eigen::Vector2d(0.0, 0.1);
-  feet[1].p = Eigen::Vector2d(0.0, -0.1);
+  feet[0].p = Eigen::Vector2d(x0, 0.1);
+  feet[1].p = Eigen::Vector2d(x0, -0.1);
   std::vector<PlannedStep> steps(2);
   steps[0].side = Side::kRight;
-  steps[0].pose.p = Eigen::Vector2d(0.46, -0.1);
+  steps[0].pose.p = Eigen::Vector2d(x1, -0.1);
   steps[1].side = Side::kLeft;
-  steps[1].pose.p = Eigen::Vector2d(0.46, 0.1);
+  steps[1].pose.p = Eigen::Vector2d(x1, 0.1);
   Walk w;
   GeneratorParams g;
   w.plan = FootstepPlan(feet, g.walk_start(), steps);
@@ -51,9 +53,13 @@ Walk StepUp(const TerrainStepParams& p) {
                                          std::vector<TerrainBox>{Step()}, p);
   GeneratorStart st;
   st.pelvis_z = 0.97;
+  st.sole_z = sole_z;
   w.gait->Plan(w.plan, st);
   return w;
 }
+
+// from the floor at x = 0 up onto Step() at x = 0.46
+Walk StepUp(const TerrainStepParams& p) { return TwoSteps(0.0, 0.46, 0.0, p); }
 
 TEST(TerrainSteps, FootholdsApexAndPelvisLevel) {
   TerrainStepParams p;
@@ -94,24 +100,7 @@ TEST(TerrainSteps, FootholdsApexAndPelvisLevel) {
 // the step of Step() walked down: from x = 1.0 on its top to x = 1.46 on
 // the floor (the heel 11 cm past its edge at x = 1.35)
 Walk StepDown(const TerrainStepParams& p) {
-  Footprint feet[2];
-  feet[0].p = Eigen::Vector2d(1.0, 0.1);
-  feet[1].p = Eigen::Vector2d(1.0, -0.1);
-  std::vector<PlannedStep> steps(2);
-  steps[0].side = Side::kRight;
-  steps[0].pose.p = Eigen::Vector2d(1.46, -0.1);
-  steps[1].side = Side::kLeft;
-  steps[1].pose.p = Eigen::Vector2d(1.46, 0.1);
-  Walk w;
-  GeneratorParams g;
-  w.plan = FootstepPlan(feet, g.walk_start(), steps);
-  w.gait = std::make_unique<TerrainGait>(std::make_unique<CubicGait>(g),
-                                         std::vector<TerrainBox>{Step()}, p);
-  GeneratorStart st;
-  st.pelvis_z = 0.97;
-  st.sole_z = 0.15;
-  w.gait->Plan(w.plan, st);
-  return w;
+  return TwoSteps(1.0, 1.46, 0.15, p);
 }
 
 // step_down_share = 1: the pelvis goes down the step's 0.15 m in the
