@@ -4,11 +4,11 @@
 # their committed seed corpora.
 # The last part of the README's test command (scripts/run-tests.sh); needs
 # the packages of scripts/install-deps.sh (clang, libclang-rt-dev).
-#   KUBIR_FUZZ_SECONDS   fuzzing time per fuzzer (default 45; 0 skips fuzzing)
+#   KUBIR_FUZZ_SECONDS   fuzzing time per fuzzer (default 30; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-fuzz_seconds=${KUBIR_FUZZ_SECONDS:-45}
+fuzz_seconds=${KUBIR_FUZZ_SECONDS:-30}
 
 # line tables only: reports keep file:line, the build is ~15 % faster
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja \

@@ -25,6 +25,13 @@ foreach(src ${test_srcs})
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/preview_control.cc)
     target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC)
     target_compile_options(${name} PRIVATE -UNDEBUG)
+    if(KUBIR_SANITIZE)
+      # the code under test optimized as in the plugin: the test target's
+      # -O0 (kubir_target_defaults) is for the checks only (source options
+      # come after the target's on the command line)
+      set_source_files_properties(${PROJECT_SOURCE_DIR}/controllers/walk/preview_control.cc
+        PROPERTIES COMPILE_OPTIONS -O2)
+    endif()
     set(libs Eigen3::Eigen)
   else()
     set(libs kubir_runner kubir_render kubir_log kubir_sim kubir_analytic)

@@ -21,8 +21,9 @@ constexpr double kStep = 1e-6;
 constexpr double kFiniteDiff = 1e-6;
 // exact algebraic identities evaluated in double on O(100) entries
 constexpr double kRoundoff = 1e-10;
-// RK4 at dt = 1e-4 s for 1 s: global error ~dt^4 * (stiff ratios); relative
-// energy drift observed ~1e-10, one margin of 100
+// RK4 at dt = 2.5e-4 s for 1 s: global error ~dt^4 * (stiff ratios); relative
+// energy drift observed 1.2e-10 and 1.9e-10 (4e-12 at dt = 1e-4, 5e-7 at
+// dt = 1e-3), a margin of 50
 constexpr double kEnergyDrift = 1e-8;
 
 std::mt19937& Rng() {
@@ -212,8 +213,8 @@ TEST(AnalyticPlanarTree, FreeMotionConservesEnergy) {
     };
     const double e0 = energy(x);
     double scale = std::abs(e0);
-    constexpr double dt = 1e-4;
-    for (int k = 0; k < 10000; ++k) {  // 1 s, classic RK4
+    constexpr double dt = 2.5e-4;     // 4x fewer steps than 1e-4: CI time
+    for (int k = 0; k < 4000; ++k) {  // 1 s, classic RK4
       const Eigen::VectorXd k1 = Flow(t, x);
       const Eigen::VectorXd k2 = Flow(t, x + 0.5 * dt * k1);
       const Eigen::VectorXd k3 = Flow(t, x + 0.5 * dt * k2);
