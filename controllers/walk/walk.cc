@@ -120,10 +120,8 @@ class Walk : public kubir::Controller {
     kubir::walk::Footprint feet[2];
     double sole_z = 0;
     for (int i = 0; i < 2; ++i) {
-      const mjtNum* x = d->site_xpos + 3 * sole_site_[i];
-      feet[i].p = Vector2d(x[0], x[1]);
-      feet[i].yaw = SiteYaw(d, sole_site_[i]);
-      sole_z += 0.5 * x[2];
+      feet[i] = SoleAt(d, sole_site_[i]);
+      sole_z += 0.5 * d->site_xpos[3 * sole_site_[i] + 2];
     }
     const Vector3d com(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
     const Vector3d pel(d->xpos[3 * pelvis_], d->xpos[3 * pelvis_ + 1],
@@ -225,24 +223,19 @@ class Walk : public kubir::Controller {
       // the footsteps from the measured landing on (FootstepPlan::Land)
       const int k = fsm_.landed_step();
       const int site = sole_site_[kubir::walk::Index(plan_.step(k).side)];
-      kubir::walk::Footprint landed;
-      landed.p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+      kubir::walk::Footprint landed = SoleAt(d, site);
       // the measured heading next to the planned one (a walk that turns
       // past +-180 deg keeps its headings continuous)
       const double planned = plan_.step(k).pose.yaw;
-      landed.yaw =
-          planned + std::remainder(SiteYaw(d, site) - planned, 2 * M_PI);
+      landed.yaw = planned + std::remainder(landed.yaw - planned, 2 * M_PI);
       plan_.Land(k, landed);
-      kubir::walk::MeasuredState now;
-      now.com = b.com.head<2>();
-      gen_->Replan(plan_, k, now);
+      gen_->Replan(plan_, k, Measured(b));
     }
     if (adjust_params_.rebase && fsm_.landed_step() >= 0 &&
         adjust_.Moved(fsm_.landed_step())) {
       // a moved step came down: the reference restarts from the robot
       // (step_adjust.h `rebase`)
-      kubir::walk::MeasuredState now;
-      now.com = b.com.head<2>();
+      kubir::walk::MeasuredState now = Measured(b);
       now.com_vel = stab_.com_vel_meas();
       now.rebase = true;
       now.zmp = b.cop;
@@ -261,9 +254,7 @@ class Walk : public kubir::Controller {
     const int adjusted = adjust_.Update(
         local, fsm_.step(), stab_.xi_meas() - xi_ref, stab_.omega(), &plan_);
     if (adjusted >= 0) {
-      kubir::walk::MeasuredState now;
-      now.com = b.com.head<2>();
-      gen_->Replan(plan_, adjusted, now);
+      gen_->Replan(plan_, adjusted, Measured(b));
     }
     if (!fsm_.single_support()) delay_at_liftoff_ = fsm_.delay();
     gen_->Sample(local, &ref_);
@@ -464,12 +455,8 @@ class Walk : public kubir::Controller {
     // support region by more than the threshold
     if (!(stab_.zmp_excess().norm() > stand_step_.threshold)) return;
     const Vector2d e = stab_.xi_meas() - stab_.xi_ref();
-    kubir::walk::Footprint feet[2];
-    for (int i = 0; i < 2; ++i) {
-      const int site = sole_site_[i];
-      feet[i].p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
-      feet[i].yaw = SiteYaw(d, site);
-    }
+    const kubir::walk::Footprint feet[2] = {SoleAt(d, sole_site_[0]),
+                                            SoleAt(d, sole_site_[1])};
     const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
     const double lateral = Vector2d(-std::sin(yaw), std::cos(yaw)).dot(e);
     Side first = lateral >= 0 ? Side::kLeft : Side::kRight;
@@ -488,20 +475,31 @@ class Walk : public kubir::Controller {
     kubir::walk::GeneratorParams g = gp_;
     g.start_hold = t;
     g.start_time = stand_step_.lead_time;
-    g.pelvis_drop = 0;
-    std::string why;
-    auto gen = kubir::walk::MakeGenerator(gen_->name(), g, &why);
-    if (!gen) return;  // refused at Reset already if it could be
-    gen = OnTerrain(std::move(gen));
-    plan_ = kubir::walk::FootstepPlan(feet, g.walk_start(), steps);
-    kubir::walk::GeneratorStart start = start_;
-    start.com = stab_.com_target();
-    start.pelvis_z = ref_.pelvis_z;
-    gen->Plan(plan_, start);
-    gen_ = std::move(gen);
-    fsm_.Reset(&plan_, touchdown_);
+    StartWalk(g, feet, steps, stab_.com_target());
     adjust_.Reset(adjust_params_);
     ++stand_steps_;
+  }
+
+  // A new walk from the feet where they stand, with its own plan, generator
+  // (the scenario's kind, on the terrain) and state machine: from `com` and
+  // the reference's pelvis height (no pelvis drop: already at walking
+  // height); g.start_hold and g.start_time say when its first step begins.
+  void StartWalk(kubir::walk::GeneratorParams g,
+                 const kubir::walk::Footprint feet[2],
+                 const std::vector<kubir::walk::PlannedStep>& steps,
+                 const Vector2d& com) {
+    g.pelvis_drop = 0;
+    std::string why;
+    auto gen = kubir::walk::MakeGenerator(generator_name_, g, &why);
+    // refused at Reset already if it could be
+    if (!gen) throw std::runtime_error("gait.generator: " + why);
+    gen_ = OnTerrain(std::move(gen));
+    plan_ = kubir::walk::FootstepPlan(feet, g.walk_start(), steps);
+    kubir::walk::GeneratorStart start = start_;
+    start.com = com;
+    start.pelvis_z = ref_.pelvis_z;
+    gen_->Plan(plan_, start);
+    fsm_.Reset(&plan_, touchdown_);
   }
 
   // step_adjust.*: off by default (the walks log as before)
@@ -661,9 +659,7 @@ class Walk : public kubir::Controller {
     const Side next = kubir::walk::Other(plan_.step(k).side);
     plan_.Replan(k + 1, kubir::walk::CommandStepper(cmd_).Plan(feet, next,
                                                                command_.At(t)));
-    kubir::walk::MeasuredState now;
-    now.com = b.com.head<2>();
-    gen_->Replan(plan_, k + 1, now);
+    gen_->Replan(plan_, k + 1, Measured(b));
   }
 
   // Standing after a walk and commanded to move: a new walk from the feet
@@ -680,20 +676,11 @@ class Walk : public kubir::Controller {
         plan_.FootBefore(plan_.size(), Side::kRight)};
     kubir::walk::GeneratorParams g = gp_;
     g.start_hold = 0;
-    g.pelvis_drop = 0;
-    std::string why;
-    gen_ = kubir::walk::MakeGenerator(generator_name_, g, &why);
-    if (!gen_) throw std::runtime_error("gait.generator: " + why);
-    gen_ = OnTerrain(std::move(gen_));
-    kubir::walk::GeneratorStart start = start_;
-    start.com = ref_.com;
-    start.pelvis_z = ref_.pelvis_z;
-    plan_ = kubir::walk::FootstepPlan(
-        feet, g.walk_start(),
+    StartWalk(
+        g, feet,
         kubir::walk::CommandStepper(cmd_).Plan(
-            feet, kubir::walk::CommandStepper::FirstSwing(v, first_swing_), v));
-    gen_->Plan(plan_, start);
-    fsm_.Reset(&plan_, touchdown_);
+            feet, kubir::walk::CommandStepper::FirstSwing(v, first_swing_), v),
+        ref_.com);
     bout_t0_ = t;
     planned_from_ = -1;
     ++walks_;
@@ -788,6 +775,19 @@ class Walk : public kubir::Controller {
   static double SiteYaw(const mjData* d, int site) {
     const mjtNum* r = d->site_xmat + 9 * site;
     return std::atan2(r[3], r[0]);
+  }
+  // a sole site's footprint: its ground position and heading
+  static kubir::walk::Footprint SoleAt(const mjData* d, int site) {
+    kubir::walk::Footprint f;
+    f.p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
+    f.yaw = SiteYaw(d, site);
+    return f;
+  }
+  // the measured state a replan starts from: the COM over the ground
+  static kubir::walk::MeasuredState Measured(const kubir::BalanceState& b) {
+    kubir::walk::MeasuredState now;
+    now.com = b.com.head<2>();
+    return now;
   }
 
   double PelvisYaw(const mjData* d) const {
@@ -923,13 +923,11 @@ class Walk : public kubir::Controller {
     double lead_time = 0.05;   // from the trigger to the first double [s]
   } stand_step_;
   int stand_steps_ = 0;  // stand_step triggers so far
-  int rebases_ = 0;
+  int rebases_ = 0;      // re-based references at moved touchdowns so far
   bool adjust_from_plan_ = false;  // step_adjust.error_from: plan
   // step_adjust.late_descent [m/s] (0: off), and the state machine's total
   // late wait when the current swing began
-  double late_descent_ = 0,
-         delay_at_liftoff_ =
-             0;  // re-based references at moved touchdowns so far
+  double late_descent_ = 0, delay_at_liftoff_ = 0;
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
