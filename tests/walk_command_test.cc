@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "run_scenario.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
@@ -59,21 +60,15 @@ struct WalkRun {
 };
 
 WalkRun RunScenario(const std::string& name, double duration) {
-  InstallMujocoHandlers();
-  ClearMujocoWarnings();
-  Scenario sc = LoadScenario(ResolveScenarioPath(name));
-  RunOptions opt;
-  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_command_test_out/" +
-                name + "_" + std::to_string(static_cast<int>(duration));
-  opt.duration = duration > 0 ? duration : sc.duration;
-  Runner runner(sc, opt);
+  const std::string out = std::string(KUBIR_BINARY_DIR) +
+                          "/walk_command_test_out/" + name + "_" +
+                          std::to_string(static_cast<int>(duration));
   WalkRun r;
-  r.s = runner.Run();
-  r.log = kubir::testing::ReadCsv(opt.out_dir + "/log.csv");
-  std::ifstream in(opt.out_dir + "/summary.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  r.summary = nlohmann::json::parse(text.str());
+  r.s = kubir::testing::RunScenarioIn(LoadScenario(ResolveScenarioPath(name)),
+                                      out, duration);
+  r.log = kubir::testing::ReadCsv(out + "/log.csv");
+  r.summary =
+      nlohmann::json::parse(kubir::testing::ReadFile(out + "/summary.json"));
   return r;
 }
 

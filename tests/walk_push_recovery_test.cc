@@ -13,6 +13,7 @@
 #include <cmath>
 #include <string>
 
+#include "run_scenario.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
@@ -55,8 +56,6 @@ std::string OutDir(const std::string& name, bool stepping) {
 // stepping false: step_adjust and stand_step off; `off` more keys set false
 RunSummary RunPush(const std::string& name, bool stepping, double duration,
                    Scenario* out_sc, const std::string& off = "") {
-  InstallMujocoHandlers();
-  ClearMujocoWarnings();
   Scenario sc = LoadScenario(ResolveScenarioPath(name));
   if (!stepping) {
     for (const char* k : {"step_adjust.enabled", "stand_step.enabled"}) {
@@ -65,12 +64,9 @@ RunSummary RunPush(const std::string& name, bool stepping, double duration,
     }
   }
   if (!off.empty()) sc.params.Set(off, Params::Value{{"false"}, false, 0});
-  RunOptions opt;
-  opt.out_dir = OutDir(name, stepping) + (off.empty() ? "" : "_" + off);
-  opt.duration = duration > 0 ? duration : sc.duration;
   *out_sc = sc;
-  Runner runner(sc, opt);
-  return runner.Run();
+  return testing::RunScenarioIn(
+      sc, OutDir(name, stepping) + (off.empty() ? "" : "_" + off), duration);
 }
 
 double Impulse(const Push& p) { return p.force.norm() * p.duration; }

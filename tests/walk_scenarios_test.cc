@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "run_scenario.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
@@ -71,18 +72,12 @@ constexpr double kAnchorBestSpeed = 0.5;
 
 RunSummary RunScenario(const std::string& name, double duration,
                        std::string* out, bool balance = true) {
-  InstallMujocoHandlers();
-  ClearMujocoWarnings();
   Scenario sc = LoadScenario(ResolveScenarioPath(name));
   if (!balance)
     sc.params.Set("balance.enabled", Params::Value{{"false"}, false, 0});
-  RunOptions opt;
-  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
-                (balance ? "" : "_balance_off");
-  opt.duration = duration > 0 ? duration : sc.duration;
-  *out = opt.out_dir;
-  Runner runner(sc, opt);
-  return runner.Run();
+  *out = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
+         (balance ? "" : "_balance_off");
+  return testing::RunScenarioIn(sc, *out, duration);
 }
 
 using Log = kubir::testing::Csv;

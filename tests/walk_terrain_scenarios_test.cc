@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "run_scenario.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
@@ -29,16 +30,11 @@ const double kSlopeRise = 2.0 * std::tan(15 * M_PI / 180);
 constexpr double kRoughDistance = 2.8;
 
 nlohmann::json RunTerrain(const std::string& name, double duration) {
-  InstallMujocoHandlers();
-  ClearMujocoWarnings();
-  const Scenario sc = LoadScenario(ResolveScenarioPath(name));
-  RunOptions opt;
-  opt.out_dir = std::string(KUBIR_BINARY_DIR) + "/walk_terrain_out/" + name;
-  opt.duration = duration;
-  Runner runner(sc, opt);
-  runner.Run();
-  return nlohmann::json::parse(
-      kubir::testing::ReadFile(opt.out_dir + "/summary.json"));
+  const std::string out =
+      std::string(KUBIR_BINARY_DIR) + "/walk_terrain_out/" + name;
+  kubir::testing::RunScenarioIn(LoadScenario(ResolveScenarioPath(name)), out,
+                                duration);
+  return nlohmann::json::parse(kubir::testing::ReadFile(out + "/summary.json"));
 }
 
 // no fall, only the soles on the ground, the pelvis at its start height
