@@ -2,10 +2,12 @@
 # recovery"): walk_preview's controller standing (no planned steps; one
 # closing step in place ends by 2.9 s), a 0.2 s push of 60 N s backward
 # (-x) on the trunk at 4.0 s (1.5 x the 40 N s the ankle alone recovers).
-# stand_step: when the capture-point command leaves the feet by
-# 2 cm, the foot on the side the capture point went (the less loaded one
-# for a push along the feet) steps where step_adjust puts it and the other
-# closes beside it. With step_adjust and stand_step off (the ankle alone,
+# stand_step: when the capture-point command leaves the feet by 2 cm, the
+# foot on the side the capture point went (the less loaded one for a push along
+# the feet) steps where step_adjust puts it and the other closes beside
+# it, the soles lifted 0.10 m; the step timing shortens the double support
+# (to 0.05 s) and the swing (to 0.25 s) when the capture point would run
+# past the landing's reach (docs/WALKING.md, "Step timing"). With step_adjust and stand_step off (the ankle alone,
 # tests/walk_push_recovery_test.cc) the same push tips it over.
 name: push_standing_backward
 description: standing, 60 N s backward push on the trunk at 4 s, recovered by stepping
@@ -59,8 +61,12 @@ controller:
       waist_limit_deg: 6
     step_adjust:
       enabled: true
+      max_width: 0.6
     stand_step:
       enabled: true
+      min_double_support_time: 0.05
+      min_single_support_time: 0.25
+      swing_height: 0.10
 disturbances:
   - type: push
     body: trunk

@@ -1,17 +1,19 @@
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one
-# closing step in place ends by 2.9 s), a 0.2 s push of 48 N s sideways
-# (-y, to the right) on the trunk at 4.0 s. The ankle alone recovers 46 N s
-# sideways (both feet down) and this push tips the robot over with stepping
-# off; stand_step steps the pushed foot out and closes the other. 48 N s
-# is the largest sideways push stepping recovers: 1.04 x the ankle's, not
-# the issue's 1.5 x (69 N s): to lift the loaded foot the ZMP must go under
-# the other foot first, and the capture point then runs past the farthest
-# landing (docs/WALKING.md, "Sideways").
+# closing step in place ends by 2.9 s), a 0.2 s push of 69 N s sideways
+# (-y, to the right) on the trunk at 4.0 s: 1.5 x the 46 N s the ankle alone
+# recovers (both feet down); with stepping off it tips the robot over.
+# stand_step steps the pushed foot out, wide (step_adjust.max_width 0.6
+# m), the soles lifted 0.10 m, and closes the other, as many times as the
+# capture point asks (five steps here, about 1 m sideways; standing by
+# 12 s); the step timing shortens the double support (to 0.05 s) and the
+# swing (to 0.25 s) when the capture point would run past the landing's
+# reach (docs/WALKING.md, "Step timing", "Sideways": the pushes between
+# 46 and 72 N s, recovered and not).
 name: push_standing_right
-description: standing, 48 N s push to the right on the trunk at 4 s, recovered by stepping
+description: standing, 69 N s push to the right on the trunk at 4 s, recovered by stepping
 model: model/scene.xml
-duration: 8.0
+duration: 12.0
 initial:
   keyframe: stand
 seed: 1
@@ -60,12 +62,16 @@ controller:
       waist_limit_deg: 6
     step_adjust:
       enabled: true
+      max_width: 0.6
     stand_step:
       enabled: true
+      min_double_support_time: 0.05
+      min_single_support_time: 0.25
+      swing_height: 0.10
 disturbances:
   - type: push
     body: trunk
-    impulse: [0, -48, 0]
+    impulse: [0, -69, 0]
     start: 4.0
     duration: 0.2
 outputs:

@@ -24,6 +24,12 @@ namespace {
 
 // the issue's floor for the standing pushes fore and aft [N s]
 constexpr double kMinForeAftImpulse = 40;
+// the standing pushes: at least 1.5 x the ankle-only limit (the issue),
+// measured by scripts/push_limit.py with stepping off (docs/WALKING.md):
+// 40 N s fore and aft, 46 N s sideways
+constexpr double kOverAnkleLimit = 1.5;
+constexpr double kAnkleOnlyForeAft = 40;
+constexpr double kAnkleOnlySideways = 46;
 // walking: phase 4 of scripts/push_limit.py (7.7 + 4 x 0.16 s) [s], and
 // the late swing's descent, step_adjust.late_descent's default [m/s]
 constexpr double kLatePushStart = 8.34;
@@ -44,9 +50,10 @@ constexpr double kLoadedFoot = 100;
 // still by 6.5 s (measured: 5.4 s stop, still by 6.2 s at 40 N s); with
 // stepping off the fall comes 1.3-2.5 s after the push (docs/WALKING.md)
 constexpr double kStandingDuration = 7.5;
-// sideways the body still sways after the closing step: the pelvis moves
-// 2.1 cm over 7.0-7.5 s and 0.8 cm over 7.5-8.0 s (measured at 48 N s)
-constexpr double kSidewaysStandingDuration = 8.0;
+// sideways the robot steps about 1 m away in five steps and stands still
+// by about 9.5 s (measured at 69 N s: still, 0 mm over the last 0.5 s of
+// 12 s)
+constexpr double kSidewaysStandingDuration = 12.0;
 
 std::string OutDir(const std::string& name, bool stepping) {
   return std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
@@ -115,21 +122,27 @@ void ExpectFallsWithoutStepping(const std::string& name) {
 }
 
 TEST(PushRecovery, StandingForwardRecoveredByStepping) {
-  ExpectRecoveredStanding("push_standing_forward", kMinForeAftImpulse);
+  ExpectRecoveredStanding(
+      "push_standing_forward",
+      std::max(kMinForeAftImpulse, kOverAnkleLimit * kAnkleOnlyForeAft));
 }
 TEST(PushRecovery, StandingForwardFallsWithoutStepping) {
   ExpectFallsWithoutStepping("push_standing_forward");
 }
 TEST(PushRecovery, DISABLED_StandingBackward) {
-  ExpectRecoveredStanding("push_standing_backward", kMinForeAftImpulse);
+  ExpectRecoveredStanding(
+      "push_standing_backward",
+      std::max(kMinForeAftImpulse, kOverAnkleLimit * kAnkleOnlyForeAft));
   ExpectFallsWithoutStepping("push_standing_backward");
 }
-// sideways: 48 N s, beyond the ankle's 46 N s but short of the issue's
-// 1.5 x (docs/WALKING.md, "Sideways")
+// sideways: 69 N s, 1.5 x the ankle's 46 N s, with the wide, high, timed
+// recovery steps (docs/WALKING.md, "Sideways")
 TEST(PushRecovery, DISABLED_StandingSideways) {
   for (const char* name : {"push_standing_left", "push_standing_right"}) {
-    ExpectRecoveredStanding(name, kMinSidewaysImpulse,
-                            kSidewaysStandingDuration);
+    ExpectRecoveredStanding(
+        name,
+        std::max(kMinSidewaysImpulse, kOverAnkleLimit * kAnkleOnlySideways),
+        kSidewaysStandingDuration);
     ExpectFallsWithoutStepping(name);
   }
 }

@@ -3,7 +3,8 @@
 // the legs' reach and never across the stance foot; later steps keep the
 // path; nothing changes inside the dead band or late in the swing; at a
 // moved step's touchdown the reference is re-based on the measured state
-// (the preview generator's cart, the stabilizer's pendulum).
+// (the preview generator's cart, the stabilizer's pendulum); a recovery
+// step's timing lands the capture point within reach.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,6 +119,61 @@ TEST(StepAdjust, NoCrossOverAndTheReachIsKept) {
   EXPECT_TRUE(cut);
   EXPECT_NEAR(f.p.x(), p.min_width, kGeomTolerance);
   EXPECT_NEAR(f.p.y(), 0.2, kGeomTolerance);
+}
+
+// the reach along a direction is the limits' (max_width sideways,
+// max_forward ahead, max_backward behind), measured from the stance foot
+TEST(StepAdjust, ReachAlongIsTheLimitThatWay) {
+  const StepAdjustParams p = On();
+  const Footprint stance = At(0.3, -0.1);
+  // the left foot steps from the right one: to the left it reaches
+  // max_width, ahead max_forward, behind max_backward
+  EXPECT_NEAR(ReachAlong(p, Side::kLeft, stance, {0, 1}), p.max_width,
+              kGeomTolerance);
+  EXPECT_NEAR(ReachAlong(p, Side::kLeft, stance, {1, 0}), p.max_forward,
+              kGeomTolerance);
+  EXPECT_NEAR(ReachAlong(p, Side::kLeft, stance, {-1, 0}), p.max_backward,
+              kGeomTolerance);
+  // towards the stance side it cannot go: the landing stays min_width to
+  // its own side, behind the direction
+  EXPECT_LT(ReachAlong(p, Side::kLeft, stance, {0, -1}), 0);
+}
+
+// step timing: nominal when the capture point stays within reach; shorter,
+// the double support first, when it would run past it, so that the
+// pendulum's d0 exp(w (lead + ds + ss)) lands at the reach; the shortest
+// times when even they are too long
+TEST(StepAdjust, RecoveryTimingLandsTheCapturePointAtTheReach) {
+  const StepTiming nominal{0.1, 0.5}, shortest{0.05, 0.25};
+  constexpr double kLead = 0.05, kReach = 0.6;
+  auto at_touchdown = [&](double d0, const StepTiming& t) {
+    return d0 * std::exp(kOmega * (kLead + t.ds_time + t.ss_time));
+  };
+  // small: within reach at the nominal touchdown; running back: nominal
+  for (double d0 : {0.05, -0.1, 0.0}) {
+    const StepTiming t =
+        RecoveryTiming(d0, kReach, kOmega, kLead, nominal, shortest);
+    EXPECT_EQ(t.ds_time, nominal.ds_time) << d0;
+    EXPECT_EQ(t.ss_time, nominal.ss_time) << d0;
+  }
+  // a little too far: only the double support shortens
+  const double d_ds = kReach / std::exp(kOmega * (kLead + 0.08 + 0.5));
+  StepTiming t = RecoveryTiming(d_ds, kReach, kOmega, kLead, nominal, shortest);
+  EXPECT_NEAR(t.ds_time, 0.08, kGeomTolerance);
+  EXPECT_EQ(t.ss_time, nominal.ss_time);
+  EXPECT_NEAR(at_touchdown(d_ds, t), kReach, kGeomTolerance);
+  // farther: the double support at its shortest, the swing shortened
+  const double d_ss = kReach / std::exp(kOmega * (kLead + 0.05 + 0.3));
+  t = RecoveryTiming(d_ss, kReach, kOmega, kLead, nominal, shortest);
+  EXPECT_EQ(t.ds_time, shortest.ds_time);
+  EXPECT_NEAR(t.ss_time, 0.3, kGeomTolerance);
+  EXPECT_NEAR(at_touchdown(d_ss, t), kReach, kGeomTolerance);
+  // too far for the shortest step, or already beyond the reach: shortest
+  for (double d0 : {0.5, kReach, 1.0}) {
+    t = RecoveryTiming(d0, kReach, kOmega, kLead, nominal, shortest);
+    EXPECT_EQ(t.ds_time, shortest.ds_time) << d0;
+    EXPECT_EQ(t.ss_time, shortest.ss_time) << d0;
+  }
 }
 
 TEST(StepAdjust, AdjusterMovesTheCurrentStepAndKeepsThePath) {

@@ -56,6 +56,28 @@ Footprint AdjustLanding(const StepAdjustParams& p, Side swing,
   return ClampLanding(p, swing, stance, target, clamped);
 }
 
+double ReachAlong(const StepAdjustParams& p, Side swing,
+                  const Footprint& stance, const Eigen::Vector2d& dir) {
+  Footprint far = stance;
+  far.p = stance.p + 2 * p.max_reach * dir;  // beyond every limit
+  return (ClampLanding(p, swing, stance, far).p - stance.p).dot(dir);
+}
+
+StepTiming RecoveryTiming(double d0, double reach, double omega, double lead,
+                          const StepTiming& nominal,
+                          const StepTiming& shortest) {
+  // the time from the trigger to the touchdown that lands the capture
+  // point at the reach
+  const double total = d0 > 0 && reach > d0
+                           ? std::log(reach / d0) / omega - lead
+                           : (d0 > 0 ? 0.0 : HUGE_VAL);
+  StepTiming t = nominal;
+  if (total >= t.ds_time + t.ss_time) return t;
+  t.ds_time = std::max(shortest.ds_time, total - t.ss_time);
+  t.ss_time = std::max(shortest.ss_time, total - t.ds_time);
+  return t;
+}
+
 bool StepAdjuster::Open(double t, int step, const FootstepPlan& plan) {
   if (!p_.enabled || step < 0 || step >= plan.size()) return false;
   if (step != step_) {

@@ -69,6 +69,30 @@ Footprint ClampLanding(const StepAdjustParams& p, Side swing,
                        const Footprint& stance, const Footprint& landing,
                        bool* clamped = nullptr);
 
+// How far a landing of `swing` reaches from `stance` along the unit
+// direction `dir` (the limits above: ClampLanding of a far target that
+// way), measured along `dir` [m]
+double ReachAlong(const StepAdjustParams& p, Side swing,
+                  const Footprint& stance, const Eigen::Vector2d& dir);
+
+// Step timing (docs/WALKING.md, "Step timing"): the double and single
+// support of a recovery step. The capture point, `d0` beyond the stance
+// foot along the way it runs, moves away from the ZMP under that foot as
+// d0 exp(w t) (the pendulum), over the lead-in `lead` (from the trigger),
+// the double support and the swing. The step keeps its nominal times when
+// the capture point is then still within `reach` of the stance foot, where
+// the moved landing can take it (or when it runs back: d0 <= 0); otherwise
+// the double support is shortened towards its shortest (it moves no
+// foot), then the swing towards its, until it is, or both are at their
+// shortest.
+struct StepTiming {
+  double ds_time = 0;  // [s]
+  double ss_time = 0;  // [s]
+};
+StepTiming RecoveryTiming(double d0, double reach, double omega, double lead,
+                          const StepTiming& nominal,
+                          const StepTiming& shortest);
+
 // Keeps the plan's step `step` (the one being swung or about to be) where
 // the capture point says, once per control step; remembers each step's
 // planned landing, so the move is always from the plan, not from the last

@@ -465,12 +465,13 @@ class Walk : public kubir::Controller {
     }
     std::vector<kubir::walk::PlannedStep> steps(2);
     const Side sides[2] = {first, kubir::walk::Other(first)};
+    const kubir::walk::StepTiming timing = RecoveryTiming(feet, first, e);
     for (int k = 0; k < 2; ++k) {
       steps[k].side = sides[k];
       steps[k].pose = feet[kubir::walk::Index(sides[k])];
-      steps[k].height = sp_.swing_height;
-      steps[k].ss_time = stand_step_.ss_time;
-      steps[k].ds_time = stand_step_.ds_time;
+      steps[k].height = stand_step_.swing_height;
+      steps[k].ss_time = timing.ss_time;
+      steps[k].ds_time = timing.ds_time;
     }
     kubir::walk::GeneratorParams g = gp_;
     g.start_hold = t;
@@ -478,6 +479,28 @@ class Walk : public kubir::Controller {
     StartWalk(g, feet, steps, stab_.com_target());
     adjust_.Reset(adjust_params_);
     ++stand_steps_;
+  }
+
+  // The recovery steps' double and single support: stand_step's
+  // double_support_time and single_support_time, or with a shortest one
+  // (min_*) below them, shortened until the capture point (running along
+  // the error `e` from the foot that stays) is still within the stepping
+  // foot's reach at the touchdown (step_adjust.h RecoveryTiming;
+  // docs/WALKING.md, "Step timing")
+  kubir::walk::StepTiming RecoveryTiming(const kubir::walk::Footprint feet[2],
+                                         Side first, const Vector2d& e) {
+    const kubir::walk::StepTiming nominal{stand_step_.ds_time,
+                                          stand_step_.ss_time};
+    if (!stand_step_.timed() || !(e.norm() > 0)) return nominal;
+    const Vector2d dir = e.normalized();
+    const kubir::walk::Footprint& stance =
+        feet[kubir::walk::Index(kubir::walk::Other(first))];
+    const double d0 = (stab_.xi_meas() - stance.p).dot(dir);
+    const double reach =
+        kubir::walk::ReachAlong(adjust_params_, first, stance, dir);
+    return kubir::walk::RecoveryTiming(
+        d0, reach, stab_.omega(), stand_step_.lead_time, nominal,
+        {stand_step_.min_ds_time, stand_step_.min_ss_time});
   }
 
   // A new walk from the feet where they stand, with its own plan, generator
@@ -545,6 +568,23 @@ class Walk : public kubir::Controller {
                                    stand_step_.ds_time, 0.05, 2);
     stand_step_.lead_time =
         p.Double("stand_step.lead_time", stand_step_.lead_time, 0.05, 1);
+    // the recovery steps' sole lift (a foot lifted 4 cm off a rolling
+    // body comes down early and short: docs/WALKING.md, "Sideways")
+    stand_step_.swing_height =
+        p.Double("stand_step.swing_height", sp_.swing_height, 0, 0.15);
+    // step timing: off unless a shortest time is set below its nominal
+    stand_step_.min_ss_time = p.Double("stand_step.min_single_support_time",
+                                       stand_step_.ss_time, 0.1, 2);
+    if (stand_step_.min_ss_time > stand_step_.ss_time) {
+      p.Fail("stand_step.min_single_support_time",
+             "must be <= stand_step.single_support_time");
+    }
+    stand_step_.min_ds_time = p.Double("stand_step.min_double_support_time",
+                                       stand_step_.ds_time, 0.05, 2);
+    if (stand_step_.min_ds_time > stand_step_.ds_time) {
+      p.Fail("stand_step.min_double_support_time",
+             "must be <= stand_step.double_support_time");
+    }
   }
 
   // gait.footsteps: a list of maps (flattened to gait.footsteps.<i>.<field>),
@@ -919,8 +959,15 @@ class Walk : public kubir::Controller {
     double threshold = 0.02;   // command beyond the feet that steps [m]
     double along_share = 0.3;  // lateral error below this share: along
     double ss_time = 0.5;      // the recovery steps' single support [s]
-    double ds_time = 0.1;      // and double support [s]
-    double lead_time = 0.05;   // from the trigger to the first double [s]
+
+    double ds_time = 0.1;     // and double support [s]
+    double lead_time = 0.05;  // from the trigger to the first double [s]
+    // step timing (RecoveryTiming): the shortest single and double support
+    double min_ss_time = 0.5, min_ds_time = 0.1;  // [s]
+    double swing_height = 0.04;  // the recovery steps' lift [m]
+    bool timed() const {
+      return min_ss_time < ss_time || min_ds_time < ds_time;
+    }
   } stand_step_;
   int stand_steps_ = 0;  // stand_step triggers so far
   int rebases_ = 0;      // re-based references at moved touchdowns so far

@@ -56,8 +56,16 @@ controller:
       waist_limit_deg: 6
     step_adjust:
       enabled: false
+      max_width: 0.45
     stand_step:
       enabled: false
+      threshold: 0.02
+      # step timing (docs/WALKING.md, "Step timing"): off at these defaults
+      double_support_time: 0.1
+      single_support_time: 0.5
+      min_double_support_time: 0.1
+      min_single_support_time: 0.5
+      swing_height: 0.04
 disturbances:
   - type: push
     body: trunk
