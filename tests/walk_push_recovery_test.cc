@@ -1,12 +1,13 @@
 // Push recovery by stepping (docs/WALKING.md, "Push recovery"): the
 // push_standing_forward and _backward (60 N s each, 1.5 x the ankle's 40)
-// are recovered by stand_step and end standing, and the same pushes tip the
+// and _left and _right (69 N s, 1.5 x the ankle's 46 sideways) are
+// recovered by stand_step and end standing, and the same pushes tip the
 // robot over with stepping off (the ankle alone); push_walk (30 N s
 // sideways towards the swing side) is recovered by step adjustment with
 // its re-base, and falls without stepping and without the re-base. ctest
-// runs forward; backward, sideways, push_walk and a late backward push
-// walking are DISABLED_ (about 4, 8, 11 and 6 s of wall time:
-// --gtest_also_run_disabled_tests).
+// runs forward and a short sideways run; backward, sideways to standing,
+// push_walk and a late backward push walking are DISABLED_ (about 5, 15,
+// 11 and 6 s of wall time: --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -145,6 +146,27 @@ TEST(PushRecovery, DISABLED_StandingSideways) {
         kSidewaysStandingDuration);
     ExpectFallsWithoutStepping(name);
   }
+}
+
+// the short version in ctest: push_standing_left up to 6 s (the first
+// recovery pair done; stepping off it has fallen by 5.24 s): no fall, the
+// pushed (left) foot sent outwards, and with stepping off it falls
+constexpr double kSidewaysShortDuration = 6.0;
+TEST(PushRecovery, StandingSidewaysShort) {
+  Scenario sc;
+  const RunSummary s =
+      RunPush("push_standing_left", true, kSidewaysShortDuration, &sc);
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  EXPECT_GE(Impulse(sc.pushes[0]), kOverAnkleLimit * kAnkleOnlySideways);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  const testing::Csv log =
+      testing::ReadCsv(OutDir("push_standing_left", true) + "/log.csv");
+  double outwards = 0;  // the push is along +y: the left foot steps out
+  for (size_t r = 0; r < log.size(); ++r) {
+    outwards = std::max(outwards, log.At(r, "sig_step_adjust_y"));
+  }
+  EXPECT_GT(outwards, kMovedLanding);
+  ExpectFallsWithoutStepping("push_standing_left");
 }
 
 // push_walk: the 30 N s sideways push towards the swing side in mid
