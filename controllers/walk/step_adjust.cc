@@ -66,11 +66,10 @@ double ReachAlong(const StepAdjustParams& p, Side swing,
 StepTiming RecoveryTiming(double d0, double reach, double omega, double lead,
                           const StepTiming& nominal,
                           const StepTiming& shortest) {
-  // the time from the trigger to the touchdown that lands the capture
-  // point at the reach
-  const double total = d0 > 0 && reach > d0
-                           ? std::log(reach / d0) / omega - lead
-                           : (d0 > 0 ? 0.0 : HUGE_VAL);
+  if (!(d0 > 0)) return nominal;  // the capture point runs back
+  // the time from the double support's start to the touchdown that lands
+  // the capture point at the reach (none: it is there already)
+  const double total = reach > d0 ? std::log(reach / d0) / omega - lead : 0;
   StepTiming t = nominal;
   if (total >= t.ds_time + t.ss_time) return t;
   t.ds_time = std::max(shortest.ds_time, total - t.ss_time);

@@ -959,9 +959,8 @@ class Walk : public kubir::Controller {
     double threshold = 0.02;   // command beyond the feet that steps [m]
     double along_share = 0.3;  // lateral error below this share: along
     double ss_time = 0.5;      // the recovery steps' single support [s]
-
-    double ds_time = 0.1;     // and double support [s]
-    double lead_time = 0.05;  // from the trigger to the first double [s]
+    double ds_time = 0.1;      // and double support [s]
+    double lead_time = 0.05;   // from the trigger to the first double [s]
     // step timing (RecoveryTiming): the shortest single and double support
     double min_ss_time = 0.5, min_ds_time = 0.1;  // [s]
     double swing_height = 0.04;  // the recovery steps' lift [m]
