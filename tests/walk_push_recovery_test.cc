@@ -5,9 +5,10 @@
 // robot over with stepping off (the ankle alone); push_walk (30 N s
 // sideways towards the swing side) is recovered by step adjustment with
 // its re-base, and falls without stepping and without the re-base. ctest
-// runs forward and a short sideways run; backward, sideways to standing,
-// push_walk and a late backward push walking are DISABLED_ (about 5, 15,
-// 11 and 6 s of wall time: --gtest_also_run_disabled_tests).
+// runs forward and short sideways runs, standing and walking; backward,
+// sideways to standing, push_walk in full and a late backward push walking
+// are DISABLED_ (about 5, 15, 11 and 6 s of wall time:
+// --gtest_also_run_disabled_tests).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -78,6 +79,17 @@ RunSummary RunPush(const std::string& name, bool stepping, double duration,
 }
 
 double Impulse(const Push& p) { return p.force.norm() * p.duration; }
+
+// the largest move of a landing by the step adjustment along `sign` y in
+// the stepping run of `name` (a push along +y moves the left foot out: +1)
+double LandingMoveAlongY(const std::string& name, double sign) {
+  const testing::Csv log = testing::ReadCsv(OutDir(name, true) + "/log.csv");
+  double most = 0;
+  for (size_t r = 0; r < log.size(); ++r) {
+    most = std::max(most, sign * log.At(r, "sig_step_adjust_y"));
+  }
+  return most;
+}
 
 // recovered by stepping: no fall, steps taken, standing at the end
 void ExpectRecoveredStanding(const std::string& name, double min_impulse,
@@ -159,13 +171,7 @@ TEST(PushRecovery, StandingSidewaysShort) {
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_GE(Impulse(sc.pushes[0]), kOverAnkleLimit * kAnkleOnlySideways);
   EXPECT_FALSE(s.fell) << s.fall_reason;
-  const testing::Csv log =
-      testing::ReadCsv(OutDir("push_standing_left", true) + "/log.csv");
-  double outwards = 0;  // the push is along +y: the left foot steps out
-  for (size_t r = 0; r < log.size(); ++r) {
-    outwards = std::max(outwards, log.At(r, "sig_step_adjust_y"));
-  }
-  EXPECT_GT(outwards, kMovedLanding);
+  EXPECT_GT(LandingMoveAlongY("push_standing_left", +1), kMovedLanding);
   ExpectFallsWithoutStepping("push_standing_left");
 }
 
@@ -178,13 +184,8 @@ TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
   EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
-  const testing::Csv log =
-      testing::ReadCsv(OutDir("push_walk", true) + "/log.csv");
-  double outwards = 0;  // the push is along -y: the right foot steps out
-  for (size_t r = 0; r < log.size(); ++r) {
-    outwards = std::min(outwards, log.At(r, "sig_step_adjust_y"));
-  }
-  EXPECT_LT(outwards, -kMovedLanding);
+  // the push is along -y: the right foot steps out
+  EXPECT_GT(LandingMoveAlongY("push_walk", -1), kMovedLanding);
   // without stepping, and with stepping but no re-base, it falls
   Scenario off;
   const RunSummary no_step = RunPush("push_walk", false, 0, &off);
@@ -195,6 +196,18 @@ TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
   EXPECT_TRUE(no_rebase.fell);
   EXPECT_GT(no_rebase.fall_time, off.pushes[0].start);
 }
+// the short version in ctest: push_walk up to 10 s (the push at 8.1 s,
+// the moved step down at 8.45 s): no fall, the right foot sent outwards
+constexpr double kWalkShortDuration = 10.0;
+TEST(PushRecovery, WalkSidewaysShort) {
+  Scenario sc;
+  const RunSummary s = RunPush("push_walk", true, kWalkShortDuration, &sc);
+  ASSERT_EQ(sc.pushes.size(), 1u);
+  EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_GT(LandingMoveAlongY("push_walk", -1), kMovedLanding);
+}
+
 // The walking push-limit base (scenarios/push_limit/walk.yaml) with step
 // adjustment, pushed 40 N s backward at 8.34 s (phase 4: 75 % of a swing,
 // too late to move that foot): the next swing foot hangs above the floor
