@@ -52,9 +52,9 @@ constexpr double kLoadedFoot = 100;
 // still by 6.5 s (measured: 5.4 s stop, still by 6.2 s at 40 N s); with
 // stepping off the fall comes 1.3-2.5 s after the push (docs/WALKING.md)
 constexpr double kStandingDuration = 7.5;
-// sideways the robot steps about 1 m away in five steps and stands still
-// by about 9.5 s (measured at 69 N s: still, 0 mm over the last 0.5 s of
-// 12 s)
+// sideways the robot steps about 1 m away in ten steps (five recovery
+// pairs), the last one done by 7.6 s (measured at 69 N s: still, 0 mm
+// over the last 0.5 s of 12 s)
 constexpr double kSidewaysStandingDuration = 12.0;
 
 std::string OutDir(const std::string& name, bool stepping) {
@@ -160,10 +160,10 @@ TEST(PushRecovery, DISABLED_StandingSideways) {
   }
 }
 
-// the short version in ctest: push_standing_left up to 6 s (the first
+// the short version in ctest: push_standing_left up to 5.5 s (the first
 // recovery pair done; stepping off it has fallen by 5.24 s, checked by
 // DISABLED_StandingSideways): no fall, the pushed (left) foot sent outwards
-constexpr double kSidewaysShortDuration = 6.0;
+constexpr double kSidewaysShortDuration = 5.5;
 TEST(PushRecovery, StandingSidewaysShort) {
   Scenario sc;
   const RunSummary s =
