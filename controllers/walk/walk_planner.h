@@ -1,0 +1,189 @@
+// The walk's planner (docs/WALKING.md, "Structure"): it owns the footstep
+// plan, the pattern generator, the state machine, step adjustment, the
+// velocity command and the walk's clock, and answers one question per
+// control step: the reference motion at the state machine's plan time.
+//   Replan(reason, ...): the plan changed from a footstep on (a measured
+//     landing, a re-base at a moved touchdown, the command at a lift-off,
+//     step adjustment); the generator follows.
+//   Restart(...): a new walk from the feet where they stand (stand_step's
+//     recovery steps, or a command walk starting again from standing).
+//   Update(...): one control step: state machine, replans, reference.
+// The plugin step (walk.cc) keeps IK, joint control, feed-forward and the
+// log signals. No MuJoCo: the robot comes in as numbers (PlannerInput).
+#ifndef KUBIR_CONTROLLERS_WALK_WALK_PLANNER_H_
+#define KUBIR_CONTROLLERS_WALK_WALK_PLANNER_H_
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "footstep_plan.h"
+#include "params.h"
+#include "pattern_generator.h"
+#include "sim/terrain_geoms.h"
+#include "stabilizer.h"
+#include "step_adjust.h"
+#include "terrain_steps.h"
+#include "velocity_command.h"
+#include "walk_state.h"
+
+namespace kubir {
+class Signals;
+}
+
+namespace kubir::walk {
+
+// stand_step.*: steps from standing (needs step_adjust.enabled)
+struct StandStepParams {
+  bool enabled = false;
+  double threshold = 0.02;   // command beyond the feet that steps [m]
+  double along_share = 0.3;  // lateral error below this share: along
+  double ss_time = 0.5;      // the recovery steps' single support [s]
+  double ds_time = 0.1;      // and double support [s]
+  double lead_time = 0.05;   // from the trigger to the first double [s]
+  // step timing (RecoveryTiming): the shortest single and double support
+  double min_ss_time = 0.5, min_ds_time = 0.1;  // [s]
+  double swing_height = 0.04;                   // the recovery steps' lift [m]
+  bool timed() const { return min_ss_time < ss_time || min_ds_time < ds_time; }
+};
+
+// the robot as the planner reads it at one control step (world frame)
+struct PlannerInput {
+  double t = 0;                                   // sim time [s]
+  double fz[2] = {0, 0};                          // feet normal forces [N]
+  Footprint sole[2];                              // measured sole footprints
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();  // measured COM ground point
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();  // CoP of all contacts
+};
+
+// what made the plan change (Replan)
+enum class ReplanReason { kLanding, kRebase, kCommand, kAdjust };
+
+// what starts a new walk (Restart); see Restart for how they differ
+enum class RestartReason { kStandStep, kCommand };
+
+class WalkPlanner {
+ public:
+  // every gait.*, landing.touchdown_force / max_late_time / replan,
+  // terrain.*, step_adjust.* and stand_step.* parameter
+  void ReadParams(const Params& p);
+
+  // the walk begins: the initial footprints, the robot's start state, the
+  // known terrain (none: flat floor) and the sole box; bad plans fail on p
+  void Start(const Footprint feet[2], const GeneratorStart& start,
+             std::vector<TerrainBox> ground, const SoleGeometry& sole,
+             const Params& p);
+
+  // one control step before the stabilizer: state machine, stand_step and
+  // command restarts, every replan, then the reference at the plan time.
+  // `stab` is read for the capture point (its state of the last step) and
+  // re-based at a moved touchdown.
+  const Reference& Update(const PlannerInput& in, Stabilizer* stab);
+
+  // the plan changed from step `from` on: the generator replans from `now`
+  void Replan(ReplanReason why, int from, const MeasuredState& now);
+
+  // A new walk from `feet` with `steps`, its own plan, generator (the
+  // scenario's kind, on the terrain) and state machine, from `com` and the
+  // reference's pelvis height (no pelvis drop). The two reasons differ
+  // (kept as they were, so the logs are unchanged):
+  //   kStandStep: the clock goes on (the walk's start hold is the local
+  //     time `t_local`, the start phase stand_step.lead_time long) and the
+  //     step adjuster is reset;
+  //   kCommand: a new clock from sim time `t` (no start hold, the start
+  //     phase gait.start_time long), the adjuster keeps its state, and the
+  //     command's lift-off bookkeeping restarts.
+  void Restart(RestartReason why, const Footprint feet[2],
+               const std::vector<PlannedStep>& steps,
+               const Eigen::Vector2d& com, double t, double t_local);
+
+  // the state of the last Update
+  const Reference& reference() const { return ref_; }
+  const WalkStateMachine& state() const { return fsm_; }
+  const PatternGenerator& generator() const { return *gen_; }
+  const FootstepPlan& plan() const { return plan_; }
+  bool on_terrain() const { return on_terrain_; }
+  bool command_mode() const { return command_mode_; }
+  const StepAdjustParams& adjust_params() const { return adjust_params_; }
+  // step_adjust.late_descent: how far a late swing foot has gone on down
+  // since its swing began (0: off) [m]
+  bool late_descent_on() const { return late_descent_ > 0; }
+  double late_drop() const {
+    return late_descent_ * (fsm_.delay() - delay_at_liftoff_);
+  }
+  // the command's velocity signals at sim time t (command mode only)
+  void LogCommand(double t);
+  // plan_time ... step adjustment's signals, in the log's column order
+  void RegisterSignals(Signals* s) const;
+  // generator, then (after the caller's) command walks and step-adjust
+  // counts for summary.json
+  void SummaryHead(std::vector<std::pair<std::string, std::string>>* e) const;
+  void SummaryTail(std::vector<std::pair<std::string, std::string>>* e) const;
+
+ private:
+  void ReadGait(const Params& p);
+  void ReadStepAdjust(const Params& p);
+  void ReadStandStep(const Params& p);
+  void ReadFootsteps(const Params& p);
+  void ReadCommand(const Params& p);
+  void ReadCommandLimits(const Params& p);
+  FootstepPlan FirstPlan(const Footprint feet[2]) const;
+  std::unique_ptr<PatternGenerator> OnTerrain(
+      std::unique_ptr<PatternGenerator> gen) const;
+  double StepStateMachine(const PlannerInput& in, const Stabilizer& stab);
+  void ReplanOnLanding(const PlannerInput& in, Stabilizer* stab);
+  void StandStep(const PlannerInput& in, double t_local,
+                 const Stabilizer& stab);
+  StepTiming RecoveryTiming(const Footprint feet[2], Side first,
+                            const Eigen::Vector2d& e,
+                            const Stabilizer& stab) const;
+  bool StartOnCommand(double t);
+  void PlanFromCommand(double t, const PlannerInput& in);
+  void AdjustSteps(double local, const PlannerInput& in,
+                   const Stabilizer& stab);
+  static MeasuredState Measured(const PlannerInput& in);
+
+  StepParams sp_;
+  GeneratorParams gp_;
+  std::vector<PlannedStep> footsteps_;  // gait.footsteps, if given
+  FootstepPlan plan_;
+  // walking on command (gait.command): the schedule, the stepping limits;
+  // each walk from standing runs on its own clock from bout_t0_
+  bool command_mode_ = false;
+  CommandSchedule command_;
+  CommandStepParams cmd_;
+  Side first_swing_ = Side::kRight;
+  std::string generator_name_;
+  GeneratorStart start_;
+  double bout_t0_ = 0;
+  int planned_from_ = -1;  // the lift-off the footsteps were last planned at
+  int walks_ = 1;          // walks from standing so far
+  std::unique_ptr<PatternGenerator> gen_;
+  TouchdownParams touchdown_;
+  WalkStateMachine fsm_;
+  StepAdjustParams adjust_params_;
+  StepAdjuster adjust_;
+  StandStepParams stand_step_;
+  int stand_steps_ = 0;            // stand_step triggers so far
+  int rebases_ = 0;                // re-based references at moved touchdowns
+  bool adjust_from_plan_ = false;  // step_adjust.error_from: plan
+  // step_adjust.late_descent [m/s] (0: off), and the state machine's total
+  // late wait when the current swing began
+  double late_descent_ = 0, delay_at_liftoff_ = 0;
+  TerrainStepParams terrain_;       // terrain.* (terrain_steps.h)
+  bool on_terrain_ = false;         // the model has terrain_* geoms
+  std::vector<TerrainBox> ground_;  // those geoms
+  // the footsteps after a touchdown move by its landing error
+  bool replan_on_landing_ = false;
+  Reference ref_;
+  // signal mirrors
+  double plan_time_ = 0, plan_delay_ = 0, touchdown_offset_ = 0;
+  double planned_single_ = 0;  // 1 in the plan's single support, else 0
+  double cmd_sig_[3] = {0, 0, 0};
+};
+
+}  // namespace kubir::walk
+
+#endif  // KUBIR_CONTROLLERS_WALK_WALK_PLANNER_H_
