@@ -43,7 +43,7 @@
 
 #include "params.h"
 #include "sim/balance.h"
-#include "sim/mujoco_handles.h"  // kubir::Error
+#include "sim/error.h"
 
 // 2: the toolchain record (kubir_controller_toolchain)
 // 3: Controller::SummaryEntries

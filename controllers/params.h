@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "sim/mujoco_handles.h"  // kubir::Error
+#include "sim/error.h"
 
 namespace kubir {
 

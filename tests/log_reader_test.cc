@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "log/log_writer.h"
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "runner/scenario.h"
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace {
 

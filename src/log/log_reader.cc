@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "log/log_writer.h"
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 

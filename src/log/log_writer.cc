@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cstring>
 
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 

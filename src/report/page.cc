@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir::report {
 

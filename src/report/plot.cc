@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir::report {
 

@@ -16,7 +16,7 @@
 
 #include "report/page.h"
 #include "report/plot.h"
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir::report {
 

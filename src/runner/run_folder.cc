@@ -13,7 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 

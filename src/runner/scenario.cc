@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "runner/yaml_document.h"
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 

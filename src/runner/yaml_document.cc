@@ -5,7 +5,7 @@
 #include <sstream>
 #include <vector>
 
-#include "sim/mujoco_handles.h"  // kubir::Error
+#include "sim/error.h"
 
 namespace kubir {
 namespace {

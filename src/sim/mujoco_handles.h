@@ -1,12 +1,14 @@
-// Owning handles for MuJoCo objects and checked model loading.
+// Owning handles for MuJoCo objects and checked model loading (errors:
+// kubir::Error, sim/error.h).
 #ifndef KUBIR_SIM_MUJOCO_HANDLES_H_
 #define KUBIR_SIM_MUJOCO_HANDLES_H_
 
 #include <mujoco/mujoco.h>
 
 #include <memory>
-#include <stdexcept>
 #include <string>
+
+#include "sim/error.h"  // kubir::Error, thrown here
 
 namespace kubir {
 
@@ -18,12 +20,6 @@ struct DataDeleter {
 };
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
-
-// User-facing error: one clear message naming the file, field and value.
-class Error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 // Loads an MJCF file; throws kubir::Error naming the file and MuJoCo's
 // message when the file is missing or does not compile.

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 

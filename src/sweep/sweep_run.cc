@@ -19,7 +19,7 @@
 #include <sstream>
 
 #include "log/progress.h"
-#include "sim/mujoco_handles.h"
+#include "sim/error.h"
 
 namespace kubir {
 
