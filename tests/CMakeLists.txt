@@ -20,9 +20,12 @@ foreach(src ${test_srcs})
   elseif(name MATCHES "^sweep_")
     set(libs kubir_sweep kubir_runner kubir_render kubir_log kubir_sim kubir_analytic)
   elseif(name STREQUAL "walk_preview_control_test")
-    # pure math: compiles its source itself, Eigen only; Eigen's asserts on
+    # pure math: compiles its sources itself, Eigen only; Eigen's asserts on
     # (-UNDEBUG) with EIGEN_RUNTIME_NO_MALLOC so the test can forbid the heap
-    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/preview_control.cc)
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers/walk/preview_control.cc
+      ${PROJECT_SOURCE_DIR}/controllers/walk/footstep_plan.cc)
+    # footstep_plan.cc's reader includes params.h (sim/error.h: no MuJoCo)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
     target_compile_definitions(${name} PRIVATE EIGEN_RUNTIME_NO_MALLOC)
     target_compile_options(${name} PRIVATE -UNDEBUG)
     if(KUBIR_SANITIZE)
@@ -45,7 +48,7 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE ${libs} kubir_sim GTest::gtest)
   endif()
   if(name MATCHES
-     "^walk_(footstep_plan|gait|velocity_command|step_adjust|terrain_steps)_test$")
+     "^walk_(footstep_plan|gait|velocity_command|step_adjust|terrain_steps|planner)_test$")
     # the walk controller's parts but its plugin step (controllers/walk/CMakeLists.txt)
     target_link_libraries(${name} PRIVATE walk_core)
   endif()

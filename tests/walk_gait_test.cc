@@ -11,6 +11,7 @@
 
 #include "../controllers/walk/footstep_plan.h"
 #include "../controllers/walk/gait.h"
+#include "../controllers/walk/generators.h"
 #include "../controllers/walk/pattern_generator.h"
 #include "../controllers/walk/stabilizer.h"
 #include "../controllers/walk/walk_state.h"

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../controllers/walk/preview_control.h"
@@ -255,25 +256,33 @@ TEST(PreviewGenerator, RestsAtRestAnywhere) {
 }
 
 // ---- a walk ----
-// 8 steps of 0.25 m, 0.6 s single + 0.2 s double support, feet 0.2 m apart
-ZmpPlan SampleWalk(ZmpTransfer transfer) {
+// 8 steps of 0.25 m, 0.6 s single + 0.2 s double support, feet 0.2 m apart,
+// the right foot first, then a closing step: supports L0, R1, ..., L8
+std::vector<PlannedStep> SampleSteps() {
+  const int kSteps = 8;
+  std::vector<PlannedStep> steps;
+  for (int i = 0; i <= kSteps; ++i) {
+    PlannedStep f;
+    f.side = i % 2 == 0 ? Side::kRight : Side::kLeft;  // the swing foot
+    // the closing step lands beside the last support
+    f.pose.p = Vector2d(0.25 * std::min(i + 1, kSteps),
+                        f.side == Side::kLeft ? 0.1 : -0.1);
+    f.ss_time = 0.6;
+    f.ds_time = 0.2;
+    steps.push_back(f);
+  }
+  return steps;
+}
+
+ZmpPlan SampleWalk(ZmpTransfer transfer,
+                   std::vector<PlannedStep> steps = SampleSteps()) {
+  Footprint feet[2];
+  feet[Index(Side::kLeft)].p = Vector2d(0, 0.1);
+  feet[Index(Side::kRight)].p = Vector2d(0, -0.1);
   ZmpPlan plan;
   plan.transfer = transfer;
   plan.start = Vector2d(0, 0);
-  plan.start_hold = 1.0;
-  const int kSteps = 8;
-  for (int i = 0; i <= kSteps; ++i) {
-    Footstep f;
-    f.x = 0.25 * i;
-    f.side = i % 2;  // left foot first: the right foot swings first
-    f.y = f.side == 0 ? 0.1 : -0.1;
-    f.t_single = 0.6;
-    f.t_double = 0.2;
-    plan.supports.push_back(f);
-  }
-  // closing step beside the last support
-  const Footstep& last = plan.supports.back();
-  plan.end = Vector2d(last.x, 0);
+  plan.steps = FootstepPlan(feet, 1.0, std::move(steps));
   plan.end_transfer = 0.2;
   return plan;
 }
@@ -337,10 +346,10 @@ TEST_P(WalkTest, CartTableZmpTracksAndEndsAtRest) {
 
   // ZMP at the middle of each single support, and its worst over them
   double mid_err = 0, ss_err = 0;
-  for (size_t i = 0; i < zmp.plan().supports.size(); ++i) {
+  for (int i = 0; i < zmp.supports(); ++i) {
     const double t0 = zmp.single_start(i), t1 = zmp.single_end(i);
     const long km = std::lround(0.5 * (t0 + t1) / p.dt);
-    const Vector2d centre(zmp.plan().supports[i].x, zmp.plan().supports[i].y);
+    const Vector2d centre = zmp.support(i);
     const double e = (run.s[km].p - centre).norm();
     EXPECT_LE(e, kSingleSupportZmpError) << "support " << i;
     mid_err = std::max(mid_err, e);
@@ -355,14 +364,14 @@ TEST_P(WalkTest, CartTableZmpTracksAndEndsAtRest) {
 
   // at rest over the final feet centre
   const CartTableSample& last = run.s.back();
-  EXPECT_LE((last.c - zmp.plan().end).norm(), kRestPosition);
+  EXPECT_LE((last.c - zmp.end()).norm(), kRestPosition);
   EXPECT_LE(last.c_dot.norm(), kRestSpeed);
   EXPECT_LE(last.c_ddot.norm(), kRestAccel);
   std::printf(
       "dt %.3f %s: |p - p_ref| mid single support max %.2e m, over single "
       "support %.2e m, anywhere %.2e m; fd ZMP %.1e m; end |c - end| %.1e m\n",
       p.dt, GetParam().transfer == ZmpTransfer::kCubic ? "cubic" : "linear",
-      mid_err, ss_err, any_err, fd_err, (last.c - zmp.plan().end).norm());
+      mid_err, ss_err, any_err, fd_err, (last.c - zmp.end()).norm());
 }
 
 INSTANTIATE_TEST_SUITE_P(SampleTimes, WalkTest,
@@ -435,19 +444,23 @@ TEST(ZmpReference, FollowsThePlan) {
   const ZmpReference zmp(plan);
   // at rest at start, then at each centre through its single support
   EXPECT_EQ(zmp.At(-1), plan.start);
-  EXPECT_EQ(zmp.At(0.5 * plan.start_hold), plan.start);
-  for (size_t i = 0; i < plan.supports.size(); ++i) {
-    const Vector2d c(plan.supports[i].x, plan.supports[i].y);
+  EXPECT_EQ(zmp.At(0.5 * plan.steps.walk_start()), plan.start);
+  // the supports: the foot that stays while each step swings, L0, R1, ...
+  ASSERT_EQ(zmp.supports(), 9);
+  for (int i = 0; i < zmp.supports(); ++i) {
+    const Vector2d c(0.25 * i, i % 2 == 0 ? 0.1 : -0.1);
+    EXPECT_EQ(zmp.support(i), c) << "support " << i;
     EXPECT_EQ(zmp.At(zmp.single_start(i)), c);
     EXPECT_EQ(zmp.At(0.5 * (zmp.single_start(i) + zmp.single_end(i))), c);
   }
-  EXPECT_EQ(zmp.At(zmp.end_time()), plan.end);
-  EXPECT_EQ(zmp.At(zmp.end_time() + 10), plan.end);
+  // the end: the midpoint of the last support and the closing step
+  const Vector2d end(2.0, 0.0);
+  EXPECT_EQ(zmp.At(zmp.end_time()), end);
+  EXPECT_EQ(zmp.At(zmp.end_time() + 10), end);
   EXPECT_DOUBLE_EQ(zmp.end_time(), 1.0 + 9 * 0.8 + 0.2);
   // half-way through a linear transfer: the midpoint of the two feet
   const double t = zmp.single_end(2) + 0.1;
-  const Vector2d mid(0.5 * (plan.supports[2].x + plan.supports[3].x),
-                     0.5 * (plan.supports[2].y + plan.supports[3].y));
+  const Vector2d mid = 0.5 * (zmp.support(2) + zmp.support(3));
   EXPECT_LE((zmp.At(t) - mid).norm(), kCartTableRounding);
   // Fill gives what At gives
   Eigen::Matrix2Xd w(2, 2000);
@@ -557,13 +570,17 @@ TEST(ZmpReference, BadPlanNamesTheField) {
   };
   ZmpPlan plan = SampleWalk(ZmpTransfer::kLinear);
   EXPECT_EQ(message(plan), "(nothing thrown)");
-  plan.supports[2].t_single = -0.1;
-  EXPECT_NE(message(plan).find("ZmpPlan.supports[2].t_single = -0.1"),
+  std::vector<PlannedStep> steps = SampleSteps();
+  steps[2].ss_time = -0.1;
+  plan = SampleWalk(ZmpTransfer::kLinear, steps);
+  EXPECT_NE(message(plan).find("ZmpPlan.steps[2].ss_time = -0.1"),
             std::string::npos)
       << message(plan);
-  plan = SampleWalk(ZmpTransfer::kLinear);
-  plan.supports[4].side = 2;
-  EXPECT_NE(message(plan).find("ZmpPlan.supports[4].side = 2"),
+  steps = SampleSteps();
+  steps[4].pose.p.x() = std::nan("");
+  plan = SampleWalk(ZmpTransfer::kLinear, steps);
+  // step 4's landing is support 5's foot
+  EXPECT_NE(message(plan).find("ZmpPlan.steps[5].support x = nan"),
             std::string::npos)
       << message(plan);
   plan = SampleWalk(ZmpTransfer::kLinear);

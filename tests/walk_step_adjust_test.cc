@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../controllers/walk/footstep_plan.h"
+#include "../controllers/walk/generators.h"
 #include "../controllers/walk/pattern_generator.h"
 #include "../controllers/walk/preview_control.h"
 #include "../controllers/walk/stabilizer.h"
@@ -218,6 +219,19 @@ TEST(StepAdjust, AdjusterMovesTheCurrentStepAndKeepsThePath) {
   EXPECT_NEAR(plan.step(k).pose.p.x(), before.step(k).pose.p.x() + gain2 * 0.06,
               kGeomTolerance);
   EXPECT_EQ(a.adjusted_steps(), 1);  // still the same step
+  // the steps after it moved by the step's whole move once: each update
+  // shifts them from where the last one left them (shifted from the plan
+  // again they would carry both moves, 0.05 m more here)
+  const double moved2 = plan.step(k).pose.p.x() - before.step(k).pose.p.x();
+  ASSERT_GT(std::abs(moved2 - moved), 10 * kGeomTolerance);
+  for (int i = k + 1; i < plan.size(); ++i) {
+    EXPECT_NEAR(plan.step(i).pose.p.x(), before.step(i).pose.p.x() + moved2,
+                kGeomTolerance)
+        << i;
+    EXPECT_NEAR(plan.step(i).pose.p.y(), before.step(i).pose.p.y(),
+                kGeomTolerance)
+        << i;
+  }
   // late in the swing: no change
   const double late = plan.SingleStart(k) + 0.8 * plan.step(k).ss_time;
   EXPECT_EQ(a.Update(late, k, Eigen::Vector2d(0.3, 0), kOmega, &plan), -1);

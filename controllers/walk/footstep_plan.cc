@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <utility>
 
+#include "params.h"
+
 namespace kubir::walk {
 
 namespace {
@@ -123,6 +125,71 @@ void FootstepPlan::Retime() {
   t_.assign(1, walk_start_);
   for (const PlannedStep& s : steps_)
     t_.push_back(t_.back() + s.ds_time + s.ss_time);
+}
+
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+}  // namespace
+
+void ReadStepTiming(const Params& p, StepParams* st) {
+  st->swing_height = p.Double("gait.swing_height", st->swing_height, 0.0, 0.15);
+  st->ss_time = p.Double("gait.single_support_time", st->ss_time, 0.1, 10);
+  st->ds_time = p.Double("gait.double_support_time", st->ds_time, 0.05, 10);
+}
+
+void ReadRegularWalk(const Params& p, StepParams* st) {
+  st->steps = p.Int("gait.steps", st->steps);
+  if (st->steps < 0 || st->steps > 200) {
+    p.Fail("gait.steps", "expected 0..200");
+  }
+  st->step_length = p.Double("gait.step_length", st->step_length, -0.3, 0.3);
+  st->step_width = p.Double("gait.step_width", st->step_width, 0.12, 0.4);
+  st->turn = kDegToRad * p.Double("gait.turn_deg", 0, -30, 30);
+  st->first_swing_right = ReadFirstSwing(p) == Side::kRight;
+}
+
+Side ReadFirstSwing(const Params& p) {
+  const std::string first = p.String("gait.first_swing", "right");
+  if (first != "right" && first != "left") {
+    p.Fail("gait.first_swing",
+           "expected 'left' or 'right', got '" + first + "'");
+  }
+  return first == "right" ? Side::kRight : Side::kLeft;
+}
+
+std::vector<PlannedStep> ReadFootsteps(const Params& p, const StepParams& st) {
+  std::vector<PlannedStep> steps;
+  if (p.Has("gait.footsteps")) {
+    p.Fail("gait.footsteps", "expected a list of maps (side, x, y, ...)");
+  }
+  for (int i = 0;; ++i) {
+    const std::string pre = "gait.footsteps." + std::to_string(i) + ".";
+    bool any = false;
+    for (const auto& kv : p.values()) any |= kv.first.rfind(pre, 0) == 0;
+    if (!any) break;
+    if (i == 0) {
+      // the regular walk's parameters have no meaning beside a list
+      for (const char* k :
+           {"steps", "step_length", "step_width", "turn_deg", "first_swing"}) {
+        const std::string key = std::string("gait.") + k;
+        if (p.Has(key)) p.Fail(key, "not used with gait.footsteps");
+      }
+    }
+    PlannedStep f;
+    const std::string side = p.String(pre + "side", "");
+    if (side != "left" && side != "right") {
+      p.Fail(pre + "side", "expected 'left' or 'right', got '" + side + "'");
+    }
+    f.side = side == "left" ? Side::kLeft : Side::kRight;
+    f.pose.p.x() = p.Double(pre + "x", 0, -100, 100);
+    f.pose.p.y() = p.Double(pre + "y", 0, -100, 100);
+    f.pose.yaw = kDegToRad * p.Double(pre + "yaw_deg", 0, -180, 180);
+    f.height = p.Double(pre + "height", st.swing_height, 0.0, 0.15);
+    f.ss_time = p.Double(pre + "single_support_time", st.ss_time, 0.1, 10);
+    f.ds_time = p.Double(pre + "double_support_time", st.ds_time, 0.05, 10);
+    steps.push_back(f);
+  }
+  return steps;
 }
 
 }  // namespace kubir::walk

@@ -13,6 +13,10 @@
 
 #include "side.h"
 
+namespace kubir {
+class Params;  // params.h
+}
+
 namespace kubir::walk {
 
 // a flat foot on the ground: sole point (x, y) and heading
@@ -42,6 +46,18 @@ struct StepParams {
   double turn = 0;             // heading change per step [rad]
   bool first_swing_right = true;
 };
+
+// gait.swing_height, gait.single_support_time, gait.double_support_time
+void ReadStepTiming(const Params& p, StepParams* st);
+// the regular walk: gait.steps, step_length, step_width, turn_deg,
+// first_swing
+void ReadRegularWalk(const Params& p, StepParams* st);
+// gait.first_swing: the foot that swings first ("right" by default)
+Side ReadFirstSwing(const Params& p);
+// gait.footsteps: a list of maps (flattened to gait.footsteps.<i>.<field>),
+// poses in the start frame, lift and times by default st's;
+// scenarios/README.md has the schema. Empty when not given.
+std::vector<PlannedStep> ReadFootsteps(const Params& p, const StepParams& st);
 
 class FootstepPlan {
  public:

@@ -3,9 +3,9 @@
 // ground point with its rate and acceleration, the reference ZMP, pelvis
 // height and heading, both sole poses and the planned phase. The controller
 // takes every derivative from here (no finite differences of the plan).
-//   cubic:   the thesis's eq 5.19 gait (gait.h)
-//   preview: ZMP preview control on the cart-table model (preview_gait.h)
-// Plain Eigen, no MuJoCo.
+// The generators themselves sit above this interface; generators.h makes
+// one by name (cubic: gait.h, preview: preview_gait.h). Plain Eigen, no
+// MuJoCo.
 #ifndef KUBIR_CONTROLLERS_WALK_PATTERN_GENERATOR_H_
 #define KUBIR_CONTROLLERS_WALK_PATTERN_GENERATOR_H_
 
@@ -15,6 +15,10 @@
 
 #include "footstep_plan.h"
 #include "side.h"
+
+namespace kubir {
+class Params;  // params.h
+}
 
 namespace kubir::walk {
 
@@ -51,6 +55,11 @@ struct GeneratorParams {
   // the first double support begins after the start phase
   double walk_start() const { return start_hold + start_time; }
 };
+
+// gait.start_hold ... gait.com_profile, and the preview generator's
+// gait.preview_* when `generator` is "preview"
+GeneratorParams ReadGeneratorParams(const Params& p,
+                                    const std::string& generator);
 
 // the robot as the walk begins (world frame)
 struct GeneratorStart {
@@ -97,10 +106,8 @@ struct Reference {
   double swing_s = 0;  // single support progress 0..1
 
   bool single_support() const { return kind == PhaseKind::kSingle; }
-  // the foot on the ground in single support
-  bool IsStance(Side s) const { return single_support() && stance == s; }
-  // the foot in the air in single support
-  bool IsSwing(Side s) const { return single_support() && stance != s; }
+  // the plan's support (side.h Support answers which foot)
+  Support support() const { return {single_support(), stance}; }
 };
 
 class PatternGenerator {
@@ -118,12 +125,6 @@ class PatternGenerator {
   // the end of the stop phase
   virtual double end_time() const = 0;
 };
-
-// "cubic" or "preview"; null with *error set otherwise (also when the
-// preview servo refuses its parameters)
-std::unique_ptr<PatternGenerator> MakeGenerator(const std::string& name,
-                                                const GeneratorParams& p,
-                                                std::string* error);
 
 }  // namespace kubir::walk
 

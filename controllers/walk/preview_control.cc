@@ -232,44 +232,55 @@ void PreviewGenerator::Publish(CartTableSample* out) const {
   out->p = (model_.c * x_).transpose();
 }
 
+namespace {
+
+// a foot's centre: `ahead` of its sole point along its heading
+Eigen::Vector2d Centre(const Footprint& f, double ahead) {
+  return f.p + ahead * Eigen::Vector2d(std::cos(f.yaw), std::sin(f.yaw));
+}
+
+}  // namespace
+
 ZmpReference::ZmpReference(const ZmpPlan& plan) : plan_(plan) {
+  const FootstepPlan& steps = plan.steps;
+  const int n = steps.size();
+  const Eigen::Vector2d end =
+      0.5 * (Centre(steps.FootBefore(n, Side::kLeft), plan.foot_centre_x) +
+             Centre(steps.FootBefore(n, Side::kRight), plan.foot_centre_x));
   RequireFinite("ZmpPlan.start.x", plan.start.x());
   RequireFinite("ZmpPlan.start.y", plan.start.y());
-  RequireFinite("ZmpPlan.end.x", plan.end.x());
-  RequireFinite("ZmpPlan.end.y", plan.end.y());
-  RequireNonNegative("ZmpPlan.start_hold", plan.start_hold);
+  RequireFinite("ZmpPlan end.x", end.x());
+  RequireFinite("ZmpPlan end.y", end.y());
+  RequireNonNegative("ZmpPlan.steps.walk_start", steps.walk_start());
   RequireNonNegative("ZmpPlan.end_transfer", plan.end_transfer);
-  for (size_t i = 0; i < plan.supports.size(); ++i) {
-    const Footstep& f = plan.supports[i];
-    const std::string at = "ZmpPlan.supports[" + std::to_string(i) + "].";
-    RequireFinite(at + "x", f.x);
-    RequireFinite(at + "y", f.y);
-    if (f.side != 0 && f.side != 1) {
-      throw std::invalid_argument(
-          Bad(at + "side", f.side, "must be 0 (left) or 1 (right)"));
-    }
-    RequireNonNegative(at + "t_single", f.t_single);
-    RequireNonNegative(at + "t_double", f.t_double);
-  }
 
   // way-points: start, start (hold), then each support twice (arrive,
   // leave), then end
-  const size_t n = 3 + 2 * plan.supports.size();
-  t_.reserve(n);
-  pt_.reserve(n);
+  const size_t points = 3 + 2 * n;
+  t_.reserve(points);
+  pt_.reserve(points);
   t_.push_back(0);
   pt_.push_back(plan.start);
-  t_.push_back(plan.start_hold);
+  t_.push_back(steps.walk_start());
   pt_.push_back(plan.start);
-  for (const Footstep& f : plan.supports) {
-    const Eigen::Vector2d centre(f.x, f.y);
-    t_.push_back(t_.back() + f.t_double);
+  for (int i = 0; i < n; ++i) {
+    const PlannedStep& f = steps.step(i);
+    const std::string at = "ZmpPlan.steps[" + std::to_string(i) + "].";
+    const Eigen::Vector2d centre =
+        i == plan.moved_support
+            ? plan.moved_at
+            : Centre(steps.FootBefore(i, Other(f.side)), plan.foot_centre_x);
+    RequireFinite(at + "support x", centre.x());
+    RequireFinite(at + "support y", centre.y());
+    RequireNonNegative(at + "ss_time", f.ss_time);
+    RequireNonNegative(at + "ds_time", f.ds_time);
+    t_.push_back(t_.back() + f.ds_time);
     pt_.push_back(centre);
-    t_.push_back(t_.back() + f.t_single);
+    t_.push_back(t_.back() + f.ss_time);
     pt_.push_back(centre);
   }
   t_.push_back(t_.back() + plan.end_transfer);
-  pt_.push_back(plan.end);
+  pt_.push_back(end);
 }
 
 Eigen::Vector2d ZmpReference::OnSegment(int s, double t) const {

@@ -47,6 +47,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "footstep_plan.h"
+#include "side.h"
+
 namespace kubir::walk {
 
 // Parameters of the preview controller. Constructors that take them throw
@@ -177,36 +180,32 @@ class PreviewGenerator {
   Eigen::Matrix2Xd window_;
 };
 
-// A footstep as the ZMP reference sees it: the foot's centre on the ground,
-// which foot (0 left, 1 right; not used by the ZMP, carried for the caller),
-// how long it is the only support, and how long the double support before
-// it lasts (the ZMP moving onto it).
-struct Footstep {
-  double x = 0, y = 0;
-  int side = 0;
-  double t_single = 0;  // [s], >= 0
-  double t_double = 0;  // [s], >= 0
-};
-
 // How the ZMP moves between the feet in double support.
 enum class ZmpTransfer {
   kLinear,  // at constant speed (Kajita 2003): continuous, kinked
   kCubic,   // smoothstep s = 3 t^2 - 2 t^3: zero speed at either end (C1)
 };
 
-// What the ZMP reference is made of. From t = 0 it rests at start for
-// start_hold, then for each support in turn moves onto it in its t_double
-// and stays at its centre for its t_single; after the last, it moves to end
-// in end_transfer and rests there for good.
+// What the ZMP reference is made of: the walk's footstep plan
+// (footstep_plan.h) itself. From t = 0 it rests at start until the plan's
+// walk_start(), then for each step i moves, in the step's double support,
+// onto support i (the centre of the foot that stays while step i swings:
+// foot_centre_x ahead of its sole point along its heading) and stays there
+// for the step's single support; after the last step it moves to the
+// midpoint of the final feet's centres in end_transfer and rests there for
+// good.
 //
 // For a walk from feet L0 and R0, swing right first, with footprints R1, L2,
 // ..., and a closing step F beside the last support S: supports = L0, R1,
 // L2, ..., S; end = midpoint of S and F.
 struct ZmpPlan {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
-  double start_hold = 0;  // [s], >= 0
-  std::vector<Footstep> supports;
-  Eigen::Vector2d end = Eigen::Vector2d::Zero();
+  FootstepPlan steps;
+  double foot_centre_x = 0;  // [m]
+  // support `moved_support` (-1: none) is at moved_at, not at its foot's
+  // centre (a reference re-based on the measured ZMP, preview_gait.h)
+  int moved_support = -1;
+  Eigen::Vector2d moved_at = Eigen::Vector2d::Zero();
   double end_transfer = 0;  // [s], >= 0
   ZmpTransfer transfer = ZmpTransfer::kLinear;
 };
@@ -216,7 +215,7 @@ struct ZmpPlan {
 class ZmpReference {
  public:
   // validates the plan (throws std::invalid_argument naming
-  // "ZmpPlan.supports[i].t_single = ..." and so on)
+  // "ZmpPlan.steps[i].ss_time = ..." and so on)
   explicit ZmpReference(const ZmpPlan& plan);
 
   // p_ref(t); t < 0 gives start, t >= end_time() gives end
@@ -231,6 +230,11 @@ class ZmpReference {
   double single_start(int i) const { return t_[2 * i + 2]; }
   double single_end(int i) const { return t_[2 * i + 3]; }
   const ZmpPlan& plan() const { return plan_; }
+  // the ZMP where support i rests (its foot's centre, or moved_at)
+  Eigen::Vector2d support(int i) const { return pt_[2 * i + 2]; }
+  int supports() const { return plan_.steps.size(); }
+  // where the ZMP rests at the end: the final feet's centres' midpoint
+  Eigen::Vector2d end() const { return pt_.back(); }
 
  private:
   ZmpPlan plan_;

@@ -1,37 +1,15 @@
 #include "preview_gait.h"
 
-#include <cmath>
-
 namespace kubir::walk {
 
-namespace {
-
-Eigen::Vector2d Centre(const Footprint& f, double ahead) {
-  return f.p + ahead * Eigen::Vector2d(std::cos(f.yaw), std::sin(f.yaw));
-}
-
-}  // namespace
-
+// the plan itself is the ZMP reference's (preview_control.h ZmpPlan)
 ZmpPlan PreviewGait::MakeZmpPlan(const FootstepPlan& plan) const {
   ZmpPlan z;
   z.start = start_.com;
-  z.start_hold = plan.walk_start();
-  for (int i = 0; i < plan.size(); ++i) {
-    const PlannedStep& s = plan.step(i);
-    const Eigen::Vector2d c =
-        Centre(plan.FootBefore(i, Other(s.side)), p_.foot_centre_x);
-    Footstep sup;  // preview_control.h: a support of the ZMP reference
-    const Eigen::Vector2d at = i == rebased_step_ ? rebased_zmp_ : c;
-    sup.x = at.x();
-    sup.y = at.y();
-    sup.side = Index(Other(s.side));
-    sup.t_single = s.ss_time;
-    sup.t_double = s.ds_time;
-    z.supports.push_back(sup);
-  }
-  const int n = plan.size();
-  z.end = 0.5 * (Centre(plan.FootBefore(n, Side::kLeft), p_.foot_centre_x) +
-                 Centre(plan.FootBefore(n, Side::kRight), p_.foot_centre_x));
+  z.steps = plan;
+  z.foot_centre_x = p_.foot_centre_x;
+  z.moved_support = rebased_step_;
+  z.moved_at = rebased_zmp_;
   z.end_transfer = p_.stop_time;
   z.transfer = ZmpTransfer::kLinear;
   return z;

@@ -1,4 +1,5 @@
-// Which foot: the one convention of the walk controller. Arrays of two
+// Which foot: the one convention of the walk controller, and which feet
+// support. Arrays of two
 // (feet, legs) are indexed by Index(side): [0] left, [1] right.
 #ifndef KUBIR_CONTROLLERS_WALK_SIDE_H_
 #define KUBIR_CONTROLLERS_WALK_SIDE_H_
@@ -20,6 +21,18 @@ constexpr double LateralSign(Side s) { return s == Side::kLeft ? 1.0 : -1.0; }
 constexpr const char* Name(Side s) {
   return s == Side::kLeft ? "left" : "right";
 }
+
+// Which feet carry the robot: the one answer to "which foot supports". The
+// state machine's (walk_state.h, from the measured touchdowns) and the
+// plan's (pattern_generator.h Reference) are both of this type.
+struct Support {
+  bool single = false;  // one foot: `stance`; else both
+  Side stance = Side::kLeft;
+  // the foot on the ground in single support
+  constexpr bool IsStance(Side s) const { return single && stance == s; }
+  // the foot in the air in single support
+  constexpr bool IsSwing(Side s) const { return single && stance != s; }
+};
 
 }  // namespace kubir::walk
 

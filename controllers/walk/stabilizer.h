@@ -42,14 +42,6 @@ struct StabilizerGains {
   double com_excess_gain = 0;
 };
 
-// which feet carry the robot (the walk state machine's view)
-struct Support {
-  bool single = false;  // one foot: `stance`; else both
-  Side stance = Side::kLeft;
-  bool IsStance(Side s) const { return single && stance == s; }
-  bool IsSwing(Side s) const { return single && stance != s; }
-};
-
 // the sole rectangle in the foot frame (origin at the sole point)
 struct SoleGeometry {
   double centre_x = 0.04;         // sole centre ahead of the ankle [m]

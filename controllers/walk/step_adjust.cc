@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "params.h"
+
 namespace kubir::walk {
 
 namespace {
@@ -142,6 +144,27 @@ int StepAdjuster::Move(int step, const Footprint& target, bool cut,
   cut_ = cut_ || cut;
   offset_ = target.p - planned_.p;
   return step;
+}
+
+StepAdjustParams ReadStepAdjustParams(const Params& p) {
+  StepAdjustParams a;
+  a.enabled = p.Bool("step_adjust.enabled", a.enabled);
+  a.threshold = p.Double("step_adjust.threshold", a.threshold, 0, 0.5);
+  a.max_forward = p.Double("step_adjust.max_forward", a.max_forward, 0, 0.6);
+  a.max_backward = p.Double("step_adjust.max_backward", a.max_backward, 0, 0.6);
+  // 0.18 m: the soles (0.16 m wide) 2 cm apart; less lets them touch
+  a.min_width = p.Double("step_adjust.min_width", a.min_width, 0.18, 0.6);
+  a.max_width = p.Double("step_adjust.max_width", a.max_width, 0.18, 0.6);
+  if (a.max_width < a.min_width)
+    p.Fail("step_adjust.max_width", "must be >= step_adjust.min_width");
+  a.max_reach = p.Double("step_adjust.max_reach", a.max_reach, 0.18, 0.6);
+  if (a.max_reach < a.min_width)
+    p.Fail("step_adjust.max_reach", "must be >= step_adjust.min_width");
+  a.latest_swing = p.Double("step_adjust.latest_swing", a.latest_swing, 0, 1);
+  a.gain = p.Double("step_adjust.gain", a.gain, 0, 2);
+  a.single_only = p.Bool("step_adjust.single_support_only", a.single_only);
+  a.rebase = p.Bool("step_adjust.rebase", a.rebase);
+  return a;
 }
 
 }  // namespace kubir::walk

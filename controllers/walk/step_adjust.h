@@ -23,6 +23,10 @@
 #include "footstep_plan.h"
 #include "side.h"
 
+namespace kubir {
+class Params;  // params.h
+}
+
 namespace kubir::walk {
 
 struct StepAdjustParams {
@@ -54,6 +58,10 @@ struct StepAdjustParams {
   // against a reference that moved with the new footsteps
   bool rebase = true;
 };
+
+// step_adjust.enabled ... step_adjust.rebase: off by default (the walks
+// log as before)
+StepAdjustParams ReadStepAdjustParams(const Params& p);
 
 // the swing foot's landing moved by the capture-point error `xi_error`
 // carried `t_remaining` to the touchdown, inside the reach of a foot of

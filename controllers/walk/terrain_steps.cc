@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analytic/cubic.h"
+#include "params.h"
 
 namespace kubir::walk {
 
@@ -149,7 +150,7 @@ void TerrainGait::Sample(double t, Reference* out) {
   const int k = out->step;
   for (const Side side : kSides) {
     const int i = Index(side);
-    if (out->IsSwing(side) && k >= 0 && k < n) {
+    if (out->support().IsSwing(side) && k >= 0 && k < n) {
       const StepGround& g = steps_[k];
       const Footprint from = plan_.FootBefore(k, side);
       const Footprint& to = plan_.step(k).pose;
@@ -195,6 +196,17 @@ bool LegInverseOnSurface(const LegDims& g, Side side,
   q->ankle_pitch += pitch;
   q->ankle_roll += roll;
   return ok;
+}
+
+TerrainStepParams ReadTerrainStepParams(const Params& p) {
+  TerrainStepParams t;
+  t.clearance = p.Double("terrain.clearance", t.clearance, 0, 0.3);
+  t.lift = p.Double("terrain.lift_fraction", t.lift, 0.05, 0.45);
+  t.reach = p.Double("terrain.edge_reach", t.reach, 0, 0.3);
+  t.step_down_share =
+      p.Double("terrain.step_down_share", t.step_down_share, 0, 1);
+  t.keep_footholds = p.Bool("terrain.keep_footholds", t.keep_footholds);
+  return t;
 }
 
 }  // namespace kubir::walk

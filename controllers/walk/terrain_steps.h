@@ -29,6 +29,10 @@
 #include "leg_ik.h"
 #include "pattern_generator.h"
 
+namespace kubir {
+class Params;  // params.h
+}
+
 namespace kubir::walk {
 
 struct TerrainStepParams {
@@ -50,6 +54,10 @@ struct TerrainStepParams {
   // later footholds where they were planned (KeptFootholds)
   bool keep_footholds = false;
 };
+
+// terrain.clearance, lift_fraction, edge_reach, step_down_share,
+// keep_footholds
+TerrainStepParams ReadTerrainStepParams(const Params& p);
 
 class TerrainGait : public PatternGenerator {
  public:

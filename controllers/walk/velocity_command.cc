@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "params.h"
+
 namespace kubir::walk {
 
 namespace {
@@ -189,6 +191,55 @@ bool CommandStepper::SolesClear(const Footprint& a, const Footprint& b) const {
     if (std::abs(n.dot(d)) > ra + rb) return true;
   }
   return false;
+}
+
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+}  // namespace
+
+std::vector<CommandPoint> ReadCommandPoints(const Params& p) {
+  if (p.Has("gait.command")) {
+    p.Fail("gait.command", "expected a list of maps (t, vx, vy, ...)");
+  }
+  std::vector<CommandPoint> points;
+  for (int i = 0;; ++i) {
+    const std::string pre = "gait.command." + std::to_string(i) + ".";
+    std::string any;  // one of the item's keys, for its line
+    for (const auto& kv : p.values()) {
+      if (any.empty() && kv.first.rfind(pre, 0) == 0) any = kv.first;
+    }
+    if (any.empty()) break;
+    CommandPoint c;
+    if (!p.Has(pre + "t")) {
+      p.Fail(any, "this item has no 't' (its start time, required)");
+    }
+    c.t = p.Double(pre + "t", 0, 0, 3600);
+    if (i > 0 && !(c.t > points.back().t)) {
+      p.Fail(pre + "t",
+             "must be later than gait.command." + std::to_string(i - 1) + ".t");
+    }
+    c.v.vx = p.Double(pre + "vx", 0, -1, 1);
+    c.v.vy = p.Double(pre + "vy", 0, -0.5, 0.5);
+    c.v.wz = kDegToRad * p.Double(pre + "yaw_rate_deg", 0, -90, 90);
+    c.ramp = p.Double(pre + "ramp", 0, 0, 3600);
+    points.push_back(c);
+  }
+  return points;
+}
+
+CommandStepParams ReadCommandStepParams(const Params& p, const StepParams& st) {
+  CommandStepParams c;
+  c.step_width = p.Double("gait.step_width", c.step_width, 0.12, 0.4);
+  c.max_forward = p.Double("gait.max_step_length", c.max_forward, 0, 0.3);
+  c.max_backward = p.Double("gait.max_back_step", c.max_backward, 0, 0.3);
+  c.max_side = p.Double("gait.max_side_step", c.max_side, 0, 0.2);
+  // in degrees: 20 (the struct's 0.349 rad, rounded)
+  c.max_turn = kDegToRad * p.Double("gait.max_turn_deg", 20, 0, 45);
+  c.clearance = p.Double("gait.sole_clearance", c.clearance, 0, 0.1);
+  c.swing_height = st.swing_height;
+  c.ss_time = st.ss_time;
+  c.ds_time = st.ds_time;
+  return c;
 }
 
 }  // namespace kubir::walk

@@ -14,6 +14,10 @@
 #include "footstep_plan.h"
 #include "side.h"
 
+namespace kubir {
+class Params;  // params.h
+}
+
 namespace kubir::walk {
 
 // a body velocity in the robot's heading frame
@@ -75,6 +79,14 @@ struct CommandStepParams {
   double sole_half_length = 0.13;
   double sole_half_width = 0.08;
 };
+
+// gait.command: a list of maps (flattened to gait.command.<i>.<field>), the
+// commanded velocities in time (scenarios/README.md); empty when not given
+std::vector<CommandPoint> ReadCommandPoints(const Params& p);
+// the command's stepping limits (gait.step_width, max_step_length,
+// max_back_step, max_side_step, max_turn_deg, sole_clearance); lift and
+// times from the walk's `st`
+CommandStepParams ReadCommandStepParams(const Params& p, const StepParams& st);
 
 class CommandStepper {
  public:

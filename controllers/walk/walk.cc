@@ -178,8 +178,7 @@ class Walk : public kubir::Controller {
     in.cop = b.cop;
     const kubir::walk::Reference& gs = planner_.Update(in, &stab_);
     const kubir::walk::WalkStateMachine& fsm = planner_.state();
-    support_.single = fsm.single_support();
-    support_.stance = fsm.stance();
+    support_ = fsm.support();
     phase_ = fsm.name();
     support_sig_ = support_.single ? kubir::walk::Index(support_.stance) : -1;
     return gs;
@@ -201,7 +200,7 @@ class Walk : public kubir::Controller {
     const Eigen::Matrix3d tilt = PelvisTilt(d);
     for (const Side side : kubir::walk::kSides) {
       const int i = kubir::walk::Index(side);
-      const bool swing = gs.IsSwing(side) && tilt_comp_;
+      const bool swing = gs.support().IsSwing(side) && tilt_comp_;
       Vector3d local = rz.transpose() * (gs.foot[i] - pelvis);
       if (swing) local = tilt.transpose() * local;
       if (swing) local.z() -= land_depth_ * gs.swing_s * gs.swing_s;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "controller.h"
+#include "generators.h"
 
 namespace kubir::walk {
 

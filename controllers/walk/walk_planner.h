@@ -123,12 +123,9 @@ class WalkPlanner {
   void SummaryTail(std::vector<std::pair<std::string, std::string>>* e) const;
 
  private:
-  void ReadGait(const Params& p);
   void ReadStepAdjust(const Params& p);
   void ReadStandStep(const Params& p);
-  void ReadFootsteps(const Params& p);
   void ReadCommand(const Params& p);
-  void ReadCommandLimits(const Params& p);
   FootstepPlan FirstPlan(const Footprint feet[2]) const;
   std::unique_ptr<PatternGenerator> OnTerrain(
       std::unique_ptr<PatternGenerator> gen) const;

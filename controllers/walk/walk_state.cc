@@ -1,5 +1,7 @@
 #include "walk_state.h"
 
+#include "params.h"
+
 namespace kubir::walk {
 
 void WalkStateMachine::Reset(const FootstepPlan* plan,
@@ -64,6 +66,13 @@ void WalkStateMachine::Touchdown(double offset, bool landed) {
   ++step_;
   state_ = step_ < plan_->size() ? PhaseKind::kDouble : PhaseKind::kStop;
   if (state_ == PhaseKind::kDouble) stance_ = Other(plan_->step(step_).side);
+}
+
+TouchdownParams ReadTouchdownParams(const Params& p) {
+  TouchdownParams t;
+  t.force = p.Double("landing.touchdown_force", t.force, 1, 2000);
+  t.max_late = p.Double("landing.max_late_time", t.max_late, 0, 2);
+  return t;
 }
 
 }  // namespace kubir::walk

@@ -12,6 +12,10 @@
 #include "pattern_generator.h"
 #include "side.h"
 
+namespace kubir {
+class Params;  // params.h
+}
+
 namespace kubir::walk {
 
 struct TouchdownParams {
@@ -20,6 +24,9 @@ struct TouchdownParams {
   double min_swing = 0.5;  // touchdown counts after this share of the swing
   double max_late = 0.3;   // longest wait for a late touchdown [s]
 };
+
+// landing.touchdown_force, landing.max_late_time
+TouchdownParams ReadTouchdownParams(const Params& p);
 
 class WalkStateMachine {
  public:
@@ -33,7 +40,8 @@ class WalkStateMachine {
   // single support: the stance foot; double support: the next stance foot
   Side stance() const { return stance_; }
   bool single_support() const { return state_ == PhaseKind::kSingle; }
-  bool IsStance(Side s) const { return single_support() && stance_ == s; }
+  // the measured support (side.h Support answers which foot)
+  Support support() const { return {single_support(), stance_}; }
   int step() const { return step_; }  // footstep index (plan size: stop)
   const char* name() const { return PhaseName(state_, stance_); }
 
