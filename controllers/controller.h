@@ -49,7 +49,8 @@
 // 3: Controller::SummaryEntries
 // 4: StepContext::contacts() (the balance read-out without the model ZMP)
 // 5: BalanceState::ground_z (the plane of the ZMP and CoP on terrain)
-#define KUBIR_CONTROLLER_ABI_VERSION 5
+// 6: Signals' declared roles (SignalRole)
+#define KUBIR_CONTROLLER_ABI_VERSION 6
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
@@ -79,6 +80,14 @@ namespace kubir {
 
 constexpr int kControllerAbiVersion = KUBIR_CONTROLLER_ABI_VERSION;
 
+// What the runner reads a signal for, beyond logging it (declared by the
+// controller, never guessed from the name).
+enum class SignalRole {
+  // 1 while the controller's plan is in single support, else 0: the
+  // summary's planned single-support figures (runner.h RunSummary)
+  kPlannedSingleSupport,
+};
+
 // Named scalar signals a controller exposes to the log ("sig_<name>" columns)
 // and to video overlays: register pointers to your own members at Reset();
 // the runner reads them at each logged sample, so updating them costs nothing.
@@ -87,13 +96,30 @@ class Signals {
   void Add(const std::string& name, const double* value) {
     entries_.emplace_back(name, value);
   }
+  // a signal the runner also reads for `role` (the last one declared counts)
+  void Add(const std::string& name, const double* value, SignalRole role) {
+    Add(name, value);
+    roles_.emplace_back(role, value);
+  }
   const std::vector<std::pair<std::string, const double*>>& entries() const {
     return entries_;
   }
-  void Clear() { entries_.clear(); }
+  // the signal declared for `role`, or null
+  const double* Role(SignalRole role) const {
+    const double* found = nullptr;
+    for (const auto& [r, value] : roles_) {
+      if (r == role) found = value;
+    }
+    return found;
+  }
+  void Clear() {
+    entries_.clear();
+    roles_.clear();
+  }
 
  private:
   std::vector<std::pair<std::string, const double*>> entries_;
+  std::vector<std::pair<SignalRole, const double*>> roles_;
 };
 
 // What a controller receives once, before the first step. `d` holds the

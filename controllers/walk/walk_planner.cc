@@ -294,7 +294,8 @@ void WalkPlanner::RegisterSignals(Signals* s) const {
   s->Add("plan_delay", &plan_delay_);
   s->Add("touchdown_offset", &touchdown_offset_);
   // the runner's planned single-support figures (summary.json)
-  s->Add("planned_single_support", &planned_single_);
+  s->Add("planned_single_support", &planned_single_,
+         SignalRole::kPlannedSingleSupport);
   if (command_mode_) {
     s->Add("cmd_vx", &cmd_sig_[0]);
     s->Add("cmd_vy", &cmd_sig_[1]);

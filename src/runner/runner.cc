@@ -245,8 +245,9 @@ struct Runner::Impl : public StepContext {
   std::vector<RunObserver*> observers;
   double x0 = 0;  // pelvis x at the start [m]
   std::int64_t ss_samples = 0, ss_inside = 0;
-  // the controller's plan (signal `planned_single_support`), and the walk's
-  // first lift-off and last touchdown (time, pelvis x) for its mean speed
+  // the controller's plan (its signal of role kPlannedSingleSupport), and the
+  // walk's first lift-off and last touchdown (time, pelvis x) for its mean
+  // speed
   const double* plan_single = nullptr;
   std::int64_t pss_samples = 0, pss_inside = 0;
   int feet_down_prev = -1, pelvis_qx = -1;
@@ -539,10 +540,7 @@ void Runner::Impl::CreateController() {
                 "': unknown parameter for controller '" + sc.controller + "'");
   }
   has_phase = ctl->Phase() != nullptr;
-  plan_single = nullptr;
-  for (const auto& [name, ptr] : signals.entries()) {
-    if (name == "planned_single_support") plan_single = ptr;
-  }
+  plan_single = signals.Role(SignalRole::kPlannedSingleSupport);
 }
 
 void Runner::Impl::CheckInitialState() {

@@ -78,7 +78,8 @@ struct RunSummary {
   // two), pelvis x over time [m/s]; < 0 time: none
   double mean_forward_speed = 0;
   double speed_time = -1;
-  // samples the controller's `planned_single_support` signal marks (> 0.5);
+  // samples the controller's SignalRole::kPlannedSingleSupport signal marks
+  // (> 0.5);
   // < 0: the controller has no such signal
   double planned_single_support_time = -1;
   double zmp_inside_planned_fraction = -1;  // < 0: none, or no signal

@@ -592,12 +592,6 @@ std::string ResolveScenarioPath(const std::string& name_or_path) {
               " (known scenarios: " + (known.empty() ? "none" : known) + ")");
 }
 
-std::string DefaultScenarioName() {
-  // the walking scenario once it exists, `stand` until then
-  for (const char* name : {"walk", "walk_forward"}) {
-    if (IsFile(SourceDir() + "/scenarios/" + name + ".yaml")) return name;
-  }
-  return "stand";
-}
+std::string DefaultScenarioName() { return "walk_forward"; }
 
 }  // namespace kubir

@@ -85,7 +85,7 @@ std::vector<std::string> ListScenarios();
 std::string PathStem(const std::string& path);
 std::string PathFolder(const std::string& path);
 
-// The scenario `kubir run` uses without an argument.
+// The scenario `kubir run` uses without an argument: walk_forward.
 std::string DefaultScenarioName();
 
 }  // namespace kubir
