@@ -298,10 +298,10 @@ void PitchSection(const Figures& f, const std::string& data,
       "<b>Equations:</b> eq 4.1–4.3 (screw force from the weight the joint "
       "carries, M<sub>i</sub> = 89, 86, 81 kgf) and eq 4.4 (motor torque "
       "τ = F l<sub>b</sub>/(2πη)·A). <b>Errata corrected:</b> the masses are "
-      "kgf, so g is restored (ERRATA §4); A = 1/5.8, not 5.8 (ERRATA §4, spec "
-      "§6.5: 0.0609789 N m per 1000 N); the screw's moment arm is ∂d/∂β "
-      "(virtual work), not a<sub>4</sub> cos ψ of eq 3.18–3.19 (ERRATA §3, "
-      "spec §6.2). Eq 4.1–4.3's levers and angles (L<sub>i2</sub>, "
+      "kgf, so g is restored (docs/ERRATA.md E10); A = 1/5.8, not 5.8 (E10: "
+      "0.0609789 N m per 1000 N); the screw's moment arm is ∂d/∂β "
+      "(virtual work), not a<sub>4</sub> cos ψ of eq 3.18–3.19 (docs/ERRATA.md "
+      "E8). Eq 4.1–4.3's levers and angles (L<sub>i2</sub>, "
       "θ<sub>i1</sub>, θ<sub>i3</sub>, N<sub>1</sub>, N<sub>2</sub>) are "
       "dimensions of Fig 4.1–4.3, which the text does not give; the "
       "<b>printed</b> curve reads them with the model's geometry: the thesis's "
@@ -391,7 +391,7 @@ void RollSection(const Figures& f, const std::string& data,
       "the 4-link frontal chain (Fig 4.7). <b>Errata corrected:</b> g is "
       "missing (masses in kgf) and each mass gets one lever, where the "
       "horizontal distance of every outboard mass from the joint belongs "
-      "(ERRATA §4, spec §6.4). <b>Printed:</b> g·Σ m<sub>i</sub> "
+      "(docs/ERRATA.md E10). <b>Printed:</b> g·Σ m<sub>i</sub> "
       "l<sub>i</sub> sin θ<sub>i</sub> (g restored). <b>Corrected:</b> the "
       "true quasi-static moment balance (roll_load::GravityLoad). "
       "<b>Simulated:</b> static holds (MuJoCo inverse dynamics) of a rig "
@@ -489,7 +489,7 @@ void Roll2LinkSection(const Figures& f, const std::string& data,
       "θ<sub>2</sub> 0 → −10° by eq 5.19 in 1 s). <b>Errata corrected:</b> "
       "eq 5.14–5.17 are right as printed in the thesis's convention H "
       "(angles from the horizontal); the upright robot's convention V needs "
-      "the −sin gravity terms (ERRATA §1.1–1.2, 5-17); Table 5.1's inertias "
+      "the −sin gravity terms (docs/ERRATA.md E5); Table 5.1's inertias "
       "are read about the COM (5-14). <b>Simulated:</b> model/bench/"
       "roll2link.xml (ankle 0.10 m above the ground): MuJoCo's inverse "
       "dynamics of the prescribed motion, and the actuator forces of a "
@@ -564,9 +564,8 @@ void ConclusionSection(const Figures& f, const Walk& w, report::Page* page) {
       (w.fell ? ", <span class='bad'>it fell</span>" : "") +
       ". Demand = |motor torque| / rated motor torque (screw motors: eq 4.4 "
       "from the screw force; roll motors: joint torque / reduction), over "
-      "the single-support samples. The dynamic walk (walk_preview) does "
-      "not yet meet its criteria (docs/WALKING.md); pass any run with "
-      "--walk to see its demand.");
+      "the single-support samples. Pass any run with --walk to see its "
+      "demand.");
   std::vector<std::vector<Cell>> rows;
   for (const MotorDemand& m : w.motors) {
     const auto cell = [](double v) {
@@ -718,7 +717,7 @@ void MakeThesis(const std::string& out, const std::string& walk_dir) {
   page.Paragraph(
       "M.-K. Kim, <i>Design and Dynamic Analysis of Biped Walking Robot with "
       "25 D.O.F</i> (2005), chapters 4 and 5, beside KUBIR-Sim. Each section "
-      "names the equation, the erratum corrected (shared/spec/ERRATA.md), and "
+      "names the equation, the erratum corrected (docs/ERRATA.md), and "
       "shows the printed form, the corrected one (src/analytic) and the "
       "simulation (MuJoCo), with the largest difference measured. Sections: "
       "<a href='#fig4_4'>Fig 4.4–4.6</a>, <a href='#fig4_8'>Fig 4.8–4.11</a>,"
