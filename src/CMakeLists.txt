@@ -49,7 +49,7 @@ target_link_libraries(kubir_sweep PUBLIC kubir_runner kubir_log kubir_sim yaml-c
 
 # HTML pages and gnuplot plots of `kubir report` and `kubir thesis`
 kubir_area_library(kubir_report report)
-target_link_libraries(kubir_report PUBLIC kubir_sim nlohmann_json::nlohmann_json)
+target_link_libraries(kubir_report PUBLIC kubir_compare kubir_log kubir_sim nlohmann_json::nlohmann_json)
 
 # the command line
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)

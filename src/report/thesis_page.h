@@ -1,0 +1,48 @@
+// The `kubir thesis` page (docs/THESIS.md): the thesis's figures of
+// chapters 4 and 5 (printed, corrected, simulated) and its conclusions
+// checked against a walk's motor demand, written as DIR/thesis.html with
+// its data and plots in DIR/thesis/. The CLI (cli/thesis_cmd.cc) parses the
+// options and runs the short walk when none is given.
+#ifndef KUBIR_REPORT_THESIS_PAGE_H_
+#define KUBIR_REPORT_THESIS_PAGE_H_
+
+#include <string>
+#include <vector>
+
+namespace kubir::report {
+
+struct MotorDemand {
+  std::string motor, role;    // "knee", "support" / "swing"
+  double rated = 0;           // motor rated torque [N m]
+  std::vector<double> ratio;  // |motor torque| / rated, per sample
+  double peak = 0, p95 = 0, median = 0;
+};
+
+// a walk's motor demand in single support
+struct WalkDemand {
+  std::string dir, how;  // where, and whether given or run here
+  std::string scenario;  // from its summary.json
+  double duration = 0, single_support_s = 0;
+  int single_samples = 0;
+  bool fell = false;
+  std::vector<MotorDemand> motors;
+};
+
+// throws naming --walk if `dir` is not a finished run (log.csv and
+// summary.json)
+void CheckWalkRun(const std::string& dir);
+
+// the motor demand per motor in single support of the finished run `dir`
+// (its log read by log/log_reader.h); `how` says where the run came from
+WalkDemand AnalyseWalk(const std::string& dir, const std::string& how);
+
+// gnuplot there, DIR (with its parents) and DIR/thesis made; an old page
+// removed. Throws kubir::Error naming --out.
+void PrepareThesisOut(const std::string& out);
+
+// the figures' data, plots and DIR/thesis.html with the walk's demand `w`
+void WriteThesisPage(const std::string& out, const WalkDemand& w);
+
+}  // namespace kubir::report
+
+#endif  // KUBIR_REPORT_THESIS_PAGE_H_
