@@ -11,11 +11,13 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "log/log_reader.h"
 #include "render/replay.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
+#include "runner/terrain_monitor.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
 #include "sim/terrain_geoms.h"
@@ -39,6 +41,9 @@ constexpr double kSettleTol = 0.005;
 // a box: ~1 mm, feet at slightly different depths in double support) times
 // F_horizontal / F_z (< 0.3 in a walk) [m]
 constexpr double kZmpCopOnTerrainTol = 3e-4;
+
+// the monitor's slip is a difference of two sole positions as given [m]
+constexpr double kSlipTolerance = 1e-12;
 
 class RunnerTerrain : public ::testing::Test {
  protected:
@@ -260,6 +265,47 @@ TEST_F(RunnerTerrain, ShinOnAStepIsAFault) {
   EXPECT_GT(t["non_sole_contact_samples"].get<int>(), 0);
   EXPECT_NE(t["first_fault"].get<std::string>().find("terrain_platform0_0"),
             std::string::npos);
+}
+
+// The stance slip is measured from where the sole was when its load came
+// on, through the whole stance: a sole sliding 9.8 mm (slope_up's measured
+// slip) reads 9.8 mm, and the next stance is measured on its own.
+TEST_F(RunnerTerrain, MonitorMeasuresAKnownSlide) {
+  ModelPtr m = LoadModel(DefaultModelPath());
+  DataPtr d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  TerrainMonitor monitor(m.get());
+  ASSERT_TRUE(monitor.ok());
+  monitor.Start(m.get(), d.get());
+  d->ncon = 0;  // no contacts: the faults are not looked at here
+  const int site = mj_name2id(m.get(), mjOBJ_SITE, "left_sole");
+  ASSERT_GE(site, 0);
+  const double x0 = d->site_xpos[3 * site];
+  constexpr double kSlide = 0.0098, kBack = 0.003;  // [m]
+  constexpr int kSamples = 100;
+  BalanceState bal;
+  bal.feet[0].force.z() = 2 * kStanceLoadForce;  // the left foot in stance
+  bal.feet[1].force.z() = 0;
+  double t = 0;
+  for (int k = 0; k <= kSamples; ++k, t += 0.01) {
+    d->site_xpos[3 * site] = x0 + kSlide * k / kSamples;
+    monitor.Sample(m.get(), d.get(), bal, t);
+  }
+  EXPECT_NEAR(monitor.max_slip(), kSlide, kSlipTolerance);
+  // lifted, then a second stance that slides back 3 mm
+  bal.feet[0].force.z() = 0;
+  monitor.Sample(m.get(), d.get(), bal, t);
+  bal.feet[0].force.z() = 2 * kStanceLoadForce;
+  const double x1 = d->site_xpos[3 * site];
+  for (int k = 0; k <= kSamples; ++k, t += 0.01) {
+    d->site_xpos[3 * site] = x1 - kBack * k / kSamples;
+    monitor.Sample(m.get(), d.get(), bal, t);
+  }
+  const std::vector<double> slips = monitor.stance_slips();
+  ASSERT_EQ(slips.size(), 2u);
+  EXPECT_NEAR(slips[0], kSlide, kSlipTolerance);
+  EXPECT_NEAR(slips[1], kBack, kSlipTolerance);
+  EXPECT_NEAR(monitor.max_slip(), kSlide, kSlipTolerance);
 }
 
 }  // namespace
