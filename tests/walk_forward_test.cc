@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,12 @@ constexpr double kShortDuration = 6.0;
 constexpr double kMaxLoopGap = 1e-4;
 // by 6 s the pelvis has moved over the second footprint: at least 0.1 m
 constexpr double kMinForward = 0.10;
+// the balance loop's capture-point feedback: from the walk's start (1.3 s)
+// the measured COM stays this close to the stabilizer's COM target [m]
+// (measured 11.3 mm along and 15.9 mm across; with the feedback's sign
+// flipped 20.0 mm and 21.6 mm)
+constexpr double kWalkStart = 1.3;  // [s]
+constexpr double kComTargetAlong = 0.015, kComTargetAcross = 0.019;
 // defaults check: start, lowering and the first step (3 s)
 constexpr double kDefaultsDuration = 3.0;
 
@@ -100,6 +107,18 @@ TEST(WalkForward, ShortWalkThroughRunner) {
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
   EXPECT_GT(s.distance_forward, kMinForward);
+  const kubir::testing::Csv log =
+      kubir::testing::ReadCsv(opt.out_dir + "/log.csv");
+  double along = 0, across = 0;
+  for (size_t r = 0; r < log.size(); ++r) {
+    if (log.At(r, "time") < kWalkStart) continue;
+    along = std::max(
+        along, std::fabs(log.At(r, "com_x") - log.At(r, "sig_com_target_x")));
+    across = std::max(
+        across, std::fabs(log.At(r, "com_y") - log.At(r, "sig_com_target_y")));
+  }
+  EXPECT_LT(along, kComTargetAlong);
+  EXPECT_LT(across, kComTargetAcross);
 }
 
 using kubir::testing::ReadFile;
