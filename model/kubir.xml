@@ -82,6 +82,66 @@
     <numeric name="fourbar/right_thigh" data="0.03 0.3 0.07 1.658062789 2.35619449 1"/>
     <numeric name="fourbar/right_knee" data="0.03 0.3 0.07 1.658062789 2.617993878 -1"/>
     <numeric name="fourbar/right_ankle_pitch" data="0.03 0.3 0.07 1.658062789 1.745329252 1"/>
+    <!-- drives (issue 25): motor/<name> = kind nominal_voltage kM kn R25 I0 J Rth1 Rth2 tau_w tau_m T_max nominal_torque max_speed servo_torque servo_speed (SI; kind 0 dc, 1 servo) -->
+    <numeric name="motor/RE40_148867" data="0 24 0.0302 317 0.299 0.137 0.0000142 1.93 4.65 42.8 809 155 0.177 12000 0 0"/>
+    <numeric name="motor/RE40_148867_2007" data="0 24 0.0302 317 0.316 0.137 0.0000134 1.93 4.65 41.6 1120 155 0.181 12000 0 0"/>
+    <numeric name="motor/RE40_148877" data="0 48 0.0603 158 1.13 0.0686 0.0000137 1.93 4.65 41.6 1120 155 0.187 12000 0 0"/>
+    <numeric name="motor/RE35_273757" data="0 48 0.0758 126 4.68 0.046 0.00000654 2 6.2 27.2 707 155 0.104 12000 0 0"/>
+    <numeric name="motor/RE35_323890" data="0 24 0.0292 327 0.577 0.12 0.0000079 2 6.2 27.2 707 155 0.125 12000 0 0"/>
+    <numeric name="motor/RE35_273752" data="0 15 0.0199 480 0.268 0.175 0.0000072 2 6.2 27.2 707 155 0.077 12000 0 0"/>
+    <numeric name="motor/RE30_12V" data="0 12 0.0134 712 0.156 0.17 0.00000333 1.7 6 16.2 714 125 0.0477 12000 0 0"/>
+    <numeric name="motor/SERVO_1274" data="1 0 0 0 0 0 0 0 0 0 0 0 0 0 1.274 5.236"/>
+    <!-- drive/<actuator> = supply_voltage current_limit ambient efficiency model_efficiency gearhead screw_lead model_rotor_inertia stage_torque_factor stage_torque_rating feed_force_intermittent axial_load_dynamic max_input_speed -->
+    <numeric name="drive/left_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <text name="drive_motor/left_waist_yaw" data="RE35_273752"/>
+    <numeric name="drive/left_waist_roll" data="15 15.5 25 0.608 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <text name="drive_motor/left_waist_roll" data="RE35_273752"/>
+    <numeric name="drive/left_thigh" data="15 15.5 25 0.75 0.9 5.8 0.002 0.000003 0 0 1255 2700 8000"/>
+    <text name="drive_motor/left_thigh" data="RE35_273752"/>
+    <numeric name="drive/left_knee" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <text name="drive_motor/left_knee" data="RE40_148867"/>
+    <numeric name="drive/left_ankle_pitch" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <text name="drive_motor/left_ankle_pitch" data="RE40_148867"/>
+    <numeric name="drive/left_ankle_roll" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <text name="drive_motor/left_ankle_roll" data="RE35_273752"/>
+    <numeric name="drive/right_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <text name="drive_motor/right_waist_yaw" data="RE35_273752"/>
+    <numeric name="drive/right_waist_roll" data="15 15.5 25 0.608 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <text name="drive_motor/right_waist_roll" data="RE35_273752"/>
+    <numeric name="drive/right_thigh" data="15 15.5 25 0.75 0.9 5.8 0.002 0.000003 0 0 1255 2700 8000"/>
+    <text name="drive_motor/right_thigh" data="RE35_273752"/>
+    <numeric name="drive/right_knee" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <text name="drive_motor/right_knee" data="RE40_148867"/>
+    <numeric name="drive/right_ankle_pitch" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <text name="drive_motor/right_ankle_pitch" data="RE40_148867"/>
+    <numeric name="drive/right_ankle_roll" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <text name="drive_motor/right_ankle_roll" data="RE35_273752"/>
+    <numeric name="drive/left_armpit" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <text name="drive_motor/left_armpit" data="RE30_12V"/>
+    <numeric name="drive/left_shoulder" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <text name="drive_motor/left_shoulder" data="RE30_12V"/>
+    <numeric name="drive/left_elbow" data="12 14.2 25 0.7 1 51 0 0.000001 35.7 7.5 0 0 8000"/>
+    <text name="drive_motor/left_elbow" data="RE30_12V"/>
+    <numeric name="drive/left_wrist" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/left_wrist" data="SERVO_1274"/>
+    <numeric name="drive/left_hand" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/left_hand" data="SERVO_1274"/>
+    <numeric name="drive/right_armpit" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <text name="drive_motor/right_armpit" data="RE30_12V"/>
+    <numeric name="drive/right_shoulder" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <text name="drive_motor/right_shoulder" data="RE30_12V"/>
+    <numeric name="drive/right_elbow" data="12 14.2 25 0.7 1 51 0 0.000001 35.7 7.5 0 0 8000"/>
+    <text name="drive_motor/right_elbow" data="RE30_12V"/>
+    <numeric name="drive/right_wrist" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/right_wrist" data="SERVO_1274"/>
+    <numeric name="drive/right_hand" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/right_hand" data="SERVO_1274"/>
+    <numeric name="drive/neck_pitch" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/neck_pitch" data="SERVO_1274"/>
+    <numeric name="drive/left_eye_yaw" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/left_eye_yaw" data="SERVO_1274"/>
+    <numeric name="drive/right_eye_yaw" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/right_eye_yaw" data="SERVO_1274"/>
   </custom>
 
   <worldbody>

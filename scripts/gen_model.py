@@ -76,6 +76,97 @@ DIRECT = {
 LINKAGE_DRIVE = {"thigh": ("15V", 0.077), "knee": ("24V", 0.181), "ankle_pitch": ("24V", 0.181)}
 SERVO_ARMATURE = 0.002
 
+# ---------------------------------------------------------------- drive models (issue 25, MOTORS.md)
+# The motor catalogue (model/motors.csv, one row per motor) is written into the
+# model as numeric motor/<name> = MOTOR_FIELDS; each actuator's drive as
+# text drive_motor/<actuator> and numeric drive/<actuator> = DRIVE_FIELDS.
+# model/README.md cites every value with MOTORS.md's tag.
+MOTOR_FIELDS = ("kind", "nominal_voltage", "kM", "kn", "R25", "I0", "J", "Rth1", "Rth2",
+                "tau_w", "tau_m", "T_max", "nominal_torque", "max_speed", "servo_torque", "servo_speed")
+DRIVE_FIELDS = ("supply_voltage", "current_limit", "ambient", "efficiency", "model_efficiency",
+                "gearhead", "screw_lead", "model_rotor_inertia", "stage_torque_factor",
+                "stage_torque_rating", "feed_force_intermittent", "axial_load_dynamic", "max_input_speed")
+AMBIENT = 25.0             # [C] assumed room temperature
+# [U] amplifier peak current: chosen so that kM x I_lim is today's peak_factor x rated torque
+# (the ideal drive's ctrlrange), so that dc_motor and ideal differ only in speed, voltage and heat
+def current_limit(motor, rated):
+    return round(PEAK_FACTOR * rated / (MOTORS[motor]["kM"] * 1e-3), 1)
+GP32_1STAGE_EFF = 0.80     # [F] GP 32 A/C 5.8:1 max. efficiency
+GP32_1STAGE_INT = 1.25     # [F] GP 32 C 5.8:1 intermittent output torque [N m]
+GP32_3STAGE_EFF = 0.70     # [F] GP 32 A/C 51:1
+GP32_3STAGE_INT = 7.5      # [F] GP 32 C 51:1 intermittent output torque [N m]
+GP32S_EFF = 0.75           # [F] GP 32 S 363973 gear + screw max. efficiency
+GP32S_FEED_INT = 1255.0    # [F] GP 32 S intermittent feed force [N]
+GP32S_AXIAL_DYN = 2700.0   # [F] GP 32 S max. axial load (dynamic) [N]
+GP32_MAX_INPUT = 8000.0    # [F] GP 32 C / GP 32 S max. input speed [rpm]
+RV_EFF = 0.80              # [U] RV / cycloid reducer efficiency, assumed
+BELT_EFF = 0.95            # [U] the waist-roll belt stage, assumed
+HD_EFF = 0.70              # [U] Harmonic Drive CSF-14-100 efficiency, assumed
+HD_RATED = 7.8             # [F3] CSF-14-100 rated torque [N m] (its intermittent rating is [U])
+# joint kind: (motor, supply V, efficiency, gearhead ratio, screw lead,
+#              stage_torque_factor (motor N m -> rated stage output N m), stage rating N m, max input rpm)
+DRIVE = {
+    "thigh":       ("RE35_273752", 15.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT),
+    "knee":        ("RE40_148867", 24.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT),
+    "ankle_pitch": ("RE40_148867", 24.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT),
+    "waist_yaw":   ("RE35_273752", 15.0, GP32_1STAGE_EFF * RV_EFF, GEARHEAD, 0,
+                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT),
+    "waist_roll":  ("RE35_273752", 15.0, GP32_1STAGE_EFF * RV_EFF * BELT_EFF, GEARHEAD, 0,
+                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT),
+    "ankle_roll":  ("RE35_273752", 15.0, GP32_1STAGE_EFF * RV_EFF, GEARHEAD, 0,
+                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT),
+    "armpit":      ("RE30_12V", 12.0, HD_EFF, 0, 0, 100.0 * HD_EFF, HD_RATED, 0),
+    "shoulder":    ("RE30_12V", 12.0, HD_EFF, 0, 0, 100.0 * HD_EFF, HD_RATED, 0),
+    "elbow":       ("RE30_12V", 12.0, GP32_3STAGE_EFF, 51.0, 0, 51.0 * GP32_3STAGE_EFF, GP32_3STAGE_INT,
+                    GP32_MAX_INPUT),
+    "wrist":       ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
+    "hand":        ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
+    "neck_pitch":  ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
+    "eye_yaw":     ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
+}
+
+
+def read_motors():
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "model", "motors.csv")
+    rows = [line for line in open(path, encoding="utf-8").read().splitlines()
+            if line and not line.startswith("#")]
+    head = rows[0].split(",")
+    motors = {}
+    for line in rows[1:]:
+        cells = line.split(",", len(head) - 1)
+        r = dict(zip(head, cells))
+        m = {k: float(r[k]) for k in MOTOR_FIELDS if k != "kind"}
+        m["kind"] = {"dc": 0.0, "servo": 1.0}[r["kind"]]
+        motors[r["name"]] = m
+    return motors
+
+
+MOTORS = read_motors()
+
+
+def motor_numeric(m):
+    """SI units: kM N m/A, J kg m^2, nominal torque N m"""
+    si = dict(m)
+    si["kM"] = m["kM"] * 1e-3
+    si["J"] = m["J"] * 1e-7
+    si["nominal_torque"] = m["nominal_torque"] * 1e-3
+    return [si[k] for k in MOTOR_FIELDS]
+
+
+def drive_numeric(kind, rated, model_eff):
+    motor, supply, eff, gh, lead, stage_factor, stage_rating, max_in = DRIVE[kind]
+    m = MOTORS[motor]
+    servo = m["kind"] == 1.0
+    j_model = 0.0 if servo else J_ROTOR[LINKAGE_DRIVE[kind][0] if kind in LINKAGE_DRIVE else DIRECT[kind][0]]
+    feed = GP32S_FEED_INT if lead else 0.0
+    axial = GP32S_AXIAL_DYN if lead else 0.0
+    ilim = 0.0 if servo else current_limit(motor, rated)
+    vals = dict(supply_voltage=supply, current_limit=ilim, ambient=AMBIENT, efficiency=eff,
+                model_efficiency=model_eff, gearhead=gh, screw_lead=lead, model_rotor_inertia=j_model,
+                stage_torque_factor=stage_factor, stage_torque_rating=stage_rating,
+                feed_force_intermittent=feed, axial_load_dynamic=axial, max_input_speed=max_in)
+    return motor, [vals[k] for k in DRIVE_FIELDS]
+
 RANGES_DEG = {
     "waist_yaw": (-60, 60), "waist_roll": (-30, 30), "thigh": (-100, 30),
     "knee": (0, 120), "ankle_pitch": (-45, 45), "ankle_roll": (-30, 30),
@@ -307,7 +398,7 @@ def actuators():
         _, rated, red, servo = DIRECT[kind]
         lim = rated * (SERVO_PEAK_FACTOR if servo else PEAK_FACTOR)
         rows.append(f'    <motor name="{name}" joint="{name}" gear="{f(red)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
-        custom.append((name, rated, red))
+        custom.append((name, rated, red, kind, 1.0))
     for side in ("left", "right"):
         for kind in ("waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"):
             name = f"{side}_{kind}"
@@ -315,7 +406,7 @@ def actuators():
                 rated = LINKAGE_DRIVE[kind][1]
                 lim = rated * PEAK_FACTOR
                 rows.append(f'    <motor name="{name}" joint="{name}_screw" gear="{f(SCREW_GEAR)}" ctrllimited="true" ctrlrange="{f(-lim)} {f(lim)}"/>\n')
-                custom.append((name, rated, GEARHEAD))
+                custom.append((name, rated, GEARHEAD, kind, SCREW_EFF))
             else:
                 direct(name, kind)
     for side in ("left", "right"):
@@ -366,11 +457,19 @@ def main(out_path=None):
     s.append(f'    <numeric name="screw_lead" data="{f(LEAD)}"/>\n')
     s.append(f'    <numeric name="screw_efficiency" data="{f(SCREW_EFF)}"/>\n')
     s.append(f'    <numeric name="gearhead" data="{f(GEARHEAD)}"/>\n')
-    for name, rated, red in custom:
+    for name, rated, red, _, _ in custom:
         s.append(f'    <numeric name="rated_torque/{name}" data="{f(rated)}"/>\n')
         s.append(f'    <numeric name="reduction/{name}" data="{f(red)}"/>\n')
     for name, data in numerics:
         s.append(f'    <numeric name="fourbar/{name}" data="{vec(*data)}"/>\n')
+    s.append(f'    <!-- drives (issue 25): motor/<name> = {" ".join(MOTOR_FIELDS)} (SI; kind 0 dc, 1 servo) -->\n')
+    for mname, m in MOTORS.items():
+        s.append(f'    <numeric name="motor/{mname}" data="{vec(*motor_numeric(m))}"/>\n')
+    s.append(f'    <!-- drive/<actuator> = {" ".join(DRIVE_FIELDS)} -->\n')
+    for name, rated, _, kind, model_eff in custom:
+        motor, data = drive_numeric(kind, rated, model_eff)
+        s.append(f'    <numeric name="drive/{name}" data="{vec(*data)}"/>\n')
+        s.append(f'    <text name="drive_motor/{name}" data="{motor}"/>\n')
     s.append('  </custom>\n\n')
     s.append('  <worldbody>\n')
     s.append(f'    <body name="pelvis" pos="0 0 {f(hip_height)}">\n')
@@ -407,7 +506,7 @@ def main(out_path=None):
     s.append('    <gyro name="imu_gyro" site="imu"/>\n')
     s.append('    <accelerometer name="imu_accel" site="imu"/>\n')
     s.append('    <framequat name="imu_quat" objtype="site" objname="imu"/>\n')
-    for name, _, _ in custom:
+    for name, _, _, _, _ in custom:
         s.append(f'    <jointpos name="{name}_pos" joint="{name}"/>\n')
     s.append('  </sensor>\n')
     s.append('</mujoco>\n')

@@ -1,0 +1,178 @@
+// The drive on a simulated joint (sim/drive_model.h): an RE 40 24 V through
+// a 5.8:1 gear on a hinge with nothing but the rotor's reflected inertia
+// (the armature SetUpDrives puts in), no load, full voltage: the joint's
+// motor speed against the closed form n0 (1 - exp(-t / tau_mech)) with the
+// catalogue's n0 = 7580 rpm and tau = 4.67 ms. Then the model's drive data:
+// every actuator has a drive, overrides change what they name, bad ones are
+// refused naming the line and the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sim/drive_model.h"
+#include "sim/model_data.h"
+#include "sim/mujoco_handles.h"
+
+namespace kubir {
+namespace {
+
+// catalogue rounding (n0 7576 by §6 vs 7580 printed; tau 4.66 vs 4.67 ms)
+// plus MuJoCo's explicit step of the back-EMF at dt / tau = 0.02 (the
+// discrete time constant is ~1 % short)
+constexpr double kInSim = 0.015;
+// round-off of a product
+constexpr double kRoundoff = 1e-12;
+
+constexpr double kN = 5.8;
+
+std::string HingeXml(double current_limit) {
+  // body inertia 1e-9 kg m^2 against the reflected rotor 4.8e-4 kg m^2
+  return R"(<mujoco model="drive_rig">
+  <option timestep="0.0001" integrator="Euler" gravity="0 0 0"/>
+  <custom>
+    <numeric name="motor/RE40_148867" data="0 24 0.0302 317 0.299 0.137 0.0000142 1.93 4.65 42.8 809 155 0.177 12000 0 0"/>
+    <numeric name="motor/SERVO" data="1 0 0 0 0 0 0 0 0 0 0 0 0 0 1.274 5.236"/>
+    <numeric name="drive/hinge" data="24 )" +
+         std::to_string(current_limit) + R"( 25 1 1 5.8 0 0 0 0 0 0 0"/>
+    <text name="drive_motor/hinge" data="RE40_148867"/>
+  </custom>
+  <worldbody>
+    <body name="rotor">
+      <joint name="hinge" type="hinge" axis="0 0 1"/>
+      <inertial pos="0 0 0" mass="0.001" diaginertia="1e-9 1e-9 1e-9"/>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor name="hinge" joint="hinge" gear="5.8" ctrllimited="true" ctrlrange="-1 1"/>
+  </actuator>
+</mujoco>)";
+}
+
+TEST(SimDrive, NoLoadRiseOnASimulatedHinge) {
+  ModelPtr model = LoadModelFromString(HingeXml(1000), "drive_rig");
+  mjModel* m = model.get();
+  std::vector<ActuatorDrive> drives =
+      SetUpDrives(m, DriveConfig{}, "test", std::vector<char>(m->nu, 0));
+  ASSERT_EQ(drives.size(), 1u);
+  // the reflected rotor inertia J N^2
+  EXPECT_NEAR(m->dof_armature[0], 142e-7 * kN * kN, kRoundoff);
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  const double dt = m->opt.timestep;
+  const double n0 = 7580 * kRpmToRadS, tau = 4.67e-3;
+  double t63 = -1, w_step = 0;
+  while (d->time < 10 * tau) {
+    mj_step1(m, d);
+    w_step = kN * d->qvel[0];  // the speed the drive sees this step
+    d->ctrl[0] = 10;           // more than the voltage line gives: full voltage
+    StepDrives(m, d, &drives, dt);
+    mj_step2(m, d);
+    const double w = kN * d->qvel[0];
+    if (t63 < 0 && w >= (1 - std::exp(-1.0)) * n0) t63 = d->time;
+  }
+  EXPECT_NEAR(kN * d->qvel[0], n0, kInSim * n0);
+  EXPECT_NEAR(t63, tau, kInSim * tau);
+  EXPECT_EQ(drives[0].at_voltage, drives[0].steps);
+  EXPECT_NEAR(drives[0].peak_speed, w_step, kRoundoff * n0);
+}
+
+TEST(SimDrive, StallOnTheSimulatedHingeIsTheCurrentLimit) {
+  ModelPtr model = LoadModelFromString(HingeXml(20), "drive_rig");
+  mjModel* m = model.get();
+  std::vector<ActuatorDrive> drives =
+      SetUpDrives(m, DriveConfig{}, "test", std::vector<char>(m->nu, 0));
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  mj_step1(m, d);
+  d->ctrl[0] = 10;
+  StepDrives(m, d, &drives, m->opt.timestep);
+  EXPECT_NEAR(d->ctrl[0], 30.2e-3 * 20, kRoundoff);
+  EXPECT_EQ(drives[0].at_current, 1);
+  // the widened ctrlrange holds what the drive can give
+  EXPECT_GE(m->actuator_ctrlrange[1], 30.2e-3 * 20);
+}
+
+TEST(SimDrive, OverridesAndTheirErrors) {
+  ModelPtr model = LoadModelFromString(HingeXml(20), "drive_rig");
+  mjModel* m = model.get();
+  DriveConfig c;
+  DriveOverride o;
+  o.group = "hinge";
+  o.gearhead = 11.6;
+  o.supply_voltage = 48;
+  o.line = 7;
+  c.overrides.push_back(o);
+  std::vector<ActuatorDrive> drives =
+      SetUpDrives(m, c, "s.yaml", std::vector<char>(m->nu, 0));
+  EXPECT_NEAR(m->actuator_gear[0], 11.6, kRoundoff);
+  EXPECT_NEAR(m->dof_armature[0], 142e-7 * 11.6 * 11.6, kRoundoff);
+  EXPECT_NEAR(drives[0].drive.spec().supply_voltage, 48, 0);
+  EXPECT_NEAR(drives[0].ratio, 11.6, kRoundoff);
+
+  const auto error = [](DriveOverride bad) {
+    ModelPtr fresh = LoadModelFromString(HingeXml(20), "drive_rig");
+    DriveConfig cc;
+    cc.overrides.push_back(bad);
+    try {
+      SetUpDrives(fresh.get(), cc, "s.yaml", std::vector<char>(fresh->nu, 0));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  DriveOverride bad;
+  bad.group = "hinge";
+  bad.motor = "RE99";
+  bad.line = 3;
+  bad.motor_line = 4;
+  std::string e = error(bad);
+  EXPECT_NE(e.find("s.yaml:4: 'drive_overrides.hinge.motor': unknown motor "
+                   "'RE99'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("RE40_148867"), std::string::npos) << e;
+  bad = DriveOverride{};
+  bad.group = "hinge";
+  bad.screw_lead = 0.003;
+  bad.screw_lead_line = 5;
+  e = error(bad);
+  EXPECT_NE(e.find("s.yaml:5: 'drive_overrides.hinge.screw_lead'"),
+            std::string::npos)
+      << e;
+  bad = DriveOverride{};
+  bad.group = "hinge";
+  bad.motor = "SERVO";
+  bad.motor_line = 6;
+  e = error(bad);
+  EXPECT_NE(e.find("s.yaml:6:"), std::string::npos) << e;
+  bad = DriveOverride{};
+  bad.group = "elbow";
+  bad.line = 2;
+  e = error(bad);
+  EXPECT_NE(e.find("s.yaml:2: 'drive_overrides.elbow'"), std::string::npos)
+      << e;
+}
+
+TEST(SimDrive, TheRobotHasADriveOnEveryActuator) {
+  ModelPtr model = LoadModel(DefaultModelPath());
+  mjModel* m = model.get();
+  ASSERT_TRUE(HasDriveData(m));
+  const int knee = RequireId(m, mjOBJ_ACTUATOR, "left_knee");
+  const double gear0 = m->actuator_gear[6 * knee];
+  std::vector<ActuatorDrive> drives =
+      SetUpDrives(m, DriveConfig{}, "test", std::vector<char>(m->nu, 0));
+  ASSERT_EQ(static_cast<int>(drives.size()), m->nu);
+  const ActuatorDrive& k = drives[knee];
+  EXPECT_EQ(k.motor, "RE40_148867");
+  // motor rad per metre of screw: 2 pi 5.8 / 2 mm
+  EXPECT_NEAR(k.ratio, 2 * M_PI * 5.8 / 0.002, 1e-6);
+  EXPECT_NEAR(m->actuator_gear[6 * knee], gear0, 0);
+  // 7580 rpm at 2 mm and 5.8:1 is 43.6 mm/s of screw (MOTORS.md: 46 mm/s at
+  // 8000 rpm)
+  EXPECT_NEAR(k.no_load_speed / k.ratio, 0.0436, 0.0005);
+  EXPECT_NEAR(k.drive.spec().current_limit, 24, 0);
+}
+
+}  // namespace
+}  // namespace kubir
