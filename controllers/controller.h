@@ -49,7 +49,8 @@
 // 3: Controller::SummaryEntries
 // 4: StepContext::contacts() (the balance read-out without the model ZMP)
 // 5: BalanceState::ground_z (the plane of the ZMP and CoP on terrain)
-#define KUBIR_CONTROLLER_ABI_VERSION 5
+// 6: StepContext::drive_limits (the drives' limits, issue 25)
+#define KUBIR_CONTROLLER_ABI_VERSION 6
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
@@ -107,6 +108,23 @@ struct ControllerSetup {
   std::string scenario_dir;    // folder of the scenario file (for data files)
 };
 
+// What one actuator's drive can give (StepContext::drive_limits), in the
+// units of ctrl (motor torque, N m) and of the motor shaft (rad/s). The
+// drive turns a ctrl into current ctrl / kM and cuts it to what the
+// amplifier's current limit and its supply voltage at the motor's speed
+// allow (scenarios/README.md, `drives`).
+struct DriveLimitsView {
+  bool modeled = false;    // false: `drives: ideal`, the ctrlrange is the limit
+  double motor_speed = 0;  // the speed these limits are for [rad/s]
+  double ratio = 0;        // motor rad per unit of the actuated dof (rad or m)
+  // the ctrl range the drive passes at that speed (beyond it, it is cut)
+  double ctrl_max = 0, ctrl_min = 0;
+  double no_load_speed = 0;         // at the supply voltage [rad/s]
+  double current_limit_torque = 0;  // kM x the amplifier's current limit
+  double rated_torque = 0;          // the motor's continuous torque [N m]
+  double winding_temperature = 0, max_winding_temperature = 0;  // [C]
+};
+
 // Read-only per-step information the runner provides.
 class StepContext {
  public:
@@ -126,6 +144,18 @@ class StepContext {
   // most once per step, shared with it: a later balance() in the same step
   // only adds the ZMP (mj_rnePostConstraint and eq 5.7 over every body).
   virtual const BalanceState& contacts() const = 0;
+  // The limits of actuator `actuator`'s drive at motor speed `motor_speed`
+  // [rad/s] (the present winding temperature), or at its present speed (the
+  // one-argument form: the speed of the state this step starts from).
+  // modeled is false with `drives: ideal` or an actuator out of range.
+  virtual DriveLimitsView drive_limits(int actuator) const {
+    (void)actuator;
+    return {};
+  }
+  virtual DriveLimitsView drive_limits(int actuator, double motor_speed) const {
+    (void)actuator, (void)motor_speed;
+    return {};
+  }
 };
 
 class Controller {

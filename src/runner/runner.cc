@@ -21,9 +21,11 @@
 #include "runner/plugin.h"
 #include "runner/run_folder.h"
 #include "runner/terrain_monitor.h"
+#include "sim/drive_model.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
 #include "sim/model_overrides.h"
+#include "sim/model_stats.h"
 #include "sim/model_xml.h"
 #include "sim/terrain.h"
 #include "sim/terrain_geoms.h"
@@ -213,6 +215,8 @@ struct Runner::Impl : public StepContext {
   std::string model_xml;        // the model that runs (run folder model.xml)
   std::string model_mjb;        // the same, exact (model.mjb)
   std::unique_ptr<TerrainMonitor> terrain;
+  // dc_motor: one per actuator, in actuator order (empty: ideal)
+  std::vector<ActuatorDrive> drives;
 
   // pushes, precomputed
   struct ActivePush {
@@ -279,6 +283,27 @@ struct Runner::Impl : public StepContext {
     }
     return bal;
   }
+  DriveLimitsView drive_limits(int a, double w) const override {
+    DriveLimitsView v;
+    if (a < 0 || a >= static_cast<int>(drives.size())) return v;
+    const ActuatorDrive& ad = drives[a];
+    const DriveLimits l = ad.drive.LimitsAt(w);
+    v.modeled = true;
+    v.motor_speed = w;
+    v.ratio = ad.ratio;
+    v.ctrl_max = l.command_max;
+    v.ctrl_min = l.command_min;
+    v.no_load_speed = l.no_load_speed;
+    v.current_limit_torque = l.current_limit_torque;
+    v.rated_torque = ad.rated_torque;
+    v.winding_temperature = ad.drive.state().T_w;
+    v.max_winding_temperature = ad.drive.spec().motor.T_max;
+    return v;
+  }
+  DriveLimitsView drive_limits(int a) const override {
+    if (a < 0 || a >= static_cast<int>(drives.size())) return {};
+    return drive_limits(a, drives[a].ratio * data->qvel[drives[a].dof]);
+  }
   const BalanceState& balance() const override {
     contacts();
     if (ready == Ready::kContacts) {
@@ -301,6 +326,7 @@ struct Runner::Impl : public StepContext {
   void CheckInitialState();
   void BuildColumns();
   void SizeScratch();
+  void SetUpDrives(mjModel* m);
 
   // run stages
   RunSummary NewSummary() const;
@@ -319,6 +345,7 @@ struct Runner::Impl : public StepContext {
   [[noreturn]] void Fail(RunFolder* folder, const RunSummary& sum);
 
   void FillRow(const mjData* d);
+  std::string DrivesJson(const RunSummary& sum) const;
   void ApplyPushes(mjData* d) const;
   void GuardControls(mjData* d);
   bool CheckFall(const mjData* d, std::string* reason) const;
@@ -366,10 +393,32 @@ void Runner::Impl::LoadAndConfigureModel() {
   // design-study overrides (ratings, screw lead, masses), before anything
   // reads the model
   overridden = ApplyModelOverrides(m, sc.overrides, sc.path);
+  SetUpDrives(m);
   if (opt.edit_model) opt.edit_model(m);
   // the model as it now is, before anything else compiles XML
   model_xml = SaveLastModelXml(m);
   model_mjb = ModelBinary(m);
+}
+
+// `drives`: dc_motor (the default on a model with drive data) sets up a
+// drive per actuator; ideal leaves the model as it is
+void Runner::Impl::SetUpDrives(mjModel* m) {
+  const bool dc =
+      sc.drives.given ? sc.drives.mode == DriveMode::kDcMotor : false;
+  if (!dc) {
+    if (!sc.drives.overrides.empty())
+      throw Error(sc.path + ":" + std::to_string(sc.drives.overrides[0].line) +
+                  ": 'drive_overrides': model '" + sc.model +
+                  "' has no drive data, so its drives are ideal; there is "
+                  "nothing to override");
+    return;
+  }
+  std::vector<char> lead_set(m->nu, 0);
+  for (const MotorOverride& mo : sc.overrides.motors) {
+    if (mo.screw_lead > 0)
+      for (int a : GroupActuators(m, mo.group)) lead_set[a] = 1;
+  }
+  drives = kubir::SetUpDrives(m, sc.drives, sc.path, lead_set);
 }
 
 void Runner::Impl::PlanSteps() {
@@ -575,6 +624,11 @@ void Runner::Impl::BuildColumns() {
         columns.push_back(j.name + s);
       }
     }
+    if (!drives.empty()) {
+      for (const char* s : {"_motor_rpm", "_current", "_voltage",
+                            "_winding_temp", "_drive_limit"})
+        columns.push_back(j.name + s);
+    }
   }
   if (probe) {
     for (const char* s :
@@ -616,6 +670,14 @@ void Runner::Impl::FillRow(const mjData* d) {
     } else {
       tau = d->qfrc_actuator[j.dadr];
       *r++ = tau;
+    }
+    if (!drives.empty()) {
+      const DriveState& ds = drives[j.actuator].drive.state();
+      *r++ = ds.speed / kRpmToRadS;
+      *r++ = ds.current;
+      *r++ = ds.voltage;
+      *r++ = ds.T_w;
+      *r++ = static_cast<double>(static_cast<int>(ds.limit));
     }
     j.peak_torque = std::max(j.peak_torque, std::fabs(tau));
     if (j.rated > 0) {
@@ -840,6 +902,7 @@ void Runner::Impl::ControlStep() {
   ready = Ready::kNone;
   ctl->Step(m, d, *this);
   GuardControls(d);
+  if (!drives.empty()) StepDrives(m, d, &drives, m->opt.timestep);
   if (!pushes.empty()) ApplyPushes(d);
   if (opt.step_record) RecordStep(d);
 }
@@ -1020,9 +1083,83 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
           " step" + (j.clamped > 1 ? "s" : "") + " clamped)");
     }
   }
+  sum->extra.emplace_back("drives", DrivesJson(*sum));
   sum->warnings = DescribeWarnings(d);
   for (const std::string& x : MujocoWarnings()) sum->warnings.push_back(x);
   for (RunObserver* o : observers) o->Finish(sum);
+}
+
+// summary.json's `drives` (scenarios/README.md): per joint and per run
+std::string Runner::Impl::DrivesJson(const RunSummary& sum) const {
+  using nlohmann::json;
+  if (drives.empty()) return json({{"model", "ideal"}}).dump();
+  const double dt = model->opt.timestep;
+  const auto time_or_null = [](double t) {
+    return t >= 0 ? json(t) : json(nullptr);
+  };
+  json joints = json::object();
+  double energy = 0, net = 0;
+  json first = nullptr;
+  double first_t = -1;
+  for (const ActuatorDrive& a : drives) {
+    const MotorSpec& mo = a.drive.spec().motor;
+    const double n = a.steps > 0 ? static_cast<double>(a.steps) : 1.0;
+    json j = {
+        {"motor", a.motor},
+        {"no_load_speed_rpm", a.no_load_speed / kRpmToRadS},
+        {"peak_speed_rpm", a.peak_speed / kRpmToRadS},
+        {"peak_speed_ratio", a.peak_speed / a.no_load_speed},
+        {"p95_speed_ratio", SpeedP95(a)},
+        {"voltage_limit_fraction", a.at_voltage / n},
+        {"current_limit_fraction", a.at_current / n},
+        {"rms_torque_rated_ratio",
+         std::sqrt(a.sum_torque2 / n) / a.rated_torque},
+        {"first_voltage_limit_s", time_or_null(a.first_voltage)},
+        {"first_current_limit_s", time_or_null(a.first_current)},
+    };
+    if (mo.kind == MotorKind::kDc) {
+      j["peak_winding_temp_c"] = a.peak_temperature;
+      j["winding_temp_margin_c"] = mo.T_max - a.peak_temperature;
+      j["electrical_energy_j"] = a.energy;
+      j["net_electrical_energy_j"] = a.net_energy;
+      energy += a.energy;
+      net += a.net_energy;
+    }
+    json over = json::object();
+    if (a.screw_lead > 0) {
+      over["feed_force_over_intermittent_s"] = a.over_feed * dt;
+      over["axial_load_over_dynamic_s"] = a.over_axial * dt;
+    }
+    if (a.stage_torque_rating > 0)
+      over["gearhead_torque_over_intermittent_s"] = a.over_stage * dt;
+    if (a.max_input_speed > 0)
+      over["input_speed_over_max_s"] = a.over_input * dt;
+    j["overloads"] = over;
+    joints[a.name] = j;
+    for (const auto& [t, what] :
+         {std::pair<double, const char*>{a.first_current, "current"},
+          std::pair<double, const char*>{a.first_voltage, "voltage"}}) {
+      if (t >= 0 && (first_t < 0 || t < first_t)) {
+        first_t = t;
+        first = {{"joint", a.name}, {"limit", what}, {"time_s", t}};
+      }
+    }
+  }
+  const double mg = TotalMass(model.get()) * std::fabs(model->opt.gravity[2]);
+  const double dist = std::fabs(sum.distance_forward);
+  // below 5 cm of travel a cost of transport says nothing
+  constexpr double kMinTravel = 0.05;
+  json run = {
+      {"electrical_energy_j", energy},
+      {"net_electrical_energy_j", net},
+      {"mean_electrical_power_w",
+       sum.sim_time > 0 ? energy / sum.sim_time : 0.0},
+      {"cost_of_transport", dist >= kMinTravel && mg > 0
+                                ? json(energy / (mg * dist))
+                                : json(nullptr)},
+      {"first_limit", first},
+  };
+  return json({{"model", "dc_motor"}, {"run", run}, {"joints", joints}}).dump();
 }
 
 void Runner::Impl::ThrowIfSignalled() const {

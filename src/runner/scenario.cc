@@ -350,6 +350,77 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// `drives` (dc_motor | ideal) and `drive_overrides`: the values are
+// checked here, groups and motor names against the model when it is loaded
+// (SetUpDrives)
+void ReadDrives(const Reader& r, const YAML::Node& root, Scenario* s) {
+  if (const YAML::Node n = root["drives"]) {
+    const std::string v = r.String(n, "drives");
+    if (v == "dc_motor")
+      s->drives.mode = DriveMode::kDcMotor;
+    else if (v == "ideal")
+      s->drives.mode = DriveMode::kIdeal;
+    else
+      r.Fail(n, "drives", "'" + v + "': expected dc_motor or ideal");
+    s->drives.given = true;
+    s->drives.line = n.Mark().line + 1;
+  }
+  const YAML::Node ms = root["drive_overrides"];
+  if (!ms) return;
+  if (s->drives.given && s->drives.mode == DriveMode::kIdeal)
+    r.Fail(ms, "drive_overrides",
+           "the ideal drives have no motor, amplifier or reduction to "
+           "change: use `drives: dc_motor`");
+  if (!ms.IsMap() || ms.size() == 0)
+    r.Fail(ms, "drive_overrides",
+           "expected a map of group: {motor, supply_voltage, current_limit, "
+           "gearhead, screw_lead}");
+  for (auto it = ms.begin(); it != ms.end(); ++it) {
+    DriveOverride o;
+    o.group = it->first.Scalar();
+    o.line = it->first.Mark().line + 1;
+    const std::string path = "drive_overrides." + o.group;
+    const bool name_ok =
+        !o.group.empty() &&
+        std::all_of(o.group.begin(), o.group.end(), [](char c) {
+          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+        });
+    if (!name_ok)
+      r.Fail(it->first, path,
+             "expected a group name (all, leg, arm, head, screw, a joint kind "
+             "such as knee, or an actuator such as left_knee)");
+    const YAML::Node e = it->second;
+    r.Map(
+        e, path,
+        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead"});
+    if (e.size() == 0) r.Fail(e, path, "has no value (an empty map)");
+    if (e["motor"]) {
+      o.motor = r.Name(e["motor"], path + ".motor");
+      o.motor_line = e["motor"].Mark().line + 1;
+    }
+    // 1 .. 100 V: the supplies small DC drives run on
+    if (e["supply_voltage"])
+      o.supply_voltage =
+          r.Number(e["supply_voltage"], path + ".supply_voltage", 1, 100);
+    // 0.1 .. 200 A: an amplifier for a 10-250 W motor
+    if (e["current_limit"])
+      o.current_limit =
+          r.Number(e["current_limit"], path + ".current_limit", 0.1, 200);
+    // 1 .. 1000: one gearhead stage to several
+    if (e["gearhead"]) {
+      o.gearhead = r.Number(e["gearhead"], path + ".gearhead", 1, 1000);
+      o.gearhead_line = e["gearhead"].Mark().line + 1;
+    }
+    // 0.2 .. 50 mm: the leads ball screws are made with
+    if (e["screw_lead"]) {
+      o.screw_lead =
+          r.Number(e["screw_lead"], path + ".screw_lead", 0.0002, 0.05);
+      o.screw_lead_line = e["screw_lead"].Mark().line + 1;
+    }
+    s->drives.overrides.push_back(o);
+  }
+}
+
 // `terrain`: `flat`, or a list of parts (sim/terrain.h); each part's
 // values are checked here, with the part's index in the key path
 void ReadTerrain(const Reader& r, const YAML::Node& n, Scenario* s) {
@@ -481,7 +552,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   r.Map(root, "",
         {"name", "description", "model", "timestep", "duration", "initial",
          "seed", "controller", "disturbances", "terrain", "outputs", "fall",
-         "model_overrides"});
+         "model_overrides", "drives", "drive_overrides"});
 
   Scenario s;
   s.path = origin;
@@ -532,6 +603,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   }
   if (root["model_overrides"])
     ReadModelOverrides(r, root["model_overrides"], &s);
+  ReadDrives(r, root, &s);
   if (s.log_period > s.duration) {
     const YAML::Node o = root["outputs"];
     r.Fail(o && o["log_period"] ? o["log_period"].Mark().line : -1,

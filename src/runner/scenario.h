@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controllers/params.h"
+#include "sim/drive_model.h"
 #include "sim/model_overrides.h"
 #include "sim/terrain.h"
 
@@ -61,6 +62,9 @@ struct Scenario {
   bool stop_on_fall = true;
   // `model_overrides`: applied to the compiled model by the runner
   ModelOverrides overrides;
+  // `drives` and `drive_overrides` (sim/drive_model.h): the runner sets the
+  // drives up on the loaded model
+  DriveConfig drives;
 
   // `dir`, or the source dir when empty
   std::string Dir() const;
