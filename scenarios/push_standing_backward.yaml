@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 5.96 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.563 s.
+drives: ideal
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one
 # closing step in place ends by 2.9 s), a 0.2 s push of 60 N s backward

@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it completes but walks 3.45 m (ideal 5.46 m), ZMP inside 0.745 (ideal 0.896); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.559 s.
+drives: ideal
 # Walking push (issue 13; docs/WALKING.md, "Push recovery"): walk_preview
 # (20 x 0.25 m, 0.15 + 0.65 s per step) with step adjustment on, and a
 # 30 N s push along -y on the trunk at 8.1-8.3 s: mid single support of step

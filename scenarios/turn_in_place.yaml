@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 35.11 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.680 s, first at the voltage limit right_knee at 2.615 s.
+drives: ideal
 # Turn in place: 18 steps of 0 m with turn_deg 15 (each footprint 15 deg past
 # the heading midway between the feet, so the heading grows by 10 deg a step),
 # then a closing step: 180.8 deg planned; otherwise walk_forward's gait and

@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it completes but walks -0.23 m (ideal -0.02 m), ZMP inside 0.820 (ideal 0.987); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.559 s.
+drives: ideal
 # Walking on a velocity command (issue 13): forward 2 m, stop, four side steps
 # to the left, a 180 deg turn in place, back 2 m. The footsteps come from the
 # command in force at each lift-off (gait.command, scenarios/README.md); a

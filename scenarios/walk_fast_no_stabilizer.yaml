@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 4.47 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.487 s, first at the voltage limit right_knee at 1.518 s.
+drives: ideal
 # walk_fast with the stabilizer off (balance.enabled: false; the gait, PD
 # gains, feed-forward, landing control and footstep replanning as they
 # are): it misses the ZMP criterion (docs/WALKING.md).

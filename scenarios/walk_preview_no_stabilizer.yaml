@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 6.34 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.472 s, first at the voltage limit right_knee at 1.556 s.
+drives: ideal
 # walk_preview with the stabilizer off (balance.enabled: false; the gait,
 # PD gains, feed-forward, landing control and footstep replanning as they
 # are): it misses the ZMP criterion (docs/WALKING.md; with 0.6 s single and

@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 6.70 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.680 s, first at the voltage limit right_knee at 2.578 s.
+drives: ideal
 # walk_forward (same gait, gains and balance settings) with a lateral push:
 # 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
 # double support. With the balance loop off the same push tips the robot

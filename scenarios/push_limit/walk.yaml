@@ -1,3 +1,5 @@
+# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 8.84 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s.
+drives: ideal
 # The base of the walking push-limit measurement (scripts/push_limit.py,
 # docs/WALKING.md "Push recovery"): walk_preview (0.25 m steps, 0.15 s
 # double + 0.65 s single support), one 0.2 s push on the trunk in the stride

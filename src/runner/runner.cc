@@ -404,7 +404,7 @@ void Runner::Impl::LoadAndConfigureModel() {
 // drive per actuator; ideal leaves the model as it is
 void Runner::Impl::SetUpDrives(mjModel* m) {
   const bool dc =
-      sc.drives.given ? sc.drives.mode == DriveMode::kDcMotor : false;
+      sc.drives.given ? sc.drives.mode == DriveMode::kDcMotor : HasDriveData(m);
   if (!dc) {
     if (!sc.drives.overrides.empty())
       throw Error(sc.path + ":" + std::to_string(sc.drives.overrides[0].line) +
