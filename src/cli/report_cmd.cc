@@ -213,6 +213,74 @@ std::vector<Plot> TimePlots(const Run& run) {
   return plots;
 }
 
+// with dc_motor drives (summary.json `drives`): per motor group (the left
+// side's) the torque-speed plane as speed against current (torque = kM I)
+// with the run's operating points, the motoring and braking voltage lines at
+// 25 C, the current limit and the rated current; then winding temperature
+// and electrical power over time
+std::vector<Plot> DrivePlots(const Run& run) {
+  std::vector<Plot> plots;
+  const nlohmann::json d = run.sum.value("drives", nlohmann::json());
+  if (!d.is_object() || d.value("model", "") != "dc_motor") return plots;
+  const nlohmann::json& joints = d["joints"];
+  Plot temp{"drive_temp.png",
+            "Drives: winding temperature",
+            "winding [C]",
+            {},
+            "unset arrow"};
+  Plot power{"drive_power.png",
+             "Drives: electrical power U I",
+             "power [W]",
+             {},
+             "unset arrow"};
+  for (const char* j : {"knee", "ankle_pitch", "thigh", "waist_roll",
+                        "waist_yaw", "ankle_roll"}) {
+    const std::string n = std::string("left_") + j;
+    if (!joints.contains(n) || !joints[n].contains("kM_nm_per_a") ||
+        !Has(run.cols, n + "_current"))
+      continue;
+    const nlohmann::json& v = joints[n];
+    const double kM = v["kM_nm_per_a"], kn = v["kn_rpm_per_v"],
+                 R = v["resistance_ohm"], U = v["supply_voltage_v"],
+                 I = v["current_limit_a"], M = v["rated_torque_nm"];
+    const double n0 = kn * U, x = 1.3 * n0;
+    std::ostringstream e;
+    e << "unset arrow\nset xrange [" << -x << ":" << x << "]\n"
+      << "set yrange [" << -1.3 * I << ":" << 1.3 * I << "]\n";
+    // the voltage lines I = (+-U - n / kn) / R
+    for (double u : {U, -U}) {
+      e << "set arrow from " << -x << "," << (u + x / kn) / R << " to " << x
+        << "," << (u - x / kn) / R << " nohead lc rgb 'red' lw 1.5 front\n";
+    }
+    for (double i : {I, -I}) {
+      e << "set arrow from " << -x << "," << i << " to " << x << "," << i
+        << " nohead lc rgb 'orange' lw 1.5 front\n";
+    }
+    for (double i : {M / kM, -M / kM}) {
+      e << "set arrow from " << -x << "," << i << " to " << x << "," << i
+        << " nohead lc rgb 'dark-green' dt 2 front\n";
+    }
+    Plot p{"drive_plane_" + std::string(j) + ".png",
+           n + " (" + Text(v["motor"]) + "): operating points; voltage " +
+               "lines at " + report::Format(U, "%g") +
+               " V (red), current limit (orange), rated (green)",
+           "current [A] (torque = " + report::Format(kM * 1e3, "%.3g") +
+               " mN m/A x current)",
+           {{n + "_current", "operating points", "",
+             "points pt 7 ps 0.3 lc rgb '#600000ff'", n + "_motor_rpm"}},
+           e.str()};
+    p.xlabel = "motor speed [rpm]";
+    plots.push_back(p);
+    temp.series.push_back({n + "_winding_temp", n});
+    power.series.push_back({n + "_power", n});
+  }
+  if (!temp.series.empty()) {
+    plots.push_back(temp);
+    plots.push_back(power);
+  }
+  return plots;
+}
+
 // the same columns of both runs, in one plot each
 std::vector<Plot> ComparedPlots(const Run& a, const Run& b) {
   struct Compared {
@@ -388,6 +456,7 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
   // the plots
   std::vector<Plot> plots = TimePlots(run);
   plots.insert(plots.begin(), TopView(run));
+  for (const Plot& p : DrivePlots(run)) plots.push_back(p);
   const std::vector<Plot> compared =
       compare ? ComparedPlots(run, other) : std::vector<Plot>{};
   report::RunGnuplot(img + "/plots.gp",

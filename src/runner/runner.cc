@@ -625,7 +625,7 @@ void Runner::Impl::BuildColumns() {
       }
     }
     if (!drives.empty()) {
-      for (const char* s : {"_motor_rpm", "_current", "_voltage",
+      for (const char* s : {"_motor_rpm", "_current", "_voltage", "_power",
                             "_winding_temp", "_drive_limit"})
         columns.push_back(j.name + s);
     }
@@ -676,6 +676,7 @@ void Runner::Impl::FillRow(const mjData* d) {
       *r++ = ds.speed / kRpmToRadS;
       *r++ = ds.current;
       *r++ = ds.voltage;
+      *r++ = ds.power;
       *r++ = ds.T_w;
       *r++ = static_cast<double>(static_cast<int>(ds.limit));
     }
@@ -1118,6 +1119,13 @@ std::string Runner::Impl::DrivesJson(const RunSummary& sum) const {
         {"first_current_limit_s", time_or_null(a.first_current)},
     };
     if (mo.kind == MotorKind::kDc) {
+      // the motor's line for the report's torque-speed plane
+      j["kM_nm_per_a"] = mo.kM;
+      j["kn_rpm_per_v"] = mo.kn;
+      j["resistance_ohm"] = mo.R25;
+      j["supply_voltage_v"] = a.drive.spec().supply_voltage;
+      j["current_limit_a"] = a.drive.spec().current_limit;
+      j["rated_torque_nm"] = a.rated_torque;
       j["peak_winding_temp_c"] = a.peak_temperature;
       j["winding_temp_margin_c"] = mo.T_max - a.peak_temperature;
       j["electrical_energy_j"] = a.energy;
