@@ -14,6 +14,7 @@
 #include "runner/scenario.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
+#include "stand_scenario.h"
 #include "test_util.h"
 
 namespace kubir {
@@ -30,28 +31,11 @@ constexpr double kRoundoff = 1e-9;
 constexpr double kHoldSeconds = 0.3;
 
 std::string StandWith(const std::string& drives) {
-  return "name: stand_drives\nduration: 0.3\ninitial:\n  keyframe: stand\n"
-         "controller:\n  name: stand\n" +
-         drives;
+  return kubir::testing::StandScenario("stand_drives", drives);
 }
 
-class RunnerDrives : public ::testing::Test {
- protected:
-  void SetUp() override {
-    InstallMujocoHandlers();
-    ClearMujocoWarnings();
-    setenv("KUBIR_PLUGIN_PATH", KUBIR_TEST_PLUGIN_DIR, 1);
-  }
-};
-
-std::string ParseError(const std::string& text) {
-  try {
-    ParseScenario(text, "design.yaml", SourceDir());
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using RunnerDrives = kubir::testing::StandRunTest;
+using kubir::testing::ScenarioParseError;
 
 TEST_F(RunnerDrives, ParsingIsStrict) {
   const Scenario ok = ParseScenario(
@@ -100,7 +84,7 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
       {"drive_overrides: {}\n", "'drive_overrides'"},
   };
   for (const Bad& b : bad) {
-    const std::string e = ParseError(StandWith(b.yaml));
+    const std::string e = ScenarioParseError(StandWith(b.yaml));
     EXPECT_NE(e.find(b.expect), std::string::npos) << b.yaml << " -> " << e;
   }
 }

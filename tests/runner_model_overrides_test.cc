@@ -16,6 +16,7 @@
 #include "sim/handlers.h"
 #include "sim/model_data.h"
 #include "sim/mujoco_handles.h"
+#include "stand_scenario.h"
 #include "test_util.h"
 
 namespace kubir {
@@ -34,28 +35,11 @@ constexpr double kRatioRoundoff = 1e-12;
 constexpr double kHoldSeconds = 0.3;
 
 std::string StandWith(const std::string& overrides) {
-  return "name: stand_design\nduration: 0.3\ninitial:\n  keyframe: stand\n"
-         "controller:\n  name: stand\n" +
-         overrides;
+  return kubir::testing::StandScenario("stand_design", overrides);
 }
 
-class RunnerOverrides : public ::testing::Test {
- protected:
-  void SetUp() override {
-    InstallMujocoHandlers();
-    ClearMujocoWarnings();
-    setenv("KUBIR_PLUGIN_PATH", KUBIR_TEST_PLUGIN_DIR, 1);
-  }
-};
-
-std::string ParseError(const std::string& text) {
-  try {
-    ParseScenario(text, "design.yaml", SourceDir());
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using RunnerOverrides = kubir::testing::StandRunTest;
+using kubir::testing::ScenarioParseError;
 
 TEST_F(RunnerOverrides, ParsingIsStrict) {
   const Scenario ok = ParseScenario(
@@ -107,7 +91,7 @@ TEST_F(RunnerOverrides, ParsingIsStrict) {
       {"model_overrides:\n  motors: {}\n", "'model_overrides.motors'"},
   };
   for (const Bad& b : bad) {
-    const std::string e = ParseError(StandWith(b.yaml));
+    const std::string e = ScenarioParseError(StandWith(b.yaml));
     EXPECT_NE(e.find(b.expect), std::string::npos) << b.yaml << " -> " << e;
   }
 }

@@ -295,6 +295,29 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// one entry of a map of motor groups (model_overrides.motors,
+// drive_overrides): its group name (checked), line and key path, and its
+// map of values (only `keys`, not empty)
+std::string ReadGroupEntry(const Reader& r, const YAML::Node& key,
+                           const YAML::Node& value, const std::string& prefix,
+                           std::initializer_list<const char*> keys, int* line,
+                           std::string* path) {
+  const std::string group = key.Scalar();
+  *line = key.Mark().line + 1;
+  *path = prefix + group;
+  const bool name_ok =
+      !group.empty() && std::all_of(group.begin(), group.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+      });
+  if (!name_ok)
+    r.Fail(key, *path,
+           "expected a group name (all, leg, arm, head, screw, a joint kind "
+           "such as knee, or an actuator such as left_knee)");
+  r.Map(value, *path, keys);
+  if (value.size() == 0) r.Fail(value, *path, "has no value (an empty map)");
+  return group;
+}
+
 // `model_overrides`: the values are checked here, the groups against the
 // model when it is loaded (ApplyModelOverrides)
 void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
@@ -320,21 +343,11 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
            "screw_lead}");
   for (auto it = ms.begin(); it != ms.end(); ++it) {
     MotorOverride mo;
-    mo.group = it->first.Scalar();
-    mo.line = it->first.Mark().line + 1;
-    const std::string path = "model_overrides.motors." + mo.group;
-    const bool name_ok =
-        !mo.group.empty() &&
-        std::all_of(mo.group.begin(), mo.group.end(), [](char c) {
-          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-        });
-    if (!name_ok)
-      r.Fail(it->first, path,
-             "expected a group name (all, leg, arm, head, a joint kind such "
-             "as knee, or an actuator such as left_knee)");
+    std::string path;
+    mo.group = ReadGroupEntry(
+        r, it->first, it->second, "model_overrides.motors.",
+        {"rating_scale", "ctrlrange_scale", "screw_lead"}, &mo.line, &path);
     const YAML::Node e = it->second;
-    r.Map(e, path, {"rating_scale", "ctrlrange_scale", "screw_lead"});
-    if (e.size() == 0) r.Fail(e, path, "has no value (an empty map)");
     // 1/100 .. 100 times the motor: a design range, not a typo
     if (e["rating_scale"])
       mo.rating_scale =
@@ -377,23 +390,12 @@ void ReadDrives(const Reader& r, const YAML::Node& root, Scenario* s) {
            "gearhead, screw_lead}");
   for (auto it = ms.begin(); it != ms.end(); ++it) {
     DriveOverride o;
-    o.group = it->first.Scalar();
-    o.line = it->first.Mark().line + 1;
-    const std::string path = "drive_overrides." + o.group;
-    const bool name_ok =
-        !o.group.empty() &&
-        std::all_of(o.group.begin(), o.group.end(), [](char c) {
-          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-        });
-    if (!name_ok)
-      r.Fail(it->first, path,
-             "expected a group name (all, leg, arm, head, screw, a joint kind "
-             "such as knee, or an actuator such as left_knee)");
+    std::string path;
+    o.group = ReadGroupEntry(
+        r, it->first, it->second, "drive_overrides.",
+        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead"},
+        &o.line, &path);
     const YAML::Node e = it->second;
-    r.Map(
-        e, path,
-        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead"});
-    if (e.size() == 0) r.Fail(e, path, "has no value (an empty map)");
     if (e["motor"]) {
       o.motor = r.Name(e["motor"], path + ".motor");
       o.motor_line = e["motor"].Mark().line + 1;
