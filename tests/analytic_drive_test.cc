@@ -72,8 +72,8 @@ TEST(AnalyticDrive, CheckRejectsBadValues) {
 TEST(AnalyticDrive, NoLoadRiseToN0WithTheMechanicalTimeConstant) {
   Drive drive(Re40Drive(1000));
   const MotorSpec& m = drive.spec().motor;
-  // n0 = kn U - (dn/dM) kM I0, in SI: kw U - R I0 / kM
-  const double n0_closed = m.kn * kRpmToRadS * 24 - m.R25 * m.I0 / m.kM;
+  // n0 = kn U - (dn/dM) kM I0, in SI kw (U - R I0)
+  const double n0_closed = m.kn * kRpmToRadS * (24 - m.R25 * m.I0);
   const double tau_closed = m.R25 * m.J / (m.kM * m.kM);
   EXPECT_NEAR(n0_closed / kRpmToRadS, 7580, 7580 * kCatalogue);
   EXPECT_NEAR(tau_closed, 4.67e-3, 4.67e-3 * kCatalogue);

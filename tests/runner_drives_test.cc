@@ -27,6 +27,9 @@ using kubir::testing::ReadFile;
 
 // the logged doubles are shortest round-trip; the bounds are products [V, A]
 constexpr double kRoundoff = 1e-9;
+// the catalogue prints n0 to 3-4 digits and differs from the section 6
+// formulas by 0.3 % (analytic_drive_test)
+constexpr double kCatalogue = 0.005;
 // long enough for the hold to load the knees, short for the suite [s]
 constexpr double kHoldSeconds = 0.3;
 
@@ -202,6 +205,54 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
       "feed_force_over_intermittent_s"));
   EXPECT_GT(s["drives"]["run"]["electrical_energy_j"].get<double>(), 0);
   EXPECT_TRUE(s["drives"]["run"]["cost_of_transport"].is_null());  // stands
+}
+
+// the controller's read-only view of its drive (StepContext::drive_limits):
+// modeled with dc_motor, at the present motor speed the range the drive
+// passes, and no torque beyond the friction's left at the no-load speed;
+// nothing with
+// ideal drives
+TEST_F(RunnerDrives, TheControllerSeesItsDriveLimits) {
+  const std::string base = std::string(KUBIR_BINARY_DIR) + "/runner_drives_out";
+  for (const char* mode : {"dc_motor", "ideal"}) {
+    SCOPED_TRACE(mode);
+    const std::string out = base + "/limits_" + mode;
+    fs::remove_all(out);
+    RunOptions opt;
+    opt.out_dir = out;
+    opt.duration = 0.05;
+    Runner(ParseScenario("model: model/scene.xml\nduration: 0.05\n"
+                         "initial: {keyframe: stand}\ndrives: " +
+                             std::string(mode) +
+                             "\ncontroller:\n  name: test_hold\n  params: "
+                             "{joint: left_knee, drive_limits: true}\n",
+                         "limits.yaml", SourceDir()),
+           opt)
+        .Run();
+    const Csv c = ReadCsv(out + "/log.csv");
+    ASSERT_GT(c.size(), 5u);
+    const bool dc = std::string(mode) == "dc_motor";
+    for (size_t r = 0; r < c.size(); ++r) {
+      EXPECT_EQ(c.At(r, "sig_drive_modeled"), dc ? 1 : 0);
+      if (!dc) {
+        EXPECT_EQ(c.At(r, "sig_drive_ctrl_max"), 0);
+        continue;
+      }
+      // the RE 40 at 24 V: 7580 rpm (rounded catalogue figure), 24 A
+      EXPECT_NEAR(c.At(r, "sig_drive_no_load_speed") / kRpmToRadS, 7580,
+                  7580 * kCatalogue);
+      EXPECT_LE(c.At(r, "sig_drive_ctrl_max"), 30.2e-3 * 24 + kRoundoff);
+      EXPECT_GE(c.At(r, "sig_drive_ctrl_min"), -30.2e-3 * 24 - kRoundoff);
+      EXPECT_LT(c.At(r, "sig_drive_ctrl_min"), 0);
+      EXPECT_GT(c.At(r, "sig_drive_ctrl_max"), 0);
+      // at no load the drive passes just the current of its friction, I0
+      EXPECT_NEAR(c.At(r, "sig_drive_ctrl_max_at_no_load"), 30.2e-3 * 0.137,
+                  kRoundoff);
+      // the speed the view is for is the knee motor's at this step
+      EXPECT_NEAR(c.At(r, "sig_drive_speed") / kRpmToRadS,
+                  c.At(r, "left_knee_motor_rpm"), 1e-6);
+    }
+  }
 }
 
 }  // namespace

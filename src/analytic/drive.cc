@@ -108,9 +108,10 @@ DriveLimits Drive::LimitsAt(double w) const {
   l.torque_min = m.kM * lo - f;
   l.command_max = m.kM * hi;
   l.command_min = m.kM * lo;
-  // n0 = kw U - (friction) / (kM^2 / R) at the present resistance
-  const double R = Resistance(state_.T_w);
-  l.no_load_speed = kw_ * spec_.supply_voltage - friction_ * R / (m.kM * m.kM);
+  // n0: the speed at which the motoring line's current is I0 (the shaft
+  // torque kM I - kM I0 is zero), at the present resistance
+  l.no_load_speed =
+      kw_ * (spec_.supply_voltage - Resistance(state_.T_w) * m.I0);
   l.current_limit_torque = m.kM * spec_.current_limit;
   return l;
 }

@@ -26,6 +26,16 @@ class TestHold : public kubir::Controller {
     if (use_contacts_) s.signals->Add("contacts_zmp_x", &contacts_zmp_x_);
     if (use_balance_) s.signals->Add("balance_zmp_x", &balance_zmp_x_);
     s.signals->Add("q_ref", held_.target());
+    // the held joint's drive limits (StepContext::drive_limits)
+    use_limits_ = s.params->Bool("drive_limits", false);
+    if (use_limits_) {
+      s.signals->Add("drive_modeled", &modeled_);
+      s.signals->Add("drive_speed", &speed_);
+      s.signals->Add("drive_ctrl_max", &ctrl_max_);
+      s.signals->Add("drive_ctrl_min", &ctrl_min_);
+      s.signals->Add("drive_no_load_speed", &no_load_);
+      s.signals->Add("drive_ctrl_max_at_no_load", &ctrl_max_n0_);
+    }
   }
   void Step(const mjModel* m, mjData* d,
             const kubir::StepContext& ctx) override {
@@ -34,6 +44,16 @@ class TestHold : public kubir::Controller {
       d->ctrl[held_.actuator()] = std::numeric_limits<double>::quiet_NaN();
     }
     steps_ = static_cast<double>(ctx.step());
+    if (use_limits_) {
+      const kubir::DriveLimitsView l = ctx.drive_limits(held_.actuator());
+      modeled_ = l.modeled ? 1 : 0;
+      speed_ = l.motor_speed;
+      ctrl_max_ = l.ctrl_max;
+      ctrl_min_ = l.ctrl_min;
+      no_load_ = l.no_load_speed;
+      ctrl_max_n0_ =
+          ctx.drive_limits(held_.actuator(), l.no_load_speed).ctrl_max;
+    }
     if (use_contacts_) {
       com_z_ = ctx.contacts().com[2];
       contacts_zmp_x_ = ctx.contacts().zmp[0];
@@ -49,7 +69,9 @@ class TestHold : public kubir::Controller {
   kubir::test::HeldJoint held_;
   double kp_ = 0, kd_ = 0, nan_at_ = -1, steps_ = 0, com_z_ = 0;
   double contacts_zmp_x_ = 0, balance_zmp_x_ = 0;
-  bool use_balance_ = false, use_contacts_ = false;
+  bool use_balance_ = false, use_contacts_ = false, use_limits_ = false;
+  double modeled_ = 0, speed_ = 0, ctrl_max_ = 0, ctrl_min_ = 0;
+  double no_load_ = 0, ctrl_max_n0_ = 0;
 };
 
 }  // namespace
