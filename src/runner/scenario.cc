@@ -295,6 +295,29 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// one entry of a map of motor groups (model_overrides.motors,
+// drive_overrides): its group name (checked), line and key path, and its
+// map of values (only `keys`, not empty)
+std::string ReadGroupEntry(const Reader& r, const YAML::Node& key,
+                           const YAML::Node& value, const std::string& prefix,
+                           std::initializer_list<const char*> keys, int* line,
+                           std::string* path) {
+  const std::string group = key.Scalar();
+  *line = key.Mark().line + 1;
+  *path = prefix + group;
+  const bool name_ok =
+      !group.empty() && std::all_of(group.begin(), group.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+      });
+  if (!name_ok)
+    r.Fail(key, *path,
+           "expected a group name (all, leg, arm, head, screw, a joint kind "
+           "such as knee, or an actuator such as left_knee)");
+  r.Map(value, *path, keys);
+  if (value.size() == 0) r.Fail(value, *path, "has no value (an empty map)");
+  return group;
+}
+
 // `model_overrides`: the values are checked here, the groups against the
 // model when it is loaded (ApplyModelOverrides)
 void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
@@ -320,21 +343,11 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
            "screw_lead}");
   for (auto it = ms.begin(); it != ms.end(); ++it) {
     MotorOverride mo;
-    mo.group = it->first.Scalar();
-    mo.line = it->first.Mark().line + 1;
-    const std::string path = "model_overrides.motors." + mo.group;
-    const bool name_ok =
-        !mo.group.empty() &&
-        std::all_of(mo.group.begin(), mo.group.end(), [](char c) {
-          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-        });
-    if (!name_ok)
-      r.Fail(it->first, path,
-             "expected a group name (all, leg, arm, head, a joint kind such "
-             "as knee, or an actuator such as left_knee)");
+    std::string path;
+    mo.group = ReadGroupEntry(
+        r, it->first, it->second, "model_overrides.motors.",
+        {"rating_scale", "ctrlrange_scale", "screw_lead"}, &mo.line, &path);
     const YAML::Node e = it->second;
-    r.Map(e, path, {"rating_scale", "ctrlrange_scale", "screw_lead"});
-    if (e.size() == 0) r.Fail(e, path, "has no value (an empty map)");
     // 1/100 .. 100 times the motor: a design range, not a typo
     if (e["rating_scale"])
       mo.rating_scale =
@@ -347,6 +360,66 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
       mo.screw_lead =
           r.Number(e["screw_lead"], path + ".screw_lead", 0.0002, 0.05);
     s->overrides.motors.push_back(mo);
+  }
+}
+
+// `drives` (dc_motor | ideal) and `drive_overrides`: the values are
+// checked here, groups and motor names against the model when it is loaded
+// (SetUpDrives)
+void ReadDrives(const Reader& r, const YAML::Node& root, Scenario* s) {
+  if (const YAML::Node n = root["drives"]) {
+    const std::string v = r.String(n, "drives");
+    if (v == "dc_motor")
+      s->drives.mode = DriveMode::kDcMotor;
+    else if (v == "ideal")
+      s->drives.mode = DriveMode::kIdeal;
+    else
+      r.Fail(n, "drives", "'" + v + "': expected dc_motor or ideal");
+    s->drives.given = true;
+    s->drives.line = n.Mark().line + 1;
+  }
+  const YAML::Node ms = root["drive_overrides"];
+  if (!ms) return;
+  if (s->drives.given && s->drives.mode == DriveMode::kIdeal)
+    r.Fail(ms, "drive_overrides",
+           "the ideal drives have no motor, amplifier or reduction to "
+           "change: use `drives: dc_motor`");
+  if (!ms.IsMap() || ms.size() == 0)
+    r.Fail(ms, "drive_overrides",
+           "expected a map of group: {motor, supply_voltage, current_limit, "
+           "gearhead, screw_lead}");
+  for (auto it = ms.begin(); it != ms.end(); ++it) {
+    DriveOverride o;
+    std::string path;
+    o.group = ReadGroupEntry(
+        r, it->first, it->second, "drive_overrides.",
+        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead"},
+        &o.line, &path);
+    const YAML::Node e = it->second;
+    if (e["motor"]) {
+      o.motor = r.Name(e["motor"], path + ".motor");
+      o.motor_line = e["motor"].Mark().line + 1;
+    }
+    // 1 .. 100 V: the supplies small DC drives run on
+    if (e["supply_voltage"])
+      o.supply_voltage =
+          r.Number(e["supply_voltage"], path + ".supply_voltage", 1, 100);
+    // 0.1 .. 200 A: an amplifier for a 10-250 W motor
+    if (e["current_limit"])
+      o.current_limit =
+          r.Number(e["current_limit"], path + ".current_limit", 0.1, 200);
+    // 1 .. 1000: one gearhead stage to several
+    if (e["gearhead"]) {
+      o.gearhead = r.Number(e["gearhead"], path + ".gearhead", 1, 1000);
+      o.gearhead_line = e["gearhead"].Mark().line + 1;
+    }
+    // 0.2 .. 50 mm: the leads ball screws are made with
+    if (e["screw_lead"]) {
+      o.screw_lead =
+          r.Number(e["screw_lead"], path + ".screw_lead", 0.0002, 0.05);
+      o.screw_lead_line = e["screw_lead"].Mark().line + 1;
+    }
+    s->drives.overrides.push_back(o);
   }
 }
 
@@ -481,7 +554,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   r.Map(root, "",
         {"name", "description", "model", "timestep", "duration", "initial",
          "seed", "controller", "disturbances", "terrain", "outputs", "fall",
-         "model_overrides"});
+         "model_overrides", "drives", "drive_overrides"});
 
   Scenario s;
   s.path = origin;
@@ -532,6 +605,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   }
   if (root["model_overrides"])
     ReadModelOverrides(r, root["model_overrides"], &s);
+  ReadDrives(r, root, &s);
   if (s.log_period > s.duration) {
     const YAML::Node o = root["outputs"];
     r.Fail(o && o["log_period"] ? o["log_period"].Mark().line : -1,
