@@ -12,6 +12,7 @@ endif()
 
 option(KUBIR_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 option(KUBIR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(KUBIR_PYTHON "Build the Python module kubir (python/)" ON)
 option(KUBIR_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 # warnings are errors in CI and for developers (scripts/run-sanitized-tests.sh
 # turns it on); off for a user's build, so that a newer compiler's new warning
@@ -72,6 +73,9 @@ endfunction()
 
 add_subdirectory(src)
 add_subdirectory(controllers)
+if(KUBIR_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(KUBIR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -306,7 +306,7 @@ struct Runner::Impl : public StepContext {
   RunSummary NewSummary() const;
   void BeginOutputs(const RunFolder* folder, RunObserver* observer);
   void StepAll(RunSummary* sum);
-  void ControlStep();
+  void ControlStep(const std::function<void()>* control = nullptr);
   void RecordStep(const mjData* d) const;
   void SaveState();
   void CheckDivergence() const;
@@ -397,7 +397,10 @@ void Runner::Impl::PlanSteps() {
 
 void Runner::Impl::MakeInitialState() {
   const mjModel* m = model.get();
-  data = MakeData(m);
+  if (data)
+    mj_resetData(m, data.get());  // Restart: the same mjData
+  else
+    data = MakeData(m);
   mjData* d = data.get();
   if (!sc.keyframe.empty()) {
     int key = mj_name2id(m, mjOBJ_KEY, sc.keyframe.c_str());
@@ -745,6 +748,41 @@ const std::vector<std::string>& Runner::columns() const {
   return impl_->columns;
 }
 std::int64_t Runner::planned_steps() const { return impl_->n_steps; }
+const Scenario& Runner::scenario() const { return impl_->sc; }
+mjData* Runner::data() { return impl_->data.get(); }
+
+// ------------------------------ step by step --------------------------------
+
+bool Runner::StepOnce(const std::function<void()>& control,
+                      std::string* fall_reason) {
+  Impl& s = *impl_;
+  s.ControlStep(&control);  // mj_step1, controller, pushes
+  mj_step2(s.model.get(), s.data.get());
+  s.CheckDivergence();
+  ++s.k;
+  std::string reason;
+  const bool down = s.CheckFall(s.data.get(), &reason);
+  if (fall_reason) *fall_reason = down ? reason : "";
+  return down;
+}
+
+void Runner::Restart(std::uint64_t seed) {
+  Impl& s = *impl_;
+  if (!s.sc.terrain.Flat() && seed != s.sc.seed) {
+    throw Error("scenario '" + s.sc.name +
+                "': its terrain is generated from seed " +
+                std::to_string(s.sc.seed) + "; seed " + std::to_string(seed) +
+                " needs a new run (a new model)");
+  }
+  s.sc.seed = seed;
+  s.MakeInitialState();  // keyframe, seeded perturbation, closed loops
+  s.signals.Clear();
+  s.CreateController();   // the plugin again, Reset with the seed
+  s.CheckInitialState();  // no warnings; the initial copy
+  s.k = 0;
+  s.t = s.data->time;
+  ClearMujocoWarnings();
+}
 
 // ----------------------------------- run ------------------------------------
 
@@ -832,13 +870,16 @@ void Runner::Impl::StepAll(RunSummary* sum) {
 
 // positions, velocities, collisions of the current state; the controller's
 // ctrl; the pushes
-void Runner::Impl::ControlStep() {
+void Runner::Impl::ControlStep(const std::function<void()>* control) {
   const mjModel* m = model.get();
   mjData* d = data.get();
   mj_step1(m, d);
   t = d->time;
   ready = Ready::kNone;
-  ctl->Step(m, d, *this);
+  if (control && *control)
+    (*control)();  // step-wise use: the caller's controller
+  else
+    ctl->Step(m, d, *this);
   GuardControls(d);
   if (!pushes.empty()) ApplyPushes(d);
   if (opt.step_record) RecordStep(d);

@@ -152,6 +152,22 @@ class Runner {
 
   const mjModel* model() const;
   const mjData* initial_data() const;  // the state before the first step
+  const Scenario& scenario() const;
+
+  // Step by step (the Python module's Sim): the state Run steps, advanced
+  // one physics step at a time with no files, observers or summary; not
+  // mixed with Run. A step is Run's: mj_step1, the controller (or `control`
+  // in its place, which writes d->ctrl), the ctrl guard, the pushes,
+  // mj_step2 and the divergence check (kubir::Error). Returns true when the
+  // robot is down after the step (`fall_reason` says why).
+  mjData* data();
+  bool StepOnce(const std::function<void()>& control = {},
+                std::string* fall_reason = nullptr);
+  // Back to the initial state drawn again with `seed` (the perturbation,
+  // the controller's seed) and the controller reset. A terrain other than
+  // the flat floor is generated from the constructor's seed: another seed
+  // throws kubir::Error (make a new Runner).
+  void Restart(std::uint64_t seed);
   const std::vector<std::string>& columns() const;
   std::int64_t planned_steps() const;
 

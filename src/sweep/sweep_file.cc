@@ -299,8 +299,49 @@ class SweepReader {
     return a;
   }
 
+  // the base scenario's tree (a valid scenario on its own), its model and
+  // name pinned: the point's scenario is written elsewhere
+  YAML::Node Base(const std::string& base_path) {
+    const Scenario base_sc = LoadScenario(base_path);
+    YAML::Node base;
+    {
+      std::ifstream in(base_path);
+      std::stringstream s;
+      s << in.rdbuf();
+      base = YAML::Load(s.str());
+    }
+    base_ = PathStem(base_path) + ".yaml";
+    base["model"] = base_sc.model;
+    base["name"] = base_sc.name;
+    return base;
+  }
+
+  // `set` (path: value, each path in the base, each value of its type)
+  // applied to the base
+  void Set(YAML::Node base, const YAML::Node& set, const std::string& key);
+
   std::string origin_, dir_, base_;
 };
+
+void Assign(YAML::Node root, const std::vector<PathSegment>& segs,
+            const YAML::Node& value);
+
+void SweepReader::Set(YAML::Node base, const YAML::Node& set,
+                      const std::string& key) {
+  if (!set.IsMap()) Fail(set, key, "expected a map of path: value");
+  for (auto it = set.begin(); it != set.end(); ++it) {
+    const std::string p = it->first.Scalar();
+    std::vector<PathSegment> segs;
+    try {
+      segs = ParsePath(p);
+    } catch (const Error& e) {
+      Fail(it->first, key + "." + p, e.what());
+    }
+    const YAML::Node target = Find(base, segs, it->first, p);
+    CheckType(target, it->second, p, it->second);
+    Assign(base, segs, it->second);
+  }
+}
 
 void Assign(YAML::Node root, const std::vector<PathSegment>& segs,
             const YAML::Node& value) {
@@ -316,6 +357,13 @@ void Assign(YAML::Node root, const std::vector<PathSegment>& segs,
     parent[last.index] = YAML::Clone(value);
   else
     parent[last.key] = YAML::Clone(value);
+}
+
+// a scenario tree as the text a point's scenario.yaml holds
+std::string ScenarioText(const YAML::Node& tree) {
+  YAML::Emitter out;
+  out << tree;
+  return std::string(out.c_str()) + "\n";
 }
 
 std::string ResolveBase(const std::string& base, const std::string& dir) {
@@ -406,19 +454,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
   } catch (const Error& e) {
     rd.Fail(root["base"], "base", e.what());
   }
-  // the base must be a valid scenario on its own
-  const Scenario base_sc = LoadScenario(sw.base_path);
-  YAML::Node base;
-  {
-    std::ifstream in(sw.base_path);
-    std::stringstream s;
-    s << in.rdbuf();
-    base = YAML::Load(s.str());
-  }
-  rd.base_ = PathStem(sw.base_path) + ".yaml";
-  // the point's scenario is written elsewhere: pin its model and name
-  base["model"] = base_sc.model;
-  base["name"] = base_sc.name;
+  YAML::Node base = rd.Base(sw.base_path);
 
   sw.mode = "grid";
   if (root["mode"]) {
@@ -428,22 +464,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
               "expected grid (every combination) or zip (axes side by side)");
   }
   // `set`: one value for every point
-  if (root["set"]) {
-    const YAML::Node& set = root["set"];
-    if (!set.IsMap()) rd.Fail(set, "set", "expected a map of path: value");
-    for (auto it = set.begin(); it != set.end(); ++it) {
-      const std::string p = it->first.Scalar();
-      std::vector<PathSegment> segs;
-      try {
-        segs = ParsePath(p);
-      } catch (const Error& e) {
-        rd.Fail(it->first, "set." + p, e.what());
-      }
-      const YAML::Node target = rd.Find(base, segs, it->first, p);
-      rd.CheckType(target, it->second, p, it->second);
-      Assign(base, segs, it->second);
-    }
-  }
+  if (root["set"]) rd.Set(base, root["set"], "set");
   const YAML::Node& axes = root["axes"];
   if (!axes || !axes.IsSequence() || axes.size() == 0)
     rd.Fail(axes ? axes : root, "axes",
@@ -499,9 +520,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
       Assign(tree, ax[k].segments, v);
       p.values.push_back(InlineText(v));
     }
-    YAML::Emitter out;
-    out << tree;
-    p.scenario_yaml = std::string(out.c_str()) + "\n";
+    p.scenario_yaml = ScenarioText(tree);
     // each point must be a valid scenario before anything runs
     try {
       const Scenario sc =
@@ -534,6 +553,26 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     sw.points.push_back(std::move(p));
   }
   return sw;
+}
+
+std::string ScenarioWithValues(const std::string& base,
+                               const std::string& values_yaml,
+                               const std::string& origin) {
+  SweepReader rd(origin, ".");
+  std::string base_path;
+  try {
+    base_path = ResolveScenarioPath(base);
+  } catch (const Error& e) {
+    rd.Fail(-1, "scenario", e.what());
+  }
+  YAML::Node tree = rd.Base(base_path);
+  const YAML::Node values =
+      LoadYamlDocument(values_yaml, origin, "a map of path: value");
+  if (values.IsNull()) return ScenarioText(tree);
+  rd.Set(tree, values, "overrides");
+  const std::string text = ScenarioText(tree);
+  ParseScenario(text, origin, PathFolder(base_path));  // checked whole
+  return text;
 }
 
 Sweep LoadSweep(const std::string& path) {

@@ -35,6 +35,15 @@ Sweep LoadSweep(const std::string& path);
 Sweep ParseSweep(const std::string& text, const std::string& origin,
                  const std::string& dir);
 
+// The scenario `base` (a name or a file) with `values_yaml` (a YAML map of
+// dotted path: value) applied as a sweep file's `set` applies it: each path
+// in the base scenario, each value of the base's type. Returns the
+// scenario's text, checked by the scenario parser; throws kubir::Error
+// naming `origin`, the line, the path and the value. (kubir.run's overrides)
+std::string ScenarioWithValues(const std::string& base,
+                               const std::string& values_yaml,
+                               const std::string& origin);
+
 // "controller.params.gait.step_length", "disturbances[0].force[1]", "seed":
 // one segment per key or index; throws on a malformed path.
 struct PathSegment {
