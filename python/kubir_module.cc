@@ -58,8 +58,7 @@ kubir::Scenario LoadNamed(const std::string& name,
     const std::string text =
         kubir::ScenarioWithValues(name, overrides_yaml, origin);
     return kubir::ParseScenario(
-        text, origin,
-        kubir::PathFolder(kubir::ResolveScenarioPath(name)));
+        text, origin, kubir::PathFolder(kubir::ResolveScenarioPath(name)));
   } catch (const kubir::Error& e) {
     throw ScenarioError(e.what());
   }
@@ -77,7 +76,8 @@ std::unique_ptr<kubir::Runner> MakeRunner(const kubir::Scenario& sc,
 // a row-major table as a (rows, cols) float64 array owning `values`
 py::array_t<double> Table(std::vector<double>&& values, size_t cols) {
   auto* v = new std::vector<double>(std::move(values));
-  py::capsule owner(v, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  py::capsule owner(
+      v, [](void* p) { delete static_cast<std::vector<double>*>(p); });
   const size_t rows = cols ? v->size() / cols : 0;
   return py::array_t<double>(
       {rows, cols}, {cols * sizeof(double), sizeof(double)}, v->data(), owner);
@@ -110,12 +110,14 @@ py::tuple RunScenario(const std::string& scenario,
   const kubir::Scenario sc = LoadNamed(scenario, overrides_yaml);
   kubir::RunOptions opt;
   if (out) {
-    if (out->empty()) throw ScenarioError("kubir.run: out='': expected a folder");
+    if (out->empty())
+      throw ScenarioError("kubir.run: out='': expected a folder");
     opt.out_dir = *out;
   }
   if (duration) {
     if (!(*duration > 0 && *duration <= kubir::kMaxRunDuration))
-      throw ScenarioError("kubir.run: duration " + kubir::FormatDouble(*duration) +
+      throw ScenarioError("kubir.run: duration " +
+                          kubir::FormatDouble(*duration) +
                           " s: expected a number in (0, " +
                           kubir::FormatDouble(kubir::kMaxRunDuration) + "] s");
     opt.duration = *duration;
@@ -211,8 +213,9 @@ class Sim {
  public:
   enum class Control { kScenario, kCallable, kTargets };
 
-  Sim(const std::string& scenario, py::object controller) {
-    sc_ = LoadNamed(scenario, "");
+  Sim(const std::string& scenario, py::object controller,
+      const std::string& overrides_yaml) {
+    sc_ = LoadNamed(scenario, overrides_yaml);
     if (controller.is_none()) {
       mode_ = Control::kScenario;
     } else if (py::isinstance<py::str>(controller)) {
@@ -306,6 +309,42 @@ class Sim {
     return Table(std::move(r), 2);
   }
 
+  // per actuator (actuator order), from controllers/controller_util.h's
+  // coordinates: what its PD servos and where
+  std::vector<int> Coords(int kubir::ctl::Coordinate::*field) const {
+    std::vector<int> out;
+    for (int i = 0; i < hold_.size(); ++i) out.push_back(hold_.coord(i).*field);
+    return out;
+  }
+  std::vector<int> servo_qpos_adr() const {
+    return Coords(&kubir::ctl::Coordinate::xadr);
+  }
+  std::vector<int> servo_dof_adr() const {
+    return Coords(&kubir::ctl::Coordinate::vadr);
+  }
+  std::vector<int> joint_qpos_adr() const {
+    return Coords(&kubir::ctl::Coordinate::qadr);
+  }
+  std::vector<bool> linkage() const {
+    std::vector<bool> out;
+    for (int i = 0; i < hold_.size(); ++i)
+      out.push_back(hold_.coord(i).linkage);
+    return out;
+  }
+  std::vector<double> gear() const {
+    std::vector<double> out;
+    for (int a = 0; a < m()->nu; ++a) out.push_back(m()->actuator_gear[6 * a]);
+    return out;
+  }
+  py::array ctrl_range() {
+    std::vector<double> r;
+    for (int i = 0; i < hold_.size(); ++i) {
+      r.push_back(hold_.coord(i).ctrl_lo);
+      r.push_back(hold_.coord(i).ctrl_hi);
+    }
+    return Table(std::move(r), 2);
+  }
+
   double time() { return d()->time; }
   double timestep() { return m()->opt.timestep; }
   std::uint64_t seed() const { return seed_; }
@@ -349,9 +388,14 @@ class Sim {
     runner_ = MakeRunner(sc, kubir::RunOptions{});
     seed_ = seed;
     if (mode_ == Control::kCallable) {
-      control_ = [this] { callable_(py::cast(this, py::return_value_policy::reference)); };
-    } else if (mode_ == Control::kTargets) {
-      hold_.Reset(m(), sc_.params, "");
+      control_ = [this] {
+        callable_(py::cast(this, py::return_value_policy::reference));
+      };
+    }
+    // the coordinates and the stand controller's gains (the scenario's
+    // controller.params, else pd_hold.h's defaults)
+    hold_.Reset(m(), sc_.params, "");
+    if (mode_ == Control::kTargets) {
       targets_ = std::make_shared<std::vector<double>>(hold_.size());
       control_ = [this] {
         const std::vector<double>& q = *targets_;
@@ -431,8 +475,9 @@ PYBIND11_MODULE(_kubir, mod) {
   mod.def("mujoco_version", [] { return mj_version(); });
 
   py::class_<Sim>(mod, "Sim")
-      .def(py::init<const std::string&, py::object>(), py::arg("scenario"),
-           py::arg("controller") = py::none())
+      .def(py::init<const std::string&, py::object, const std::string&>(),
+           py::arg("scenario"), py::arg("controller") = py::none(),
+           py::arg("overrides_yaml") = "")
       .def("reset", &Sim::Reset, py::arg("seed") = py::none())
       .def("step", &Sim::Step, py::arg("n") = 1)
       .def_property_readonly("time", &Sim::time)
@@ -444,6 +489,12 @@ PYBIND11_MODULE(_kubir, mod) {
       .def_property_readonly("sensordata", &Sim::sensordata)
       .def_property_readonly("targets", &Sim::targets)
       .def_property_readonly("target_range", &Sim::target_range)
+      .def_property_readonly("ctrl_range", &Sim::ctrl_range)
+      .def_property_readonly("servo_qpos_adr", &Sim::servo_qpos_adr)
+      .def_property_readonly("servo_dof_adr", &Sim::servo_dof_adr)
+      .def_property_readonly("joint_qpos_adr", &Sim::joint_qpos_adr)
+      .def_property_readonly("linkage", &Sim::linkage)
+      .def_property_readonly("gear", &Sim::gear)
       .def_property_readonly("fell", &Sim::fell)
       .def_property_readonly("fall_time", &Sim::fall_time)
       .def_property_readonly("fall_reason", &Sim::fall_reason)

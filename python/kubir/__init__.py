@@ -17,7 +17,7 @@ import urllib.parse
 import numpy as np
 
 from . import _kubir
-from ._kubir import Error, RunFailed, ScenarioError, Sim
+from ._kubir import Error, RunFailed, ScenarioError
 from .env import Box, KubirEnv
 
 __all__ = [
@@ -63,6 +63,40 @@ def _check_str(value, what):
     return os.fspath(value)
 
 
+def _overrides_yaml(overrides, what):
+    """A dict of dotted path: value as the YAML text the C++ side applies
+    (JSON is YAML: the values keep their types); "" for None."""
+    if overrides is None:
+        return ""
+    if not isinstance(overrides, dict):
+        raise TypeError(f"{what}: overrides must be a dict of dotted "
+                        f"path: value, got {type(overrides).__name__}")
+    for key in overrides:
+        if not isinstance(key, str):
+            raise TypeError(f"{what}: overrides key {key!r} is not a str "
+                            "(a dotted path)")
+    try:
+        return json.dumps(overrides, allow_nan=False)
+    except (TypeError, ValueError) as e:
+        raise TypeError(f"{what}: overrides: {e}") from None
+
+
+class Sim(_kubir.Sim):
+    """A scenario stepped from Python: Sim(scenario, controller=None,
+    overrides=None). `controller`: None (the scenario's plugin), a callable
+    f(sim) run at every physics step in its place (it writes sim.ctrl), or
+    "targets" (a PD toward sim.targets, joint angles per actuator, with the
+    stand controller's gains). reset(seed=None), step(n=1), time, and
+    qpos, qvel, ctrl, sensordata as numpy views of mjData (writing one
+    changes the simulation; views stay valid across reset()). A step is the
+    runner's (the scenario's pushes included); a step that diverges raises
+    RunFailed and the Sim needs reset()."""
+
+    def __init__(self, scenario, controller=None, overrides=None):
+        super().__init__(_check_str(scenario, "kubir.Sim: scenario"),
+                         controller, _overrides_yaml(overrides, "kubir.Sim"))
+
+
 def run(scenario, out=None, duration=None, overrides=None):
     """Runs `scenario` (a name in scenarios/ or a file) as `kubir run` does;
     with `out`, writes log.csv and summary.json there (the same bytes as
@@ -83,20 +117,7 @@ def run(scenario, out=None, duration=None, overrides=None):
             raise TypeError("kubir.run: duration must be a number of seconds,"
                             f" got {type(duration).__name__} {duration!r}")
         duration = float(duration)
-    overrides_yaml = ""
-    if overrides is not None:
-        if not isinstance(overrides, dict):
-            raise TypeError("kubir.run: overrides must be a dict of dotted "
-                            f"path: value, got {type(overrides).__name__}")
-        for key in overrides:
-            if not isinstance(key, str):
-                raise TypeError(f"kubir.run: overrides key {key!r} is not a "
-                                "str (a dotted path)")
-        try:
-            # JSON is YAML: the values keep their types
-            overrides_yaml = json.dumps(overrides, allow_nan=False)
-        except (TypeError, ValueError) as e:
-            raise TypeError(f"kubir.run: overrides: {e}") from None
+    overrides_yaml = _overrides_yaml(overrides, "kubir.run")
     main = threading.current_thread() is threading.main_thread()
     names, table, phases, summary = _kubir.run(
         scenario, out, duration, overrides_yaml, main)

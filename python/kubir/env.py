@@ -12,8 +12,6 @@ each joint's range. Reward and termination: see KubirEnv. docs/PYTHON.md.
 
 import numpy as np
 
-from . import _kubir
-
 
 class Box:
     """A box of float64 vectors (gymnasium.spaces.Box's habits: shape,
@@ -70,7 +68,8 @@ class KubirEnv:
 
     def __init__(self, scenario="stand", control_period=0.01,
                  episode_time=5.0, drift_weight=1.0, effort_weight=0.1):
-        self.sim = _kubir.Sim(scenario, controller="targets")
+        from . import Sim  # the package's (kubir/__init__.py imports this)
+        self.sim = Sim(scenario, controller="targets")
         dt = self.sim.timestep
         self.frame_skip = int(round(control_period / dt))
         if self.frame_skip < 1 or abs(self.frame_skip * dt -

@@ -1,0 +1,111 @@
+#!/usr/bin/python3
+"""kubir.run against `kubir run`: the md5 of both logs and the steps per
+second of both (the summaries' sim_steps_per_s, the stepping loop's own
+clock), alternated over REPEATS runs, medians and their ratio; then what a
+Python controller costs per physics step in kubir.Sim. docs/PYTHON.md.
+
+usage: PYTHONPATH=build/python /usr/bin/python3 scripts/python-bench.py
+           [SCENARIO] [--repeats N] [--duration S] [--sim-steps N]
+"""
+
+import argparse
+import hashlib
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import kubir
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def md5(path):
+    with open(path, "rb") as f:
+        return hashlib.md5(f.read()).hexdigest()
+
+
+def cli_run(exe, scenario, out, duration):
+    cmd = [exe, "run", scenario, "--out", out]
+    if duration:
+        cmd += ["--duration", str(duration)]
+    subprocess.run(cmd, check=True, cwd=ROOT, stderr=subprocess.DEVNULL)
+    with open(os.path.join(out, "summary.json")) as f:
+        return json.load(f)["sim_steps_per_s"]
+
+
+def per_step_us(sim, steps):
+    t = time.perf_counter()
+    sim.step(steps)
+    return (time.perf_counter() - t) / steps * 1e6
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scenario", nargs="?", default="walk_fast")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--duration", type=float, default=None)
+    ap.add_argument("--sim-steps", type=int, default=3000)
+    ap.add_argument("--kubir", default=os.path.join(ROOT, "build", "kubir"))
+    a = ap.parse_args()
+
+    cli, py = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(a.repeats):
+            cli.append(cli_run(a.kubir, a.scenario, f"{tmp}/cli", a.duration))
+            r = kubir.run(a.scenario, out=f"{tmp}/py", duration=a.duration)
+            py.append(r.summary["sim_steps_per_s"])
+        same = md5(f"{tmp}/cli/log.csv") == md5(f"{tmp}/py/log.csv")
+        print(f"{a.scenario}: log.csv md5 kubir run {md5(f'{tmp}/cli/log.csv')}"
+              f", kubir.run {md5(f'{tmp}/py/log.csv')}: "
+              f"{'identical' if same else 'DIFFERENT'}")
+    c, p = statistics.median(cli), statistics.median(py)
+    print(f"steps/s (median of {a.repeats}): kubir run {c:.0f}, kubir.run "
+          f"{p:.0f}, ratio {p / c:.3f}")
+    print("  kubir run:", " ".join(f"{v:.0f}" for v in cli))
+    print("  kubir.run:", " ".join(f"{v:.0f}" for v in py))
+
+    # a Python controller's cost per physics step: the stand scenario's
+    # own (C++) PD hold against the same PD written in Python
+    n = a.sim_steps
+    sim = kubir.Sim("stand")
+    base = per_step_us(sim, n)
+    ref = sim.qpos.copy()  # not used by the controller below: a no-op cost
+    calls = [0]
+
+    def noop(s):
+        calls[0] += 1
+
+    sim = kubir.Sim("stand", controller=noop)
+    noop_us = per_step_us(sim, n)
+
+    targets_sim = kubir.Sim("stand", controller="targets")
+    targets_us = per_step_us(targets_sim, n)
+
+    sim = kubir.Sim("stand", controller="targets")
+    q0 = sim.targets.copy()
+    act = sim.actuator_names
+    del ref
+
+    def pd(s):  # the C++ PD's arithmetic, in numpy, on the direct joints
+        ctrl = s.ctrl
+        e = q0 - s.sensordata[15:15 + len(q0)]
+        ctrl[:] = np.clip(50.0 * e, -10, 10)
+
+    pd_sim = kubir.Sim("stand", controller=pd)
+    pd_us = per_step_us(pd_sim, n)
+    print(f"kubir.Sim per physics step over {n} steps (stand): scenario's "
+          f"C++ controller {base:.1f} us, 'targets' PD {targets_us:.1f} us, "
+          f"a Python callable that does nothing {noop_us:.1f} us "
+          f"(+{noop_us - base:.1f}), a numpy PD callable {pd_us:.1f} us "
+          f"(+{pd_us - base:.1f}); {len(act)} actuators")
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
