@@ -73,9 +73,6 @@ endfunction()
 
 add_subdirectory(src)
 add_subdirectory(controllers)
-if(KUBIR_PYTHON)
-  add_subdirectory(python)
-endif()
 
 if(KUBIR_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -87,4 +84,9 @@ endif()
 if(KUBIR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# after enable_testing: its pytest suite is a ctest test
+if(KUBIR_PYTHON)
+  add_subdirectory(python)
 endif()

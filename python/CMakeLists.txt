@@ -27,3 +27,31 @@ foreach(f ${py_files})
   get_filename_component(n ${f} NAME)
   configure_file(${f} ${KUBIR_PYTHON_DIR}/kubir/${n} COPYONLY)
 endforeach()
+
+# the pytest suite (python/tests/) as one ctest test, on Debian's python
+if(KUBIR_BUILD_TESTS)
+  set(py_env
+    "PYTHONPATH=${KUBIR_PYTHON_DIR}"
+    "KUBIR_BUILD_DIR=${CMAKE_BINARY_DIR}"
+    "MPLBACKEND=Agg"
+    "PYTHONDONTWRITEBYTECODE=1")
+  if(KUBIR_SANITIZE)
+    # an instrumented extension in an uninstrumented interpreter: the ASan
+    # runtime (UBSan's handlers with it) preloaded; no leak check, the
+    # interpreter keeps its objects on purpose at exit
+    execute_process(
+      COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+      OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT EXISTS "${asan_rt}")
+      message(FATAL_ERROR "KUBIR_SANITIZE: no ASan runtime '${asan_rt}' for the Python tests")
+    endif()
+    list(APPEND py_env "LD_PRELOAD=${asan_rt}"
+      "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
+  add_test(NAME python_pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+      ${CMAKE_CURRENT_SOURCE_DIR}/tests
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(python_pytest PROPERTIES ENVIRONMENT "${py_env}"
+    TIMEOUT 600)
+endif()

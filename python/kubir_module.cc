@@ -94,10 +94,21 @@ class Collector : public kubir::RunObserver {
     if (has_phase_) columns_.pop_back();
   }
   void Sample(const mjModel*, const mjData*, const double* row,
-              const kubir::BalanceState&, const char* phase) override {
+              const kubir::BalanceState& bal, const char* phase) override {
     values_.insert(values_.end(), row, row + columns_.size());
     if (has_phase_) phases_.emplace_back(phase ? phase : "");
+    if (polygons_) {
+      // the support polygon's vertices, NaN past its size
+      for (size_t i = 0; i < bal.polygon.size(); ++i) {
+        const bool in = static_cast<int>(i) < bal.polygon_size;
+        polygon_.push_back(in ? bal.polygon[i].x() : NAN);
+        polygon_.push_back(in ? bal.polygon[i].y() : NAN);
+      }
+    }
   }
+  static constexpr size_t kPolygonCells = 2 * 16;  // BalanceState::polygon
+  bool polygons_ = false;
+  std::vector<double> polygon_;
   std::vector<std::string> columns_, phases_;
   std::vector<double> values_;
   bool has_phase_ = false;
@@ -106,7 +117,8 @@ class Collector : public kubir::RunObserver {
 py::tuple RunScenario(const std::string& scenario,
                       const std::optional<std::string>& out,
                       std::optional<double> duration,
-                      const std::string& overrides_yaml, bool handle_signals) {
+                      const std::string& overrides_yaml, bool handle_signals,
+                      bool polygons) {
   const kubir::Scenario sc = LoadNamed(scenario, overrides_yaml);
   kubir::RunOptions opt;
   if (out) {
@@ -125,6 +137,7 @@ py::tuple RunScenario(const std::string& scenario,
   opt.handle_signals = handle_signals;
   std::unique_ptr<kubir::Runner> runner = MakeRunner(sc, opt);
   Collector rows;
+  rows.polygons_ = polygons;
   kubir::RunSummary sum;
   try {
     py::gil_scoped_release free;
@@ -138,7 +151,10 @@ py::tuple RunScenario(const std::string& scenario,
   const size_t cols = rows.columns_.size();
   return py::make_tuple(rows.columns_, Table(std::move(rows.values_), cols),
                         rows.has_phase_ ? py::cast(rows.phases_) : py::none(),
-                        kubir::SummaryJson(sum));
+                        kubir::SummaryJson(sum),
+                        polygons ? py::object(Table(std::move(rows.polygon_),
+                                                    Collector::kPolygonCells))
+                                 : py::none());
 }
 
 py::tuple ReadRunLog(const std::string& path) {
@@ -260,6 +276,7 @@ class Sim {
       CheckTargets();
       std::string reason;
       bool down = false;
+      const double t0 = d()->time;  // the step's time: the runner's fall_time
       try {
         if (mode_ == Control::kScenario) {
           py::gil_scoped_release free;
@@ -276,7 +293,7 @@ class Sim {
       if (down && !fell_) {
         fell_ = true;
         fall_reason_ = reason;
-        fall_time_ = runner_->data()->time;
+        fall_time_ = t0;
       }
     }
   }
@@ -466,13 +483,16 @@ PYBIND11_MODULE(_kubir, mod) {
 
   mod.def("run", &RunScenario, py::arg("scenario"), py::arg("out"),
           py::arg("duration"), py::arg("overrides_yaml"),
-          py::arg("handle_signals"));
+          py::arg("handle_signals"), py::arg("polygons"));
   mod.def("read_log", &ReadRunLog, py::arg("path"));
   mod.def("sweep", &RunSweepFile, py::arg("file"), py::arg("out"),
           py::arg("jobs"));
   mod.def("model_info", &ModelInfoJson, py::arg("path"), py::arg("pose"));
   mod.def("scenarios", &kubir::ListScenarios);
   mod.def("mujoco_version", [] { return mj_version(); });
+  // the tests' way into MuJoCo's error path (mju_error -> the handler)
+  mod.def("_mujoco_error",
+          [](const std::string& msg) { mju_error_s("%s", msg.c_str()); });
 
   py::class_<Sim>(mod, "Sim")
       .def(py::init<const std::string&, py::object, const std::string&>(),

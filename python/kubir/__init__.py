@@ -45,6 +45,7 @@ class Run:
         self.summary = summary
         self.log = log
         self.folder = folder
+        self.support_polygon = None  # kubir.run(..., support_polygon=True)
 
     @property
     def columns(self):
@@ -97,12 +98,16 @@ class Sim(_kubir.Sim):
                          controller, _overrides_yaml(overrides, "kubir.Sim"))
 
 
-def run(scenario, out=None, duration=None, overrides=None):
+def run(scenario, out=None, duration=None, overrides=None,
+        support_polygon=False):
     """Runs `scenario` (a name in scenarios/ or a file) as `kubir run` does;
     with `out`, writes log.csv and summary.json there (the same bytes as
     `kubir run SCENARIO --out OUT`). `duration` [s] replaces the scenario's;
     `overrides` is a dict of dotted paths into the scenario (a sweep file's
     `set`: {"controller.params.gait.step_length": 0.2}).
+    `support_polygon`: also keep each sample's support polygon (the hull of
+    the soles in contact, the one zmp_margin is measured in) as
+    Run.support_polygon, an array (samples, 16, 2), NaN past its vertices.
 
     Raises ScenarioError on bad input (nothing runs), RunFailed when the run
     fails (divergence, a controller's error; the failed run's files are in
@@ -119,9 +124,12 @@ def run(scenario, out=None, duration=None, overrides=None):
         duration = float(duration)
     overrides_yaml = _overrides_yaml(overrides, "kubir.run")
     main = threading.current_thread() is threading.main_thread()
-    names, table, phases, summary = _kubir.run(
-        scenario, out, duration, overrides_yaml, main)
-    return Run(json.loads(summary), _columns(names, table, phases), out)
+    names, table, phases, summary, polygons = _kubir.run(
+        scenario, out, duration, overrides_yaml, main, bool(support_polygon))
+    r = Run(json.loads(summary), _columns(names, table, phases), out)
+    r.support_polygon = None if polygons is None else polygons.reshape(
+        len(polygons), -1, 2)
+    return r
 
 
 def load_run(folder):

@@ -253,6 +253,10 @@ struct Runner::Impl : public StepContext {
   double lift_t = -1, lift_x = 0, land_t = -1, land_x = 0;
   std::chrono::steady_clock::time_point wall0, last_draw;
 
+  // step-wise use (StepOnce): its samples' statistics and the fall
+  RunSummary stepwise;
+  bool stepwise_started = false;
+
   // step context
   std::int64_t k = 0;
   double t = 0;
@@ -306,6 +310,7 @@ struct Runner::Impl : public StepContext {
   RunSummary NewSummary() const;
   void BeginOutputs(const RunFolder* folder, RunObserver* observer);
   void StepAll(RunSummary* sum);
+  bool OneStep(RunSummary* sum, const std::function<void()>* control = nullptr);
   void ControlStep(const std::function<void()>* control = nullptr);
   void RecordStep(const mjData* d) const;
   void SaveState();
@@ -756,14 +761,18 @@ mjData* Runner::data() { return impl_->data.get(); }
 bool Runner::StepOnce(const std::function<void()>& control,
                       std::string* fall_reason) {
   Impl& s = *impl_;
-  s.ControlStep(&control);  // mj_step1, controller, pushes
-  mj_step2(s.model.get(), s.data.get());
-  s.CheckDivergence();
+  if (!s.stepwise_started) {  // what StepAll sets up before its first step
+    s.stepwise_started = true;
+    s.stepwise = RunSummary();
+    s.terrain->Start(s.model.get(), s.data.get());
+    ClearMujocoWarnings();
+  }
+  // Run's step, its log read-out included: what it leaves in mjData is
+  // part of the state the next step starts from
+  s.OneStep(&s.stepwise, &control);
   ++s.k;
-  std::string reason;
-  const bool down = s.CheckFall(s.data.get(), &reason);
-  if (fall_reason) *fall_reason = down ? reason : "";
-  return down;
+  if (fall_reason) *fall_reason = s.stepwise.fall_reason;
+  return s.stepwise.fell;
 }
 
 void Runner::Restart(std::uint64_t seed) {
@@ -781,7 +790,7 @@ void Runner::Restart(std::uint64_t seed) {
   s.CheckInitialState();  // no warnings; the initial copy
   s.k = 0;
   s.t = s.data->time;
-  ClearMujocoWarnings();
+  s.stepwise_started = false;
 }
 
 // ----------------------------------- run ------------------------------------
@@ -853,19 +862,25 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   wall0 = last_draw = std::chrono::steady_clock::now();
   for (k = 0; k < n_steps; ++k) {
     ThrowIfSignalled();
-    const bool sample = k % log_every == 0;
-    ControlStep();  // mj_step1, controller, pushes
-    if (sample) SaveState();
-    // actuation, accelerations, constraint forces, then integration
-    mj_step2(m, d);
-    CheckDivergence();
-    if (sample) LogSample(sum);
-    if (FallStep(sum)) {
+    if (OneStep(sum)) {
       ++k;
       break;
     }
     ShowProgress(k);
   }
+}
+
+// step k: true when a fall ends the run
+bool Runner::Impl::OneStep(RunSummary* sum,
+                           const std::function<void()>* control) {
+  const bool sample = k % log_every == 0;
+  ControlStep(control);  // mj_step1, controller, pushes
+  if (sample) SaveState();
+  // actuation, accelerations, constraint forces, then integration
+  mj_step2(model.get(), data.get());
+  CheckDivergence();
+  if (sample) LogSample(sum);
+  return FallStep(sum);
 }
 
 // positions, velocities, collisions of the current state; the controller's

@@ -156,10 +156,12 @@ class Runner {
 
   // Step by step (the Python module's Sim): the state Run steps, advanced
   // one physics step at a time with no files, observers or summary; not
-  // mixed with Run. A step is Run's: mj_step1, the controller (or `control`
-  // in its place, which writes d->ctrl), the ctrl guard, the pushes,
-  // mj_step2 and the divergence check (kubir::Error). Returns true when the
-  // robot is down after the step (`fall_reason` says why).
+  // mixed with Run. A step is Run's, the same computation: mj_step1, the
+  // controller (or `control` in its place, which writes d->ctrl), the ctrl
+  // guard, the pushes, mj_step2, the divergence check (kubir::Error) and,
+  // every log period, the log's read-out (so that mjData is left as Run
+  // leaves it). Returns true once the robot has fallen (`fall_reason` says
+  // why); stepping goes on after a fall.
   mjData* data();
   bool StepOnce(const std::function<void()>& control = {},
                 std::string* fall_reason = nullptr);
