@@ -70,40 +70,28 @@ def main():
     print("  kubir run:", " ".join(f"{v:.0f}" for v in cli))
     print("  kubir.run:", " ".join(f"{v:.0f}" for v in py))
 
-    # a Python controller's cost per physics step: the stand scenario's
-    # own (C++) PD hold against the same PD written in Python
-    n = a.sim_steps
-    sim = kubir.Sim("stand")
-    base = per_step_us(sim, n)
-    ref = sim.qpos.copy()  # not used by the controller below: a no-op cost
-    calls = [0]
-
-    def noop(s):
-        calls[0] += 1
-
-    sim = kubir.Sim("stand", controller=noop)
-    noop_us = per_step_us(sim, n)
-
-    targets_sim = kubir.Sim("stand", controller="targets")
-    targets_us = per_step_us(targets_sim, n)
-
-    sim = kubir.Sim("stand", controller="targets")
-    q0 = sim.targets.copy()
-    act = sim.actuator_names
-    del ref
-
-    def pd(s):  # the C++ PD's arithmetic, in numpy, on the direct joints
-        ctrl = s.ctrl
-        e = q0 - s.sensordata[15:15 + len(q0)]
-        ctrl[:] = np.clip(50.0 * e, -10, 10)
-
-    pd_sim = kubir.Sim("stand", controller=pd)
-    pd_us = per_step_us(pd_sim, n)
-    print(f"kubir.Sim per physics step over {n} steps (stand): scenario's "
-          f"C++ controller {base:.1f} us, 'targets' PD {targets_us:.1f} us, "
-          f"a Python callable that does nothing {noop_us:.1f} us "
-          f"(+{noop_us - base:.1f}), a numpy PD callable {pd_us:.1f} us "
-          f"(+{pd_us - base:.1f}); {len(act)} actuators")
+    # a Python controller's cost per physics step (stand): the scenario's
+    # C++ PD hold, the built-in 'targets' PD, a Python callable doing
+    # nothing, and the same PD as the C++ one written in numpy
+    # (examples/stand_pd_push.py), alternated, medians
+    sys.path.insert(0, os.path.join(ROOT, "examples"))
+    from stand_pd_push import StandPd
+    kinds = {"C++ stand controller": lambda: kubir.Sim("stand"),
+             "'targets' PD": lambda: kubir.Sim("stand", controller="targets"),
+             "Python no-op callable": lambda: kubir.Sim(
+                 "stand", controller=lambda s: None),
+             "Python numpy PD (StandPd)": lambda: kubir.Sim(
+                 "stand", controller=StandPd())}
+    us = {k: [] for k in kinds}
+    for _ in range(a.repeats):
+        for k, make in kinds.items():
+            us[k].append(per_step_us(make(), a.sim_steps))
+    base = statistics.median(us["C++ stand controller"])
+    print(f"kubir.Sim, us per physics step (stand, {a.sim_steps} steps, "
+          f"median of {a.repeats}):")
+    for k, v in us.items():
+        m = statistics.median(v)
+        print(f"  {k:28s} {m:7.1f} us  (+{m - base:5.1f} us)")
     return 0 if same else 1
 
 
