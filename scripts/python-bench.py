@@ -12,6 +12,7 @@ import argparse
 import hashlib
 import json
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -30,13 +31,30 @@ def md5(path):
         return hashlib.md5(f.read()).hexdigest()
 
 
+def cpu(who):
+    r = resource.getrusage(who)
+    return r.ru_utime + r.ru_stime
+
+
 def cli_run(exe, scenario, out, duration):
+    """(steps/s of the stepping loop's wall clock, steps per CPU second of
+    the whole process)"""
     cmd = [exe, "run", scenario, "--out", out]
     if duration:
         cmd += ["--duration", str(duration)]
+    c0 = cpu(resource.RUSAGE_CHILDREN)
     subprocess.run(cmd, check=True, cwd=ROOT, stderr=subprocess.DEVNULL)
+    c = cpu(resource.RUSAGE_CHILDREN) - c0
     with open(os.path.join(out, "summary.json")) as f:
-        return json.load(f)["sim_steps_per_s"]
+        s = json.load(f)
+    return s["sim_steps_per_s"], s["steps"] / c
+
+
+def py_run(scenario, out, duration):
+    c0 = cpu(resource.RUSAGE_SELF)
+    r = kubir.run(scenario, out=out, duration=duration)
+    c = cpu(resource.RUSAGE_SELF) - c0
+    return r.summary["sim_steps_per_s"], r.summary["steps"] / c
 
 
 def per_step_us(sim, steps):
@@ -58,17 +76,22 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for i in range(a.repeats):
             cli.append(cli_run(a.kubir, a.scenario, f"{tmp}/cli", a.duration))
-            r = kubir.run(a.scenario, out=f"{tmp}/py", duration=a.duration)
-            py.append(r.summary["sim_steps_per_s"])
+            py.append(py_run(a.scenario, f"{tmp}/py", a.duration))
         same = md5(f"{tmp}/cli/log.csv") == md5(f"{tmp}/py/log.csv")
         print(f"{a.scenario}: log.csv md5 kubir run {md5(f'{tmp}/cli/log.csv')}"
               f", kubir.run {md5(f'{tmp}/py/log.csv')}: "
               f"{'identical' if same else 'DIFFERENT'}")
-    c, p = statistics.median(cli), statistics.median(py)
-    print(f"steps/s (median of {a.repeats}): kubir run {c:.0f}, kubir.run "
-          f"{p:.0f}, ratio {p / c:.3f}")
-    print("  kubir run:", " ".join(f"{v:.0f}" for v in cli))
-    print("  kubir.run:", " ".join(f"{v:.0f}" for v in py))
+    # the wall clock is the summaries' (the stepping loop); CPU time is the
+    # whole process's or call's (model load included) and is what a shared
+    # machine disturbs least
+    for i, what in ((0, "steps/s, stepping loop wall clock"),
+                    (1, "steps per CPU second, whole run")):
+        c = statistics.median(v[i] for v in cli)
+        p = statistics.median(v[i] for v in py)
+        print(f"{what} (median of {a.repeats}): kubir run {c:.0f}, "
+              f"kubir.run {p:.0f}, ratio {p / c:.3f}")
+        print("  kubir run:", " ".join(f"{v[i]:.0f}" for v in cli))
+        print("  kubir.run:", " ".join(f"{v[i]:.0f}" for v in py))
 
     # a Python controller's cost per physics step (stand): the scenario's
     # C++ PD hold, the built-in 'targets' PD, a Python callable doing
