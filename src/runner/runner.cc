@@ -258,6 +258,10 @@ struct Runner::Impl : public StepContext {
   double lift_t = -1, lift_x = 0, land_t = -1, land_x = 0;
   std::chrono::steady_clock::time_point wall0, last_draw;
 
+  // step-wise use (StepOnce): its samples' statistics and the fall
+  RunSummary stepwise;
+  bool stepwise_started = false;
+
   // step context
   std::int64_t k = 0;
   double t = 0;
@@ -333,7 +337,8 @@ struct Runner::Impl : public StepContext {
   RunSummary NewSummary() const;
   void BeginOutputs(const RunFolder* folder, RunObserver* observer);
   void StepAll(RunSummary* sum);
-  void ControlStep();
+  bool OneStep(RunSummary* sum, const std::function<void()>* control = nullptr);
+  void ControlStep(const std::function<void()>* control = nullptr);
   void RecordStep(const mjData* d) const;
   void SaveState();
   void CheckDivergence() const;
@@ -447,7 +452,10 @@ void Runner::Impl::PlanSteps() {
 
 void Runner::Impl::MakeInitialState() {
   const mjModel* m = model.get();
-  data = MakeData(m);
+  if (data)
+    mj_resetData(m, data.get());  // Restart: the same mjData
+  else
+    data = MakeData(m);
   mjData* d = data.get();
   if (!sc.keyframe.empty()) {
     int key = mj_name2id(m, mjOBJ_KEY, sc.keyframe.c_str());
@@ -806,6 +814,45 @@ const std::vector<std::string>& Runner::columns() const {
   return impl_->columns;
 }
 std::int64_t Runner::planned_steps() const { return impl_->n_steps; }
+const Scenario& Runner::scenario() const { return impl_->sc; }
+mjData* Runner::data() { return impl_->data.get(); }
+
+// ------------------------------ step by step --------------------------------
+
+bool Runner::StepOnce(const std::function<void()>& control,
+                      std::string* fall_reason) {
+  Impl& s = *impl_;
+  if (!s.stepwise_started) {  // what StepAll sets up before its first step
+    s.stepwise_started = true;
+    s.stepwise = RunSummary();
+    s.terrain->Start(s.model.get(), s.data.get());
+    ClearMujocoWarnings();
+  }
+  // Run's step, its log read-out included: what it leaves in mjData is
+  // part of the state the next step starts from
+  s.OneStep(&s.stepwise, &control);
+  ++s.k;
+  if (fall_reason) *fall_reason = s.stepwise.fall_reason;
+  return s.stepwise.fell;
+}
+
+void Runner::Restart(std::uint64_t seed) {
+  Impl& s = *impl_;
+  if (!s.sc.terrain.Flat() && seed != s.sc.seed) {
+    throw Error("scenario '" + s.sc.name +
+                "': its terrain is generated from seed " +
+                std::to_string(s.sc.seed) + "; seed " + std::to_string(seed) +
+                " needs a new run (a new model)");
+  }
+  s.sc.seed = seed;
+  s.MakeInitialState();  // keyframe, seeded perturbation, closed loops
+  s.signals.Clear();
+  s.CreateController();   // the plugin again, Reset with the seed
+  s.CheckInitialState();  // no warnings; the initial copy
+  s.k = 0;
+  s.t = s.data->time;
+  s.stepwise_started = false;
+}
 
 // ----------------------------------- run ------------------------------------
 
@@ -876,14 +923,7 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   wall0 = last_draw = std::chrono::steady_clock::now();
   for (k = 0; k < n_steps; ++k) {
     ThrowIfSignalled();
-    const bool sample = k % log_every == 0;
-    ControlStep();  // mj_step1, controller, pushes
-    if (sample) SaveState();
-    // actuation, accelerations, constraint forces, then integration
-    mj_step2(m, d);
-    CheckDivergence();
-    if (sample) LogSample(sum);
-    if (FallStep(sum)) {
+    if (OneStep(sum)) {
       ++k;
       break;
     }
@@ -891,15 +931,31 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   }
 }
 
+// step k: true when a fall ends the run
+bool Runner::Impl::OneStep(RunSummary* sum,
+                           const std::function<void()>* control) {
+  const bool sample = k % log_every == 0;
+  ControlStep(control);  // mj_step1, controller, pushes
+  if (sample) SaveState();
+  // actuation, accelerations, constraint forces, then integration
+  mj_step2(model.get(), data.get());
+  CheckDivergence();
+  if (sample) LogSample(sum);
+  return FallStep(sum);
+}
+
 // positions, velocities, collisions of the current state; the controller's
 // ctrl; the pushes
-void Runner::Impl::ControlStep() {
+void Runner::Impl::ControlStep(const std::function<void()>* control) {
   const mjModel* m = model.get();
   mjData* d = data.get();
   mj_step1(m, d);
   t = d->time;
   ready = Ready::kNone;
-  ctl->Step(m, d, *this);
+  if (control && *control)
+    (*control)();  // step-wise use: the caller's controller
+  else
+    ctl->Step(m, d, *this);
   GuardControls(d);
   if (!drives.empty()) StepDrives(m, d, &drives, m->opt.timestep);
   if (!pushes.empty()) ApplyPushes(d);

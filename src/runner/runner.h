@@ -153,6 +153,24 @@ class Runner {
 
   const mjModel* model() const;
   const mjData* initial_data() const;  // the state before the first step
+  const Scenario& scenario() const;
+
+  // Step by step (the Python module's Sim): the state Run steps, advanced
+  // one physics step at a time with no files, observers or summary; not
+  // mixed with Run. A step is Run's, the same computation: mj_step1, the
+  // controller (or `control` in its place, which writes d->ctrl), the ctrl
+  // guard, the pushes, mj_step2, the divergence check (kubir::Error) and,
+  // every log period, the log's read-out (so that mjData is left as Run
+  // leaves it). Returns true once the robot has fallen (`fall_reason` says
+  // why); stepping goes on after a fall.
+  mjData* data();
+  bool StepOnce(const std::function<void()>& control = {},
+                std::string* fall_reason = nullptr);
+  // Back to the initial state drawn again with `seed` (the perturbation,
+  // the controller's seed) and the controller reset. A terrain other than
+  // the flat floor is generated from the constructor's seed: another seed
+  // throws kubir::Error (make a new Runner).
+  void Restart(std::uint64_t seed);
   const std::vector<std::string>& columns() const;
   std::int64_t planned_steps() const;
 
