@@ -44,6 +44,58 @@ void Transfer2(double t0, double tf, const Eigen::Vector2d& a,
 
 }  // namespace
 
+// step i of the plan: its double support (the COM from *c to over the
+// stance foot), then its single support (lift, swing, place); feet, *c and
+// *yaw move on to where the step leaves them
+void CubicGait::AddStep(const FootstepPlan& plan, int i, Footprint feet[2],
+                        Eigen::Vector2d* c, double* yaw) {
+  const GeneratorParams& p = p_;
+  auto centre = [&](const Footprint& f) {
+    return Eigen::Vector2d(f.p + p.foot_centre_x * Dir(f.yaw));
+  };
+  const PlannedStep& step = plan.step(i);
+  const Side stance_side = Other(step.side);
+  const int swing = Index(step.side), stance = Index(stance_side);
+
+  // double support: COM from where it is to over the stance foot
+  Phase ds;
+  ds.kind = PhaseKind::kDouble;
+  ds.t0 = plan.DoubleStart(i);
+  ds.tf = plan.SingleStart(i);
+  ds.stance = stance_side;
+  ds.step = i;
+  ds.com0 = *c;
+  const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
+  ds.com1 = mid + p.com_shift * (centre(feet[stance]) - mid);
+  ds.yaw0 = ds.yaw1 = *yaw;
+  ds.feet[0] = feet[0];
+  ds.feet[1] = feet[1];
+  phases_.push_back(ds);
+  *c = ds.com1;
+
+  // single support: lift, swing, place
+  Phase ss;
+  ss.kind = PhaseKind::kSingle;
+  ss.t0 = plan.SingleStart(i);
+  ss.tf = plan.SingleEnd(i);
+  ss.stance = stance_side;
+  ss.step = i;
+  ss.com0 = *c;
+  ss.com1 = *c + p.ss_com_advance * (step.pose.p - feet[swing].p) * 0.5;
+  ss.feet[0] = feet[0];
+  ss.feet[1] = feet[1];
+  ss.swing_to = step.pose;
+  ss.yaw0 = *yaw;
+  ss.yaw1 = 0.5 * (feet[stance].yaw + step.pose.yaw);
+  ss.lift = static_cast<int>(lift_.size());
+  lift_.emplace_back(std::vector<double>{ss.t0, 0.5 * (ss.t0 + ss.tf), ss.tf},
+                     std::vector<double>{0.0, step.height, 0.0});
+  phases_.push_back(ss);
+  *c = ss.com1;
+  *yaw = ss.yaw1;
+  feet[swing] = step.pose;
+}
+
 void CubicGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   const GeneratorParams& p = p_;
   start_ = start;
@@ -67,49 +119,7 @@ void CubicGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   start_phase.feet[1] = feet[1];
   phases_.push_back(start_phase);
 
-  for (int i = 0; i < plan.size(); ++i) {
-    const PlannedStep& step = plan.step(i);
-    const Side stance_side = Other(step.side);
-    const int swing = Index(step.side), stance = Index(stance_side);
-
-    // double support: COM from where it is to over the stance foot
-    Phase ds;
-    ds.kind = PhaseKind::kDouble;
-    ds.t0 = plan.DoubleStart(i);
-    ds.tf = plan.SingleStart(i);
-    ds.stance = stance_side;
-    ds.step = i;
-    ds.com0 = c;
-    const Eigen::Vector2d mid = 0.5 * (centre(feet[0]) + centre(feet[1]));
-    ds.com1 = mid + p.com_shift * (centre(feet[stance]) - mid);
-    ds.yaw0 = ds.yaw1 = yaw;
-    ds.feet[0] = feet[0];
-    ds.feet[1] = feet[1];
-    phases_.push_back(ds);
-    c = ds.com1;
-
-    // single support: lift, swing, place
-    Phase ss;
-    ss.kind = PhaseKind::kSingle;
-    ss.t0 = plan.SingleStart(i);
-    ss.tf = plan.SingleEnd(i);
-    ss.stance = stance_side;
-    ss.step = i;
-    ss.com0 = c;
-    ss.com1 = c + p.ss_com_advance * (step.pose.p - feet[swing].p) * 0.5;
-    ss.feet[0] = feet[0];
-    ss.feet[1] = feet[1];
-    ss.swing_to = step.pose;
-    ss.yaw0 = yaw;
-    ss.yaw1 = 0.5 * (feet[stance].yaw + step.pose.yaw);
-    ss.lift = static_cast<int>(lift_.size());
-    lift_.emplace_back(std::vector<double>{ss.t0, 0.5 * (ss.t0 + ss.tf), ss.tf},
-                       std::vector<double>{0.0, step.height, 0.0});
-    phases_.push_back(ss);
-    c = ss.com1;
-    yaw = ss.yaw1;
-    feet[swing] = step.pose;
-  }
+  for (int i = 0; i < plan.size(); ++i) AddStep(plan, i, feet, &c, &yaw);
 
   // stop: COM back to the middle of the feet, then hold
   Phase stop;

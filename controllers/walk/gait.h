@@ -52,6 +52,9 @@ class CubicGait : public PatternGenerator {
   const std::vector<Phase>& phases() const { return phases_; }
 
  private:
+  void AddStep(const FootstepPlan& plan, int i, Footprint feet[2],
+               Eigen::Vector2d* c, double* yaw);
+
   GeneratorParams p_;
   GeneratorStart start_;
   std::vector<Phase> phases_;

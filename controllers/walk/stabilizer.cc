@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "params.h"
+
 namespace kubir::walk {
 
 // a foot carries weight (for the ankle loop) above this normal force [N]
@@ -15,6 +17,26 @@ void Stabilizer::Reset(double omega, const Eigen::Vector2d& com) {
   com_target_ = xi_meas_ = xi_ref_ = com;
   zmp_ref_ = zmp_cmd_ = zmp_dcm_ = zmp_excess_ = Eigen::Vector2d::Zero();
   roll_off_ = 0;
+}
+
+// where the ZMP may go: the stance sole (single support) or the hull of
+// both (double support), shrunk by the margin
+void Stabilizer::SetRegion(const Reference& ref, const Support& support) {
+  Eigen::Vector2d corners[8];
+  int n = 0;
+  for (const Side side : kSides) {
+    if (support.IsSwing(side)) continue;
+    const int i = Index(side);
+    const double yaw = ref.foot_yaw[i];
+    const Eigen::Vector2d centre =
+        ref.foot[i].head<2>() +
+        sole_.centre_x * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+    ConvexRegion::Rectangle(
+        centre, yaw, std::max(0.0, sole_.half[0] - g_.zmp_margin),
+        std::max(0.0, sole_.half[1] - g_.zmp_margin), corners + n);
+    n += 4;
+  }
+  region_.SetHull(corners, n);
 }
 
 void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
@@ -32,23 +54,7 @@ void Stabilizer::Update(double dt, const Eigen::Vector2d& com_meas,
     roll_off_ = 0;
     return;
   }
-  // where the ZMP may go: the stance sole (single support) or the hull of
-  // both (double support), shrunk by the margin
-  Eigen::Vector2d corners[8];
-  int n = 0;
-  for (const Side side : kSides) {
-    if (support.IsSwing(side)) continue;
-    const int i = Index(side);
-    const double yaw = ref.foot_yaw[i];
-    const Eigen::Vector2d centre =
-        ref.foot[i].head<2>() +
-        sole_.centre_x * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
-    ConvexRegion::Rectangle(
-        centre, yaw, std::max(0.0, sole_.half[0] - g_.zmp_margin),
-        std::max(0.0, sole_.half[1] - g_.zmp_margin), corners + n);
-    n += 4;
-  }
-  region_.SetHull(corners, n);
+  SetRegion(ref, support);
   ComZmpInput in;
   in.plan_c = ref.com;
   in.plan_v = ref.com_vel;
@@ -114,6 +120,36 @@ Eigen::Vector2d Stabilizer::AnkleCop(const BalanceState& b,
     dz = ey * ey.dot(dz);
   }
   return cop + g_.ankle_share * dz;
+}
+
+StabilizerGains ReadStabilizerGains(const Params& p) {
+  constexpr double kDegToRad = M_PI / 180.0;
+  StabilizerGains g;
+  g.enabled = p.Bool("balance.enabled", true);
+  g.reg.kp = p.Double("balance.com_kp", g.reg.kp, 1.0, 100);
+  if (!(g.reg.kp > 1.0))
+    p.Fail("balance.com_kp", "must be > 1 (the pendulum diverges)");
+  g.reg.kd = p.Double("balance.com_kd", g.reg.kd, 0.0, 10);
+  if (!(g.reg.kd > 0.0)) p.Fail("balance.com_kd", "must be > 0");
+  g.zmp_margin = p.Double("balance.zmp_margin", g.zmp_margin, 0, 0.07);
+  g.vel_filter_tc =
+      p.Double("balance.velocity_filter_tc", g.vel_filter_tc, 0.001, 1);
+  g.dcm_gain = p.Double("balance.capture_gain", g.dcm_gain, 0, 20);
+  g.ankle_share = p.Double("balance.ankle_share", g.ankle_share, 0, 1);
+  g.pendulum_reference =
+      p.String("balance.reference", "pendulum") == "pendulum";
+  if (!g.pendulum_reference && p.String("balance.reference", "") != "plan") {
+    p.Fail("balance.reference", "expected 'pendulum' or 'plan'");
+  }
+  g.ankle_pitch = p.Bool("balance.ankle_pitch", g.ankle_pitch);
+  g.double_support = p.Bool("balance.double_support", g.double_support);
+  g.roll_kp = p.Double("balance.roll_kp", g.roll_kp, 0, 5);
+  g.waist_limit = kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
+  g.waist_excess_gain =
+      p.Double("balance.waist_excess_gain", g.waist_excess_gain, -50, 50);
+  g.com_excess_gain =
+      p.Double("balance.com_excess_gain", g.com_excess_gain, -2, 2);
+  return g;
 }
 
 }  // namespace kubir::walk

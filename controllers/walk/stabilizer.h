@@ -19,6 +19,10 @@
 #include "side.h"
 #include "sim/balance.h"
 
+namespace kubir {
+class Params;  // params.h
+}
+
 namespace kubir::walk {
 
 struct StabilizerGains {
@@ -41,6 +45,10 @@ struct StabilizerGains {
   double waist_excess_gain = 0;
   double com_excess_gain = 0;
 };
+
+// balance.*: the gains by default the struct's (the waist limit in degrees,
+// 6 by default)
+StabilizerGains ReadStabilizerGains(const Params& p);
 
 // the sole rectangle in the foot frame (origin at the sole point)
 struct SoleGeometry {
@@ -93,6 +101,8 @@ class Stabilizer {
   const double* roll_offset_ptr() const { return &roll_off_; }
 
  private:
+  void SetRegion(const Reference& ref, const Support& support);
+
   StabilizerGains g_;
   SoleGeometry sole_;
   ComZmpRegulator reg_;

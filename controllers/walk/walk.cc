@@ -1,49 +1,29 @@
-// walk: a footstep plan, a pattern generator and a stabilizer on KUBIR's
-// position-controlled joints (docs/WALKING.md). Per step:
-//   1. walk state machine (walk_state.h): start, double support, single
-//      support, stop; a single support ends at the touchdown detected from
-//      the swing foot's force (early or late against the plan);
-//   2. pattern generator (pattern_generator.h; `cubic`: gait.h) sampled at
-//      the state machine's plan time: COM with rate and acceleration, ZMP,
-//      pelvis height and heading, both sole poses, from the footstep plan
-//      (footstep_plan.h);
-//   3. stabilizer (stabilizer.h): a pendulum reference that tracks the
-//      generator's COM with its ZMP kept on the feet (com_zmp.h); the
-//      robot's measured capture point is made to follow it by a commanded
-//      ZMP, which the ankle torques realise against the measured CoP of the
-//      contact forces; the stance waist roll levels the trunk;
-//   4. leg IK (leg_ik.h) -> joint angles -> screw lengths (four-bar, eq 3.8);
-//   5. PD on each actuated coordinate plus static feed-forward: the joint
-//      torques that balance the ground reaction and the gravity of each
-//      joint's distal subtree (Jacobian-transpose statics), turned into
-//      screw force through the moment arm;
-//   6. landing control: a leg-length difference keeps the split of the
-//      normal forces on plan.
+// walk: the plugin step of the walk controller (docs/WALKING.md,
+// "Structure"). Per control step: the planner's reference (walk_planner.h),
+// the stabilizer (stabilizer.h), leg IK (leg_ik.h) -> joint angles -> screw
+// lengths (four-bar, eq 3.8), PD on each actuated coordinate plus static
+// feed-forward (Jacobian-transpose statics of the ground reaction and each
+// joint's distal subtree, through the screw's moment arm), and the landing
+// control (a leg-length difference keeps the split of the normal forces on
+// plan); the log signals.
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <exception>
-#include <memory>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "controller.h"
 #include "controller_util.h"
-#include "footstep_plan.h"
+#include "landing_control.h"
 #include "leg_ik.h"
-#include "pattern_generator.h"
 #include "sim/terrain_geoms.h"
 #include "stabilizer.h"
-#include "step_adjust.h"
-#include "terrain_steps.h"
-#include "velocity_command.h"
 #include "walk_planner.h"
-#include "walk_state.h"
+#include "walk_sensors.h"
+#include "walk_track.h"
 
 namespace {
 
@@ -59,8 +39,6 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr const char* kLegJoints[6] = {
     "waist_yaw", "waist_roll", "thigh", "knee", "ankle_pitch", "ankle_roll"};
 enum LegJoint { kYaw, kRoll, kThigh, kKnee, kAnklePitch, kAnkleRoll };
-// a foot carries weight (for the landing control) above this force [N]
-constexpr double kLoadedFoot = 20.0;
 
 class Walk : public kubir::Controller {
  public:
@@ -84,13 +62,13 @@ class Walk : public kubir::Controller {
     kubir::walk::Footprint feet[2];
     double sole_z = 0;
     for (int i = 0; i < 2; ++i) {
-      feet[i] = SoleAt(d, sole_site_[i]);
+      feet[i] = kubir::walk::SoleAt(d, sole_site_[i]);
       sole_z += 0.5 * d->site_xpos[3 * sole_site_[i] + 2];
     }
     const Vector3d com(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
     const Vector3d pel(d->xpos[3 * pelvis_], d->xpos[3 * pelvis_ + 1],
                        d->xpos[3 * pelvis_ + 2]);
-    const double yaw0 = PelvisYaw(d);
+    const double yaw0 = kubir::walk::BodyYaw(d, pelvis_);
     com_offset_ = kubir::walk::RotZ(-yaw0).topLeftCorner<2, 2>() *
                   (com.head<2>() - pel.head<2>());
     kubir::walk::GeneratorStart start;
@@ -103,14 +81,9 @@ class Walk : public kubir::Controller {
     // state
     first_ = true;
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
-    dz_diff_ = 0;
+    landing_.Reset();
     phase_ = "start";
-    pelvis_start_ = pel.head<2>();
-    pelvis_end_ = pelvis_start_;
-    yaw_start_ = yaw0;
-    yaw_turned_ = 0;
-    feet_yaw_start_ = 0.5 * (feet[0].yaw + feet[1].yaw);
-    feet_yaw_turned_ = 0;
+    track_.Start(pel.head<2>(), yaw0, 0.5 * (feet[0].yaw + feet[1].yaw));
     RegisterSignals(s.signals);
   }
 
@@ -126,7 +99,7 @@ class Walk : public kubir::Controller {
     stab_.Update(dt, b.com.head<2>(), trunk_roll_, gs, support_);
     com_ref_[0] = gs.com.x();
     com_ref_[1] = gs.com.y();
-    UpdateFootForce(b, gs, dt);
+    landing_.Update(b, gs, support_, stab_.com_target(), dt);
 
     SolveLegs(d, gs);
     for (int i = 0; i < 2; ++i) {
@@ -150,17 +123,7 @@ class Walk : public kubir::Controller {
   void SummaryEntries(std::vector<std::pair<std::string, std::string>>* entries)
       const override {
     planner_.SummaryHead(entries);
-    // where the walk ended against where it began: pelvis position, and the
-    // heading turned (unwrapped) of the pelvis and of the feet's mean
-    char buf[256];
-    std::snprintf(buf, sizeof(buf),
-                  "{\"pelvis_start_m\": [%.4f, %.4f], \"pelvis_end_m\": "
-                  "[%.4f, %.4f], \"offset_m\": %.4f, \"pelvis_turned_deg\": "
-                  "%.2f, \"feet_turned_deg\": %.2f}",
-                  pelvis_start_.x(), pelvis_start_.y(), pelvis_end_.x(),
-                  pelvis_end_.y(), (pelvis_end_ - pelvis_start_).norm(),
-                  yaw_turned_ / kDegToRad, feet_yaw_turned_ / kDegToRad);
-    entries->emplace_back("walk_end", buf);
+    entries->emplace_back("walk_end", track_.Json());
     planner_.SummaryTail(entries);
   }
 
@@ -173,7 +136,8 @@ class Walk : public kubir::Controller {
     in.t = t;
     in.fz[0] = b.feet[0].force.z();
     in.fz[1] = b.feet[1].force.z();
-    for (int i = 0; i < 2; ++i) in.sole[i] = SoleAt(d, sole_site_[i]);
+    for (int i = 0; i < 2; ++i)
+      in.sole[i] = kubir::walk::SoleAt(d, sole_site_[i]);
     in.com = b.com.head<2>();
     in.cop = b.cop;
     const kubir::walk::Reference& gs = planner_.Update(in, &stab_);
@@ -197,7 +161,7 @@ class Walk : public kubir::Controller {
     // leg inverse kinematics, then the balance offsets on the stance leg(s)
     // measured pelvis tilt (roll, pitch) with the planned heading: the swing
     // foot is placed in the world, not where a tilted pelvis would carry it
-    const Eigen::Matrix3d tilt = PelvisTilt(d);
+    const Eigen::Matrix3d tilt = kubir::walk::BodyTilt(d, pelvis_);
     for (const Side side : kubir::walk::kSides) {
       const int i = kubir::walk::Index(side);
       const bool swing = gs.support().IsSwing(side) && tilt_comp_;
@@ -210,8 +174,8 @@ class Walk : public kubir::Controller {
       if (planner_.late_descent_on() && support_.IsSwing(side)) {
         local.z() -= planner_.late_drop();
       }
-      // foot-force control: + dz_diff_ raises the left sole
-      local.z() += 0.5 * kubir::walk::LateralSign(side) * dz_diff_;
+      // foot-force control: + dz_diff raises the left sole
+      local.z() += 0.5 * kubir::walk::LateralSign(side) * landing_.dz_diff();
       // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
       // which is what the joints then track
       kubir::walk::LegAngles a;
@@ -300,9 +264,7 @@ class Walk : public kubir::Controller {
 
   // the leg's own gait.* and landing.* parameters (the planner reads the rest)
   void ReadLegParams(const kubir::Params& p) {
-    ff_.gain = p.Double("landing.force_gain", 2e-4, 0, 1e-2);
-    ff_.relax = p.Double("landing.relax_time", 0.3, 0.01, 100);
-    ff_.limit = p.Double("landing.limit", 0.01, 0, 0.1);
+    landing_.Read(p);
     tilt_comp_ = p.Bool("gait.swing_tilt_compensation", true);
     land_depth_ = p.Double("gait.land_depth", 0.0, 0, 0.02);
     knee_min_ = kDegToRad * p.Double("gait.knee_min_deg", 15, 0, 60);
@@ -310,17 +272,10 @@ class Walk : public kubir::Controller {
 
   // the pelvis position and the unwrapped headings, for summary.json
   void TrackPose(const mjData* d) {
-    pelvis_end_ = Vector2d(d->xpos[3 * pelvis_], d->xpos[3 * pelvis_ + 1]);
-    const double yaw = PelvisYaw(d);
-    yaw_turned_ += std::remainder(yaw - (yaw_start_ + yaw_turned_), 2 * M_PI);
-    double fy[2];
-    for (int i = 0; i < 2; ++i) {
-      fy[i] = SiteYaw(d, sole_site_[i]);
-    }
-    // the mean of the two headings, by the half of their (wrapped) difference
-    const double feet = fy[1] + 0.5 * std::remainder(fy[0] - fy[1], 2 * M_PI);
-    feet_yaw_turned_ +=
-        std::remainder(feet - (feet_yaw_start_ + feet_yaw_turned_), 2 * M_PI);
+    const double fy[2] = {kubir::walk::SiteYaw(d, sole_site_[0]),
+                          kubir::walk::SiteYaw(d, sole_site_[1])};
+    track_.Update(Vector2d(d->xpos[3 * pelvis_], d->xpos[3 * pelvis_ + 1]),
+                  kubir::walk::BodyYaw(d, pelvis_), fy);
     planner_.LogCommand(d->time);
   }
 
@@ -339,87 +294,12 @@ class Walk : public kubir::Controller {
     head_ = {p.Double("gains.head_kp", 5, 0, 1e4),
              p.Double("gains.head_kd", 0.2, 0, 1e3)};
     ff_gain_ = p.Double("gains.feedforward", 1.0, 0, 1.5);
-    bal_.enabled = p.Bool("balance.enabled", true);
-    bal_.reg.kp = p.Double("balance.com_kp", bal_.reg.kp, 1.0, 100);
-    if (!(bal_.reg.kp > 1.0))
-      p.Fail("balance.com_kp", "must be > 1 (the pendulum diverges)");
-    bal_.reg.kd = p.Double("balance.com_kd", bal_.reg.kd, 0.0, 10);
-    if (!(bal_.reg.kd > 0.0)) p.Fail("balance.com_kd", "must be > 0");
-    bal_.zmp_margin = p.Double("balance.zmp_margin", bal_.zmp_margin, 0, 0.07);
-    bal_.vel_filter_tc =
-        p.Double("balance.velocity_filter_tc", bal_.vel_filter_tc, 0.001, 1);
-    bal_.dcm_gain = p.Double("balance.capture_gain", bal_.dcm_gain, 0, 20);
-    bal_.ankle_share = p.Double("balance.ankle_share", bal_.ankle_share, 0, 1);
-    bal_.pendulum_reference =
-        p.String("balance.reference", "pendulum") == "pendulum";
-    if (!bal_.pendulum_reference &&
-        p.String("balance.reference", "") != "plan") {
-      p.Fail("balance.reference", "expected 'pendulum' or 'plan'");
-    }
-    bal_.ankle_pitch = p.Bool("balance.ankle_pitch", bal_.ankle_pitch);
-    bal_.double_support = p.Bool("balance.double_support", bal_.double_support);
-    bal_.roll_kp = p.Double("balance.roll_kp", bal_.roll_kp, 0, 5);
-    bal_.waist_limit =
-        kDegToRad * p.Double("balance.waist_limit_deg", 6, 0, 20);
-    bal_.waist_excess_gain =
-        p.Double("balance.waist_excess_gain", bal_.waist_excess_gain, -50, 50);
-    bal_.com_excess_gain =
-        p.Double("balance.com_excess_gain", bal_.com_excess_gain, -2, 2);
+    bal_ = kubir::walk::ReadStabilizerGains(p);
   }
 
   static double ScrewGear(const mjModel* m) {
     const Coordinate c = kubir::ctl::FindCoordinate(m, "left_knee");
     return m->actuator_gear[6 * c.actuator];
-  }
-
-  // the pelvis rotation without its heading: Rz(-yaw) R
-  Eigen::Matrix3d PelvisTilt(const mjData* d) const {
-    Eigen::Matrix3d r;
-    for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = d->xmat[9 * pelvis_ + i];
-    return kubir::walk::RotZ(-PelvisYaw(d)) * r;
-  }
-
-  // a site's heading (its x axis about world z)
-  static double SiteYaw(const mjData* d, int site) {
-    const mjtNum* r = d->site_xmat + 9 * site;
-    return std::atan2(r[3], r[0]);
-  }
-  // a sole site's footprint: its ground position and heading
-  static kubir::walk::Footprint SoleAt(const mjData* d, int site) {
-    kubir::walk::Footprint f;
-    f.p = Vector2d(d->site_xpos[3 * site], d->site_xpos[3 * site + 1]);
-    f.yaw = SiteYaw(d, site);
-    return f;
-  }
-  double PelvisYaw(const mjData* d) const {
-    const mjtNum* r = d->xmat + 9 * pelvis_;
-    return std::atan2(r[3], r[0]);
-  }
-
-  // Foot-force difference control (landing compliance): the leg-length
-  // difference dz_diff_ (left minus right, + raises the left sole) moves so
-  // that the measured split of the normal forces follows the planned one:
-  // all on the stance foot in single support, by the COM target's place
-  // between the feet in double support. Absorbs early or late touch-down and
-  // a tilted pelvis (a foot left hanging in double support).
-  void UpdateFootForce(const kubir::BalanceState& b,
-                       const kubir::walk::Reference& gs, double dt) {
-    const double fl = b.feet[0].force.z(), fr = b.feet[1].force.z();
-    const double total = fl + fr;
-    if (!(ff_.gain > 0) || total < kLoadedFoot) return;
-    double alpha = 0.5;  // left share
-    if (support_.single) {
-      alpha = support_.stance == Side::kLeft ? 1.0 : 0.0;
-    } else {
-      const Vector2d a(gs.foot[0].x(), gs.foot[0].y());
-      const Vector2d c(gs.foot[1].x(), gs.foot[1].y());
-      const Vector2d ab = a - c;
-      alpha = std::max(0.0, std::min(1.0, (stab_.com_target() - c).dot(ab) /
-                                              ab.squaredNorm()));
-    }
-    const double e = (fl - fr) - (2 * alpha - 1) * total;
-    dz_diff_ += dt * (ff_.gain * e - dz_diff_ / ff_.relax);
-    dz_diff_ = std::max(-ff_.limit, std::min(ff_.limit, dz_diff_));
   }
 
   // Static joint torque for leg joint j: balances the measured ground
@@ -451,44 +331,39 @@ class Walk : public kubir::Controller {
 
   void RegisterSignals(kubir::Signals* s) {
     if (!s) return;
-    s->Add("zmp_ref_x", &stab_.zmp_ref()[0]);
-    s->Add("zmp_ref_y", &stab_.zmp_ref()[1]);
-    s->Add("zmp_dcm_x", &stab_.zmp_dcm()[0]);
-    s->Add("zmp_dcm_y", &stab_.zmp_dcm()[1]);
-    s->Add("zmp_cmd_x", &stab_.zmp_cmd()[0]);
-    s->Add("zmp_cmd_y", &stab_.zmp_cmd()[1]);
-    s->Add("com_plan_x", &com_ref_[0]);
-    s->Add("com_plan_y", &com_ref_[1]);
-    s->Add("com_target_x", &stab_.com_target()[0]);
-    s->Add("com_target_y", &stab_.com_target()[1]);
-    s->Add("waist_roll_off", stab_.roll_offset_ptr());
-    s->Add("trunk_roll", &trunk_roll_);
-    s->Add("knee_ref_left", &knee_sig_[0]);
-    s->Add("knee_ref_right", &knee_sig_[1]);
-    s->Add("support", &support_sig_);
-    s->Add("leg_dz_diff", &dz_diff_);
-    s->Add("sole_z_left", &sole_sig_[0]);
-    s->Add("sole_z_right", &sole_sig_[1]);
-    s->Add("sole_z_ref_left", &sole_ref_sig_[0]);
-    s->Add("sole_z_ref_right", &sole_ref_sig_[1]);
+    const std::pair<const char*, const double*> signals[] = {
+        {"zmp_ref_x", &stab_.zmp_ref()[0]},
+        {"zmp_ref_y", &stab_.zmp_ref()[1]},
+        {"zmp_dcm_x", &stab_.zmp_dcm()[0]},
+        {"zmp_dcm_y", &stab_.zmp_dcm()[1]},
+        {"zmp_cmd_x", &stab_.zmp_cmd()[0]},
+        {"zmp_cmd_y", &stab_.zmp_cmd()[1]},
+        {"com_plan_x", &com_ref_[0]},
+        {"com_plan_y", &com_ref_[1]},
+        {"com_target_x", &stab_.com_target()[0]},
+        {"com_target_y", &stab_.com_target()[1]},
+        {"waist_roll_off", stab_.roll_offset_ptr()},
+        {"trunk_roll", &trunk_roll_},
+        {"knee_ref_left", &knee_sig_[0]},
+        {"knee_ref_right", &knee_sig_[1]},
+        {"support", &support_sig_},
+        {"leg_dz_diff", landing_.dz_diff_ptr()},
+        {"sole_z_left", &sole_sig_[0]},
+        {"sole_z_right", &sole_sig_[1]},
+        {"sole_z_ref_left", &sole_ref_sig_[0]},
+        {"sole_z_ref_right", &sole_ref_sig_[1]}};
+    for (const auto& [name, value] : signals) s->Add(name, value);
     planner_.RegisterSignals(s);
   }
 
   kubir::walk::WalkPlanner planner_;
   // summary.json: start and end of the pelvis, headings turned
-  Vector2d pelvis_start_ = Vector2d::Zero(), pelvis_end_ = Vector2d::Zero();
-  double yaw_start_ = 0, yaw_turned_ = 0;
-  double feet_yaw_start_ = 0, feet_yaw_turned_ = 0;
+  kubir::walk::WalkTrack track_;
   kubir::walk::Stabilizer stab_;
   kubir::walk::LegDims dims_;
   double knee_min_ = 0.26;
   bool tilt_comp_ = true;
-  struct {
-    double gain = 2e-4;  // leg-length rate per N of force-split error [m/(N s)]
-    double relax = 0.3;  // return to equal legs [s]
-    double limit = 0.01;  // largest leg-length difference [m]
-  } ff_;
-  double dz_diff_ = 0;
+  kubir::walk::LandingControl landing_;
   double land_depth_ = 0.0;  // swing sole aimed this far below the floor [m]
   Gains screw_, leg_joint_, ankle_roll_, arm_, head_;
   double ff_gain_ = 1;
@@ -512,8 +387,7 @@ class Walk : public kubir::Controller {
   double com_ref_[2] = {0, 0};
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
-  double support_sig_ =
-      -1;  // logged: -1 double support, 0 left, 1 right stance
+  double support_sig_ = -1;  // -1 double support, 0 left, 1 right stance
 };
 
 }  // namespace
