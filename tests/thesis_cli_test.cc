@@ -58,9 +58,10 @@ void CheckPageHasEverySectionAndItsPlots(const std::string& out) {
                           "Fig 5.5", "Fig 5.6", "Fig 5.7", "Fig 5.8"}) {
     EXPECT_NE(html.find(fig), std::string::npos) << fig;
   }
-  // each section names its errata
+  // each section names its errata (docs/ERRATA.md)
   for (const char* erratum :
-       {"ERRATA §4", "ERRATA §3", "spec §6.4", "5-16", "5-17", "5-1 "}) {
+       {"docs/ERRATA.md E10", "docs/ERRATA.md E8", "docs/ERRATA.md E5",
+        "E7 of docs/ERRATA.md", "E1 "}) {
     EXPECT_NE(html.find(erratum), std::string::npos) << erratum;
   }
   // both conclusions with a plain verdict each, static and walk

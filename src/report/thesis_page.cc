@@ -266,7 +266,8 @@ void CubicSection(const Figures& f, const std::string& data,
   page->Paragraph(
       "<b>Equation:</b> eq 5.18–5.19, θ(t) = θ<sub>0</sub> + "
       "3(θ<sub>f</sub>−θ<sub>0</sub>)t² − 2(θ<sub>f</sub>−θ<sub>0</sub>)t³, "
-      "0 → 10° in 1 s. <b>Erratum corrected:</b> 5-16 (the printed form "
+      "0 → 10° in 1 s. <b>Erratum corrected:</b> E7 of docs/ERRATA.md (the "
+      "printed form "
       "holds for t<sub>f</sub> = 1 s only, and its θ<sub>0</sub>, "
       "θ<sub>1</sub> clash with the joint angles): the general form "
       "θ<sub>0</sub> + 3Δ(t/t<sub>f</sub>)² − 2Δ(t/t<sub>f</sub>)³. "
@@ -284,7 +285,7 @@ void CubicSection(const Figures& f, const std::string& data,
         FigurePlot("fig5_" + std::to_string(3 + i) + ".png", label[i],
                    data + "/fig5_3_cubic.csv", "t", "t [s]", unit[i],
                    {{w + "_printed", "printed eq 5.19 (t_f = 1 s)"},
-                    {w, "corrected (general form, erratum 5-16)"},
+                    {w, "corrected (general form, erratum E7)"},
                     {w + "_sim", "simulated (forward run, theta1)"}}));
     page->Heading(3, label[i]);
     page->Image("thesis/fig5_" + std::to_string(3 + i) + ".png");
@@ -340,8 +341,8 @@ void Roll2LinkSection(const Figures& f, const std::string& data,
   page->Raw("<h2 id='fig5_8'>Fig 5.8: ZMP of the two-link benchmark</h2>");
   page->Paragraph(
       "<b>Equation:</b> eq 5.7 on both links, y<sub>zmp</sub> = (τ<sub>1</sub>"
-      " − h<sub>a</sub>Σmÿ)/F<sub>z</sub>. <b>Errata corrected:</b> 5-1 "
-      "(+ΣT<sub>x</sub> in y<sub>zmp</sub>) and §1.4: eq 5.20 as printed "
+      " − h<sub>a</sub>Σmÿ)/F<sub>z</sub>. <b>Errata corrected:</b> E1 "
+      "(+ΣT<sub>x</sub> in y<sub>zmp</sub>) and E4: eq 5.20 as printed "
       "leaves out link 2 and both rotational terms, drops squares and mixes "
       "the conventions; it is plotted as printed (ankle on the ground, "
       "y = +l sin θ). <b>Simulated:</b> the ZMP from the world's wrench on "
