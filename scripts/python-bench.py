@@ -58,9 +58,11 @@ def py_run(scenario, out, duration):
 
 
 def per_step_us(sim, steps):
-    t = time.perf_counter()
+    """CPU time per physics step [us] (this process's: the machine's other
+    load shows less than in the wall clock)"""
+    t = time.process_time()
     sim.step(steps)
-    return (time.perf_counter() - t) / steps * 1e6
+    return (time.process_time() - t) / steps * 1e6
 
 
 def main():
@@ -110,7 +112,7 @@ def main():
         for k, make in kinds.items():
             us[k].append(per_step_us(make(), a.sim_steps))
     base = statistics.median(us["C++ stand controller"])
-    print(f"kubir.Sim, us per physics step (stand, {a.sim_steps} steps, "
+    print(f"kubir.Sim, CPU us per physics step (stand, {a.sim_steps} steps, "
           f"median of {a.repeats}):")
     for k, v in us.items():
         m = statistics.median(v)
