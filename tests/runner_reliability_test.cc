@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "mujoco_fixture.h"
 #include "runner/plugin.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
@@ -200,8 +201,9 @@ TEST_F(RunnerReliability, SignalsEndTheRunAsInterrupted) {
 TEST_F(RunnerReliability, SignalsGiveExit130And143OnTheCommandLine) {
   const std::string dir = FreshDir("cli_signal");
   fs::create_directories(dir);
+  // SIGHUP (a closed terminal) is handled as SIGTERM is: 128 + 1
   for (const auto& [fault, code] : std::vector<std::pair<std::string, int>>{
-           {"sigint", 130}, {"sigterm", 143}}) {
+           {"sigint", 130}, {"sigterm", 143}, {"sighup", 129}}) {
     const std::string yaml = dir + "/s.yaml";
     std::ofstream(yaml) << FaultyText("fault: " + fault + ", at: 0.05");
     const auto r = RunKubir("run " + yaml + " --out " + dir + "/" + fault);
@@ -209,6 +211,54 @@ TEST_F(RunnerReliability, SignalsGiveExit130And143OnTheCommandLine) {
     EXPECT_EQ(WEXITSTATUS(r.status), code) << r.out;
     EXPECT_EQ(Summary(dir + "/" + fault)["status"], "interrupted");
   }
+}
+
+// a controller ending the process itself: never exit 0 without a summary
+TEST_F(RunnerReliability, AControllerThatEndsTheProcessGivesANonZeroExit) {
+  const std::string dir = FreshDir("cli_exit");
+  fs::create_directories(dir);
+  for (const std::string fault : {"exit", "quick_exit"}) {
+    SCOPED_TRACE(fault);
+    const std::string yaml = dir + "/" + fault + ".yaml";
+    std::ofstream(yaml) << FaultyText("fault: " + fault + ", at: 0.05");
+    // into a fresh folder, and over a complete run
+    const std::string fresh = dir + "/" + fault + "_fresh";
+    auto r = RunKubir("run " + yaml + " --out " + fresh);
+    ASSERT_TRUE(WIFEXITED(r.status)) << r.out;
+    EXPECT_EQ(WEXITSTATUS(r.status), 3) << r.out;
+    EXPECT_NE(r.out.find("before the run finished"), std::string::npos)
+        << r.out;
+    EXPECT_FALSE(Exists(fresh + "/summary.json"));
+    const std::string old = dir + "/" + fault + "_old";
+    RunIn(Faulty(""), old);
+    const std::string sum = ReadFile(old + "/summary.json");
+    r = RunKubir("run " + yaml + " --out " + old);
+    ASSERT_TRUE(WIFEXITED(r.status)) << r.out;
+    EXPECT_EQ(WEXITSTATUS(r.status), 3) << r.out;
+    EXPECT_EQ(ReadFile(old + "/summary.json"), sum);  // not passed off as new
+  }
+  // the check is for the run only: a finished run exits 0
+  const std::string yaml = dir + "/ok.yaml";
+  std::ofstream(yaml) << FaultyText("");
+  const auto r = RunKubir("run " + yaml + " --out " + dir + "/ok");
+  EXPECT_EQ(r.status, 0) << r.out;
+}
+
+// MuJoCo resets the data (time 0) on a bad acceleration: the failed run's
+// sim_time is where it failed, not the reset's 0
+TEST_F(RunnerReliability, SimTimeOfARunMujocoResetIsWhereItFailed) {
+  const std::string out = FreshDir("badqacc");
+  // the NaN force is the point of the test
+  kubir::test::ExpectMujocoWarnings("Nan, Inf or huge value in QACC");
+  const std::string msg = RunError(Faulty("ctrl: nan_force, at: 0.05"), out);
+  EXPECT_NE(msg.find("diverged at t = 0.05"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("mjWARN_BADQACC"), std::string::npos) << msg;
+  const nlohmann::json j = Summary(out);
+  EXPECT_EQ(j["status"], "failed");
+  // the failing step starts at 0.05 s (within one step of it)
+  constexpr double kOneStep = 0.001;  // pendulum.xml's timestep
+  EXPECT_GE(j["sim_time"].get<double>(), 0.05 - 1e-12);
+  EXPECT_LE(j["sim_time"].get<double>(), 0.05 + kOneStep);
 }
 
 // ------------------------ the previous run survives ------------------------

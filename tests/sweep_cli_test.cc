@@ -2,16 +2,19 @@
 // each the very run `kubir run` makes alone; resume; collect; a failing
 // point that ends only itself; and every bad input one error before any run.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "runner/runner.h"
+#include "sim/process.h"
 #include "test_util.h"
 
 namespace {
@@ -166,7 +169,7 @@ TEST(SweepCliPoints, AFailingPointEndsOnlyItself) {
 }
 
 // SIGTERM: no new point starts, the running one is handed the signal, the
-// table is written, exit 130
+// table is written, exit 143 (128 + SIGTERM, as `kubir run`)
 TEST(SweepCliPoints, InterruptStopsTheSweep) {
   const std::string f = WriteFile(Base() + "stop/sweep.yaml",
                                   "base: walk_forward\n"
@@ -179,12 +182,156 @@ TEST(SweepCliPoints, InterruptStopsTheSweep) {
                               f + " --out " + dir +
                               " --jobs 1 & p=$!; sleep 3; kill -TERM $p; "
                               "wait $p; echo exit=$?");
-  EXPECT_NE(r.out.find("exit=130"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("exit=143"), std::string::npos) << r.out;
   const std::string csv = ReadFile(dir + "/sweep.csv");
   // 60 s of walk and stand cannot have completed in 3 s; the second
   // never started
   EXPECT_EQ(csv.find(",completed,"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\n1,2,not run,"), std::string::npos) << csv;
+}
+
+// a long sweep started in the background, and its first point's folder
+struct Background {
+  pid_t pid = -1;
+  std::string dir;
+};
+Background StartLongSweep(const std::string& name) {
+  const std::string f = WriteFile(Base() + name + "/sweep.yaml",
+                                  "base: walk_forward\n"
+                                  "set: {duration: 60}\n"
+                                  "axes:\n"
+                                  "  - path: seed\n"
+                                  "    values: [1, 2, 3]\n");
+  Background b;
+  b.dir = Base() + name + "/out";
+  kubir::ProcessIo io;
+  io.stdout_path = Base() + name + "/sweep.out";
+  io.stderr_to_stdout = true;
+  b.pid = kubir::StartProcess({std::string(KUBIR_BINARY_DIR) + "/kubir",
+                               "sweep", f, "--out", b.dir, "--jobs", "2"},
+                              io);
+  return b;
+}
+
+// polls (10 ms) up to `limit` tries for `done`
+template <class F>
+bool WaitFor(F done, int limit = 6000) {
+  for (int i = 0; i < limit; ++i) {
+    if (done()) return true;
+    usleep(10000);
+  }
+  return false;
+}
+
+// point i's run is stepping: its temporary folder holds the partial log
+// (written after the run's signal handlers are installed)
+bool RunUnderWay(const std::string& dir, int i) {
+  const std::string prefix = ".000" + std::to_string(i) + ".run-";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/runs", ec))
+    if (e.path().filename().string().rfind(prefix, 0) == 0 &&
+        Exists(e.path().string() + "/log.csv.partial"))
+      return true;
+  return false;
+}
+
+// a point's summary.json says `status`
+bool PointStatus(const std::string& dir, int i, const std::string& status) {
+  const std::string s =
+      ReadFile(dir + "/runs/000" + std::to_string(i) + "/summary.json");
+  return s.find("\"status\": \"" + status + "\"") != std::string::npos;
+}
+
+// one sweep per folder: the second names the first's pid; and a sweep
+// killed outright (SIGKILL) takes its running points with it
+TEST(SweepCliPoints, OneSweepPerFolderAndNoOrphanedPoints) {
+  const Background a = StartLongSweep("lock");
+  ASSERT_GT(a.pid, 0);
+  ASSERT_TRUE(
+      WaitFor([&] { return RunUnderWay(a.dir, 0) && RunUnderWay(a.dir, 1); }));
+  const Result second = RunKubir("sweep " + Base() + "lock/sweep.yaml --out " +
+                                 a.dir + " --jobs 1");
+  EXPECT_NE(second.status, 0) << second.out;
+  EXPECT_EQ(CountLines(second.out), 1) << second.out;
+  EXPECT_NE(second.out.find("in use by another kubir sweep (pid " +
+                            std::to_string(a.pid) + ","),
+            std::string::npos)
+      << second.out;
+  // SIGKILL: no handler runs, yet the two running points end (each gets
+  // SIGTERM and ends as interrupted); the third never starts
+  ASSERT_EQ(kill(a.pid, SIGKILL), 0);
+  const kubir::ProcessEnd end = kubir::WaitProcess(a.pid);
+  EXPECT_EQ(end.signal, SIGKILL);
+  EXPECT_TRUE(WaitFor([&] {
+    return PointStatus(a.dir, 0, "interrupted") &&
+           PointStatus(a.dir, 1, "interrupted");
+  })) << ReadFile(a.dir + "/runs/0000/run.log");
+  EXPECT_FALSE(Exists(a.dir + "/runs/0002"));
+  const Result collect = RunKubir("sweep collect " + a.dir);
+  EXPECT_NE(collect.out.find("3 points: 0 completed"), std::string::npos)
+      << collect.out;
+}
+
+// SIGHUP (the terminal closed) is SIGTERM: the points are handed it, the
+// table is written, exit 129
+TEST(SweepCliPoints, HangupIsHandledAsTerminate) {
+  const Background a = StartLongSweep("hup");
+  ASSERT_GT(a.pid, 0);
+  ASSERT_TRUE(
+      WaitFor([&] { return RunUnderWay(a.dir, 0) && RunUnderWay(a.dir, 1); }));
+  ASSERT_EQ(kill(a.pid, SIGHUP), 0);
+  const kubir::ProcessEnd end = kubir::WaitProcess(a.pid);
+  EXPECT_EQ(end.exit_code, 129) << ReadFile(Base() + "hup/sweep.out");
+  const std::string csv = ReadFile(a.dir + "/sweep.csv");
+  EXPECT_NE(csv.find("\n2,3,not run,"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find(",completed,"), std::string::npos) << csv;
+}
+
+// a point that cannot be started (a file where its folder goes) ends the
+// dispatch: the point before it ran and is in the table, the error names
+// the point, the exit is non-zero
+TEST(SweepCliPoints, ADispatchFailureStillWritesTheTable) {
+  const std::string f = WriteFile(Base() + "dispatch/sweep.yaml",
+                                  "base: stand\n"
+                                  "set: {duration: 0.2}\n"
+                                  "axes:\n"
+                                  "  - path: seed\n"
+                                  "    values: [1, 2, 3]\n");
+  const std::string dir = Base() + "dispatch/out";
+  WriteFile(dir + "/runs/0001", "a file, not a folder\n");
+  const Result r = RunKubir("sweep " + f + " --out " + dir + " --jobs 1");
+  EXPECT_NE(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("point 1: cannot use '" + dir + "/runs/0001'"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  const std::string csv = ReadFile(dir + "/sweep.csv");
+  EXPECT_NE(csv.find("\n0,1,completed,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n2,3,not run,"), std::string::npos) << csv;
+}
+
+// a damaged points.json: its name and what is wrong, not "internal error"
+TEST(SweepCliPoints, ADamagedPointsJsonIsNamed) {
+  const std::string dir = Base() + "damaged";
+  for (const std::string& text :
+       {std::string("{\"axes\": [\"seed\"], \"points\": [{\"index\": "
+                    "\"zero\", \"values\": [\"1\"]}]}"),
+        std::string("{\"axes\": [\"seed\"], \"points\": {}}"),
+        std::string("{\"axes\": [\"seed\"], \"points\": [{\"index\": 0, "
+                    "\"values\": [\"1\", \"2\"]}]}"),
+        std::string("{\"axes\": 3, \"points\": []}"), std::string("[1, 2"),
+        std::string("{\"axes\": [\"seed\"], \"points\": [{\"index\": -5, "
+                    "\"values\": [\"1\"]}]}")}) {
+    SCOPED_TRACE(text);
+    WriteFile(dir + "/points.json", text);
+    const Result r = RunKubir("sweep collect " + dir);
+    EXPECT_NE(r.status, 0);
+    EXPECT_EQ(CountLines(r.out), 1) << r.out;
+    EXPECT_NE(r.out.find("'" + dir + "/points.json' is damaged"),
+              std::string::npos)
+        << r.out;
+    EXPECT_EQ(r.out.find("internal error"), std::string::npos) << r.out;
+  }
 }
 
 // each bad input: one line, non-zero, and no sweep folder

@@ -7,9 +7,11 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 #include "runner/scenario.h"
 #include "sim/mujoco_handles.h"
+#include "sweep/sweep_run.h"
 
 namespace {
 
@@ -210,6 +212,35 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
        "t.yaml:6: a second YAML document: a sweep file holds one"},
       {"not UTF-8", "base: walk_forward\nname: \xff\n",
        "t.yaml:2: not valid UTF-8"},
+      // issue 26: text that would split a line of a job script or a table
+      {"a line break in the name",
+       "base: walk_forward\nname: \"a\\nb\"\naxes:\n  - path: seed\n"
+       "    values: [1]\n",
+       "t.yaml:2: 'name': holds a control character"},
+      {"a tab in the name",
+       "base: walk_forward\nname: \"a\\tb\"\naxes:\n  - path: seed\n"
+       "    values: [1]\n",
+       "t.yaml:2: 'name': holds a control character"},
+      {"a NUL escape in the name",
+       "base: walk_forward\nname: \"ab\\0cd\"\naxes:\n  - path: seed\n"
+       "    values: [1]\n",
+       "t.yaml:2: the value 'ab\\0...' holds a NUL character"},
+      {"a NUL escape in a value",
+       "base: walk_forward\naxes:\n  - path: name\n"
+       "    values: [\"x\\x00y\"]\n",
+       "t.yaml:4: the value 'x\\0...' holds a NUL character"},
+      {"an axis inside another",
+       "base: walk_push\naxes:\n  - path: disturbances[0].force\n"
+       "    values: [[0, 60, 0]]\n  - path: disturbances[0].force[1]\n"
+       "    values: [10, 20]\n",
+       "t.yaml:5: 'disturbances[0].force[1]': overlaps the axis "
+       "'disturbances[0].force' (line 3)"},
+      {"an axis around another",
+       "base: walk_push\naxes:\n  - path: disturbances[0].force[1]\n"
+       "    values: [10, 20]\n  - path: disturbances[0].force\n"
+       "    values: [[0, 60, 0]]\n",
+       "t.yaml:5: 'disturbances[0].force': overlaps the axis "
+       "'disturbances[0].force[1]' (line 3)"},
   };
   for (const BadCase& c : cases) {
     const std::string e = ErrorOf(c.text);
@@ -217,6 +248,51 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
         << c.what << ": got '" << e << "'";
     EXPECT_EQ(e.find('\n'), std::string::npos) << c.what << ": " << e;
   }
+}
+
+// neighbours that share a prefix of text but not of path are two axes
+TEST(SweepFile, AxesWithACommonTextPrefixAreNotOverlapping) {
+  const Sweep s = Parse(
+      "base: walk_push\naxes:\n  - path: disturbances[0].force[1]\n"
+      "    values: [10, 20]\n  - path: disturbances[0].force[0]\n"
+      "    values: [0, 5]\n");
+  EXPECT_EQ(s.points.size(), 4u);
+}
+
+// model_mjb: false keeps each point's model.mjb out of its folder, and
+// out of the disk space a sweep is checked for
+TEST(SweepFile, ModelMjbIsOptionalAndTheDiskIsChecked) {
+  const std::string axes =
+      "base: stand\nset: {duration: 0.5}\naxes:\n  - path: seed\n"
+      "    values: [1, 2, 3]\n";
+  const Sweep with = Parse(axes);
+  const Sweep without = Parse("model_mjb: false\n" + axes);
+  EXPECT_GT(with.model_bytes, 1000000);  // the 25-DOF scene: some 2 MB
+  EXPECT_EQ(without.model_bytes, 0);
+  EXPECT_EQ(kubir::ParseScenario(without.points[0].scenario_yaml, "p", kDir)
+                .model_mjb,
+            false);
+  EXPECT_TRUE(PointScenario(with, 0).model_mjb);
+  const std::vector<int> all = {0, 1, 2};
+  EXPECT_DOUBLE_EQ(kubir::SweepBytesNeeded(with, all) -
+                       kubir::SweepBytesNeeded(without, all),
+                   3.0 * static_cast<double>(with.model_bytes));
+  EXPECT_NE(ErrorOf("model_mjb: no\n" + axes)
+                .find("t.yaml:1: 'model_mjb': expected true or false"),
+            std::string::npos);
+  // a sweep that cannot fit: refused with both numbers
+  Sweep huge = with;
+  for (kubir::SweepPoint& p : huge.points) p.log_rows = 1e15;
+  try {
+    kubir::CheckDiskSpace(huge, all, kDir);
+    FAIL() << "a sweep of petabytes fitted";
+  } catch (const kubir::Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("3 points need about"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("GB free"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("model_mjb: false"), std::string::npos) << msg;
+  }
+  EXPECT_NO_THROW(kubir::CheckDiskSpace(without, all, kDir));
 }
 
 TEST(SweepFile, PathGrammar) {

@@ -21,6 +21,7 @@
 #include "runner/scenario.h"
 #include "runner/video_observer.h"
 #include "sim/mujoco_handles.h"
+#include "sim/process.h"
 
 namespace kubir {
 namespace {
@@ -111,7 +112,7 @@ std::string* VideoRunTest::dir_ = nullptr;
 VideoObserver* VideoRunTest::observer_ = nullptr;
 
 TEST_F(VideoRunTest, VideoHasTheAskedFramesDurationAndSize) {
-  ASSERT_FALSE(render::FindOnPath("ffprobe").empty()) << "ffprobe needed";
+  ASSERT_FALSE(kubir::FindOnPath("ffprobe").empty()) << "ffprobe needed";
   const std::string out = Exec(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
       "stream=nb_read_frames,width,height,pix_fmt:format=duration -of json '" +

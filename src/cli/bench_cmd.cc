@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <memory>
@@ -75,9 +76,9 @@ class TempDir {
     path_ = tmpl;
   }
   ~TempDir() {
-    for (const char* f : {"/log.csv", "/summary.json"})
-      std::remove((path_ + f).c_str());
-    rmdir(path_.c_str());
+    // everything a run leaves (log, summary, model.xml, model.mjb, ...)
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
   }
   TempDir(const TempDir&) = delete;
   TempDir& operator=(const TempDir&) = delete;

@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -25,6 +26,38 @@ struct RunArgs {
   bool duration_given = false;
   std::string video;
   kubir::cli::VideoCliArgs vid;  // video options (src/cli/render_cmd.cc)
+};
+
+// A controller that ends the process itself (exit, quick_exit) in the
+// middle of a run would leave exit status 0 and no summary of this run:
+// while a run is under way, such an exit becomes an error.
+volatile std::sig_atomic_t g_run_under_way = 0;
+constexpr int kExitUnfinished = 3;  // the process ended inside a run
+
+void ExitInsideRun() {
+  if (!g_run_under_way) return;
+  static const char kMsg[] =
+      "kubir run: error: the process was ended (exit() or quick_exit() in a "
+      "controller?) before the run finished: this run wrote no "
+      "summary.json\n";
+  ssize_t n = write(2, kMsg, sizeof kMsg - 1);
+  (void)n;
+  _exit(kExitUnfinished);
+}
+
+// marks the run under way for ExitInsideRun, for the scope's lifetime
+class RunUnderWay {
+ public:
+  RunUnderWay() {
+    static const bool registered = std::atexit(ExitInsideRun) == 0 &&
+                                   std::at_quick_exit(ExitInsideRun) == 0;
+    if (!registered)
+      throw kubir::Error("kubir run: cannot register the exit check");
+    g_run_under_way = 1;
+  }
+  ~RunUnderWay() { g_run_under_way = 0; }
+  RunUnderWay(const RunUnderWay&) = delete;
+  RunUnderWay& operator=(const RunUnderWay&) = delete;
 };
 
 kubir::Scenario Load(const std::string& name) {
@@ -67,6 +100,7 @@ void Run(const RunArgs& a) {
     kubir::cli::MakeFramesDir(a.vid.frames);
     opt.video_file = a.vid.frames;
   }
+  const RunUnderWay under_way;  // from the plugin's load to the summary
   kubir::Runner runner(sc, opt);
   kubir::RunSummary s;
   try {

@@ -13,6 +13,7 @@
 
 #include "cli/registry.h"
 #include "sim/mujoco_handles.h"
+#include "sim/process.h"
 #include "sweep/slurm.h"
 #include "sweep/sweep_file.h"
 #include "sweep/sweep_run.h"
@@ -79,6 +80,10 @@ void Sweep(const SweepArgs& a) {
                        " points");
   std::string sbatch, squeue;
   if (a.slurm) {
+    // what goes into the job script is checked before anything is written
+    kubir::CheckSlurmOptions(a.slurm_opt);
+    kubir::CheckSlurmText("--out", a.out);
+    kubir::CheckSlurmText("the sweep file's path", Absolute(a.file));
     sbatch = kubir::FindOnPath("sbatch");
     if (sbatch.empty())
       throw kubir::Error(
@@ -91,6 +96,9 @@ void Sweep(const SweepArgs& a) {
     }
   }
   const std::string dir = Absolute(a.out);
+  // one sweep per folder (a Slurm job's tasks share theirs)
+  std::unique_ptr<kubir::SweepLock> lock;
+  if (a.task < 0) lock = std::make_unique<kubir::SweepLock>(dir);
   kubir::PrepareSweepDir(sw, dir);
 
   if (a.slurm) {
@@ -102,6 +110,7 @@ void Sweep(const SweepArgs& a) {
       kubir::cli::SetExitCode(Summarize(dir, nullptr));
       return;
     }
+    kubir::CheckDiskSpace(sw, todo, dir);
     if (mkdir((dir + "/slurm").c_str(), 0755) != 0 && errno != EEXIST)
       throw kubir::Error("cannot create '" + dir + "/slurm'");
     const std::string script = dir + "/sweep.sbatch";
@@ -113,7 +122,7 @@ void Sweep(const SweepArgs& a) {
       std::fputs(s.c_str(), f);
       std::fclose(f);
     }
-    const std::string job = kubir::SubmitSlurm(sbatch, script);
+    const std::string job = kubir::SubmitSlurm(sbatch, script, dir);
     std::fprintf(stderr,
                  "kubir sweep: submitted job %s (%d tasks, %s); `kubir sweep "
                  "collect %s` gathers the table\n",
@@ -134,10 +143,19 @@ void Sweep(const SweepArgs& a) {
   opt.progress = a.task < 0 && isatty(fileno(stderr));
   opt.task = a.task;
   const kubir::SweepRunResult res = kubir::RunSweep(sw, opt);
+  if (!res.error.empty()) {
+    // the table of what ran, then the error
+    if (a.task < 0) Summarize(dir, &res);
+    throw kubir::Error("kubir sweep: " + res.error +
+                       (a.task < 0 ? " (no further point was started; "
+                                     "sweep.csv holds the ones that ran)"
+                                   : ""));
+  }
   if (res.interrupted) {
     if (a.task < 0) Summarize(dir, &res);
-    std::fprintf(stderr, "kubir sweep: interrupted\n");
-    kubir::cli::SetExitCode(130);
+    std::fprintf(stderr, "kubir sweep: interrupted by %s\n",
+                 kubir::SignalName(res.signal).c_str());
+    kubir::cli::SetExitCode(128 + res.signal);
     return;
   }
   if (a.task >= 0) {

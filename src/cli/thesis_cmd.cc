@@ -146,6 +146,16 @@ void CheckRun(const std::string& dir) {
     throw Error("thesis: --walk '" + dir +
                 "' is not a finished run (needs log.csv and summary.json)");
   }
+  // the demand is set beside the thesis's ratings (Table 2.1/2.2): a run
+  // whose model_overrides changed them would mix its own and the thesis's
+  const nlohmann::json sum = nlohmann::json::parse(
+      std::ifstream(dir + "/summary.json"), nullptr, false);
+  if (sum.is_object() && sum.contains("model_overrides"))
+    throw Error("thesis: --walk '" + dir +
+                "': the run's model was changed by model_overrides "
+                "(summary.json lists them), so its motor ratings are not the "
+                "thesis's Table 2.1/2.2 the page compares against; give a "
+                "walk run without model_overrides");
 }
 
 // motor demand per motor in single support: the support leg's five leg

@@ -165,6 +165,14 @@ CameraSpec ParseCameraSpec(const std::string& name) {
                   "': a free camera is free:AZIMUTH,ELEVATION,DISTANCE "
                   "(degrees, degrees, metres > 0), e.g. free:135,-20,3");
     }
+    // sscanf reads "nan" and "inf" too: a frame of such a camera is black
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(v[k]))
+        throw Error("camera '" + name + "': " +
+                    (k == 0   ? "AZIMUTH"
+                     : k == 1 ? "ELEVATION"
+                              : "DISTANCE") +
+                    " is not a finite number");
     const double lookat[3] = {NAN, NAN, NAN};
     return CameraSpec::Free(v[0], v[1], v[2], lookat);
   }

@@ -1,5 +1,6 @@
 #include "render/replay.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include "render/frame_clock.h"
 #include "render/video_encoder.h"
 #include "sim/mujoco_handles.h"
+#include "sim/terrain_geoms.h"
 
 namespace kubir::render {
 
@@ -34,6 +36,33 @@ struct Replay {
       m = LoadModel(run.model);
     }
     time_col = RequireColumn(run.log.columns, "time", "video");
+    CheckModelFitsLog();
+  }
+  // the model must be the one that ran: as many qpos_ and qvel_ columns as
+  // it has coordinates, and the terrain's boxes of summary.json
+  void CheckModelFitsLog() const {
+    const std::string which = run.model_mjb.empty() ? "'" + run.model + "'"
+                                                    : "'" + run.model_mjb + "'";
+    auto count = [&](const std::string& prefix) {
+      int n = 0;
+      while (std::find(run.log.columns.begin(), run.log.columns.end(),
+                       prefix + std::to_string(n)) != run.log.columns.end())
+        ++n;
+      return n;
+    };
+    const int nq = count("qpos_"), nv = count("qvel_");
+    if (nq != m->nq || (nv > 0 && nv != m->nv))
+      throw Error("render: the model " + which + " (nq " +
+                  std::to_string(m->nq) + ", nv " + std::to_string(m->nv) +
+                  ") is not the one of the log '" + run.log_path + "' (nq " +
+                  std::to_string(nq) + ", nv " + std::to_string(nv) +
+                  "): another run's model?");
+    const long boxes = static_cast<long>(TerrainBoxesFromModel(m.get()).size());
+    if (run.terrain_boxes >= 0 && boxes != run.terrain_boxes)
+      throw Error("render: the model " + which + " has " +
+                  std::to_string(boxes) + " terrain boxes, the run's " +
+                  "summary.json " + std::to_string(run.terrain_boxes) +
+                  ": another run's model?");
   }
   const double* row(size_t i) const { return run.log.row(i); }
   const char* Phase(size_t i) const { return run.log.phases[i].c_str(); }
@@ -61,6 +90,9 @@ RunFolder ReadRunFolder(const std::string& run_dir) {
     if (j.value("status", "") != "completed")
       throw Error("run folder '" + run_dir + "': the run did not complete");
     run.model = j.at("model").get<std::string>();
+    if (j.contains("terrain") && j["terrain"].is_object() &&
+        j["terrain"].contains("boxes"))
+      run.terrain_boxes = j["terrain"]["boxes"].get<long>();
   } catch (const nlohmann::json::exception& e) {
     throw Error("'" + sum_path + "': " + e.what());
   }
@@ -72,6 +104,7 @@ RunFolder ReadRunFolder(const std::string& run_dir) {
   if (std::ifstream(run_dir + "/model.mjb"))
     run.model_mjb = run_dir + "/model.mjb";
   run.log = ReadLog(log_path);
+  run.log_path = log_path;
   if (run.log.rows() == 0) throw Error("'" + log_path + "': no samples");
   return run;
 }

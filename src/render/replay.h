@@ -19,9 +19,13 @@ struct RunFolder {
   // included), "" for a run folder written before it existed
   std::string model_mjb;
   LogTable log;  // log.csv (at least one row)
+  std::string log_path;
+  // summary.json's terrain.boxes (the terrain's box geoms), -1 if absent
+  long terrain_boxes = -1;
 };
 // Throws kubir::Error naming the folder or file: no summary.json, a run
-// that did not complete, no log.csv or a bad one, no samples.
+// that did not complete, no log.csv or a bad one, no samples. (The replay
+// then refuses a model whose nq, nv or terrain differ from the log's.)
 RunFolder ReadRunFolder(const std::string& run_dir);
 
 // Renders the run in run_dir to settings.path. Optional: only_frame >= 0

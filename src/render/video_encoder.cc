@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "sim/mujoco_handles.h"
+#include "sim/process.h"
 
 extern char** environ;
 
@@ -88,6 +89,16 @@ std::vector<std::string> RawInputArgs(const std::string& exe, int w, int h,
   return {exe,  "-hide_banner", "-nostats", "-loglevel", "error", "-y",
           "-f", "rawvideo",     "-pix_fmt", "rgb24",     "-s",    SizeArg(w, h),
           "-r", FormatFps(fps), "-i",       "-"};
+}
+
+// an output file name for ffmpeg: "file:" in front, so no name is read as
+// another protocol ("pipe:", "tcp:", ...); in an image2 pattern a '%' of
+// the folder's name is written "%%"
+std::string FfmpegFile(const std::string& path, bool pattern = false) {
+  std::string o = "file:";
+  for (const char c : path)
+    o += pattern && c == '%' ? std::string("%%") : std::string(1, c);
+  return o;
 }
 
 struct Child {
@@ -192,29 +203,6 @@ std::string WithLog(const std::string& msg, const std::string& log) {
 
 }  // namespace
 
-std::string FindOnPath(const std::string& name) {
-  if (name.find('/') != std::string::npos) {
-    return access(name.c_str(), X_OK) == 0 ? name : "";
-  }
-  const char* env = std::getenv("PATH");
-  std::string path = env ? env : "";
-  size_t start = 0;
-  while (start <= path.size()) {
-    size_t end = path.find(':', start);
-    if (end == std::string::npos) end = path.size();
-    std::string dir = path.substr(start, end - start);
-    if (dir.empty()) dir = ".";
-    std::string full = dir + "/" + name;
-    struct stat st;
-    if (stat(full.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
-        access(full.c_str(), X_OK) == 0) {
-      return full;
-    }
-    start = end + 1;
-  }
-  return "";
-}
-
 VideoEncoder::VideoEncoder(const std::string& path, int width, int height,
                            double fps, VideoFormat format, int queue_frames)
     : path_(path) {
@@ -251,14 +239,14 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height,
                           "yuv420p", "-vf", "format=yuv420p"}) {
       args.push_back(a);
     }
-    args.push_back(temp_path_);
+    args.push_back(FfmpegFile(temp_path_));
   } else {
     CheckOutputFolder("frames folder", path, path);
     for (const char* a :
          {"-c:v", "png", "-start_number", "0", "-f", "image2"}) {
       args.push_back(a);
     }
-    args.push_back(path + "/frame_%06d.png");
+    args.push_back(FfmpegFile(path, true) + "/frame_%06d.png");
   }
 
   frame_bytes_ = static_cast<size_t>(width) * height * 3;
@@ -395,7 +383,7 @@ void WritePng(const std::string& path, const unsigned char* rgb, int width,
        {"-frames:v", "1", "-c:v", "png", "-f", "image2", "-update", "1"}) {
     args.push_back(a);
   }
-  args.push_back(temp);
+  args.push_back(FfmpegFile(temp));
 
   Child c = Spawn(args);
   const bool ok = WriteAll(c.fd, rgb, static_cast<size_t>(width) * height * 3);

@@ -15,9 +15,6 @@
 
 namespace kubir::render {
 
-// Full path of an executable found on PATH, or "" if there is none.
-std::string FindOnPath(const std::string& name);
-
 enum class VideoFormat {
   kMp4,        // H.264 (libx264, yuv420p) in the container of the extension
   kPngFrames,  // path is a folder; writes path/frame_%06d.png from 000000

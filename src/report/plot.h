@@ -27,6 +27,17 @@ struct Plot {
   bool equal_axes = false;  // one unit is as long on x as on y (top views)
 };
 
+// THE way text enters a gnuplot script (titles, labels, tics, file names,
+// sweep values): a double-quoted gnuplot string with every character that
+// gnuplot could read as syntax (quotes, backslash, backtick, '$', '@', ';',
+// line breaks, control characters) written as an octal escape; throws
+// kubir::Error on a NUL character
+std::string GnuplotString(const std::string& s);
+
+// a file name for `plot` or `set output`: GnuplotString of the path, a
+// relative one prefixed with "./" (gnuplot runs "<cmd" and "|cmd")
+std::string GnuplotFile(const std::string& path);
+
 // the script's preamble (separator, terminal, grid, key)
 std::string GnuplotPreamble();
 

@@ -46,16 +46,6 @@ std::string Short(const std::string& path) {
   return br == std::string::npos || br == 0 ? s : s.substr(0, br);
 }
 
-// a gnuplot double-quoted string
-std::string Quoted(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    o += c;
-  }
-  return o + "\"";
-}
-
 // one point of sweep.json, as the report reads it
 struct Point {
   int index = 0;
@@ -173,9 +163,9 @@ Plot HeatMap(const std::vector<SweepAxis>& axes, const std::vector<Point>& pts,
     csv += std::to_string(xy.first) + "," + std::to_string(xy.second) + "," +
            Num(f) + "," + std::to_string(c.second) + "\n";
     labels += "set label " + std::to_string(label++) + " " +
-              Quoted(c.second == 1 ? (c.first ? "ok" : "fell")
-                                   : std::to_string(c.first) + "/" +
-                                         std::to_string(c.second)) +
+              GnuplotString(c.second == 1 ? (c.first ? "ok" : "fell")
+                                          : std::to_string(c.first) + "/" +
+                                                std::to_string(c.second)) +
               " at " + std::to_string(xy.first) + "," +
               std::to_string(xy.second) + " center front\n";
   }
@@ -184,7 +174,8 @@ Plot HeatMap(const std::vector<SweepAxis>& axes, const std::vector<Point>& pts,
   auto tics = [](const SweepAxis& ax) {
     std::string t = "(";
     for (size_t i = 0; i < ax.values.size(); ++i)
-      t += (i ? ", " : "") + Quoted(ax.values[i]) + " " + std::to_string(i);
+      t += (i ? ", " : "") + GnuplotString(ax.values[i]) + " " +
+           std::to_string(i);
     return t + ")";
   };
   Plot p;

@@ -25,6 +25,7 @@
 #include "sim/linkage.h"
 #include "sim/model_overrides.h"
 #include "sim/model_xml.h"
+#include "sim/process.h"
 #include "sim/terrain.h"
 #include "sim/terrain_geoms.h"
 
@@ -39,14 +40,17 @@ constexpr double kPeriodRounding = 1e-9;
 constexpr double kZmpMargin = 0.01;
 // a sample counts as single support when exactly one foot is in contact
 constexpr int kFeet = 2;
+// [m] above its start height plus the highest terrain: no step lifts the
+// pelvis so far, only a throw (the robot's legs are 0.9 m long)
+constexpr double kThrownHeight = 1.0;
 
 VideoObserverFactory& VideoFactory() {
   static VideoObserverFactory f;
   return f;
 }
 
-// SIGINT / SIGTERM set a flag the stepping loop reads once per step; the
-// previous handlers come back when the run ends. The first signal puts the
+// SIGINT / SIGTERM / SIGHUP set a flag the stepping loop reads once per step;
+// the previous handlers come back when the run ends. The first signal puts the
 // default action back, so a second one ends a run stuck in a controller.
 volatile std::sig_atomic_t g_signal = 0;
 
@@ -69,18 +73,20 @@ class SignalCatcher {
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old_int_);
     sigaction(SIGTERM, &sa, &old_term_);
+    sigaction(SIGHUP, &sa, &old_hup_);
   }
   ~SignalCatcher() {
     if (!enabled_) return;
     sigaction(SIGINT, &old_int_, nullptr);
     sigaction(SIGTERM, &old_term_, nullptr);
+    sigaction(SIGHUP, &old_hup_, nullptr);
   }
   SignalCatcher(const SignalCatcher&) = delete;
   SignalCatcher& operator=(const SignalCatcher&) = delete;
 
  private:
   bool enabled_;
-  struct sigaction old_int_, old_term_;
+  struct sigaction old_int_, old_term_, old_hup_;
 };
 
 // A phase for a log.csv cell: ',', '"', '%' and control characters
@@ -244,6 +250,8 @@ struct Runner::Impl : public StepContext {
   std::optional<LogWriter> csv;
   std::vector<RunObserver*> observers;
   double x0 = 0;  // pelvis x at the start [m]
+  // pelvis above this height [m] = thrown into the air (a fall too)
+  double thrown_z = INFINITY;
   std::int64_t ss_samples = 0, ss_inside = 0;
   // the controller's plan (signal `planned_single_support`), and the walk's
   // first lift-off and last touchdown (time, pelvis x) for its mean speed
@@ -667,6 +675,12 @@ bool Runner::Impl::CheckFall(const mjData* d, std::string* reason) const {
     *reason = "pelvis below " + FormatDouble(sc.fall_height) + " m";
     return true;
   }
+  // no gait lifts it so far: the robot was thrown (a push, a blow-up)
+  if (d->xpos[3 * pelvis + 2] > thrown_z) {
+    *reason =
+        "pelvis above " + FormatDouble(thrown_z) + " m (thrown into the air)";
+    return true;
+  }
   if (!have_feet) return false;
   for (int i = 0; i < d->ncon; ++i) {
     const int b1 = m->geom_bodyid[d->contact[i].geom1];
@@ -785,7 +799,7 @@ void Runner::Impl::BeginOutputs(const RunFolder* folder,
                                 RunObserver* observer) {
   if (folder) {
     WriteFile(folder->Temp(kModelXml), model_xml);
-    WriteFile(folder->Temp(kModelMjb), model_mjb);
+    if (sc.model_mjb) WriteFile(folder->Temp(kModelMjb), model_mjb);
     csv.emplace();
     csv->Open(folder->Temp(kLogPartial), columns);
   }
@@ -800,6 +814,11 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   const mjModel* m = model.get();
   mjData* d = data.get();
   x0 = d->xpos[3 * pelvis];
+  // the highest terrain surface (0: the floor)
+  double top = 0;
+  for (const TerrainBox& b : TerrainBoxesFromModel(m))
+    top = std::max(top, b.center[2] + b.rot.row(2).cwiseAbs().dot(b.half));
+  thrown_z = d->xpos[3 * pelvis + 2] + std::max(0.0, top) + kThrownHeight;
   terrain->Start(m, d);
   ss_samples = ss_inside = 0;
   pss_samples = pss_inside = 0;
@@ -1028,7 +1047,7 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
 void Runner::Impl::ThrowIfSignalled() const {
   if (const int sig = g_signal) {
     throw RunInterrupted(sig, "scenario '" + sc.name + "': interrupted by " +
-                                  (sig == SIGINT ? "SIGINT" : "SIGTERM") +
+                                  SignalName(sig) +
                                   " at t = " + FormatDouble(data->time) + " s");
   }
 }
@@ -1079,7 +1098,9 @@ void Runner::Impl::Fail(RunFolder* folder, const RunSummary& sum) {
                         {"controller", sum.controller},
                         {"seed", sum.seed},
                         {"error", error},
-                        {"sim_time", data->time - initial->time},
+                        // t: the failing step's start (MuJoCo's reset
+                        // on bad accelerations sets data->time back to 0)
+                        {"sim_time", std::max(data->time, t) - initial->time},
                         {"samples", sum.samples},
                         {"log", kLogPartial}};
     if (sig) j["signal"] = sig;

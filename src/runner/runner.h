@@ -32,7 +32,8 @@ struct RunOptions {
   double duration = -1;    // -1: the scenario's; else (0, kMaxRunDuration] [s]
   std::string video_file;  // --video (needs a registered video observer)
   bool progress = false;   // progress bar on stderr
-  // SIGINT / SIGTERM during Run end the run as "interrupted" (RunInterrupted)
+  // SIGINT / SIGTERM / SIGHUP during Run end the run as "interrupted"
+  // (RunInterrupted)
   bool handle_signals = false;
   // bench: the inputs of every step's mj_step2, appended (StepRecordSize
   // values per step, in this order: time, qpos, qvel, act, qacc_warmstart,

@@ -230,7 +230,9 @@ std::string ResolveModel(const Reader& r, const YAML::Node& n,
 }
 
 void ReadOutputs(const Reader& r, const YAML::Node& n, Scenario* s) {
-  r.Map(n, "outputs", {"log_period", "video"});
+  r.Map(n, "outputs", {"log_period", "model_mjb", "video"});
+  if (n["model_mjb"])
+    s->model_mjb = r.Bool(n["model_mjb"], "outputs.model_mjb");
   if (n["log_period"]) {
     s->log_period =
         r.Number(n["log_period"], "outputs.log_period", 0, 10, true);
@@ -273,6 +275,11 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
     Push p;
     p.line = e.Mark().line + 1;
     p.body = r.Name(e["body"], path + ".body");
+    // MuJoCo applies no force to the world body: such a push does nothing
+    if (p.body == "world")
+      r.Fail(e["body"], path + ".body",
+             "'world' cannot be pushed (it does not move): name a body of "
+             "the robot, e.g. pelvis or trunk");
     p.start = r.Number(e["start"], path + ".start", 0, 3600);
     p.duration = r.Number(e["duration"], path + ".duration", 0, 3600, true);
     // 5 kN / 1 kN m: far beyond any sensible push on a 92 kg robot

@@ -56,6 +56,7 @@ struct Scenario {
   std::vector<Push> pushes;
   Terrain terrain;            // `terrain`: no parts = the flat floor
   double log_period = 0.005;  // [s] of sim time
+  bool model_mjb = true;      // write model.mjb (exact) beside model.xml
   VideoOptions video;
   double fall_height = 0.55;  // pelvis below this height [m] = fell
   bool stop_on_fall = true;

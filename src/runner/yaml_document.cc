@@ -81,6 +81,15 @@ class TreeCheck {
       throw Error(At(origin_, n.Mark().line) + "nested deeper than " +
                   std::to_string(kMaxDepth) + " levels");
     }
+    // an escape ("\0", "\x00", "\u0000") can put a NUL in a value: it
+    // would cut the value wherever it is read as a C string
+    if (n.IsScalar() && n.Scalar().find('\0') != std::string::npos) {
+      const std::string& v = n.Scalar();
+      throw Error(At(origin_, n.Mark().line) + "the value '" +
+                  v.substr(0, v.find('\0')) +
+                  "\\0...' holds a NUL character (an escape such as \\0): "
+                  "no value may");
+    }
     if (!n.IsMap() && !n.IsSequence()) return;
     path_.push_back(n);
     for (auto it = n.begin(); it != n.end(); ++it) {

@@ -15,11 +15,11 @@ namespace kubir {
 
 // The first document of `text` (a null node when there is none or it is
 // empty: the caller names that error). Throws kubir::Error naming `origin`
-// and the line: a NUL byte, invalid UTF-8, YAML that does not parse, a
-// value that contains itself (an alias inside its own anchor), nesting past
-// 64 levels or aliases multiplying the document past 100 000 values, or a
-// second document after a non-empty first ("a second YAML document: `what`
-// holds one", e.g. what = "a scenario file").
+// and the line: a NUL byte (or a value with a NUL escape), invalid UTF-8, YAML
+// that does not parse, a value that contains itself (an alias inside its own
+// anchor), nesting past 64 levels or aliases multiplying the document past 100
+// 000 values, or a second document after a non-empty first ("a second YAML
+// document: `what` holds one", e.g. what = "a scenario file").
 YAML::Node LoadYamlDocument(const std::string& text, const std::string& origin,
                             const std::string& what);
 

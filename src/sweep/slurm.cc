@@ -1,14 +1,14 @@
 #include "sweep/slurm.h"
 
-#include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cstdio>
-#include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "sim/mujoco_handles.h"
+#include "sim/process.h"
 
 namespace kubir {
 
@@ -21,42 +21,55 @@ std::string Quote(const std::string& s) {
   return q + "'";
 }
 
-// runs a command line, returns its status and what it printed (both
-// streams)
-int Capture(const std::string& cmd, std::string* out) {
-  FILE* p = popen((cmd + " 2>&1 </dev/null").c_str(), "r");
-  if (!p) return -1;
-  char buf[4096];
-  size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out->append(buf, n);
-  const int st = pclose(p);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
 std::string Trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   return s;
 }
 
+// the job's name: a label only, its characters outside [A-Za-z0-9._-]
+// written as '_' (sbatch reads #SBATCH lines itself, with its own quoting)
+std::string JobName(const std::string& sweep_name) {
+  std::string o = "kubir-sweep-";
+  for (const char c : sweep_name)
+    o += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' ||
+                 c == '-'
+             ? c
+             : '_';
+  return o;
+}
+
 }  // namespace
 
-std::string FindOnPath(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  if (!path) return "";
-  std::string all = path;
-  size_t at = 0;
-  while (at <= all.size()) {
-    size_t end = all.find(':', at);
-    if (end == std::string::npos) end = all.size();
-    const std::string dir = all.substr(at, end - at);
-    const std::string f = (dir.empty() ? "." : dir) + "/" + program;
-    struct stat st;
-    if (stat(f.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
-        access(f.c_str(), X_OK) == 0)
-      return f;
-    at = end + 1;
+void CheckSlurmText(const std::string& what, const std::string& value) {
+  for (const char c : value) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02x", u);
+      throw Error(what + ": '" + value.substr(0, value.find(c)) +
+                  "...' holds the control character " + code +
+                  " (a line break, tab, NUL, ...), which cannot be written "
+                  "into a Slurm job script");
+    }
   }
-  return "";
+}
+
+void CheckSlurmOptions(const SlurmOptions& opt) {
+  CheckSlurmText("--partition", opt.partition);
+  CheckSlurmText("--time", opt.time);
+  // Slurm's own forms: names (a comma list), and [D-]HH:MM:SS or minutes
+  for (const char c : opt.partition)
+    if (!std::isalnum(static_cast<unsigned char>(c)) &&
+        std::strchr("-_.,", c) == nullptr)
+      throw Error("--partition '" + opt.partition + "': character '" +
+                  std::string(1, c) +
+                  "' is not in a Slurm partition name (letters, digits, "
+                  "'-', '_', '.'; ',' between names)");
+  for (const char c : opt.time)
+    if (!std::isdigit(static_cast<unsigned char>(c)) && c != ':' && c != '-')
+      throw Error("--time '" + opt.time + "': character '" + std::string(1, c) +
+                  "' is not in a Slurm time limit (minutes, MM:SS, HH:MM:SS, "
+                  "D-HH[:MM[:SS]])");
 }
 
 std::string SlurmScript(const std::string& sweep_name,
@@ -68,12 +81,21 @@ std::string SlurmScript(const std::string& sweep_name,
   for (size_t k = 0; k < indices.size(); ++k)
     array += (k ? "," : "") + std::to_string(indices[k]);
   if (opt.array_max > 0) array += "%" + std::to_string(opt.array_max);
+  // checked at parse time already (sweep file, options); again here, as
+  // no value may reach a script line it could break
+  CheckSlurmText("the sweep's name", sweep_name);
+  CheckSlurmText("the kubir program's path", kubir_exe);
+  CheckSlurmText("the sweep file's path", sweep_file);
+  CheckSlurmText("--out", dir);
+  CheckSlurmOptions(opt);
   std::string s = "#!/bin/bash\n";
   s += "# kubir sweep: one task per point; each runs the point's `kubir run`\n";
-  s += "#SBATCH --job-name=" + Quote("kubir-sweep-" + sweep_name) + "\n";
+  s += "#SBATCH --job-name=" + JobName(sweep_name) + "\n";
   s += "#SBATCH --array=" + array + "\n";
   s += "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
-  s += "#SBATCH --output=" + dir + "/slurm/task_%a.out\n";
+  // relative to the job's folder, DIR (sbatch runs there): no folder name
+  // in an #SBATCH line, where '%', '\\', '"' and '#' mean something
+  s += "#SBATCH --output=slurm/task_%a.out\n";
   if (!opt.partition.empty())
     s += "#SBATCH --partition=" + opt.partition + "\n";
   if (!opt.time.empty()) s += "#SBATCH --time=" + opt.time + "\n";
@@ -82,11 +104,13 @@ std::string SlurmScript(const std::string& sweep_name,
   return s;
 }
 
-std::string SubmitSlurm(const std::string& sbatch, const std::string& script) {
+std::string SubmitSlurm(const std::string& sbatch, const std::string& script,
+                        const std::string& dir) {
   std::string out;
-  const int st = Capture(Quote(sbatch) + " --parsable " + Quote(script), &out);
+  const ProcessEnd end = RunCapture({sbatch, "--parsable", script}, &out, dir);
   out = Trim(out);
-  if (st != 0)
+  const int st = end.exit_code;
+  if (!end.ok())
     throw Error("sbatch refused " + script + ": " +
                 (out.empty() ? "exit " + std::to_string(st) : out));
   // "JOBID" or "JOBID;CLUSTER"
@@ -100,9 +124,13 @@ void WaitForSlurmJob(const std::string& squeue, const std::string& job,
                      double poll_s) {
   for (;;) {
     std::string out;
-    const int st = Capture(Quote(squeue) + " -h -j " + job, &out);
+    const ProcessEnd end = RunCapture({squeue, "-h", "-j", job}, &out);
+    if (end.interrupted_by)
+      throw Error("interrupted by " + SignalName(end.interrupted_by) +
+                  " while waiting for Slurm job " + job +
+                  " (the job goes on; `kubir sweep collect` gathers it)");
     // squeue fails on a job id it no longer knows: the job has ended
-    if (st != 0 || Trim(out).empty()) return;
+    if (!end.ok() || Trim(out).empty()) return;
     usleep(static_cast<useconds_t>(poll_s * 1e6));
   }
 }

@@ -15,8 +15,14 @@ struct SlurmOptions {
   int array_max = 0;      // > 0: at most this many tasks at once (%K)
 };
 
-// The program's full path if it is on PATH, else "".
-std::string FindOnPath(const std::string& program);
+// Throws kubir::Error naming `what` when `value` holds a control character
+// (line break, tab, NUL, ...): such a value would end or split a line of
+// the job script. Every other character is written escaped.
+void CheckSlurmText(const std::string& what, const std::string& value);
+
+// Checks --partition and --time (no control character, Slurm's own
+// characters only); throws kubir::Error naming the option.
+void CheckSlurmOptions(const SlurmOptions& opt);
 
 // The job script for the points `indices` (absolute paths throughout).
 std::string SlurmScript(const std::string& sweep_name,
@@ -25,9 +31,11 @@ std::string SlurmScript(const std::string& sweep_name,
                         const std::vector<int>& indices,
                         const SlurmOptions& opt);
 
-// Runs `sbatch --parsable SCRIPT`; returns the job id, throws with sbatch's
-// own message when it refuses.
-std::string SubmitSlurm(const std::string& sbatch, const std::string& script);
+// Runs `sbatch --parsable SCRIPT` in the sweep folder `dir` (the tasks'
+// working folder); returns the job id, throws with sbatch's own message
+// when it refuses.
+std::string SubmitSlurm(const std::string& sbatch, const std::string& script,
+                        const std::string& dir);
 
 // Polls `squeue -h -j JOB` every `poll_s` seconds until the job has left
 // the queue.

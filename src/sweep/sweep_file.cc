@@ -388,7 +388,8 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
   SweepReader rd(origin, dir);
   const YAML::Node root = LoadYamlDocument(text, origin, "a sweep file");
   if (!root.IsMap()) rd.Fail(root, "", "a sweep file is a map of keys");
-  rd.Keys(root, "", {"name", "description", "base", "mode", "set", "axes"});
+  rd.Keys(root, "",
+          {"name", "description", "base", "mode", "set", "axes", "model_mjb"});
   Sweep sw;
   sw.path = origin;
   sw.name = PathStem(origin);
@@ -396,6 +397,11 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     if (!root["name"].IsScalar() || root["name"].Scalar().empty())
       rd.Fail(root["name"], "name", "expected a non-empty name");
     sw.name = root["name"].Scalar();
+    for (const char c : sw.name)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+        rd.Fail(root["name"], "name",
+                "holds a control character (a line break, tab, ...): the "
+                "name is written into tables and Slurm job scripts");
   }
   if (root["description"] && !root["description"].IsScalar())
     rd.Fail(root["description"], "description", "expected a text value");
@@ -419,6 +425,13 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
   // the point's scenario is written elsewhere: pin its model and name
   base["model"] = base_sc.model;
   base["name"] = base_sc.name;
+  // `model_mjb: false`: the points keep model.xml only (model.mjb is some
+  // 2 MB a point, the exact copy for `kubir render`)
+  if (const YAML::Node mjb = root["model_mjb"]) {
+    if (!mjb.IsScalar() || (mjb.Scalar() != "true" && mjb.Scalar() != "false"))
+      rd.Fail(mjb, "model_mjb", "expected true or false");
+    if (mjb.Scalar() == "false") base["outputs"]["model_mjb"] = false;
+  }
 
   sw.mode = "grid";
   if (root["mode"]) {
@@ -451,9 +464,24 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
   std::vector<Axis> ax;
   for (size_t k = 0; k < axes.size(); ++k) {
     ax.push_back(rd.ReadAxis(axes[k], k, base));
-    for (size_t j = 0; j + 1 < ax.size(); ++j)
+    for (size_t j = 0; j + 1 < ax.size(); ++j) {
       if (ax[j].path == ax.back().path)
         rd.Fail(ax.back().line, ax.back().path, "swept by two axes");
+      // one path inside the other's value: the later axis would overwrite
+      // part of the earlier one's, and the table show values never run
+      const std::vector<PathSegment>& a = ax[j].segments;
+      const std::vector<PathSegment>& b = ax.back().segments;
+      const size_t n = std::min(a.size(), b.size());
+      bool prefix = true;
+      for (size_t i = 0; i < n && prefix; ++i)
+        prefix = a[i].key == b[i].key && a[i].index == b[i].index;
+      if (prefix)
+        rd.Fail(ax.back().line, ax.back().path,
+                "overlaps the axis '" + ax[j].path + "' (line " +
+                    std::to_string(ax[j].line + 1) +
+                    "): one path lies inside the other's value; sweep the "
+                    "whole value or its parts, not both");
+    }
     sw.axes.push_back(ax.back().path);
   }
   // the points: zip walks the axes side by side, grid every combination
@@ -507,6 +535,13 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
       const Scenario sc =
           ParseScenario(p.scenario_yaml, origin + " point " + std::to_string(i),
                         PathFolder(sw.base_path));
+      p.log_rows = sc.duration / sc.log_period + 1;
+      p.model_mjb = sc.model_mjb;
+      if (sc.model_mjb && sw.model_bytes == 0) {
+        ModelPtr& loaded = models[sc.model];
+        if (!loaded) loaded = LoadModel(sc.model);
+        sw.model_bytes = mj_sizeModel(loaded.get());
+      }
       if (!sc.overrides.Empty()) {
         std::string key = sc.model;
         for (const MotorOverride& mo : sc.overrides.motors)

@@ -16,6 +16,8 @@ struct SweepPoint {
   int index = 0;
   std::vector<std::string> values;  // per axis, e.g. "0.2" or "[0, 60, 0]"
   std::string scenario_yaml;        // the base with every path applied
+  double log_rows = 0;              // rows its log.csv will have
+  bool model_mjb = true;            // its run folder keeps model.mjb
 };
 
 struct Sweep {
@@ -25,6 +27,7 @@ struct Sweep {
   std::string mode;               // "grid" or "zip"
   std::vector<std::string> axes;  // the axes' dotted paths, in file order
   std::vector<SweepPoint> points;
+  long model_bytes = 0;  // the size of a point's model.mjb (when written)
 };
 
 // Parses a sweep file, applies every point's values to the base scenario's

@@ -2,7 +2,10 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -97,6 +100,44 @@ std::string PointDir(const std::string& dir, int index) {
   return dir + "/runs/" + buf;
 }
 
+SweepLock::SweepLock(const std::string& dir) {
+  MakeDir(dir);
+  const std::string path = dir + "/sweep.lock";
+  fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw Error("cannot open the sweep folder's lock '" + path +
+                "': " + strerror(errno));
+  if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    char buf[32] = {0};
+    const ssize_t n = pread(fd_, buf, sizeof buf - 1, 0);
+    close(fd_);
+    fd_ = -1;
+    if (err != EWOULDBLOCK)
+      throw Error("cannot lock '" + path + "': " + strerror(err));
+    std::string pid = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "";
+    while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' '))
+      pid.pop_back();
+    throw Error("the sweep folder '" + dir +
+                "' is in use by another kubir sweep (pid " +
+                (pid.empty() ? std::string("unknown") : pid) + ", holding '" +
+                path + "'): wait for it to end or give another --out");
+  }
+  // the holder's pid, for the message above
+  const std::string me = std::to_string(getpid()) + "\n";
+  if (ftruncate(fd_, 0) != 0 ||
+      pwrite(fd_, me.data(), me.size(), 0) != static_cast<ssize_t>(me.size()))
+    throw Error("cannot write '" + path + "': " + strerror(errno));
+}
+
+SweepLock::~SweepLock() {
+  if (fd_ < 0) return;
+  // emptied first: a pid in the file always names a live holder
+  if (ftruncate(fd_, 0) != 0) {
+  }
+  close(fd_);
+}
+
 void PrepareSweepDir(const Sweep& sweep, const std::string& dir) {
   MakeDir(dir);
   MakeDir(dir + "/runs");
@@ -129,6 +170,47 @@ bool PointComplete(const Sweep& sweep, int index, const std::string& dir) {
          j["status"] == "completed";
 }
 
+namespace {
+// [bytes] a log.csv row: 231 columns of about 21 characters (measured on
+// stand and walk_forward: 4.8 kB), rounded up
+constexpr double kLogRowBytes = 5000;
+// [bytes] model.xml, summary.json, scenario.yaml and run.log of a point
+// (measured: 36 kB), rounded up
+constexpr double kPointFixedBytes = 50000;
+}  // namespace
+
+double SweepBytesNeeded(const Sweep& sweep, const std::vector<int>& todo) {
+  double bytes = 0;
+  for (const int i : todo) {
+    const SweepPoint& p = sweep.points[static_cast<size_t>(i)];
+    bytes += kPointFixedBytes + p.log_rows * kLogRowBytes +
+             (p.model_mjb ? static_cast<double>(sweep.model_bytes) : 0.0);
+  }
+  return bytes;
+}
+
+void CheckDiskSpace(const Sweep& sweep, const std::vector<int>& todo,
+                    const std::string& dir) {
+  struct statvfs fs;
+  if (statvfs(dir.c_str(), &fs) != 0) return;  // unknown: the runs will tell
+  const double free_bytes =
+      static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  const double need = SweepBytesNeeded(sweep, todo);
+  if (need <= free_bytes) return;
+  char msg[320];
+  std::snprintf(msg, sizeof msg,
+                "sweep folder '%%s': %zu points need about %.3g GB, the disk "
+                "has %.3g GB free%s",
+                todo.size(), need / 1e9, free_bytes / 1e9,
+                sweep.model_bytes > 0
+                    ? " (model_mjb: false in the sweep file drops each "
+                      "point's model.mjb, the largest file)"
+                    : "");
+  std::string m = msg;
+  m.replace(m.find("%s"), 2, dir);
+  throw Error(m);
+}
+
 SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
   SweepRunResult res;
   res.points = static_cast<int>(sweep.points.size());
@@ -140,16 +222,20 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
     else
       queue.push_back(p.index);
   }
+  CheckDiskSpace(sweep, queue, opt.out_dir);
   const int total = static_cast<int>(queue.size());
-  // the sweep takes SIGINT/SIGTERM and hands them on to the running points
-  // (each in its own process group, so a terminal's ^C reaches them once)
+  // the sweep takes SIGINT/SIGTERM/SIGHUP and hands them on to the running
+  // points (each in its own process group, so a terminal's ^C reaches them
+  // once); a point whose sweep dies (even by SIGKILL) gets SIGTERM
   struct sigaction sa {
-  }, old_int{}, old_term{};
+  }, old_int{}, old_term{}, old_hup{};
   sa.sa_handler = OnStop;
   sigemptyset(&sa.sa_mask);
   g_stop_signal = 0;
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
+  sigaction(SIGHUP, &sa, &old_hup);
+  const pid_t sweep_pid = getpid();
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
@@ -174,24 +260,36 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
   bool forwarded = false;
   draw(0);
   while (next < queue.size() || !running.empty()) {
-    while (!g_stop_signal && next < queue.size() &&
+    while (!g_stop_signal && res.error.empty() && next < queue.size() &&
            static_cast<int>(running.size()) < std::max(1, opt.jobs)) {
       const int i = queue[next++];
       const std::string pd = PointDir(opt.out_dir, i);
-      MakeDir(pd);
-      // a fresh start: no earlier outputs left to pass for this run's
-      for (const char* f : {"/summary.json", "/log.csv", "/log.csv.partial",
-                            "/summary.json.partial", "/report.html"})
-        std::remove((pd + f).c_str());
-      WriteWhole(pd + "/scenario.yaml",
-                 sweep.points[static_cast<size_t>(i)].scenario_yaml);
       const std::string scen = pd + "/scenario.yaml", log = pd + "/run.log";
-      const pid_t pid = fork();
-      if (pid < 0) throw Error(std::string("sweep: fork: ") + strerror(errno));
+      pid_t pid = -1;
+      // a point that cannot be started (a file where its folder goes, a
+      // full disk) ends the dispatch; the running ones finish, the table
+      // is written, and the error is the sweep's
+      try {
+        MakeDir(pd);
+        // a fresh start: no earlier outputs left to pass for this run's
+        for (const char* f : {"/summary.json", "/log.csv", "/log.csv.partial",
+                              "/summary.json.partial", "/report.html"})
+          std::remove((pd + f).c_str());
+        WriteWhole(scen, sweep.points[static_cast<size_t>(i)].scenario_yaml);
+        pid = fork();
+        if (pid < 0)
+          throw Error(std::string("sweep: fork: ") + strerror(errno));
+      } catch (const Error& e) {
+        res.error = "point " + std::to_string(i) + ": " + e.what();
+        break;
+      }
       if (pid == 0) {
         setpgid(0, 0);
+        prctl(PR_SET_PDEATHSIG, SIGTERM);
+        if (getppid() != sweep_pid) _exit(127);  // the sweep is gone already
         signal(SIGINT, SIG_DFL);
         signal(SIGTERM, SIG_DFL);
+        signal(SIGHUP, SIG_DFL);
         const int in = open("/dev/null", O_RDONLY);
         const int out = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         if (in >= 0) dup2(in, 0);
@@ -239,8 +337,10 @@ SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt) {
   }
   if (opt.progress) std::fputc('\n', stderr);
   res.interrupted = g_stop_signal != 0;
+  res.signal = g_stop_signal;
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
+  sigaction(SIGHUP, &old_hup, nullptr);
   res.wall_time = elapsed();
   return res;
 }
@@ -254,16 +354,38 @@ std::vector<SweepRow> CollectSweep(const std::string& dir) {
                 "FILE --out " +
                 dir + "` first)");
   const json pts = json::parse(text, nullptr, false);
-  if (pts.is_discarded() || !pts.contains("points") || !pts.contains("axes"))
-    throw Error("'" + dir + "/points.json' is damaged: run the sweep again");
-  const std::vector<std::string> axes = pts["axes"];
+  const std::string damaged = "'" + dir + "/points.json' is damaged";
+  if (pts.is_discarded())
+    throw Error(damaged + " (not JSON): run the sweep again");
+  // every field the table reads, with its type
+  std::vector<std::string> axes;
+  std::vector<std::pair<int, std::vector<std::string>>> listed;
+  try {
+    axes = pts.at("axes").get<std::vector<std::string>>();
+    if (!pts.at("points").is_array()) throw Error("points is not a list");
+    for (const json& p : pts.at("points")) {
+      const int index = p.at("index").get<int>();
+      if (index < 0 || index > 99999999)
+        throw Error("a point's index " + std::to_string(index));
+      listed.emplace_back(index,
+                          p.at("values").get<std::vector<std::string>>());
+      if (listed.back().second.size() != axes.size())
+        throw Error("point " + std::to_string(index) + " has " +
+                    std::to_string(listed.back().second.size()) +
+                    " values for " + std::to_string(axes.size()) + " axes");
+    }
+  } catch (const json::exception& e) {
+    throw Error(damaged + " (" + e.what() + "): run the sweep again");
+  } catch (const Error& e) {
+    throw Error(damaged + " (" + e.what() + "): run the sweep again");
+  }
   std::vector<SweepRow> rows;
   std::vector<std::string> joints;  // first-seen order
   std::vector<json> sums;
-  for (const json& p : pts["points"]) {
+  for (const auto& [index, values] : listed) {
     SweepRow r;
-    r.index = p["index"];
-    r.values = p["values"].get<std::vector<std::string>>();
+    r.index = index;
+    r.values = values;
     const std::string pd = PointDir(dir, r.index);
     const std::string s = ReadText(pd + "/summary.json", &ok);
     json j = ok ? json::parse(s, nullptr, false) : json();

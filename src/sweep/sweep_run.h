@@ -27,6 +27,10 @@ struct SweepRunResult {
   int ran = 0;      // run now
   int failed = 0;   // of those run now: not complete
   bool interrupted = false;
+  int signal = 0;  // the one that interrupted it
+  // a point could not be started (e.g. a file where its folder goes): no
+  // more were, the running ones finished
+  std::string error;
   double wall_time = 0;  // [s]
   // [s] the points' processes, fork to exit, summed (with one job, the
   // sweep's own cost is wall_time minus this)
@@ -35,6 +39,21 @@ struct SweepRunResult {
 
 // DIR/runs/NNNN
 std::string PointDir(const std::string& dir, int index);
+
+// One sweep at a time in a folder: creates DIR and takes an exclusive
+// flock on DIR/sweep.lock (holding our pid) until destroyed; throws
+// kubir::Error naming the holder's pid when another sweep has it. The
+// tasks of one Slurm job share their folder and take no lock.
+class SweepLock {
+ public:
+  explicit SweepLock(const std::string& dir);
+  ~SweepLock();
+  SweepLock(const SweepLock&) = delete;
+  SweepLock& operator=(const SweepLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 // Creates DIR and DIR/runs, checks that they can be written and writes
 // DIR/points.json (the sweep's axes and every point's values, what
@@ -46,8 +65,17 @@ void PrepareSweepDir(const Sweep& sweep, const std::string& dir);
 // points run again)
 bool PointComplete(const Sweep& sweep, int index, const std::string& dir);
 
+// The disk space the points `todo` will take in DIR (their log.csv,
+// model.mjb when kept, model.xml, summary.json), estimated; throws
+// kubir::Error giving both numbers when DIR's file system has less free.
+double SweepBytesNeeded(const Sweep& sweep, const std::vector<int>& todo);
+void CheckDiskSpace(const Sweep& sweep, const std::vector<int>& todo,
+                    const std::string& dir);
+
 // Runs the points that are not complete with `jobs` processes at a time;
-// SIGINT/SIGTERM stop starting new ones and wait for the running ones.
+// SIGINT/SIGTERM/SIGHUP stop starting new ones and are handed on to the
+// running ones, which are waited for; a point gets SIGTERM when the sweep
+// dies. A point that cannot be started ends the dispatch (result.error).
 SweepRunResult RunSweep(const Sweep& sweep, const SweepRunOptions& opt);
 
 // One row of the table.

@@ -1,9 +1,12 @@
 // A controller plugin that misbehaves on request, for the runner's
 // reliability tests: it throws (std::runtime_error, its own std::exception,
 // a type not derived from std::exception, kubir::Error) from Reset or Step,
-// raises SIGINT/SIGTERM, writes +-inf or 1e300 as ctrl, or reports a phase
-// with commas and newlines. Otherwise a PD hold of one joint.
+// raises SIGINT/SIGTERM, ends the process (exit(0), quick_exit(0)), writes
+// +-inf or 1e300 as ctrl, a NaN applied force (MuJoCo then resets the data
+// on the bad acceleration), or reports a phase with commas and newlines.
+// Otherwise a PD hold of one joint.
 #include <csignal>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <stdexcept>
@@ -49,6 +52,8 @@ class Faulty : public kubir::Controller {
       if (ctrl_ == "inf") u = std::numeric_limits<double>::infinity();
       if (ctrl_ == "-inf") u = -std::numeric_limits<double>::infinity();
       if (ctrl_ == "huge") u = 1e300;
+      if (ctrl_ == "nan_force")
+        d->qfrc_applied[0] = std::numeric_limits<double>::quiet_NaN();
     }
     d->ctrl[held_.actuator()] = u;
   }
@@ -62,6 +67,9 @@ class Faulty : public kubir::Controller {
     if (fault_ == "kubir_error") throw kubir::Error("faulty: kubir::Error");
     if (fault_ == "sigint") std::raise(SIGINT);
     if (fault_ == "sigterm") std::raise(SIGTERM);
+    if (fault_ == "sighup") std::raise(SIGHUP);
+    if (fault_ == "exit") std::exit(0);
+    if (fault_ == "quick_exit") std::quick_exit(0);
   }
 
   std::string fault_, phase_, ctrl_;
