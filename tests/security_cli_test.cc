@@ -6,6 +6,7 @@
 // must be complete. Values that cannot be written safely into a job script
 // are refused before anything is written.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -16,8 +17,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <mujoco/mujoco.h>
 
 #include "report/plot.h"
 #include "sim/mujoco_handles.h"
@@ -97,8 +96,8 @@ TEST(SecurityCli, HostileFolderNamesForRunReportAndRender) {
   const std::string dir = Scratch("folders");
   for (const std::string& name : HostileNames()) {
     SCOPED_TRACE(name);
-    const Ran run = Kubir({"run", "stand", "--duration", "0.3", "--out", name},
-                          dir);
+    const Ran run =
+        Kubir({"run", "stand", "--duration", "0.3", "--out", name}, dir);
     ASSERT_EQ(run.code, 0) << run.out;
     const std::string folder = dir + "/" + name;
     EXPECT_NE(ReadFile(folder + "/summary.json").find("\"completed\""),
@@ -109,20 +108,18 @@ TEST(SecurityCli, HostileFolderNamesForRunReportAndRender) {
               std::string::npos);
     for (const char* png : {"path.png", "rated_ratio.png"})
       ExpectPng(folder + "/report/" + png);
-    const Ran ren = Kubir({"render", name, "--size", "64x48", "--png",
-                           "t=0.1", name + "/still.png"},
+    const Ran ren = Kubir({"render", name, "--size", "64x48", "--png", "t=0.1",
+                           name + "/still.png"},
                           dir);
     ASSERT_EQ(ren.code, 0) << ren.out;
     EXPECT_EQ(ReadFile(folder + "/still.png").substr(1, 3), "PNG");
-    const Ran vid = Kubir({"render", name, "--size", "64x48", "--video",
-                           name + "/v.mp4"},
-                          dir);
+    const Ran vid = Kubir(
+        {"render", name, "--size", "64x48", "--video", name + "/v.mp4"}, dir);
     ASSERT_EQ(vid.code, 0) << vid.out;
     EXPECT_NE(ReadFile(folder + "/v.mp4").find("ftyp"), std::string::npos);
     // --frames: a folder name with '%' is no image2 pattern
-    const Ran frames = Kubir({"render", name, "--size", "64x48", "--frames",
-                              name + "/frames"},
-                             dir);
+    const Ran frames = Kubir(
+        {"render", name, "--size", "64x48", "--frames", name + "/frames"}, dir);
     ASSERT_EQ(frames.code, 0) << frames.out;
     EXPECT_EQ(ReadFile(folder + "/frames/frame_000000.png").substr(1, 3),
               "PNG");
@@ -347,9 +344,8 @@ TEST(SecurityCli, SweepRefusesUnsafeSlurmValuesBeforeWriting) {
 // that waits, so the signal surely comes while it runs)
 TEST(SecurityCli, SignalsDuringReportStopGnuplotAndLeaveNoPage) {
   const std::string dir = Scratch("report_signal");
-  ASSERT_EQ(Kubir({"run", "stand", "--duration", "0.2", "--out", "r"}, dir)
-                .code,
-            0);
+  ASSERT_EQ(
+      Kubir({"run", "stand", "--duration", "0.2", "--out", "r"}, dir).code, 0);
   fs::create_directories(dir + "/bin");
   const std::string pid_file = dir + "/gnuplot.pid";
   std::ofstream(dir + "/bin/gnuplot")
@@ -396,9 +392,9 @@ TEST(SecurityCli, SignalsDuringReportStopGnuplotAndLeaveNoPage) {
 // camera are refused with the reason
 TEST(SecurityCli, RenderRefusesAnotherRunsModelAndANanCamera) {
   const std::string dir = Scratch("render");
-  ASSERT_EQ(Kubir({"run", "stand", "--duration", "0.2", "--out", "stand"}, dir)
-                .code,
-            0);
+  ASSERT_EQ(
+      Kubir({"run", "stand", "--duration", "0.2", "--out", "stand"}, dir).code,
+      0);
   ASSERT_EQ(
       Kubir({"run", "stairs_up", "--duration", "0.2", "--out", "stairs"}, dir)
           .code,
@@ -419,8 +415,7 @@ TEST(SecurityCli, RenderRefusesAnotherRunsModelAndANanCamera) {
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("terrain boxes"), std::string::npos) << r.out;
   // a pendulum's model: other nq and nv
-  fs::copy("" + dir + "/stand", dir + "/pendulum",
-           fs::copy_options::recursive);
+  fs::copy("" + dir + "/stand", dir + "/pendulum", fs::copy_options::recursive);
   {
     kubir::ModelPtr m =
         kubir::LoadModel(std::string(KUBIR_TEST_DIR) + "/plugins/pendulum.xml");
@@ -434,7 +429,8 @@ TEST(SecurityCli, RenderRefusesAnotherRunsModelAndANanCamera) {
   // the run's own model renders
   r = render("stand", png);
   EXPECT_EQ(r.code, 0) << r.out;
-  for (const char* cam : {"free:nan,-20,3", "free:135,nan,3", "free:135,-20,inf"}) {
+  for (const char* cam :
+       {"free:nan,-20,3", "free:135,nan,3", "free:135,-20,inf"}) {
     SCOPED_TRACE(cam);
     std::vector<std::string> a = {"--camera", cam};
     a.insert(a.end(), png.begin(), png.end());
@@ -448,8 +444,8 @@ TEST(SecurityCli, RenderRefusesAnotherRunsModelAndANanCamera) {
 // push on `world` is refused when the scenario is read
 TEST(SecurityCli, AThrownRobotFellAndAPushOnWorldIsRefused) {
   const std::string dir = Scratch("thrown");
-  const std::string stand = ReadFile(std::string(KUBIR_SOURCE_DIR) +
-                                     "/scenarios/stand.yaml");
+  const std::string stand =
+      ReadFile(std::string(KUBIR_SOURCE_DIR) + "/scenarios/stand.yaml");
   // 5 kN up for 0.5 s on 92 kg: some 40 m/s^2 upward, metres in the air
   std::ofstream(dir + "/thrown.yaml")
       << stand
@@ -478,9 +474,8 @@ TEST(SecurityCli, ThesisRefusesAWalkWithModelOverrides) {
   std::ofstream(dir + "/o.yaml")
       << ReadFile(std::string(KUBIR_SOURCE_DIR) + "/scenarios/stand.yaml")
       << "model_overrides: {body_mass_scale: 1.1}\n";
-  ASSERT_EQ(Kubir({"run", "o.yaml", "--duration", "0.2", "--out", "o"}, dir)
-                .code,
-            0);
+  ASSERT_EQ(
+      Kubir({"run", "o.yaml", "--duration", "0.2", "--out", "o"}, dir).code, 0);
   const Ran r = Kubir({"thesis", "--out", "th", "--walk", "o"}, dir);
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.out.find("--walk 'o': the run's model was changed by "
@@ -493,8 +488,8 @@ TEST(SecurityCli, ThesisRefusesAWalkWithModelOverrides) {
 // a NUL escape in a scenario value: refused with file and line, not cut
 TEST(SecurityCli, NulEscapesInScenarioValuesAreRefused) {
   const std::string dir = Scratch("nul");
-  const std::string stand = ReadFile(std::string(KUBIR_SOURCE_DIR) +
-                                     "/scenarios/stand.yaml");
+  const std::string stand =
+      ReadFile(std::string(KUBIR_SOURCE_DIR) + "/scenarios/stand.yaml");
   for (const char* esc : {"\\0", "\\x00", "\\u0000"}) {
     SCOPED_TRACE(esc);
     std::ofstream(dir + "/n.yaml")
@@ -515,8 +510,9 @@ TEST(SecurityCli, BenchLeavesNoTemporaryFolders) {
     return n;
   };
   const int before = count();
-  const Ran r = Kubir({"bench", "stand", "--duration", "0.05", "--repeats", "1", "--no-render"},
-                      Scratch("bench"));
+  const Ran r = Kubir(
+      {"bench", "stand", "--duration", "0.05", "--repeats", "1", "--no-render"},
+      Scratch("bench"));
   ASSERT_EQ(r.code, 0) << r.out;
   EXPECT_EQ(count(), before);
 }

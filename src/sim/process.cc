@@ -91,7 +91,8 @@ pid_t Start(const std::vector<std::string>& argv, const ProcessIo& io,
                      : std::string(" or not executable")));
   // everything the child needs, made before fork
   std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  for (const std::string& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   // the child writes exec's errno here; end of file means exec succeeded
   int report[2];
@@ -163,8 +164,7 @@ std::string FindOnPath(const std::string& name) {
     return stat(f.c_str(), &st) == 0 && S_ISREG(st.st_mode) &&
            access(f.c_str(), X_OK) == 0;
   };
-  if (name.find('/') != std::string::npos)
-    return executable(name) ? name : "";
+  if (name.find('/') != std::string::npos) return executable(name) ? name : "";
   const char* env = std::getenv("PATH");
   const std::string path = env ? env : "";
   size_t at = 0;
