@@ -58,6 +58,26 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
   EXPECT_EQ(ok.drives.overrides[1].gearhead_line, 11);
   EXPECT_EQ(ok.drives.overrides[1].screw_lead_line, 12);
 
+  // the unknown windings' constants and the reducers' figures
+  const Scenario k = ParseScenario(
+      StandWith("drive_overrides:\n  thigh:\n    motor_constants:\n      "
+                "torque_constant: 0.025\n      speed_constant: 400\n      "
+                "rotor_inertia: 7.2e-6\n      no_load_current: 0\n  "
+                "ankle_roll: {efficiency: 0.7, reducer_max_input_speed: "
+                "3000}\n"),
+      "design.yaml", SourceDir());
+  ASSERT_EQ(k.drives.overrides.size(), 2u);
+  const MotorConstants& mc = k.drives.overrides[0].constants;
+  EXPECT_EQ(mc.kM, 0.025);
+  EXPECT_EQ(mc.kn, 400);
+  EXPECT_EQ(mc.J, 7.2e-6);
+  EXPECT_EQ(mc.I0, 0);
+  EXPECT_TRUE(std::isnan(mc.R25));  // not given: the catalogue's
+  EXPECT_EQ(k.drives.overrides[0].constants_line, 10);
+  EXPECT_EQ(k.drives.overrides[1].efficiency, 0.7);
+  EXPECT_EQ(k.drives.overrides[1].reducer_max_input_speed, 3000);
+  EXPECT_EQ(k.drives.overrides[1].reducer_line, 14);
+
   struct Bad {
     const char *yaml, *expect;
   };
@@ -85,6 +105,23 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
       {"drives: ideal\ndrive_overrides:\n  knee: {supply_voltage: 24}\n",
        "'drive_overrides': the ideal drives have no motor"},
       {"drive_overrides: {}\n", "'drive_overrides'"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {resistance: 0}\n",
+       "design.yaml:9: 'drive_overrides.thigh.motor_constants.resistance': "
+       "value 0 is outside"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {kM: 0.02}\n",
+       "design.yaml:9: 'drive_overrides.thigh.motor_constants.kM': unknown "
+       "key"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {speed_constant: "
+       ".nan}\n",
+       "'drive_overrides.thigh.motor_constants.speed_constant': expected a "
+       "finite number"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {}\n",
+       "'drive_overrides.thigh.motor_constants': has no value"},
+      {"drive_overrides:\n  ankle_roll: {efficiency: 1.2}\n",
+       "'drive_overrides.ankle_roll.efficiency': value 1.2 is outside"},
+      {"drive_overrides:\n  ankle_roll: {reducer_max_input_speed: 0}\n",
+       "'drive_overrides.ankle_roll.reducer_max_input_speed': value 0 is "
+       "outside"},
   };
   for (const Bad& b : bad) {
     const std::string e = ScenarioParseError(StandWith(b.yaml));

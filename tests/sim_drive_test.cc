@@ -174,5 +174,112 @@ TEST(SimDrive, TheRobotHasADriveOnEveryActuator) {
   EXPECT_NEAR(k.drive.spec().current_limit, 24, 0);
 }
 
+// the unknown windings' constants, the reduction's efficiency and a reducer's
+// input-speed limit, each changed by drive_overrides
+TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
+  ModelPtr model = LoadModel(DefaultModelPath());
+  mjModel* m = model.get();
+  DriveConfig c;
+  DriveOverride thigh;
+  thigh.group = "thigh";
+  thigh.constants.kM = 0.025;
+  thigh.constants.kn = 400;
+  thigh.constants.R25 = 0.3;
+  thigh.constants.I0 = 0.1;
+  thigh.constants_line = 9;
+  c.overrides.push_back(thigh);
+  DriveOverride roll;
+  roll.group = "left_ankle_roll";
+  roll.efficiency = 0.7;
+  roll.reducer_max_input_speed = 100;  // [rpm]
+  roll.reducer_line = 11;
+  c.overrides.push_back(roll);
+  std::vector<ActuatorDrive> drives =
+      SetUpDrives(m, c, "s.yaml", std::vector<char>(m->nu, 0));
+  ActuatorDrive& t = drives[RequireId(m, mjOBJ_ACTUATOR, "right_thigh")];
+  const MotorSpec& mo = t.drive.spec().motor;
+  EXPECT_EQ(mo.kM, 0.025);
+  EXPECT_EQ(mo.kn, 400);
+  EXPECT_EQ(mo.R25, 0.3);
+  EXPECT_EQ(mo.I0, 0.1);
+  // the rest stays the catalogue's RE 35 15 V (model/motors.csv)
+  EXPECT_NEAR(mo.nominal_torque, 0.077, kRoundoff);
+  EXPECT_NEAR(t.rated_torque, 0.077, kRoundoff);
+  // no-load speed at 15 V: kn (U - R I0)
+  EXPECT_NEAR(t.no_load_speed / (M_PI / 30), 400 * (15 - 0.3 * 0.1),
+              kRoundoff * 1e4);
+  // the current limit at the new kM: the ctrlrange follows
+  EXPECT_NEAR(m->actuator_ctrlrange[2 * t.actuator + 1],
+              0.025 * t.drive.spec().current_limit /
+                  (t.drive.spec().efficiency * t.drive.spec().model_efficiency),
+              kRoundoff);
+
+  ActuatorDrive& r = drives[RequireId(m, mjOBJ_ACTUATOR, "left_ankle_roll")];
+  EXPECT_EQ(r.drive.spec().efficiency, 0.7);
+  EXPECT_NEAR(r.reducer_max_input_speed, 100 * M_PI / 30, kRoundoff);
+  EXPECT_EQ(drives[RequireId(m, mjOBJ_ACTUATOR, "right_ankle_roll")]
+                .reducer_max_input_speed,
+            0);
+  // counted over the steps: the reducer's input is the motor / gearhead
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  ASSERT_GT(r.gearhead, 1);
+  const double per_rpm = M_PI / 30 * r.gearhead / r.ratio;  // joint rad/s
+  d->qvel[r.dof] = 150 * per_rpm;
+  StepDrives(m, d, &drives, m->opt.timestep);
+  EXPECT_EQ(r.over_reducer_input, 1);
+  d->qvel[r.dof] = -50 * per_rpm;
+  StepDrives(m, d, &drives, m->opt.timestep);
+  EXPECT_EQ(r.over_reducer_input, 1);
+  d->qvel[r.dof] = -101 * per_rpm;
+  StepDrives(m, d, &drives, m->opt.timestep);
+  EXPECT_EQ(r.over_reducer_input, 2);
+
+  const auto error = [](const DriveOverride& bad) {
+    ModelPtr fresh = LoadModel(DefaultModelPath());
+    DriveConfig cc;
+    cc.overrides.push_back(bad);
+    try {
+      SetUpDrives(fresh.get(), cc, "s.yaml", std::vector<char>(fresh->nu, 0));
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // a screw, and the elbow's gearhead alone, have no reducer
+  for (const char* g : {"knee", "elbow"}) {
+    DriveOverride bad;
+    bad.group = g;
+    bad.reducer_max_input_speed = 3000;
+    bad.reducer_line = 4;
+    const std::string e = error(bad);
+    EXPECT_NE(e.find(std::string("s.yaml:4: 'drive_overrides.") + g +
+                     ".reducer_max_input_speed': actuator 'left_" + g +
+                     "' has no RV or Harmonic Drive reducer"),
+              std::string::npos)
+        << e;
+  }
+  DriveOverride servo;
+  servo.group = "wrist";
+  servo.constants.R25 = 1;
+  servo.constants_line = 5;
+  std::string e = error(servo);
+  EXPECT_NE(e.find("s.yaml:5: 'drive_overrides.wrist.motor_constants': "
+                   "actuator 'left_wrist' has an RC servo"),
+            std::string::npos)
+      << e;
+  // a constant the drive cannot run with: the entry's line and the value
+  DriveOverride zero;
+  zero.group = "thigh";
+  zero.constants.kn = -1;
+  zero.line = 8;
+  zero.constants_line = 9;
+  e = error(zero);
+  EXPECT_NE(e.find("s.yaml:8: drive of actuator 'left_thigh'"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("kn"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace kubir

@@ -1196,6 +1196,8 @@ std::string Runner::Impl::DrivesJson(const RunSummary& sum) const {
       over["gearhead_torque_over_intermittent_s"] = a.over_stage * dt;
     if (a.max_input_speed > 0)
       over["input_speed_over_max_s"] = a.over_input * dt;
+    if (a.reducer_max_input_speed > 0)
+      over["reducer_input_speed_over_max_s"] = a.over_reducer_input * dt;
     j["overloads"] = over;
     joints[a.name] = j;
     for (const auto& [t, what] :

@@ -363,6 +363,41 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
+// `drive_overrides.<group>.motor_constants`: each constant checked against
+// the range of small DC motors (maxon's RE 8 to RE 65 and beyond)
+void ReadMotorConstants(const Reader& r, const YAML::Node& n,
+                        const std::string& path, MotorConstants* c) {
+  struct Key {
+    const char* name;
+    double lo, hi;
+    double* to;
+  };
+  const Key keys[] = {
+      {"torque_constant", 1e-4, 10, &c->kM},                   // [N m / A]
+      {"speed_constant", 1, 1e5, &c->kn},                      // [rpm / V]
+      {"resistance", 1e-3, 1e3, &c->R25},                      // at 25 C [ohm]
+      {"no_load_current", 0, 10, &c->I0},                      // [A]
+      {"rotor_inertia", 1e-9, 1e-2, &c->J},                    // [kg m^2]
+      {"thermal_resistance_winding", 0.01, 100, &c->Rth1},     // [K/W]
+      {"thermal_resistance_housing", 0.01, 100, &c->Rth2},     // [K/W]
+      {"thermal_time_constant_winding", 0.1, 1e5, &c->tau_w},  // [s]
+      {"thermal_time_constant_housing", 0.1, 1e5, &c->tau_m},  // [s]
+      {"max_winding_temperature", 40, 400, &c->T_max},         // [C]
+      {"nominal_torque", 1e-4, 100, &c->nominal_torque},       // [N m]
+  };
+  r.Map(n, path,
+        {"torque_constant", "speed_constant", "resistance", "no_load_current",
+         "rotor_inertia", "thermal_resistance_winding",
+         "thermal_resistance_housing", "thermal_time_constant_winding",
+         "thermal_time_constant_housing", "max_winding_temperature",
+         "nominal_torque"});
+  if (n.size() == 0) r.Fail(n, path, "has no value (an empty map)");
+  for (const Key& k : keys) {
+    if (const YAML::Node v = n[k.name])
+      *k.to = r.Number(v, path + "." + k.name, k.lo, k.hi);
+  }
+}
+
 // `drives` (dc_motor | ideal) and `drive_overrides`: the values are
 // checked here, groups and motor names against the model when it is loaded
 // (SetUpDrives)
@@ -387,15 +422,31 @@ void ReadDrives(const Reader& r, const YAML::Node& root, Scenario* s) {
   if (!ms.IsMap() || ms.size() == 0)
     r.Fail(ms, "drive_overrides",
            "expected a map of group: {motor, supply_voltage, current_limit, "
-           "gearhead, screw_lead}");
+           "gearhead, screw_lead, motor_constants, efficiency, "
+           "reducer_max_input_speed}");
   for (auto it = ms.begin(); it != ms.end(); ++it) {
     DriveOverride o;
     std::string path;
     o.group = ReadGroupEntry(
         r, it->first, it->second, "drive_overrides.",
-        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead"},
+        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead",
+         "motor_constants", "efficiency", "reducer_max_input_speed"},
         &o.line, &path);
     const YAML::Node e = it->second;
+    if (const YAML::Node c = e["motor_constants"]) {
+      ReadMotorConstants(r, c, path + ".motor_constants", &o.constants);
+      o.constants_line = c.Mark().line + 1;
+    }
+    // 0.05 .. 1: a reduction that wastes most of its power is a typo
+    if (e["efficiency"])
+      o.efficiency = r.Number(e["efficiency"], path + ".efficiency", 0.05, 1);
+    // 10 .. 100 000 rpm: the input speeds reducers are rated for
+    if (e["reducer_max_input_speed"]) {
+      o.reducer_max_input_speed =
+          r.Number(e["reducer_max_input_speed"],
+                   path + ".reducer_max_input_speed", 10, 100000);
+      o.reducer_line = e["reducer_max_input_speed"].Mark().line + 1;
+    }
     if (e["motor"]) {
       o.motor = r.Name(e["motor"], path + ".motor");
       o.motor_line = e["motor"].Mark().line + 1;

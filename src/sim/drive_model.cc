@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "sim/model_data.h"
 #include "sim/model_overrides.h"
@@ -43,6 +44,25 @@ std::string Text(const mjModel* m, const std::string& name) {
   const int id = mj_name2id(m, mjOBJ_TEXT, name.c_str());
   if (id < 0) return "";
   return std::string(m->text_data + m->text_adr[id]);
+}
+
+// the constants `c` gives, in place of the motor's
+void ApplyConstants(const MotorConstants& c, MotorSpec* m) {
+  const std::pair<double, double*> fields[] = {
+      {c.kM, &m->kM},
+      {c.kn, &m->kn},
+      {c.R25, &m->R25},
+      {c.I0, &m->I0},
+      {c.J, &m->J},
+      {c.Rth1, &m->Rth1},
+      {c.Rth2, &m->Rth2},
+      {c.tau_w, &m->tau_w},
+      {c.tau_m, &m->tau_m},
+      {c.T_max, &m->T_max},
+      {c.nominal_torque, &m->nominal_torque}};
+  for (const auto& [v, to] : fields) {
+    if (!std::isnan(v)) *to = v;
+  }
 }
 
 }  // namespace
@@ -152,6 +172,27 @@ std::vector<ActuatorDrive> SetUpDrives(
         s.motor = chosen;
         ad.motor = o.motor;
       }
+      if (o.constants_line > 0) {
+        if (s.motor.kind == MotorKind::kServo)
+          throw Error(Where(origin, o.constants_line) + ": 'drive_overrides." +
+                      o.group + ".motor_constants': actuator '" + ad.name +
+                      "' has an RC servo, no DC motor constants");
+        ApplyConstants(o.constants, &s.motor);
+      }
+      if (o.efficiency > 0) s.efficiency = o.efficiency;
+      if (o.reducer_max_input_speed > 0) {
+        // a reducer after the gearhead: the reduction is more than the
+        // gearhead's (the screws have none; the elbow is its gearhead alone)
+        const double stage = ad.gearhead > 0 ? ad.gearhead : 1;
+        constexpr double kSameRatio = 1e-6;  // relative: the same stage
+        if (ad.screw_lead > 0 ||
+            !(m->actuator_gear[6 * a] * k / s.model_efficiency >
+              stage * (1 + kSameRatio)))
+          throw Error(Where(origin, o.reducer_line) + ": 'drive_overrides." +
+                      o.group + ".reducer_max_input_speed': actuator '" +
+                      ad.name + "' has no RV or Harmonic Drive reducer");
+        ad.reducer_max_input_speed = o.reducer_max_input_speed * kRpmToRadS;
+      }
       if (o.supply_voltage > 0) s.supply_voltage = o.supply_voltage;
       if (o.current_limit > 0) s.current_limit = o.current_limit;
       if (o.gearhead > 0) {
@@ -245,6 +286,9 @@ void StepDrives(const mjModel* m, mjData* d, std::vector<ActuatorDrive>* drives,
       a.over_stage +=
           std::fabs(s.torque) * a.stage_torque_factor > a.stage_torque_rating;
     if (a.max_input_speed > 0) a.over_input += aw > a.max_input_speed;
+    if (a.reducer_max_input_speed > 0)
+      a.over_reducer_input +=
+          aw > a.reducer_max_input_speed * (a.gearhead > 0 ? a.gearhead : 1);
   }
 }
 

@@ -11,6 +11,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +21,15 @@
 namespace kubir {
 
 enum class DriveMode { kIdeal, kDcMotor };
+
+// `drive_overrides.<group>.motor_constants`: the motor's figures changed one
+// by one (units of MotorSpec, SI; NaN: the catalogue motor's). For the
+// windings MOTORS.md leaves unknown (the RE 35 15 V, the 12 V arm motor).
+struct MotorConstants {
+  double kM = NAN, kn = NAN, R25 = NAN, I0 = NAN, J = NAN;
+  double Rth1 = NAN, Rth2 = NAN, tau_w = NAN, tau_m = NAN, T_max = NAN;
+  double nominal_torque = NAN;
+};
 
 // one entry of the scenario's `drive_overrides`: a motor group (the groups
 // of model_overrides: "knee", "leg", "screw", an actuator's name, ...) and
@@ -31,9 +41,17 @@ struct DriveOverride {
   double current_limit = 0;   // [A]
   double gearhead = 0;        // gearhead ratio
   double screw_lead = 0;      // [m]
+  MotorConstants constants;
+  // the whole reduction's efficiency (gearhead x reducer, or gearhead x
+  // screw), in (0, 1]
+  double efficiency = 0;
+  // the RV / Harmonic Drive reducer's input-speed limit [rpm] (its input:
+  // the motor speed / the gearhead ratio), counted as an overload
+  double reducer_max_input_speed = 0;
   int line = 0;
   // the line of each key (0: not given), for messages
   int motor_line = 0, gearhead_line = 0, screw_lead_line = 0;
+  int constants_line = 0, reducer_line = 0;
 };
 
 struct DriveConfig {
@@ -58,12 +76,15 @@ struct ActuatorDrive {
   double stage_torque_factor = 0, stage_torque_rating = 0;     // gearhead
   double feed_force_intermittent = 0, axial_load_dynamic = 0;  // screw [N]
   double max_input_speed = 0;  // [rad/s], 0: none
-  double no_load_speed = 0;    // at the supply, R at 25 C [rad/s]
+  // the reducer's input-speed limit [rad/s] (drive_overrides), 0: none
+  double reducer_max_input_speed = 0;
+  double no_load_speed = 0;  // at the supply, R at 25 C [rad/s]
   Drive drive;
 
   // over the steps of a run
   std::int64_t steps = 0, at_voltage = 0, at_current = 0;
   std::int64_t over_feed = 0, over_axial = 0, over_stage = 0, over_input = 0;
+  std::int64_t over_reducer_input = 0;
   double peak_speed = 0;        // |motor speed| [rad/s]
   double sum_torque2 = 0;       // of the shaft torque [N^2 m^2]
   double peak_temperature = 0;  // winding [C]
