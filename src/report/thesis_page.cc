@@ -13,11 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "analytic/drive.h"
 #include "compare/thesis_figures.h"
 #include "compare/tolerances.h"
 #include "log/log_reader.h"
 #include "report/page.h"
 #include "report/plot.h"
+#include "sim/drive_model.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir::report {
@@ -58,6 +60,70 @@ void Rating(const mjModel* m, const std::string& name, double* rated,
   }
   *rated = m->numeric_data[m->numeric_adr[r]];
   *gear = m->actuator_gear[6 * a];
+}
+
+// --------------------------------------------------------------- drives ----
+
+// the leg motor groups whose speed and heat the page states (§4.1: the
+// screws; §4.2: the rolls)
+const char* const kDriveMotors[] = {"thigh", "knee", "ankle_pitch",
+                                    "ankle_roll", "waist_roll"};
+
+// a speed in whole rpm, from 10 000 to three significant figures, thousands
+// set apart: 7595.0 -> "7 595", 38953 -> "39 000"
+std::string Rpm(double v) {
+  double r = std::round(v);
+  if (std::fabs(v) >= 10000) {
+    const double unit =
+        std::pow(10.0, std::floor(std::log10(std::fabs(v))) - 2);
+    r = std::round(v / unit) * unit;
+  }
+  const long long n = std::llround(r);
+  const std::string d = std::to_string(n < 0 ? -n : n);
+  std::string out = n < 0 ? "-" : "";
+  for (size_t i = 0; i < d.size(); ++i) {
+    if (i > 0 && (d.size() - i) % 3 == 0) out += ' ';
+    out += d[i];
+  }
+  return out;
+}
+
+// the larger of the two (NaN when neither is a number)
+double Larger(double a, double b) {
+  if (std::isnan(a)) return b;
+  if (std::isnan(b)) return a;
+  return std::max(a, b);
+}
+
+// the figures of a dc_motor run's summary.json `drives.joints.<actuator>`
+DriveDemand FromSummary(const nlohmann::json& j) {
+  DriveDemand d;
+  d.catalogue = j.at("motor").get<std::string>();
+  d.no_load_rpm = j.at("no_load_speed_rpm").get<double>();
+  d.supply_voltage = j.value("supply_voltage_v", NAN);
+  d.rated = j.value("rated_torque_nm", NAN);
+  d.peak_rpm = j.at("peak_speed_rpm").get<double>();
+  d.p95_rpm = j.at("p95_speed_ratio").get<double>() * d.no_load_rpm;
+  d.rms_rated = j.at("rms_torque_rated_ratio").get<double>();
+  d.voltage_fraction = j.at("voltage_limit_fraction").get<double>();
+  d.current_fraction = j.at("current_limit_fraction").get<double>();
+  d.peak_winding_c = j.value("peak_winding_temp_c", NAN);
+  d.winding_margin_k = j.value("winding_temp_margin_c", NAN);
+  return d;
+}
+
+// the worse of a motor group's two sides, figure by figure
+DriveDemand Worse(const DriveDemand& a, const DriveDemand& b) {
+  DriveDemand d = a;
+  d.peak_rpm = std::max(a.peak_rpm, b.peak_rpm);
+  d.p95_rpm = std::max(a.p95_rpm, b.p95_rpm);
+  d.rms_rated = std::max(a.rms_rated, b.rms_rated);
+  d.voltage_fraction = Larger(a.voltage_fraction, b.voltage_fraction);
+  d.current_fraction = Larger(a.current_fraction, b.current_fraction);
+  d.peak_winding_c = Larger(a.peak_winding_c, b.peak_winding_c);
+  // the smaller margin
+  d.winding_margin_k = -Larger(-a.winding_margin_k, -b.winding_margin_k);
+  return d;
 }
 
 // ---------------------------------------------------------------- page ----
@@ -492,6 +558,93 @@ void ConclusionSection(const Figures& f, const WalkDemand& w,
       Verdict(walk_roll < 1) + " in the walk.");
 }
 
+std::string Suffice(bool ok, const std::string& yes, const std::string& no) {
+  return ok ? "<span class='ok'>" + yes + "</span>"
+            : "<span class='bad'>" + no + "</span>";
+}
+
+// one motor group's verdict with speed and heat, from its figures
+void DriveGroupVerdict(const std::vector<DriveDemand>& group, bool measured,
+                       const std::string& what, report::Page* page) {
+  const DriveDemand* fast = &group.front();
+  const DriveDemand* hot = &group.front();
+  bool speed_ok = true, heat_ok = true;
+  for (const DriveDemand& d : group) {
+    if (d.peak_rpm / d.no_load_rpm > fast->peak_rpm / fast->no_load_rpm)
+      fast = &d;
+    if (d.rms_rated > hot->rms_rated) hot = &d;
+    // speed: ideal drives, the speed needed above the no-load speed; the
+    // robot's drives, any step at the voltage line (the motor could not
+    // follow)
+    if (measured ? d.voltage_fraction > 0 : d.peak_rpm > d.no_load_rpm)
+      speed_ok = false;
+    if (d.rms_rated > 1 || d.winding_margin_k <= 0) heat_ok = false;
+  }
+  std::string speed = "Speed: the fastest is the " + fast->motor + " at " +
+                      Format(fast->peak_rpm / fast->no_load_rpm, "%.2f") +
+                      "× its no-load speed";
+  if (measured)
+    speed += ", at its voltage line " +
+             Format(100 * fast->voltage_fraction, "%.1f") + " % of the time";
+  speed += ": " + Suffice(speed_ok, "fast enough", "not fast enough") + ". ";
+  std::string heat = "Heat: the largest RMS torque is the " + hot->motor +
+                     "'s, " + Format(hot->rms_rated, "%.2f") + "× rated";
+  if (measured && !std::isnan(hot->peak_winding_c))
+    heat += " (its winding peaked at " + Format(hot->peak_winding_c, "%.1f") +
+            " °C)";
+  heat +=
+      ": " + Suffice(heat_ok, "within", "over") + " the continuous rating. ";
+  std::string limit = speed_ok && heat_ok     ? ""
+                      : !speed_ok && !heat_ok ? ", limited by speed and heat"
+                      : !speed_ok             ? ", limited by speed"
+                                              : ", limited by heat";
+  page->Paragraph(speed + heat + "With speed and heat the " + what + " " +
+                  Suffice(speed_ok && heat_ok, "suffice", "do not suffice") +
+                  limit + ".");
+}
+
+void DriveSection(const WalkDemand& w, report::Page* page) {
+  const DriveDemands& dd = w.drives;
+  page->Raw(
+      "<h2 id='speed_heat'>The §4.1 and §4.2 verdicts with speed and heat"
+      "</h2>");
+  page->Paragraph(
+      std::string("The thesis sizes its motors by torque alone (above). "
+                  "Here the same walk, over the whole run and the worse of "
+                  "the left and right drive for each figure: ") +
+      (dd.measured
+           ? "the run had the robot's drives (<code>drives: dc_motor</code>); "
+             "the figures are its summary.json <code>drives</code> (speed "
+             "at the motor, the share of steps at the voltage line and at "
+             "the current limit, RMS shaft torque / rated, winding "
+             "temperature)."
+           : "the run had ideal drives (<code>drives: ideal</code>), which "
+             "give any speed; the motor speed each would need is the logged "
+             "velocity times its reduction (screws: feed / lead × gearhead; "
+             "reducers: joint velocity × ratio), against its no-load speed "
+             "at its supply voltage (R at 25 °C); the RMS torque is of the "
+             "logged motor torque. A run with <code>drives: dc_motor</code> "
+             "adds the voltage and current limits and the winding "
+             "temperature."));
+  std::vector<DriveDemand> screws, rolls;
+  for (const DriveDemand& d : dd.motors) {
+    (d.motor == "ankle_roll" || d.motor == "waist_roll" ? rolls : screws)
+        .push_back(d);
+  }
+  const auto list = [&](const std::vector<DriveDemand>& g) {
+    std::string s = "<ul>";
+    for (const DriveDemand& d : g)
+      s += "<li>" + report::Escape(DriveSentence(d, dd.measured)) + ".</li>";
+    return s + "</ul>";
+  };
+  page->Heading(3, "§4.1 with speed and heat: the screw motors");
+  page->Raw(list(screws));
+  DriveGroupVerdict(screws, dd.measured, "screw motors", page);
+  page->Heading(3, "§4.2 with speed and heat: the roll motors");
+  page->Raw(list(rolls));
+  DriveGroupVerdict(rolls, dd.measured, "roll motors", page);
+}
+
 }  // namespace
 
 // throws naming --walk if `dir` is not a finished run
@@ -573,7 +726,107 @@ WalkDemand AnalyseWalk(const std::string& dir, const std::string& how) {
                 "': the run has no single support (left_contact and "
                 "right_contact never differ)");
   }
+  w.drives = AnalyseDrives(dir);
   return w;
+}
+
+DriveDemands AnalyseDrives(const std::string& dir) {
+  CheckWalkRun(dir);
+  nlohmann::json drives;
+  try {
+    nlohmann::json sum;
+    std::ifstream(dir + "/summary.json") >> sum;
+    // a run from before issue 25 has no `drives`: its drives were ideal
+    drives = sum.value("drives", nlohmann::json({{"model", "ideal"}}));
+  } catch (const std::exception& e) {
+    throw Error("thesis: '" + dir + "/summary.json': " + e.what());
+  }
+  DriveDemands out;
+  out.measured = drives.value("model", std::string("ideal")) == "dc_motor";
+  // the model's drives, as a dc_motor run sets them up without overrides:
+  // ratio, dof, no-load speed, rated torque
+  ModelPtr model = LoadModel(DefaultModelPath());
+  const std::vector<ActuatorDrive> ads =
+      SetUpDrives(model.get(), DriveConfig{}, DefaultModelPath(),
+                  std::vector<char>(model->nu, 0));
+  const auto find = [&](const std::string& name) -> const ActuatorDrive& {
+    for (const ActuatorDrive& a : ads) {
+      if (a.name == name) return a;
+    }
+    throw Error("thesis: the model has no drive for actuator '" + name + "'");
+  };
+  LogTable log;
+  if (!out.measured) log = ReadLog(dir + "/log.csv");
+  for (const char* motor : kDriveMotors) {
+    DriveDemand side[2];
+    for (int s = 0; s < 2; ++s) {
+      const std::string name = std::string(s == 0 ? "left_" : "right_") + motor;
+      const ActuatorDrive& a = find(name);
+      DriveDemand& d = side[s];
+      if (out.measured) {
+        try {
+          d = FromSummary(drives.at("joints").at(name));
+        } catch (const std::exception& e) {
+          throw Error("thesis: '" + dir + "/summary.json': drives.joints." +
+                      name + ": " + e.what());
+        }
+        if (std::isnan(d.supply_voltage))
+          d.supply_voltage = a.drive.spec().supply_voltage;
+        if (std::isnan(d.rated)) d.rated = a.rated_torque;
+      } else {
+        d.catalogue = a.motor;
+        d.supply_voltage = a.drive.spec().supply_voltage;
+        d.no_load_rpm = a.no_load_speed / kRpmToRadS;
+        d.rated = a.rated_torque;
+        // motor speed = drive ratio x the dof's velocity (screw: 2 pi x
+        // gearhead / lead x feed; reducer: ratio x joint velocity); the
+        // shaft torque: the actuator's force (linkage: logged; direct:
+        // joint torque / gear)
+        const int cv = log.Require("qvel_" + std::to_string(a.dof));
+        const int mt = log.Find(name + "_motor_tau");
+        const int jt = mt >= 0 ? -1 : log.Require(name + "_tau");
+        std::vector<double> rpm;
+        double sum2 = 0;
+        for (size_t k = 0; k < log.rows(); ++k) {
+          const double* r = log.row(k);
+          rpm.push_back(std::fabs(a.ratio * r[cv]) / kRpmToRadS);
+          const double tau = mt >= 0 ? r[mt] : r[jt] / a.gear;
+          sum2 += tau * tau;
+        }
+        if (rpm.empty())
+          throw Error("thesis: --walk '" + dir + "': log.csv has no rows");
+        d.peak_rpm = *std::max_element(rpm.begin(), rpm.end());
+        d.p95_rpm = Quantile(rpm, 0.95);
+        d.rms_rated = std::sqrt(sum2 / rpm.size()) / a.rated_torque;
+      }
+    }
+    DriveDemand d = Worse(side[0], side[1]);
+    d.motor = motor;
+    out.motors.push_back(d);
+  }
+  return out;
+}
+
+std::string DriveSentence(const DriveDemand& d, bool measured) {
+  const double ratio = d.peak_rpm / d.no_load_rpm;
+  std::string s = "the " + d.motor + " motor (" + d.catalogue + ") " +
+                  (measured ? "reached " : "would need ") + Rpm(d.peak_rpm) +
+                  " rpm (p95 " + Rpm(d.p95_rpm) + " rpm), " +
+                  Format(ratio, "%.2f") + "× its " + Rpm(d.no_load_rpm) +
+                  " rpm at " + Format(d.supply_voltage, "%.3g") + " V";
+  if (measured) {
+    s += ", at its voltage line " + Format(100 * d.voltage_fraction, "%.1f") +
+         " % of the time and at its current limit " +
+         Format(100 * d.current_fraction, "%.1f") + " %";
+  }
+  s += "; its RMS torque is " + Format(d.rms_rated, "%.2f") + "× its rated " +
+       Format(d.rated, "%.3g") + " N·m";
+  if (measured && !std::isnan(d.peak_winding_c)) {
+    s += "; its winding peaked at " + Format(d.peak_winding_c, "%.1f") +
+         " °C, " + Format(d.winding_margin_k, "%.0f") + " K below its " +
+         Format(d.peak_winding_c + d.winding_margin_k, "%.0f") + " °C limit";
+  }
+  return s;
 }
 
 void PrepareThesisOut(const std::string& out) {
@@ -644,10 +897,12 @@ void WriteThesisPage(const std::string& out, const WalkDemand& w) {
       "<a href='#fig4_4'>Fig 4.4–4.6</a>, <a href='#fig4_8'>Fig 4.8–4.11</a>,"
       " <a href='#fig5_3'>Fig 5.3–5.5</a>, <a href='#fig5_6'>Fig 5.6–5.7</a>,"
       " <a href='#fig5_8'>Fig 5.8</a>, <a href='#conclusions'>the "
-      "conclusions</a>. The plotted data are the CSV files in "
+      "conclusions</a> and <a href='#speed_heat'>with speed and heat</a>. The "
+      "plotted data are the CSV files in "
       "<code>thesis/</code>.");
   std::vector<Plot> plots;
   ConclusionSection(f, w, &page);
+  DriveSection(w, &page);
   PitchSection(f, data, &plots, &page);
   RollSection(f, data, &plots, &page);
   CubicSection(f, data, &plots, &page);

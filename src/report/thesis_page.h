@@ -6,6 +6,7 @@
 #ifndef KUBIR_REPORT_THESIS_PAGE_H_
 #define KUBIR_REPORT_THESIS_PAGE_H_
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,38 @@ struct MotorDemand {
   double peak = 0, p95 = 0, median = 0;
 };
 
+// one motor group's speed and heat over a whole run (issue 25), the larger
+// of its left and right drives each figure
+struct DriveDemand {
+  std::string motor;      // "knee", "thigh", "ankle_pitch", ...
+  std::string catalogue;  // the catalogue motor (model/motors.csv)
+  double supply_voltage = 0, no_load_rpm = 0;  // at the supply, R at 25 C
+  double peak_rpm = 0, p95_rpm = 0;            // |motor speed|
+  double rms_rated = 0;  // RMS shaft torque / rated (the thermal equivalent)
+  double rated = 0;      // [N m]
+  // dc_motor runs only, NaN otherwise: share of the steps at the voltage
+  // line and at the current limit, peak winding temperature and its margin
+  double voltage_fraction = NAN, current_fraction = NAN;
+  double peak_winding_c = NAN, winding_margin_k = NAN;
+};
+
+struct DriveDemands {
+  // true: the run's drives were dc_motor, the figures its summary.json's
+  // `drives`; false: ideal drives, the speed the motors would need computed
+  // from the log (motor rad = drive ratio x dof velocity) against their
+  // no-load speed at the supply
+  bool measured = false;
+  std::vector<DriveDemand> motors;  // thigh, knee, ankle_pitch, ankle_roll,
+                                    // waist_roll
+};
+
+// the speed and heat of the finished run `dir`'s leg motors
+DriveDemands AnalyseDrives(const std::string& dir);
+
+// one measured sentence for `d` ("the knee motor would need ..." / "...
+// reached ..."), generated from its numbers
+std::string DriveSentence(const DriveDemand& d, bool measured);
+
 // a walk's motor demand in single support
 struct WalkDemand {
   std::string dir, how;  // where, and whether given or run here
@@ -26,6 +59,7 @@ struct WalkDemand {
   int single_samples = 0;
   bool fell = false;
   std::vector<MotorDemand> motors;
+  DriveDemands drives;  // over the whole run
 };
 
 // throws naming --walk if `dir` is not a finished run (log.csv and
