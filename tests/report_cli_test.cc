@@ -6,7 +6,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "test_util.h"
@@ -246,6 +248,51 @@ TEST(ReportCliOverrides, ARunWithModelOverridesSaysSo) {
   EXPECT_NE(page.find("changed by the scenario's model_overrides"),
             std::string::npos);
   EXPECT_NE(page.find("rating_scale"), std::string::npos);
+}
+
+// a dc_motor run (stand, whose default drives are the robot's): the
+// torque-speed plane's density has every cell, sums to the whole log, and
+// sits where the log's samples are in motor torque kM I [N m] and speed [rpm]
+TEST(ReportCliDrives, TorqueSpeedPlaneIsTheLogsDensity) {
+  const std::string dir = std::string(KUBIR_BINARY_DIR) + "/report_test_out/" +
+                          std::to_string(getpid()) + "_dc";
+  ASSERT_EQ(RunKubir("run stand --duration 0.5 --out " + dir).status, 0);
+  const nlohmann::json sum =
+      nlohmann::json::parse(ReadFile(dir + "/summary.json"));
+  ASSERT_EQ(sum["drives"]["model"], "dc_motor");
+  const Result r = RunKubir("report " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const kubir::testing::Csv plane =
+      kubir::testing::ReadCsv(dir + "/report/drive_plane_knee.csv", false);
+  constexpr size_t kCells = 60 * 60;  // report_cmd.cc kPlaneBins squared
+  ASSERT_EQ(plane.size(), kCells);
+  const kubir::testing::Csv log = kubir::testing::ReadCsv(dir + "/log.csv");
+  const nlohmann::json& knee = sum["drives"]["joints"]["left_knee"];
+  const double kM = knee["kM_nm_per_a"];
+  double total = 0, rpm = 0, torque = 0, log_rpm = 0, log_torque = 0;
+  for (size_t c = 0; c < plane.size(); ++c) {
+    const double w = plane.At(c, "share");
+    total += w;
+    rpm += w * plane.At(c, "rpm");
+    torque += w * plane.At(c, "torque_nm");
+  }
+  for (size_t k = 0; k < log.size(); ++k) {
+    log_rpm += log.At(k, "left_knee_motor_rpm") / log.size();
+    log_torque += kM * log.At(k, "left_knee_current") / log.size();
+  }
+  // the shares are 1 / rows each, summed in doubles
+  constexpr double kSumRoundoff = 1e-9;
+  EXPECT_NEAR(total, 1, kSumRoundoff);
+  // a sample moves at most half a cell to its cell's centre: the plane is
+  // 2 x 1.3 x (n0, kM I_lim) wide over 60 cells
+  const double half_x = 1.3 * knee["kn_rpm_per_v"].get<double>() *
+                        knee["supply_voltage_v"].get<double>() / 60;
+  const double half_y = 1.3 * kM * knee["current_limit_a"].get<double>() / 60;
+  EXPECT_NEAR(rpm, log_rpm, half_x);
+  EXPECT_NEAR(torque, log_torque, half_y);
+  // the hold loads the knee enough that the plane in amperes (current for
+  // torque) would miss by far more than a cell
+  EXPECT_GT(std::fabs(log_torque / kM - log_torque), 2 * half_y);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -213,12 +214,43 @@ std::vector<Plot> TimePlots(const Run& run) {
   return plots;
 }
 
+// the torque-speed plane's density: the share of the log's samples in each
+// of kPlaneBins x kPlaneBins cells over [-x, x] rpm x [-y, y] N m (points
+// outside go to the edge cells), every cell written (`with image` needs the
+// full grid), to `csv` as rpm,torque_nm,share
+constexpr int kPlaneBins = 60;
+void WritePlaneDensity(const LogTable& log, int c_rpm, int c_current, double kM,
+                       double x, double y, const std::string& csv) {
+  std::vector<double> share(kPlaneBins * kPlaneBins, 0);
+  const auto bin = [](double v, double half) {
+    const int b =
+        static_cast<int>(std::floor((v + half) / (2 * half) * kPlaneBins));
+    return std::clamp(b, 0, kPlaneBins - 1);
+  };
+  for (size_t k = 0; k < log.rows(); ++k) {
+    const double* r = log.row(k);
+    share[bin(kM * r[c_current], y) * kPlaneBins + bin(r[c_rpm], x)] +=
+        1.0 / static_cast<double>(log.rows());
+  }
+  std::ofstream f(csv);
+  f << "rpm,torque_nm,share\n";
+  for (int j = 0; j < kPlaneBins; ++j) {
+    for (int i = 0; i < kPlaneBins; ++i) {
+      f << -x + (i + 0.5) * 2 * x / kPlaneBins << ","
+        << -y + (j + 0.5) * 2 * y / kPlaneBins << ","
+        << share[j * kPlaneBins + i] << "\n";
+    }
+  }
+  if (!f) throw Error("report: cannot write '" + csv + "'");
+}
+
 // with dc_motor drives (summary.json `drives`): per motor group (the left
-// side's) the torque-speed plane as speed against current (torque = kM I)
-// with the run's operating points, the motoring and braking voltage lines at
-// 25 C, the current limit and the rated current; then winding temperature
-// and electrical power over time
-std::vector<Plot> DrivePlots(const Run& run) {
+// side's) the torque-speed plane, motor torque kM I [N m at the shaft]
+// against motor speed [rpm], the run's operating points as a density (share
+// of the samples per cell), the motoring and braking voltage lines at 25 C,
+// the current limit and the rated torque; then winding temperature and
+// electrical power over time. The density files go to `img`.
+std::vector<Plot> DrivePlots(const Run& run, const std::string& img) {
   std::vector<Plot> plots;
   const nlohmann::json d = run.sum.value("drives", nlohmann::json());
   if (!d.is_object() || d.value("model", "") != "dc_motor") return plots;
@@ -233,41 +265,56 @@ std::vector<Plot> DrivePlots(const Run& run) {
              "power [W]",
              {},
              "unset arrow"};
+  LogTable log;
+  bool read = false;
   for (const char* j : {"knee", "ankle_pitch", "thigh", "waist_roll",
                         "waist_yaw", "ankle_roll"}) {
     const std::string n = std::string("left_") + j;
     if (!joints.contains(n) || !joints[n].contains("kM_nm_per_a") ||
         !Has(run.cols, n + "_current"))
       continue;
+    if (!read) {
+      log = ReadLog(run.csv);
+      read = true;
+    }
     const nlohmann::json& v = joints[n];
     const double kM = v["kM_nm_per_a"], kn = v["kn_rpm_per_v"],
                  R = v["resistance_ohm"], U = v["supply_voltage_v"],
                  I = v["current_limit_a"], M = v["rated_torque_nm"];
-    const double n0 = kn * U, x = 1.3 * n0;
+    const double n0 = kn * U, x = 1.3 * n0, y = 1.3 * kM * I;
+    const std::string csv = img + "/drive_plane_" + j + ".csv";
+    WritePlaneDensity(log, log.Require(n + "_motor_rpm"),
+                      log.Require(n + "_current"), kM, x, y, csv);
     std::ostringstream e;
     e << "unset arrow\nset xrange [" << -x << ":" << x << "]\n"
-      << "set yrange [" << -1.3 * I << ":" << 1.3 * I << "]\n";
-    // the voltage lines I = (+-U - n / kn) / R
+      << "set yrange [" << -y << ":" << y << "]\n"
+      << "set palette defined (0 'white', 1 '#9ecae1', 2 '#08306b')\n"
+      << "set cbrange [0:*]\nset cblabel 'share of the samples'\n";
+    // the voltage lines: torque kM (+-U - n / kn) / R, falling with speed,
+    // drawn where they are inside the plot (torque +y at kn (u - y R / kM))
     for (double u : {U, -U}) {
-      e << "set arrow from " << -x << "," << (u + x / kn) / R << " to " << x
-        << "," << (u - x / kn) / R << " nohead lc rgb 'red' lw 1.5 front\n";
+      const double a = std::max(-x, kn * (u - y * R / kM)),
+                   b = std::min(x, kn * (u + y * R / kM));
+      if (a >= b) continue;
+      e << "set arrow from " << a << "," << kM * (u - a / kn) / R << " to " << b
+        << "," << kM * (u - b / kn) / R
+        << " nohead lc rgb 'red' lw 1.5 front\n";
     }
-    for (double i : {I, -I}) {
-      e << "set arrow from " << -x << "," << i << " to " << x << "," << i
+    for (double t : {kM * I, -kM * I}) {
+      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
         << " nohead lc rgb 'orange' lw 1.5 front\n";
     }
-    for (double i : {M / kM, -M / kM}) {
-      e << "set arrow from " << -x << "," << i << " to " << x << "," << i
+    for (double t : {M, -M}) {
+      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
         << " nohead lc rgb 'dark-green' dt 2 front\n";
     }
     Plot p{"drive_plane_" + std::string(j) + ".png",
-           n + " (" + Text(v["motor"]) + "): operating points; voltage " +
-               "lines at " + report::Format(U, "%g") +
-               " V (red), current limit (orange), rated (green)",
-           "current [A] (torque = " + report::Format(kM * 1e3, "%.3g") +
-               " mN m/A x current)",
-           {{n + "_current", "operating points", "",
-             "points pt 7 ps 0.3 lc rgb '#600000ff'", n + "_motor_rpm"}},
+           n + " " + Text(v["motor"]) + " " + report::Format(U, "%g") +
+               " V: voltage lines (red), current limit (orange), rated "
+               "(green)",
+           "motor torque kM I [N m]",
+           {{"torque_nm", "operating points (share per cell)", csv, "image",
+             "rpm", "share"}},
            e.str()};
     p.xlabel = "motor speed [rpm]";
     plots.push_back(p);
@@ -456,7 +503,7 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
   // the plots
   std::vector<Plot> plots = TimePlots(run);
   plots.insert(plots.begin(), TopView(run));
-  for (const Plot& p : DrivePlots(run)) plots.push_back(p);
+  for (const Plot& p : DrivePlots(run, img)) plots.push_back(p);
   const std::vector<Plot> compared =
       compare ? ComparedPlots(run, other) : std::vector<Plot>{};
   report::RunGnuplot(img + "/plots.gp",
