@@ -49,6 +49,19 @@ std::string HingeXml(double current_limit) {
 </mujoco>)";
 }
 
+// the message SetUpDrives throws for the one override `bad` on a fresh
+// `model` ("no error" if it throws none)
+std::string SetUpError(ModelPtr model, const DriveOverride& bad) {
+  DriveConfig c;
+  c.overrides.push_back(bad);
+  try {
+    SetUpDrives(model.get(), c, "s.yaml", std::vector<char>(model->nu, 0));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(SimDrive, NoLoadRiseOnASimulatedHinge) {
   ModelPtr model = LoadModelFromString(HingeXml(1000), "drive_rig");
   mjModel* m = model.get();
@@ -110,16 +123,8 @@ TEST(SimDrive, OverridesAndTheirErrors) {
   EXPECT_NEAR(drives[0].drive.spec().supply_voltage, 48, 0);
   EXPECT_NEAR(drives[0].ratio, 11.6, kRoundoff);
 
-  const auto error = [](DriveOverride bad) {
-    ModelPtr fresh = LoadModelFromString(HingeXml(20), "drive_rig");
-    DriveConfig cc;
-    cc.overrides.push_back(bad);
-    try {
-      SetUpDrives(fresh.get(), cc, "s.yaml", std::vector<char>(fresh->nu, 0));
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+  const auto error = [](const DriveOverride& bad) {
+    return SetUpError(LoadModelFromString(HingeXml(20), "drive_rig"), bad);
   };
   DriveOverride bad;
   bad.group = "hinge";
@@ -236,15 +241,7 @@ TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
   EXPECT_EQ(r.over_reducer_input, 2);
 
   const auto error = [](const DriveOverride& bad) {
-    ModelPtr fresh = LoadModel(DefaultModelPath());
-    DriveConfig cc;
-    cc.overrides.push_back(bad);
-    try {
-      SetUpDrives(fresh.get(), cc, "s.yaml", std::vector<char>(fresh->nu, 0));
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return SetUpError(LoadModel(DefaultModelPath()), bad);
   };
   // a screw, and the elbow's gearhead alone, have no reducer
   for (const char* g : {"knee", "elbow"}) {
