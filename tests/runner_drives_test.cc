@@ -181,7 +181,9 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
       .Run();
   opt.out_dir = dc;
   Runner(ParseScenario(StandWith("drives: dc_motor\ndrive_overrides:\n  "
-                                 "ankle_pitch: {current_limit: 10}\n"),
+                                 "ankle_pitch: {current_limit: 10}\n  "
+                                 "left_ankle_roll: {reducer_max_input_speed: "
+                                 "10}\n"),
                        "d.yaml", SourceDir()),
          opt)
       .Run();
@@ -242,6 +244,18 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
       "feed_force_over_intermittent_s"));
   EXPECT_GT(s["drives"]["run"]["electrical_energy_j"].get<double>(), 0);
   EXPECT_TRUE(s["drives"]["run"]["cost_of_transport"].is_null());  // stands
+  // the reducer's input-speed limit where given: counted when the motor /
+  // gearhead (5.8, model/README.md "Drives") went past 10 rpm, else zero
+  const nlohmann::json& roll = s["drives"]["joints"]["left_ankle_roll"];
+  ASSERT_TRUE(roll["overloads"].contains("reducer_input_speed_over_max_s"));
+  const double over = roll["overloads"]["reducer_input_speed_over_max_s"];
+  if (roll["peak_speed_rpm"].get<double>() / 5.8 > 10)
+    EXPECT_GT(over, 0);
+  else
+    EXPECT_EQ(over, 0);
+  EXPECT_LE(over, kHoldSeconds + kRoundoff);
+  EXPECT_FALSE(s["drives"]["joints"]["right_ankle_roll"]["overloads"].contains(
+      "reducer_input_speed_over_max_s"));
 }
 
 // the controller's read-only view of its drive (StepContext::drive_limits):
