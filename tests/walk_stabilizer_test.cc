@@ -185,7 +185,8 @@ TEST(Stabilizer, LateralExcessGoesToTheWaistAndTheComTarget) {
 }
 
 TEST(Stabilizer, VelocityFilterStepIsBounded) {
-  // the low-pass moves by min(1, dt / tc) of the raw rate's change
+  // the low-pass moves by min(1, dt / tc) of the raw rate's change; the
+  // measured capture point uses the filtered rate
   const Vector2d c = SoleCentre(0), d(0.001, -0.002);
   for (const double tc : {0.5 * kDt, 4 * kDt}) {
     StabilizerGains g = Gains();
@@ -196,6 +197,9 @@ TEST(Stabilizer, VelocityFilterStepIsBounded) {
     s.Update(kDt, c + d, 0, RestingOn(c, kLeftStance), kLeftStance);
     const Vector2d want = std::min(1.0, kDt / tc) * d / kDt;
     EXPECT_NEAR((s.com_vel_meas() - want).norm(), 0, kTol) << tc;
+    // the measured capture point leads the COM by its rate: xi = c + v/w
+    const Vector2d xi = c + d + want / kOmega;
+    EXPECT_NEAR((s.xi_meas() - xi).norm(), 0, kTol) << tc;
   }
 }
 
@@ -208,6 +212,25 @@ TEST(Stabilizer, DisabledPassesTheReferenceThrough) {
   EXPECT_NEAR((s.zmp_cmd() - c).norm(), 0, kTol);
   EXPECT_EQ(s.zmp_excess().norm(), 0);
   EXPECT_EQ(s.roll_offset(), 0);
+}
+
+TEST(Stabilizer, PlanReferenceClampsThePlansZmp) {
+  // balance.reference plan: the generator's COM is the target and its ZMP,
+  // clamped to the stance sole, the commanded one
+  StabilizerGains g = Gains();
+  g.pendulum_reference = false;
+  const SoleGeometry sole;
+  const Vector2d c = SoleCentre(0);
+  Stabilizer s;
+  s.Configure(g, sole);
+  s.Reset(kOmega, c);
+  Reference ref = RestingOn(c + Vector2d(0.01, 0), kLeftStance);
+  ref.zmp = c + Vector2d(0, 0.3);  // beyond the outer edge
+  s.Update(kDt, c, 0, ref, kLeftStance);
+  EXPECT_NEAR((s.com_target() - ref.com).norm(), 0, kTol);
+  EXPECT_NEAR((s.zmp_ref() - ref.zmp).norm(), 0, kTol);
+  const Vector2d edge = c + Vector2d(0, sole.half[1] - g.zmp_margin);
+  EXPECT_NEAR((s.zmp_cmd() - edge).norm(), 0, kTol);
 }
 
 // measured contacts: each foot's CoP at its sole centre, the total CoP at
