@@ -12,10 +12,6 @@ namespace kubir::walk {
 
 using Eigen::Vector2d;
 
-namespace {
-constexpr double kDegToRad = M_PI / 180.0;
-}  // namespace
-
 void WalkPlanner::Start(const Footprint feet[2], const GeneratorStart& start,
                         std::vector<TerrainBox> ground,
                         const SoleGeometry& sole, const Params& p) {
