@@ -223,6 +223,8 @@ struct Runner::Impl : public StepContext {
   std::unique_ptr<TerrainMonitor> terrain;
   // dc_motor: one per actuator, in actuator order (empty: ideal)
   std::vector<ActuatorDrive> drives;
+  // the drives as set up, before any step (Restart starts from them)
+  std::vector<ActuatorDrive> drives_at_start;
 
   // pushes, precomputed
   struct ActivePush {
@@ -433,6 +435,7 @@ void Runner::Impl::SetUpDrives(mjModel* m) {
       for (int a : GroupActuators(m, mo.group)) lead_set[a] = 1;
   }
   drives = kubir::SetUpDrives(m, sc.drives, sc.path, lead_set);
+  drives_at_start = drives;
 }
 
 void Runner::Impl::PlanSteps() {
@@ -860,6 +863,7 @@ void Runner::Restart(std::uint64_t seed) {
   }
   s.sc.seed = seed;
   s.MakeInitialState();  // keyframe, seeded perturbation, closed loops
+  s.drives = s.drives_at_start;  // windings at ambient, no counts
   s.signals.Clear();
   s.CreateController();   // the plugin again, Reset with the seed
   s.CheckInitialState();  // no warnings; the initial copy
