@@ -116,7 +116,10 @@ def test_targets_pd_holds_and_refuses_nan():
 
 def test_no_control_falls():
     sim = kubir.Sim("stand", controller=lambda s: None)  # ctrl stays 0
-    for _ in range(40):
+    # stand runs on KUBIR's drives: the rotors' inertia through the screws
+    # and gearheads (armature) and their friction slow the collapse, which
+    # ends at 4.75 s (measured); 8 s of steps leave room for it
+    for _ in range(160):
         sim.step(50)
         if sim.fell:
             break
