@@ -862,7 +862,7 @@ void Runner::Restart(std::uint64_t seed) {
                 " needs a new run (a new model)");
   }
   s.sc.seed = seed;
-  s.MakeInitialState();  // keyframe, seeded perturbation, closed loops
+  s.MakeInitialState();          // keyframe, seeded perturbation, closed loops
   s.drives = s.drives_at_start;  // windings at ambient, no counts
   s.signals.Clear();
   s.CreateController();   // the plugin again, Reset with the seed
