@@ -84,22 +84,27 @@ const Reference& WalkPlanner::Update(const PlannerInput& in, Stabilizer* stab) {
   return ref_;
 }
 
-// the walk's state from the feet's normal forces; returns the plan time on
-// the current walk's clock (it restarts when a command walk starts again
-// from standing: bout_t0_)
+// the walk's state from the feet's normal forces, stepped once per control
+// step; standing, a new walk may start first (StartFromStanding). Returns
+// the plan time on the current walk's clock (it restarts when a command
+// walk starts again from standing: bout_t0_)
 double WalkPlanner::StepStateMachine(const PlannerInput& in,
                                      const Stabilizer& stab) {
   const double t = in.t;
-  if (stand_step_.enabled && fsm_.step() >= plan_.size()) {
-    StandStep(in, t - bout_t0_, stab);
-  }
-  double local = fsm_.Step(t - bout_t0_, in.fz);
-  if (command_mode_ && StartOnCommand(t))
-    local = fsm_.Step(t - bout_t0_, in.fz);
+  if (fsm_.step() >= plan_.size()) StartFromStanding(in, stab);
+  const double local = fsm_.Step(t - bout_t0_, in.fz);
   plan_time_ = bout_t0_ + local;
   plan_delay_ = fsm_.delay();
   touchdown_offset_ = fsm_.last_touchdown_offset();
   return local;
+}
+
+// Every planned step taken: stand_step's recovery steps when the capture
+// point leaves the feet, else a command walk when one is commanded
+void WalkPlanner::StartFromStanding(const PlannerInput& in,
+                                    const Stabilizer& stab) {
+  if (stand_step_.enabled && StandStep(in, stab)) return;
+  if (command_mode_) StartOnCommand(in.t);
 }
 
 void WalkPlanner::ReplanOnLanding(const PlannerInput& in, Stabilizer* stab) {
@@ -152,11 +157,11 @@ void WalkPlanner::Replan(ReplanReason why, int from, const MeasuredState& now) {
 // steps, in place as planned and moved by the step adjustment, then the
 // other foot closes beside it; a new generator from the reference's
 // state, at the pelvis height it had (no start phase motion).
-void WalkPlanner::StandStep(const PlannerInput& in, double t_local,
-                            const Stabilizer& stab) {
+// True when it stepped.
+bool WalkPlanner::StandStep(const PlannerInput& in, const Stabilizer& stab) {
   // the ankles cannot take the capture-point command: it is beyond the
   // support region by more than the threshold
-  if (!(stab.zmp_excess().norm() > stand_step_.threshold)) return;
+  if (!(stab.zmp_excess().norm() > stand_step_.threshold)) return false;
   const Vector2d e = stab.xi_meas() - stab.xi_ref();
   const Footprint feet[2] = {in.sole[0], in.sole[1]};
   const double yaw = 0.5 * (feet[0].yaw + feet[1].yaw);
@@ -175,8 +180,9 @@ void WalkPlanner::StandStep(const PlannerInput& in, double t_local,
     steps[k].ss_time = timing.ss_time;
     steps[k].ds_time = timing.ds_time;
   }
-  Restart(RestartReason::kStandStep, feet, steps, stab.com_target(), in.t,
-          t_local);
+  Restart(RestartReason::kStandStep, feet, steps, stab.com_target(), in.t);
+  ++stand_steps_;
+  return true;
 }
 
 // The recovery steps' double and single support: stand_step's
@@ -201,13 +207,14 @@ StepTiming WalkPlanner::RecoveryTiming(const Footprint feet[2], Side first,
 
 void WalkPlanner::Restart(RestartReason why, const Footprint feet[2],
                           const std::vector<PlannedStep>& steps,
-                          const Vector2d& com, double t, double t_local) {
+                          const Vector2d& com, double t) {
   GeneratorParams g = gp_;
   if (why == RestartReason::kStandStep) {
-    g.start_hold = t_local;
+    g.start_hold = t - bout_t0_;
     g.start_time = stand_step_.lead_time;
   } else {
     g.start_hold = 0;
+    bout_t0_ = t;
   }
   g.pelvis_drop = 0;
   std::string why_not;
@@ -221,32 +228,26 @@ void WalkPlanner::Restart(RestartReason why, const Footprint feet[2],
   start.pelvis_z = ref_.pelvis_z;
   gen_->Plan(plan_, start);
   fsm_.Reset(&plan_, touchdown_);
-  if (why == RestartReason::kStandStep) {
-    adjust_.Reset(adjust_params_);
-    ++stand_steps_;
-  } else {
-    bout_t0_ = t;
-    planned_from_ = -1;
-    ++walks_;
-  }
+  adjust_.Reset(adjust_params_);
+  planned_from_ = -1;
 }
 
 // Standing after a walk and commanded to move: a new walk from the feet
 // where they stand (a fresh plan, generator and state machine on a clock
 // that starts now; no start hold, the pelvis already at walking height,
-// `gait.start_time` before the first double support). True when it began.
-bool WalkPlanner::StartOnCommand(double t) {
-  if (fsm_.state() != PhaseKind::kStop) return false;
-  if (t - bout_t0_ - fsm_.delay() < gen_->end_time()) return false;
+// `gait.start_time` before the first double support).
+void WalkPlanner::StartOnCommand(double t) {
+  if (fsm_.state() != PhaseKind::kStop) return;
+  if (t - bout_t0_ - fsm_.delay() < gen_->end_time()) return;
   const VelocityCommand v = command_.At(t);
-  if (v.IsZero()) return false;
+  if (v.IsZero()) return;
   const Footprint feet[2] = {plan_.FootBefore(plan_.size(), Side::kLeft),
                              plan_.FootBefore(plan_.size(), Side::kRight)};
   Restart(RestartReason::kCommand, feet,
           CommandStepper(cmd_).Plan(
               feet, CommandStepper::FirstSwing(v, first_swing_), v),
-          ref_.com, t, 0);
-  return true;
+          ref_.com, t);
+  ++walks_;
 }
 
 // Walking on command, at each lift-off: the footsteps after the swing

@@ -85,19 +85,18 @@ class WalkPlanner {
   // the plan changed from step `from` on: the generator replans from `now`
   void Replan(ReplanReason why, int from, const MeasuredState& now);
 
-  // A new walk from `feet` with `steps`, its own plan, generator (the
-  // scenario's kind, on the terrain) and state machine, from `com` and the
-  // reference's pelvis height (no pelvis drop). The two reasons differ
-  // (kept as they were, so the logs are unchanged):
-  //   kStandStep: the clock goes on (the walk's start hold is the local
-  //     time `t_local`, the start phase stand_step.lead_time long) and the
-  //     step adjuster is reset;
-  //   kCommand: a new clock from sim time `t` (no start hold, the start
-  //     phase gait.start_time long), the adjuster keeps its state, and the
-  //     command's lift-off bookkeeping restarts.
+  // A new walk from `feet` with `steps` at sim time `t`, its own plan,
+  // generator (the scenario's kind, on the terrain) and state machine, from
+  // `com` and the reference's pelvis height (no pelvis drop); the step
+  // adjuster and the command's lift-off bookkeeping start again. The
+  // clock still differs by reason (kept so that the logs are unchanged):
+  //   kStandStep: the clock goes on (the walk's start hold is the time
+  //     since it began, the start phase stand_step.lead_time long);
+  //   kCommand: a new clock from `t` (no start hold, the start phase
+  //     gait.start_time long).
   void Restart(RestartReason why, const Footprint feet[2],
                const std::vector<PlannedStep>& steps,
-               const Eigen::Vector2d& com, double t, double t_local);
+               const Eigen::Vector2d& com, double t);
 
   // the state of the last Update
   const Reference& reference() const { return ref_; }
@@ -131,12 +130,12 @@ class WalkPlanner {
       std::unique_ptr<PatternGenerator> gen) const;
   double StepStateMachine(const PlannerInput& in, const Stabilizer& stab);
   void ReplanOnLanding(const PlannerInput& in, Stabilizer* stab);
-  void StandStep(const PlannerInput& in, double t_local,
-                 const Stabilizer& stab);
+  void StartFromStanding(const PlannerInput& in, const Stabilizer& stab);
+  bool StandStep(const PlannerInput& in, const Stabilizer& stab);
   StepTiming RecoveryTiming(const Footprint feet[2], Side first,
                             const Eigen::Vector2d& e,
                             const Stabilizer& stab) const;
-  bool StartOnCommand(double t);
+  void StartOnCommand(double t);
   void PlanFromCommand(double t, const PlannerInput& in);
   void AdjustSteps(double local, const PlannerInput& in,
                    const Stabilizer& stab);
