@@ -18,7 +18,6 @@ void WalkPlanner::Start(const Footprint feet[2], const GeneratorStart& start,
   cmd_.sole_centre_x = sole.centre_x;
   cmd_.sole_half_length = sole.half[0];
   cmd_.sole_half_width = sole.half[1];
-  bout_t0_ = 0;
   planned_from_ = -1;
   walks_ = 1;
   plan_ = FirstPlan(feet);
@@ -86,14 +85,14 @@ const Reference& WalkPlanner::Update(const PlannerInput& in, Stabilizer* stab) {
 
 // the walk's state from the feet's normal forces, stepped once per control
 // step; standing, a new walk may start first (StartFromStanding). Returns
-// the plan time on the current walk's clock (it restarts when a command
-// walk starts again from standing: bout_t0_)
+// the plan time: the walk's one clock, sim time less the state machine's
+// late waits (every walk from standing goes on on it: Restart)
 double WalkPlanner::StepStateMachine(const PlannerInput& in,
                                      const Stabilizer& stab) {
   const double t = in.t;
   if (fsm_.step() >= plan_.size()) StartFromStanding(in, stab);
-  const double local = fsm_.Step(t - bout_t0_, in.fz);
-  plan_time_ = bout_t0_ + local;
+  const double local = fsm_.Step(t, in.fz);
+  plan_time_ = local;
   plan_delay_ = fsm_.delay();
   touchdown_offset_ = fsm_.last_touchdown_offset();
   return local;
@@ -180,7 +179,7 @@ bool WalkPlanner::StandStep(const PlannerInput& in, const Stabilizer& stab) {
     steps[k].ss_time = timing.ss_time;
     steps[k].ds_time = timing.ds_time;
   }
-  Restart(RestartReason::kStandStep, feet, steps, stab.com_target(), in.t);
+  Restart(feet, steps, stab.com_target(), in.t, stand_step_.lead_time);
   ++stand_steps_;
   return true;
 }
@@ -205,17 +204,14 @@ StepTiming WalkPlanner::RecoveryTiming(const Footprint feet[2], Side first,
       {stand_step_.min_ds_time, stand_step_.min_ss_time});
 }
 
-void WalkPlanner::Restart(RestartReason why, const Footprint feet[2],
+void WalkPlanner::Restart(const Footprint feet[2],
                           const std::vector<PlannedStep>& steps,
-                          const Vector2d& com, double t) {
+                          const Vector2d& com, double t, double lead) {
+  // the walk's clock goes on: the new walk holds until now, then `lead`
+  // to its first double support
   GeneratorParams g = gp_;
-  if (why == RestartReason::kStandStep) {
-    g.start_hold = t - bout_t0_;
-    g.start_time = stand_step_.lead_time;
-  } else {
-    g.start_hold = 0;
-    bout_t0_ = t;
-  }
+  g.start_hold = t;
+  g.start_time = lead;
   g.pelvis_drop = 0;
   std::string why_not;
   auto gen = MakeGenerator(generator_name_, g, &why_not);
@@ -233,20 +229,19 @@ void WalkPlanner::Restart(RestartReason why, const Footprint feet[2],
 }
 
 // Standing after a walk and commanded to move: a new walk from the feet
-// where they stand (a fresh plan, generator and state machine on a clock
-// that starts now; no start hold, the pelvis already at walking height,
+// where they stand (Restart; the pelvis already at walking height,
 // `gait.start_time` before the first double support).
 void WalkPlanner::StartOnCommand(double t) {
   if (fsm_.state() != PhaseKind::kStop) return;
-  if (t - bout_t0_ - fsm_.delay() < gen_->end_time()) return;
+  if (t - fsm_.delay() < gen_->end_time()) return;
   const VelocityCommand v = command_.At(t);
   if (v.IsZero()) return;
   const Footprint feet[2] = {plan_.FootBefore(plan_.size(), Side::kLeft),
                              plan_.FootBefore(plan_.size(), Side::kRight)};
-  Restart(RestartReason::kCommand, feet,
+  Restart(feet,
           CommandStepper(cmd_).Plan(
               feet, CommandStepper::FirstSwing(v, first_swing_), v),
-          ref_.com, t);
+          ref_.com, t, gp_.start_time);
   ++walks_;
 }
 

@@ -61,9 +61,6 @@ struct PlannerInput {
 // what made the plan change (Replan)
 enum class ReplanReason { kLanding, kRebase, kCommand, kAdjust };
 
-// what starts a new walk (Restart); see Restart for how they differ
-enum class RestartReason { kStandStep, kCommand };
-
 class WalkPlanner {
  public:
   // every gait.*, landing.touchdown_force / max_late_time / replan,
@@ -85,18 +82,15 @@ class WalkPlanner {
   // the plan changed from step `from` on: the generator replans from `now`
   void Replan(ReplanReason why, int from, const MeasuredState& now);
 
-  // A new walk from `feet` with `steps` at sim time `t`, its own plan,
-  // generator (the scenario's kind, on the terrain) and state machine, from
-  // `com` and the reference's pelvis height (no pelvis drop); the step
-  // adjuster and the command's lift-off bookkeeping start again. The
-  // clock still differs by reason (kept so that the logs are unchanged):
-  //   kStandStep: the clock goes on (the walk's start hold is the time
-  //     since it began, the start phase stand_step.lead_time long);
-  //   kCommand: a new clock from `t` (no start hold, the start phase
-  //     gait.start_time long).
-  void Restart(RestartReason why, const Footprint feet[2],
-               const std::vector<PlannedStep>& steps,
-               const Eigen::Vector2d& com, double t);
+  // A new walk from `feet` with `steps` at sim time `t` (stand_step's
+  // recovery steps and the command's walk from standing alike): its own
+  // plan, generator (the scenario's kind, on the terrain) and state
+  // machine, from `com` and the reference's pelvis height (no pelvis drop),
+  // on the walk's one clock (the generator holds until `t`, its start
+  // phase `lead` long: stand_step.lead_time, or gait.start_time); the step
+  // adjuster and the command's lift-off bookkeeping start again.
+  void Restart(const Footprint feet[2], const std::vector<PlannedStep>& steps,
+               const Eigen::Vector2d& com, double t, double lead);
 
   // the state of the last Update
   const Reference& reference() const { return ref_; }
@@ -145,15 +139,13 @@ class WalkPlanner {
   GeneratorParams gp_;
   std::vector<PlannedStep> footsteps_;  // gait.footsteps, if given
   FootstepPlan plan_;
-  // walking on command (gait.command): the schedule, the stepping limits;
-  // each walk from standing runs on its own clock from bout_t0_
+  // walking on command (gait.command): the schedule, the stepping limits
   bool command_mode_ = false;
   CommandSchedule command_;
   CommandStepParams cmd_;
   Side first_swing_ = Side::kRight;
   std::string generator_name_;
   GeneratorStart start_;
-  double bout_t0_ = 0;
   int planned_from_ = -1;  // the lift-off the footsteps were last planned at
   int walks_ = 1;          // walks from standing so far
   std::unique_ptr<PatternGenerator> gen_;
