@@ -7,9 +7,12 @@
 #include <vector>
 
 #include "analytic/cubic.h"
+#include "finite_difference.h"
 
 namespace kubir::cubic {
 namespace {
+
+using kubir::testing::CentralDifference;
 
 // a handful of flops of round-off on O(1) values
 constexpr double kRoundoff = 1e-12;
@@ -55,9 +58,9 @@ TEST(AnalyticCubic, DerivativesMatchFiniteDifferences) {
   const Cubic h = Cubic::Hermite(0.4, 1.7, 0.2, 1.1, -0.5, 0.8);
   for (double t = 0.45; t < 1.65; t += 0.1) {
     const double dp =
-        (h.Position(t + kStep) - h.Position(t - kStep)) / (2 * kStep);
+        CentralDifference([&](double s) { return h.Position(s); }, t, kStep);
     const double dv =
-        (h.Velocity(t + kStep) - h.Velocity(t - kStep)) / (2 * kStep);
+        CentralDifference([&](double s) { return h.Velocity(s); }, t, kStep);
     EXPECT_NEAR(h.Velocity(t), dp, kFiniteDiff);
     EXPECT_NEAR(h.Acceleration(t), dv, kFiniteDiff);
   }

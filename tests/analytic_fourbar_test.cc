@@ -9,9 +9,13 @@
 
 #include "analytic/fourbar.h"
 #include "analytic/planar_tree.h"
+#include "finite_difference.h"
 
 namespace kubir::fourbar {
 namespace {
+
+using kubir::testing::CentralDifference;
+using kubir::testing::SecondDifference;
 
 // geometric identities on O(0.1) m lengths and O(1) rad angles
 constexpr double kRoundoff = 1e-12;
@@ -100,9 +104,8 @@ TEST(AnalyticFourbar, BetaFromLengthInvertsScrewLength) {
 TEST(AnalyticFourbar, MomentArmIsDerivativeOfScrewLength) {
   for (const Geometry& g : Geometries()) {
     for (double beta : Betas()) {
-      const double num =
-          (ScrewLength(g, beta + kStep1) - ScrewLength(g, beta - kStep1)) /
-          (2 * kStep1);
+      const double num = CentralDifference(
+          [&](double b) { return ScrewLength(g, b); }, beta, kStep1);
       EXPECT_NEAR(MomentArm(g, beta), num, kFiniteDiff1);
     }
   }
@@ -117,9 +120,8 @@ TEST(AnalyticFourbar, RatesMatchFiniteDifferences) {
       auto d_of_t = [&](double t) {
         return ScrewLength(g, beta0 + w * t + 0.5 * a * t * t);
       };
-      const double v_num = (d_of_t(kStep1) - d_of_t(-kStep1)) / (2 * kStep1);
-      const double a_num = (d_of_t(kStep2) - 2 * d_of_t(0) + d_of_t(-kStep2)) /
-                           (kStep2 * kStep2);
+      const double v_num = CentralDifference(d_of_t, 0.0, kStep1);
+      const double a_num = SecondDifference(d_of_t, 0.0, kStep2);
       EXPECT_NEAR(ScrewRate(g, beta0, w), v_num, kFiniteDiff1);      // eq 3.9
       EXPECT_NEAR(ScrewAccel(g, beta0, w, a), a_num, kFiniteDiff2);  // eq 3.10
     }
@@ -132,16 +134,15 @@ TEST(AnalyticFourbar, CorrectedR1R2R3MatchDerivativesOfBeta) {
       const double d = ScrewLength(g, beta);
       auto b = [&](double dd) { return BetaFromLength(g, dd); };
       // beta' = R1 d' and beta'' = R1 d'' + R2 d'^2: R1 = beta_d, R2 = beta_dd
-      const double r1 = (b(d + kStepD1) - b(d - kStepD1)) / (2 * kStepD1);
-      const double r2 =
-          (b(d + kStepD2) - 2 * b(d) + b(d - kStepD2)) / (kStepD2 * kStepD2);
+      const double r1 = CentralDifference(b, d, kStepD1);
+      const double r2 = SecondDifference(b, d, kStepD2);
       EXPECT_NEAR(R1(g, beta), r1, kFiniteDiff1 * std::abs(r1));
       EXPECT_NEAR(R2(g, beta), r2, kFiniteDiff2 * std::max(1.0, std::abs(r2)));
       EXPECT_EQ(R3(g, beta), R1(g, beta));
       EXPECT_NEAR(R1(g, beta) * MomentArm(g, beta), 1.0, kRoundoff);
       // R2 = R1 dR1/dbeta (ERRATA §3)
       const double dR1 =
-          (R1(g, beta + kStep1) - R1(g, beta - kStep1)) / (2 * kStep1);
+          CentralDifference([&](double x) { return R1(g, x); }, beta, kStep1);
       EXPECT_NEAR(R2(g, beta), R1(g, beta) * dR1,
                   kFiniteDiff2 * std::max(1.0, std::abs(r2)));
     }
@@ -208,9 +209,8 @@ TEST(AnalyticFourbar, SlidingJointSpaceReproducesJointTorques) {
     return q;
   };
   const Eigen::VectorXd q = q_of_t(0);
-  const Eigen::VectorXd qd = (q_of_t(kStep2) - q_of_t(-kStep2)) / (2 * kStep2);
-  const Eigen::VectorXd qdd =
-      (q_of_t(kStep2) - 2 * q + q_of_t(-kStep2)) / (kStep2 * kStep2);
+  const Eigen::VectorXd qd = CentralDifference(q_of_t, 0.0, kStep2);
+  const Eigen::VectorXd qdd = SecondDifference(q_of_t, 0.0, kStep2);
   const Eigen::VectorXd tau = tree.InverseDynamics(q, qd, qdd);
 
   std::vector<Transmission> tr(7);

@@ -10,9 +10,12 @@
 #include <vector>
 
 #include "analytic/planar_tree.h"
+#include "finite_difference.h"
 
 namespace kubir::planar {
 namespace {
+
+using kubir::testing::CentralDifference;
 
 // central-difference step for positions/D (angles O(1), lengths O(1) m)
 constexpr double kStep = 1e-6;
@@ -77,12 +80,13 @@ std::vector<Tree> TestTrees() {
 // differentiated numerically along q + s q' (independent of Jacobians)
 double NumericalKineticEnergy(const Tree& t, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& qd) {
-  const Eigen::VectorXd qp = q + kStep * qd, qm = q - kStep * qd;
-  const Eigen::VectorXd w = (t.Angles(qp) - t.Angles(qm)) / (2 * kStep);
+  const Eigen::VectorXd w = CentralDifference(
+      [&](const Eigen::VectorXd& x) { return t.Angles(x); }, q, qd, kStep);
   double T = 0;
   for (int i = 0; i < t.n(); ++i) {
-    const Eigen::Vector2d v =
-        (t.ComPosition(qp, i) - t.ComPosition(qm, i)) / (2 * kStep);
+    const Eigen::Vector2d v = CentralDifference(
+        [&](const Eigen::VectorXd& x) { return t.ComPosition(x, i); }, q, qd,
+        kStep);
     T += 0.5 * t.link(i).mass * v.squaredNorm() +
          0.5 * t.link(i).inertia * w[i] * w[i];
   }
@@ -126,12 +130,11 @@ TEST(AnalyticPlanarTree, MassMatrixIsKineticEnergyHessian) {
 
 TEST(AnalyticPlanarTree, MassMatrixDerivativeMatchesFiniteDifferences) {
   for (const Tree& t : TestTrees()) {
+    auto mass = [&](const Eigen::VectorXd& x) { return t.MassMatrix(x); };
     const Eigen::VectorXd q = RandomVector(t.n(), M_PI);
     for (int k = 0; k < t.n(); ++k) {
       const Eigen::VectorXd e = Eigen::VectorXd::Unit(t.n(), k);
-      const Eigen::MatrixXd num =
-          (t.MassMatrix(q + kStep * e) - t.MassMatrix(q - kStep * e)) /
-          (2 * kStep);
+      const Eigen::MatrixXd num = CentralDifference(mass, q, e, kStep);
       EXPECT_LT((t.MassMatrixDerivative(q, k) - num).cwiseAbs().maxCoeff(),
                 kFiniteDiff);
     }
@@ -140,14 +143,14 @@ TEST(AnalyticPlanarTree, MassMatrixDerivativeMatchesFiniteDifferences) {
 
 TEST(AnalyticPlanarTree, CoriolisMatchesChristoffelOfNumericalDerivatives) {
   for (const Tree& t : TestTrees()) {
+    auto mass = [&](const Eigen::VectorXd& x) { return t.MassMatrix(x); };
     const int n = t.n();
     const Eigen::VectorXd q = RandomVector(n, M_PI);
     const Eigen::VectorXd qd = RandomVector(n, 2.0);
     std::vector<Eigen::MatrixXd> dD(n);
     for (int k = 0; k < n; ++k) {
       const Eigen::VectorXd e = Eigen::VectorXd::Unit(n, k);
-      dD[k] = (t.MassMatrix(q + kStep * e) - t.MassMatrix(q - kStep * e)) /
-              (2 * kStep);
+      dD[k] = CentralDifference(mass, q, e, kStep);
     }
     const Eigen::MatrixXd C = t.Coriolis(q, qd);
     for (int k = 0; k < n; ++k) {

@@ -8,9 +8,12 @@
 
 #include "analytic/planar_tree.h"
 #include "analytic/roll2link.h"
+#include "finite_difference.h"
 
 namespace kubir::roll2link {
 namespace {
+
+using kubir::testing::CentralDifference;
 
 // algebraic identities on O(10) N m values in double
 constexpr double kRoundoff = 1e-11;
@@ -82,11 +85,17 @@ TEST(AnalyticRoll2Link, ComVelocityAndAccelerationAreDerivatives) {
       r.qdd = s.qdd;
       return Com(p, c, r);
     };
-    const ComKinematics k0 = at(0), kp = at(kStep), km = at(-kStep);
+    const ComKinematics k0 = at(0);
     for (int i = 0; i < 2; ++i) {
-      EXPECT_LT(((kp.pos[i] - km.pos[i]) / (2 * kStep) - k0.vel[i]).norm(),
+      const auto pos = [&](double t) -> Eigen::Vector2d {
+        return at(t).pos[i];
+      };
+      const auto vel = [&](double t) -> Eigen::Vector2d {
+        return at(t).vel[i];
+      };
+      EXPECT_LT((CentralDifference(pos, 0.0, kStep) - k0.vel[i]).norm(),
                 kFiniteDiff);
-      EXPECT_LT(((kp.vel[i] - km.vel[i]) / (2 * kStep) - k0.acc[i]).norm(),
+      EXPECT_LT((CentralDifference(vel, 0.0, kStep) - k0.acc[i]).norm(),
                 kFiniteDiff);
     }
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "finite_difference.h"
 #include "model_test_util.h"
 #include "sim/handlers.h"
 #include "sim/linkage.h"
@@ -11,6 +12,8 @@
 
 namespace kubir {
 namespace {
+
+using kubir::testing::CentralDifference;
 
 // issue: every loop closed at qpos0 and `stand`
 constexpr double kClosedGap = 1e-6;  // [m]
@@ -73,8 +76,7 @@ TEST_F(LoopTest, ClosedFormLengthAndMomentArmOverTheFullRange) {
       };
       const double d = slide_at(q);
       worst_len = std::max(worst_len, std::fabs(d - ScrewLengthAt(l, q)));
-      const double fd =
-          (slide_at(q + kFdStep) - slide_at(q - kFdStep)) / (2 * kFdStep);
+      const double fd = CentralDifference(slide_at, q, kFdStep);
       const double arm = MomentArmAt(l, q);
       worst_arm = std::max(worst_arm, std::fabs(fd - arm) / std::fabs(arm));
     }

@@ -15,9 +15,12 @@
 #include "../controllers/walk/pattern_generator.h"
 #include "../controllers/walk/stabilizer.h"
 #include "../controllers/walk/walk_state.h"
+#include "finite_difference.h"
 
 namespace kubir::walk {
 namespace {
+
+using kubir::testing::CentralDifference;
 
 // central-difference step of the test's own derivative [s]
 constexpr double kH = 1e-5;
@@ -87,12 +90,17 @@ TEST(CubicGait, RateAndAccelerationAreTheDerivatives) {
     int checked = 0, moving = 0;
     for (double t = 0.0005; t < w.gait.end_time(); t += 0.0131) {
       if (NearBoundary(w.gait, t)) continue;
-      Reference r, a, b;
+      Reference r;
       w.gait.At(t, &r);
-      w.gait.At(t + kH, &a);
-      w.gait.At(t - kH, &b);
-      const Eigen::Vector2d v = (a.com - b.com) / (2 * kH);
-      const Eigen::Vector2d acc = (a.com_vel - b.com_vel) / (2 * kH);
+      auto at = [&](double s) {
+        Reference out;
+        w.gait.At(s, &out);
+        return out;
+      };
+      const Eigen::Vector2d v = CentralDifference(
+          [&](double s) -> Eigen::Vector2d { return at(s).com; }, t, kH);
+      const Eigen::Vector2d acc = CentralDifference(
+          [&](double s) -> Eigen::Vector2d { return at(s).com_vel; }, t, kH);
       EXPECT_NEAR((r.com_vel - v).norm(), 0.0, kVelTolerance) << t;
       EXPECT_NEAR((r.com_acc - acc).norm(), 0.0, kAccTolerance) << t;
       // the reference ZMP is the pendulum's: p = c - c'' z_c / g
@@ -108,6 +116,18 @@ TEST(CubicGait, RateAndAccelerationAreTheDerivatives) {
   }
 }
 
+// how far inside the stance sole, shrunk by the margin about the foot
+// centre (`centre_x` ahead of the sole point), the reference ZMP is, along
+// and across the foot (< 0: outside) [m]
+double StanceSoleMargin(const Reference& r, double centre_x) {
+  const int st = Index(r.stance);
+  const double yaw = r.foot_yaw[st];
+  const Eigen::Vector2d ex(std::cos(yaw), std::sin(yaw)), ey(-ex.y(), ex.x());
+  const Eigen::Vector2d d = r.zmp - r.foot[st].head<2>();
+  return std::min(kSoleHalfLength - kZmpMargin - std::abs(d.dot(ex) - centre_x),
+                  kSoleHalfWidth - kZmpMargin - std::abs(d.dot(ey)));
+}
+
 TEST(CubicGait, ZmpOnTheStanceFootInSingleSupport) {
   Walk w;
   MakeWalk(&w, 0.2);
@@ -119,14 +139,7 @@ TEST(CubicGait, ZmpOnTheStanceFootInSingleSupport) {
     if (!r.single_support()) continue;
     ++single;
     const int st = Index(r.stance);
-    const double yaw = r.foot_yaw[st];
-    const Eigen::Vector2d ex(std::cos(yaw), std::sin(yaw)), ey(-ex.y(), ex.x());
-    const Eigen::Vector2d d = r.zmp - r.foot[st].head<2>();
-    // inside the sole shrunk by the margin, about the foot centre
-    EXPECT_LE(std::abs(d.dot(ex) - g.foot_centre_x),
-              kSoleHalfLength - kZmpMargin)
-        << t;
-    EXPECT_LE(std::abs(d.dot(ey)), kSoleHalfWidth - kZmpMargin) << t;
+    EXPECT_GE(StanceSoleMargin(r, g.foot_centre_x), 0.0) << t;
     // the static gait: the COM stands still over the stance foot
     EXPECT_NEAR(r.com_vel.norm(), 0.0, kGeomTolerance) << t;
     // the stance foot is where the plan put it before this step
@@ -235,14 +248,7 @@ TEST(PreviewGait, ZmpOnTheStanceFootAndConsistentDerivatives) {
                 0.0, kPreviewCartTable);
     if (!r.single_support()) continue;
     ++single;
-    const int st = Index(r.stance);
-    const double yaw = r.foot_yaw[st];
-    const Eigen::Vector2d ex(std::cos(yaw), std::sin(yaw)), ey(-ex.y(), ex.x());
-    const Eigen::Vector2d d = r.zmp - r.foot[st].head<2>();
-    worst_margin =
-        std::min({worst_margin,
-                  kSoleHalfLength - kZmpMargin - std::abs(d.dot(ex) - 0.04),
-                  kSoleHalfWidth - kZmpMargin - std::abs(d.dot(ey))});
+    worst_margin = std::min(worst_margin, StanceSoleMargin(r, g.foot_centre_x));
   }
   EXPECT_GE(single, 7 * 600 - 7);
   EXPECT_GE(worst_margin, 0.0);

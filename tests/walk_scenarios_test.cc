@@ -138,6 +138,13 @@ double MinKneeDeg(const Log& log, double t_from) {
   return worst;
 }
 
+// no fall, no MuJoCo warning, the loops closed
+void ExpectCleanRun(const RunSummary& s) {
+  EXPECT_FALSE(s.fell) << s.fall_reason;
+  EXPECT_TRUE(s.warnings.empty());
+  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+}
+
 double LateralDrift(const Log& log) {
   const int y = log.Col("qpos_1");
   if (y < 0 || log.size() == 0) return NAN;
@@ -147,9 +154,7 @@ double LateralDrift(const Log& log) {
 TEST(WalkScenarios, TurnInPlaceTurns) {
   std::string dir;
   RunSummary s = RunScenario("turn_in_place", kTurnDuration, &dir);
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  ExpectCleanRun(s);
   EXPECT_GT(FinalYawDeg(ReadCsv(dir + "/log.csv")), kMinTurnDeg);
 }
 
@@ -218,9 +223,7 @@ TEST(WalkScenarios, WalkForwardFull) {
   std::string dir;
   RunSummary s = RunScenario("walk_forward", 0, &dir);
   const Log log = ReadCsv(dir + "/log.csv");
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  ExpectCleanRun(s);
   EXPECT_GE(StepsTaken(log), kMinSteps);
   EXPECT_GE(s.distance_forward, kMinDistance);
   EXPECT_LT(std::abs(LateralDrift(log)), kMaxLateralDrift);
@@ -242,9 +245,7 @@ TEST(WalkScenarios, WalkWithoutBalanceMissesZmpCriterion) {
 TEST(WalkScenarios, PushRecovered) {
   std::string dir;
   RunSummary s = RunScenario("walk_push", kPushDuration, &dir);
-  EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_TRUE(s.warnings.empty());
-  EXPECT_LT(s.max_loop_gap, kMaxLoopGap);
+  ExpectCleanRun(s);
 }
 
 // the balance loop is what recovers the push: without it the robot falls
