@@ -12,27 +12,15 @@
 #include "runner/scenario.h"
 #include "sim/error.h"
 #include "sweep/sweep_run.h"
+#include "sweep_test_util.h"
 
 namespace {
 
-using kubir::ParseSweep;
 using kubir::Sweep;
+using kubir::testing::ParseSweepText;
+using kubir::testing::SweepErrorOf;
 
-const std::string kDir = std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps";
-
-Sweep Parse(const std::string& text) {
-  return ParseSweep(text, "t.yaml", kDir);
-}
-
-// the error of a sweep text that must not parse ("" if it parsed)
-std::string ErrorOf(const std::string& text) {
-  try {
-    Parse(text);
-  } catch (const kubir::Error& e) {
-    return e.what();
-  }
-  return "";
-}
+const std::string& kDir = kubir::testing::SweepDir();
 
 kubir::Scenario PointScenario(const Sweep& s, int i) {
   return kubir::ParseScenario(s.points.at(static_cast<size_t>(i)).scenario_yaml,
@@ -40,7 +28,7 @@ kubir::Scenario PointScenario(const Sweep& s, int i) {
 }
 
 TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
-  const Sweep s = Parse(
+  const Sweep s = ParseSweepText(
       "base: walk_forward\n"
       "set: {duration: 2}\n"
       "axes:\n"
@@ -64,7 +52,7 @@ TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
 }
 
 TEST(SweepFile, ZipWalksAxesSideBySide) {
-  const Sweep s = Parse(
+  const Sweep s = ParseSweepText(
       "base: walk_forward\n"
       "mode: zip\n"
       "axes:\n"
@@ -76,7 +64,7 @@ TEST(SweepFile, ZipWalksAxesSideBySide) {
   EXPECT_EQ(PointScenario(s, 1).seed, 8u);
   EXPECT_EQ(PointScenario(s, 1).params.Double("gait.step_length", 0, 0, 1),
             0.3);
-  const std::string e = ErrorOf(
+  const std::string e = SweepErrorOf(
       "base: walk_forward\nmode: zip\naxes:\n"
       "  - path: seed\n    values: [1, 2]\n"
       "  - path: duration\n    values: [1, 2, 3]\n");
@@ -85,7 +73,7 @@ TEST(SweepFile, ZipWalksAxesSideBySide) {
 }
 
 TEST(SweepFile, RangeHitsBothEnds) {
-  const Sweep s = Parse(
+  const Sweep s = ParseSweepText(
       "base: walk_forward\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    range: {start: 0.1, stop: 0.3, count: 5}\n");
@@ -102,7 +90,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
       "    random: {min: 0.1, max: 0.2, count: 20, seed: 3}\n"
       "  - path: seed\n"
       "    random: {min: 0, max: 4, count: 10}\n";
-  const Sweep a = Parse(text), b = Parse(text);
+  const Sweep a = ParseSweepText(text), b = ParseSweepText(text);
   ASSERT_EQ(a.points.size(), 200u);
   std::set<std::string> lengths, seeds;
   for (size_t i = 0; i < a.points.size(); ++i) {
@@ -118,7 +106,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
   }
   EXPECT_EQ(lengths.size(), 20u);  // distinct draws
   EXPECT_GE(seeds.size(), 3u);     // not one value repeated
-  const Sweep c = Parse(
+  const Sweep c = ParseSweepText(
       "base: walk_forward\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    random: {min: 0.1, max: 0.2, count: 20, seed: 4}\n");
@@ -126,7 +114,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
 }
 
 TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
-  const Sweep s = Parse(
+  const Sweep s = ParseSweepText(
       "base: walk_push\naxes:\n"
       "  - path: disturbances[0].force\n"
       "    values: [[0, 40, 0], [0, -80, 0]]\n"
@@ -138,7 +126,7 @@ TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_EQ(sc.pushes[0].force.y(), -80);
   EXPECT_EQ(sc.pushes[0].start, 11.9);
-  const Sweep one = Parse(
+  const Sweep one = ParseSweepText(
       "base: walk_push\naxes:\n"
       "  - path: disturbances[0].force[1]\n    values: [25]\n");
   EXPECT_EQ(PointScenario(one, 0).pushes[0].force.y(), 25);
@@ -243,7 +231,7 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
        "'disturbances[0].force[1]' (line 3)"},
   };
   for (const BadCase& c : cases) {
-    const std::string e = ErrorOf(c.text);
+    const std::string e = SweepErrorOf(c.text);
     EXPECT_NE(e.find(c.expect), std::string::npos)
         << c.what << ": got '" << e << "'";
     EXPECT_EQ(e.find('\n'), std::string::npos) << c.what << ": " << e;
@@ -252,7 +240,7 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
 
 // neighbours that share a prefix of text but not of path are two axes
 TEST(SweepFile, AxesWithACommonTextPrefixAreNotOverlapping) {
-  const Sweep s = Parse(
+  const Sweep s = ParseSweepText(
       "base: walk_push\naxes:\n  - path: disturbances[0].force[1]\n"
       "    values: [10, 20]\n  - path: disturbances[0].force[0]\n"
       "    values: [0, 5]\n");
@@ -265,8 +253,8 @@ TEST(SweepFile, ModelMjbIsOptionalAndTheDiskIsChecked) {
   const std::string axes =
       "base: stand\nset: {duration: 0.5}\naxes:\n  - path: seed\n"
       "    values: [1, 2, 3]\n";
-  const Sweep with = Parse(axes);
-  const Sweep without = Parse("model_mjb: false\n" + axes);
+  const Sweep with = ParseSweepText(axes);
+  const Sweep without = ParseSweepText("model_mjb: false\n" + axes);
   EXPECT_GT(with.model_bytes, 1000000);  // the 25-DOF scene: some 2 MB
   EXPECT_EQ(without.model_bytes, 0);
   EXPECT_EQ(kubir::ParseScenario(without.points[0].scenario_yaml, "p", kDir)
@@ -277,7 +265,7 @@ TEST(SweepFile, ModelMjbIsOptionalAndTheDiskIsChecked) {
   EXPECT_DOUBLE_EQ(kubir::SweepBytesNeeded(with, all) -
                        kubir::SweepBytesNeeded(without, all),
                    3.0 * static_cast<double>(with.model_bytes));
-  EXPECT_NE(ErrorOf("model_mjb: no\n" + axes)
+  EXPECT_NE(SweepErrorOf("model_mjb: no\n" + axes)
                 .find("t.yaml:1: 'model_mjb': expected true or false"),
             std::string::npos);
   // a sweep that cannot fit: refused with both numbers
@@ -344,7 +332,7 @@ TEST(SweepFile, ShippedStudySweepsExpandToTheirDocumentedPoints) {
 // without the base writing them; their groups are checked against the model
 // before anything runs
 TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
-  const Sweep s = Parse(
+  const Sweep s = ParseSweepText(
       "base: walk_forward\n"
       "set: {model_overrides.body_mass_scale: 0.9}\n"
       "axes:\n"
@@ -356,20 +344,20 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
   ASSERT_EQ(sc.overrides.motors.size(), 1u);
   EXPECT_EQ(sc.overrides.motors[0].rating_scale, 2);
 
-  const std::string group = ErrorOf(
+  const std::string group = SweepErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors.kne.rating_scale\n"
       "    values: [2]\n");
   EXPECT_NE(group.find("point 0"), std::string::npos) << group;
   EXPECT_NE(group.find("no actuator group 'kne'"), std::string::npos) << group;
-  const std::string field = ErrorOf(
+  const std::string field = SweepErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors.knee.lead\n"
       "    values: [0.001]\n");
   EXPECT_NE(field.find("'model_overrides.motors.knee.lead': unknown key"),
             std::string::npos)
       << field;
-  const std::string type = ErrorOf(
+  const std::string type = SweepErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.body_mass_scale\n"
       "    values: [heavy]\n");
@@ -378,7 +366,7 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
             std::string::npos)
       << type;
   // not a leaf of model_overrides: the ordinary rule (written in the base)
-  const std::string map = ErrorOf(
+  const std::string map = SweepErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors\n    values: [1]\n");
   EXPECT_NE(map.find("not in the base"), std::string::npos) << map;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../controllers/walk/generators.h"
+#include "params_test_util.h"
 #include "walk_test_generator.h"
 
 namespace kubir::walk {
@@ -24,13 +25,7 @@ constexpr double kLoaded = 400;     // a foot's normal force on the floor [N]
 constexpr double kComHeight = 0.8;  // the pendulum's length [m]
 
 Params MakeParams(const std::map<std::string, std::string>& kv) {
-  Params p("walk_planner_test");
-  for (const auto& [key, value] : kv) {
-    Params::Value v;
-    v.items = {value};
-    p.Set(key, v);
-  }
-  return p;
+  return kubir::testing::ParamsOf(kv, "walk_planner_test");
 }
 
 struct Walker {

@@ -3,14 +3,20 @@
 // commanded ZMP to the support region on each side (single support on
 // either foot, double support), the excess beyond it and where it goes
 // (waist roll, COM target), the waist roll's sign and limit, the measured
-// velocity's filter, the ankle CoP's direction and when the ankle acts.
+// velocity's filter, the ankle CoP's direction and when the ankle acts,
+// the re-base at a moved touchdown, a margin wider than the sole, and
+// every balance.* parameter at its bounds.
 // Each check is one a flipped sign or bound in stabilizer.cc would fail.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "../controllers/walk/stabilizer.h"
+#include "params_test_util.h"
 
 namespace kubir::walk {
 namespace {
@@ -299,6 +305,134 @@ TEST(Stabilizer, AnkleCopLateralOnlyWithoutPitch) {
   const Vector2d got = s.AnkleCop(b, ref, kLeftStance, Side::kLeft);
   EXPECT_NEAR((got - want).norm(), 0, kTol);
   EXPECT_GT((dz - ey * ey.dot(dz)).norm(), 1e-3);  // the dropped part counts
+}
+
+TEST(Stabilizer, RebaseRestartsTheReferenceFromTheMovingRobot) {
+  // the robot moving at v = d / dt (the filter passes the raw rate): after
+  // Rebase(com) both capture points are com + v / w and the target is com;
+  // one step on, with the robot and the plan going on at v, the reference
+  // pendulum has gone along (started at +v): the capture-point error stays
+  // far below the 2 v / w a reversed rate would leave
+  const Vector2d c = SoleCentre(0), d(0.0004, -0.0002);
+  const Vector2d v = d / kDt;
+  Stabilizer s;
+  s.Configure(Gains(), SoleGeometry());
+  s.Reset(kOmega, c);
+  Reference ref = RestingOn(c, kLeftStance);
+  s.Update(kDt, c + d, 0, ref, kLeftStance);
+  ASSERT_NEAR((s.com_vel_meas() - v).norm(), 0, kTol);
+  s.Rebase(c + d);
+  const Vector2d xi = c + d + v / kOmega;
+  EXPECT_NEAR((s.com_target() - (c + d)).norm(), 0, kTol);
+  EXPECT_NEAR((s.xi_meas() - xi).norm(), 0, kTol);
+  EXPECT_NEAR((s.xi_ref() - xi).norm(), 0, kTol);
+  ref.com = c + 2 * d;
+  ref.com_vel = v;
+  ref.zmp = ref.com;
+  s.Update(kDt, c + 2 * d, 0, ref, kLeftStance);
+  EXPECT_NEAR((s.xi_meas() - (c + 2 * d + v / kOmega)).norm(), 0, kTol);
+  // one step's change of the pendulum's rate, against 2 v / w reversed
+  const double kOneStep = 0.05 * 2 * v.norm() / kOmega;  // [m]
+  EXPECT_LT((s.xi_meas() - s.xi_ref()).norm(), kOneStep);
+}
+
+TEST(Stabilizer, MarginWiderThanTheSoleLeavesItsCentre) {
+  // a margin beyond the sole's half-width: the region shrinks to the
+  // sole's centre line (not a negative, flipped rectangle), so the command
+  // stays on the centre across the foot
+  StabilizerGains g = Gains();
+  g.zmp_margin = 0.05;
+  SoleGeometry sole;
+  sole.half[1] = 0.03;
+  const Vector2d c = SoleCentre(0);
+  for (const double sign : {1.0, -1.0}) {
+    Stabilizer s;
+    s.Configure(g, sole);
+    s.Reset(kOmega, c);
+    const Reference ref = RestingOn(c, kLeftStance);
+    const Vector2d off(0, sign * 0.01);
+    for (int k = 0; k < 2; ++k) s.Update(kDt, c + off, 0, ref, kLeftStance);
+    EXPECT_NEAR(s.zmp_dcm().y(), c.y(), kTol) << sign;
+    EXPECT_GT(sign * s.zmp_excess().y(), 0.01) << sign;
+  }
+}
+
+// one balance.* number: its bounds and where it lands (scale: the field
+// per unit of the parameter)
+struct GainBound {
+  const char* key;
+  double lo, hi;
+  bool lo_open;  // the lower bound itself is refused (a strict > check)
+  std::function<double(const StabilizerGains&)> field;
+  double scale;
+};
+
+TEST(Stabilizer, EveryGainReadWithinItsBounds) {
+  const double deg = M_PI / 180;
+  const std::vector<GainBound> cases = {
+      {"com_kp", 1, 100, true, [](auto& g) { return g.reg.kp; }, 1},
+      {"com_kd", 0, 10, true, [](auto& g) { return g.reg.kd; }, 1},
+      {"zmp_margin", 0, 0.07, false, [](auto& g) { return g.zmp_margin; }, 1},
+      {"velocity_filter_tc", 0.001, 1, false,
+       [](auto& g) { return g.vel_filter_tc; }, 1},
+      {"capture_gain", 0, 20, false, [](auto& g) { return g.dcm_gain; }, 1},
+      {"ankle_share", 0, 1, false, [](auto& g) { return g.ankle_share; }, 1},
+      {"roll_kp", 0, 5, false, [](auto& g) { return g.roll_kp; }, 1},
+      {"waist_limit_deg", 0, 20, false, [](auto& g) { return g.waist_limit; },
+       deg},
+      {"waist_excess_gain", -50, 50, false,
+       [](auto& g) { return g.waist_excess_gain; }, 1},
+      {"com_excess_gain", -2, 2, false,
+       [](auto& g) { return g.com_excess_gain; }, 1},
+  };
+  // just outside a bound: a part in a million of the range
+  for (const GainBound& b : cases) {
+    const std::string key = std::string("balance.") + b.key;
+    const double out = 1e-6 * (b.hi - b.lo);
+    auto read = [&](double v) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", v);  // every digit
+      return ReadStabilizerGains(kubir::testing::ParamsOf({{key, text}}));
+    };
+    auto refused = [&](double v) {
+      try {
+        read(v);
+      } catch (const std::exception& e) {
+        return std::string(e.what()).find("'controller.params." + key + "'") !=
+               std::string::npos;
+      }
+      return false;
+    };
+    EXPECT_NEAR(b.field(read(b.hi)), b.scale * b.hi, kTol) << key;
+    EXPECT_TRUE(refused(b.hi + out)) << key;
+    EXPECT_TRUE(refused(b.lo - out)) << key;
+    EXPECT_EQ(refused(b.lo), b.lo_open) << key;
+    if (!b.lo_open) {
+      EXPECT_NEAR(b.field(read(b.lo)), b.scale * b.lo, kTol) << key;
+    }
+    // a value inside, off the default: it lands in its own field
+    const double mid = b.lo + 0.37 * (b.hi - b.lo);
+    EXPECT_NEAR(b.field(read(mid)), b.scale * mid, kTol) << key;
+  }
+}
+
+TEST(Stabilizer, ReferenceAndSwitchesRead) {
+  using kubir::testing::ParamsOf;
+  EXPECT_TRUE(ReadStabilizerGains(ParamsOf({})).pendulum_reference);
+  EXPECT_FALSE(ReadStabilizerGains(ParamsOf({{"balance.reference", "plan"}}))
+                   .pendulum_reference);
+  EXPECT_THROW(
+      ReadStabilizerGains(ParamsOf({{"balance.reference", "pendulums"}})),
+      std::exception);
+  const StabilizerGains off =
+      ReadStabilizerGains(ParamsOf({{"balance.enabled", "false"},
+                                    {"balance.ankle_pitch", "false"},
+                                    {"balance.double_support", "false"}}));
+  EXPECT_FALSE(off.enabled);
+  EXPECT_FALSE(off.ankle_pitch);
+  EXPECT_FALSE(off.double_support);
+  const StabilizerGains on = ReadStabilizerGains(ParamsOf({}));
+  EXPECT_TRUE(on.enabled && on.ankle_pitch && on.double_support);
 }
 
 }  // namespace
