@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "runner/run_into.h"
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
@@ -17,11 +18,7 @@ inline RunSummary RunScenarioIn(const Scenario& sc, const std::string& out_dir,
                                 double duration) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
-  RunOptions opt;
-  opt.out_dir = out_dir;
-  opt.duration = duration > 0 ? duration : sc.duration;
-  Runner runner(sc, opt);
-  return runner.Run();
+  return RunInto(sc, out_dir, duration);
 }
 
 }  // namespace kubir::testing

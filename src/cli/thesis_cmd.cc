@@ -1,52 +1,36 @@
 // kubir thesis --out DIR [--walk RUN_DIR]: the thesis's figures of chapters
 // 4 and 5 beside the simulator (printed equation, corrected, simulated), and
 // its two conclusions on motor sizing checked, in DIR/thesis.html. The
-// options and the short walk run here; the page is report/thesis_page.h.
-#include <sys/stat.h>
-
+// options only: the page and the short walk it takes are report/thesis_page.h,
+// the run runner/run_into.h.
 #include <string>
 
 #include "cli/registry.h"
-#include "report/page.h"
 #include "report/thesis_page.h"
-#include "runner/runner.h"
+#include "runner/run_into.h"
 #include "runner/scenario.h"
 
 namespace kubir::cli {
 
 namespace {
 
-using report::Format;
 using report::WalkDemand;
-
-// the walk run when none is given: walk_forward's first two single supports
-// (start 1.3 s, then per step 1.2 s double + 0.5 s single support)
-constexpr double kShortWalkDuration = 5.0;  // [s]
-constexpr char kWalkScenario[] = "walk_forward";
-
-// a short walk_forward into DIR/walk
-WalkDemand ShortWalk(const std::string& out) {
-  const std::string dir = out + "/walk";
-  mkdir(dir.c_str(), 0755);
-  RunOptions opt;
-  opt.out_dir = dir;
-  opt.duration = kShortWalkDuration;
-  Runner runner(LoadScenario(ResolveScenarioPath(kWalkScenario)), opt);
-  runner.Run();
-  return report::AnalyseWalk(dir, "run here: the first " +
-                                      Format(kShortWalkDuration, "%.1f") +
-                                      " s of " + kWalkScenario +
-                                      " (pass --walk RUN_DIR to use "
-                                      "a full run)");
-}
 
 void MakeThesis(const std::string& out, const std::string& walk_dir) {
   // a bad --out, no gnuplot or a bad --walk fails before any work
   if (!walk_dir.empty()) report::CheckWalkRun(walk_dir);
   report::PrepareThesisOut(out);
-  const WalkDemand w = walk_dir.empty()
-                           ? ShortWalk(out)
-                           : report::AnalyseWalk(walk_dir, "given with --walk");
+  WalkDemand w;
+  if (walk_dir.empty()) {
+    // no --walk: the short walk (report::ShortWalk) into DIR/walk
+    const report::ShortWalk walk;
+    const std::string dir = out + "/walk";
+    RunInto(LoadScenario(ResolveScenarioPath(walk.scenario)), dir,
+            walk.duration);
+    w = report::AnalyseWalk(dir, report::ShortWalkHow(walk));
+  } else {
+    w = report::AnalyseWalk(walk_dir, "given with --walk");
+  }
   report::WriteThesisPage(out, w);
 }
 

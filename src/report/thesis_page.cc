@@ -668,6 +668,11 @@ void CheckWalkRun(const std::string& dir) {
 
 // motor demand per motor in single support: the support leg's five leg
 // motors, the swing leg's two roll motors (the four of §4.2's chain)
+std::string ShortWalkHow(const ShortWalk& walk) {
+  return "run here: the first " + Format(walk.duration, "%.1f") + " s of " +
+         walk.scenario + " (pass --walk RUN_DIR to use a full run)";
+}
+
 WalkDemand AnalyseWalk(const std::string& dir, const std::string& how) {
   WalkDemand w;
   w.dir = dir;

@@ -66,6 +66,15 @@ struct WalkDemand {
 // summary.json)
 void CheckWalkRun(const std::string& dir);
 
+// the walk run when none is given (--walk): walk_forward's first two single
+// supports (start 1.3 s, then per step 1.2 s double + 0.5 s single support)
+struct ShortWalk {
+  std::string scenario = "walk_forward";
+  double duration = 5.0;  // [s]
+};
+// the page's words for where that walk came from
+std::string ShortWalkHow(const ShortWalk& walk);
+
 // the motor demand per motor in single support of the finished run `dir`
 // (its log read by log/log_reader.h); `how` says where the run came from
 WalkDemand AnalyseWalk(const std::string& dir, const std::string& how);
