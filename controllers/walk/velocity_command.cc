@@ -229,7 +229,8 @@ std::vector<CommandPoint> ReadCommandPoints(const Params& p) {
 
 CommandStepParams ReadCommandStepParams(const Params& p, const StepParams& st) {
   CommandStepParams c;
-  c.step_width = p.Double("gait.step_width", c.step_width, 0.12, 0.4);
+  // gait.step_width as the regular walk reads it (its default the plan's)
+  c.step_width = p.Double("gait.step_width", st.step_width, 0.12, 0.4);
   c.max_forward = p.Double("gait.max_step_length", c.max_forward, 0, 0.3);
   c.max_backward = p.Double("gait.max_back_step", c.max_backward, 0, 0.3);
   c.max_side = p.Double("gait.max_side_step", c.max_side, 0, 0.2);

@@ -59,7 +59,8 @@ class CommandSchedule {
 
 // How footsteps follow the command (`gait.*` of scenarios/README.md).
 struct CommandStepParams {
-  double step_width = 0.2;     // lateral distance of the feet standing [m]
+  // lateral distance of the feet standing (the plan's) [m]
+  double step_width = StepParams().step_width;
   double max_forward = 0.3;    // step ahead of the stance foot, at most [m]
   double max_backward = 0.15;  // step behind the stance foot, at most [m]
   double max_side = 0.1;       // side step beyond step_width, at most [m]
