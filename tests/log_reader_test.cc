@@ -18,34 +18,14 @@
 
 #include "log/log_writer.h"
 #include "sim/error.h"
+#include "test_util.h"
 
 namespace kubir {
 namespace {
 
-// a scratch folder for the test's files, removed after the last test
-const std::string& TempDir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/kubir_log_test_XXXXXX";
-    const char* d = mkdtemp(tmpl);
-    return std::string(d ? d : "");
-  }();
-  return dir;
-}
-
-class RemoveTempDir : public ::testing::Environment {
- public:
-  void TearDown() override {
-    if (!TempDir().empty()) {
-      EXPECT_EQ(std::system(("rm -rf '" + TempDir() + "'").c_str()), 0);
-    }
-  }
-};
-::testing::Environment* const kRemoveTempDir =
-    ::testing::AddGlobalTestEnvironment(new RemoveTempDir);
-
+// a file in the test's own folder (<build>/log_reader_out/<Suite>.<Test>)
 std::string TempPath(const std::string& name) {
-  EXPECT_FALSE(TempDir().empty()) << "cannot create a folder in /tmp";
-  return TempDir() + "/" + name;
+  return testing::ThisTestDir("log_reader_out") + "/" + name;
 }
 
 std::string ReadText(const std::string& path) {

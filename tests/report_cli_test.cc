@@ -19,6 +19,7 @@ using kubir::testing::CountLines;
 using kubir::testing::Exists;
 using kubir::testing::ReadFile;
 using kubir::testing::RunKubir;
+using kubir::testing::TestOutDir;
 using Result = kubir::testing::CommandResult;
 
 // two short walks, balance on and off (2 s: start hold and lowering)
@@ -26,11 +27,11 @@ class ReportCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     // one folder per process: ctest runs these tests in parallel processes
-    const std::string base = std::string(KUBIR_BINARY_DIR) +
-                             "/report_test_out/" + std::to_string(getpid()) +
-                             "_";
-    on_ = base + "on";
-    off_ = base + "off";
+    const std::string base =
+        TestOutDir("report_test_out", std::to_string(getpid()));
+    std::filesystem::create_directories(base);
+    on_ = base + "/on";
+    off_ = base + "/off";
     ok_ =
         RunKubir("run walk_forward --duration 2 --out " + on_).status == 0 &&
         RunKubir("run walk_no_balance --duration 2 --out " + off_).status == 0;
@@ -232,8 +233,8 @@ TEST_F(ReportCli, RerunReplacesTheOldReport) {
 // a run with model_overrides says so beside its motor table (the ratings
 // there are the overridden ones)
 TEST(ReportCliOverrides, ARunWithModelOverridesSaysSo) {
-  const std::string dir = std::string(KUBIR_BINARY_DIR) + "/report_test_out/" +
-                          std::to_string(getpid()) + "_overrides";
+  const std::string dir =
+      TestOutDir("report_test_out", std::to_string(getpid()) + "_overrides");
   mkdir(dir.c_str(), 0755);
   const std::string scenario = dir + "/design.yaml";
   std::ofstream(scenario) << "name: design\nduration: 0.2\ninitial:\n"
@@ -254,8 +255,8 @@ TEST(ReportCliOverrides, ARunWithModelOverridesSaysSo) {
 // torque-speed plane's density has every cell, sums to the whole log, and
 // sits where the log's samples are in motor torque kM I [N m] and speed [rpm]
 TEST(ReportCliDrives, TorqueSpeedPlaneIsTheLogsDensity) {
-  const std::string dir = std::string(KUBIR_BINARY_DIR) + "/report_test_out/" +
-                          std::to_string(getpid()) + "_dc";
+  const std::string dir =
+      TestOutDir("report_test_out", std::to_string(getpid()) + "_dc");
   ASSERT_EQ(RunKubir("run stand --duration 0.5 --out " + dir).status, 0);
   const nlohmann::json sum =
       nlohmann::json::parse(ReadFile(dir + "/summary.json"));

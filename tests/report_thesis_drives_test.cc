@@ -56,7 +56,7 @@ void WriteSummary(const std::string& dir, const std::string& drives) {
 // still and unloaded
 std::string IdealRun(const mjModel* m) {
   const std::string dir =
-      kubir::testing::FreshOutDir("report_thesis_drives", "ideal");
+      kubir::testing::TestOutDir("report_thesis_drives", "ideal");
   std::filesystem::create_directories(dir);
   WriteSummary(dir, "{\"model\": \"ideal\"}");
   const char* motors[] = {"thigh", "knee", "ankle_pitch", "ankle_roll",
@@ -160,7 +160,7 @@ TEST(ThesisDrives, IdealRunNeedsTheSpeedOfItsLoggedVelocities) {
 
 TEST(ThesisDrives, DcMotorRunReadsItsDriveSummaryWorseSideEach) {
   const std::string dir =
-      kubir::testing::FreshOutDir("report_thesis_drives", "dc");
+      kubir::testing::TestOutDir("report_thesis_drives", "dc");
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/log.csv") << "time\n0\n";
   // each side worse in something: the analysis takes the worse each figure
@@ -209,7 +209,7 @@ TEST(ThesisDrives, DcMotorRunReadsItsDriveSummaryWorseSideEach) {
 
 TEST(ThesisDrives, RunWithoutItsDriveFiguresIsAClearError) {
   const std::string dir =
-      kubir::testing::FreshOutDir("report_thesis_drives", "missing");
+      kubir::testing::TestOutDir("report_thesis_drives", "missing");
   std::filesystem::create_directories(dir);
   std::ofstream(dir + "/log.csv") << "time\n0\n";
   WriteSummary(dir, "{\"model\": \"dc_motor\", \"joints\": {}}");

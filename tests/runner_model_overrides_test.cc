@@ -31,8 +31,6 @@ using kubir::testing::ReadFile;
 constexpr double kEq44Roundoff = 1e-9;
 // |motor| / rated against the runner's own division
 constexpr double kRatioRoundoff = 1e-12;
-// long enough for the hold to load the knees, short for the suite [s]
-constexpr double kHoldSeconds = 0.3;
 
 std::string StandWith(const std::string& overrides) {
   return kubir::testing::StandScenario("stand_design", overrides);
@@ -99,15 +97,14 @@ TEST_F(RunnerOverrides, ParsingIsStrict) {
 TEST_F(RunnerOverrides, RunLogsEq44WithTheOverriddenLeadAndRating) {
   constexpr double kLead = 0.001, kScale = 1.5;
   const std::string out =
-      std::string(KUBIR_BINARY_DIR) + "/runner_overrides_out/knee";
-  fs::remove_all(out);
+      kubir::testing::TestOutDir("runner_overrides_out", "knee");
   const Scenario sc = ParseScenario(
       StandWith("model_overrides:\n  motors:\n    knee: {rating_scale: 1.5, "
                 "screw_lead: 0.001}\n"),
       "design.yaml", SourceDir());
   RunOptions opt;
   opt.out_dir = out;
-  opt.duration = kHoldSeconds;
+  opt.duration = kubir::testing::kStandSeconds;
   Runner runner(sc, opt);
   const mjModel* m = runner.model();
   const double eta = RequireNumeric(m, "screw_efficiency", 1)[0];
@@ -150,8 +147,7 @@ TEST_F(RunnerOverrides, RunLogsEq44WithTheOverriddenLeadAndRating) {
 
 TEST_F(RunnerOverrides, NoOverridesNoEchoAndABadGroupWritesNothing) {
   const std::string out =
-      std::string(KUBIR_BINARY_DIR) + "/runner_overrides_out/bad";
-  fs::remove_all(out);
+      kubir::testing::TestOutDir("runner_overrides_out", "bad");
   const Scenario bad = ParseScenario(
       StandWith("model_overrides:\n  motors:\n    kne: {rating_scale: 2}\n"),
       "design.yaml", SourceDir());
@@ -171,8 +167,7 @@ TEST_F(RunnerOverrides, NoOverridesNoEchoAndABadGroupWritesNothing) {
 
   // without overrides: no model_overrides key
   const std::string plain =
-      std::string(KUBIR_BINARY_DIR) + "/runner_overrides_out/plain";
-  fs::remove_all(plain);
+      kubir::testing::TestOutDir("runner_overrides_out", "plain");
   RunOptions po;
   po.out_dir = plain;
   po.duration = 0.05;

@@ -12,6 +12,7 @@
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
+#include "test_util.h"
 
 namespace kubir {
 namespace {
@@ -91,7 +92,7 @@ TEST_F(RunnerPlugin, LibraryWithoutEntryPointsIsRefused) {
 
 TEST_F(RunnerPlugin, TestPluginRunsThroughTheRunner) {
   const std::string out =
-      std::string(KUBIR_BINARY_DIR) + "/runner_test_out/plugin_run";
+      kubir::testing::TestOutDir("runner_test_out", "plugin_run");
   RunOptions opt;
   opt.out_dir = out;
   Runner runner(PendulumScenario(), opt);

@@ -34,12 +34,11 @@ using kubir::testing::Csv;
 using kubir::testing::Exists;
 using kubir::testing::ReadCsv;
 using kubir::testing::ReadFile;
-using kubir::testing::RunKubir;
+using kubir::testing::TestOutDir;
 
-// each test's own folder under the build tree, emptied first
-std::string FreshDir(const std::string& name) {
-  return kubir::testing::FreshOutDir("runner_reliability_out", name);
-}
+// the tests' folders: <build>/runner_reliability_out/<test>
+constexpr char kOut[] = "runner_reliability_out";
+using kubir::testing::RunKubir;
 
 // a pendulum scenario driven by tests/plugins/faulty.cc: 0.2 s, a log row
 // every 10 ms
@@ -122,7 +121,7 @@ const FaultCase kFaults[] = {
 };
 
 TEST_F(RunnerReliability, ExceptionsFromResetAreErrorsWithTheirMessage) {
-  const std::string out = FreshDir("reset_throws");
+  const std::string out = TestOutDir(kOut, "reset_throws");
   for (const FaultCase& f : kFaults) {
     SCOPED_TRACE(f.fault);
     const std::string msg =
@@ -135,7 +134,8 @@ TEST_F(RunnerReliability, ExceptionsFromResetAreErrorsWithTheirMessage) {
 TEST_F(RunnerReliability, ExceptionsFromStepFailTheRunKeepingTheLog) {
   for (const FaultCase& f : kFaults) {
     SCOPED_TRACE(f.fault);
-    const std::string out = FreshDir(std::string("step_throws_") + f.fault);
+    const std::string out =
+        TestOutDir(kOut, std::string("step_throws_") + f.fault);
     const std::string msg =
         RunError(Faulty(std::string("fault: ") + f.fault + ", at: 0.05"), out);
     EXPECT_NE(msg.find(f.expect), std::string::npos) << msg;
@@ -154,7 +154,7 @@ TEST_F(RunnerReliability, ExceptionsFromStepFailTheRunKeepingTheLog) {
 // The plugin is unloaded when the runner goes; the message must not live in
 // it. Through the command line: exit 1 and the message, not a crash (139).
 TEST_F(RunnerReliability, PluginExceptionsThroughTheCommandLine) {
-  const std::string dir = FreshDir("cli_throws");
+  const std::string dir = TestOutDir(kOut, "cli_throws");
   fs::create_directories(dir);
   for (const char* in : {"reset", "step"}) {
     for (const FaultCase& f : kFaults) {
@@ -175,7 +175,7 @@ TEST_F(RunnerReliability, PluginExceptionsThroughTheCommandLine) {
 TEST_F(RunnerReliability, SignalsEndTheRunAsInterrupted) {
   for (int sig : {SIGINT, SIGTERM}) {
     SCOPED_TRACE(sig);
-    const std::string out = FreshDir("signal_" + std::to_string(sig));
+    const std::string out = TestOutDir(kOut, "signal_" + std::to_string(sig));
     const Scenario s = Faulty(sig == SIGINT ? "fault: sigint, at: 0.05"
                                             : "fault: sigterm, at: 0.05");
     try {
@@ -199,7 +199,7 @@ TEST_F(RunnerReliability, SignalsEndTheRunAsInterrupted) {
 }
 
 TEST_F(RunnerReliability, SignalsGiveExit130And143OnTheCommandLine) {
-  const std::string dir = FreshDir("cli_signal");
+  const std::string dir = TestOutDir(kOut, "cli_signal");
   fs::create_directories(dir);
   // SIGHUP (a closed terminal) is handled as SIGTERM is: 128 + 1
   for (const auto& [fault, code] : std::vector<std::pair<std::string, int>>{
@@ -215,7 +215,7 @@ TEST_F(RunnerReliability, SignalsGiveExit130And143OnTheCommandLine) {
 
 // a controller ending the process itself: never exit 0 without a summary
 TEST_F(RunnerReliability, AControllerThatEndsTheProcessGivesANonZeroExit) {
-  const std::string dir = FreshDir("cli_exit");
+  const std::string dir = TestOutDir(kOut, "cli_exit");
   fs::create_directories(dir);
   for (const std::string fault : {"exit", "quick_exit"}) {
     SCOPED_TRACE(fault);
@@ -247,7 +247,7 @@ TEST_F(RunnerReliability, AControllerThatEndsTheProcessGivesANonZeroExit) {
 // MuJoCo resets the data (time 0) on a bad acceleration: the failed run's
 // sim_time is where it failed, not the reset's 0
 TEST_F(RunnerReliability, SimTimeOfARunMujocoResetIsWhereItFailed) {
-  const std::string out = FreshDir("badqacc");
+  const std::string out = TestOutDir(kOut, "badqacc");
   // the NaN force is the point of the test
   kubir::test::ExpectMujocoWarnings("Nan, Inf or huge value in QACC");
   const std::string msg = RunError(Faulty("ctrl: nan_force, at: 0.05"), out);
@@ -274,7 +274,7 @@ class ThrowingBegin : public RunObserver {
 };
 
 TEST_F(RunnerReliability, AFailedRunKeepsThePreviousCompleteRun) {
-  const std::string out = FreshDir("keep_previous");
+  const std::string out = TestOutDir(kOut, "keep_previous");
   RunIn(Faulty(""), out);
   const std::string log = ReadFile(out + "/log.csv");
   const std::string sum = ReadFile(out + "/summary.json");
@@ -313,7 +313,7 @@ TEST_F(RunnerReliability, AFailedRunKeepsThePreviousCompleteRun) {
 // A report/ folder with no report.html beside it is not a `kubir report`
 // page's: a run landing in the folder leaves it.
 TEST_F(RunnerReliability, ACompleteRunKeepsAReportFolderWithoutItsPage) {
-  const std::string out = FreshDir("foreign_report");
+  const std::string out = TestOutDir(kOut, "foreign_report");
   RunIn(Faulty(""), out);
   fs::create_directories(out + "/report");
   std::ofstream(out + "/report/notes.txt") << "mine\n";
@@ -324,7 +324,7 @@ TEST_F(RunnerReliability, ACompleteRunKeepsAReportFolderWithoutItsPage) {
 // A folder holding only a failed run (or a stray log.csv beside a failed
 // summary) holds no complete run: the next failure replaces it in place.
 TEST_F(RunnerReliability, AFailedRunReplacesAFailedRun) {
-  const std::string out = FreshDir("fail_twice");
+  const std::string out = TestOutDir(kOut, "fail_twice");
   const Scenario bad = Faulty("fault: runtime_error, at: 0.05");
   RunError(bad, out);
   ASSERT_EQ(Summary(out)["status"], "failed");
@@ -350,7 +350,7 @@ class BigSummary : public RunObserver {
 };
 
 TEST_F(RunnerReliability, AWriteErrorAtTheSummaryFailsTheRun) {
-  const std::string out = FreshDir("file_too_large");
+  const std::string out = TestOutDir(kOut, "file_too_large");
   // bytes per file: the 20-row log (~2 kB) and the failed summary fit, the
   // padded summary does not
   constexpr rlim_t kLimit = 16 * 1024;
@@ -384,7 +384,7 @@ TEST_F(RunnerReliability, AWriteErrorAtTheSummaryFailsTheRun) {
 }
 
 TEST_F(RunnerReliability, BadOutputFoldersAreRefused) {
-  const std::string base = FreshDir("bad_out");
+  const std::string base = TestOutDir(kOut, "bad_out");
   fs::create_directories(base);
   std::ofstream(base + "/file") << "x";
   std::string msg = RunError(Faulty(""), base + "/file");
@@ -405,7 +405,7 @@ std::string LoadMessage(const std::string& name) {
 }
 
 TEST_F(RunnerReliability, TruncatedOrForeignLibrariesAreRefusedBeforeDlopen) {
-  const std::string dir = FreshDir("plugins");
+  const std::string dir = TestOutDir(kOut, "plugins");
   fs::create_directories(dir);
   const std::string good =
       ReadFile(std::string(KUBIR_TEST_PLUGIN_DIR) + "/test_hold.so");
@@ -440,7 +440,7 @@ TEST_F(RunnerReliability, PluginOfAnotherToolchainIsRefused) {
 // ------------------------------ log contents -------------------------------
 
 TEST_F(RunnerReliability, PhaseTextCannotAddColumnsOrRows) {
-  const std::string out = FreshDir("phase_escape");
+  const std::string out = TestOutDir(kOut, "phase_escape");
   RunIn(Faulty("phase: \"a,b\\nc%d\\\"e\""), out);
   const Csv csv = ReadCsv(out + "/log.csv");
   ASSERT_EQ(csv.size(), 20u);
@@ -451,7 +451,7 @@ TEST_F(RunnerReliability, PhaseTextCannotAddColumnsOrRows) {
 TEST_F(RunnerReliability, InfiniteAndHugeControlsAreClampedWithAWarning) {
   for (const char* ctrl : {"inf", "-inf", "huge"}) {
     SCOPED_TRACE(ctrl);
-    const std::string out = FreshDir(std::string("clamp_") + ctrl);
+    const std::string out = TestOutDir(kOut, std::string("clamp_") + ctrl);
     const RunSummary s =
         RunIn(Faulty(std::string("ctrl: ") + ctrl + ", at: 0.1005",
                      "pendulum_limited.xml"),
@@ -471,8 +471,8 @@ TEST_F(RunnerReliability, InfiniteAndHugeControlsAreClampedWithAWarning) {
     EXPECT_EQ(csv.At(csv.size() - 1, "swing_ctrl"), limit);
   }
   // no ctrlrange to clamp to: the run fails naming the actuator
-  const std::string msg =
-      RunError(Faulty("ctrl: inf, at: 0.1"), FreshDir("clamp_unlimited"));
+  const std::string msg = RunError(Faulty("ctrl: inf, at: 0.1"),
+                                   TestOutDir(kOut, "clamp_unlimited"));
   EXPECT_NE(msg.find("actuator 'swing', which has no ctrlrange"),
             std::string::npos)
       << msg;
@@ -490,7 +490,7 @@ TEST_F(RunnerReliability, SummaryJsonReplacesInvalidUtf8) {
 // ----------------------------- the command line -----------------------------
 
 TEST_F(RunnerReliability, CommandLineDurationAndOutAreChecked) {
-  const std::string out = FreshDir("cli_args");
+  const std::string out = TestOutDir(kOut, "cli_args");
   // "=": CLI11 would read "-1" as an option
   for (const char* bad : {"=nan", "=inf", "=-inf", "=1e17", "=-1", "=0",
                           "=0x10", "=3600.5", "=5s", " ''"}) {

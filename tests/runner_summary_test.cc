@@ -25,6 +25,10 @@ namespace fs = std::filesystem;
 using kubir::testing::Csv;
 using kubir::testing::ReadCsv;
 using kubir::testing::ReadFile;
+using kubir::testing::TestOutDir;
+
+// the tests' folders: <build>/runner_summary_out/<test>
+constexpr char kOut[] = "runner_summary_out";
 
 // the ZMP counts as inside at this margin (scenarios/README.md: 1 cm)
 constexpr double kZmpInsideMargin = 0.01;
@@ -38,10 +42,6 @@ constexpr double kMaxPelvisSpeed = 2.0;
 // a walking run long enough for several single-support phases [s]
 constexpr double kWalkSeconds = 4.0;
 
-std::string FreshDir(const std::string& name) {
-  return kubir::testing::FreshOutDir("runner_summary_out", name);
-}
-
 // a run of the MJCF text `xml`, written as <name>.xml into a fresh folder,
 // for `duration` seconds with the test_hold plugin and its `params` (YAML
 // flow map); the run's folder is <folder>/run
@@ -52,7 +52,7 @@ struct TinyRun {
 TinyRun RunTinyModel(const std::string& name, const char* xml,
                      const std::string& duration, const std::string& params) {
   TinyRun r;
-  r.folder = FreshDir(name);
+  r.folder = TestOutDir(kOut, name);
   fs::create_directories(r.folder);
   std::ofstream(r.folder + "/" + name + ".xml") << xml;
   const Scenario sc = ParseScenario(
@@ -76,7 +76,7 @@ class RunnerSummary : public ::testing::Test {
 };
 
 TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
-  const std::string out = FreshDir("walk_forward_4s");
+  const std::string out = TestOutDir(kOut, "walk_forward_4s");
   const Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward"));
   RunOptions opt;
   opt.out_dir = out;

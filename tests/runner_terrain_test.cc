@@ -134,8 +134,7 @@ void ExpectSame(const char* what, const mjtNum* a, const mjtNum* b, int n) {
 }
 
 TEST_F(RunnerTerrain, RunFolderKeepsTheModelThatRan) {
-  const std::string out = std::string(KUBIR_BINARY_DIR) + "/runner_terrain/xml";
-  fs::remove_all(out);
+  const std::string out = kubir::testing::TestOutDir("runner_terrain", "xml");
   const Scenario sc = ParseScenario(
       Stand("terrain:\n  - {type: platform, x: 0, size_x: 0.8, size_y: 0.8, "
             "height: 0.1}\n  - {type: stairs, start: 1.0}\n"
@@ -216,8 +215,7 @@ TEST_F(RunnerTerrain, RunFolderKeepsTheModelThatRan) {
 // most, from the CoP)
 TEST_F(RunnerTerrain, ModelZmpIsOnTheGroundUnderTheFeet) {
   const std::string out =
-      std::string(KUBIR_BINARY_DIR) + "/runner_terrain/zmp_platform";
-  fs::remove_all(out);
+      kubir::testing::TestOutDir("runner_terrain", "zmp_platform");
   const std::string path = ResolveScenarioPath("walk_forward");
   const Scenario sc = ParseScenario(
       ReadFile(path) +
@@ -249,9 +247,7 @@ TEST_F(RunnerTerrain, ShinOnAStepIsAFault) {
   // a bar through the robot's shins (x 0.06 .. 0.12 m, up to 0.45 m; the
   // shank runs from the ankle at x = 0 to the knee at x = 0.09 m, z = 0.53 m):
   // a non-sole contact with the terrain from the first step
-  const std::string out =
-      std::string(KUBIR_BINARY_DIR) + "/runner_terrain/shin";
-  fs::remove_all(out);
+  const std::string out = kubir::testing::TestOutDir("runner_terrain", "shin");
   const Scenario sc = ParseScenario(
       Stand("fall: {stop: false}\nterrain:\n  - {type: platform, x: 0.09, "
             "size_x: 0.06, size_y: 0.8, height: 0.45}\n"),

@@ -69,10 +69,8 @@ Ran Kubir(const std::vector<std::string>& args, const std::string& cwd) {
 
 // a fresh scratch folder of this process (ctest runs tests in parallel)
 std::string Scratch(const std::string& test) {
-  const std::string dir = std::string(KUBIR_BINARY_DIR) +
-                          "/security_test_out/" + std::to_string(getpid()) +
-                          "_" + test;
-  fs::remove_all(dir);
+  const std::string dir = kubir::testing::TestOutDir(
+      "security_test_out", std::to_string(getpid()) + "_" + test);
   fs::create_directories(dir);
   return dir;
 }

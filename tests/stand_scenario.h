@@ -14,14 +14,16 @@
 
 namespace kubir::testing {
 
-// 0.3 s of the stand controller from the stand keyframe, named `name`, with
-// `tail` from line 7 on
+// the scenario's duration: long enough for the hold to load the knees,
+// short for the suite [s]
+constexpr double kStandSeconds = 0.3;
+
+// kStandSeconds of the stand controller from the stand keyframe, named
+// `name`, with `tail` from line 7 on
 inline std::string StandScenario(const std::string& name,
                                  const std::string& tail) {
-  return "name: " + name +
-         "\nduration: 0.3\ninitial:\n  keyframe: stand\n"
-         "controller:\n  name: stand\n" +
-         tail;
+  return "name: " + name + "\nduration: " + std::to_string(kStandSeconds) +
+         "\ninitial:\n  keyframe: stand\ncontroller:\n  name: stand\n" + tail;
 }
 
 // the message ParseScenario throws for `text` as design.yaml ("" if none)

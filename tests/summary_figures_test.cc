@@ -103,7 +103,7 @@ RunFiles RunInto(const Scenario& sc, const std::string& folder,
   ClearMujocoWarnings();
   RunFiles f;
   f.sc = sc;
-  f.dir = std::string(KUBIR_BINARY_DIR) + "/summary_test_out/" + folder;
+  f.dir = kubir::testing::TestOutDir("summary_test_out", folder);
   RunOptions opt;
   opt.out_dir = f.dir;
   opt.duration = duration;

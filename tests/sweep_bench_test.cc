@@ -65,10 +65,8 @@ Timing TimeSweep(const std::string& file, const std::string& dir, int jobs) {
   return t;
 }
 
-std::string Folder() {
-  return std::string(KUBIR_BINARY_DIR) + "/sweep_bench_out/" +
-         std::to_string(getpid());
-}
+// the tests' folders: <build>/sweep_bench_out/<Suite>.<Test>
+constexpr char kOut[] = "sweep_bench_out";
 
 std::string SweepFile(const std::string& dir, double duration, int points) {
   RunCommand("mkdir -p " + dir);
@@ -86,7 +84,7 @@ std::string SweepFile(const std::string& dir, double duration, int points) {
 // the accounting the benchmark relies on, on a 2-point sweep (not timed)
 TEST(SweepBench, PointTimesAreCountedWithinTheSweep) {
   kubir::InstallMujocoHandlers();
-  const std::string dir = Folder() + "_small";
+  const std::string dir = kubir::testing::ThisTestDir(kOut);
   const Timing t = TimeSweep(SweepFile(dir, 0.05, 2), dir + "/out", 1);
   EXPECT_GT(t.points, 0);
   EXPECT_LE(t.points, t.total);
@@ -94,7 +92,7 @@ TEST(SweepBench, PointTimesAreCountedWithinTheSweep) {
 
 TEST(SweepBench, DISABLED_JobsSpeedupAndOverhead) {
   kubir::InstallMujocoHandlers();
-  const std::string dir = Folder();
+  const std::string dir = kubir::testing::ThisTestDir(kOut);
   const std::string file = SweepFile(dir, 2.0, kPoints);
   double load[3] = {0, 0, 0};
   if (getloadavg(load, 3) > 0)

@@ -32,11 +32,9 @@ constexpr double kBinRoundoff = 1e-12;
 const std::string kQuick =
     std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps/quick.yaml";
 
-std::string Base() {
-  // one folder per process: ctest runs the tests in parallel processes
-  return std::string(KUBIR_BINARY_DIR) + "/sweep_test_out/" +
-         std::to_string(getpid()) + "_";
-}
+// the tests' folders: <build>/sweep_test_out/<Suite>.<Test>
+constexpr char kOut[] = "sweep_test_out";
+std::string Base() { return kubir::testing::ThisTestDir(kOut) + "/"; }
 
 // a CSV line's cells (the table has no quoted cells in these tests)
 std::vector<std::string> Split(const std::string& line) {

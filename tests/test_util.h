@@ -33,16 +33,41 @@ inline std::string ReadFile(const std::string& path) {
   return s.str();
 }
 
-// <build>/<area>/<name>, emptied: the folder and a failed run's
-// <name>.failed beside it are removed, the parent folder made
-inline std::string FreshOutDir(const std::string& area,
+// The one output folder helper of the suites: <build>/<area>/<name>
+// (TestOutPath: the path alone, to read a run again), TestOutDir: emptied (the
+// folder and a failed run's <name>.failed beside it removed) and its parent
+// made. A run makes the folder itself; a test that writes there first makes it
+// (std::filesystem::create_directories). Each test gives its own name: ctest
+// runs the tests in parallel processes.
+inline std::string TestOutPath(const std::string& area,
                                const std::string& name) {
+  return std::string(KUBIR_BINARY_DIR) + "/" + area + "/" + name;
+}
+inline std::string TestOutDir(const std::string& area,
+                              const std::string& name) {
   namespace fs = std::filesystem;
-  const std::string d = std::string(KUBIR_BINARY_DIR) + "/" + area + "/" + name;
+  const std::string d = TestOutPath(area, name);
   fs::remove_all(d);
   fs::remove_all(d + ".failed");
   fs::create_directories(fs::path(d).parent_path());
   return d;
+}
+
+// this test's own folder <build>/<area>/<Suite>.<Test>, made: emptied
+// (TestOutDir) the first time the test asks, the same path after
+inline std::string ThisTestDir(const std::string& area) {
+  static std::string test, dir;
+  const ::testing::TestInfo* info =
+      ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string now =
+      info ? std::string(info->test_suite_name()) + "." + info->name()
+           : "suite";
+  if (now != test) {
+    test = now;
+    dir = TestOutDir(area, now);
+    std::filesystem::create_directories(dir);
+  }
+  return dir;
 }
 
 inline int CountLines(const std::string& s) {

@@ -57,9 +57,10 @@ constexpr double kStandingDuration = 7.5;
 // over the last 0.5 s of 12 s)
 constexpr double kSidewaysStandingDuration = 12.0;
 
-std::string OutDir(const std::string& name, bool stepping) {
-  return std::string(KUBIR_BINARY_DIR) + "/walk_test_out/" + name +
-         (stepping ? "" : "_no_stepping");
+// the runs' folders: <build>/walk_test_out/<name>[_no_stepping][_<off>]
+constexpr char kOut[] = "walk_test_out";
+std::string RunName(const std::string& name, bool stepping) {
+  return name + (stepping ? "" : "_no_stepping");
 }
 
 // stepping false: step_adjust and stand_step off; `off` more keys set false
@@ -75,7 +76,10 @@ RunSummary RunPush(const std::string& name, bool stepping, double duration,
   if (!off.empty()) sc.params.Set(off, Params::Value{{"false"}, false, 0});
   *out_sc = sc;
   return testing::RunScenarioIn(
-      sc, OutDir(name, stepping) + (off.empty() ? "" : "_" + off), duration);
+      sc,
+      testing::TestOutDir(
+          kOut, RunName(name, stepping) + (off.empty() ? "" : "_" + off)),
+      duration);
 }
 
 double Impulse(const Push& p) { return p.force.norm() * p.duration; }
@@ -83,7 +87,8 @@ double Impulse(const Push& p) { return p.force.norm() * p.duration; }
 // the largest move of a landing by the step adjustment along `sign` y in
 // the stepping run of `name` (a push along +y moves the left foot out: +1)
 double LandingMoveAlongY(const std::string& name, double sign) {
-  const testing::Csv log = testing::ReadCsv(OutDir(name, true) + "/log.csv");
+  const testing::Csv log =
+      testing::ReadCsv(testing::TestOutPath(kOut, name) + "/log.csv");
   double most = 0;
   for (size_t r = 0; r < log.size(); ++r) {
     most = std::max(most, sign * log.At(r, "sig_step_adjust_y"));
@@ -100,7 +105,8 @@ void ExpectRecoveredStanding(const std::string& name, double min_impulse,
   EXPECT_GE(Impulse(sc.pushes[0]), min_impulse);
   EXPECT_FALSE(s.fell) << name << ": " << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
-  const testing::Csv log = testing::ReadCsv(OutDir(name, true) + "/log.csv");
+  const testing::Csv log =
+      testing::ReadCsv(testing::TestOutPath(kOut, name) + "/log.csv");
   ASSERT_GT(log.size(), 100u);
   // a step was taken after the push: a sole off the floor
   bool stepped = false;
