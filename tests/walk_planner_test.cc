@@ -83,6 +83,43 @@ TEST(WalkPlanner, RunsAGeneratorThatIsNotShipped) {
   EXPECT_EQ(w.planner.state().state(), PhaseKind::kStop);
 }
 
+// A command walk that stops and is commanded again starts a new walk from
+// standing (Restart, as stand_step's) on the walk's one clock: the new plan
+// begins its start phase at the restart's sim time, its first double
+// support gait.start_time later, and the state machine, stepped once in
+// that control step, is in its start phase.
+TEST(WalkPlanner, AWalkFromStandingGoesOnOnTheOneClock) {
+  AddGenerator("still_test", testing::HoldGait::Make);
+  const Params p = MakeParams({{"gait.generator", "still_test"},
+                               {"gait.start_time", "0.5"},
+                               {"gait.command.0.t", "0"},
+                               {"gait.command.0.vx", "0.1"},
+                               {"gait.command.1.t", "1.5"},
+                               {"gait.command.1.vx", "0"},
+                               {"gait.command.2.t", "8"},
+                               {"gait.command.2.vx", "0.1"}});
+  Walker w(p);
+  const double first_start = w.planner.plan().walk_start();
+  double restart = -1;
+  for (long k = 0; k * kDt < 12 && restart < 0; ++k) {
+    w.in.t = k * kDt;
+    w.planner.Update(w.in, &w.stab);
+    if (w.planner.plan().walk_start() != first_start) {
+      restart = w.in.t;
+      EXPECT_EQ(w.planner.state().state(), PhaseKind::kStart);
+      // the one clock: no clock of its own from 0
+      EXPECT_DOUBLE_EQ(w.planner.plan().walk_start(), restart + 0.5);
+    }
+  }
+  // not before the command comes back, nor long after it
+  EXPECT_GE(restart, 8.0);
+  EXPECT_LT(restart, 8.0 + 10 * kDt);
+  const auto* gen =
+      dynamic_cast<const testing::HoldGait*>(&w.planner.generator());
+  ASSERT_NE(gen, nullptr);
+  EXPECT_EQ(gen->plans(), 1);  // a new generator, planned once
+}
+
 TEST(WalkPlanner, UnknownGeneratorNamesTheShippedOnes) {
   const Params p = MakeParams({{"gait.generator", "mpc"}});
   WalkPlanner planner;

@@ -73,8 +73,9 @@ class WalkPlanner {
              std::vector<TerrainBox> ground, const SoleGeometry& sole,
              const Params& p);
 
-  // one control step before the stabilizer: state machine, stand_step and
-  // command restarts, every replan, then the reference at the plan time.
+  // one control step before the stabilizer: standing, a restart (stand_step
+  // or the command), then the state machine (once), every replan and the
+  // reference at the plan time.
   // `stab` is read for the capture point (its state of the last step) and
   // re-based at a moved touchdown.
   const Reference& Update(const PlannerInput& in, Stabilizer* stab);
