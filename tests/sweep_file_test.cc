@@ -16,11 +16,14 @@
 
 namespace {
 
+using kubir::ParseSweep;
 using kubir::Sweep;
-using kubir::testing::ParseSweepText;
-using kubir::testing::SweepErrorOf;
 
 const std::string& kDir = kubir::testing::SweepDir();
+
+// the shared parse helpers (sweep_test_util.h) under this suite's names
+constexpr auto& Parse = kubir::testing::ParseSweepText;
+constexpr auto& ErrorOf = kubir::testing::SweepErrorOf;
 
 kubir::Scenario PointScenario(const Sweep& s, int i) {
   return kubir::ParseScenario(s.points.at(static_cast<size_t>(i)).scenario_yaml,
@@ -28,7 +31,7 @@ kubir::Scenario PointScenario(const Sweep& s, int i) {
 }
 
 TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
-  const Sweep s = ParseSweepText(
+  const Sweep s = Parse(
       "base: walk_forward\n"
       "set: {duration: 2}\n"
       "axes:\n"
@@ -52,7 +55,7 @@ TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
 }
 
 TEST(SweepFile, ZipWalksAxesSideBySide) {
-  const Sweep s = ParseSweepText(
+  const Sweep s = Parse(
       "base: walk_forward\n"
       "mode: zip\n"
       "axes:\n"
@@ -64,7 +67,7 @@ TEST(SweepFile, ZipWalksAxesSideBySide) {
   EXPECT_EQ(PointScenario(s, 1).seed, 8u);
   EXPECT_EQ(PointScenario(s, 1).params.Double("gait.step_length", 0, 0, 1),
             0.3);
-  const std::string e = SweepErrorOf(
+  const std::string e = ErrorOf(
       "base: walk_forward\nmode: zip\naxes:\n"
       "  - path: seed\n    values: [1, 2]\n"
       "  - path: duration\n    values: [1, 2, 3]\n");
@@ -73,7 +76,7 @@ TEST(SweepFile, ZipWalksAxesSideBySide) {
 }
 
 TEST(SweepFile, RangeHitsBothEnds) {
-  const Sweep s = ParseSweepText(
+  const Sweep s = Parse(
       "base: walk_forward\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    range: {start: 0.1, stop: 0.3, count: 5}\n");
@@ -90,7 +93,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
       "    random: {min: 0.1, max: 0.2, count: 20, seed: 3}\n"
       "  - path: seed\n"
       "    random: {min: 0, max: 4, count: 10}\n";
-  const Sweep a = ParseSweepText(text), b = ParseSweepText(text);
+  const Sweep a = Parse(text), b = Parse(text);
   ASSERT_EQ(a.points.size(), 200u);
   std::set<std::string> lengths, seeds;
   for (size_t i = 0; i < a.points.size(); ++i) {
@@ -106,7 +109,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
   }
   EXPECT_EQ(lengths.size(), 20u);  // distinct draws
   EXPECT_GE(seeds.size(), 3u);     // not one value repeated
-  const Sweep c = ParseSweepText(
+  const Sweep c = Parse(
       "base: walk_forward\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    random: {min: 0.1, max: 0.2, count: 20, seed: 4}\n");
@@ -114,7 +117,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
 }
 
 TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
-  const Sweep s = ParseSweepText(
+  const Sweep s = Parse(
       "base: walk_push\naxes:\n"
       "  - path: disturbances[0].force\n"
       "    values: [[0, 40, 0], [0, -80, 0]]\n"
@@ -126,7 +129,7 @@ TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_EQ(sc.pushes[0].force.y(), -80);
   EXPECT_EQ(sc.pushes[0].start, 11.9);
-  const Sweep one = ParseSweepText(
+  const Sweep one = Parse(
       "base: walk_push\naxes:\n"
       "  - path: disturbances[0].force[1]\n    values: [25]\n");
   EXPECT_EQ(PointScenario(one, 0).pushes[0].force.y(), 25);
@@ -231,7 +234,7 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
        "'disturbances[0].force[1]' (line 3)"},
   };
   for (const BadCase& c : cases) {
-    const std::string e = SweepErrorOf(c.text);
+    const std::string e = ErrorOf(c.text);
     EXPECT_NE(e.find(c.expect), std::string::npos)
         << c.what << ": got '" << e << "'";
     EXPECT_EQ(e.find('\n'), std::string::npos) << c.what << ": " << e;
@@ -240,7 +243,7 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
 
 // neighbours that share a prefix of text but not of path are two axes
 TEST(SweepFile, AxesWithACommonTextPrefixAreNotOverlapping) {
-  const Sweep s = ParseSweepText(
+  const Sweep s = Parse(
       "base: walk_push\naxes:\n  - path: disturbances[0].force[1]\n"
       "    values: [10, 20]\n  - path: disturbances[0].force[0]\n"
       "    values: [0, 5]\n");
@@ -253,8 +256,8 @@ TEST(SweepFile, ModelMjbIsOptionalAndTheDiskIsChecked) {
   const std::string axes =
       "base: stand\nset: {duration: 0.5}\naxes:\n  - path: seed\n"
       "    values: [1, 2, 3]\n";
-  const Sweep with = ParseSweepText(axes);
-  const Sweep without = ParseSweepText("model_mjb: false\n" + axes);
+  const Sweep with = Parse(axes);
+  const Sweep without = Parse("model_mjb: false\n" + axes);
   EXPECT_GT(with.model_bytes, 1000000);  // the 25-DOF scene: some 2 MB
   EXPECT_EQ(without.model_bytes, 0);
   EXPECT_EQ(kubir::ParseScenario(without.points[0].scenario_yaml, "p", kDir)
@@ -265,7 +268,7 @@ TEST(SweepFile, ModelMjbIsOptionalAndTheDiskIsChecked) {
   EXPECT_DOUBLE_EQ(kubir::SweepBytesNeeded(with, all) -
                        kubir::SweepBytesNeeded(without, all),
                    3.0 * static_cast<double>(with.model_bytes));
-  EXPECT_NE(SweepErrorOf("model_mjb: no\n" + axes)
+  EXPECT_NE(ErrorOf("model_mjb: no\n" + axes)
                 .find("t.yaml:1: 'model_mjb': expected true or false"),
             std::string::npos);
   // a sweep that cannot fit: refused with both numbers
@@ -332,7 +335,7 @@ TEST(SweepFile, ShippedStudySweepsExpandToTheirDocumentedPoints) {
 // without the base writing them; their groups are checked against the model
 // before anything runs
 TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
-  const Sweep s = ParseSweepText(
+  const Sweep s = Parse(
       "base: walk_forward\n"
       "set: {model_overrides.body_mass_scale: 0.9}\n"
       "axes:\n"
@@ -344,20 +347,20 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
   ASSERT_EQ(sc.overrides.motors.size(), 1u);
   EXPECT_EQ(sc.overrides.motors[0].rating_scale, 2);
 
-  const std::string group = SweepErrorOf(
+  const std::string group = ErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors.kne.rating_scale\n"
       "    values: [2]\n");
   EXPECT_NE(group.find("point 0"), std::string::npos) << group;
   EXPECT_NE(group.find("no actuator group 'kne'"), std::string::npos) << group;
-  const std::string field = SweepErrorOf(
+  const std::string field = ErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors.knee.lead\n"
       "    values: [0.001]\n");
   EXPECT_NE(field.find("'model_overrides.motors.knee.lead': unknown key"),
             std::string::npos)
       << field;
-  const std::string type = SweepErrorOf(
+  const std::string type = ErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.body_mass_scale\n"
       "    values: [heavy]\n");
@@ -366,7 +369,7 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
             std::string::npos)
       << type;
   // not a leaf of model_overrides: the ordinary rule (written in the base)
-  const std::string map = SweepErrorOf(
+  const std::string map = ErrorOf(
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors\n    values: [1]\n");
   EXPECT_NE(map.find("not in the base"), std::string::npos) << map;
