@@ -30,6 +30,8 @@ constexpr double kRoundoff = 1e-9;
 // the catalogue prints n0 to 3-4 digits and differs from the section 6
 // formulas by 0.3 % (analytic_drive_test)
 constexpr double kCatalogue = 0.005;
+// long enough for the hold to load the knees, short for the suite [s]
+constexpr double kHoldSeconds = 0.3;
 
 std::string StandWith(const std::string& drives) {
   return kubir::testing::StandScenario("stand_drives", drives);
@@ -130,7 +132,7 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
 // errors only the model can tell: the run stops before any file is written
 TEST_F(RunnerDrives, AnUnknownMotorOrALeadOnADirectDriveWritesNothing) {
   const std::string out =
-      kubir::testing::TestOutDir("runner_drives_out", "bad");
+      std::string(KUBIR_BINARY_DIR) + "/runner_drives_out/bad";
   struct Bad {
     const char *yaml, *expect;
   };
@@ -167,11 +169,12 @@ TEST_F(RunnerDrives, AnUnknownMotorOrALeadOnADirectDriveWritesNothing) {
 }
 
 TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
-  const std::string dc = kubir::testing::TestOutDir("runner_drives_out", "dc");
-  const std::string ideal =
-      kubir::testing::TestOutDir("runner_drives_out", "ideal");
+  const std::string base = std::string(KUBIR_BINARY_DIR) + "/runner_drives_out";
+  const std::string dc = base + "/dc", ideal = base + "/ideal";
+  fs::remove_all(dc);
+  fs::remove_all(ideal);
   RunOptions opt;
-  opt.duration = kubir::testing::kStandSeconds;
+  opt.duration = kHoldSeconds;
   opt.out_dir = ideal;
   Runner(ParseScenario(StandWith("drives: ideal\n"), "i.yaml", SourceDir()),
          opt)
@@ -250,7 +253,7 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
     EXPECT_GT(over, 0);
   else
     EXPECT_EQ(over, 0);
-  EXPECT_LE(over, kubir::testing::kStandSeconds + kRoundoff);
+  EXPECT_LE(over, kHoldSeconds + kRoundoff);
   EXPECT_FALSE(s["drives"]["joints"]["right_ankle_roll"]["overloads"].contains(
       "reducer_input_speed_over_max_s"));
 }
@@ -261,10 +264,11 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
 // nothing with
 // ideal drives
 TEST_F(RunnerDrives, TheControllerSeesItsDriveLimits) {
+  const std::string base = std::string(KUBIR_BINARY_DIR) + "/runner_drives_out";
   for (const char* mode : {"dc_motor", "ideal"}) {
     SCOPED_TRACE(mode);
-    const std::string out = kubir::testing::TestOutDir(
-        "runner_drives_out", std::string("limits_") + mode);
+    const std::string out = base + "/limits_" + mode;
+    fs::remove_all(out);
     RunOptions opt;
     opt.out_dir = out;
     opt.duration = 0.05;
