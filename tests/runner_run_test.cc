@@ -36,14 +36,14 @@ constexpr double kMinSwayZmpMargin = 0.0;
 // the sway must carry the COM at least this far toward the support foot [m]
 constexpr double kMinComShift = 0.05;
 
-// the tests' folders: <build>/runner_test_out/<name>
-constexpr char kOut[] = "runner_test_out";
+std::string OutDir(const std::string& name) {
+  return std::string(KUBIR_BINARY_DIR) + "/runner_test_out/" + name;
+}
 
 using kubir::testing::Csv;
 using kubir::testing::Exists;
 using kubir::testing::ReadCsv;
 using kubir::testing::ReadFile;
-using kubir::testing::TestOutDir;
 
 class RunnerRun : public ::testing::Test {
  protected:
@@ -71,7 +71,7 @@ Scenario Pendulum(const std::string& params, const std::string& extra = "") {
 }
 
 TEST_F(RunnerRun, StandStaysUpFiveSecondsWithoutWarnings) {
-  const std::string out = TestOutDir(kOut, "stand");
+  const std::string out = OutDir("stand");
   RunSummary s = RunIn(LoadScenario(ResolveScenarioPath("stand")), out);
   EXPECT_FALSE(s.fell) << s.fall_reason << " at " << s.fall_time;
   EXPECT_TRUE(s.warnings.empty());
@@ -89,21 +89,19 @@ TEST_F(RunnerRun, SameSeedGivesBitIdenticalLog) {
   Scenario s = LoadScenario(ResolveScenarioPath("stand"));
   s.qpos_noise = 0.003;
   s.seed = 7;
-  const std::string dir[3] = {TestOutDir(kOut, "det_a"),
-                              TestOutDir(kOut, "det_b"),
-                              TestOutDir(kOut, "det_c")};
-  RunIn(s, dir[0], 0.3);
-  RunIn(s, dir[1], 0.3);
+  RunIn(s, OutDir("det_a"), 0.3);
+  RunIn(s, OutDir("det_b"), 0.3);
   s.seed = 8;
-  RunIn(s, dir[2], 0.3);
-  const std::string a = ReadFile(dir[0] + "/log.csv");
+  RunIn(s, OutDir("det_c"), 0.3);
+  const std::string a = ReadFile(OutDir("det_a") + "/log.csv");
   ASSERT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == ReadFile(dir[1] + "/log.csv"));
-  EXPECT_FALSE(a == ReadFile(dir[2] + "/log.csv"));  // the seed matters
+  EXPECT_TRUE(a == ReadFile(OutDir("det_b") + "/log.csv"));
+  EXPECT_FALSE(a ==
+               ReadFile(OutDir("det_c") + "/log.csv"));  // the seed matters
 }
 
 TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
-  const std::string out = TestOutDir(kOut, "roll_sway");
+  const std::string out = OutDir("roll_sway");
   Scenario sc = LoadScenario(ResolveScenarioPath("roll_sway"));
   RunSummary s = RunIn(sc, out, 3.0);
   EXPECT_FALSE(s.fell) << s.fall_reason;
@@ -142,7 +140,7 @@ TEST_F(RunnerRun, RollSwayFollowsTheCubic) {
 }
 
 TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
-  const std::string out = TestOutDir(kOut, "outputs");
+  const std::string out = OutDir("outputs");
   Scenario sc = LoadScenario(ResolveScenarioPath("stand"));
   RunSummary s = RunIn(sc, out, 0.2);
   EXPECT_FALSE(Exists(out + "/log.csv.partial"));
@@ -210,8 +208,9 @@ TEST_F(RunnerRun, OutputsArePresentAndWellFormed) {
 }
 
 TEST_F(RunnerRun, DivergenceFailsAndLeavesNothingThatLooksComplete) {
-  const std::string out = TestOutDir(kOut, "diverge");
-  std::filesystem::create_directories(out);
+  const std::string out = OutDir("diverge");
+  mkdir((std::string(KUBIR_BINARY_DIR) + "/runner_test_out").c_str(), 0777);
+  mkdir(out.c_str(), 0777);
   std::ofstream(out + "/log.csv") << "stale\n";  // a previous run's output
   // the NaN control is the point of the test
   test::ExpectMujocoWarnings("Nan, Inf or huge value in CTRL");
@@ -233,7 +232,8 @@ TEST_F(RunnerRun, DivergenceFailsAndLeavesNothingThatLooksComplete) {
 }
 
 TEST_F(RunnerRun, BadInputWritesNoFiles) {
-  const std::string out = TestOutDir(kOut, "bad_input");
+  const std::string out = OutDir("bad_input");
+  std::filesystem::remove_all(out);
   Scenario sc = LoadScenario(ResolveScenarioPath("stand"));
   sc.keyframe = "no_such_key";
   try {
@@ -264,7 +264,7 @@ TEST_F(RunnerRun, BadInputWritesNoFiles) {
 }
 
 TEST_F(RunnerRun, ControllerSeesTheBalanceStateOnDemand) {
-  const std::string out = TestOutDir(kOut, "balance");
+  const std::string out = OutDir("balance");
   Scenario sc = ParseScenario(
       "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
       "controller:\n  name: test_hold\n  params: {joint: neck_pitch, "
@@ -289,9 +289,8 @@ TEST_F(RunnerRun, ContactsAndBalanceShareOneReadOut) {
         "controller:\n  name: test_hold\n  params: {joint: neck_pitch, " +
             reads + "}\n",
         name + ".yaml", SourceDir());
-    const std::string dir = TestOutDir(kOut, name);
-    RunIn(sc, dir);
-    return ReadCsv(dir + "/log.csv");
+    RunIn(sc, OutDir(name));
+    return ReadCsv(OutDir(name) + "/log.csv");
   };
   const Csv bal = run("read_balance", "balance: true");
   const Csv con = run("read_contacts", "contacts: true");
@@ -433,19 +432,19 @@ TEST_F(RunnerRun, PushesAndTimestepOverride) {
   const std::string push =
       "disturbances: [{body: pelvis, force: [20, 0, 0], start: 0.05, duration: "
       "0.05}]\n";
-  const std::string quiet_dir = TestOutDir(kOut, "push_none");
-  const std::string push_dir = TestOutDir(kOut, "push");
-  RunSummary quiet = RunIn(Pendulum("    kp: 0\n    kd: 0\n"), quiet_dir);
-  RunSummary pushed = RunIn(Pendulum("    kp: 0\n    kd: 0\n", push), push_dir);
-  const Csv a = ReadCsv(quiet_dir + "/log.csv");
-  const Csv b = ReadCsv(push_dir + "/log.csv");
+  RunSummary quiet =
+      RunIn(Pendulum("    kp: 0\n    kd: 0\n"), OutDir("push_none"));
+  RunSummary pushed =
+      RunIn(Pendulum("    kp: 0\n    kd: 0\n", push), OutDir("push"));
+  const Csv a = ReadCsv(OutDir("push_none") + "/log.csv");
+  const Csv b = ReadCsv(OutDir("push") + "/log.csv");
   // identical until the push starts (t = 0.05: sample 10 at 5 ms), different
   // after
   EXPECT_EQ(a.Row(10), b.Row(10));
   EXPECT_NE(a.Row(12), b.Row(12));
   EXPECT_EQ(quiet.steps, pushed.steps);
-  RunSummary fine = RunIn(Pendulum("    kp: 1\n", "timestep: 0.0005\n"),
-                          TestOutDir(kOut, "dt"));
+  RunSummary fine =
+      RunIn(Pendulum("    kp: 1\n", "timestep: 0.0005\n"), OutDir("dt"));
   EXPECT_EQ(fine.steps, 400);
   EXPECT_DOUBLE_EQ(fine.timestep, 0.0005);
 }
