@@ -91,56 +91,56 @@
     <numeric name="motor/RE35_273752" data="0 15 0.0199 480 0.268 0.175 0.0000072 2 6.2 27.2 707 155 0.077 12000 0 0"/>
     <numeric name="motor/RE30_12V" data="0 12 0.0134 712 0.156 0.17 0.00000333 1.7 6 16.2 714 125 0.0477 12000 0 0"/>
     <numeric name="motor/SERVO_1274" data="1 0 0 0 0 0 0 0 0 0 0 0 0 0 1.274 5.236"/>
-    <!-- drive/<actuator> = supply_voltage current_limit ambient efficiency model_efficiency gearhead screw_lead model_rotor_inertia stage_torque_factor stage_torque_rating feed_force_intermittent axial_load_dynamic max_input_speed -->
-    <numeric name="drive/left_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <!-- drive/<actuator> = supply_voltage current_limit ambient efficiency model_efficiency gearhead screw_lead model_rotor_inertia stage_torque_factor stage_torque_rating feed_force_intermittent axial_load_dynamic max_input_speed reducer_max_input_speed -->
+    <numeric name="drive/left_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000 7100"/>
     <text name="drive_motor/left_waist_yaw" data="RE35_273752"/>
-    <numeric name="drive/left_waist_roll" data="15 15.5 25 0.608 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <numeric name="drive/left_waist_roll" data="15 15.5 25 0.608 1 5.8 0 0.000003 4.64 1.25 0 0 8000 5050"/>
     <text name="drive_motor/left_waist_roll" data="RE35_273752"/>
-    <numeric name="drive/left_thigh" data="15 15.5 25 0.75 0.9 5.8 0.002 0.000003 0 0 1255 2700 8000"/>
+    <numeric name="drive/left_thigh" data="15 15.5 25 0.75 0.9 5.8 0.002 0.000003 0 0 1255 2700 8000 0"/>
     <text name="drive_motor/left_thigh" data="RE35_273752"/>
-    <numeric name="drive/left_knee" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <numeric name="drive/left_knee" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000 0"/>
     <text name="drive_motor/left_knee" data="RE40_148867"/>
-    <numeric name="drive/left_ankle_pitch" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <numeric name="drive/left_ankle_pitch" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000 0"/>
     <text name="drive_motor/left_ankle_pitch" data="RE40_148867"/>
-    <numeric name="drive/left_ankle_roll" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <numeric name="drive/left_ankle_roll" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000 4850"/>
     <text name="drive_motor/left_ankle_roll" data="RE35_273752"/>
-    <numeric name="drive/right_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <numeric name="drive/right_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000 7100"/>
     <text name="drive_motor/right_waist_yaw" data="RE35_273752"/>
-    <numeric name="drive/right_waist_roll" data="15 15.5 25 0.608 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <numeric name="drive/right_waist_roll" data="15 15.5 25 0.608 1 5.8 0 0.000003 4.64 1.25 0 0 8000 5050"/>
     <text name="drive_motor/right_waist_roll" data="RE35_273752"/>
-    <numeric name="drive/right_thigh" data="15 15.5 25 0.75 0.9 5.8 0.002 0.000003 0 0 1255 2700 8000"/>
+    <numeric name="drive/right_thigh" data="15 15.5 25 0.75 0.9 5.8 0.002 0.000003 0 0 1255 2700 8000 0"/>
     <text name="drive_motor/right_thigh" data="RE35_273752"/>
-    <numeric name="drive/right_knee" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <numeric name="drive/right_knee" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000 0"/>
     <text name="drive_motor/right_knee" data="RE40_148867"/>
-    <numeric name="drive/right_ankle_pitch" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000"/>
+    <numeric name="drive/right_ankle_pitch" data="24 24 25 0.75 0.9 5.8 0.002 0.000004 0 0 1255 2700 8000 0"/>
     <text name="drive_motor/right_ankle_pitch" data="RE40_148867"/>
-    <numeric name="drive/right_ankle_roll" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000"/>
+    <numeric name="drive/right_ankle_roll" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000 4850"/>
     <text name="drive_motor/right_ankle_roll" data="RE35_273752"/>
-    <numeric name="drive/left_armpit" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <numeric name="drive/left_armpit" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0 8500"/>
     <text name="drive_motor/left_armpit" data="RE30_12V"/>
-    <numeric name="drive/left_shoulder" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <numeric name="drive/left_shoulder" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0 8500"/>
     <text name="drive_motor/left_shoulder" data="RE30_12V"/>
-    <numeric name="drive/left_elbow" data="12 14.2 25 0.7 1 51 0 0.000001 35.7 7.5 0 0 8000"/>
+    <numeric name="drive/left_elbow" data="12 14.2 25 0.7 1 51 0 0.000001 35.7 7.5 0 0 8000 0"/>
     <text name="drive_motor/left_elbow" data="RE30_12V"/>
-    <numeric name="drive/left_wrist" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/left_wrist" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/left_wrist" data="SERVO_1274"/>
-    <numeric name="drive/left_hand" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/left_hand" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/left_hand" data="SERVO_1274"/>
-    <numeric name="drive/right_armpit" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <numeric name="drive/right_armpit" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0 8500"/>
     <text name="drive_motor/right_armpit" data="RE30_12V"/>
-    <numeric name="drive/right_shoulder" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0"/>
+    <numeric name="drive/right_shoulder" data="12 14.2 25 0.7 1 0 0 0.000001 70 7.8 0 0 0 8500"/>
     <text name="drive_motor/right_shoulder" data="RE30_12V"/>
-    <numeric name="drive/right_elbow" data="12 14.2 25 0.7 1 51 0 0.000001 35.7 7.5 0 0 8000"/>
+    <numeric name="drive/right_elbow" data="12 14.2 25 0.7 1 51 0 0.000001 35.7 7.5 0 0 8000 0"/>
     <text name="drive_motor/right_elbow" data="RE30_12V"/>
-    <numeric name="drive/right_wrist" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/right_wrist" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/right_wrist" data="SERVO_1274"/>
-    <numeric name="drive/right_hand" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/right_hand" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/right_hand" data="SERVO_1274"/>
-    <numeric name="drive/neck_pitch" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/neck_pitch" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/neck_pitch" data="SERVO_1274"/>
-    <numeric name="drive/left_eye_yaw" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/left_eye_yaw" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/left_eye_yaw" data="SERVO_1274"/>
-    <numeric name="drive/right_eye_yaw" data="0 0 25 1 1 0 0 0 0 0 0 0 0"/>
+    <numeric name="drive/right_eye_yaw" data="0 0 25 1 1 0 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/right_eye_yaw" data="SERVO_1274"/>
   </custom>
 

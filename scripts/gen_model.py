@@ -60,11 +60,13 @@ J_SCREW = 2.4e-6           # assumed screw inertia [kg m^2]
 SCREW_N = 2 * math.pi * GEARHEAD / LEAD   # motor rad per metre of screw travel
 SCREW_GEAR = SCREW_EFF * SCREW_N          # N of screw force per N m at the motor
 
+# the RV reducers' ratios after the gearhead (the waist roll's belt adds 2:1)
+RV_RATIO = {"waist_yaw": 71.0, "waist_roll": 50.5, "ankle_roll": 48.5}
 # name: (motor, rated N m, reduction, is_servo)
 DIRECT = {
-    "waist_yaw":  ("15V", 0.077, GEARHEAD * 71.0, False),
-    "waist_roll": ("15V", 0.077, GEARHEAD * 50.5 * 2.0, False),
-    "ankle_roll": ("15V", 0.077, GEARHEAD * 48.5, False),
+    "waist_yaw":  ("15V", 0.077, GEARHEAD * RV_RATIO["waist_yaw"], False),
+    "waist_roll": ("15V", 0.077, GEARHEAD * RV_RATIO["waist_roll"] * 2.0, False),
+    "ankle_roll": ("15V", 0.077, GEARHEAD * RV_RATIO["ankle_roll"], False),
     "armpit":     ("12V", 0.0477, 100.0, False),
     "shoulder":   ("12V", 0.0477, 100.0, False),
     "elbow":      ("12V", 0.0477, 51.0, False),
@@ -85,7 +87,8 @@ MOTOR_FIELDS = ("kind", "nominal_voltage", "kM", "kn", "R25", "I0", "J", "Rth1",
                 "tau_w", "tau_m", "T_max", "nominal_torque", "max_speed", "servo_torque", "servo_speed")
 DRIVE_FIELDS = ("supply_voltage", "current_limit", "ambient", "efficiency", "model_efficiency",
                 "gearhead", "screw_lead", "model_rotor_inertia", "stage_torque_factor",
-                "stage_torque_rating", "feed_force_intermittent", "axial_load_dynamic", "max_input_speed")
+                "stage_torque_rating", "feed_force_intermittent", "axial_load_dynamic", "max_input_speed",
+                "reducer_max_input_speed")
 AMBIENT = 25.0             # [C] assumed room temperature
 # [U] amplifier peak current: chosen so that kM x I_lim is today's peak_factor x rated torque
 # (the ideal drive's ctrlrange), so that dc_motor and ideal differ only in speed, voltage and heat
@@ -103,26 +106,41 @@ RV_EFF = 0.80              # [U] RV / cycloid reducer efficiency, assumed
 BELT_EFF = 0.95            # [U] the waist-roll belt stage, assumed
 HD_EFF = 0.70              # [U] Harmonic Drive CSF-14-100 efficiency, assumed
 HD_RATED = 7.8             # [F3] CSF-14-100 rated torque [N m] (its intermittent rating is [U])
+# [U] the reducers' input-speed limits (MOTORS.md §5 found none), counted as overloads, never
+# enforced; each an override (drive_overrides.<group>.reducer_max_input_speed):
+# - Harmonic Drive: the CSF series' catalogue practice for size 14 with grease lubrication,
+#   8500 rpm maximum input speed (3500 rpm the limit for the average); recalled, not read for
+#   MOTORS.md; the HD sits on the motor shaft, so its input is the motor speed
+HD_MAX_INPUT = 8500.0
+# - RV: Nabtesco's RV-E tables rate an allowable maximum OUTPUT speed, not an input one; the
+#   smallest frame, RV-6E (rated 58 N m, above the thesis's 40 / 30 N m outputs), allows
+#   100 rpm out (recalled, not read for MOTORS.md); at the thesis's ratios that is an input
+#   (after the 5.8:1 gearhead) of 100 x ratio rpm
+RV_MAX_OUTPUT = 100.0
 # joint kind: (motor, supply V, efficiency, gearhead ratio, screw lead,
-#              stage_torque_factor (motor N m -> rated stage output N m), stage rating N m, max input rpm)
+#              stage_torque_factor (motor N m -> rated stage output N m), stage rating N m, max input rpm,
+#              the RV / Harmonic Drive reducer's max input rpm, 0: no such reducer)
 DRIVE = {
-    "thigh":       ("RE35_273752", 15.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT),
-    "knee":        ("RE40_148867", 24.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT),
-    "ankle_pitch": ("RE40_148867", 24.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT),
+    "thigh":       ("RE35_273752", 15.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT, 0),
+    "knee":        ("RE40_148867", 24.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT, 0),
+    "ankle_pitch": ("RE40_148867", 24.0, GP32S_EFF, GEARHEAD, LEAD, 0, 0, GP32_MAX_INPUT, 0),
     "waist_yaw":   ("RE35_273752", 15.0, GP32_1STAGE_EFF * RV_EFF, GEARHEAD, 0,
-                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT),
+                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT,
+                    RV_MAX_OUTPUT * RV_RATIO["waist_yaw"]),
     "waist_roll":  ("RE35_273752", 15.0, GP32_1STAGE_EFF * RV_EFF * BELT_EFF, GEARHEAD, 0,
-                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT),
+                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT,
+                    RV_MAX_OUTPUT * RV_RATIO["waist_roll"]),
     "ankle_roll":  ("RE35_273752", 15.0, GP32_1STAGE_EFF * RV_EFF, GEARHEAD, 0,
-                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT),
-    "armpit":      ("RE30_12V", 12.0, HD_EFF, 0, 0, 100.0 * HD_EFF, HD_RATED, 0),
-    "shoulder":    ("RE30_12V", 12.0, HD_EFF, 0, 0, 100.0 * HD_EFF, HD_RATED, 0),
+                    GEARHEAD * GP32_1STAGE_EFF, GP32_1STAGE_INT, GP32_MAX_INPUT,
+                    RV_MAX_OUTPUT * RV_RATIO["ankle_roll"]),
+    "armpit":      ("RE30_12V", 12.0, HD_EFF, 0, 0, 100.0 * HD_EFF, HD_RATED, 0, HD_MAX_INPUT),
+    "shoulder":    ("RE30_12V", 12.0, HD_EFF, 0, 0, 100.0 * HD_EFF, HD_RATED, 0, HD_MAX_INPUT),
     "elbow":       ("RE30_12V", 12.0, GP32_3STAGE_EFF, 51.0, 0, 51.0 * GP32_3STAGE_EFF, GP32_3STAGE_INT,
-                    GP32_MAX_INPUT),
-    "wrist":       ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
-    "hand":        ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
-    "neck_pitch":  ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
-    "eye_yaw":     ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0),
+                    GP32_MAX_INPUT, 0),
+    "wrist":       ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0, 0),
+    "hand":        ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0, 0),
+    "neck_pitch":  ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0, 0),
+    "eye_yaw":     ("SERVO_1274", 0, 1.0, 0, 0, 0, 0, 0, 0),
 }
 
 
@@ -154,7 +172,7 @@ def motor_numeric(m):
 
 
 def drive_numeric(kind, rated, model_eff):
-    motor, supply, eff, gh, lead, stage_factor, stage_rating, max_in = DRIVE[kind]
+    motor, supply, eff, gh, lead, stage_factor, stage_rating, max_in, reducer_in = DRIVE[kind]
     m = MOTORS[motor]
     servo = m["kind"] == 1.0
     j_model = 0.0 if servo else J_ROTOR[LINKAGE_DRIVE[kind][0] if kind in LINKAGE_DRIVE else DIRECT[kind][0]]
@@ -164,7 +182,8 @@ def drive_numeric(kind, rated, model_eff):
     vals = dict(supply_voltage=supply, current_limit=ilim, ambient=AMBIENT, efficiency=eff,
                 model_efficiency=model_eff, gearhead=gh, screw_lead=lead, model_rotor_inertia=j_model,
                 stage_torque_factor=stage_factor, stage_torque_rating=stage_rating,
-                feed_force_intermittent=feed, axial_load_dynamic=axial, max_input_speed=max_in)
+                feed_force_intermittent=feed, axial_load_dynamic=axial, max_input_speed=max_in,
+                reducer_max_input_speed=reducer_in)
     return motor, [vals[k] for k in DRIVE_FIELDS]
 
 RANGES_DEG = {
