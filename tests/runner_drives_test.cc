@@ -77,6 +77,15 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
   EXPECT_EQ(k.drives.overrides[1].efficiency, 0.7);
   EXPECT_EQ(k.drives.overrides[1].reducer_max_input_speed, 3000);
   EXPECT_EQ(k.drives.overrides[1].reducer_line, 14);
+  // the speed as a no-load speed: its value and line
+  const Scenario n = ParseScenario(
+      StandWith("drive_overrides:\n  thigh:\n    motor_constants:\n      "
+                "resistance: 0.3\n      no_load_speed: 6000\n"),
+      "design.yaml", SourceDir());
+  ASSERT_EQ(n.drives.overrides.size(), 1u);
+  EXPECT_EQ(n.drives.overrides[0].constants.n0, 6000);
+  EXPECT_TRUE(std::isnan(n.drives.overrides[0].constants.kn));
+  EXPECT_EQ(n.drives.overrides[0].no_load_speed_line, 11);
 
   struct Bad {
     const char *yaml, *expect;
@@ -122,6 +131,14 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
       {"drive_overrides:\n  ankle_roll: {reducer_max_input_speed: 0}\n",
        "'drive_overrides.ankle_roll.reducer_max_input_speed': value 0 is "
        "outside"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {no_load_speed: "
+       "-6000}\n",
+       "design.yaml:9: 'drive_overrides.thigh.motor_constants.no_load_speed': "
+       "value -6000 is outside"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {no_load_speed: "
+       ".nan}\n",
+       "'drive_overrides.thigh.motor_constants.no_load_speed': expected a "
+       "finite number"},
   };
   for (const Bad& b : bad) {
     const std::string e = ScenarioParseError(StandWith(b.yaml));
@@ -150,6 +167,12 @@ TEST_F(RunnerDrives, AnUnknownMotorOrALeadOnADirectDriveWritesNothing) {
       {"drives: dc_motor\ndrive_overrides:\n  wrist: {motor: RE40_148867}\n",
        "'drive_overrides.wrist.motor': 'RE40_148867' for actuator "
        "'left_wrist', whose drive is an RC servo"},
+      // kn 400 rpm/V at 15 V is ~5990 rpm, not 7000
+      {"drives: dc_motor\ndrive_overrides:\n  thigh:\n    motor_constants:\n"
+       "      speed_constant: 400\n      no_load_speed: 7000\n",
+       "design.yaml:12: "
+       "'drive_overrides.thigh.motor_constants.no_load_speed': 7000 rpm for "
+       "actuator 'left_thigh' disagrees with speed_constant 400 rpm/V"},
   };
   for (const Bad& b : bad) {
     fs::remove_all(out);
@@ -254,8 +277,16 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
   else
     EXPECT_EQ(over, 0);
   EXPECT_LE(over, kHoldSeconds + kRoundoff);
-  EXPECT_FALSE(s["drives"]["joints"]["right_ankle_roll"]["overloads"].contains(
-      "reducer_input_speed_over_max_s"));
+  // the other side: the model's limit (4850 rpm), far above a hold
+  const nlohmann::json& right = s["drives"]["joints"]["right_ankle_roll"];
+  ASSERT_TRUE(right["overloads"].contains("reducer_input_speed_over_max_s"));
+  EXPECT_LT(right["peak_speed_rpm"].get<double>() / 5.8, 4850);
+  EXPECT_EQ(right["overloads"]["reducer_input_speed_over_max_s"], 0);
+  // no reducer, no count
+  for (const char* j : {"left_knee", "left_elbow"})
+    EXPECT_FALSE(s["drives"]["joints"][j]["overloads"].contains(
+        "reducer_input_speed_over_max_s"))
+        << j;
 }
 
 // the controller's read-only view of its drive (StepContext::drive_limits):

@@ -34,7 +34,7 @@ std::string HingeXml(double current_limit) {
     <numeric name="motor/RE40_148867" data="0 24 0.0302 317 0.299 0.137 0.0000142 1.93 4.65 42.8 809 155 0.177 12000 0 0"/>
     <numeric name="motor/SERVO" data="1 0 0 0 0 0 0 0 0 0 0 0 0 0 1.274 5.236"/>
     <numeric name="drive/hinge" data="24 )" +
-         std::to_string(current_limit) + R"( 25 1 1 5.8 0 0 0 0 0 0 0"/>
+         std::to_string(current_limit) + R"( 25 1 1 5.8 0 0 0 0 0 0 0 0"/>
     <text name="drive_motor/hinge" data="RE40_148867"/>
   </custom>
   <worldbody>
@@ -79,7 +79,7 @@ TEST(SimDrive, NoLoadRiseOnASimulatedHinge) {
     mj_step1(m, d);
     w_step = kN * d->qvel[0];  // the speed the drive sees this step
     d->ctrl[0] = 10;           // more than the voltage line gives: full voltage
-    StepDrives(m, d, &drives, dt);
+    StepDrives(d, &drives, dt);
     mj_step2(m, d);
     const double w = kN * d->qvel[0];
     if (t63 < 0 && w >= (1 - std::exp(-1.0)) * n0) t63 = d->time;
@@ -99,7 +99,7 @@ TEST(SimDrive, StallOnTheSimulatedHingeIsTheCurrentLimit) {
   mjData* d = data.get();
   mj_step1(m, d);
   d->ctrl[0] = 10;
-  StepDrives(m, d, &drives, m->opt.timestep);
+  StepDrives(d, &drives, m->opt.timestep);
   EXPECT_NEAR(d->ctrl[0], 30.2e-3 * 20, kRoundoff);
   EXPECT_EQ(drives[0].at_current, 1);
   // the widened ctrlrange holds what the drive can give
@@ -222,28 +222,30 @@ TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
   ActuatorDrive& r = drives[RequireId(m, mjOBJ_ACTUATOR, "left_ankle_roll")];
   EXPECT_EQ(r.drive.spec().efficiency, 0.7);
   EXPECT_NEAR(r.reducer_max_input_speed, 100 * M_PI / 30, kRoundoff);
-  EXPECT_EQ(drives[RequireId(m, mjOBJ_ACTUATOR, "right_ankle_roll")]
-                .reducer_max_input_speed,
-            0);
+  // the other side keeps the model's (RV-6E's 100 rpm out x 48.5)
+  EXPECT_NEAR(drives[RequireId(m, mjOBJ_ACTUATOR, "right_ankle_roll")]
+                  .reducer_max_input_speed,
+              4850 * M_PI / 30, kRoundoff);
   // counted over the steps: the reducer's input is the motor / gearhead
   DataPtr data = MakeData(m);
   mjData* d = data.get();
   ASSERT_GT(r.gearhead, 1);
   const double per_rpm = M_PI / 30 * r.gearhead / r.ratio;  // joint rad/s
   d->qvel[r.dof] = 150 * per_rpm;
-  StepDrives(m, d, &drives, m->opt.timestep);
+  StepDrives(d, &drives, m->opt.timestep);
   EXPECT_EQ(r.over_reducer_input, 1);
   d->qvel[r.dof] = -50 * per_rpm;
-  StepDrives(m, d, &drives, m->opt.timestep);
+  StepDrives(d, &drives, m->opt.timestep);
   EXPECT_EQ(r.over_reducer_input, 1);
   d->qvel[r.dof] = -101 * per_rpm;
-  StepDrives(m, d, &drives, m->opt.timestep);
+  StepDrives(d, &drives, m->opt.timestep);
   EXPECT_EQ(r.over_reducer_input, 2);
 
   const auto error = [](const DriveOverride& bad) {
     return SetUpError(LoadModel(DefaultModelPath()), bad);
   };
-  // a screw, and the elbow's gearhead alone, have no reducer
+  // a screw, and the elbow's gearhead alone, have no reducer (the model
+  // gives them no reducer limit)
   for (const char* g : {"knee", "elbow"}) {
     DriveOverride bad;
     bad.group = g;
@@ -276,6 +278,96 @@ TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("kn"), std::string::npos) << e;
+}
+
+// the reducers' input-speed limits the model gives (scripts/gen_model.py,
+// model/README.md "Drives"): the RV-6E's 100 rpm out at the thesis's RV
+// ratios after the gearhead, the Harmonic Drive CSF-14's 8500 rpm on the
+// motor shaft; none on the screws, the elbow's gearhead and the servos
+TEST(SimDrive, TheModelsReducerInputSpeedLimits) {
+  ModelPtr model = LoadModel(DefaultModelPath());
+  mjModel* m = model.get();
+  const std::vector<ActuatorDrive> drives =
+      SetUpDrives(m, DriveConfig{}, "test", std::vector<char>(m->nu, 0));
+  const struct {
+    const char* actuator;
+    double rpm;
+  } expect[] = {{"left_waist_yaw", 7100},  {"right_waist_roll", 5050},
+                {"left_ankle_roll", 4850}, {"right_armpit", 8500},
+                {"left_shoulder", 8500},   {"left_knee", 0},
+                {"right_thigh", 0},        {"left_elbow", 0},
+                {"neck_pitch", 0}};
+  for (const auto& e : expect) {
+    SCOPED_TRACE(e.actuator);
+    const ActuatorDrive& a = drives[RequireId(m, mjOBJ_ACTUATOR, e.actuator)];
+    EXPECT_NEAR(a.reducer_max_input_speed, e.rpm * kRpmToRadS,
+                kRoundoff * e.rpm);
+  }
+  // counted, not clamped: the armpit's HD sees the motor speed itself
+  std::vector<ActuatorDrive> run = drives;
+  ActuatorDrive& arm = run[RequireId(m, mjOBJ_ACTUATOR, "right_armpit")];
+  DataPtr data = MakeData(m);
+  mjData* d = data.get();
+  d->qvel[arm.dof] = 8600 * kRpmToRadS / arm.ratio;
+  d->ctrl[arm.actuator] = 0.01;
+  StepDrives(d, &run, m->opt.timestep);
+  EXPECT_EQ(arm.over_reducer_input, 1);
+  EXPECT_NE(d->ctrl[arm.actuator], 0);  // the drive still brakes or drives
+  d->qvel[arm.dof] = -8400 * kRpmToRadS / arm.ratio;
+  StepDrives(d, &run, m->opt.timestep);
+  EXPECT_EQ(arm.over_reducer_input, 1);
+}
+
+// the speed as the no-load speed n0 in place of kn: kn = n0 / (U - R I0) at
+// the motor's nominal voltage; both given, they must agree
+TEST(SimDrive, NoLoadSpeedInPlaceOfTheSpeedConstant) {
+  const auto thigh = [](double kn, double n0) {
+    DriveOverride o;
+    o.group = "thigh";
+    o.line = 8;
+    o.constants.kn = kn;
+    o.constants.n0 = n0;
+    o.constants.R25 = 0.3;
+    o.constants.I0 = 0.1;
+    o.constants_line = 9;
+    o.no_load_speed_line = 10;
+    return o;
+  };
+  const auto set_up = [](const DriveOverride& o) {
+    ModelPtr model = LoadModel(DefaultModelPath());
+    DriveConfig c;
+    c.overrides.push_back(o);
+    const std::vector<ActuatorDrive> drives =
+        SetUpDrives(model.get(), c, "s.yaml", std::vector<char>(model->nu, 0));
+    return drives[RequireId(model.get(), mjOBJ_ACTUATOR, "left_thigh")];
+  };
+  // the RE 35 15 V row: nominal 15 V (model/motors.csv)
+  const double drop = 15 - 0.3 * 0.1;
+  const ActuatorDrive a = set_up(thigh(NAN, 6000));
+  EXPECT_NEAR(a.drive.spec().motor.kn, 6000 / drop, kRoundoff);
+  // the run's no-load speed (at the 15 V supply) is the given one
+  EXPECT_NEAR(a.no_load_speed / kRpmToRadS, 6000, kRoundoff * 6000);
+  // both, agreeing within kNoLoadSpeedAgreement: kn stays as given
+  const double kn = 6000 / drop * (1 + 0.5 * kNoLoadSpeedAgreement);
+  EXPECT_EQ(set_up(thigh(kn, 6000)).drive.spec().motor.kn, kn);
+  // both, apart: the no-load speed's line and key, both values
+  const double apart = 6000 / drop * (1 + 2 * kNoLoadSpeedAgreement);
+  const std::string e =
+      SetUpError(LoadModel(DefaultModelPath()), thigh(apart, 6000));
+  EXPECT_NE(e.find("s.yaml:10: 'drive_overrides.thigh.motor_constants."
+                   "no_load_speed': 6000 rpm for actuator 'left_thigh' "
+                   "disagrees with speed_constant"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("give one of them"), std::string::npos) << e;
+  // a no-load current whose drop R I0 eats the nominal voltage
+  DriveOverride drop_all = thigh(NAN, 6000);
+  drop_all.constants.I0 = 10;
+  drop_all.constants.R25 = 2;
+  EXPECT_NE(SetUpError(LoadModel(DefaultModelPath()), drop_all)
+                .find("s.yaml:10: 'drive_overrides.thigh.motor_constants."
+                      "no_load_speed'"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -167,6 +167,10 @@ double Drive::Step(double torque_cmd, double w, double dt) {
   return s.output;
 }
 
+double NoLoadSpeedRpm(const MotorSpec& m, double U) {
+  return m.kn * (U - m.R25 * m.I0);
+}
+
 double SteadyWindingTemperature(const MotorSpec& m, double ambient, double I) {
   const double k = (m.Rth1 + m.Rth2) * m.R25 * I * I;
   const double den = 1 - k * kCopperAlpha;

@@ -143,6 +143,10 @@ class Drive {
   double friction_ = 0;  // kM I0 [N m]
 };
 
+// the no-load speed [rpm] of motor m at voltage U [V], R at 25 C: kn (U -
+// R I0) (MOTORS.md §6: n0 = kn U - (dn/dM) kM I0, with kn kM = 30000 / pi)
+double NoLoadSpeedRpm(const MotorSpec& m, double U);
+
 // steady-state winding temperature under a constant current I [A] with R
 // rising with temperature (MOTORS.md §6): T_a + P (R_th1 + R_th2), P at that
 // temperature; +inf when no steady state exists (thermal runaway)

@@ -980,7 +980,7 @@ void Runner::Impl::ControlStep(const std::function<void()>* control) {
   else
     ctl->Step(m, d, *this);
   GuardControls(d);
-  if (!drives.empty()) StepDrives(m, d, &drives, m->opt.timestep);
+  if (!drives.empty()) StepDrives(d, &drives, m->opt.timestep);
   if (!pushes.empty()) ApplyPushes(d);
   if (opt.step_record) RecordStep(d);
 }

@@ -302,27 +302,56 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
 }
 
-// one entry of a map of motor groups (model_overrides.motors,
-// drive_overrides): its group name (checked), line and key path, and its
-// map of values (only `keys`, not empty)
-std::string ReadGroupEntry(const Reader& r, const YAML::Node& key,
-                           const YAML::Node& value, const std::string& prefix,
-                           std::initializer_list<const char*> keys, int* line,
-                           std::string* path) {
-  const std::string group = key.Scalar();
-  *line = key.Mark().line + 1;
-  *path = prefix + group;
-  const bool name_ok =
-      !group.empty() && std::all_of(group.begin(), group.end(), [](char c) {
-        return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
-      });
-  if (!name_ok)
-    r.Fail(key, *path,
-           "expected a group name (all, leg, arm, head, screw, a joint kind "
-           "such as knee, or an actuator such as left_knee)");
-  r.Map(value, *path, keys);
-  if (value.size() == 0) r.Fail(value, *path, "has no value (an empty map)");
-  return group;
+// one entry of a map of motor groups: where it stands and what it holds
+struct GroupEntry {
+  std::string group;  // checked: a group name
+  int line = 0;       // the group key's line
+  std::string path;   // "<name>.<group>", for messages
+  YAML::Node values;  // a map of `keys` only, not empty
+};
+
+// a map of motor groups (model_overrides.motors, drive_overrides), not
+// empty: `read` is called on each entry, whose group name and keys are
+// checked here
+template <typename ReadEntry>
+void ReadGroupMap(const Reader& r, const YAML::Node& n, const std::string& name,
+                  std::initializer_list<const char*> keys, ReadEntry read) {
+  if (!n.IsMap() || n.size() == 0) {
+    std::string list;
+    for (const char* k : keys)
+      list += std::string(list.empty() ? "" : ", ") + k;
+    r.Fail(n, name, "expected a map of group: {" + list + "}");
+  }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    GroupEntry e;
+    e.group = it->first.Scalar();
+    e.line = it->first.Mark().line + 1;
+    e.path = name + "." + e.group;
+    e.values = it->second;
+    const bool name_ok =
+        !e.group.empty() &&
+        std::all_of(e.group.begin(), e.group.end(), [](char c) {
+          return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+        });
+    if (!name_ok)
+      r.Fail(it->first, e.path,
+             "expected a group name (all, leg, arm, head, screw, a joint kind "
+             "such as knee, or an actuator such as left_knee)");
+    r.Map(e.values, e.path, keys);
+    if (e.values.size() == 0)
+      r.Fail(e.values, e.path, "has no value (an empty map)");
+    read(e);
+  }
+}
+
+// an optional number of a group entry in [lo, hi]: into *v, and its line
+// into *line (when given)
+void ReadEntryNumber(const Reader& r, const GroupEntry& e, const char* key,
+                     double lo, double hi, double* v, int* line = nullptr) {
+  const YAML::Node n = e.values[key];
+  if (!n) return;
+  *v = r.Number(n, e.path + "." + key, lo, hi);
+  if (line) *line = n.Mark().line + 1;
 }
 
 // `model_overrides`: the values are checked here, the groups against the
@@ -344,36 +373,29 @@ void ReadModelOverrides(const Reader& r, const YAML::Node& n, Scenario* s) {
   }
   const YAML::Node ms = n["motors"];
   if (!ms) return;
-  if (!ms.IsMap() || ms.size() == 0)
-    r.Fail(ms, "model_overrides.motors",
-           "expected a map of group: {rating_scale, ctrlrange_scale, "
-           "screw_lead}");
-  for (auto it = ms.begin(); it != ms.end(); ++it) {
-    MotorOverride mo;
-    std::string path;
-    mo.group = ReadGroupEntry(
-        r, it->first, it->second, "model_overrides.motors.",
-        {"rating_scale", "ctrlrange_scale", "screw_lead"}, &mo.line, &path);
-    const YAML::Node e = it->second;
-    // 1/100 .. 100 times the motor: a design range, not a typo
-    if (e["rating_scale"])
-      mo.rating_scale =
-          r.Number(e["rating_scale"], path + ".rating_scale", 0.01, 100);
-    if (e["ctrlrange_scale"])
-      mo.ctrlrange_scale =
-          r.Number(e["ctrlrange_scale"], path + ".ctrlrange_scale", 0.01, 100);
-    // 0.2 .. 50 mm: the leads ball screws are made with
-    if (e["screw_lead"])
-      mo.screw_lead =
-          r.Number(e["screw_lead"], path + ".screw_lead", 0.0002, 0.05);
-    s->overrides.motors.push_back(mo);
-  }
+  ReadGroupMap(
+      r, ms, "model_overrides.motors",
+      {"rating_scale", "ctrlrange_scale", "screw_lead"},
+      [&](const GroupEntry& e) {
+        MotorOverride mo;
+        mo.group = e.group;
+        mo.line = e.line;
+        // 1/100 .. 100 times the motor: a design range, not a typo
+        ReadEntryNumber(r, e, "rating_scale", 0.01, 100, &mo.rating_scale);
+        ReadEntryNumber(r, e, "ctrlrange_scale", 0.01, 100,
+                        &mo.ctrlrange_scale);
+        // 0.2 .. 50 mm: the leads ball screws are made with
+        ReadEntryNumber(r, e, "screw_lead", 0.0002, 0.05, &mo.screw_lead);
+        s->overrides.motors.push_back(mo);
+      });
 }
 
 // `drive_overrides.<group>.motor_constants`: each constant checked against
-// the range of small DC motors (maxon's RE 8 to RE 65 and beyond)
+// the range of small DC motors (maxon's RE 8 to RE 65 and beyond); the
+// no-load speed's line into *n0_line
 void ReadMotorConstants(const Reader& r, const YAML::Node& n,
-                        const std::string& path, MotorConstants* c) {
+                        const std::string& path, MotorConstants* c,
+                        int* n0_line) {
   struct Key {
     const char* name;
     double lo, hi;
@@ -382,6 +404,7 @@ void ReadMotorConstants(const Reader& r, const YAML::Node& n,
   const Key keys[] = {
       {"torque_constant", 1e-4, 10, &c->kM},                   // [N m / A]
       {"speed_constant", 1, 1e5, &c->kn},                      // [rpm / V]
+      {"no_load_speed", 100, 1e5, &c->n0},                     // [rpm]
       {"resistance", 1e-3, 1e3, &c->R25},                      // at 25 C [ohm]
       {"no_load_current", 0, 10, &c->I0},                      // [A]
       {"rotor_inertia", 1e-9, 1e-2, &c->J},                    // [kg m^2]
@@ -393,8 +416,8 @@ void ReadMotorConstants(const Reader& r, const YAML::Node& n,
       {"nominal_torque", 1e-4, 100, &c->nominal_torque},       // [N m]
   };
   r.Map(n, path,
-        {"torque_constant", "speed_constant", "resistance", "no_load_current",
-         "rotor_inertia", "thermal_resistance_winding",
+        {"torque_constant", "speed_constant", "no_load_speed", "resistance",
+         "no_load_current", "rotor_inertia", "thermal_resistance_winding",
          "thermal_resistance_housing", "thermal_time_constant_winding",
          "thermal_time_constant_housing", "max_winding_temperature",
          "nominal_torque"});
@@ -403,6 +426,7 @@ void ReadMotorConstants(const Reader& r, const YAML::Node& n,
     if (const YAML::Node v = n[k.name])
       *k.to = r.Number(v, path + "." + k.name, k.lo, k.hi);
   }
+  if (const YAML::Node v = n["no_load_speed"]) *n0_line = v.Mark().line + 1;
 }
 
 // `drives` (dc_motor | ideal) and `drive_overrides`: the values are
@@ -426,59 +450,40 @@ void ReadDrives(const Reader& r, const YAML::Node& root, Scenario* s) {
     r.Fail(ms, "drive_overrides",
            "the ideal drives have no motor, amplifier or reduction to "
            "change: use `drives: dc_motor`");
-  if (!ms.IsMap() || ms.size() == 0)
-    r.Fail(ms, "drive_overrides",
-           "expected a map of group: {motor, supply_voltage, current_limit, "
-           "gearhead, screw_lead, motor_constants, efficiency, "
-           "reducer_max_input_speed}");
-  for (auto it = ms.begin(); it != ms.end(); ++it) {
-    DriveOverride o;
-    std::string path;
-    o.group = ReadGroupEntry(
-        r, it->first, it->second, "drive_overrides.",
-        {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead",
-         "motor_constants", "efficiency", "reducer_max_input_speed"},
-        &o.line, &path);
-    const YAML::Node e = it->second;
-    if (const YAML::Node c = e["motor_constants"]) {
-      ReadMotorConstants(r, c, path + ".motor_constants", &o.constants);
-      o.constants_line = c.Mark().line + 1;
-    }
-    // 0.05 .. 1: a reduction that wastes most of its power is a typo
-    if (e["efficiency"])
-      o.efficiency = r.Number(e["efficiency"], path + ".efficiency", 0.05, 1);
-    // 10 .. 100 000 rpm: the input speeds reducers are rated for
-    if (e["reducer_max_input_speed"]) {
-      o.reducer_max_input_speed =
-          r.Number(e["reducer_max_input_speed"],
-                   path + ".reducer_max_input_speed", 10, 100000);
-      o.reducer_line = e["reducer_max_input_speed"].Mark().line + 1;
-    }
-    if (e["motor"]) {
-      o.motor = r.Name(e["motor"], path + ".motor");
-      o.motor_line = e["motor"].Mark().line + 1;
-    }
-    // 1 .. 100 V: the supplies small DC drives run on
-    if (e["supply_voltage"])
-      o.supply_voltage =
-          r.Number(e["supply_voltage"], path + ".supply_voltage", 1, 100);
-    // 0.1 .. 200 A: an amplifier for a 10-250 W motor
-    if (e["current_limit"])
-      o.current_limit =
-          r.Number(e["current_limit"], path + ".current_limit", 0.1, 200);
-    // 1 .. 1000: one gearhead stage to several
-    if (e["gearhead"]) {
-      o.gearhead = r.Number(e["gearhead"], path + ".gearhead", 1, 1000);
-      o.gearhead_line = e["gearhead"].Mark().line + 1;
-    }
-    // 0.2 .. 50 mm: the leads ball screws are made with
-    if (e["screw_lead"]) {
-      o.screw_lead =
-          r.Number(e["screw_lead"], path + ".screw_lead", 0.0002, 0.05);
-      o.screw_lead_line = e["screw_lead"].Mark().line + 1;
-    }
-    s->drives.overrides.push_back(o);
-  }
+  ReadGroupMap(
+      r, ms, "drive_overrides",
+      {"motor", "supply_voltage", "current_limit", "gearhead", "screw_lead",
+       "motor_constants", "efficiency", "reducer_max_input_speed"},
+      [&](const GroupEntry& e) {
+        DriveOverride o;
+        o.group = e.group;
+        o.line = e.line;
+        if (const YAML::Node c = e.values["motor_constants"]) {
+          ReadMotorConstants(r, c, e.path + ".motor_constants", &o.constants,
+                             &o.no_load_speed_line);
+          o.constants_line = c.Mark().line + 1;
+        }
+        // 0.05 .. 1: a reduction that wastes most of its power is a typo
+        ReadEntryNumber(r, e, "efficiency", 0.05, 1, &o.efficiency);
+        // 10 .. 100 000 rpm: the input speeds reducers are rated for
+        ReadEntryNumber(r, e, "reducer_max_input_speed", 10, 100000,
+                        &o.reducer_max_input_speed, &o.reducer_line);
+        if (const YAML::Node m = e.values["motor"]) {
+          o.motor = r.Name(m, e.path + ".motor");
+          o.motor_line = m.Mark().line + 1;
+        }
+        // 1 .. 100 V: the supplies small DC drives run on
+        ReadEntryNumber(r, e, "supply_voltage", 1, 100, &o.supply_voltage);
+        // 0.1 .. 200 A: an amplifier for a 10-250 W motor
+        ReadEntryNumber(r, e, "current_limit", 0.1, 200, &o.current_limit);
+        // 1 .. 1000: one gearhead stage to several
+        ReadEntryNumber(r, e, "gearhead", 1, 1000, &o.gearhead,
+                        &o.gearhead_line);
+        // 0.2 .. 50 mm: the leads ball screws are made with
+        ReadEntryNumber(r, e, "screw_lead", 0.0002, 0.05, &o.screw_lead,
+                        &o.screw_lead_line);
+        s->drives.overrides.push_back(o);
+      });
 }
 
 // `terrain`: `flat`, or a list of parts (sim/terrain.h); each part's

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include "sim/model_data.h"
@@ -63,6 +64,43 @@ void ApplyConstants(const MotorConstants& c, MotorSpec* m) {
   for (const auto& [v, to] : fields) {
     if (!std::isnan(v)) *to = v;
   }
+}
+
+// a figure for a message: 4 significant digits
+std::string Figure(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+// `motor_constants.no_load_speed`, n0 [rpm] at the motor's nominal voltage
+// U: the speed constant kn = n0 / (U - R I0) it gives (R and I0 as
+// overridden); with `speed_constant` given too, only a check that the two
+// agree (kNoLoadSpeedAgreement)
+void ApplyNoLoadSpeed(const DriveOverride& o, const std::string& origin,
+                      const std::string& actuator, MotorSpec* m) {
+  const double n0 = o.constants.n0;
+  const double U = m->nominal_voltage;
+  const std::string at = Where(origin, o.no_load_speed_line) +
+                         ": 'drive_overrides." + o.group +
+                         ".motor_constants.no_load_speed': " + Figure(n0) +
+                         " rpm for actuator '" + actuator + "'";
+  if (!(U > m->R25 * m->I0))
+    throw Error(at + ": the motor's nominal voltage " + Figure(U) +
+                " V is not above R I0 = " + Figure(m->R25 * m->I0) +
+                " V, so no speed constant gives it");
+  if (std::isnan(o.constants.kn)) {
+    m->kn = n0 / (U - m->R25 * m->I0);
+    return;
+  }
+  const double n0_kn = NoLoadSpeedRpm(*m, U);
+  if (!(std::fabs(n0_kn - n0) <= kNoLoadSpeedAgreement * n0))
+    throw Error(at + " disagrees with speed_constant " + Figure(m->kn) +
+                " rpm/V, whose no-load speed at the nominal " + Figure(U) +
+                " V is kn (U - R I0) = " + Figure(n0_kn) + " rpm (more than " +
+                Figure(100 * kNoLoadSpeedAgreement) +
+                " % apart): give one of them");
 }
 
 }  // namespace
@@ -147,6 +185,7 @@ std::vector<ActuatorDrive> SetUpDrives(
     ad.feed_force_intermittent = v[10];
     ad.axial_load_dynamic = v[11];
     ad.max_input_speed = v[12] * kRpmToRadS;
+    ad.reducer_max_input_speed = v[13] * kRpmToRadS;
     ad.motor = Text(m, "drive_motor/" + ad.name);
     if (!FindMotor(m, ad.motor, &s.motor))
       throw Error("model: actuator '" + ad.name + "': drive motor '" +
@@ -178,16 +217,14 @@ std::vector<ActuatorDrive> SetUpDrives(
                       o.group + ".motor_constants': actuator '" + ad.name +
                       "' has an RC servo, no DC motor constants");
         ApplyConstants(o.constants, &s.motor);
+        if (!std::isnan(o.constants.n0))
+          ApplyNoLoadSpeed(o, origin, ad.name, &s.motor);
       }
       if (o.efficiency > 0) s.efficiency = o.efficiency;
       if (o.reducer_max_input_speed > 0) {
-        // a reducer after the gearhead: the reduction is more than the
-        // gearhead's (the screws have none; the elbow is its gearhead alone)
-        const double stage = ad.gearhead > 0 ? ad.gearhead : 1;
-        constexpr double kSameRatio = 1e-6;  // relative: the same stage
-        if (ad.screw_lead > 0 ||
-            !(m->actuator_gear[6 * a] * k / s.model_efficiency >
-              stage * (1 + kSameRatio)))
+        // the model names the actuators with such a reducer by a limit of
+        // its own (the screws have none; the elbow is its gearhead alone)
+        if (!(ad.reducer_max_input_speed > 0))
           throw Error(Where(origin, o.reducer_line) + ": 'drive_overrides." +
                       o.group + ".reducer_max_input_speed': actuator '" +
                       ad.name + "' has no RV or Harmonic Drive reducer");
@@ -251,9 +288,7 @@ std::vector<ActuatorDrive> SetUpDrives(
   return out;
 }
 
-void StepDrives(const mjModel* m, mjData* d, std::vector<ActuatorDrive>* drives,
-                double dt) {
-  (void)m;
+void StepDrives(mjData* d, std::vector<ActuatorDrive>* drives, double dt) {
   const double t = d->time;
   for (ActuatorDrive& a : *drives) {
     const double w = a.ratio * d->qvel[a.dof];

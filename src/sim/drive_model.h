@@ -25,11 +25,18 @@ enum class DriveMode { kIdeal, kDcMotor };
 // `drive_overrides.<group>.motor_constants`: the motor's figures changed one
 // by one (units of MotorSpec, SI; NaN: the catalogue motor's). For the
 // windings MOTORS.md leaves unknown (the RE 35 15 V, the 12 V arm motor).
+// The speed is given as kn or as the no-load speed n0 [rpm] at the motor's
+// nominal voltage (kn = n0 / (U - R I0)); both only when they agree.
 struct MotorConstants {
-  double kM = NAN, kn = NAN, R25 = NAN, I0 = NAN, J = NAN;
+  double kM = NAN, kn = NAN, n0 = NAN, R25 = NAN, I0 = NAN, J = NAN;
   double Rth1 = NAN, Rth2 = NAN, tau_w = NAN, tau_m = NAN, T_max = NAN;
   double nominal_torque = NAN;
 };
+
+// n0 and kn, both given, agree within this share of n0: catalogues print
+// both to 3-4 digits and n0 differs from kn (U - R I0) by up to 0.3 %
+// (RE 40 148867: 7580 printed, 7595 computed)
+constexpr double kNoLoadSpeedAgreement = 0.01;
 
 // one entry of the scenario's `drive_overrides`: a motor group (the groups
 // of model_overrides: "knee", "leg", "screw", an actuator's name, ...) and
@@ -46,12 +53,13 @@ struct DriveOverride {
   // screw), in (0, 1]
   double efficiency = 0;
   // the RV / Harmonic Drive reducer's input-speed limit [rpm] (its input:
-  // the motor speed / the gearhead ratio), counted as an overload
+  // the motor speed / the gearhead ratio), in place of the model's; counted
+  // as an overload
   double reducer_max_input_speed = 0;
   int line = 0;
   // the line of each key (0: not given), for messages
   int motor_line = 0, gearhead_line = 0, screw_lead_line = 0;
-  int constants_line = 0, reducer_line = 0;
+  int constants_line = 0, reducer_line = 0, no_load_speed_line = 0;
 };
 
 struct DriveConfig {
@@ -76,7 +84,8 @@ struct ActuatorDrive {
   double stage_torque_factor = 0, stage_torque_rating = 0;     // gearhead
   double feed_force_intermittent = 0, axial_load_dynamic = 0;  // screw [N]
   double max_input_speed = 0;  // [rad/s], 0: none
-  // the reducer's input-speed limit [rad/s] (drive_overrides), 0: none
+  // the RV / Harmonic Drive reducer's input-speed limit [rad/s] (the model's,
+  // or drive_overrides'), 0: no such reducer
   double reducer_max_input_speed = 0;
   double no_load_speed = 0;  // at the supply, R at 25 C [rad/s]
   Drive drive;
@@ -101,7 +110,7 @@ constexpr int kSpeedBins = 4000;
 // the drive data's field counts (scripts/gen_model.py MOTOR_FIELDS,
 // DRIVE_FIELDS)
 constexpr int kMotorFields = 16;
-constexpr int kDriveFields = 13;
+constexpr int kDriveFields = 14;
 
 // true when the model carries drive data (numeric drive/<name> for an
 // actuator)
@@ -129,8 +138,7 @@ std::vector<ActuatorDrive> SetUpDrives(mjModel* m, const DriveConfig& c,
 // One physics step: every drive turns the controller's ctrl (motor torque)
 // into what it gives at the present speed, written back into ctrl; the run's
 // counts. No allocation.
-void StepDrives(const mjModel* m, mjData* d, std::vector<ActuatorDrive>* drives,
-                double dt);
+void StepDrives(mjData* d, std::vector<ActuatorDrive>* drives, double dt);
 
 // the nearest-rank 95th percentile of |speed| / no-load speed (bin edge)
 double SpeedP95(const ActuatorDrive& a);
