@@ -159,8 +159,8 @@ TEST_F(RunnerDrives, AnUnknownMotorOrALeadOnADirectDriveWritesNothing) {
        "(the catalogue, model/motors.csv: RE40_148867"},
       {"drives: dc_motor\ndrive_overrides:\n  elbow:\n    screw_lead: "
        "0.003\n",
-       "design.yaml:10: 'drive_overrides.elbow.screw_lead': actuator "
-       "'left_elbow' has no ball screw"},
+       "design.yaml:10: 'drive_overrides.elbow.screw_lead': 0.003 m for "
+       "actuator 'left_elbow', which has no ball screw"},
       {"drives: dc_motor\ndrive_overrides:\n  kne: {supply_voltage: 24}\n",
        "design.yaml:9: 'drive_overrides.kne': the model has no actuator "
        "group 'kne'"},

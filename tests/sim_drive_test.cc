@@ -253,8 +253,9 @@ TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
     bad.reducer_line = 4;
     const std::string e = error(bad);
     EXPECT_NE(e.find(std::string("s.yaml:4: 'drive_overrides.") + g +
-                     ".reducer_max_input_speed': actuator 'left_" + g +
-                     "' has no RV or Harmonic Drive reducer"),
+                     ".reducer_max_input_speed': 3000 rpm for actuator "
+                     "'left_" +
+                     g + "', which has no RV or Harmonic Drive reducer"),
               std::string::npos)
         << e;
   }

@@ -226,8 +226,10 @@ std::vector<ActuatorDrive> SetUpDrives(
         // its own (the screws have none; the elbow is its gearhead alone)
         if (!(ad.reducer_max_input_speed > 0))
           throw Error(Where(origin, o.reducer_line) + ": 'drive_overrides." +
-                      o.group + ".reducer_max_input_speed': actuator '" +
-                      ad.name + "' has no RV or Harmonic Drive reducer");
+                      o.group + ".reducer_max_input_speed': " +
+                      Figure(o.reducer_max_input_speed) +
+                      " rpm for actuator '" + ad.name +
+                      "', which has no RV or Harmonic Drive reducer");
         ad.reducer_max_input_speed = o.reducer_max_input_speed * kRpmToRadS;
       }
       if (o.supply_voltage > 0) s.supply_voltage = o.supply_voltage;
@@ -235,16 +237,18 @@ std::vector<ActuatorDrive> SetUpDrives(
       if (o.gearhead > 0) {
         if (!(ad.gearhead > 0))
           throw Error(Where(origin, o.gearhead_line) + ": 'drive_overrides." +
-                      o.group + ".gearhead': actuator '" + ad.name +
-                      "' has no gearhead stage to change");
+                      o.group + ".gearhead': " + Figure(o.gearhead) +
+                      " for actuator '" + ad.name +
+                      "', which has no gearhead stage to change");
         k *= o.gearhead / ad.gearhead;
         ad.gearhead = o.gearhead;
       }
       if (o.screw_lead > 0) {
         if (!(ad.screw_lead > 0))
           throw Error(Where(origin, o.screw_lead_line) + ": 'drive_overrides." +
-                      o.group + ".screw_lead': actuator '" + ad.name +
-                      "' has no ball screw");
+                      o.group + ".screw_lead': " + Figure(o.screw_lead) +
+                      " m for actuator '" + ad.name +
+                      "', which has no ball screw");
         if (screw_lead_set[a])
           throw Error(Where(origin, o.screw_lead_line) + ": 'drive_overrides." +
                       o.group +
