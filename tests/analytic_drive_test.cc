@@ -22,6 +22,11 @@ constexpr double kRiseShape = 0.005;
 constexpr double kThermal = 0.01;
 // exact arithmetic of the same expression [N m]
 constexpr double kExact = 1e-12;
+// round-off of a sum of products near 24 V or 100 C [V, C]
+constexpr double kRoundoff = 1e-9;
+// the share of the thermal rise still to come after 8 slow time constants
+// (e^-8 = 3.4e-4) plus the Euler error
+constexpr double kSettled = 0.01;
 
 MotorSpec Re40() {
   MotorSpec m;
@@ -147,7 +152,7 @@ TEST(AnalyticDrive, MotoringAndBrakingLimitsAtTheRightSigns) {
   EXPECT_NEAR(l.torque_min, -m.kM * 20 - f, kExact);
   limited.Step(10.0, w_fast, 1e-3);
   EXPECT_EQ(limited.state().limit, DriveLimit::kVoltage);
-  EXPECT_NEAR(limited.state().voltage, 24, 1e-9);
+  EXPECT_NEAR(limited.state().voltage, 24, kRoundoff);
   limited.Step(-10.0, w_fast, 1e-3);
   EXPECT_EQ(limited.state().limit, DriveLimit::kCurrent);
   EXPECT_LT(limited.state().power, 0);  // regenerating
@@ -205,9 +210,9 @@ TEST(AnalyticDrive, ThermalStepResponse) {
   const double c1 = -xs1 - c2;
   // the steady state is T_a + P (Rth1 + Rth2), P at that temperature
   const double Tss = Ta + xs1;
-  EXPECT_NEAR(Tss, SteadyWindingTemperature(m, Ta, I), 1e-9);
+  EXPECT_NEAR(Tss, SteadyWindingTemperature(m, Ta, I), kRoundoff);
   EXPECT_NEAR(Tss, Ta + drive.Resistance(Tss) * I * I * (m.Rth1 + m.Rth2),
-              1e-9);
+              kRoundoff);
   // the time constants: a fast one near tau_w, a slow one near tau_m
   EXPECT_GT(-1 / l2, 0.5 * m.tau_w);
   EXPECT_LT(-1 / l2, m.tau_w);
@@ -224,9 +229,9 @@ TEST(AnalyticDrive, ThermalStepResponse) {
   }
   EXPECT_NEAR(drive.state().current, I, kExact);
   EXPECT_LT(worst, kThermal);
-  EXPECT_NEAR(drive.state().T_w, Tss, 0.01 * xs1);  // e^-8 of the rise left
+  EXPECT_NEAR(drive.state().T_w, Tss, kSettled * xs1);
   EXPECT_NEAR(drive.state().T_h, Ta + drive.Resistance(Tss) * I * I * m.Rth2,
-              0.01 * xs1);
+              kSettled * xs1);
 }
 
 }  // namespace

@@ -27,6 +27,10 @@ using kubir::testing::ReadFile;
 
 // the logged doubles are shortest round-trip; the bounds are products [V, A]
 constexpr double kRoundoff = 1e-9;
+// the summary's and the log's speeds: the same double, relative round-off
+constexpr double kRelRoundoff = 1e-12;
+// a speed through rad/s -> rpm twice, near 10 000 rpm [rpm]
+constexpr double kRpmRoundoff = 1e-6;
 // the catalogue prints n0 to 3-4 digits and differs from the section 6
 // formulas by 0.3 % (analytic_drive_test)
 constexpr double kCatalogue = 0.005;
@@ -253,7 +257,8 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
       EXPECT_GE(c.At(r, j + "_winding_temp"), 25 - kRoundoff);
     }
     // the summary's peaks are over the steps, the log's over the samples
-    EXPECT_GE(sj["peak_speed_rpm"].get<double>(), peak_rpm * (1 - 1e-12));
+    EXPECT_GE(sj["peak_speed_rpm"].get<double>(),
+              peak_rpm * (1 - kRelRoundoff));
     if (!servo) {
       EXPECT_GE(sj["peak_winding_temp_c"].get<double>(), peak_t - kRoundoff);
       EXPECT_GT(sj["electrical_energy_j"].get<double>(), 0);
@@ -332,7 +337,7 @@ TEST_F(RunnerDrives, TheControllerSeesItsDriveLimits) {
                   kRoundoff);
       // the speed the view is for is the knee motor's at this step
       EXPECT_NEAR(c.At(r, "sig_drive_speed") / kRpmToRadS,
-                  c.At(r, "left_knee_motor_rpm"), 1e-6);
+                  c.At(r, "left_knee_motor_rpm"), kRpmRoundoff);
     }
   }
 }

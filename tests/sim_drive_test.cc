@@ -23,6 +23,8 @@ namespace {
 constexpr double kInSim = 0.015;
 // round-off of a product
 constexpr double kRoundoff = 1e-12;
+// a figure quoted to 3 digits, 43.6 mm/s [m/s]
+constexpr double kThreeDigits = 0.00005;
 
 constexpr double kN = 5.8;
 
@@ -171,11 +173,11 @@ TEST(SimDrive, TheRobotHasADriveOnEveryActuator) {
   const ActuatorDrive& k = drives[knee];
   EXPECT_EQ(k.motor, "RE40_148867");
   // motor rad per metre of screw: 2 pi 5.8 / 2 mm
-  EXPECT_NEAR(k.ratio, 2 * M_PI * 5.8 / 0.002, 1e-6);
+  EXPECT_NEAR(k.ratio, 2 * M_PI * 5.8 / 0.002, kRoundoff * k.ratio);
   EXPECT_NEAR(m->actuator_gear[6 * knee], gear0, 0);
   // 7580 rpm at 2 mm and 5.8:1 is 43.6 mm/s of screw (MOTORS.md: 46 mm/s at
   // 8000 rpm)
-  EXPECT_NEAR(k.no_load_speed / k.ratio, 0.0436, 0.0005);
+  EXPECT_NEAR(k.no_load_speed / k.ratio, 0.0436, kThreeDigits);
   EXPECT_NEAR(k.drive.spec().current_limit, 24, 0);
 }
 
