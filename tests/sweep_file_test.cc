@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <set>
 #include <string>
 #include <vector>
@@ -382,6 +384,53 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors\n    values: [1]\n");
   EXPECT_NE(map.find("not in the base"), std::string::npos) << map;
+}
+
+// drive_overrides a sweep sets are set up on the model before anything
+// runs: an unknown motor, or a no-load speed that disagrees with the speed
+// constant, is the sweep's error naming the point and its value
+TEST(SweepFile, DriveOverridesAreCheckedBeforeAnythingRuns) {
+  const std::string dir =
+      std::string(KUBIR_BINARY_DIR) + "/sweep_file_test_drives";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/base.yaml")
+      << "name: base\nmodel: model/scene.xml\nduration: 0.1\n"
+         "initial: {keyframe: stand}\ncontroller: {name: stand}\n"
+         "drive_overrides:\n  knee: {motor: RE40_148867}\n"
+         "  thigh:\n    motor_constants: {speed_constant: 480, "
+         "no_load_speed: 7180}\n";
+  const auto parse = [&](const std::string& path, const std::string& values) {
+    return ParseSweep("base: base.yaml\naxes:\n  - path: " + path +
+                          "\n    values: " + values + "\n",
+                      "t.yaml", dir);
+  };
+  // agreeing values parse: one point each
+  EXPECT_EQ(parse("drive_overrides.knee.motor", "[RE40_148877, RE40_148867]")
+                .points.size(),
+            2u);
+  const auto error = [&](const std::string& path, const std::string& values) {
+    try {
+      parse(path, values);
+    } catch (const kubir::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string motor =
+      error("drive_overrides.knee.motor", "[RE40_148877, RE99]");
+  EXPECT_NE(motor.find("point 1 (drive_overrides.knee.motor = RE99)"),
+            std::string::npos)
+      << motor;
+  EXPECT_NE(motor.find("'drive_overrides.knee.motor': unknown motor 'RE99'"),
+            std::string::npos)
+      << motor;
+  // kn 480 rpm/V at the nominal 15 V gives ~7180 rpm, not 9000
+  const std::string n0 =
+      error("drive_overrides.thigh.motor_constants.no_load_speed", "[9000]");
+  EXPECT_NE(n0.find("'drive_overrides.thigh.motor_constants.no_load_speed': "
+                    "9000 rpm for actuator 'left_thigh' disagrees"),
+            std::string::npos)
+      << n0;
 }
 
 }  // namespace

@@ -419,9 +419,7 @@ void Runner::Impl::LoadAndConfigureModel() {
 // `drives`: dc_motor (the default on a model with drive data) sets up a
 // drive per actuator; ideal leaves the model as it is
 void Runner::Impl::SetUpDrives(mjModel* m) {
-  const bool dc =
-      sc.drives.given ? sc.drives.mode == DriveMode::kDcMotor : HasDriveData(m);
-  if (!dc) {
+  if (!DrivesModeled(m, sc.drives)) {
     if (!sc.drives.overrides.empty())
       throw Error(sc.path + ":" + std::to_string(sc.drives.overrides[0].line) +
                   ": 'drive_overrides': model '" + sc.model +
@@ -429,12 +427,8 @@ void Runner::Impl::SetUpDrives(mjModel* m) {
                   "nothing to override");
     return;
   }
-  std::vector<char> lead_set(m->nu, 0);
-  for (const MotorOverride& mo : sc.overrides.motors) {
-    if (mo.screw_lead > 0)
-      for (int a : GroupActuators(m, mo.group)) lead_set[a] = 1;
-  }
-  drives = kubir::SetUpDrives(m, sc.drives, sc.path, lead_set);
+  drives =
+      kubir::SetUpDrives(m, sc.drives, sc.path, ScrewLeadsSet(m, sc.overrides));
   drives_at_start = drives;
 }
 

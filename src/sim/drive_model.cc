@@ -112,6 +112,19 @@ bool HasDriveData(const mjModel* m) {
   return false;
 }
 
+bool DrivesModeled(const mjModel* m, const DriveConfig& c) {
+  return c.given ? c.mode == DriveMode::kDcMotor : HasDriveData(m);
+}
+
+std::vector<char> ScrewLeadsSet(const mjModel* m, const ModelOverrides& o) {
+  std::vector<char> set(m->nu, 0);
+  for (const MotorOverride& mo : o.motors) {
+    if (mo.screw_lead > 0)
+      for (int a : GroupActuators(m, mo.group)) set[a] = 1;
+  }
+  return set;
+}
+
 std::string KnownMotors(const mjModel* m) {
   std::string s;
   const std::string p = kMotorPrefix;
@@ -211,7 +224,7 @@ std::vector<ActuatorDrive> SetUpDrives(
         s.motor = chosen;
         ad.motor = o.motor;
       }
-      if (o.constants_line > 0) {
+      if (o.constants.Any()) {
         if (s.motor.kind == MotorKind::kServo)
           throw Error(Where(origin, o.constants_line) + ": 'drive_overrides." +
                       o.group + ".motor_constants': actuator '" + ad.name +

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "analytic/drive.h"
+#include "sim/model_overrides.h"
 
 namespace kubir {
 
@@ -31,6 +32,14 @@ struct MotorConstants {
   double kM = NAN, kn = NAN, n0 = NAN, R25 = NAN, I0 = NAN, J = NAN;
   double Rth1 = NAN, Rth2 = NAN, tau_w = NAN, tau_m = NAN, T_max = NAN;
   double nominal_torque = NAN;
+
+  // true when any constant is given
+  bool Any() const {
+    for (double v : {kM, kn, n0, R25, I0, J, Rth1, Rth2, tau_w, tau_m, T_max,
+                     nominal_torque})
+      if (!std::isnan(v)) return true;
+    return false;
+  }
 };
 
 // n0 and kn, both given, agree within this share of n0: catalogues print
@@ -115,6 +124,14 @@ constexpr int kDriveFields = 14;
 // true when the model carries drive data (numeric drive/<name> for an
 // actuator)
 bool HasDriveData(const mjModel* m);
+
+// true when `c` runs the model's drives: `drives: dc_motor`, or no `drives`
+// key on a model with drive data
+bool DrivesModeled(const mjModel* m, const DriveConfig& c);
+
+// per actuator, 1 where `o` (model_overrides) sets the screw lead: the
+// `screw_lead_set` of SetUpDrives
+std::vector<char> ScrewLeadsSet(const mjModel* m, const ModelOverrides& o);
 
 // The motors of the model's catalogue, "A, B, ..." (for messages).
 std::string KnownMotors(const mjModel* m);

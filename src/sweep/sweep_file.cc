@@ -16,6 +16,7 @@
 
 #include "runner/scenario.h"
 #include "runner/yaml_document.h"
+#include "sim/drive_model.h"
 #include "sim/model_overrides.h"
 #include "sim/mujoco_handles.h"
 
@@ -92,6 +93,36 @@ std::string InlineText(const YAML::Node& n) {
   }
   if (n.IsMap()) return "{...}";
   return n.IsScalar() ? n.Scalar() : "";
+}
+
+// what a point's drives depend on besides its model: `drives`, the motor
+// overrides and every drive override's value (one check per distinct set)
+std::string DriveKey(const Scenario& sc) {
+  std::ostringstream k;
+  k.precision(17);
+  k << sc.model << '|' << static_cast<int>(sc.drives.mode) << sc.drives.given;
+  for (const MotorOverride& mo : sc.overrides.motors)
+    k << '|' << mo.group << ' ' << mo.rating_scale << ' ' << mo.ctrlrange_scale
+      << ' ' << mo.screw_lead;
+  for (const DriveOverride& d : sc.drives.overrides) {
+    const MotorConstants& c = d.constants;
+    k << '|' << d.group << ' ' << d.motor;
+    for (double v : {d.supply_voltage, d.current_limit, d.gearhead,
+                     d.screw_lead, d.efficiency, d.reducer_max_input_speed,
+                     c.kM, c.kn, c.n0, c.R25, c.I0, c.J, c.Rth1, c.Rth2,
+                     c.tau_w, c.tau_m, c.T_max, c.nominal_torque})
+      k << ' ' << v;
+  }
+  return k.str();
+}
+
+// `c` with no line numbers (a point's lines are its generated text's)
+DriveConfig WithoutLines(DriveConfig c) {
+  c.line = 0;
+  for (DriveOverride& d : c.overrides)
+    d.line = d.motor_line = d.gearhead_line = d.screw_lead_line =
+        d.constants_line = d.reducer_line = d.no_load_speed_line = 0;
+  return c;
 }
 
 // `model_overrides.body_mass_scale` and `model_overrides.motors.G.F`: their
@@ -528,7 +559,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
   // model_overrides' groups are the model's to know: each distinct set of
   // them is applied to a copy of the model before anything runs
   std::map<std::string, ModelPtr> models;
-  std::set<std::string> checked;
+  std::set<std::string> checked, drives_checked;
   for (long i = 0; i < n; ++i) {
     SweepPoint p;
     p.index = static_cast<int>(i);
@@ -561,22 +592,34 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
         if (!loaded) loaded = LoadModel(sc.model);
         sw.model_bytes = mj_sizeModel(loaded.get());
       }
+      // the model with the point's model_overrides (the lines are the
+      // point's generated text's: not shown)
+      ModelOverrides o = sc.overrides;
+      for (MotorOverride& mo : o.motors) mo.line = 0;
+      const auto overridden = [&] {
+        ModelPtr& loaded = models[sc.model];
+        if (!loaded) loaded = LoadModel(sc.model);
+        ModelPtr copy(mj_copyModel(nullptr, loaded.get()));
+        if (!copy) throw Error("cannot copy the model '" + sc.model + "'");
+        ApplyModelOverrides(copy.get(), o, "its scenario");
+        return copy;
+      };
       if (!sc.overrides.Empty()) {
         std::string key = sc.model;
         for (const MotorOverride& mo : sc.overrides.motors)
           key += "|" + mo.group + (mo.rating_scale != 1 ? "r" : "") +
                  (mo.ctrlrange_scale != 1 ? "c" : "") +
                  (mo.screw_lead > 0 ? "l" : "");
-        if (checked.insert(key).second) {
-          ModelPtr& loaded = models[sc.model];
-          if (!loaded) loaded = LoadModel(sc.model);
-          ModelPtr copy(mj_copyModel(nullptr, loaded.get()));
-          if (!copy) throw Error("cannot copy the model '" + sc.model + "'");
-          // the lines are the point's generated text's: not shown
-          ModelOverrides o = sc.overrides;
-          for (MotorOverride& mo : o.motors) mo.line = 0;
-          ApplyModelOverrides(copy.get(), o, "its scenario");
-        }
+        if (checked.insert(key).second) overridden();
+      }
+      // drive_overrides' groups, motors and values are set up on that
+      // model as the run will (SetUpDrives), once per distinct set
+      if (!sc.drives.overrides.empty() &&
+          drives_checked.insert(DriveKey(sc)).second) {
+        ModelPtr copy = overridden();
+        if (DrivesModeled(copy.get(), sc.drives))
+          SetUpDrives(copy.get(), WithoutLines(sc.drives), "its scenario",
+                      ScrewLeadsSet(copy.get(), o));
       }
     } catch (const Error& e) {
       std::string vals;
