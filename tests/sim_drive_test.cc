@@ -283,6 +283,30 @@ TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
   EXPECT_NE(e.find("kn"), std::string::npos) << e;
 }
 
+// the catalogue's DC motors (model/motors.csv) against the no-load speeds
+// MOTORS.md gives for them at their nominal voltage: a figure typed wrong
+// in the table shows here
+TEST(SimDrive, TheCatalogueGivesItsNoLoadSpeeds) {
+  ModelPtr model = LoadModel(DefaultModelPath());
+  const struct {
+    const char* motor;
+    double n0;  // [rpm]
+  } sheet[] = {
+      {"RE40_148867", 7580},  // §1 A [F]
+      {"RE40_148877", 7590},  // §1, 48 V [F]
+      {"RE35_273757", 5990},  // §2 [F3]
+      {"RE35_30V", 7340},     // §2 [I]
+      {"RE35_323890", 7820},  // §2 [I]
+  };
+  for (const auto& e : sheet) {
+    SCOPED_TRACE(e.motor);
+    MotorSpec m;
+    ASSERT_TRUE(FindMotor(model.get(), e.motor, &m));
+    EXPECT_NEAR(NoLoadSpeedRpm(m, m.nominal_voltage), e.n0,
+                kNoLoadSpeedAgreement * e.n0);
+  }
+}
+
 // the reducers' input-speed limits the model gives (scripts/gen_model.py,
 // model/README.md "Drives"): the RV-6E's 100 rpm out at the thesis's RV
 // ratios after the gearhead, the Harmonic Drive CSF-14's 8500 rpm on the
