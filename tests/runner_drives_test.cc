@@ -27,6 +27,10 @@ using kubir::testing::ReadFile;
 
 // the logged doubles are shortest round-trip; the bounds are products [V, A]
 constexpr double kRoundoff = 1e-9;
+// the summary's and the log's speeds: the same double, relative round-off
+constexpr double kRelRoundoff = 1e-12;
+// a speed through rad/s -> rpm twice, near 10 000 rpm [rpm]
+constexpr double kRpmRoundoff = 1e-6;
 // the catalogue prints n0 to 3-4 digits and differs from the section 6
 // formulas by 0.3 % (analytic_drive_test)
 constexpr double kCatalogue = 0.005;
@@ -77,6 +81,15 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
   EXPECT_EQ(k.drives.overrides[1].efficiency, 0.7);
   EXPECT_EQ(k.drives.overrides[1].reducer_max_input_speed, 3000);
   EXPECT_EQ(k.drives.overrides[1].reducer_line, 14);
+  // the speed as a no-load speed: its value and line
+  const Scenario n = ParseScenario(
+      StandWith("drive_overrides:\n  thigh:\n    motor_constants:\n      "
+                "resistance: 0.3\n      no_load_speed: 6000\n"),
+      "design.yaml", SourceDir());
+  ASSERT_EQ(n.drives.overrides.size(), 1u);
+  EXPECT_EQ(n.drives.overrides[0].constants.n0, 6000);
+  EXPECT_TRUE(std::isnan(n.drives.overrides[0].constants.kn));
+  EXPECT_EQ(n.drives.overrides[0].no_load_speed_line, 11);
 
   struct Bad {
     const char *yaml, *expect;
@@ -122,6 +135,14 @@ TEST_F(RunnerDrives, ParsingIsStrict) {
       {"drive_overrides:\n  ankle_roll: {reducer_max_input_speed: 0}\n",
        "'drive_overrides.ankle_roll.reducer_max_input_speed': value 0 is "
        "outside"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {no_load_speed: "
+       "-6000}\n",
+       "design.yaml:9: 'drive_overrides.thigh.motor_constants.no_load_speed': "
+       "value -6000 is outside"},
+      {"drive_overrides:\n  thigh:\n    motor_constants: {no_load_speed: "
+       ".nan}\n",
+       "'drive_overrides.thigh.motor_constants.no_load_speed': expected a "
+       "finite number"},
   };
   for (const Bad& b : bad) {
     const std::string e = ScenarioParseError(StandWith(b.yaml));
@@ -142,14 +163,20 @@ TEST_F(RunnerDrives, AnUnknownMotorOrALeadOnADirectDriveWritesNothing) {
        "(the catalogue, model/motors.csv: RE40_148867"},
       {"drives: dc_motor\ndrive_overrides:\n  elbow:\n    screw_lead: "
        "0.003\n",
-       "design.yaml:10: 'drive_overrides.elbow.screw_lead': actuator "
-       "'left_elbow' has no ball screw"},
+       "design.yaml:10: 'drive_overrides.elbow.screw_lead': 0.003 m for "
+       "actuator 'left_elbow', which has no ball screw"},
       {"drives: dc_motor\ndrive_overrides:\n  kne: {supply_voltage: 24}\n",
        "design.yaml:9: 'drive_overrides.kne': the model has no actuator "
        "group 'kne'"},
       {"drives: dc_motor\ndrive_overrides:\n  wrist: {motor: RE40_148867}\n",
        "'drive_overrides.wrist.motor': 'RE40_148867' for actuator "
        "'left_wrist', whose drive is an RC servo"},
+      // kn 400 rpm/V at 15 V is ~5990 rpm, not 7000
+      {"drives: dc_motor\ndrive_overrides:\n  thigh:\n    motor_constants:\n"
+       "      speed_constant: 400\n      no_load_speed: 7000\n",
+       "design.yaml:12: "
+       "'drive_overrides.thigh.motor_constants.no_load_speed': 7000 rpm for "
+       "actuator 'left_thigh' disagrees with speed_constant 400 rpm/V"},
   };
   for (const Bad& b : bad) {
     fs::remove_all(out);
@@ -230,7 +257,8 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
       EXPECT_GE(c.At(r, j + "_winding_temp"), 25 - kRoundoff);
     }
     // the summary's peaks are over the steps, the log's over the samples
-    EXPECT_GE(sj["peak_speed_rpm"].get<double>(), peak_rpm * (1 - 1e-12));
+    EXPECT_GE(sj["peak_speed_rpm"].get<double>(),
+              peak_rpm * (1 - kRelRoundoff));
     if (!servo) {
       EXPECT_GE(sj["peak_winding_temp_c"].get<double>(), peak_t - kRoundoff);
       EXPECT_GT(sj["electrical_energy_j"].get<double>(), 0);
@@ -254,8 +282,16 @@ TEST_F(RunnerDrives, DcMotorLogsTheDriveWithinItsLimits) {
   else
     EXPECT_EQ(over, 0);
   EXPECT_LE(over, kHoldSeconds + kRoundoff);
-  EXPECT_FALSE(s["drives"]["joints"]["right_ankle_roll"]["overloads"].contains(
-      "reducer_input_speed_over_max_s"));
+  // the other side: the model's limit (4850 rpm), far above a hold
+  const nlohmann::json& right = s["drives"]["joints"]["right_ankle_roll"];
+  ASSERT_TRUE(right["overloads"].contains("reducer_input_speed_over_max_s"));
+  EXPECT_LT(right["peak_speed_rpm"].get<double>() / 5.8, 4850);
+  EXPECT_EQ(right["overloads"]["reducer_input_speed_over_max_s"], 0);
+  // no reducer, no count
+  for (const char* j : {"left_knee", "left_elbow"})
+    EXPECT_FALSE(s["drives"]["joints"][j]["overloads"].contains(
+        "reducer_input_speed_over_max_s"))
+        << j;
 }
 
 // the controller's read-only view of its drive (StepContext::drive_limits):
@@ -301,7 +337,7 @@ TEST_F(RunnerDrives, TheControllerSeesItsDriveLimits) {
                   kRoundoff);
       // the speed the view is for is the knee motor's at this step
       EXPECT_NEAR(c.At(r, "sig_drive_speed") / kRpmToRadS,
-                  c.At(r, "left_knee_motor_rpm"), 1e-6);
+                  c.At(r, "left_knee_motor_rpm"), kRpmRoundoff);
     }
   }
 }
