@@ -446,5 +446,30 @@
     <jointpos name="neck_pitch_pos" joint="neck_pitch"/>
     <jointpos name="left_eye_yaw_pos" joint="left_eye_yaw"/>
     <jointpos name="right_eye_yaw_pos" joint="right_eye_yaw"/>
+    <jointvel name="left_waist_yaw_vel" joint="left_waist_yaw"/>
+    <jointvel name="left_waist_roll_vel" joint="left_waist_roll"/>
+    <jointvel name="left_thigh_vel" joint="left_thigh"/>
+    <jointvel name="left_knee_vel" joint="left_knee"/>
+    <jointvel name="left_ankle_pitch_vel" joint="left_ankle_pitch"/>
+    <jointvel name="left_ankle_roll_vel" joint="left_ankle_roll"/>
+    <jointvel name="right_waist_yaw_vel" joint="right_waist_yaw"/>
+    <jointvel name="right_waist_roll_vel" joint="right_waist_roll"/>
+    <jointvel name="right_thigh_vel" joint="right_thigh"/>
+    <jointvel name="right_knee_vel" joint="right_knee"/>
+    <jointvel name="right_ankle_pitch_vel" joint="right_ankle_pitch"/>
+    <jointvel name="right_ankle_roll_vel" joint="right_ankle_roll"/>
+    <jointvel name="left_armpit_vel" joint="left_armpit"/>
+    <jointvel name="left_shoulder_vel" joint="left_shoulder"/>
+    <jointvel name="left_elbow_vel" joint="left_elbow"/>
+    <jointvel name="left_wrist_vel" joint="left_wrist"/>
+    <jointvel name="left_hand_vel" joint="left_hand"/>
+    <jointvel name="right_armpit_vel" joint="right_armpit"/>
+    <jointvel name="right_shoulder_vel" joint="right_shoulder"/>
+    <jointvel name="right_elbow_vel" joint="right_elbow"/>
+    <jointvel name="right_wrist_vel" joint="right_wrist"/>
+    <jointvel name="right_hand_vel" joint="right_hand"/>
+    <jointvel name="neck_pitch_vel" joint="neck_pitch"/>
+    <jointvel name="left_eye_yaw_vel" joint="left_eye_yaw"/>
+    <jointvel name="right_eye_yaw_vel" joint="right_eye_yaw"/>
   </sensor>
 </mujoco>

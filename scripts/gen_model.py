@@ -508,6 +508,9 @@ def main(out_path=None):
     s.append('    <framequat name="imu_quat" objtype="site" objname="imu"/>\n')
     for name, _, _, _, _ in custom:
         s.append(f'    <jointpos name="{name}_pos" joint="{name}"/>\n')
+    # joint velocities, what the drives' encoders give beside the angles
+    for name, _, _, _, _ in custom:
+        s.append(f'    <jointvel name="{name}_vel" joint="{name}"/>\n')
     s.append('  </sensor>\n')
     s.append('</mujoco>\n')
     path = out_path or os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "model", "kubir.xml")

@@ -166,9 +166,10 @@ TEST_F(ModelTest, SensorsAndCameras) {
   const int body = m_->cam_bodyid[cam];
   EXPECT_EQ(m_->body_jntadr[body],
             RequireId(m_.get(), mjOBJ_JOINT, "left_eye_yaw"));
-  // one jointpos sensor per actuated joint
+  // one jointpos and one jointvel sensor per actuated joint
   for (const std::string& j : ActuatedJoints(m_.get())) {
     EXPECT_GE(mj_name2id(m_.get(), mjOBJ_SENSOR, (j + "_pos").c_str()), 0) << j;
+    EXPECT_GE(mj_name2id(m_.get(), mjOBJ_SENSOR, (j + "_vel").c_str()), 0) << j;
   }
 }
 

@@ -3,7 +3,8 @@
 step(action) -> (obs, reward, terminated, truncated, info).
 
 Observation: the model's sensors (mjData.sensordata: ankle force/torque,
-IMU gyro, accelerometer and orientation, every joint's angle), float64.
+IMU gyro, accelerometer and orientation, every joint's angle and velocity),
+float64.
 Action: the joint targets [rad], one per actuator in actuator order (the
 linkage joints' hinge angles too; a PD per joint, the `stand` controller's
 gains, turns them into motor torques at every physics step), clipped to
