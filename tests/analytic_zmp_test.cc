@@ -112,5 +112,72 @@ TEST(AnalyticZmp, AgreesWithRollTwoLinkAnkleTorque) {
   }
 }
 
+// A foot at rest, tilted, loaded by ground forces at known sole points: the
+// reading a sensor above it gives (the leg's wrench on the foot) back to the
+// ground's CoP through GroundWrench and SoleCop
+TEST(AnalyticFtCop, SoleFormulaRecoversTheGroundCop) {
+  const double d = 0.1, mass = 3.0;  // sensor height above the sole, foot
+  const Eigen::Vector3d com(0.04, 0.0, -0.07);
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(0.2, Eigen::Vector3d(0.3, 1, 0.1).normalized())
+          .toRotationMatrix();  // sensor frame in the world
+  const Eigen::Vector3d g = r.transpose() * Eigen::Vector3d(0, 0, -kG);
+  // three ground forces (sensor frame) at sole points z = -d
+  const Eigen::Vector3d pts[3] = {
+      {0.15, 0.06, -d}, {-0.08, -0.05, -d}, {0.02, 0.07, -d}};
+  const Eigen::Vector3d fs[3] = {{10, -4, 200}, {-6, 3, 120}, {2, 1, 80}};
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), t = Eigen::Vector3d::Zero();
+  Eigen::Vector3d cop = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    f += fs[i];
+    t += pts[i].cross(fs[i]);
+  }
+  // on the sole plane the CoP has no moment about x and y: solve for it
+  cop.x() = (-t.y() - f.x() * d) / f.z();
+  cop.y() = (t.x() - f.y() * d) / f.z();
+  // the reading balances ground and weight (the foot at rest)
+  SensorWrench reading;
+  reading.force = -f - mass * g;
+  reading.torque = -t - com.cross(mass * g);
+  const SensorWrench ground = GroundWrench(reading, mass, com, g);
+  EXPECT_NEAR((ground.force - f).norm(), 0, kRoundoff);
+  EXPECT_NEAR((ground.torque - t).norm(), 0, kRoundoff);
+  const Eigen::Vector3d p = SoleCop(ground, d);
+  EXPECT_NEAR(p.x(), cop.x(), kRoundoff);
+  EXPECT_NEAR(p.y(), cop.y(), kRoundoff);
+  EXPECT_EQ(p.z(), -d);
+  // and the CoP is where the moment of the ground's force has no x, y part
+  const Eigen::Vector3d about_cop = t - p.cross(f);
+  EXPECT_NEAR(about_cop.x(), 0, kRoundoff * f.norm());
+  EXPECT_NEAR(about_cop.y(), 0, kRoundoff * f.norm());
+}
+
+// both feet: the combined CoP is the point of no horizontal moment of the
+// two feet's forces on the plane, and the force-weighted mean on flat feet
+TEST(AnalyticFtCop, CombinedCopBalancesBothFeet) {
+  FootPressure feet[2];
+  feet[0].point = {0.1, 0.12, 0.02};
+  feet[0].force = {5, -2, 300};
+  feet[1].point = {0.35, -0.1, 0.05};
+  feet[1].force = {-3, 4, 150};
+  const double z0 = 0.03;
+  const Eigen::Vector2d c = CombinedCop(feet, 2, z0, {9, 9});
+  const Eigen::Vector3d p(c.x(), c.y(), z0);
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const FootPressure& f : feet) moment += (f.point - p).cross(f.force);
+  EXPECT_NEAR(moment.x(), 0, kRoundoff * 1e3);
+  EXPECT_NEAR(moment.y(), 0, kRoundoff * 1e3);
+  // flat: the weighted mean
+  feet[0].point.z() = feet[1].point.z() = z0;
+  const Eigen::Vector2d flat = CombinedCop(feet, 2, z0, {9, 9});
+  EXPECT_NEAR(flat.x(), (0.1 * 300 + 0.35 * 150) / 450, kRoundoff);
+  EXPECT_NEAR(flat.y(), (0.12 * 300 - 0.1 * 150) / 450, kRoundoff);
+  // a foot in the air (no load) is left out; none loaded: the fallback
+  feet[1].force = {0, 0, -1};
+  EXPECT_NEAR(CombinedCop(feet, 2, z0, {9, 9}).x(), 0.1, kRoundoff);
+  feet[0].force = {0, 0, 0};
+  EXPECT_EQ(CombinedCop(feet, 2, z0, {9, 8}), Eigen::Vector2d(9, 8));
+}
+
 }  // namespace
 }  // namespace kubir::zmp

@@ -1,5 +1,7 @@
 #include "analytic/zmp.h"
 
+#include <Eigen/Geometry>
+
 namespace kubir::zmp {
 
 Result ModelZmp(const std::vector<BodyState>& bodies, double g,
@@ -17,6 +19,39 @@ Result ModelZmp(const std::vector<BodyState>& bodies, double g,
   r.fz = den;
   r.p = Eigen::Vector2d(num_x / den, num_y / den);
   return r;
+}
+
+SensorWrench GroundWrench(const SensorWrench& reading, double mass_below,
+                          const Eigen::Vector3d& com_below,
+                          const Eigen::Vector3d& gravity) {
+  // the foot at rest: reading + ground + weight = 0 (forces and moments)
+  const Eigen::Vector3d weight = mass_below * gravity;
+  SensorWrench g;
+  g.force = -reading.force - weight;
+  g.torque = -reading.torque - com_below.cross(weight);
+  return g;
+}
+
+Eigen::Vector3d SoleCop(const SensorWrench& w, double sole_height) {
+  const double d = sole_height;
+  const Eigen::Vector3d& f = w.force;
+  const Eigen::Vector3d& t = w.torque;
+  return Eigen::Vector3d((-t.y() - f.x() * d) / f.z(),
+                         (t.x() - f.y() * d) / f.z(), -d);
+}
+
+Eigen::Vector2d CombinedCop(const FootPressure* feet, int n, double plane_z,
+                            const Eigen::Vector2d& fallback) {
+  double mx = 0, my = 0, fz = 0;
+  for (int i = 0; i < n; ++i) {
+    const FootPressure& p = feet[i];
+    if (!(p.force.z() > 0)) continue;
+    const double h = p.point.z() - plane_z;
+    mx += p.point.x() * p.force.z() - h * p.force.x();
+    my += p.point.y() * p.force.z() - h * p.force.y();
+    fz += p.force.z();
+  }
+  return fz > 0 ? Eigen::Vector2d(mx / fz, my / fz) : fallback;
 }
 
 }  // namespace kubir::zmp

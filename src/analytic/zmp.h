@@ -1,5 +1,6 @@
 // Zero-moment point of a multi-body motion (thesis eq 5.7, corrected sign of
-// the T_x term; spec §5.1, ERRATA 5-1). Pure math: no MuJoCo.
+// the T_x term; spec §5.1, ERRATA 5-1), and the centre of pressure measured
+// by the feet's force/torque sensors. Pure math: no MuJoCo.
 #ifndef KUBIR_ANALYTIC_ZMP_H_
 #define KUBIR_ANALYTIC_ZMP_H_
 
@@ -28,6 +29,47 @@ struct Result {
 //   y = (sum m(z''+g)y - sum m y'' (z - z0) + sum T_x) / sum m(z''+g)
 Result ModelZmp(const std::vector<BodyState>& bodies, double g,
                 double ground_z = 0.0);
+
+// ---- the CoP from the feet's force/torque sensors ----------------------
+// (Kajita et al., Introduction to Humanoid Robotics, 2014, section 3.2.3:
+// the sole-frame formula, both feet combined)
+
+// a wrench in a sensor's frame, about the sensor's origin
+struct SensorWrench {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
+};
+
+// The ground's wrench on the foot, at the sensor, from the sensor's reading:
+// `reading` is what the leg above the sensor exerts on the part below it
+// (the foot; MuJoCo's force/torque sensors read this), `mass_below` the
+// part's mass with its COM `com_below` (sensor frame) and `gravity` the
+// gravity vector in the sensor frame. The part's weight is compensated
+// statically (its acceleration is not known to the sensor): ground =
+// -reading - weight, the weight m g acting at com_below.
+SensorWrench GroundWrench(const SensorWrench& reading, double mass_below,
+                          const Eigen::Vector3d& com_below,
+                          const Eigen::Vector3d& gravity);
+
+// The centre of pressure on the sole, in the sensor frame, of the ground's
+// wrench `w` (sensor frame, z along the sole's normal, the sole plane at
+// z = -sole_height):
+//   x = (-tau_y - f_x d) / f_z,  y = (tau_x - f_y d) / f_z,  z = -d
+// Needs f_z > 0 (a loaded foot).
+Eigen::Vector3d SoleCop(const SensorWrench& w, double sole_height);
+
+// one foot's CoP and ground force in the world frame
+struct FootPressure {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  // CoP on the sole [m]
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // ground on foot [N]
+};
+
+// Both feet's CoP on the horizontal plane z = plane_z: the point about
+// which the feet's forces (each at its own CoP) have no horizontal moment,
+//   x = sum (p_x f_z - (p_z - z0) f_x) / sum f_z   (y alike).
+// Feet with f_z <= 0 are left out; `fallback` when none is loaded.
+Eigen::Vector2d CombinedCop(const FootPressure* feet, int n, double plane_z,
+                            const Eigen::Vector2d& fallback);
 
 }  // namespace kubir::zmp
 
