@@ -291,6 +291,7 @@
                           <geom type="box" pos="0 0 -0.045" size="0.045 0.04 0.035" class="robot_visual"/>
                           <site name="left_sole" pos="0 0 -0.1" size="0.01"/>
                           <site name="left_ankle_ft" pos="0 0 0" size="0.012"/>
+                          <site name="left_foot_imu" pos="0.04 0 -0.07" size="0.01"/>
                       </body>
                   </body>
               </body>
@@ -365,6 +366,7 @@
                           <geom type="box" pos="0 0 -0.045" size="0.045 0.04 0.035" class="robot_visual"/>
                           <site name="right_sole" pos="0 0 -0.1" size="0.01"/>
                           <site name="right_ankle_ft" pos="0 0 0" size="0.012"/>
+                          <site name="right_foot_imu" pos="0.04 0 -0.07" size="0.01"/>
                       </body>
                   </body>
               </body>
@@ -416,8 +418,10 @@
   <sensor>
     <force name="left_ankle_force" site="left_ankle_ft"/>
     <torque name="left_ankle_torque" site="left_ankle_ft"/>
+    <accelerometer name="left_foot_accel" site="left_foot_imu"/>
     <force name="right_ankle_force" site="right_ankle_ft"/>
     <torque name="right_ankle_torque" site="right_ankle_ft"/>
+    <accelerometer name="right_foot_accel" site="right_foot_imu"/>
     <gyro name="imu_gyro" site="imu"/>
     <accelerometer name="imu_accel" site="imu"/>
     <framequat name="imu_quat" objtype="site" objname="imu"/>

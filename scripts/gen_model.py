@@ -333,6 +333,9 @@ def leg(side):
     out.append(f'{I * 6}<geom type="box" pos="0 0 -0.045" size="0.045 0.04 0.035" class="robot_visual"/>\n')
     out.append(f'{I * 6}<site name="{side}_sole" pos="0 0 {f(-ANKLE_TO_SOLE)}" size="0.01"/>\n')
     out.append(f'{I * 6}<site name="{side}_ankle_ft" pos="0 0 0" size="0.012"/>\n')
+    # the foot's accelerometer at its COM: the F/T reading's inertia
+    # compensation (the foot's m (a - g) below the sensor)
+    out.append(f'{I * 6}<site name="{side}_foot_imu" pos="{vec(fx, 0, -0.07)}" size="0.01"/>\n')
     out.append(f'{I * 5}</body>\n{I * 4}</body>\n{I * 3}</body>\n{I * 2}</body>\n{I}  </body>\n{I}</body>\n')
     # the ankle pitch link is a tiny body: ankle pitch and roll axes intersect
     # (D-H a5 = 0); the foot carries the mass
@@ -503,6 +506,7 @@ def main(out_path=None):
     for side in ("left", "right"):
         s.append(f'    <force name="{side}_ankle_force" site="{side}_ankle_ft"/>\n')
         s.append(f'    <torque name="{side}_ankle_torque" site="{side}_ankle_ft"/>\n')
+        s.append(f'    <accelerometer name="{side}_foot_accel" site="{side}_foot_imu"/>\n')
     s.append('    <gyro name="imu_gyro" site="imu"/>\n')
     s.append('    <accelerometer name="imu_accel" site="imu"/>\n')
     s.append('    <framequat name="imu_quat" objtype="site" objname="imu"/>\n')

@@ -43,7 +43,7 @@ def test_views_write_into_the_simulation():
     other = kubir.Sim("stand")
     other.step(1)
     assert sim.qpos[2] > other.qpos[2] + 0.04
-    assert len(ctrl) == 25 and len(sim.sensordata) == 72
+    assert len(ctrl) == 25 and len(sim.sensordata) == 78
     assert sim.qvel.shape == (len(sim.qpos) - 1,)
 
 
