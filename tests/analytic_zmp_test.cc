@@ -139,7 +139,7 @@ TEST(AnalyticFtCop, SoleFormulaRecoversTheGroundCop) {
   SensorWrench reading;
   reading.force = -f - mass * g;
   reading.torque = -t - com.cross(mass * g);
-  const SensorWrench ground = GroundWrench(reading, mass, com, g);
+  const SensorWrench ground = GroundWrench(reading, mass, com, -g);
   EXPECT_NEAR((ground.force - f).norm(), 0, kRoundoff);
   EXPECT_NEAR((ground.torque - t).norm(), 0, kRoundoff);
   const Eigen::Vector3d p = SoleCop(ground, d);
@@ -150,6 +150,26 @@ TEST(AnalyticFtCop, SoleFormulaRecoversTheGroundCop) {
   const Eigen::Vector3d about_cop = t - p.cross(f);
   EXPECT_NEAR(about_cop.x(), 0, kRoundoff * f.norm());
   EXPECT_NEAR(about_cop.y(), 0, kRoundoff * f.norm());
+}
+
+// a foot accelerating (a touchdown's deceleration, tilted): its m (a - g)
+// from the accelerometer at its COM compensated, the ground's wrench back
+TEST(AnalyticFtCop, AcceleratingFootIsCompensated) {
+  const double mass = 3.0;
+  const Eigen::Vector3d com(0.04, 0.0, -0.07);
+  const Eigen::Vector3d g(0.5, -0.3, -kG);               // sensor frame, tilted
+  const Eigen::Vector3d a(2.0, -1.0, 25.0);              // the COM's [m/s^2]
+  const Eigen::Vector3d f(12, -5, 400), t(8, -15, 0.4);  // the ground's
+  // Newton, linear part at the COM: reading + ground + m g = m a
+  SensorWrench reading;
+  reading.force = mass * (a - g) - f;
+  reading.torque = com.cross(mass * (a - g)) - t;
+  const SensorWrench ground = GroundWrench(reading, mass, com, a - g);
+  EXPECT_NEAR((ground.force - f).norm(), 0, kRoundoff * 1e3);
+  EXPECT_NEAR((ground.torque - t).norm(), 0, kRoundoff * 1e3);
+  // the static compensation alone misses the foot's 3 kg x 25 m/s^2
+  const SensorWrench stat = GroundWrench(reading, mass, com, -g);
+  EXPECT_NEAR(stat.force.z() - f.z(), -mass * a.z(), kRoundoff * 1e3);
 }
 
 // both feet: the combined CoP is the point of no horizontal moment of the

@@ -23,12 +23,12 @@ Result ModelZmp(const std::vector<BodyState>& bodies, double g,
 
 SensorWrench GroundWrench(const SensorWrench& reading, double mass_below,
                           const Eigen::Vector3d& com_below,
-                          const Eigen::Vector3d& gravity) {
-  // the foot at rest: reading + ground + weight = 0 (forces and moments)
-  const Eigen::Vector3d weight = mass_below * gravity;
+                          const Eigen::Vector3d& specific_force) {
+  // the part's m (a - g) at its COM, less what the leg gives
+  const Eigen::Vector3d inertial = mass_below * specific_force;
   SensorWrench g;
-  g.force = -reading.force - weight;
-  g.torque = -reading.torque - com_below.cross(weight);
+  g.force = inertial - reading.force;
+  g.torque = com_below.cross(inertial) - reading.torque;
   return g;
 }
 

@@ -43,13 +43,16 @@ struct SensorWrench {
 // The ground's wrench on the foot, at the sensor, from the sensor's reading:
 // `reading` is what the leg above the sensor exerts on the part below it
 // (the foot; MuJoCo's force/torque sensors read this), `mass_below` the
-// part's mass with its COM `com_below` (sensor frame) and `gravity` the
-// gravity vector in the sensor frame. The part's weight is compensated
-// statically (its acceleration is not known to the sensor): ground =
-// -reading - weight, the weight m g acting at com_below.
+// part's mass with its COM `com_below` (sensor frame), and `specific_force`
+// what an accelerometer at that COM reads, in the sensor frame: a - g (at
+// rest -g, the static compensation of the part's weight). Newton for the
+// part: reading + ground + m g = m a, so
+//   ground = m (a - g) - reading,  about the sensor: com_below x m (a - g)
+//   - reading's torque
+// (the part's rotational inertia, I alpha + w x I w, is left out).
 SensorWrench GroundWrench(const SensorWrench& reading, double mass_below,
                           const Eigen::Vector3d& com_below,
-                          const Eigen::Vector3d& gravity);
+                          const Eigen::Vector3d& specific_force);
 
 // The centre of pressure on the sole, in the sensor frame, of the ground's
 // wrench `w` (sensor frame, z along the sole's normal, the sole plane at
