@@ -155,7 +155,8 @@ TEST_F(ModelTest, LinkageGearIsScrewForcePerMotorTorque) {
 TEST_F(ModelTest, SensorsAndCameras) {
   for (const char* s :
        {"left_ankle_force", "left_ankle_torque", "right_ankle_force",
-        "right_ankle_torque", "imu_gyro", "imu_accel"}) {
+        "right_ankle_torque", "left_foot_accel", "right_foot_accel", "imu_gyro",
+        "imu_accel"}) {
     EXPECT_GE(mj_name2id(m_.get(), mjOBJ_SENSOR, s), 0) << s;
   }
   for (const char* c : {"left_eye", "right_eye", "track", "side", "front"}) {
