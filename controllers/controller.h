@@ -36,6 +36,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -51,7 +53,10 @@
 // 5: BalanceState::ground_z (the plane of the ZMP and CoP on terrain)
 // 6: Signals' declared roles (SignalRole)
 // 7: StepContext::drive_limits (the drives' limits, issue 25)
-#define KUBIR_CONTROLLER_ABI_VERSION 7
+// 8: StepContext::sensors() (the robot's sensors as MuJoCo computes them in
+//    mj_step) and control_period(); contacts() and balance() removed (they
+//    cost a second constraint solve per step, issue 27)
+#define KUBIR_CONTROLLER_ABI_VERSION 8
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
@@ -151,6 +156,81 @@ struct DriveLimitsView {
   double winding_temperature = 0, max_winding_temperature = 0;  // [C]
 };
 
+// ---- the robot's sensors (StepContext::sensors) ----------------------------
+// What the model's sensors (model/kubir.xml <sensor>) read, as MuJoCo
+// computes them inside mj_step: at a controller tick of step k, a sensor of
+// latency L (whole steps, default 1) gives its reading of the state of step
+// k - L (its `stamp`), with the scenario's noise and bias (scenarios/
+// README.md, `sensors`). Latency 1 is MuJoCo's own timing: the readings of
+// the transition just taken (state t_{k-1} with ctrl t_{k-1}; forces,
+// contacts and accelerations included), no second solve.
+
+// A 6-axis force/torque sensor: the model's `force` and `torque` sensors on
+// one site (KUBIR: `<side>_ankle_force` / `_torque` on `<side>_ankle_ft`).
+struct ForceTorqueReading {
+  bool present = false;
+  double stamp = 0;  // time of the state read [s]
+  // the reading, site frame, about the site's origin: the wrench the body
+  // above the sensor exerts on the part below it (the foot), MuJoCo's sign
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // [N]
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // [N m]
+  // the sensor's pose in the world at this tick: the robot's kinematics
+  // (the ideal estimator's base and the joints), not a measurement
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d rot = Eigen::Matrix3d::Identity();  // site to world
+  // the foot's accelerometer at the COM of the part below the sensor
+  // (`<side>_foot_accel`; same latency and stamp), in this site's frame:
+  // a - g, +g up at rest (for the part's inertia compensation)
+  bool accel_present = false;
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();  // [m/s^2]
+  // constants of the model: the part below the sensor (taken as rigid),
+  // its mass [kg] and COM (site frame) [m], and the sole plane's depth
+  // below the sensor along the site's -z [m] (0: no `<side>_sole` site)
+  double mass_below = 0;
+  Eigen::Vector3d com_below = Eigen::Vector3d::Zero();
+  double sole_height = 0;
+};
+
+// The IMU: `imu_gyro`, `imu_accel` and `imu_quat` on the `imu` site (on the
+// trunk, which is fixed to the pelvis: the pelvis's orientation).
+struct ImuReading {
+  bool present = false;
+  double stamp = 0;
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();      // site frame [rad/s]
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();     // site frame, +g at rest
+  Eigen::Vector4d quat = Eigen::Vector4d(1, 0, 0, 0);  // w x y z, site->world
+};
+
+// The joints' encoders and the drives' current sensors, per actuator (in
+// actuator order): the `<actuator>_pos` / `<actuator>_vel` sensors of the
+// actuator's joint (a linkage's: its hinge), the drive's motor current.
+struct JointReadings {
+  double stamp = 0;
+  std::vector<char> present;      // the actuator's joint has both sensors
+  std::vector<double> q;          // [rad] (or m: a slide)
+  std::vector<double> qd;         // [rad/s]
+  bool currents_modeled = false;  // false: `drives: ideal`, current is 0
+  double current_stamp = 0;
+  std::vector<double> current;  // motor current [A]
+};
+
+// The floating base as an ideal estimator would give it: the true state of
+// this tick, no noise, no latency (a stand-in for a state estimator).
+struct BaseEstimate {
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();       // pelvis origin [m]
+  Eigen::Vector4d quat = Eigen::Vector4d(1, 0, 0, 0);  // w x y z
+  Eigen::Vector3d lin_vel = Eigen::Vector3d::Zero();   // world frame [m/s]
+  Eigen::Vector3d ang_vel = Eigen::Vector3d::Zero();   // pelvis frame [rad/s]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();       // whole-body COM [m]
+};
+
+struct SensorReadings {
+  std::array<ForceTorqueReading, 2> foot;  // [0] left, [1] right ankle F/T
+  ImuReading imu;
+  JointReadings joints;
+  BaseEstimate base;
+};
+
 // Read-only per-step information the runner provides.
 class StepContext {
  public:
@@ -158,18 +238,13 @@ class StepContext {
   virtual double time() const = 0;        // sim time of this step [s]
   virtual std::int64_t step() const = 0;  // step index, 0 at the start
   virtual double timestep() const = 0;    // m->opt.timestep [s]
-  // Model ZMP, contact CoP, feet contacts, support polygon, COM for the
-  // current state. Computed on first call within a step (at most once per
-  // step; free when unused). It is evaluated with the ctrl currently in
-  // d->ctrl, i.e. the previous step's command unless you already wrote new
-  // values: call it before writing ctrl (a sensor's one-step latency).
-  virtual const BalanceState& balance() const = 0;
-  // The cheap part of balance(): feet contacts (forces, CoPs), the contact
-  // CoP, the support polygon and the COM, without the model ZMP (zmp,
-  // fz_model and zmp_margin are 0). Same state and ctrl as balance(), at
-  // most once per step, shared with it: a later balance() in the same step
-  // only adds the ZMP (mj_rnePostConstraint and eq 5.7 over every body).
-  virtual const BalanceState& contacts() const = 0;
+  // the controller's period: the scenario's `sensors.control_rate` (the
+  // controller runs every control_period / timestep steps; its ctrl is held
+  // between its ticks); timestep() by default [s]
+  virtual double control_period() const = 0;
+  // The robot's sensors at this tick (see SensorReadings). Free: read from
+  // what mj_step computed, no pipeline stage is run for it.
+  virtual const SensorReadings& sensors() const = 0;
   // The limits of actuator `actuator`'s drive at motor speed `motor_speed`
   // [rad/s] (the present winding temperature), or at its present speed (the
   // one-argument form: the speed of the state this step starts from).
@@ -192,11 +267,12 @@ class Controller {
   // buffer, read all parameters; throw kubir::Error on bad input.
   virtual void Reset(const ControllerSetup& setup) = 0;
 
-  // Called once per physics step, after positions and velocities of the
-  // current state are computed (mj_step1): write d->ctrl (motor torques,
-  // N m). Should not allocate; an exception fails the run. A ctrl of +-inf
-  // or beyond +-mjMAXVAL is clamped to the actuator's ctrlrange by the
-  // runner with a warning in summary.json (NaN fails the run).
+  // Called once per control tick (every physics step at the default
+  // control rate), after positions and velocities of the current state are
+  // computed (mj_step1): write d->ctrl (motor torques, N m); the runner holds
+  // it until the next tick. Should not allocate; an exception fails the run. A
+  // ctrl of +-inf or beyond +-mjMAXVAL is clamped to the actuator's ctrlrange
+  // by the runner with a warning in summary.json (NaN fails the run).
   virtual void Step(const mjModel* m, mjData* d, const StepContext& ctx) = 0;
 
   // Current phase for logs and video ("" if none). Return nullptr (the

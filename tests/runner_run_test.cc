@@ -263,60 +263,10 @@ TEST_F(RunnerRun, BadInputWritesNoFiles) {
   EXPECT_FALSE(Exists(out));
 }
 
-TEST_F(RunnerRun, ControllerSeesTheBalanceStateOnDemand) {
-  const std::string out = OutDir("balance");
-  Scenario sc = ParseScenario(
-      "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
-      "controller:\n  name: test_hold\n  params: {joint: neck_pitch, "
-      "balance: true}\n",
-      "balance.yaml", SourceDir());
-  RunIn(sc, out);
-  const Csv csv = ReadCsv(out + "/log.csv");
-  ASSERT_EQ(csv.size(), 10u);
-  for (size_t r = 0; r < csv.size(); ++r) {
-    // the COM is kinematic: what the controller saw is what was logged
-    EXPECT_EQ(csv.At(r, "sig_com_z"), csv.At(r, "com_z")) << r;
-    EXPECT_GT(csv.At(r, "com_z"), 0.5);
-  }
-}
-
-// contacts() (the balance read-out without the model ZMP) and balance()
-// share one evaluation per step and leave the simulation as it was
-TEST_F(RunnerRun, ContactsAndBalanceShareOneReadOut) {
-  const auto run = [&](const std::string& name, const std::string& reads) {
-    Scenario sc = ParseScenario(
-        "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
-        "controller:\n  name: test_hold\n  params: {joint: neck_pitch, " +
-            reads + "}\n",
-        name + ".yaml", SourceDir());
-    RunIn(sc, OutDir(name));
-    return ReadCsv(OutDir(name) + "/log.csv");
-  };
-  const Csv bal = run("read_balance", "balance: true");
-  const Csv con = run("read_contacts", "contacts: true");
-  const Csv both = run("read_both", "contacts: true, balance: true");
-  ASSERT_EQ(bal.size(), 10u);
-  ASSERT_EQ(con.size(), bal.size());
-  ASSERT_EQ(both.size(), bal.size());
-  for (size_t r = 0; r < bal.size(); ++r) {
-    for (const char* c : {"time", "qpos_2", "com_z", "zmp_x", "zmp_margin",
-                          "cop_x", "left_fz", "sig_com_z"}) {
-      EXPECT_EQ(con.At(r, c), bal.At(r, c)) << r << " " << c;
-      EXPECT_EQ(both.At(r, c), bal.At(r, c)) << r << " " << c;
-    }
-    // contacts() leaves the model ZMP out; balance() after it adds it
-    EXPECT_EQ(con.At(r, "sig_contacts_zmp_x"), 0.0) << r;
-    EXPECT_EQ(both.At(r, "sig_contacts_zmp_x"), 0.0) << r;
-    EXPECT_EQ(both.At(r, "sig_balance_zmp_x"), bal.At(r, "sig_balance_zmp_x"))
-        << r;
-    EXPECT_NE(bal.At(r, "sig_balance_zmp_x"), 0.0) << r;
-  }
-}
-
 // RunOptions::step_record holds all that mj_step2 starts from: a bare
 // mj_step from step k's record lands on step k+1's recorded state (the
-// bench's reference steps the run's own trajectory), with the controller's
-// extra constraint solve (balance) and a push in the run
+// bench's reference steps the run's own trajectory), with the controller
+// reading its sensors and a push in the run
 TEST_F(RunnerRun, StepRecordReproducesTheRun) {
   // mj_step and the runner's mj_step1 + mj_step2 from the same inputs agree
   // to the last bit or two (1 ulp seen, cause inside MuJoCo not found);
@@ -329,7 +279,7 @@ TEST_F(RunnerRun, StepRecordReproducesTheRun) {
       "model: model/scene.xml\nduration: 0.05\ninitial: {keyframe: stand}\n"
       "drives: ideal\n"
       "controller:\n  name: test_hold\n  params: {joint: neck_pitch, "
-      "balance: true}\n"
+      "sensors: true}\n"
       "disturbances: [{body: pelvis, force: [30, 0, 0], start: 0.01, "
       "duration: 0.02}]\n",
       "record.yaml", SourceDir());

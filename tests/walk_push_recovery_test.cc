@@ -48,10 +48,12 @@ constexpr double kStillWindow = 0.5;  // [s]
 // both feet loaded at the end: each carries more than this [N] (92 kg:
 // 900 N in all; a foot in the air carries none)
 constexpr double kLoadedFoot = 100;
-// the runs: the standing push at 4.0 s, its steps done and the robot
-// still by 6.5 s (measured: 5.4 s stop, still by 6.2 s at 40 N s); with
-// stepping off the fall comes 1.3-2.5 s after the push (docs/WALKING.md)
-constexpr double kStandingDuration = 7.5;
+// the runs: the standing push at 4.0 s, its steps done, then the robot
+// settles to the scenario's end at 8 s (measured at 60 N s forward: the
+// pelvis moved 29 mm over 6.75-7.25 s, 20 mm over 7.0-7.5 s, 4 mm over
+// 7.5-8.0 s; at 40 N s still by 6.2 s); with stepping off the fall comes
+// 1.3-2.5 s after the push (docs/WALKING.md)
+constexpr double kStandingDuration = 8.0;
 // sideways the robot steps about 1 m away in ten steps (five recovery
 // pairs), the last one done by 7.6 s (measured at 69 N s: still, 0 mm
 // over the last 0.5 s of 12 s)

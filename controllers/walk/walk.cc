@@ -1,5 +1,7 @@
 // walk: the plugin step of the walk controller (docs/WALKING.md,
-// "Structure"). Per control step: the planner's reference (walk_planner.h),
+// "Structure"). Per control step: the sensors (the ankle F/T sensors' ground
+// forces and CoPs, the IMU's orientation: walk_sensors.h), the planner's
+// reference (walk_planner.h),
 // the stabilizer (stabilizer.h), leg IK (leg_ik.h) -> joint angles -> screw
 // lengths (four-bar, eq 3.8), PD on each actuated coordinate plus static
 // feed-forward (Jacobian-transpose statics of the ground reaction and each
@@ -51,6 +53,12 @@ class Walk : public kubir::Controller {
     ReadGains(p, m);
     FindJoints(m, d);
     pelvis_ = kubir::ctl::BodyId(m, "pelvis");
+    // what the walk senses the contacts and the pelvis's tilt with
+    for (const char* sensor :
+         {"left_ankle_force", "left_ankle_torque", "right_ankle_force",
+          "right_ankle_torque", "imu_quat"}) {
+      kubir::ctl::IdOf(m, mjOBJ_SENSOR, sensor, "sensor");
+    }
     const kubir::walk::SoleGeometry sole = SoleBox(m);
     stab_.Configure(bal_, sole);
     for (const Side side : kubir::walk::kSides) {
@@ -89,19 +97,25 @@ class Walk : public kubir::Controller {
 
   void Step(const mjModel* m, mjData* d,
             const kubir::StepContext& ctx) override {
-    const double dt = ctx.timestep();
-    const kubir::BalanceState& b = ctx.contacts();  // before ctrl is written
+    const double dt = ctx.control_period();
+    // the feet's forces and CoPs from the ankle F/T sensors
+    const kubir::SensorReadings& sensed = ctx.sensors();
+    kubir::walk::FeetFromSensors(sensed, kGravity, &feet_);
+    ft_sig_[0] = feet_.feet[0].force.z();
+    ft_sig_[1] = feet_.feet[1].force.z();
+    const kubir::BalanceState& b = feet_;
     const kubir::walk::Reference& gs = PlanStep(d, ctx.time(), b);
 
-    // trunk roll about +x from the pelvis z axis (> 0: leans to the right)
-    const mjtNum* r = d->xmat + 9 * pelvis_;
-    trunk_roll_ = std::asin(std::max(-1.0, std::min(1.0, -r[5])));
+    // the IMU's orientation: the pelvis's (the imu site's trunk is fixed to
+    // it); trunk roll about +x from its z axis (> 0: leans to the right)
+    pelvis_rot_ = kubir::walk::QuatRot(sensed.imu.quat);
+    trunk_roll_ = std::asin(std::max(-1.0, std::min(1.0, -pelvis_rot_(1, 2))));
     stab_.Update(dt, b.com.head<2>(), trunk_roll_, gs, support_);
     com_ref_[0] = gs.com.x();
     com_ref_[1] = gs.com.y();
     landing_.Update(b, gs, support_, stab_.com_target(), dt);
 
-    SolveLegs(d, gs);
+    SolveLegs(gs);
     for (int i = 0; i < 2; ++i) {
       sole_sig_[i] = d->site_xpos[3 * sole_site_[i] + 2];
       sole_ref_sig_[i] = gs.foot[i].z();
@@ -149,7 +163,7 @@ class Walk : public kubir::Controller {
   }
 
   // the joint targets q_ref_ of both legs for reference gs
-  void SolveLegs(const mjData* d, const kubir::walk::Reference& gs) {
+  void SolveLegs(const kubir::walk::Reference& gs) {
     // pelvis target: the COM target (the stabilizer's, or the generator's
     // with the loop off) - COM offset
     const Eigen::Matrix3d rz = kubir::walk::RotZ(gs.yaw);
@@ -161,7 +175,7 @@ class Walk : public kubir::Controller {
     // leg inverse kinematics, then the balance offsets on the stance leg(s)
     // measured pelvis tilt (roll, pitch) with the planned heading: the swing
     // foot is placed in the world, not where a tilted pelvis would carry it
-    const Eigen::Matrix3d tilt = kubir::walk::BodyTilt(d, pelvis_);
+    const Eigen::Matrix3d tilt = kubir::walk::Tilt(pelvis_rot_);
     for (const Side side : kubir::walk::kSides) {
       const int i = kubir::walk::Index(side);
       const bool swing = gs.support().IsSwing(side) && tilt_comp_;
@@ -351,7 +365,12 @@ class Walk : public kubir::Controller {
         {"sole_z_left", &sole_sig_[0]},
         {"sole_z_right", &sole_sig_[1]},
         {"sole_z_ref_left", &sole_ref_sig_[0]},
-        {"sole_z_ref_right", &sole_ref_sig_[1]}};
+        {"sole_z_ref_right", &sole_ref_sig_[1]},
+        // what the walk senses of the contacts (the F/T sensors')
+        {"ft_fz_left", &ft_sig_[0]},
+        {"ft_fz_right", &ft_sig_[1]},
+        {"ft_cop_x", &feet_.cop[0]},
+        {"ft_cop_y", &feet_.cop[1]}};
     for (const auto& [name, value] : signals) s->Add(name, value);
     planner_.RegisterSignals(s);
   }
@@ -382,12 +401,15 @@ class Walk : public kubir::Controller {
   std::array<std::array<double, 6>, 2> q_ref_{}, q_prev_{};
   kubir::walk::Support support_;
   double trunk_roll_ = 0;
+  kubir::BalanceState feet_;  // the sensed contacts of this tick
+  Eigen::Matrix3d pelvis_rot_ = Eigen::Matrix3d::Identity();  // the IMU's
   const char* phase_ = "start";
   // signal mirrors
   double com_ref_[2] = {0, 0};
   double knee_sig_[2] = {0, 0};
   double sole_sig_[2] = {0, 0}, sole_ref_sig_[2] = {0, 0};
-  double support_sig_ = -1;  // -1 double support, 0 left, 1 right stance
+  double support_sig_ = -1;    // -1 double support, 0 left, 1 right stance
+  double ft_sig_[2] = {0, 0};  // the sensed ground forces' z [N]
 };
 
 }  // namespace

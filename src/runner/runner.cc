@@ -20,6 +20,7 @@
 #include "log/progress.h"
 #include "runner/plugin.h"
 #include "runner/run_folder.h"
+#include "runner/sensor_readout.h"
 #include "runner/terrain_monitor.h"
 #include "sim/drive_model.h"
 #include "sim/handlers.h"
@@ -275,29 +276,21 @@ struct Runner::Impl : public StepContext {
   // step context
   std::int64_t k = 0;
   double t = 0;
-  // what of bal this step's controller read-out holds
-  enum class Ready { kNone, kContacts, kBalance };
-  mutable Ready ready = Ready::kNone;
-  mutable BalanceState bal;
+  BalanceState bal;  // the log's read-out of the last sample
+  // the sensors (scenario `sensors`), the controller's readings of this tick
+  std::unique_ptr<SensorReadout> readout;
+  SensorReadings readings;
+  // the controller runs every control_every steps; its ctrl held between
+  std::int64_t control_every = 1;
+  std::vector<mjtNum> held_ctrl;
 
   double time() const override { return t; }
   std::int64_t step() const override { return k; }
   double timestep() const override { return model->opt.timestep; }
-  const BalanceState& contacts() const override {
-    if (ready == Ready::kNone) {
-      if (probe) {
-        mjData* d = data.get();
-        // the accelerations and contact forces of the current state, for the
-        // ctrl now in d->ctrl (mj_step2 recomputes them with the new ctrl)
-        mj_fwdActuation(model.get(), d);
-        mj_fwdAcceleration(model.get(), d);
-        mj_fwdConstraint(model.get(), d);
-        probe->EvaluateContacts(model.get(), d, &bal);
-      }
-      ready = Ready::kContacts;
-    }
-    return bal;
+  double control_period() const override {
+    return static_cast<double>(control_every) * model->opt.timestep;
   }
+  const SensorReadings& sensors() const override { return readings; }
   DriveLimitsView drive_limits(int a, double w) const override {
     DriveLimitsView v;
     if (a < 0 || a >= static_cast<int>(drives.size())) return v;
@@ -319,14 +312,6 @@ struct Runner::Impl : public StepContext {
     if (a < 0 || a >= static_cast<int>(drives.size())) return {};
     return drive_limits(a, drives[a].ratio * data->qvel[drives[a].dof]);
   }
-  const BalanceState& balance() const override {
-    contacts();
-    if (ready == Ready::kContacts) {
-      if (probe) probe->EvaluateZmp(model.get(), data.get(), &bal);
-      ready = Ready::kBalance;
-    }
-    return bal;
-  }
 
   // setup stages, in order
   void Setup();
@@ -337,6 +322,7 @@ struct Runner::Impl : public StepContext {
   void MapActuatedJoints();
   void FindFeet();
   void PreparePushes();
+  void SetUpSensors();
   void CreateController();
   void CheckInitialState();
   void BuildColumns();
@@ -376,6 +362,7 @@ void Runner::Impl::Setup() {
   MapActuatedJoints();      // log read-out per actuator
   FindFeet();               // pelvis, feet, balance probe
   PreparePushes();          // disturbances on bodies
+  SetUpSensors();           // sensor layout, realism, control rate
   CreateController();       // plugin, Reset, parameter check
   CheckInitialState();      // no warnings; the initial copy
   BuildColumns();           // log layout
@@ -587,6 +574,30 @@ void Runner::Impl::PreparePushes() {
       pushed_bodies.push_back(b);
     }
   }
+}
+
+// the controller's sensors and rate (scenario `sensors`)
+void Runner::Impl::SetUpSensors() {
+  const mjModel* m = model.get();
+  const double dt = m->opt.timestep;
+  control_every = 1;
+  if (sc.sensors.control_rate > 0) {
+    const double ratio = 1.0 / (dt * sc.sensors.control_rate);
+    control_every = std::llround(ratio);
+    if (control_every < 1 ||
+        std::fabs(ratio - static_cast<double>(control_every)) >
+            kPeriodRounding * ratio) {
+      throw Error(
+          sc.path + ":" + std::to_string(sc.sensors.control_rate_line) +
+          ": 'sensors.control_rate': " + FormatDouble(sc.sensors.control_rate) +
+          " Hz does not divide the physics rate (" + FormatDouble(1.0 / dt) +
+          " Hz): the controller runs every whole number of steps");
+    }
+  }
+  held_ctrl.assign(m->nu, 0.0);
+  readout = std::make_unique<SensorReadout>(m, data.get(), sc.sensors);
+  readout->Size(&readings);
+  readout->Start(data.get(), drives, sc.seed);
 }
 
 void Runner::Impl::CreateController() {
@@ -864,6 +875,7 @@ void Runner::Restart(std::uint64_t seed) {
   s.sc.seed = seed;
   s.MakeInitialState();          // keyframe, seeded perturbation, closed loops
   s.drives = s.drives_at_start;  // windings at ambient, no counts
+  s.readout->Start(s.data.get(), s.drives, seed);  // the initial readings
   s.signals.Clear();
   s.CreateController();   // the plugin again, Reset with the seed
   s.CheckInitialState();  // no warnings; the initial copy
@@ -963,23 +975,32 @@ bool Runner::Impl::OneStep(RunSummary* sum,
   // actuation, accelerations, constraint forces, then integration
   mj_step2(model.get(), data.get());
   CheckDivergence();
+  // the sensors of the state this step started from (time t)
+  readout->Record(t, data.get(), drives);
   if (sample) LogSample(sum);
   return FallStep(sum);
 }
 
 // positions, velocities, collisions of the current state; the controller's
-// ctrl; the pushes
+// ctrl (at its ticks; held between them); the pushes
 void Runner::Impl::ControlStep(const std::function<void()>* control) {
   const mjModel* m = model.get();
   mjData* d = data.get();
   mj_step1(m, d);
   t = d->time;
-  ready = Ready::kNone;
-  if (control && *control)
-    (*control)();  // step-wise use: the caller's controller
-  else
-    ctl->Step(m, d, *this);
-  GuardControls(d);
+  if (k % control_every == 0) {
+    if (control && *control) {
+      (*control)();  // step-wise use: the caller's controller
+    } else {
+      readout->Fill(d, &readings);
+      ctl->Step(m, d, *this);
+    }
+    GuardControls(d);
+    if (control_every > 1)
+      std::copy(d->ctrl, d->ctrl + m->nu, held_ctrl.begin());
+  } else {
+    std::copy(held_ctrl.begin(), held_ctrl.end(), d->ctrl);
+  }
   if (!drives.empty()) StepDrives(m, d, &drives, m->opt.timestep);
   if (!pushes.empty()) ApplyPushes(d);
   if (opt.step_record) RecordStep(d);

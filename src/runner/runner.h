@@ -2,11 +2,12 @@
 // headless, streaming log.csv and writing summary.json (scenarios/README.md
 // describes both).
 //
-// One step:  mj_step1 -> controller Step (writes ctrl) -> pushes -> mj_step2.
-// A logged sample at step k holds the state at time t_k with the forces,
-// contacts and accelerations computed for that state (mj_step2 computes them
-// before it integrates; the runner reads them with the state of t_k put back
-// for the duration of the read-out).
+// One step:  mj_step1 -> controller Step (writes ctrl; at its ticks, held
+// between them) -> pushes -> mj_step2 -> the sensors recorded
+// (sensor_readout.h). A logged sample at step k holds the state at time t_k
+// with the forces, contacts and accelerations computed for that state (mj_step2
+// computes them before it integrates; the runner reads them with the state of
+// t_k put back for the duration of the read-out).
 #ifndef KUBIR_RUNNER_RUNNER_H_
 #define KUBIR_RUNNER_RUNNER_H_
 

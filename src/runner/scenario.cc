@@ -405,6 +405,75 @@ void ReadMotorConstants(const Reader& r, const YAML::Node& n,
   }
 }
 
+// `sensors`: control rate, and per sensor noise, bias and latency
+void ReadSensors(const Reader& r, const YAML::Node& n, Scenario* s) {
+  SensorConfig& c = s->sensors;
+  r.Map(n, "sensors",
+        {"control_rate", "force_torque", "imu", "encoders", "currents"});
+  c.given = true;
+  if (n["control_rate"]) {
+    // 1 Hz .. 100 kHz; whether it divides the physics rate is checked with
+    // the model's timestep (the runner)
+    c.control_rate =
+        r.Number(n["control_rate"], "sensors.control_rate", 1, 1e5);
+    c.control_rate_line = n["control_rate"].Mark().line + 1;
+  }
+  struct Field {
+    const char* name;
+    SensorChannel* ch;
+    double max_noise, max_bias;  // beyond any sensor's real range
+  };
+  const auto group = [&](const char* key, std::initializer_list<Field> fields,
+                         int* latency) {
+    const YAML::Node g = n[key];
+    if (!g) return;
+    const std::string path = std::string("sensors.") + key;
+    if (!g.IsMap()) r.Fail(g, path, "expected a map of keys");
+    for (auto it = g.begin(); it != g.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      const std::string kp = path + "." + k;
+      if (k == "latency_steps") {
+        *latency = r.Integer(it->second, kp, 1, kMaxSensorLatency);
+        continue;
+      }
+      bool known = false;
+      for (const Field& f : fields) {
+        const std::string base = f.name;
+        if (k == base + "_noise") {
+          f.ch->noise = r.Number(it->second, kp, 0, f.max_noise);
+        } else if (k == base + "_bias") {
+          f.ch->bias = r.Number(it->second, kp, -f.max_bias, f.max_bias);
+        } else {
+          continue;
+        }
+        known = true;
+      }
+      if (!known) {
+        std::string list;
+        for (const Field& f : fields)
+          list += std::string(f.name) + "_noise, " + f.name + "_bias, ";
+        r.Fail(it->first, kp,
+               "unknown key (allowed here: " + list + "latency_steps)");
+      }
+    }
+  };
+  // the ranges: a sensor's full scale (a 92 kg robot's F/T: ~2 kN), far
+  // beyond any noise worth simulating
+  group("force_torque",
+        {{"force", &c.force, 1000, 1000}, {"torque", &c.torque, 100, 100}},
+        &c.ft_latency);
+  group("imu",
+        {{"gyro", &c.gyro, 10, 10},
+         {"accel", &c.accel, 100, 100},
+         {"orientation", &c.orientation, 0.5, 0.5}},
+        &c.imu_latency);
+  group(
+      "encoders",
+      {{"position", &c.position, 0.5, 0.5}, {"velocity", &c.velocity, 10, 10}},
+      &c.encoder_latency);
+  group("currents", {{"current", &c.current, 100, 100}}, &c.current_latency);
+}
+
 // `drives` (dc_motor | ideal) and `drive_overrides`: the values are
 // checked here, groups and motor names against the model when it is loaded
 // (SetUpDrives)
@@ -612,7 +681,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   r.Map(root, "",
         {"name", "description", "model", "timestep", "duration", "initial",
          "seed", "controller", "disturbances", "terrain", "outputs", "fall",
-         "model_overrides", "drives", "drive_overrides"});
+         "model_overrides", "drives", "drive_overrides", "sensors"});
 
   Scenario s;
   s.path = origin;
@@ -664,6 +733,7 @@ Scenario ParseScenario(const std::string& text, const std::string& origin,
   if (root["model_overrides"])
     ReadModelOverrides(r, root["model_overrides"], &s);
   ReadDrives(r, root, &s);
+  if (root["sensors"]) ReadSensors(r, root["sensors"], &s);
   if (s.log_period > s.duration) {
     const YAML::Node o = root["outputs"];
     r.Fail(o && o["log_period"] ? o["log_period"].Mark().line : -1,

@@ -41,6 +41,36 @@ struct VideoOptions {
   bool overlay = true;
 };
 
+// `sensors`: the realism of the robot's sensors (controller.h,
+// SensorReadings) and the controller's rate. Noise is a seeded Gaussian
+// (standard deviation, per component, in the sensor's unit), bias a
+// constant offset; latency in whole physics steps (1: MuJoCo's timing, the
+// reading of the transition just taken).
+struct SensorChannel {
+  double noise = 0, bias = 0;
+  bool Zero() const { return noise == 0 && bias == 0; }
+};
+struct SensorConfig {
+  bool given = false;
+  double control_rate = 0;  // [Hz]; 0: the physics rate
+  int control_rate_line = 0;
+  // force_torque: force [N], torque [N m]
+  SensorChannel force, torque;
+  int ft_latency = 1;
+  // imu: gyro [rad/s], accel [m/s^2], orientation [rad] (a rotation
+  // about each of the site's axes)
+  SensorChannel gyro, accel, orientation;
+  int imu_latency = 1;
+  // encoders: position [rad], velocity [rad/s]
+  SensorChannel position, velocity;
+  int encoder_latency = 1;
+  // currents: motor current [A]
+  SensorChannel current;
+  int current_latency = 1;
+};
+// the longest sensor latency, in steps (100 ms at the shipped 1 kHz)
+constexpr int kMaxSensorLatency = 100;
+
 struct Scenario {
   std::string path;  // the scenario file (or the origin given to Parse)
   std::string dir;   // folder relative paths resolve against
@@ -66,6 +96,7 @@ struct Scenario {
   // `drives` and `drive_overrides` (sim/drive_model.h): the runner sets the
   // drives up on the loaded model
   DriveConfig drives;
+  SensorConfig sensors;  // `sensors`
 
   // `dir`, or the source dir when empty
   std::string Dir() const;

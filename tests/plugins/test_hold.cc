@@ -4,6 +4,7 @@
 // PD hold of one joint (the `joint` parameter) at its initial angle.
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "controller.h"
@@ -18,13 +19,30 @@ class TestHold : public kubir::Controller {
     kd_ = s.params->Double("kd", 2, 0, 1e3);
     nan_at_ = s.params->Double("nan_at", -1);  // write NaN ctrl from then on
     held_.Find(s);
-    use_balance_ = s.params->Bool("balance", false);
-    // contacts(): read first (before balance(), if both)
-    use_contacts_ = s.params->Bool("contacts", false);
+    // the sensors (StepContext::sensors): what of them the log shows
+    use_sensors_ = s.params->Bool("sensors", false);
+    ticks_ = 0;
     s.signals->Add("steps", &steps_);
-    if (use_balance_ || use_contacts_) s.signals->Add("com_z", &com_z_);
-    if (use_contacts_) s.signals->Add("contacts_zmp_x", &contacts_zmp_x_);
-    if (use_balance_) s.signals->Add("balance_zmp_x", &balance_zmp_x_);
+    if (use_sensors_) {
+      s.signals->Add("ticks", &ticks_);
+      const std::pair<const char*, double*> sig[] = {
+          {"com_z", &com_z_},
+          {"left_fz", &left_fz_},
+          {"left_tx", &left_tx_},
+          {"ft_stamp", &ft_stamp_},
+          {"imu_qw", &imu_qw_},
+          {"imu_gyro_x", &gyro_x_},
+          {"imu_stamp", &imu_stamp_},
+          {"enc_q", &enc_q_},
+          {"enc_qd", &enc_qd_},
+          {"enc_stamp", &enc_stamp_},
+          {"current", &current_},
+          {"current_stamp", &current_stamp_},
+          {"sole_height", &sole_height_},
+          {"mass_below", &mass_below_},
+          {"period", &period_}};
+      for (const auto& [name, v] : sig) s.signals->Add(name, v);
+    }
     s.signals->Add("q_ref", held_.target());
     // the held joint's drive limits (StepContext::drive_limits)
     use_limits_ = s.params->Bool("drive_limits", false);
@@ -44,6 +62,7 @@ class TestHold : public kubir::Controller {
       d->ctrl[held_.actuator()] = std::numeric_limits<double>::quiet_NaN();
     }
     steps_ = static_cast<double>(ctx.step());
+    ticks_ += 1;
     if (use_limits_) {
       const kubir::DriveLimitsView l = ctx.drive_limits(held_.actuator());
       modeled_ = l.modeled ? 1 : 0;
@@ -54,22 +73,36 @@ class TestHold : public kubir::Controller {
       ctrl_max_n0_ =
           ctx.drive_limits(held_.actuator(), l.no_load_speed).ctrl_max;
     }
-    if (use_contacts_) {
-      com_z_ = ctx.contacts().com[2];
-      contacts_zmp_x_ = ctx.contacts().zmp[0];
-    }
-    if (use_balance_) {
-      com_z_ = ctx.balance().com[2];
-      balance_zmp_x_ = ctx.balance().zmp[0];
+    if (use_sensors_) {
+      const kubir::SensorReadings& r = ctx.sensors();
+      const int a = held_.actuator();
+      com_z_ = r.base.com[2];
+      left_fz_ = r.foot[0].force[2];
+      left_tx_ = r.foot[0].torque[0];
+      ft_stamp_ = r.foot[0].stamp;
+      sole_height_ = r.foot[0].sole_height;
+      mass_below_ = r.foot[0].mass_below;
+      imu_qw_ = r.imu.quat[0];
+      gyro_x_ = r.imu.gyro[0];
+      imu_stamp_ = r.imu.stamp;
+      enc_q_ = r.joints.present[a] ? r.joints.q[a] : -1;
+      enc_qd_ = r.joints.qd[a];
+      enc_stamp_ = r.joints.stamp;
+      current_ = r.joints.currents_modeled ? r.joints.current[a] : -1;
+      current_stamp_ = r.joints.current_stamp;
+      period_ = ctx.control_period();
     }
   }
   const char* Phase() const override { return "hold"; }
 
  private:
   kubir::test::HeldJoint held_;
-  double kp_ = 0, kd_ = 0, nan_at_ = -1, steps_ = 0, com_z_ = 0;
-  double contacts_zmp_x_ = 0, balance_zmp_x_ = 0;
-  bool use_balance_ = false, use_contacts_ = false, use_limits_ = false;
+  double kp_ = 0, kd_ = 0, nan_at_ = -1, steps_ = 0, ticks_ = 0, com_z_ = 0;
+  double left_fz_ = 0, left_tx_ = 0, ft_stamp_ = 0, imu_qw_ = 0, gyro_x_ = 0;
+  double imu_stamp_ = 0, enc_q_ = 0, enc_qd_ = 0, enc_stamp_ = 0;
+  double current_ = 0, current_stamp_ = 0, sole_height_ = 0, mass_below_ = 0;
+  double period_ = 0;
+  bool use_sensors_ = false, use_limits_ = false;
   double modeled_ = 0, speed_ = 0, ctrl_max_ = 0, ctrl_min_ = 0;
   double no_load_ = 0, ctrl_max_n0_ = 0;
 };
