@@ -30,10 +30,9 @@ void ToFrame(const mjtNum* r, const mjtNum* v, double* out) {
 
 // seeds of the four sensor groups' generators: the scenario's seed mixed
 // with a constant per group (any fixed, distinct values)
-constexpr std::uint64_t kSeedMix[4] = {0x9e3779b97f4a7c15ULL,
-                                       0xc2b2ae3d27d4eb4fULL,
-                                       0x165667b19e3779f9ULL,
-                                       0x27d4eb2f165667c5ULL};
+constexpr std::uint64_t kSeedMix[4] = {
+    0x9e3779b97f4a7c15ULL, 0xc2b2ae3d27d4eb4fULL, 0x165667b19e3779f9ULL,
+    0x27d4eb2f165667c5ULL};
 
 }  // namespace
 
@@ -70,9 +69,8 @@ SensorReadout::SensorReadout(const mjModel* m, const mjData* d,
     if (f.accel_adr >= 0) {
       mju_mulMatTMat(f.accel_rot, sr, d->site_xmat + 9 * acc_site, 3, 3, 3);
     }
-    const int sole = mj_name2id(m, mjOBJ_SITE, (std::string(sides[s]) +
-                                                "_sole")
-                                                   .c_str());
+    const int sole =
+        mj_name2id(m, mjOBJ_SITE, (std::string(sides[s]) + "_sole").c_str());
     if (sole >= 0) {
       mju_sub3(rel, d->site_xpos + 3 * sole, sp);
       double local[3];
@@ -257,8 +255,8 @@ void SensorReadout::Fill(const mjData* d, SensorReadings* out) const {
   std::copy_n(c + current_off_, nu_, j.current.begin());
   // the ideal estimator: the present state
   BaseEstimate& b = out->base;
-  b.com = Eigen::Vector3d(d->subtree_com[0], d->subtree_com[1],
-                          d->subtree_com[2]);
+  b.com =
+      Eigen::Vector3d(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
   if (pelvis_qpos_ >= 0) {
     const mjtNum* q = d->qpos + pelvis_qpos_;
     const mjtNum* v = d->qvel + pelvis_qvel_;

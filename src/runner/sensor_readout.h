@@ -51,8 +51,8 @@ class SensorReadout {
  private:
   struct FtLayout {
     int force_adr = -1, torque_adr = -1, site = -1;
-    int accel_adr = -1;   // the foot accelerometer, -1: none
-    double accel_rot[9];  // its site's frame to the F/T site's (constant)
+    int accel_adr = -1;        // the foot accelerometer, -1: none
+    double accel_rot[9] = {};  // its site's frame to the F/T site's (constant)
     double mass_below = 0, sole_height = 0;
     double com_below[3] = {0, 0, 0};
   };
