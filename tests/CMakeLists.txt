@@ -4,6 +4,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB test_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# the MuJoCo fixture's main, compiled once for every executable that links it
+add_library(kubir_mujoco_test_main OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_test_main.cc)
+target_include_directories(kubir_mujoco_test_main PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(kubir_mujoco_test_main PRIVATE kubir_sim GTest::gtest)
+kubir_target_defaults(kubir_mujoco_test_main TEST)
 foreach(src ${test_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -49,8 +54,7 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE ${libs} GTest::gtest GTest::gtest_main)
   else()
     # the MuJoCo fixture: any MuJoCo warning or error fails the test
-    target_sources(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_test_main.cc)
-    target_link_libraries(${name} PRIVATE ${libs} kubir_sim GTest::gtest)
+    target_link_libraries(${name} PRIVATE kubir_mujoco_test_main ${libs} kubir_sim GTest::gtest)
   endif()
   if(name MATCHES
      "^walk_(footstep_plan|gait|velocity_command|step_adjust|terrain_steps|planner|stabilizer)_test$")
