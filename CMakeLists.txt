@@ -62,11 +62,18 @@ function(kubir_target_defaults target)
       target_compile_options(${target} PRIVATE -O0)
     else()
       target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+      # under ASan clang leaves Eigen's small fixed-size kernels out of line
+      # (the walk then spends most of its time in their calls): inline them
+      # as an uninstrumented build does (the same arithmetic, no FMA on
+      # x86-64, so the logs stay those of the gcc build)
+      target_compile_definitions(${target} PRIVATE
+        "EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
     endif()
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
-  if(KUBIR_FUZZ AND NOT arg_TEST)
-    # coverage for the fuzzer's guidance in every library it links
+  if(KUBIR_FUZZ AND NOT arg_TEST AND target MATCHES "^kubir_")
+    # coverage for the fuzzer's guidance in every library it links (the
+    # area libraries kubir_*; not the plugins, executables or the module)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endfunction()
