@@ -386,6 +386,52 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
   EXPECT_NE(map.find("not in the base"), std::string::npos) << map;
 }
 
+// drive_overrides keys have the model's drive as their default: a design
+// study sweeps them from a base that writes none (walk_forward, ideal
+// drives), the drives set to dc_motor; a motor is a name, the rest numbers
+TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
+  const Sweep s = Parse(
+      "base: walk_forward\n"
+      "set: {drives: dc_motor, drive_overrides.knee.supply_voltage: 36}\n"
+      "axes:\n"
+      "  - path: drive_overrides.knee.motor\n"
+      "    values: [RE40_148867, RE40_148877]\n"
+      "  - path: drive_overrides.knee.screw_lead\n"
+      "    values: [0.002, 0.004]\n"
+      "  - path: drive_overrides.knee.motor_constants.nominal_torque\n"
+      "    values: [0.2]\n");
+  ASSERT_EQ(s.points.size(), 4u);
+  const kubir::Scenario sc = PointScenario(s, 3);
+  EXPECT_EQ(sc.drives.mode, kubir::DriveMode::kDcMotor);
+  ASSERT_EQ(sc.drives.overrides.size(), 1u);
+  const kubir::DriveOverride& o = sc.drives.overrides[0];
+  EXPECT_EQ(o.group, "knee");
+  EXPECT_EQ(o.motor, "RE40_148877");
+  EXPECT_EQ(o.screw_lead, 0.004);
+  EXPECT_EQ(o.supply_voltage, 36);
+  EXPECT_EQ(o.constants.nominal_torque, 0.2);
+
+  // the base's ideal drives kept: the scenario parser refuses the point
+  const std::string ideal = ErrorOf(
+      "base: walk_forward\naxes:\n"
+      "  - path: drive_overrides.knee.screw_lead\n    values: [0.004]\n");
+  EXPECT_NE(ideal.find("point 0"), std::string::npos) << ideal;
+  EXPECT_NE(ideal.find("drive_overrides"), std::string::npos) << ideal;
+  // a key no drive has: the scenario parser's error
+  const std::string key = ErrorOf(
+      "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
+      "  - path: drive_overrides.knee.lead\n    values: [0.004]\n");
+  EXPECT_NE(key.find("'drive_overrides.knee.lead': unknown key"),
+            std::string::npos)
+      << key;
+  // a number where the motor's name goes
+  const std::string motor = ErrorOf(
+      "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
+      "  - path: drive_overrides.knee.motor\n    values: [[1, 2]]\n");
+  EXPECT_NE(motor.find("drive_overrides.knee.motor"), std::string::npos)
+      << motor;
+}
+
 // drive_overrides a sweep sets are set up on the model before anything
 // runs: an unknown motor, or a no-load speed that disagrees with the speed
 // constant, is the sweep's error naming the point and its value

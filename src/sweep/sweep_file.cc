@@ -125,15 +125,29 @@ DriveConfig WithoutLines(DriveConfig c) {
   return c;
 }
 
-// `model_overrides.body_mass_scale` and `model_overrides.motors.G.F`: their
-// defaults are documented (scale 1, the model's lead), so a sweep may set
-// them without the base writing them (the scenario parser checks G and F)
+// `model_overrides.body_mass_scale`, `model_overrides.motors.G.F`,
+// `drive_overrides.G.F` and `drive_overrides.G.motor_constants.F`: their
+// defaults are documented (scale 1, the model's lead, the model's drive), so
+// a sweep may set them without the base writing them (the scenario parser
+// checks G and F, and the drive set-up the values)
 bool IsOverridePath(const std::vector<PathSegment>& segs) {
   for (const PathSegment& s : segs)
     if (s.key.empty()) return false;
-  if (segs.empty() || segs[0].key != "model_overrides") return false;
+  if (segs.empty()) return false;
+  if (segs[0].key == "drive_overrides")
+    return segs.size() == 3 ||
+           (segs.size() == 4 && segs[2].key == "motor_constants");
+  if (segs[0].key != "model_overrides") return false;
   return (segs.size() == 2 && segs[1].key == "body_mass_scale") ||
          (segs.size() == 4 && segs[1].key == "motors");
+}
+
+// what an override path not in the base stands for: a number, but a
+// drive's motor, a catalogue name (text)
+YAML::Node OverridePlaceholder(const std::vector<PathSegment>& segs) {
+  if (segs[0].key == "drive_overrides" && segs.back().key == "motor")
+    return YAML::Node("motor");
+  return YAML::Node("1");
 }
 
 struct Axis {
@@ -213,7 +227,7 @@ class SweepReader {
       } else {
         walked += (walked.empty() ? "" : ".") + s.key;
         if ((!cur.IsMap() || !cur[s.key]) && IsOverridePath(segs))
-          return YAML::Node("1");  // a number, written by Assign
+          return OverridePlaceholder(segs);  // written by Assign
         if (!cur.IsMap() || !cur[s.key])
           Fail(at, path,
                "not in the base scenario " + base_ + " ('" + walked +
