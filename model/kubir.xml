@@ -92,6 +92,10 @@
     <numeric name="motor/RE35_273752" data="0 15 0.0199 480 0.268 0.175 0.0000072 2 6.2 27.2 707 155 0.077 12000 0 0"/>
     <numeric name="motor/RE30_12V" data="0 12 0.0134 712 0.156 0.17 0.00000333 1.7 6 16.2 714 125 0.0477 12000 0 0"/>
     <numeric name="motor/SERVO_1274" data="1 0 0 0 0 0 0 0 0 0 0 0 0 0 1.274 5.236"/>
+    <numeric name="motor/RE50_578296" data="0 24 0.0385 248 0.103 0.236 0.0000536 1.24 3.59 68.5 1510 125 0.405 9500 0 0"/>
+    <numeric name="motor/RE50_578298" data="0 48 0.0934 102 0.608 0.0884 0.0000542 1.24 3.59 69.3 1510 125 0.42 9500 0 0"/>
+    <numeric name="motor/EC4P30_305013" data="0 24 0.0137 697 0.102 0.723 0.00000333 0.209 7.4 2.11 1180 155 0.0956 25000 0 0"/>
+    <numeric name="motor/EC4P30_305015" data="0 48 0.0276 346 0.386 0.356 0.00000333 0.209 7.4 1.98 1180 155 0.0929 25000 0 0"/>
     <!-- drive/<actuator> = supply_voltage current_limit ambient efficiency model_efficiency gearhead screw_lead model_rotor_inertia stage_torque_factor stage_torque_rating feed_force_intermittent axial_load_dynamic max_input_speed reducer_max_input_speed -->
     <numeric name="drive/left_waist_yaw" data="15 15.5 25 0.64 1 5.8 0 0.000003 4.64 1.25 0 0 8000 7100"/>
     <text name="drive_motor/left_waist_yaw" data="RE35_273752"/>

@@ -284,8 +284,9 @@ TEST(SimDrive, MotorConstantsEfficiencyAndReducerLimit) {
 }
 
 // the catalogue's DC motors (model/motors.csv) against the no-load speeds
-// MOTORS.md gives for them at their nominal voltage: a figure typed wrong
-// in the table shows here
+// MOTORS.md (and, for the design study's larger motors, their catalogue
+// pages) give for them at their nominal voltage: a figure typed wrong in the
+// table shows here
 TEST(SimDrive, TheCatalogueGivesItsNoLoadSpeeds) {
   ModelPtr model = LoadModel(DefaultModelPath());
   const struct {
@@ -297,6 +298,11 @@ TEST(SimDrive, TheCatalogueGivesItsNoLoadSpeeds) {
       {"RE35_273757", 5990},  // §2 [F3]
       {"RE35_30V", 7340},     // §2 [I]
       {"RE35_323890", 7820},  // §2 [I]
+      // the larger motors of the design study (model/README.md "Drives")
+      {"RE50_578296", 5950},     // maxon page [F]
+      {"RE50_578298", 4900},     // maxon page [F]
+      {"EC4P30_305013", 16700},  // maxon page [F]
+      {"EC4P30_305015", 16500},  // maxon page [F]
   };
   for (const auto& e : sheet) {
     SCOPED_TRACE(e.motor);
