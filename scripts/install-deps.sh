@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   ffmpeg gnuplot-nox
   clang clang-format libclang-rt-14-dev ninja-build python3
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-yaml
   slurm-wlm munge
 )
 

@@ -88,3 +88,12 @@ foreach(t ${test_srcs})
     add_dependencies(${t} ${kubir_test_plugins} stand roll_sway kubir)
   endif()
 endforeach()
+
+# ---- scripts/capability.py's logic (tests/scripts_capability_test.py): the
+# bisection on a stub, made-up logs and summaries, one 0.3 s run of `stand`;
+# Debian's python3 with python3-yaml (scripts/install-deps.sh)
+add_test(NAME scripts_capability
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts_capability_test.py
+    $<TARGET_FILE:kubir>
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(scripts_capability PROPERTIES TIMEOUT 60)

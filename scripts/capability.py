@@ -1,0 +1,620 @@
+#!/usr/bin/env python3
+"""What KUBIR can do: the capability table's measurements (docs/CAPABILITIES.md).
+
+  scripts/capability.py walk    --out DIR [common options] [--lengths 0.05,0.1,0.15,0.2]
+                                [--scales 0.5:8] [--steps 8]
+  scripts/capability.py thermal --out DIR --length L --scale S [--minutes 10] [common options]
+  scripts/capability.py stairs  --out DIR --way up|down [--max 0.30] [--scale S] [common options]
+  scripts/capability.py slope   --out DIR --way up|down [--max 30] [--scale S] [common options]
+  scripts/capability.py turn    --out DIR [--turn-deg 15] [--scales 0.5:8] [common options]
+  scripts/capability.py cot     DIR      (a `walk` folder: cost of transport against cruise speed)
+
+Common options: --drives dc_motor|ideal (default dc_motor), --drive GROUP.KEY=VALUE
+(drive_overrides, e.g. knee.screw_lead=0.004, knee.motor=RE50_578296), --set PATH=VALUE
+(any sweep `set`), --base SCENARIO, --rounds N, --jobs N, --kubir PATH, and after `--` more
+`kubir sweep` options (`--slurm --wait`). Push recovery is scripts/push_limit.py's
+(with `--set drives=dc_motor`).
+
+Every search is a bisection of one parameter per cell over [easy, hard]: round 0 runs both
+ends, each later round the middle of every open cell (geometric for time scales), one
+`kubir sweep` (zip mode, one point per open cell) per round in DIR/round_NN, so each run is
+an ordinary run folder. The bisection assumes the outcome is monotone in the parameter (a
+slower walk, a lower stair is no harder); it checks nothing between its samples.
+
+`walk`: per step length L (a cell) the time scale s of the base's single- and
+double-support times (the step time) is bisected for the smallest s whose walk is
+*sustained*: the run completed without a fall, the pelvis went at least 90 % of the
+planned steps x L, the model ZMP was >= 1 cm inside the support polygon for >= 98 % of
+the planned single support (docs/WALKING.md's criterion), and no winding reached its
+maximum. Its cruise speed is measured from the log, not the plan: pelvis x between the
+third and the second-to-last lift-off (whole steps, the start and the closing step left
+out) over the time between them. DIR/walk.csv has every run, DIR/walk_limits.csv the
+fastest sustained walk per step length with what stopped the next faster one.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.dirname(HERE)
+GRAVITY = 9.81
+# the walk scenarios' ZMP criterion (docs/WALKING.md): share of the planned
+# single support with the model ZMP >= 1 cm inside the support polygon
+ZMP_INSIDE_MIN = 0.98
+# a completed walk: the pelvis went at least this share of the plan (the
+# walks of docs/WALKING.md end within 3 % of theirs; a walk that stalls or
+# shuffles falls short by far more)
+DISTANCE_MIN_SHARE = 0.9
+# a turn in place is complete when the pelvis turned this share of the plan
+TURN_MIN_SHARE = 0.95
+# a stair or slope climbed: the soles' height change within this of the plan
+# [m] (the sole's 1 cm plate and the landing's placement)
+HEIGHT_TOLERANCE = 0.03
+# time after the walk's last planned step before the run ends [s]: the
+# closing step and standing still again
+SETTLE_TIME = 3.0
+# single supports from the contacts: a landing foot's bounces (double
+# contact shorter than MERGE_GAP) do not end one, and one shorter than
+# MIN_SINGLE_SUPPORT is a bounce itself [s] (the walks' swings last >= 0.45 s)
+MERGE_GAP = 0.15
+MIN_SINGLE_SUPPORT = 0.15
+# the cruise leaves out this many lift-offs at the start and at the end
+CRUISE_SKIP_START = 2
+CRUISE_SKIP_END = 1
+GAIT = "controller.params.gait."
+
+
+# ------------------------------------------------------------------ bisection
+class Cell:
+    """One bisection: the largest value towards `hard` whose run is ok.
+
+    `easy` is the end expected ok (a slow walk, a low stair), `hard` the end
+    expected not; `tol` the resolution, relative when `log` (a time scale),
+    else absolute."""
+
+    def __init__(self, key, easy, hard, tol, log=False):
+        self.key, self.easy, self.hard, self.tol, self.log = key, easy, hard, tol, log
+        self.good = None  # the hardest value found ok
+        self.bad = None  # the easiest value found not ok
+        self.results = {}  # value -> (ok, info)
+
+    def harder(self, a, b):
+        """a is nearer the hard end than b"""
+        return (a - b) * (1 if self.hard > self.easy else -1) > 0
+
+    def record(self, value, ok, info):
+        self.results[value] = (ok, info)
+        if ok and (self.good is None or self.harder(value, self.good)):
+            self.good = value
+        if not ok and (self.bad is None or self.harder(self.bad, value)):
+            self.bad = value
+
+    def closed(self):
+        if self.log:
+            return abs(math.log(self.bad / self.good)) <= math.log1p(self.tol)
+        return abs(self.bad - self.good) <= self.tol
+
+    def next_value(self):
+        """the value to run next, or None when the cell is done"""
+        if not self.results:
+            return self.easy
+        if len(self.results) == 1 and self.good is not None:
+            return self.hard
+        if self.good is None or self.bad is None or self.closed():
+            return None
+        if self.log:
+            return round(math.sqrt(self.good * self.bad), 6)
+        return round(0.5 * (self.good + self.bad), 6)
+
+    def verdict(self):
+        if self.good is None:
+            return "none ok (easy end %g not ok)" % self.easy
+        if self.bad is None:
+            return "ok up to the hard end %g (the limit lies past it)" % self.hard
+        if self.harder(self.good, self.bad):
+            return "not monotone: %g ok, %g not" % (self.good, self.bad)
+        return "limit between %g (ok) and %g (not)" % (self.good, self.bad)
+
+
+def search(cells, run_round, rounds):
+    """Bisect every cell; run_round([(cell, value)]) -> [(ok, info)], one
+    call per round with every open cell's next value. Returns the rounds run."""
+    for r in range(rounds):
+        todo = [(c, c.next_value()) for c in cells]
+        todo = [(c, v) for c, v in todo if v is not None]
+        if not todo:
+            return r
+        for (c, v), (ok, info) in zip(todo, run_round(r, todo)):
+            c.record(v, ok, info)
+    return rounds
+
+
+# ------------------------------------------------------------- reading runs
+def read_log(path, extra=()):
+    """the log's time, pelvis x and yaw, contacts, and the columns whose
+    names end in one of `extra` (a dict name -> list)"""
+    cols = {}
+    with open(path, newline="") as f:
+        r = csv.reader(f)
+        head = next(r)
+        want = {n: i for i, n in enumerate(head)
+                if n in ("time", "qpos_0", "qpos_3", "qpos_6", "left_contact", "right_contact")
+                or any(n.endswith(e) for e in extra)}
+        for n in want:
+            cols[n] = []
+        for row in r:
+            for n, i in want.items():
+                cols[n].append(float(row[i]))
+    return cols
+
+
+def lift_offs(log):
+    """row indices where a single support begins: the contacts' one-foot
+    spans, joined across double-contact gaps shorter than MERGE_GAP (a
+    landing foot's bounces), kept when at least MIN_SINGLE_SUPPORT long"""
+    t = log["time"]
+    one = [lc + rc == 1 for lc, rc in zip(log["left_contact"], log["right_contact"])]
+    spans = []  # [first row, last row] of one-foot contact
+    for i, o in enumerate(one):
+        if not o:
+            continue
+        if spans and spans[-1][1] == i - 1:
+            spans[-1][1] = i
+        elif spans and t[i] - t[spans[-1][1]] < MERGE_GAP:
+            spans[-1][1] = i
+        else:
+            spans.append([i, i])
+    return [a for a, b in spans if t[b] - t[a] >= MIN_SINGLE_SUPPORT]
+
+
+def yaw(log, i):
+    """the pelvis heading [rad] at row i (free joint quaternion w, z; the
+    trunk stays near upright, so yaw = 2 atan2(z, w))"""
+    return 2 * math.atan2(log["qpos_6"][i], log["qpos_3"][i])
+
+
+def cruise(log):
+    """(t0, t1, i0, i1) of the cruise, or None: whole steps from the third to
+    the second-to-last lift-off"""
+    lo = lift_offs(log)
+    if len(lo) < CRUISE_SKIP_START + CRUISE_SKIP_END + 2:
+        return None
+    i0, i1 = lo[CRUISE_SKIP_START], lo[-1 - CRUISE_SKIP_END]
+    return log["time"][i0], log["time"][i1], i0, i1
+
+
+def total_mass(summary):
+    """m from the run's own cost of transport E / (m g |d|), else 92 kg"""
+    run = summary.get("drives", {}).get("run") or {}
+    cot, d = run.get("cost_of_transport"), abs(summary.get("distance_forward_m") or 0)
+    if cot:
+        return run["electrical_energy_j"] / (cot * GRAVITY * d)
+    return 92.0
+
+
+def drive_figures(summary):
+    """the joints most at their limits: (joint, share) at the voltage line,
+    at the current limit, and (joint, temperature, margin) the hottest"""
+    joints = summary.get("drives", {}).get("joints") or {}
+    if not joints:
+        return None
+    volt = max(joints.items(), key=lambda kv: kv[1].get("voltage_limit_fraction", 0))
+    cur = max(joints.items(), key=lambda kv: kv[1].get("current_limit_fraction", 0))
+    hot = min(joints.items(), key=lambda kv: kv[1].get("winding_temp_margin_c", 1e9))
+    return {
+        "voltage": (volt[0], volt[1].get("voltage_limit_fraction", 0)),
+        "current": (cur[0], cur[1].get("current_limit_fraction", 0)),
+        "hottest": (hot[0], hot[1].get("peak_winding_temp_c"), hot[1].get("winding_temp_margin_c")),
+        "first_limit": summary["drives"].get("run", {}).get("first_limit"),
+    }
+
+
+def common_faults(summary):
+    """what makes any run not ok: failed, fell, a winding at its maximum"""
+    if summary.get("status") != "completed":
+        return "run %s: %s" % (summary.get("status"), summary.get("error", ""))
+    if summary.get("fell"):
+        return "fell %.2f s (%s)" % (summary["fall_time"], summary.get("fall_reason", ""))
+    f = drive_figures(summary)
+    if f and f["hottest"][2] is not None and f["hottest"][2] <= 0:
+        return "winding %s at %.1f C, its maximum" % (f["hottest"][0], f["hottest"][1])
+    return None
+
+
+def zmp_fault(summary):
+    z = summary.get("zmp_inside_planned_single_support_fraction")
+    if z is None or z < ZMP_INSIDE_MIN:
+        return "ZMP inside %s of the planned single support (< %g)" % (z, ZMP_INSIDE_MIN)
+    return None
+
+
+def judge_walk(summary, log, planned_m):
+    """(ok, info) of one walk: info has the reason, the cruise speed and the
+    cost of transport over the cruise"""
+    info = {"reason": common_faults(summary), "cruise_mps": None, "cot": None}
+    if info["reason"] is None and (summary.get("distance_forward_m") or 0) < DISTANCE_MIN_SHARE * planned_m:
+        info["reason"] = "walked %.3f m of %.3f m" % (summary.get("distance_forward_m") or 0, planned_m)
+    if info["reason"] is None:
+        info["reason"] = zmp_fault(summary)
+    c = cruise(log) if log is not None else None
+    if c is not None:
+        t0, t1, i0, i1 = c
+        info["cruise_mps"] = (log["qpos_0"][i1] - log["qpos_0"][i0]) / (t1 - t0)
+        powers = [v for k, v in log.items() if k.endswith("_power")]
+        dx = log["qpos_0"][i1] - log["qpos_0"][i0]
+        if powers and dx > 0:
+            dt = log["time"][1] - log["time"][0]
+            e = sum(max(p[i], 0.0) for p in powers for i in range(i0, i1)) * dt
+            info["cot"] = e / (total_mass(summary) * GRAVITY * dx)
+    elif info["reason"] is None:
+        info["reason"] = "no cruise (fewer than %d lift-offs)" % (CRUISE_SKIP_START + CRUISE_SKIP_END + 2)
+    return info["reason"] is None, info
+
+
+# ---------------------------------------------------------------- sweeps
+def base_tree(name):
+    path = name if os.path.isfile(name) else os.path.join(SOURCE, "scenarios", name + ".yaml")
+    with open(path) as f:
+        return path, yaml.safe_load(f)
+
+
+def get(tree, dotted):
+    for k in dotted.split("."):
+        tree = tree[k]
+    return tree
+
+
+def yaml_value(v):
+    return yaml.safe_dump(v, default_flow_style=True).strip().removesuffix("...").strip()
+
+
+def write_sweep(path, base, sets, points):
+    """points: [{path: value}], every point the same paths (zip mode)"""
+    with open(path, "w") as f:
+        f.write("# written by scripts/capability.py\n")
+        f.write("name: %s\nbase: %s\nmode: zip\n" % (os.path.splitext(os.path.basename(path))[0], base))
+        if sets:
+            f.write("set:\n")
+            for k, v in sets:
+                f.write("  %s: %s\n" % (k, v))
+        f.write("axes:\n")
+        for p in points[0]:
+            f.write("  - path: %s\n    values: [%s]\n" % (p, ", ".join(yaml_value(pt[p]) for pt in points)))
+
+
+def run_sweep(a, name, points):
+    """one `kubir sweep` of the points; their summaries (and folders)"""
+    write_sweep(name + ".yaml", a.base_path, a.sets, points)
+    cmd = ["nice", a.kubir, "sweep", name + ".yaml", "--out", name, "--jobs", str(a.jobs)] + a.sweep_args
+    r = subprocess.run(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL)
+    if r.returncode not in (0, 1):
+        sys.exit("capability.py: %s failed (exit %d); see %s" % (" ".join(cmd), r.returncode, name))
+    out = []
+    for i in range(len(points)):
+        folder = os.path.join(name, "runs", "%04d" % i)
+        try:
+            with open(os.path.join(folder, "summary.json")) as f:
+                out.append((json.load(f), folder))
+        except OSError:
+            out.append(({"status": "failed", "error": "no summary.json (see %s/run.log)" % folder}, folder))
+    return out
+
+
+def parse_common(a):
+    a.sets = []
+    if a.drives:
+        a.sets.append(("drives", a.drives))
+    for s in a.drive:
+        k, sep, v = s.partition("=")
+        if not sep or k.count(".") not in (1, 2):
+            sys.exit("capability.py: --drive '%s': expected GROUP.KEY=VALUE" % s)
+        a.sets.append(("drive_overrides." + k, v))
+    for s in a.set:
+        k, sep, v = s.partition("=")
+        if not sep:
+            sys.exit("capability.py: --set '%s': expected PATH=VALUE" % s)
+        a.sets.append((k, v))
+    a.base_path, a.tree = base_tree(a.base)
+    os.makedirs(a.out, exist_ok=True)
+
+
+def scale_range(text):
+    lo, sep, hi = text.partition(":")
+    if not sep or float(lo) <= 0 or float(hi) <= float(lo):
+        sys.exit("capability.py: --scales '%s': expected LOW:HIGH, 0 < LOW < HIGH" % text)
+    return float(lo), float(hi)
+
+
+def timing(a, scale):
+    """the gait's times at `scale` and the run's duration for `steps`"""
+    g = a.tree["controller"]["params"]["gait"]
+    ss, ds = g["single_support_time"] * scale, g["double_support_time"] * scale
+    return ss, ds
+
+
+def walk_duration(a, period, steps):
+    g = a.tree["controller"]["params"]["gait"]
+    return round(g.get("start_time", 1.0) + g.get("start_hold", 0.3) + (steps + 1) * period
+                 + g.get("stop_time", 0.8) + SETTLE_TIME, 3)
+
+
+def fmt(v, spec="%.3f"):
+    return "" if v is None else spec % v
+
+
+# ----------------------------------------------------------------- walk
+WALK_HEAD = ["step_length_m", "time_scale", "single_support_s", "double_support_s",
+             "planned_speed_mps", "sustained", "reason", "cruise_speed_mps", "cost_of_transport",
+             "zmp_inside", "most_at_voltage", "voltage_share", "most_at_current", "current_share",
+             "hottest_winding", "hottest_c", "folder"]
+
+
+def walk_row(length, scale, ss, ds, ok, info, summary, folder):
+    f = drive_figures(summary) or {}
+    v, c, h = f.get("voltage", ("", None)), f.get("current", ("", None)), f.get("hottest", ("", None, None))
+    return [length, scale, round(ss, 6), round(ds, 6), fmt(length / (ss + ds), "%.4f"),
+            "yes" if ok else "no", info["reason"] or "", fmt(info["cruise_mps"], "%.4f"),
+            fmt(info["cot"]), fmt(summary.get("zmp_inside_planned_single_support_fraction")),
+            v[0], fmt(v[1]), c[0], fmt(c[1]), h[0], fmt(h[1], "%.1f"), folder]
+
+
+def cmd_walk(a):
+    lo, hi = scale_range(a.scales)
+    lengths = [float(x) for x in a.lengths.split(",")]
+    cells = [Cell(L, easy=hi, hard=lo, tol=a.tol, log=True) for L in lengths]
+    rows = []
+
+    def run_round(r, todo):
+        points = []
+        for c, s in todo:
+            ss, ds = timing(a, s)
+            points.append({GAIT + "steps": a.steps, GAIT + "step_length": c.key,
+                           GAIT + "single_support_time": round(ss, 6),
+                           GAIT + "double_support_time": round(ds, 6),
+                           "duration": walk_duration(a, ss + ds, a.steps)})
+        results = []
+        for (c, s), pt, (summary, folder) in zip(todo, points, run_sweep(a, os.path.join(a.out, "round_%02d" % r), points)):
+            log_path = os.path.join(folder, "log.csv")
+            log = read_log(log_path, ("_power",)) if os.path.exists(log_path) else None
+            ok, info = judge_walk(summary, log, a.steps * c.key)
+            info["summary"] = summary
+            rows.append(walk_row(c.key, s, pt[GAIT + "single_support_time"], pt[GAIT + "double_support_time"],
+                                 ok, info, summary, folder))
+            results.append((ok, info))
+        write_csv(os.path.join(a.out, "walk.csv"), WALK_HEAD, rows)
+        return results
+
+    search(cells, run_round, a.rounds)
+    limits = []
+    for c in cells:
+        good = c.results.get(c.good, (False, None))[1] if c.good is not None else None
+        bad = c.results.get(c.bad, (False, None))[1] if c.bad is not None else None
+        gf = drive_figures(good["summary"]) if good else None
+        limits.append([c.key, fmt(c.good, "%g"), fmt(good["cruise_mps"], "%.4f") if good else "",
+                       fmt(good["cot"]) if good else "",
+                       ("%s %.3f" % gf["voltage"]) if gf else "",
+                       fmt(c.bad, "%g"), bad["reason"] if bad else "", c.verdict()])
+    write_csv(os.path.join(a.out, "walk_limits.csv"),
+              ["step_length_m", "sustained_scale", "cruise_speed_mps", "cost_of_transport",
+               "most_at_voltage_share", "next_faster_scale", "next_faster_reason", "verdict"], limits)
+    best = max((l for l in limits if l[2]), key=lambda l: float(l[2]), default=None)
+    with open(os.path.join(a.out, "walk_limits.csv")) as f:
+        sys.stdout.write(f.read())
+    if best:
+        print("fastest sustained walk: %s m/s cruise (step %s m, time scale %s)" % (best[2], best[0], best[1]))
+    else:
+        print("no sustained walk in the range")
+
+
+def write_csv(path, head, rows):
+    with open(path + ".partial", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(head)
+        w.writerows(rows)
+    os.replace(path + ".partial", path)
+
+
+# --------------------------------------------------------------- thermal
+def cmd_thermal(a):
+    ss, ds = timing(a, a.scale)
+    period = ss + ds
+    duration = a.minutes * 60
+    g = a.tree["controller"]["params"]["gait"]
+    steps = max(1, int((duration - g.get("start_time", 1.0) - g.get("start_hold", 0.3)
+                        - g.get("stop_time", 0.8) - SETTLE_TIME) / period) - 1)
+    point = {GAIT + "steps": steps, GAIT + "step_length": a.length,
+             GAIT + "single_support_time": round(ss, 6), GAIT + "double_support_time": round(ds, 6),
+             "duration": duration}
+    (summary, folder), = run_sweep(a, os.path.join(a.out, "thermal"), [point])
+    reason = common_faults(summary)
+    log = read_log(os.path.join(folder, "log.csv"), ("_winding_temp",))
+    joints = summary.get("drives", {}).get("joints") or {}
+    rows = []
+    t = log["time"]
+    last_min = next(i for i in range(len(t)) if t[i] >= t[-1] - 60)
+    for j, d in sorted(joints.items()):
+        col = log.get(j + "_winding_temp")
+        if not col or d.get("winding_temp_margin_c") is None:
+            continue
+        t_max = d["peak_winding_temp_c"] + d["winding_temp_margin_c"]
+        over = next((t[i] for i in range(len(col)) if col[i] >= t_max), None)
+        rows.append([j, "%.1f" % col[-1], "%.1f" % max(col), "%.1f" % t_max,
+                     "%.2f" % (col[-1] - col[last_min]), fmt(over / 60 if over is not None else None, "%.2f")])
+    rows.sort(key=lambda r: -float(r[2]))
+    write_csv(os.path.join(a.out, "thermal.csv"),
+              ["joint", "end_c", "peak_c", "max_c", "rise_last_minute_k", "minutes_to_max"], rows)
+    print("thermal: %d steps of %g m at %.3f s per step, %g min: %s" %
+          (steps, a.length, period, a.minutes, reason or "completed, no fall"))
+    for r in rows[:6]:
+        print("  " + ", ".join(r))
+
+
+# ------------------------------------------------------- stairs and slope
+def judge_terrain(summary, planned_rise):
+    reason = common_faults(summary)
+    if reason is None:
+        climbed = (summary.get("terrain") or {}).get("height_climbed_m") or 0.0
+        if abs(climbed - planned_rise) > HEIGHT_TOLERANCE:
+            reason = "height changed %.3f m of %.3f m" % (climbed, planned_rise)
+    return reason is None, {"reason": reason}
+
+
+def cmd_terrain(a, kind):
+    part = a.tree["terrain"][0]
+    if part.get("type") != kind:
+        sys.exit("capability.py: %s's terrain[0] is no %s" % (a.base, kind))
+    key = "rise" if kind == "stairs" else "angle_deg"
+    # stairs: a positive rise, down when `up: false`; a slope down: a
+    # negative angle
+    down = part.get("up", True) is False if kind == "stairs" else part[key] < 0
+    if down != (a.way == "down"):
+        sys.exit("capability.py: %s goes %s, not %s" % (a.base, "down" if down else "up", a.way))
+    sign = -1 if down else 1
+    easy = 0.02 if kind == "stairs" else 2.0 * sign
+    hard = a.max if kind == "stairs" else a.max * sign
+    cells = [Cell(a.way, easy=easy, hard=hard, tol=a.tol)]
+    rows = []
+    ss, ds = timing(a, a.scale)
+
+    def run_round(r, todo):
+        points = []
+        for _, v in todo:
+            pt = {"terrain[0].%s" % key: v, "duration": round(a.tree["duration"] * a.scale, 3)}
+            if a.scale != 1:
+                pt[GAIT + "single_support_time"] = round(ss, 6)
+                pt[GAIT + "double_support_time"] = round(ds, 6)
+            points.append(pt)
+        results = []
+        for (c, v), (summary, folder) in zip(todo, run_sweep(a, os.path.join(a.out, "round_%02d" % r), points)):
+            if kind == "stairs":
+                rise = sign * part["count"] * v
+            else:
+                rise = part["length"] * math.sin(math.radians(v))
+            ok, info = judge_terrain(summary, rise)
+            rows.append([v, "yes" if ok else "no", info["reason"] or "", folder])
+            results.append((ok, info))
+        write_csv(os.path.join(a.out, kind + ".csv"), [key, "ok", "reason", "folder"], rows)
+        return results
+
+    search(cells, run_round, a.rounds)
+    print("%s %s: %s" % (kind, a.way, cells[0].verdict()))
+
+
+# ------------------------------------------------------------------ turn
+def cmd_turn(a):
+    lo, hi = scale_range(a.scales)
+    cells = [Cell(a.turn_deg, easy=hi, hard=lo, tol=a.tol, log=True)]
+    g = a.tree["controller"]["params"]["gait"]
+    steps = g["steps"]
+    rows = []
+
+    def run_round(r, todo):
+        points = []
+        for c, s in todo:
+            ss, ds = timing(a, s)
+            points.append({GAIT + "turn_deg": c.key, GAIT + "single_support_time": round(ss, 6),
+                           GAIT + "double_support_time": round(ds, 6),
+                           "duration": walk_duration(a, ss + ds, steps)})
+        results = []
+        for (c, s), (summary, folder) in zip(todo, run_sweep(a, os.path.join(a.out, "round_%02d" % r), points)):
+            reason = common_faults(summary) or zmp_fault(summary)
+            turned = (summary.get("walk_end") or {}).get("pelvis_turned_deg") or 0.0
+            planned = steps * c.key
+            if reason is None and abs(turned) < TURN_MIN_SHARE * abs(planned):
+                reason = "turned %.1f deg of %.1f" % (turned, planned)
+            rate = None
+            log_path = os.path.join(folder, "log.csv")
+            if os.path.exists(log_path):
+                log = read_log(log_path)
+                cr = cruise(log)
+                if cr:
+                    t0, t1, i0, i1 = cr
+                    turn = math.degrees(yaw(log, i1) - yaw(log, i0))
+                    turn = (turn + 180) % 360 - 180
+                    rate = turn / (t1 - t0)
+            ok = reason is None
+            rows.append([c.key, s, "yes" if ok else "no", reason or "", fmt(rate, "%.2f"), folder])
+            results.append((ok, {"reason": reason, "rate": rate}))
+        write_csv(os.path.join(a.out, "turn.csv"),
+                  ["turn_deg", "time_scale", "ok", "reason", "cruise_turn_rate_deg_s", "folder"], rows)
+        return results
+
+    search(cells, run_round, a.rounds)
+    c = cells[0]
+    best = c.results[c.good][1]["rate"] if c.good is not None else None
+    print("turn in place, %g deg per step: %s; cruise turn rate %s deg/s" % (a.turn_deg, c.verdict(), fmt(best, "%.2f")))
+
+
+# ------------------------------------------------------------------- cot
+def cmd_cot(a):
+    with open(os.path.join(a.folder, "walk.csv")) as f:
+        rows = [r for r in csv.DictReader(f) if r["sustained"] == "yes" and r["cost_of_transport"]]
+    rows.sort(key=lambda r: float(r["cruise_speed_mps"]))
+    print("cruise_speed_mps,cost_of_transport,step_length_m,time_scale")
+    for r in rows:
+        print("%s,%s,%s,%s" % (r["cruise_speed_mps"], r["cost_of_transport"], r["step_length_m"], r["time_scale"]))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+
+    def common(p, base, tol):
+        p.add_argument("--out", required=True)
+        p.add_argument("--base", default=base, help="the scenario varied (a name or a file)")
+        p.add_argument("--drives", default="dc_motor", choices=["dc_motor", "ideal"])
+        p.add_argument("--drive", action="append", default=[], help="GROUP.KEY=VALUE: drive_overrides")
+        p.add_argument("--set", action="append", default=[], help="PATH=VALUE: a sweep `set`")
+        p.add_argument("--rounds", type=int, default=8)
+        p.add_argument("--tol", type=float, default=tol, help="the search's resolution")
+        p.add_argument("--jobs", type=int, default=2)
+        p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
+        p.add_argument("sweep_args", nargs="*", help="after --: more `kubir sweep` options")
+
+    p = sub.add_parser("walk", help="the fastest sustained walk")
+    common(p, "walk_forward", 0.04)
+    p.add_argument("--lengths", default="0.05,0.1,0.15,0.2")
+    p.add_argument("--scales", default="0.5:8", help="time scale range LOW:HIGH of the base's step times")
+    p.add_argument("--steps", type=int, default=8)
+    p = sub.add_parser("thermal", help="a long walk's winding temperatures")
+    common(p, "walk_forward", 0)
+    p.add_argument("--length", type=float, required=True)
+    p.add_argument("--scale", type=float, required=True)
+    p.add_argument("--minutes", type=float, default=10)
+    for kind, base, mx, tol in (("stairs", "stairs_%s", 0.30, 0.01), ("slope", "slope_%s", 30.0, 1.0)):
+        p = sub.add_parser(kind, help="the highest stair" if kind == "stairs" else "the steepest slope")
+        common(p, None, tol)
+        p.add_argument("--way", choices=["up", "down"], required=True)
+        p.add_argument("--max", type=float, default=mx)
+        p.add_argument("--scale", type=float, default=1.0, help="time scale of the base's step times")
+        p.set_defaults(base_pattern=base)
+    p = sub.add_parser("turn", help="the fastest turn in place")
+    common(p, "turn_in_place", 0.04)
+    p.add_argument("--turn-deg", type=float, default=15)
+    p.add_argument("--scales", default="0.5:8")
+    p = sub.add_parser("cot", help="cost of transport against cruise speed of a walk folder")
+    p.add_argument("folder")
+    a = ap.parse_args()
+    if a.cmd == "cot":
+        return cmd_cot(a)
+    if a.base is None:
+        a.base = a.base_pattern % a.way
+    parse_common(a)
+    if a.cmd == "walk":
+        cmd_walk(a)
+    elif a.cmd == "thermal":
+        cmd_thermal(a)
+    elif a.cmd in ("stairs", "slope"):
+        cmd_terrain(a, a.cmd)
+    else:
+        cmd_turn(a)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+"""scripts/capability.py's logic: the bisection on a stub, the cruise from a
+made-up log, the sustained-walk criterion on made-up summaries, and the
+readers on one tiny real run (docs/CAPABILITIES.md).
+
+  tests/scripts_capability_test.py KUBIR   (the `kubir` program; ctest passes it)
+"""
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+import capability as cap  # noqa: E402
+
+KUBIR = None
+
+
+class Bisection(unittest.TestCase):
+    def stub(self, thresholds, calls):
+        """ok when the value is on the easy side of the cell's threshold"""
+        def run_round(r, todo):
+            calls.append([(c.key, v) for c, v in todo])
+            out = []
+            for c, v in todo:
+                t = thresholds[c.key]
+                ok = v >= t if c.hard < c.easy else v <= t
+                out.append((ok, {"v": v}))
+            return out
+        return run_round
+
+    def test_time_scale_cells_converge_together(self):
+        # two walk cells (step lengths) with the limit at scale 2.3 and 5.1
+        thresholds = {0.1: 2.3, 0.2: 5.1}
+        cells = [cap.Cell(k, easy=8, hard=0.5, tol=0.04, log=True) for k in thresholds]
+        calls = []
+        rounds = cap.search(cells, self.stub(thresholds, calls), 20)
+        for c in cells:
+            t = thresholds[c.key]
+            self.assertGreaterEqual(c.good, t)
+            self.assertLess(c.bad, t)
+            self.assertLessEqual(c.good / c.bad, 1.04 + 1e-9)
+            self.assertTrue(c.verdict().startswith("limit between"))
+        # round 0 and 1 run both ends of every cell, then one value per open
+        # cell per round: log2(log(16) / log(1.04)) ~ 6 halvings
+        self.assertEqual(calls[0], [(0.1, 8), (0.2, 8)])
+        self.assertEqual(calls[1], [(0.1, 0.5), (0.2, 0.5)])
+        self.assertLessEqual(rounds, 2 + 7)
+        self.assertTrue(all(len(r) <= 2 for r in calls))
+
+    def test_absolute_cell_and_its_ends(self):
+        # a stair: ok up to 0.12 m, 1 cm resolution
+        c = cap.Cell("up", easy=0.02, hard=0.30, tol=0.01)
+        cap.search([c], self.stub({"up": 0.12}, []), 20)
+        self.assertLessEqual(c.good, 0.12)
+        self.assertGreater(c.bad, 0.12)
+        self.assertLessEqual(c.bad - c.good, 0.01 + 1e-9)
+        # the easy end not ok: one run, no limit
+        calls = []
+        e = cap.Cell("up", easy=0.02, hard=0.30, tol=0.01)
+        cap.search([e], self.stub({"up": 0.01}, calls), 20)
+        self.assertEqual(len(calls), 1)
+        self.assertIsNone(e.good)
+        self.assertTrue(e.verdict().startswith("none ok"))
+        # the hard end ok: two runs, the limit past the range
+        calls = []
+        h = cap.Cell("up", easy=0.02, hard=0.30, tol=0.01)
+        cap.search([h], self.stub({"up": 0.5}, calls), 20)
+        self.assertEqual(len(calls), 2)
+        self.assertEqual(h.good, 0.30)
+        self.assertIn("past it", h.verdict())
+
+
+def made_up_log(speed, period, steps, bounce):
+    """a walk at `speed`: double support then single support each step, each
+    touchdown with a 10 ms bounce when `bounce`"""
+    dt = 0.005
+    log = {k: [] for k in ("time", "qpos_0", "qpos_3", "qpos_6", "left_contact", "right_contact")}
+    t = 0.0
+    end = (steps + 2) * period
+    while t < end:
+        phase = (t % period) / period
+        step = int(t // period)
+        single = 1 <= step <= steps and phase >= 0.4
+        # the landing foot bounces once, 10 ms after touchdown
+        bounced = bounce and step >= 2 and 0.02 <= phase * period < 0.03
+        left = 1 if not single or step % 2 == 0 else 0
+        right = 1 if not single or step % 2 == 1 else 0
+        if bounced:
+            left, right = (1, 0) if step % 2 else (0, 1)
+        log["time"].append(t)
+        log["qpos_0"].append(speed * t)
+        log["qpos_3"].append(1.0)
+        log["qpos_6"].append(0.0)
+        log["left_contact"].append(left)
+        log["right_contact"].append(right)
+        t = round(t + dt, 9)
+    return log
+
+
+class Cruise(unittest.TestCase):
+    def test_cruise_speed_of_a_made_up_walk(self):
+        log = made_up_log(0.12, 1.5, 8, bounce=True)
+        # the bounces are no steps: 8 single supports
+        self.assertEqual(len(cap.lift_offs(log)), 8)
+        t0, t1, i0, i1 = cap.cruise(log)
+        self.assertAlmostEqual((log["qpos_0"][i1] - log["qpos_0"][i0]) / (t1 - t0), 0.12, places=9)
+        # whole steps: from the third lift-off to the second-to-last
+        self.assertAlmostEqual(t1 - t0, 4 * 1.5, places=6)
+
+    def test_too_few_steps_have_no_cruise(self):
+        self.assertIsNone(cap.cruise(made_up_log(0.1, 1.0, 3, bounce=False)))
+
+
+def summary(**kw):
+    s = {"status": "completed", "fell": False, "fall_time": None, "distance_forward_m": 1.6,
+         "zmp_inside_planned_single_support_fraction": 0.99,
+         "drives": {"run": {}, "joints": {
+             "left_knee": {"voltage_limit_fraction": 0.2, "current_limit_fraction": 0.0,
+                           "peak_winding_temp_c": 40.0, "winding_temp_margin_c": 115.0}}}}
+    s.update(kw)
+    return s
+
+
+class Sustained(unittest.TestCase):
+    def judge(self, s):
+        return cap.judge_walk(s, made_up_log(0.1, 1.6, 8, bounce=False), 8 * 0.2)
+
+    def test_what_a_sustained_walk_needs(self):
+        ok, info = self.judge(summary())
+        self.assertTrue(ok, info["reason"])
+        self.assertAlmostEqual(info["cruise_mps"], 0.1, places=9)
+        fell = summary(fell=True, fall_time=6.7, fall_reason="pelvis below 0.6 m")
+        for s, why in ((fell, "fell 6.70 s"),
+                       (summary(distance_forward_m=1.0), "walked 1.000 m of 1.600 m"),
+                       (summary(zmp_inside_planned_single_support_fraction=0.97), "ZMP inside 0.97"),
+                       (summary(status="failed", error="diverged"), "run failed")):
+            ok, info = self.judge(s)
+            self.assertFalse(ok)
+            self.assertIn(why, info["reason"])
+        hot = summary()
+        hot["drives"]["joints"]["left_knee"].update(peak_winding_temp_c=155.0, winding_temp_margin_c=0.0)
+        ok, info = self.judge(hot)
+        self.assertFalse(ok)
+        self.assertIn("winding left_knee at 155.0 C", info["reason"])
+
+
+class RealRun(unittest.TestCase):
+    def test_the_readers_take_a_real_run(self):
+        # `stand` for 0.3 s on the drives: its log has the columns the
+        # script reads, its summary the drives section; it walks nowhere
+        with tempfile.TemporaryDirectory() as d:
+            subprocess.run([KUBIR, "run", "stand", "--duration", "0.3", "--out", d], check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            import json
+            with open(os.path.join(d, "summary.json")) as f:
+                s = json.load(f)
+            log = cap.read_log(os.path.join(d, "log.csv"), ("_power",))
+            self.assertEqual(len(log["time"]), s["samples"])
+            self.assertIn("left_knee_power", log)
+            self.assertTrue(math.isfinite(cap.yaw(log, 0)))
+            self.assertEqual(cap.lift_offs(log), [])
+            figures = cap.drive_figures(s)
+            self.assertIsNotNone(figures)
+            ok, info = cap.judge_walk(s, log, 1.0)
+            self.assertFalse(ok)
+            self.assertIn("walked", info["reason"])
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit("usage: scripts_capability_test.py KUBIR")
+    KUBIR = sys.argv.pop(1)
+    unittest.main()
