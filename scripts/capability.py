@@ -68,6 +68,11 @@ MIN_SINGLE_SUPPORT = 0.15
 CRUISE_SKIP_START = 2
 CRUISE_SKIP_END = 1
 GAIT = "controller.params.gait."
+# the leg-pitch drives: a drive_overrides group's joint kinds, and the
+# model's motor of each (scripts/gen_model.py DRIVE), for the added mass
+GROUP_KINDS = {"knee": ("knee",), "thigh": ("thigh",), "ankle_pitch": ("ankle_pitch",),
+               "screw": ("thigh", "knee", "ankle_pitch")}
+MODEL_MOTOR = {"thigh": "RE35_273752", "knee": "RE40_148867", "ankle_pitch": "RE40_148867"}
 
 
 # ------------------------------------------------------------------ bisection
@@ -320,6 +325,11 @@ def parse_common(a):
         if not sep:
             sys.exit("capability.py: --set '%s': expected PATH=VALUE" % s)
         a.sets.append((k, v))
+    a.designs = None
+    if getattr(a, "design", None):
+        base, sets, a.designs = read_designs(a.design)
+        a.base = base or a.base
+        a.sets = [(k, v) for k, v in sets if k != "drives" or not a.drives] + a.sets
     a.base_path, a.tree = base_tree(a.base)
     os.makedirs(a.out, exist_ok=True)
 
@@ -364,52 +374,114 @@ def walk_row(length, scale, ss, ds, ok, info, summary, folder):
             v[0], fmt(v[1]), c[0], fmt(c[1]), h[0], fmt(h[1], "%.1f"), folder]
 
 
+def read_motor_masses():
+    """name -> mass [kg] from model/motors.csv's `mass` column [g]"""
+    with open(os.path.join(SOURCE, "model", "motors.csv"), encoding="utf-8") as f:
+        rows = [line for line in f.read().splitlines() if line and not line.startswith("#")]
+    head = rows[0].split(",")
+    out = {}
+    for line in rows[1:]:
+        r = dict(zip(head, line.split(",", len(head) - 1)))
+        out[r["name"]] = float(r["mass"]) * 1e-3
+    return out
+
+
+def added_mass(design):
+    """the motors' added mass [kg] of a design: every `drive_overrides.G.motor`
+    of a leg-pitch group, both sides, against the model's motor"""
+    masses = read_motor_masses()
+    total = 0.0
+    for path, value in design:
+        parts = path.split(".")
+        if len(parts) == 3 and parts[0] == "drive_overrides" and parts[2] == "motor":
+            for kind in GROUP_KINDS.get(parts[1], ()):
+                total += 2 * (masses[str(value)] - masses[MODEL_MOTOR[kind]])
+    return total
+
+
+def read_designs(path):
+    """a sweep file's points as designs: [[(path, value)]], and its base and
+    set (the walk search's base and sets)"""
+    with open(path) as f:
+        doc = yaml.safe_load(f)
+    axes = doc.get("axes") or []
+    for ax in axes:
+        if "values" not in ax:
+            sys.exit("capability.py: --design %s: axis %s: only `values` axes" % (path, ax.get("path")))
+    if doc.get("mode", "grid") == "zip":
+        n = len(axes[0]["values"])
+        designs = [[(ax["path"], ax["values"][i]) for ax in axes] for i in range(n)]
+    else:
+        designs = [[]]
+        for ax in axes:
+            designs = [d + [(ax["path"], v)] for d in designs for v in ax["values"]]
+    # the search owns the gait's steps, length and times and the duration
+    sets = [(k, v) for k, v in (doc.get("set") or {}).items()
+            if k != "duration" and not k.startswith(GAIT)]
+    return doc.get("base"), sets, designs
+
+
 def cmd_walk(a):
     lo, hi = scale_range(a.scales)
     lengths = [float(x) for x in a.lengths.split(",")]
-    cells = [Cell(L, easy=hi, hard=lo, tol=a.tol, log=True) for L in lengths]
+    designs = a.designs or [[]]
+    cells = [Cell((k, L), easy=hi, hard=lo, tol=a.tol, log=True)
+             for k in range(len(designs)) for L in lengths]
     rows = []
+    design_head = [p for p, _ in designs[0]]
 
     def run_round(r, todo):
         points = []
         for c, s in todo:
             ss, ds = timing(a, s)
-            points.append({GAIT + "steps": a.steps, GAIT + "step_length": c.key,
-                           GAIT + "single_support_time": round(ss, 6),
-                           GAIT + "double_support_time": round(ds, 6),
-                           "duration": walk_duration(a, ss + ds, a.steps)})
+            pt = {p: v for p, v in designs[c.key[0]]}
+            pt.update({GAIT + "steps": a.steps, GAIT + "step_length": c.key[1],
+                       GAIT + "single_support_time": round(ss, 6),
+                       GAIT + "double_support_time": round(ds, 6),
+                       "duration": walk_duration(a, ss + ds, a.steps)})
+            points.append(pt)
         results = []
         for (c, s), pt, (summary, folder) in zip(todo, points, run_sweep(a, os.path.join(a.out, "round_%02d" % r), points)):
             log_path = os.path.join(folder, "log.csv")
             log = read_log(log_path, ("_power",)) if os.path.exists(log_path) else None
-            ok, info = judge_walk(summary, log, a.steps * c.key)
+            ok, info = judge_walk(summary, log, a.steps * c.key[1])
             info["summary"] = summary
-            rows.append(walk_row(c.key, s, pt[GAIT + "single_support_time"], pt[GAIT + "double_support_time"],
-                                 ok, info, summary, folder))
+            rows.append([v for _, v in designs[c.key[0]]] +
+                        walk_row(c.key[1], s, pt[GAIT + "single_support_time"],
+                                 pt[GAIT + "double_support_time"], ok, info, summary, folder))
             results.append((ok, info))
-        write_csv(os.path.join(a.out, "walk.csv"), WALK_HEAD, rows)
+        write_csv(os.path.join(a.out, "walk.csv"), design_head + WALK_HEAD, rows)
         return results
 
     search(cells, run_round, a.rounds)
     limits = []
     for c in cells:
-        good = c.results.get(c.good, (False, None))[1] if c.good is not None else None
-        bad = c.results.get(c.bad, (False, None))[1] if c.bad is not None else None
+        good = c.results[c.good][1] if c.good is not None else None
+        bad = c.results[c.bad][1] if c.bad is not None else None
         gf = drive_figures(good["summary"]) if good else None
-        limits.append([c.key, fmt(c.good, "%g"), fmt(good["cruise_mps"], "%.4f") if good else "",
-                       fmt(good["cot"]) if good else "",
-                       ("%s %.3f" % gf["voltage"]) if gf else "",
-                       fmt(c.bad, "%g"), bad["reason"] if bad else "", c.verdict()])
+        limits.append([v for _, v in designs[c.key[0]]] + [
+            "%.2f" % added_mass(designs[c.key[0]]), c.key[1], fmt(c.good, "%g"),
+            fmt(good["cruise_mps"], "%.4f") if good else "", fmt(good["cot"]) if good else "",
+            ("%s %.3f" % gf["voltage"]) if gf else "",
+            ("%s %.1f" % (gf["hottest"][0], gf["hottest"][2])) if gf else "",
+            fmt(c.bad, "%g"), bad["reason"] if bad else "", c.verdict()])
     write_csv(os.path.join(a.out, "walk_limits.csv"),
-              ["step_length_m", "sustained_scale", "cruise_speed_mps", "cost_of_transport",
-               "most_at_voltage_share", "next_faster_scale", "next_faster_reason", "verdict"], limits)
-    best = max((l for l in limits if l[2]), key=lambda l: float(l[2]), default=None)
+              design_head + ["added_motor_mass_kg", "step_length_m", "sustained_scale",
+                             "cruise_speed_mps", "cost_of_transport", "most_at_voltage_share",
+                             "hottest_winding_margin_c", "next_faster_scale", "next_faster_reason",
+                             "verdict"], limits)
     with open(os.path.join(a.out, "walk_limits.csv")) as f:
         sys.stdout.write(f.read())
-    if best:
-        print("fastest sustained walk: %s m/s cruise (step %s m, time scale %s)" % (best[2], best[0], best[1]))
-    else:
-        print("no sustained walk in the range")
+    n = len(design_head)
+    for k in range(len(designs)):
+        mine = [lim for lim in limits[k * len(lengths):(k + 1) * len(lengths)] if lim[n + 3]]
+        best = max(mine, key=lambda lim: float(lim[n + 3]), default=None)
+        label = ", ".join("%s=%s" % pv for pv in designs[k]) or "as built"
+        if best:
+            print("%s: fastest sustained walk %s m/s cruise (step %s m, time scale %s)" %
+                  (label, best[n + 3], best[n + 1], best[n + 2]))
+        else:
+            print("%s: no sustained walk in the range" % label)
 
 
 def write_csv(path, head, rows):
@@ -582,6 +654,7 @@ def main():
     p.add_argument("--lengths", default="0.05,0.1,0.15,0.2")
     p.add_argument("--scales", default="0.5:8", help="time scale range LOW:HIGH of the base's step times")
     p.add_argument("--steps", type=int, default=8)
+    p.add_argument("--design", help="a sweep file (scenarios/sweeps/drive_*.yaml): the search per point")
     p = sub.add_parser("thermal", help="a long walk's winding temperatures")
     common(p, "walk_forward", 0)
     p.add_argument("--length", type=float, required=True)

@@ -342,6 +342,42 @@ TEST(SweepFile, ShippedStudySweepsExpandToTheirDocumentedPoints) {
   }
 }
 
+// the design study's sweeps over the leg-pitch drives (issue 28,
+// docs/CAPABILITIES.md): each point's drives as the file says
+TEST(SweepFile, ShippedDriveSweepsSetTheLegPitchDrives) {
+  const Sweep lead = kubir::LoadSweep(kDir + "/drive_lead.yaml");
+  ASSERT_EQ(lead.points.size(), 9u);
+  const kubir::Scenario l8 = PointScenario(lead, 5);
+  EXPECT_EQ(l8.drives.mode, kubir::DriveMode::kDcMotor);
+  ASSERT_EQ(l8.drives.overrides.size(), 1u);
+  EXPECT_EQ(l8.drives.overrides[0].group, "screw");
+  EXPECT_EQ(l8.drives.overrides[0].screw_lead, 0.008);
+  EXPECT_EQ(l8.params.Int("gait.steps", 0), 8);
+
+  const Sweep gear = kubir::LoadSweep(kDir + "/drive_gearhead.yaml");
+  ASSERT_EQ(gear.points.size(), 5u);
+  EXPECT_EQ(PointScenario(gear, 2).drives.overrides[0].gearhead, 3.7);
+
+  // zip: one supply factor a point, the three joint kinds together
+  const Sweep volt = kubir::LoadSweep(kDir + "/drive_voltage.yaml");
+  ASSERT_EQ(volt.points.size(), 4u);
+  const kubir::Scenario v3 = PointScenario(volt, 3);
+  ASSERT_EQ(v3.drives.overrides.size(), 3u);
+  for (const kubir::DriveOverride& o : v3.drives.overrides)
+    EXPECT_EQ(o.supply_voltage, o.group == "thigh" ? 30 : 48) << o.group;
+
+  // zip: a catalogue motor a point, at its nominal voltage
+  const Sweep motor = kubir::LoadSweep(kDir + "/drive_motor.yaml");
+  ASSERT_EQ(motor.points.size(), 6u);
+  const kubir::Scenario m2 = PointScenario(motor, 2);
+  ASSERT_EQ(m2.drives.overrides.size(), 2u);
+  for (const kubir::DriveOverride& o : m2.drives.overrides) {
+    EXPECT_EQ(o.motor, "RE50_578296") << o.group;
+    EXPECT_EQ(o.supply_voltage, 24) << o.group;
+    EXPECT_EQ(o.current_limit, 42.1) << o.group;
+  }
+}
+
 // model_overrides keys have documented defaults: a sweep reaches them
 // without the base writing them; their groups are checked against the model
 // before anything runs
