@@ -68,6 +68,12 @@ MIN_SINGLE_SUPPORT = 0.15
 CRUISE_SKIP_START = 2
 CRUISE_SKIP_END = 1
 GAIT = "controller.params.gait."
+# the walk controller's largest `gait.steps`
+MAX_WALK_STEPS = 200
+# the drive model's ambient [C] and copper's resistance coefficient [1/K]
+# (model/README.md "Drives", MOTORS.md §6)
+AMBIENT = 25.0
+COPPER_ALPHA = 0.0039
 # the leg-pitch drives: a drive_overrides group's joint kinds, and the
 # model's motor of each (scripts/gen_model.py DRIVE), for the added mass
 GROUP_KINDS = {"knee": ("knee",), "thigh": ("thigh",), "ankle_pitch": ("ankle_pitch",),
@@ -124,7 +130,7 @@ class Cell:
             return "ok up to the hard end %g (the limit lies past it)" % self.hard
         if self.harder(self.good, self.bad):
             return "not monotone: %g ok, %g not" % (self.good, self.bad)
-        return "limit between %g (ok) and %g (not)" % (self.good, self.bad)
+        return "limit between %.7g (ok) and %.7g (not)" % (self.good, self.bad)
 
 
 def search(cells, run_round, rounds):
@@ -460,11 +466,11 @@ def cmd_walk(a):
         bad = c.results[c.bad][1] if c.bad is not None else None
         gf = drive_figures(good["summary"]) if good else None
         limits.append([v for _, v in designs[c.key[0]]] + [
-            "%.2f" % added_mass(designs[c.key[0]]), c.key[1], fmt(c.good, "%g"),
+            "%.2f" % added_mass(designs[c.key[0]]), c.key[1], fmt(c.good, "%.7g"),
             fmt(good["cruise_mps"], "%.4f") if good else "", fmt(good["cot"]) if good else "",
             ("%s %.3f" % gf["voltage"]) if gf else "",
             ("%s %.1f" % (gf["hottest"][0], gf["hottest"][2])) if gf else "",
-            fmt(c.bad, "%g"), bad["reason"] if bad else "", c.verdict()])
+            fmt(c.bad, "%.7g"), bad["reason"] if bad else "", c.verdict()])
     write_csv(os.path.join(a.out, "walk_limits.csv"),
               design_head + ["added_motor_mass_kg", "step_length_m", "sustained_scale",
                              "cruise_speed_mps", "cost_of_transport", "most_at_voltage_share",
@@ -493,37 +499,69 @@ def write_csv(path, head, rows):
 
 
 # --------------------------------------------------------------- thermal
+def read_motor_thermal():
+    """name -> (Rth1 + Rth2 [K/W], T_max [C]) from model/motors.csv"""
+    with open(os.path.join(SOURCE, "model", "motors.csv"), encoding="utf-8") as f:
+        rows = [line for line in f.read().splitlines() if line and not line.startswith("#")]
+    head = rows[0].split(",")
+    out = {}
+    for line in rows[1:]:
+        r = dict(zip(head, line.split(",", len(head) - 1)))
+        out[r["name"]] = (float(r["Rth1"]) + float(r["Rth2"]), float(r["T_max"]))
+    return out
+
+
+def steady_winding(i2, r25, rth, ambient=AMBIENT):
+    """the winding's steady state [C] at a mean I^2 [A^2]: T = Ta + Rth
+    R25 (1 + a (T - 25)) I^2 (MOTORS.md §6), or inf past thermal runaway"""
+    k = rth * r25 * i2
+    den = 1 - k * COPPER_ALPHA
+    return math.inf if den <= 0 else (ambient + k * (1 - 25 * COPPER_ALPHA)) / den
+
+
 def cmd_thermal(a):
     ss, ds = timing(a, a.scale)
     period = ss + ds
-    duration = a.minutes * 60
     g = a.tree["controller"]["params"]["gait"]
-    steps = max(1, int((duration - g.get("start_time", 1.0) - g.get("start_hold", 0.3)
+    steps = max(1, int((a.minutes * 60 - g.get("start_time", 1.0) - g.get("start_hold", 0.3)
                         - g.get("stop_time", 0.8) - SETTLE_TIME) / period) - 1)
+    steps = min(steps, MAX_WALK_STEPS)
+    duration = min(a.minutes * 60, walk_duration(a, period, steps))
     point = {GAIT + "steps": steps, GAIT + "step_length": a.length,
              GAIT + "single_support_time": round(ss, 6), GAIT + "double_support_time": round(ds, 6),
-             "duration": duration}
+             "duration": round(duration, 3)}
     (summary, folder), = run_sweep(a, os.path.join(a.out, "thermal"), [point])
     reason = common_faults(summary)
-    log = read_log(os.path.join(folder, "log.csv"), ("_winding_temp",))
+    if not os.path.exists(os.path.join(folder, "log.csv")):
+        sys.exit("capability.py: thermal: %s" % reason)
+    log = read_log(os.path.join(folder, "log.csv"), ("_winding_temp", "_current"))
     joints = summary.get("drives", {}).get("joints") or {}
+    thermal = read_motor_thermal()
     rows = []
     t = log["time"]
     last_min = next(i for i in range(len(t)) if t[i] >= t[-1] - 60)
+    # the walk's steady state: mean I^2 over its last minute of walking
+    walk_end = max(0, len(t) - 1 - int(SETTLE_TIME / (t[1] - t[0])))
+    walk_min = next(i for i in range(len(t)) if t[i] >= t[walk_end] - 60)
     for j, d in sorted(joints.items()):
-        col = log.get(j + "_winding_temp")
-        if not col or d.get("winding_temp_margin_c") is None:
+        col, cur = log.get(j + "_winding_temp"), log.get(j + "_current")
+        if not col or d.get("winding_temp_margin_c") is None or d.get("motor") not in thermal:
             continue
         t_max = d["peak_winding_temp_c"] + d["winding_temp_margin_c"]
         over = next((t[i] for i in range(len(col)) if col[i] >= t_max), None)
+        i2 = sum(c * c for c in cur[walk_min:walk_end]) / max(1, walk_end - walk_min)
+        steady = steady_winding(i2, d["resistance_ohm"], thermal[d["motor"]][0])
         rows.append([j, "%.1f" % col[-1], "%.1f" % max(col), "%.1f" % t_max,
-                     "%.2f" % (col[-1] - col[last_min]), fmt(over / 60 if over is not None else None, "%.2f")])
-    rows.sort(key=lambda r: -float(r[2]))
+                     "%.2f" % (col[-1] - col[last_min]), "%.1f" % steady,
+                     fmt(over / 60 if over is not None else None, "%.2f")])
+    rows.sort(key=lambda r: -float(r[5]))
     write_csv(os.path.join(a.out, "thermal.csv"),
-              ["joint", "end_c", "peak_c", "max_c", "rise_last_minute_k", "minutes_to_max"], rows)
-    print("thermal: %d steps of %g m at %.3f s per step, %g min: %s" %
-          (steps, a.length, period, a.minutes, reason or "completed, no fall"))
-    for r in rows[:6]:
+              ["joint", "end_c", "peak_c", "max_c", "rise_last_minute_k", "steady_state_c",
+               "minutes_to_max"], rows)
+    print("thermal: %d steps of %g m at %.3f s per step, %.2f min simulated: %s" %
+          (steps, a.length, period, duration / 60, reason or "completed, no fall"))
+    print("joint, end C, peak C, max C, rise in the last minute K, steady state C, minutes to max")
+    for r in rows[:8]:
         print("  " + ", ".join(r))
 
 

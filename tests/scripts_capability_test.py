@@ -147,6 +147,20 @@ class Sustained(unittest.TestCase):
         self.assertIn("winding left_knee at 155.0 C", info["reason"])
 
 
+class SteadyWinding(unittest.TestCase):
+    def test_steady_state_solves_the_two_node_balance(self):
+        # RE 40: R 0.299 ohm, Rth 1.93 + 4.65 K/W, 6 A continuous
+        t = cap.steady_winding(36.0, 0.299, 6.58)
+        r = 0.299 * (1 + cap.COPPER_ALPHA * (t - 25))
+        self.assertAlmostEqual(t, cap.AMBIENT + 6.58 * r * 36.0, places=9)
+        # near the catalogue's continuous current the winding nears 155 C
+        self.assertGreater(t, 110)
+        self.assertLess(t, 155)
+        # no current, ambient; past thermal runaway, no steady state
+        self.assertEqual(cap.steady_winding(0.0, 0.299, 6.58), cap.AMBIENT)
+        self.assertEqual(cap.steady_winding(1e4, 0.299, 6.58), math.inf)
+
+
 class RealRun(unittest.TestCase):
     def test_the_readers_take_a_real_run(self):
         # `stand` for 0.3 s on the drives: its log has the columns the
