@@ -68,6 +68,8 @@ MIN_SINGLE_SUPPORT = 0.15
 CRUISE_SKIP_START = 2
 CRUISE_SKIP_END = 1
 GAIT = "controller.params.gait."
+# a fallen walk's last seconds are the fall, not the walk [s]
+FALL_MARGIN = 5.0
 # the walk controller's largest `gait.steps`
 MAX_WALK_STEPS = 200
 # the drive model's ambient [C] and copper's resistance coefficient [1/K]
@@ -541,7 +543,9 @@ def cmd_thermal(a):
     t = log["time"]
     last_min = next(i for i in range(len(t)) if t[i] >= t[-1] - 60)
     # the walk's steady state: mean I^2 over its last minute of walking
-    walk_end = max(0, len(t) - 1 - int(SETTLE_TIME / (t[1] - t[0])))
+    # (before the closing step, or before the fall's last FALL_MARGIN)
+    end_t = t[-1] - (FALL_MARGIN if summary.get("fell") else SETTLE_TIME)
+    walk_end = max(1, next((i for i in range(len(t)) if t[i] >= end_t), len(t) - 1))
     walk_min = next(i for i in range(len(t)) if t[i] >= t[walk_end] - 60)
     for j, d in sorted(joints.items()):
         col, cur = log.get(j + "_winding_temp"), log.get(j + "_current")
