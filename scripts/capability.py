@@ -382,16 +382,21 @@ def walk_row(length, scale, ss, ds, ok, info, summary, folder):
             v[0], fmt(v[1]), c[0], fmt(c[1]), h[0], fmt(h[1], "%.1f"), folder]
 
 
-def read_motor_masses():
-    """name -> mass [kg] from model/motors.csv's `mass` column [g]"""
+def read_catalogue():
+    """model/motors.csv: name -> its row (text by column name)"""
     with open(os.path.join(SOURCE, "model", "motors.csv"), encoding="utf-8") as f:
         rows = [line for line in f.read().splitlines() if line and not line.startswith("#")]
     head = rows[0].split(",")
     out = {}
     for line in rows[1:]:
         r = dict(zip(head, line.split(",", len(head) - 1)))
-        out[r["name"]] = float(r["mass"]) * 1e-3
+        out[r["name"]] = r
     return out
+
+
+def read_motor_masses():
+    """name -> mass [kg] from model/motors.csv's `mass` column [g]"""
+    return {n: float(r["mass"]) * 1e-3 for n, r in read_catalogue().items()}
 
 
 def added_mass(design):
@@ -503,14 +508,8 @@ def write_csv(path, head, rows):
 # --------------------------------------------------------------- thermal
 def read_motor_thermal():
     """name -> (Rth1 + Rth2 [K/W], T_max [C]) from model/motors.csv"""
-    with open(os.path.join(SOURCE, "model", "motors.csv"), encoding="utf-8") as f:
-        rows = [line for line in f.read().splitlines() if line and not line.startswith("#")]
-    head = rows[0].split(",")
-    out = {}
-    for line in rows[1:]:
-        r = dict(zip(head, line.split(",", len(head) - 1)))
-        out[r["name"]] = (float(r["Rth1"]) + float(r["Rth2"]), float(r["T_max"]))
-    return out
+    return {n: (float(r["Rth1"]) + float(r["Rth2"]), float(r["T_max"]))
+            for n, r in read_catalogue().items()}
 
 
 def steady_winding(i2, r25, rth, ambient=AMBIENT):

@@ -452,7 +452,9 @@ TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
       "base: walk_forward\naxes:\n"
       "  - path: drive_overrides.knee.screw_lead\n    values: [0.004]\n");
   EXPECT_NE(ideal.find("point 0"), std::string::npos) << ideal;
-  EXPECT_NE(ideal.find("drive_overrides"), std::string::npos) << ideal;
+  EXPECT_NE(ideal.find("'drive_overrides': the ideal drives have no motor"),
+            std::string::npos)
+      << ideal;
   // a key no drive has: the scenario parser's error
   const std::string key = ErrorOf(
       "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
@@ -464,7 +466,9 @@ TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
   const std::string motor = ErrorOf(
       "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
       "  - path: drive_overrides.knee.motor\n    values: [[1, 2]]\n");
-  EXPECT_NE(motor.find("drive_overrides.knee.motor"), std::string::npos)
+  EXPECT_NE(motor.find("t.yaml:4: 'drive_overrides.knee.motor': value '[1, "
+                       "2]' is a list, the base scenario has text"),
+            std::string::npos)
       << motor;
 }
 
