@@ -466,7 +466,7 @@ TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
   const std::string motor = ErrorOf(
       "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
       "  - path: drive_overrides.knee.motor\n    values: [[1, 2]]\n");
-  EXPECT_NE(motor.find("t.yaml:4: 'drive_overrides.knee.motor': value '[1, "
+  EXPECT_NE(motor.find("t.yaml:5: 'drive_overrides.knee.motor': value '[1, "
                        "2]' is a list, the base scenario has text"),
             std::string::npos)
       << motor;
