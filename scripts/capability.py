@@ -489,7 +489,7 @@ def cmd_walk(a):
     for k in range(len(designs)):
         mine = [lim for lim in limits[k * len(lengths):(k + 1) * len(lengths)] if lim[n + 3]]
         best = max(mine, key=lambda lim: float(lim[n + 3]), default=None)
-        label = ", ".join("%s=%s" % pv for pv in designs[k]) or "as built"
+        label = ", ".join("%s=%s" % pv for pv in designs[k]) or "the base (--drives, --drive)"
         if best:
             print("%s: fastest sustained walk %s m/s cruise (step %s m, time scale %s)" %
                   (label, best[n + 3], best[n + 1], best[n + 2]))
