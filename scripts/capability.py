@@ -51,7 +51,7 @@ ZMP_INSIDE_MIN = 0.98
 # walks of docs/WALKING.md end within 3 % of theirs; a walk that stalls or
 # shuffles falls short by far more)
 DISTANCE_MIN_SHARE = 0.9
-# a turn in place is complete when the pelvis turned this share of the plan
+# a turn in place is complete when the soles turned this share of the plan
 TURN_MIN_SHARE = 0.95
 # a stair or slope climbed: the soles' height change within this of the plan
 # [m] (the sole's 1 cm plate and the landing's placement)
@@ -620,6 +620,21 @@ def cmd_terrain(a, kind):
 
 
 # ------------------------------------------------------------------ turn
+def planned_turn(steps, turn):
+    """the soles' mean heading after a walk of `steps` turning `turn` each
+    and its closing step: each step lands at the pelvis heading (midway
+    between the feet) + turn, the closing one at the pelvis heading (the
+    footstep plan of controllers/walk/footstep_plan.cc, FromParams)"""
+    feet = [0.0, 0.0]
+    heading = 0.0
+    for i in range(1, steps + 2):
+        swing = i % 2
+        landed = heading if i == steps + 1 else heading + turn
+        heading = 0.5 * (feet[1 - swing] + landed)
+        feet[swing] = landed
+    return 0.5 * (feet[0] + feet[1])
+
+
 def cmd_turn(a):
     lo, hi = scale_range(a.scales)
     cells = [Cell(a.turn_deg, easy=hi, hard=lo, tol=a.tol, log=True)]
@@ -637,8 +652,8 @@ def cmd_turn(a):
         results = []
         for (c, s), (summary, folder) in zip(todo, run_sweep(a, os.path.join(a.out, "round_%02d" % r), points)):
             reason = common_faults(summary) or zmp_fault(summary)
-            turned = (summary.get("walk_end") or {}).get("pelvis_turned_deg") or 0.0
-            planned = steps * c.key
+            turned = (summary.get("walk_end") or {}).get("feet_turned_deg") or 0.0
+            planned = planned_turn(steps, c.key)
             if reason is None and abs(turned) < TURN_MIN_SHARE * abs(planned):
                 reason = "turned %.1f deg of %.1f" % (turned, planned)
             rate = None

@@ -161,6 +161,13 @@ class SteadyWinding(unittest.TestCase):
         self.assertEqual(cap.steady_winding(1e4, 0.299, 6.58), math.inf)
 
 
+class PlannedTurn(unittest.TestCase):
+    def test_turn_in_places_plan(self):
+        # turn_in_place: 18 steps of 15 deg reach 180.8 deg (docs/WALKING.md)
+        self.assertAlmostEqual(cap.planned_turn(18, 15), 180.833, places=3)
+        self.assertEqual(cap.planned_turn(4, 0), 0)
+
+
 class RealRun(unittest.TestCase):
     def test_the_readers_take_a_real_run(self):
         # `stand` for 0.3 s on the drives: its log has the columns the
