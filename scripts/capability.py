@@ -219,11 +219,14 @@ def drive_figures(summary):
         return None
     volt = max(joints.items(), key=lambda kv: kv[1].get("voltage_limit_fraction", 0))
     cur = max(joints.items(), key=lambda kv: kv[1].get("current_limit_fraction", 0))
-    hot = min(joints.items(), key=lambda kv: kv[1].get("winding_temp_margin_c", 1e9))
+    hot = max(joints.items(), key=lambda kv: kv[1].get("peak_winding_temp_c", -1e9))
+    least = min(joints.items(), key=lambda kv: kv[1].get("winding_temp_margin_c", 1e9))
     return {
         "voltage": (volt[0], volt[1].get("voltage_limit_fraction", 0)),
         "current": (cur[0], cur[1].get("current_limit_fraction", 0)),
-        "hottest": (hot[0], hot[1].get("peak_winding_temp_c"), hot[1].get("winding_temp_margin_c")),
+        "hottest": (hot[0], hot[1].get("peak_winding_temp_c")),
+        "least_margin": (least[0], least[1].get("peak_winding_temp_c"),
+                         least[1].get("winding_temp_margin_c")),
         "first_limit": summary["drives"].get("run", {}).get("first_limit"),
     }
 
@@ -235,8 +238,8 @@ def common_faults(summary):
     if summary.get("fell"):
         return "fell %.2f s (%s)" % (summary["fall_time"], summary.get("fall_reason", ""))
     f = drive_figures(summary)
-    if f and f["hottest"][2] is not None and f["hottest"][2] <= 0:
-        return "winding %s at %.1f C, its maximum" % (f["hottest"][0], f["hottest"][1])
+    if f and f["least_margin"][2] is not None and f["least_margin"][2] <= 0:
+        return "winding %s at %.1f C, its maximum" % f["least_margin"][:2]
     return None
 
 
@@ -375,7 +378,7 @@ WALK_HEAD = ["step_length_m", "time_scale", "single_support_s", "double_support_
 
 def walk_row(length, scale, ss, ds, ok, info, summary, folder):
     f = drive_figures(summary) or {}
-    v, c, h = f.get("voltage", ("", None)), f.get("current", ("", None)), f.get("hottest", ("", None, None))
+    v, c, h = f.get("voltage", ("", None)), f.get("current", ("", None)), f.get("hottest", ("", None))
     return [length, scale, round(ss, 6), round(ds, 6), fmt(length / (ss + ds), "%.4f"),
             "yes" if ok else "no", info["reason"] or "", fmt(info["cruise_mps"], "%.4f"),
             fmt(info["cot"]), fmt(summary.get("zmp_inside_planned_single_support_fraction")),
@@ -476,12 +479,12 @@ def cmd_walk(a):
             "%.2f" % added_mass(designs[c.key[0]]), c.key[1], fmt(c.good, "%.7g"),
             fmt(good["cruise_mps"], "%.4f") if good else "", fmt(good["cot"]) if good else "",
             ("%s %.3f" % gf["voltage"]) if gf else "",
-            ("%s %.1f" % (gf["hottest"][0], gf["hottest"][2])) if gf else "",
+            ("%s %.1f" % (gf["least_margin"][0], gf["least_margin"][2])) if gf else "",
             fmt(c.bad, "%.7g"), bad["reason"] if bad else "", c.verdict()])
     write_csv(os.path.join(a.out, "walk_limits.csv"),
               design_head + ["added_motor_mass_kg", "step_length_m", "sustained_scale",
                              "cruise_speed_mps", "cost_of_transport", "most_at_voltage_share",
-                             "hottest_winding_margin_c", "next_faster_scale", "next_faster_reason",
+                             "least_winding_margin_c", "next_faster_scale", "next_faster_reason",
                              "verdict"], limits)
     with open(os.path.join(a.out, "walk_limits.csv")) as f:
         sys.stdout.write(f.read())
