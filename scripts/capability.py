@@ -128,6 +128,8 @@ class Cell:
     def verdict(self):
         if self.good is None:
             return "none ok (easy end %g not ok)" % self.easy
+        if self.bad is None and self.hard not in self.results:
+            return "ok at %.7g; the rounds ended before the hard end %g" % (self.good, self.hard)
         if self.bad is None:
             return "ok up to the hard end %g (the limit lies past it)" % self.hard
         if self.harder(self.good, self.bad):

@@ -71,6 +71,10 @@ class Bisection(unittest.TestCase):
         self.assertEqual(len(calls), 2)
         self.assertEqual(h.good, 0.30)
         self.assertIn("past it", h.verdict())
+        # out of rounds after the easy end: not "past it"
+        r = cap.Cell("up", easy=0.02, hard=0.30, tol=0.01)
+        cap.search([r], self.stub({"up": 0.5}, []), 1)
+        self.assertIn("rounds ended before the hard end", r.verdict())
 
 
 def made_up_log(speed, period, steps, bounce):
