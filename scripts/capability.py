@@ -341,8 +341,9 @@ def parse_common(a):
     a.designs = None
     if getattr(a, "design", None):
         base, sets, a.designs = read_designs(a.design)
-        a.base = base or a.base
+        a.base = a.base or base
         a.sets = [(k, v) for k, v in sets if k != "drives" or not a.drives] + a.sets
+    a.base = a.base or "walk_forward"
     a.base_path, a.tree = base_tree(a.base)
     os.makedirs(a.out, exist_ok=True)
 
@@ -711,7 +712,7 @@ def main():
         p.add_argument("sweep_args", nargs="*", help="after --: more `kubir sweep` options")
 
     p = sub.add_parser("walk", help="the fastest sustained walk")
-    common(p, "walk_forward", 0.04)
+    common(p, None, 0.04)  # the base: --base, else the --design file's, else walk_forward
     p.add_argument("--lengths", default="0.05,0.1,0.15,0.2")
     p.add_argument("--scales", default="0.5:8", help="time scale range LOW:HIGH of the base's step times")
     p.add_argument("--steps", type=int, default=8)
@@ -737,7 +738,7 @@ def main():
     a = ap.parse_args()
     if a.cmd == "cot":
         return cmd_cot(a)
-    if a.base is None:
+    if a.base is None and a.cmd in ("stairs", "slope"):
         a.base = a.base_pattern % a.way
     parse_common(a)
     if a.cmd == "walk":
