@@ -333,6 +333,42 @@ TEST(SweepFile, ShippedStudySweepsExpandToTheirDocumentedPoints) {
   }
 }
 
+// the design study's sweeps over the leg-pitch drives (issue 28,
+// docs/CAPABILITIES.md): each point's drives as the file says
+TEST(SweepFile, ShippedDriveSweepsSetTheLegPitchDrives) {
+  const Sweep lead = kubir::LoadSweep(kDir + "/drive_lead.yaml");
+  ASSERT_EQ(lead.points.size(), 9u);
+  const kubir::Scenario l8 = PointScenario(lead, 5);
+  EXPECT_EQ(l8.drives.mode, kubir::DriveMode::kDcMotor);
+  ASSERT_EQ(l8.drives.overrides.size(), 1u);
+  EXPECT_EQ(l8.drives.overrides[0].group, "screw");
+  EXPECT_EQ(l8.drives.overrides[0].screw_lead, 0.008);
+  EXPECT_EQ(l8.params.Int("gait.steps", 0), 8);
+
+  const Sweep gear = kubir::LoadSweep(kDir + "/drive_gearhead.yaml");
+  ASSERT_EQ(gear.points.size(), 5u);
+  EXPECT_EQ(PointScenario(gear, 2).drives.overrides[0].gearhead, 3.7);
+
+  // zip: one supply factor a point, the three joint kinds together
+  const Sweep volt = kubir::LoadSweep(kDir + "/drive_voltage.yaml");
+  ASSERT_EQ(volt.points.size(), 4u);
+  const kubir::Scenario v3 = PointScenario(volt, 3);
+  ASSERT_EQ(v3.drives.overrides.size(), 3u);
+  for (const kubir::DriveOverride& o : v3.drives.overrides)
+    EXPECT_EQ(o.supply_voltage, o.group == "thigh" ? 30 : 48) << o.group;
+
+  // zip: a catalogue motor a point, at its nominal voltage
+  const Sweep motor = kubir::LoadSweep(kDir + "/drive_motor.yaml");
+  ASSERT_EQ(motor.points.size(), 6u);
+  const kubir::Scenario m2 = PointScenario(motor, 2);
+  ASSERT_EQ(m2.drives.overrides.size(), 2u);
+  for (const kubir::DriveOverride& o : m2.drives.overrides) {
+    EXPECT_EQ(o.motor, "RE50_578296") << o.group;
+    EXPECT_EQ(o.supply_voltage, 24) << o.group;
+    EXPECT_EQ(o.current_limit, 42.1) << o.group;
+  }
+}
+
 // model_overrides keys have documented defaults: a sweep reaches them
 // without the base writing them; their groups are checked against the model
 // before anything runs
@@ -375,6 +411,56 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
       "base: walk_forward\naxes:\n"
       "  - path: model_overrides.motors\n    values: [1]\n");
   EXPECT_NE(map.find("not in the base"), std::string::npos) << map;
+}
+
+// drive_overrides keys have the model's drive as their default: a design
+// study sweeps them from a base that writes none (walk_forward, ideal
+// drives), the drives set to dc_motor; a motor is a name, the rest numbers
+TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
+  const Sweep s = Parse(
+      "base: walk_forward\n"
+      "set: {drives: dc_motor, drive_overrides.knee.supply_voltage: 36}\n"
+      "axes:\n"
+      "  - path: drive_overrides.knee.motor\n"
+      "    values: [RE40_148867, RE40_148877]\n"
+      "  - path: drive_overrides.knee.screw_lead\n"
+      "    values: [0.002, 0.004]\n"
+      "  - path: drive_overrides.knee.motor_constants.nominal_torque\n"
+      "    values: [0.2]\n");
+  ASSERT_EQ(s.points.size(), 4u);
+  const kubir::Scenario sc = PointScenario(s, 3);
+  EXPECT_EQ(sc.drives.mode, kubir::DriveMode::kDcMotor);
+  ASSERT_EQ(sc.drives.overrides.size(), 1u);
+  const kubir::DriveOverride& o = sc.drives.overrides[0];
+  EXPECT_EQ(o.group, "knee");
+  EXPECT_EQ(o.motor, "RE40_148877");
+  EXPECT_EQ(o.screw_lead, 0.004);
+  EXPECT_EQ(o.supply_voltage, 36);
+  EXPECT_EQ(o.constants.nominal_torque, 0.2);
+
+  // the base's ideal drives kept: the scenario parser refuses the point
+  const std::string ideal = ErrorOf(
+      "base: walk_forward\naxes:\n"
+      "  - path: drive_overrides.knee.screw_lead\n    values: [0.004]\n");
+  EXPECT_NE(ideal.find("point 0"), std::string::npos) << ideal;
+  EXPECT_NE(ideal.find("'drive_overrides': the ideal drives have no motor"),
+            std::string::npos)
+      << ideal;
+  // a key no drive has: the scenario parser's error
+  const std::string key = ErrorOf(
+      "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
+      "  - path: drive_overrides.knee.lead\n    values: [0.004]\n");
+  EXPECT_NE(key.find("'drive_overrides.knee.lead': unknown key"),
+            std::string::npos)
+      << key;
+  // a number where the motor's name goes
+  const std::string motor = ErrorOf(
+      "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
+      "  - path: drive_overrides.knee.motor\n    values: [[1, 2]]\n");
+  EXPECT_NE(motor.find("t.yaml:5: 'drive_overrides.knee.motor': value '[1, "
+                       "2]' is a list, the base scenario has text"),
+            std::string::npos)
+      << motor;
 }
 
 // drive_overrides a sweep sets are set up on the model before anything
