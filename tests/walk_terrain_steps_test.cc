@@ -194,6 +194,45 @@ TEST(TerrainSteps, KeptFootholdsUndoTheLandingShift) {
   EXPECT_EQ(w.gait->KeptFootholds(w.plan, 4).size(), 4);
 }
 
+// a ramp rising at 15 degrees along +x from x = 0 (slope_up's), 3 m long
+TerrainBox Ramp(double th) {
+  const double c = std::cos(th), s = std::sin(th);
+  TerrainBox r;
+  r.rot << c, 0, -s, 0, 1, 0, s, 0, c;
+  r.half = Eigen::Vector3d(1.5, 1.0, 0.1);
+  r.center = Eigen::Vector3d(1.5 * c, 0, 1.5 * s) - 0.1 * r.rot.col(2);
+  return r;
+}
+
+// up the ramp: the sole's lowest corner (the heel, below the tilted sole
+// point) clears the highest ground on the path by the clearance, and the
+// apex is no higher (the toe, which rises away from the ramp, needs none)
+TEST(TerrainSteps, SlopeApexClearsTheLowestCorner) {
+  const double th = 15 * M_PI / 180;
+  TerrainStepParams p;
+  Footprint feet[2];
+  feet[0].p = Eigen::Vector2d(0.5, 0.1);
+  feet[1].p = Eigen::Vector2d(0.5, -0.1);
+  std::vector<PlannedStep> steps(1);
+  steps[0].side = Side::kRight;
+  steps[0].pose.p = Eigen::Vector2d(0.7, -0.1);
+  GeneratorParams g;
+  const FootstepPlan plan(feet, g.walk_start(), steps);
+  const std::vector<TerrainBox> boxes = {Ramp(th)};
+  TerrainGait gait(std::make_unique<CubicGait>(g), boxes, p);
+  GeneratorStart st;
+  st.pelvis_z = 0.97;
+  st.sole_z = 0.5 * std::tan(th);
+  gait.Plan(plan, st);
+  const double highest =
+      MaxHeightAlong(boxes, {0.5 - p.heel, -0.1}, {0.7 + p.toe, -0.1},
+                     p.half_width, p.spacing);
+  const double heel_drop = p.heel * std::tan(th);
+  EXPECT_NEAR(gait.apex(0) - heel_drop, highest + p.clearance, kGeomTol);
+  // on level ground there is no drop: the apex of StepUp() is unchanged
+  EXPECT_NEAR(StepUp(p).gait->apex(0), 0.15 + p.clearance, kGeomTol);
+}
+
 TEST(TerrainSteps, SoleTurnedOntoTheSurface) {
   LegDims g;
   const double th = 15 * M_PI / 180;

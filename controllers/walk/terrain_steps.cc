@@ -78,6 +78,19 @@ FootstepPlan TerrainGait::KeptFootholds(const FootstepPlan& plan,
   return kept;
 }
 
+double TerrainGait::SoleDrop(double yaw, const Eigen::Vector3d& n) const {
+  const Eigen::Vector2d ax(std::cos(yaw), std::sin(yaw));
+  const Eigen::Vector2d ay(-ax.y(), ax.x());
+  double drop = 0;
+  for (const double dx : {-p_.heel, p_.toe}) {
+    for (const double dy : {-p_.half_width, p_.half_width}) {
+      const Eigen::Vector2d d = dx * ax + dy * ay;
+      drop = std::max(drop, (n.x() * d.x() + n.y() * d.y()) / n.z());
+    }
+  }
+  return drop;
+}
+
 // the ground of every footprint, each swing's apex, the support levels
 void TerrainGait::Survey() {
   const int n = plan_.size();
@@ -101,11 +114,11 @@ void TerrainGait::Survey() {
     const double edges = MaxHeightAlong(
         boxes_, from.p - (p_.heel + p_.reach) * dir,
         st.pose.p + (p_.toe + p_.reach) * dir, p_.half_width, p_.spacing);
-    // on a slope the tilted sole's toe rises above its sole point
-    const double tilt_rise =
-        p_.toe * std::max(std::sqrt(1 - g.from.normal.z() * g.from.normal.z()),
-                          std::sqrt(1 - g.to.normal.z() * g.to.normal.z()));
-    g.apex = std::max({g.from.height, g.to.height, edges}) + tilt_rise +
+    // the clearance is the tilted sole's lowest corner's: on a slope that
+    // corner (the heel going up, the toe going down) lies below the sole point
+    const double drop = std::max(SoleDrop(from.yaw, g.from.normal),
+                                 SoleDrop(st.pose.yaw, g.to.normal));
+    g.apex = std::max({g.from.height, g.to.height, edges}) + drop +
              std::max(p_.clearance, st.height);
   }
   level_end_ = 0.5 * (Ground(plan_.FootBefore(n, Side::kLeft)).height +

@@ -11,9 +11,10 @@
 //    pendulum's constant); with `step_down_share` a swing that lands lower
 //    than its stance takes the pelvis down in its own single support, so
 //    that the swing leg reaches its lower foot;
-//  - the swing foot lifts straight up to an apex `clearance` above the
-//    highest ground under the sole's path (start, end and every edge in
-//    between), moves across at the apex, and comes straight down:
+//  - the swing foot lifts straight up to an apex where its tilted sole's
+//    lowest corner is `clearance` above the highest ground under the sole's
+//    path (start, end and every edge in between), moves across at the
+//    apex, and comes straight down:
 //    [0, lift]: up, [lift, 1 - lift]: across (eq 5.19), [1 - lift, 1]: down;
 //  - the sole's orientation follows the surface normal (ankle pitch and
 //    roll), turning from the start's to the end's during the swing.
@@ -93,6 +94,9 @@ class TerrainGait : public PatternGenerator {
     double low = 0;  // the pelvis's level at the end of the single support
   };
   void Survey();
+  // how far the lowest corner of a sole of heading `yaw` tilted onto a
+  // surface of normal `n` lies below its sole point [m] (0 on level ground)
+  double SoleDrop(double yaw, const Eigen::Vector3d& n) const;
   double LevelAt(double t) const;
 
   std::unique_ptr<PatternGenerator> inner_;
