@@ -3,11 +3,16 @@ drives: ideal
 # Slope up (issue 14): 15 degrees over 2 m (0.54 m up), then a landing;
 # 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the
 # slope, the pelvis following the stance foot's ground. Met (docs/TERRAIN.md):
-# no fall, the largest stance slip 9.8 mm. Two things make it: MuJoCo's
+# no fall, the largest stance slip 4.3 mm. Three things make it: MuJoCo's
 # noslip pass (model_overrides: the soft friction constraints let a sole
 # creep 1.2-1.7 cm per stance at a force well inside the friction cone), and
 # the landing replan with the footholds kept (terrain.keep_footholds: each
-# landing fell 6 mm further short, 6 cm at the top, a heel on the ramp's edge).
+# landing fell 6 mm further short, 6 cm at the top, a heel on the ramp's edge),
+# and, since issue 27 (the F/T sensors read one step old), landing.force_gain
+# 1e-4: the flat walks' 2e-4 drove every ramp landing's 2.4-3.9 kN impact to
+# the 1 cm limit within 20 ms, lifting the landed foot and rolling the pelvis
+# (fell at 22.7 s; with 1e-4 it walks with F/T latency up to 5 steps, 5 N of
+# noise, 500 Hz control, initial joint noise; docs/TERRAIN.md, "Slopes").
 name: slope_up
 description: 15 degree slope up over 2 m, 0.2 m steps, cubic gait
 model: model/scene.xml
@@ -60,7 +65,7 @@ controller:
       leg_kd: 300
       feedforward: 1.0
     landing:
-      force_gain: 2.0e-4
+      force_gain: 1.0e-4
       relax_time: 0.3
       replan: true
       limit: 0.01
