@@ -37,6 +37,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# kubir view's window (Debian libglfw3-dev; Xlib shows the frames)
+pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
+find_package(X11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # where things land: build/kubir, build/plugins/<name>.so

@@ -51,9 +51,15 @@ target_link_libraries(kubir_sweep PUBLIC kubir_runner kubir_log kubir_sim yaml-c
 kubir_area_library(kubir_report report)
 target_link_libraries(kubir_report PUBLIC kubir_compare kubir_log kubir_sim nlohmann_json::nlohmann_json)
 
+# kubir view: the live session and its recording into a scenario, input,
+# pacing, the replay timeline (no OpenGL), and the window (GLFW without a GL
+# context: frames drawn offscreen by MuJoCo, shown through Xlib)
+kubir_area_library(kubir_viewer viewer)
+target_link_libraries(kubir_viewer PUBLIC kubir_runner kubir_render kubir_log kubir_sim yaml-cpp PkgConfig::GLFW3 X11::X11)
+
 # the command line
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(kubir ${cli_srcs})
-target_link_libraries(kubir PRIVATE kubir_sweep kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kubir PRIVATE kubir_viewer kubir_sweep kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(kubir PROPERTIES ENABLE_EXPORTS ON)
 kubir_target_defaults(kubir)

@@ -337,6 +337,7 @@ struct Runner::Impl : public StepContext {
   void MapActuatedJoints();
   void FindFeet();
   void PreparePushes();
+  void AddActivePush(int b, const Push& p);
   void CreateController();
   void CheckInitialState();
   void BuildColumns();
@@ -574,18 +575,22 @@ void Runner::Impl::PreparePushes() {
       throw Error(sc.path + ":" + std::to_string(p.line) +
                   ": 'disturbances': model has no body '" + p.body + "'");
     }
-    ActivePush ap{b,
-                  {p.force[0], p.force[1], p.force[2], p.torque[0], p.torque[1],
-                   p.torque[2]},
-                  {p.point[0], p.point[1], p.point[2]},
-                  p.point.isZero(0),
-                  p.start,
-                  p.start + p.duration};
-    pushes.push_back(ap);
-    if (std::find(pushed_bodies.begin(), pushed_bodies.end(), b) ==
-        pushed_bodies.end()) {
-      pushed_bodies.push_back(b);
-    }
+    AddActivePush(b, p);
+  }
+}
+
+// one push, precomputed, and its body among the pushed ones
+void Runner::Impl::AddActivePush(int b, const Push& p) {
+  pushes.push_back({b,
+                    {p.force[0], p.force[1], p.force[2], p.torque[0],
+                     p.torque[1], p.torque[2]},
+                    {p.point[0], p.point[1], p.point[2]},
+                    p.point.isZero(0),
+                    p.start,
+                    p.start + p.duration});
+  if (std::find(pushed_bodies.begin(), pushed_bodies.end(), b) ==
+      pushed_bodies.end()) {
+    pushed_bodies.push_back(b);
   }
 }
 
@@ -870,6 +875,39 @@ void Runner::Restart(std::uint64_t seed) {
   s.k = 0;
   s.t = s.data->time;
   s.stepwise_started = false;
+  s.pushes.clear();  // the scenario's pushes only
+  s.pushed_bodies.clear();
+  s.PreparePushes();
+}
+
+void Runner::AddPush(const Push& push) {
+  Impl& s = *impl_;
+  const int b = mj_name2id(s.model.get(), mjOBJ_BODY, push.body.c_str());
+  if (b <= 0) {
+    throw Error("push: model has no body '" + push.body +
+                "' (the world body cannot be pushed)");
+  }
+  s.AddActivePush(b, push);
+}
+
+void Runner::LogSteps(const std::string& path, RunObserver* observer) {
+  Impl& s = *impl_;
+  s.csv.reset();
+  if (!path.empty()) {
+    s.csv.emplace();
+    s.csv->Open(path, s.columns);
+  }
+  s.observers.clear();
+  if (observer) {
+    s.observers.push_back(observer);
+    observer->Begin(s.model.get(), s.data.get(), s.columns, s.ctl->get());
+  }
+}
+
+void Runner::CloseStepLog() {
+  Impl& s = *impl_;
+  if (s.csv) s.csv->Close();
+  s.csv.reset();
 }
 
 // ----------------------------------- run ------------------------------------

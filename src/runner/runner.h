@@ -172,6 +172,17 @@ class Runner {
   // the flat floor is generated from the constructor's seed: another seed
   // throws kubir::Error (make a new Runner).
   void Restart(std::uint64_t seed);
+  // Step-wise use (the live viewer, src/viewer): a push added while
+  // stepping, acting from the next step on as a scenario's push does (the
+  // scenario's own stay; Restart drops the added ones). Throws kubir::Error
+  // naming an unknown body.
+  void AddPush(const Push& push);
+  // Step-wise use: the samples StepOnce reads out go, from the next step on,
+  // to log.csv rows in `path` (Run's writer and format; "": no file) and to
+  // `observer` (may be null; its Begin is called now, End never).
+  void LogSteps(const std::string& path, RunObserver* observer);
+  // flushes and closes LogSteps' file; throws kubir::Error on a write error
+  void CloseStepLog();
   const std::vector<std::string>& columns() const;
   std::int64_t planned_steps() const;
 
