@@ -121,6 +121,8 @@ const unsigned char* Renderer::Render(mjData* d, const OverlayState* overlay) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels, values, &con_);
   }
 
+  if (draw2d_) draw2d_(viewport, &con_);
+
   // read back and flip to top row first
   mjr_readPixels(raw_.data(), nullptr, viewport, &con_);
   pixels_.resize(raw_.size());

@@ -5,6 +5,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -49,6 +50,17 @@ class Renderer {
   // call. Not const on d only because mjv_updateScene takes mjData*.
   const unsigned char* Render(mjData* d, const OverlayState* overlay = nullptr);
 
+  // The live viewer's handles (src/viewer): the camera of the next frames
+  // (mouse moves), the perturbation drawn with the scene (a selected body,
+  // a drag), the scene of the last frame (mjv_select), and a 2D drawing
+  // step after the scene and the text, before the pixels are read (plots
+  // with mjr_figure, panels): called with the viewport and the context.
+  ResolvedCamera& camera() { return cam_; }
+  mjvPerturb& perturb() { return pert_; }
+  const mjvScene& scene() const { return scn_; }
+  using Draw2d = std::function<void(const mjrRect& viewport, mjrContext* con)>;
+  void SetDraw2d(Draw2d draw) { draw2d_ = std::move(draw); }
+
   // Last frame (empty before the first Render).
   const std::vector<unsigned char>& pixels() const { return pixels_; }
 
@@ -78,6 +90,7 @@ class Renderer {
   OverlayFlags flags_;
   OverlayStyle style_;
   int dropped_ = 0;
+  Draw2d draw2d_;
   std::vector<unsigned char> raw_;     // bottom row first, from GL
   std::vector<unsigned char> pixels_;  // top row first
 };
