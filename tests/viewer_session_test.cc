@@ -48,7 +48,7 @@ TEST(ViewerSession, RecordedSessionReplaysBitForBit) {
 
   StepTo(&s, kDragStart);
   const int trunk = mj_name2id(s.model(), mjOBJ_BODY, "trunk");
-  s.SetDrag([trunk](const mjModel*, const mjData*, int* body, double x[6]) {
+  s.SetDrag([trunk](const mjModel*, mjData*, int* body, double x[6]) {
     *body = trunk;
     const double v[6] = {0, kDragForce, 0, 0, 0, kDragTorque};
     std::copy(v, v + 6, x);

@@ -61,7 +61,6 @@ void PlotSeries::Fill(int plot, double t0, double t1, double cursor,
   fig->flg_extend = 1;
   fig->gridsize[0] = 3;
   fig->gridsize[1] = 3;
-  fig->figurergba[3] = 0.5f;
   fig->range[0][0] = t0;
   fig->range[0][1] = t1;
   for (int k = 0; k < 3; ++k) fig->linergb[0][k] = kLineRgb[plot][k];

@@ -110,8 +110,8 @@ class Session {
   // The drag: while set, every kDragSteps steps `force` gives the 6 values
   // (force, torque at the COM, world frame) to hold from that step (false:
   // none, the drag has ended). Clear with an empty function.
-  using DragForce = std::function<bool(const mjModel*, const mjData*, int* body,
-                                       double xfrc[6])>;
+  using DragForce =
+      std::function<bool(const mjModel*, mjData*, int* body, double xfrc[6])>;
   void SetDrag(DragForce force);
   bool dragging() const { return static_cast<bool>(drag_); }
 

@@ -1,0 +1,861 @@
+#include "viewer/view.h"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "log/log_reader.h"
+#include "render/camera.h"
+#include "render/frame_sink.h"
+#include "render/overlay.h"
+#include "render/overlay_builder.h"
+#include "render/render_model.h"
+#include "render/renderer.h"
+#include "render/replay.h"
+#include "render/video_encoder.h"
+#include "runner/run_folder.h"
+#include "sim/error.h"
+#include "sim/mujoco_handles.h"
+#include "viewer/controls.h"
+#include "viewer/pacing.h"
+#include "viewer/plots.h"
+#include "viewer/script.h"
+#include "viewer/session.h"
+#include "viewer/timeline.h"
+#include "viewer/window.h"
+
+namespace kubir::viewer {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Seconds(Clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+constexpr double kRecordFps = 30;       // the record key's MP4 [frames/s]
+constexpr double kMessageTime = 2.5;    // a status message shows this long [s]
+constexpr double kFpsWindow = 0.5;      // the frame rate's smoothing [s]
+constexpr int kTimelineHeight = 28;     // the replay's bar [px]
+constexpr double kZoomPerScroll = 0.05;  // mjv_moveCamera zoom per notch
+constexpr double kJumpTime = 1.0;        // replay: left / right jump [s]
+constexpr int kTextSize = 1024;
+
+constexpr const char* kHelpLive =
+    "Space\nN / .\nBackspace\n- / = / 0\nUp / Down\nLeft / Right\n"
+    "Shift+Left/Right\nX\nI K J L\n[ / ]\nDouble-click\nCtrl+right drag\n"
+    "Ctrl+left drag\nleft / right drag\nscroll\nC\nP\nR\nO / G / H\nEsc";
+constexpr const char* kHelpLiveWhat =
+    "pause / run\none step\nrestart\nslower / faster / real time\n"
+    "command forward + / -\nyaw rate + / -\nlateral + / -\nstop command\n"
+    "push +x -x +y -y (trunk)\npush size - / +\nselect body\ndrag: force\n"
+    "drag: torque\ncamera rotate / move\nzoom\nnext camera\nscreenshot\n"
+    "record MP4\noverlays / plots / help\nquit";
+constexpr const char* kHelpReplay =
+    "Space\n. / ,\nLeft / Right\nHome / End\n- / =\nclick the bar\n"
+    "left / right drag\nscroll\nC\nP\nR\nO / G / H\nEsc";
+constexpr const char* kHelpReplayWhat =
+    "play / pause\nframe + / -\njump 1 s\nstart / end\nslower / faster\n"
+    "scrub\ncamera rotate / move\nzoom\nnext camera\nscreenshot\n"
+    "record MP4\noverlays / plots / help\nquit";
+
+std::string Fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof(b), f, v);
+  return b;
+}
+
+// the 3D view: renderer, camera modes, mouse camera moves, screenshots and
+// the MP4 recorder, and the 2D parts common to live and replay
+class View {
+ public:
+  View(const mjModel* m, int w, int h, const std::string& out_dir)
+      : m_(m),
+        render_model_(render::RenderModel(m, render::Quality::kFast)),
+        r_(render_model_.get(), w, h, render::Quality::kFast),
+        out_dir_(out_dir) {
+    render::OverlayFlags f;
+    f.text = false;  // the viewer's own panel
+    r_.SetOverlayFlags(f);
+    r_.options().flags[mjVIS_PERTFORCE] = 1;
+    r_.options().flags[mjVIS_PERTOBJ] = 1;
+    cameras_ = {"track", "free"};
+    for (int i = 0; i < m->ncam; ++i) {
+      const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
+      if (n) cameras_.push_back(n);
+    }
+    SetCamera(0);
+  }
+
+  render::Renderer& renderer() { return r_; }
+  const mjModel* model() const { return m_; }
+  const std::string& camera_name() const { return cameras_[cam_]; }
+
+  void NextCamera() { SetCamera((cam_ + 1) % cameras_.size()); }
+  void SetCamera(size_t i) {
+    cam_ = i;
+    if (cameras_[i] == "track") {
+      r_.SetCamera(render::CameraSpec::Track());
+    } else if (cameras_[i] == "free") {
+      // the free camera starts where the view is and stays there
+      render::ResolvedCamera& c = r_.camera();
+      c.follow_body = -1;
+      c.cam.type = mjCAMERA_FREE;
+    } else {
+      r_.SetCamera(render::CameraSpec::Model(cameras_[i]));
+    }
+  }
+
+  // mouse: camera moves (not on a model camera)
+  void MoveCamera(int button, bool shift, double dx, double dy) {
+    const int action = button == 0   ? (shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V)
+                       : button == 1 ? (shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V)
+                                     : mjMOUSE_ZOOM;
+    mjv_moveCamera(m_, action, dx / r_.height(), dy / r_.height(),
+                   &r_.scene(), &r_.camera().cam);
+  }
+  void Zoom(double notches) {
+    mjv_moveCamera(m_, mjMOUSE_ZOOM, 0, -kZoomPerScroll * notches,
+                   &r_.scene(), &r_.camera().cam);
+  }
+
+  void Message(const std::string& s) {
+    message_ = s;
+    message_until_ = Clock::now() + std::chrono::milliseconds(
+                                        static_cast<int>(kMessageTime * 1000));
+    std::fprintf(stderr, "kubir view: %s\n", s.c_str());
+  }
+  std::string message() const {
+    return Clock::now() < message_until_ ? message_ : std::string();
+  }
+
+  // the frame's pixels as a PNG (a relative name: in the run folder)
+  std::string Screenshot(const std::string& name = "") {
+    std::string file = name;
+    if (file.empty()) {
+      char b[64];
+      std::snprintf(b, sizeof(b), "screenshot_%03d.png", ++shots_);
+      file = b;
+    }
+    const std::string path = file[0] == '/' ? file : out_dir_ + "/" + file;
+    render::WritePng(path, r_.pixels().data(), r_.width(), r_.height());
+    Message("screenshot " + path);
+    return path;
+  }
+
+  void ToggleRecord() {
+    if (enc_) {
+      enc_->Close();
+      Message("recorded " + enc_->path() + " (" +
+              std::to_string(enc_->frames()) + " frames)");
+      enc_.reset();
+      return;
+    }
+    char b[64];
+    std::snprintf(b, sizeof(b), "record_%03d.mp4", ++records_);
+    enc_ = std::make_unique<render::VideoEncoder>(
+        out_dir_ + "/" + b, r_.width(), r_.height(), kRecordFps);
+    rec_start_ = Clock::now();
+    Message(std::string("recording ") + out_dir_ + "/" + b);
+  }
+  bool recording() const { return enc_ != nullptr; }
+  // the recorder takes the shown frame as often as its clock is due
+  void RecordFrame() {
+    if (!enc_) return;
+    const int due =
+        static_cast<int>(Seconds(Clock::now() - rec_start_) * kRecordFps) + 1;
+    for (int k = enc_->frames(); k < due; ++k)
+      enc_->AddFrame(r_.pixels().data());
+  }
+  void Close() {
+    if (enc_) ToggleRecord();
+  }
+
+  void Tick() {
+    const auto now = Clock::now();
+    const double dt = Seconds(now - last_frame_);
+    last_frame_ = now;
+    if (dt > 0) fps_ += std::min(1.0, dt / kFpsWindow) * (1 / dt - fps_);
+  }
+  double fps() const { return fps_; }
+
+  bool overlays = true, plots_on = true, help = false;
+  render::OverlayState overlay;
+  PlotSeries plots_{std::vector<std::string>{}};
+
+  // the plots down the right side, over [t0, t1], the cursor at `cursor`
+  void DrawPlots(const mjrRect& vp, mjrContext* con, double t0, double t1,
+                 double cursor) {
+    if (!plots_on || help) return;
+    const int n = plots_.plots();
+    const int w = vp.width / 4, h = std::min(vp.height / 4, vp.height / n);
+    for (int i = 0; i < n; ++i) {
+      plots_.Fill(i, t0, t1, cursor, &fig_);
+      const mjrRect r = {vp.width - w, vp.height - (i + 1) * h, w, h};
+      mjr_figure(r, &fig_, con);
+    }
+  }
+  void DrawHelp(const mjrRect& vp, mjrContext* con, const char* keys,
+                const char* what) {
+    if (help) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, vp, keys, what, con);
+  }
+
+ private:
+  const mjModel* m_;
+  ModelPtr render_model_;
+  render::Renderer r_;
+  std::string out_dir_;
+  std::vector<std::string> cameras_;
+  size_t cam_ = 0;
+  std::string message_;
+  Clock::time_point message_until_{};
+  int shots_ = 0, records_ = 0;
+  std::unique_ptr<render::VideoEncoder> enc_;
+  Clock::time_point rec_start_{}, last_frame_ = Clock::now();
+  double fps_ = 0;
+  mjvFigure fig_;
+};
+
+// ---------------------------------- live -----------------------------------
+
+// the session's samples: the overlays and the plots
+class LiveObserver : public RunObserver {
+ public:
+  explicit LiveObserver(View** view) : view_(view) {}
+  void Begin(const mjModel* m, const mjData*,
+             const std::vector<std::string>& columns,
+             const Controller*) override {
+    builder_.reset();
+    try {
+      builder_ = std::make_unique<render::OverlayBuilder>(m, columns);
+    } catch (const Error&) {
+      // a model without feet: no balance overlays
+    }
+    columns_ = columns;
+    if (*view_) (*view_)->plots_ = PlotSeries(columns);
+  }
+  void Sample(const mjModel* m, const mjData* d, const double* row,
+              const BalanceState&, const char* phase) override {
+    View* v = *view_;
+    if (!v) return;
+    if (builder_) builder_->Fill(m, d, row, phase, &v->overlay);
+    v->overlay.time = row[0];
+    v->plots_.Add(row, v->overlay.worst_ratio);
+  }
+  const std::vector<std::string>& columns() const { return columns_; }
+
+ private:
+  View** view_;
+  std::unique_ptr<render::OverlayBuilder> builder_;
+  std::vector<std::string> columns_;
+};
+
+class Live {
+ public:
+  Live(const ViewOptions& o, Window* win)
+      : o_(o),
+        win_(win),
+        observer_(&view_ptr_),
+        session_(o.target, o.out_dir, &observer_, o.duration),
+        view_(session_.model(), o.width, o.height, o.out_dir),
+        pacer_(session_.timestep()) {
+    view_ptr_ = &view_;
+    view_.plots_ = PlotSeries(observer_.columns());
+    if (session_.command_mode())
+      limits_ = ReadCommandLimits(session_.base().params);
+    if (!o.script.empty()) script_.emplace(LoadScript(o.script));
+    mjv_defaultPerturb(&view_.renderer().perturb());
+    view_.renderer().SetDraw2d(
+        [this](const mjrRect& vp, mjrContext* con) { Draw2d(vp, con); });
+  }
+
+  int Run() {
+    auto last = Clock::now();
+    while (!quit_) {
+      for (const InputEvent& e : win_->Poll()) Handle(e);
+      const auto now = Clock::now();
+      const double wall = Seconds(now - last);
+      last = now;
+      const int due = pacer_.StepsDue(wall);
+      int done = 0;
+      for (int i = 0; i < due && !quit_; ++i) {
+        RunScript();
+        if (quit_ || !session_.Step()) break;
+        ++done;
+      }
+      if (script_) RunScript();  // events at the end time
+      pacer_.Ran(done, wall);
+      if (script_ && session_.ended()) quit_ = true;
+      Frame();
+    }
+    view_.Close();
+    return Finish();
+  }
+
+ private:
+  void Frame() {
+    view_.Tick();
+    view_.renderer().Render(session_.data(),
+                            view_.overlays ? &view_.overlay : nullptr);
+    win_->Show(view_.renderer().pixels().data());
+    view_.RecordFrame();
+  }
+
+  int Finish() {
+    std::fprintf(stderr,
+                 "kubir view: session of %.3f s (%lld steps); running its "
+                 "scenario headless...\n",
+                 session_.time(), static_cast<long long>(session_.steps()));
+    const SessionEnd end = session_.Finish();
+    if (end.run_dir.empty()) {
+      std::fprintf(stderr, "kubir view: no step was run: no run folder\n");
+      return 0;
+    }
+    std::printf(
+        "kubir view %s: %.3f s, %zu pushes, %zu commands -> %s "
+        "(scenario.yaml, log.csv, summary.json); live log %s the headless "
+        "run's\n",
+        session_.base().name.c_str(), end.summary.sim_time,
+        session_.record().pushes.size(), session_.record().commands.size(),
+        end.run_dir.c_str(), end.identical ? "identical to" : "DIFFERS from");
+    if (!end.identical) {
+      std::fprintf(stderr, "kubir view: error: %s\n", end.difference.c_str());
+      return 1;
+    }
+    return 0;
+  }
+
+  void RunScript() {
+    if (!script_) return;
+    while (const ScriptEvent* e = script_->Next(session_.time())) {
+      switch (e->kind) {
+        case ScriptEvent::Kind::kKey: {
+          InputEvent k;
+          k.key = e->key;
+          k.shift = e->shift;
+          Key(k);
+          break;
+        }
+        case ScriptEvent::Kind::kDrag:
+        case ScriptEvent::Kind::kTwist:
+          ScriptDrag(*e);
+          break;
+        case ScriptEvent::Kind::kRelease:
+          EndDrag();
+          break;
+        case ScriptEvent::Kind::kScreenshot:
+          Frame();  // the state now
+          view_.Screenshot(e->file);
+          break;
+        case ScriptEvent::Kind::kQuit:
+          quit_ = true;
+          return;
+      }
+    }
+  }
+
+  void ScriptDrag(const ScriptEvent& e) {
+    const mjModel* m = session_.model();
+    mjData* d = session_.data();
+    const int b = mj_name2id(m, mjOBJ_BODY, e.body.c_str());
+    if (b <= 0)
+      throw Error(o_.script + ":" + std::to_string(e.line) + ": body '" +
+                  e.body + "': not a body of the model (nor the world)");
+    mjvPerturb& p = view_.renderer().perturb();
+    p.select = b;
+    mju_copy3(p.localpos, m->body_ipos + 3 * b);  // at the COM
+    mjv_initPerturb(m, d, &view_.renderer().scene(), &p);
+    if (e.kind == ScriptEvent::Kind::kDrag) {
+      for (int k = 0; k < 3; ++k) p.refpos[k] += e.offset[k];
+      p.active = mjPERT_TRANSLATE;
+    } else {
+      double q[4], axis[3] = {e.offset[0], e.offset[1], e.offset[2]};
+      const double angle = mju_normalize3(axis);
+      mju_axisAngle2Quat(q, axis, angle);
+      double r[4];
+      mju_mulQuat(r, q, p.refquat);
+      mju_copy4(p.refquat, r);
+      p.active = mjPERT_ROTATE;
+    }
+    StartDrag();
+  }
+
+  // the session samples the perturbation's force every kDragSteps
+  void StartDrag() {
+    mjvPerturb* p = &view_.renderer().perturb();
+    session_.SetDrag([p](const mjModel* m, mjData* d, int* body, double x[6]) {
+      const int b = p->select;
+      if (b <= 0 || !p->active) return false;
+      double* f = d->xfrc_applied + 6 * b;
+      double keep[6];
+      std::copy(f, f + 6, keep);
+      std::fill(f, f + 6, 0.0);
+      mjv_applyPerturbForce(m, d, p);
+      std::copy(f, f + 6, x);
+      std::copy(keep, keep + 6, f);
+      *body = b;
+      return true;
+    });
+  }
+  void EndDrag() {
+    view_.renderer().perturb().active = 0;
+    session_.SetDrag({});
+  }
+
+  void Handle(const InputEvent& e) {
+    switch (e.type) {
+      case InputEvent::Type::kClose:
+        quit_ = true;
+        break;
+      case InputEvent::Type::kKey:
+        Key(e);
+        break;
+      case InputEvent::Type::kScroll:
+        view_.Zoom(e.dy);
+        break;
+      case InputEvent::Type::kButton:
+        Button(e);
+        break;
+      case InputEvent::Type::kMove:
+        if (button_ < 0) break;
+        if (view_.renderer().perturb().active) {
+          const int action = view_.renderer().perturb().active == mjPERT_ROTATE
+                                 ? mjMOUSE_ROTATE_V
+                                 : (e.shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V);
+          const double h = view_.renderer().height();
+          mjv_movePerturb(session_.model(), session_.data(), action, e.dx / h,
+                          e.dy / h,
+                          &view_.renderer().scene(),
+                          &view_.renderer().perturb());
+        } else {
+          view_.MoveCamera(button_, e.shift, e.dx, e.dy);
+        }
+        break;
+    }
+  }
+
+  void Button(const InputEvent& e) {
+    if (!e.press) {
+      button_ = -1;
+      if (view_.renderer().perturb().active) EndDrag();
+      return;
+    }
+    button_ = e.button;
+    const mjModel* m = session_.model();
+    mjData* d = session_.data();
+    mjvPerturb& p = view_.renderer().perturb();
+    if (e.double_click) Select(e);
+    if (e.ctrl && p.select > 0 && e.button < 2) {
+      mjv_initPerturb(m, d, &view_.renderer().scene(),
+                      &p);
+      p.active = e.button == 1 ? mjPERT_TRANSLATE : mjPERT_ROTATE;
+      StartDrag();
+    }
+  }
+
+  void Select(const InputEvent& e) {
+    const mjModel* m = session_.model();
+    mjData* d = session_.data();
+    render::Renderer& r = view_.renderer();
+    mjtNum pos[3];
+    int geom = -1, skin = -1;
+    const double aspect = static_cast<double>(r.width()) / r.height();
+    const int body = mjv_select(m, d, &r.options(), aspect, e.x / r.width(),
+                                1 - e.y / r.height(), &r.scene(), pos, &geom,
+                                &skin);
+    mjvPerturb& p = r.perturb();
+    if (body <= 0) {
+      p.select = 0;
+      return;
+    }
+    p.select = body;
+    // the grabbed point in the body's frame
+    mjtNum rel[3];
+    mju_sub3(rel, pos, d->xpos + 3 * body);
+    mju_mulMatTVec(p.localpos, d->xmat + 9 * body, rel, 3, 3);
+    view_.Message(std::string("selected ") +
+                  mj_id2name(m, mjOBJ_BODY, body) +
+                  " (Ctrl+right drag: force, Ctrl+left drag: torque)");
+  }
+
+  void Key(const InputEvent& e) {
+    switch (e.key) {
+      case Key::kEscape:
+        quit_ = true;
+        break;
+      case Key::kSpace:
+        pacer_.TogglePause();
+        break;
+      case Key::kPeriod:
+        if (!pacer_.paused()) pacer_.SetPaused(true);
+        pacer_.RequestStep();
+        break;
+      case Key::kBackspace:
+        session_.Restart();
+        EndDrag();
+        view_.Message("restarted");
+        break;
+      case Key::kMinus:
+        pacer_.Slower();
+        break;
+      case Key::kEqual:
+        pacer_.Faster();
+        break;
+      case Key::kZero:
+        pacer_.RealTime();
+        break;
+      case Key::kUp:
+      case Key::kDown:
+      case Key::kLeft:
+      case Key::kRight:
+      case Key::kX:
+        Steer(e);
+        break;
+      case Key::kI:
+      case Key::kK:
+      case Key::kJ:
+      case Key::kL: {
+        Eigen::Vector3d f;
+        const double j = kPushImpulses[push_];
+        PushForKey(e.key, j, &f);
+        session_.Push("trunk", f, kPushDuration);
+        view_.Message("push " + Fmt("%g N s", j) + " along " +
+                      (f[0] > 0   ? "+x"
+                       : f[0] < 0 ? "-x"
+                       : f[1] > 0 ? "+y"
+                                  : "-y") +
+                      Fmt(" at %.3f s", session_.time()));
+        break;
+      }
+      case Key::kLeftBracket:
+        push_ = std::max(0, push_ - 1);
+        break;
+      case Key::kRightBracket:
+        push_ = std::min(static_cast<int>(std::size(kPushImpulses)) - 1,
+                         push_ + 1);
+        break;
+      case Key::kC:
+        view_.NextCamera();
+        view_.Message("camera " + view_.camera_name());
+        break;
+      case Key::kP:
+        view_.Screenshot();
+        break;
+      case Key::kR:
+        view_.ToggleRecord();
+        break;
+      case Key::kO:
+        view_.overlays = !view_.overlays;
+        break;
+      case Key::kG:
+        view_.plots_on = !view_.plots_on;
+        break;
+      case Key::kH:
+        view_.help = !view_.help;
+        break;
+      default:
+        break;
+    }
+  }
+
+  void Steer(const InputEvent& e) {
+    if (!session_.command_mode()) {
+      if (e.key != Key::kLeft && e.key != Key::kRight)
+        view_.Message("this walk is not on velocity commands (gait.command)");
+      return;
+    }
+    Steering st(limits_, session_.command());
+    if (!st.Key(e.key, e.shift)) return;
+    const auto t0 = Clock::now();
+    session_.SetCommand(st.command());
+    const Command& c = st.command();
+    view_.Message(Fmt("command vx %.2f m/s", c.vx) + Fmt(" vy %.3f m/s", c.vy) +
+                  Fmt(" yaw %.0f deg/s", c.yaw_deg) +
+                  Fmt(" (re-run to now: %.2f s)", Seconds(Clock::now() - t0)));
+  }
+
+  void Draw2d(const mjrRect& vp, mjrContext* con) {
+    const render::OverlayState& s = view_.overlay;
+    char labels[kTextSize], values[kTextSize];
+    const Command c = session_.command();
+    std::string v;
+    v += Fmt("%.3f s", session_.time()) + "\n";
+    v += std::string(*s.phase ? s.phase : "-") + "\n";
+    v += std::isfinite(s.worst_ratio)
+             ? std::string(s.worst_joint) + Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
+             : std::string("-");
+    v += "\n" + Fmt("x%g", pacer_.speed()) + Fmt(" (%.2f)", pacer_.rate()) + "\n";
+    v += Fmt("%.1f", view_.fps()) + "\n";
+    v += session_.command_mode()
+             ? Fmt("vx %.2f", c.vx) + Fmt(" vy %.3f", c.vy) +
+                   Fmt(" yaw %.0f", c.yaw_deg)
+             : std::string("(not a command walk)");
+    v += "\n" + Fmt("%g N s", kPushImpulses[push_]) + "\n" + view_.camera_name();
+    std::snprintf(labels, sizeof(labels),
+                  "time\nphase\nworst motor\nspeed (real)\nframes/s\ncommand\n"
+                  "push\ncamera");
+    std::snprintf(values, sizeof(values), "%s", v.c_str());
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, labels, values, con);
+
+    std::string status;
+    if (pacer_.paused()) status += "PAUSED  ";
+    if (session_.fallen())
+      status += "FELL (" + session_.fall_reason() + ")  Backspace restarts  ";
+    else if (session_.ended())
+      status += "END of the scenario  ";
+    if (view_.recording()) status += "REC  ";
+    const int sel = view_.renderer().perturb().select;
+    if (sel > 0)
+      status += std::string("selected ") +
+                mj_id2name(session_.model(), mjOBJ_BODY, sel) + "  ";
+    status += view_.message();
+    if (status.empty()) status = "H: keys";
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, vp, status.c_str(), nullptr,
+                con);
+    const double t = session_.time();
+    view_.DrawPlots(vp, con, std::max(0.0, t - kLiveWindow),
+                    std::max(kLiveWindow, t), NAN);
+    view_.DrawHelp(vp, con, kHelpLive, kHelpLiveWhat);
+  }
+
+  ViewOptions o_;
+  Window* win_;
+  View* view_ptr_ = nullptr;
+  LiveObserver observer_;
+  Session session_;
+  View view_;
+  Pacer pacer_;
+  CommandLimits limits_;
+  std::optional<ScriptPlayer> script_;
+  int push_ = kDefaultPushIndex;
+  int button_ = -1;
+  bool quit_ = false;
+};
+
+// --------------------------------- replay ----------------------------------
+
+class Replay {
+ public:
+  Replay(const ViewOptions& o, Window* win)
+      : win_(win),
+        run_(render::ReadRunFolder(o.target)),
+        m_(LoadRunModel()),
+        state_(m_.get(), run_.log.columns),
+        view_(m_.get(), o.width, o.height, o.target),
+        timeline_(Times()) {
+    try {
+      builder_ = std::make_unique<render::OverlayBuilder>(m_.get(),
+                                                          run_.log.columns);
+    } catch (const Error&) {
+      // no balance columns: no overlays
+    }
+    view_.plots_ = PlotSeries(run_.log.columns);
+    for (size_t i = 0; i < run_.log.rows(); ++i) {
+      Fill(i);
+      view_.plots_.Add(run_.log.row(i), view_.overlay.worst_ratio);
+    }
+    view_.renderer().SetDraw2d(
+        [this](const mjrRect& vp, mjrContext* con) { Draw2d(vp, con); });
+  }
+
+  int Run() {
+    auto last = Clock::now();
+    while (!quit_) {
+      for (const InputEvent& e : win_->Poll()) Handle(e);
+      const auto now = Clock::now();
+      timeline_.Advance(Seconds(now - last));
+      last = now;
+      view_.Tick();
+      mjData* d = Fill(timeline_.index());
+      view_.renderer().Render(d, view_.overlays ? &view_.overlay : nullptr);
+      win_->Show(view_.renderer().pixels().data());
+      view_.RecordFrame();
+    }
+    view_.Close();
+    return 0;
+  }
+
+ private:
+  ModelPtr LoadRunModel() const {
+    if (!run_.model_mjb.empty()) {
+      ModelPtr m(mj_loadModel(run_.model_mjb.c_str(), nullptr));
+      if (!m) throw Error("'" + run_.model_mjb + "': MuJoCo cannot load it");
+      return m;
+    }
+    return LoadModel(run_.model);
+  }
+  std::vector<double> Times() const {
+    std::vector<double> t;
+    for (size_t i = 0; i < run_.log.rows(); ++i) t.push_back(run_.log.row(i)[0]);
+    return t;
+  }
+  mjData* Fill(size_t i) {
+    mjData* d = state_.Set(m_.get(), run_.log.row(i));
+    if (builder_)
+      builder_->Fill(m_.get(), d, run_.log.row(i), run_.log.phases[i].c_str(),
+                     &view_.overlay);
+    view_.overlay.time = run_.log.row(i)[0];
+    return d;
+  }
+
+  // the timeline bar along the bottom edge
+  mjrRect Bar() {
+    return {0, 0, view_.renderer().width(), kTimelineHeight};
+  }
+  bool OnBar(double y) {
+    return y >= view_.renderer().height() - kTimelineHeight;
+  }
+
+  void Handle(const InputEvent& e) {
+    switch (e.type) {
+      case InputEvent::Type::kClose:
+        quit_ = true;
+        break;
+      case InputEvent::Type::kKey:
+        Key(e);
+        break;
+      case InputEvent::Type::kScroll:
+        view_.Zoom(e.dy);
+        break;
+      case InputEvent::Type::kButton:
+        button_ = e.press ? e.button : -1;
+        scrubbing_ = e.press && e.button == 0 && OnBar(e.y);
+        if (scrubbing_) timeline_.SeekFraction(e.x / view_.renderer().width());
+        break;
+      case InputEvent::Type::kMove:
+        if (scrubbing_)
+          timeline_.SeekFraction(e.x / view_.renderer().width());
+        else if (button_ >= 0)
+          view_.MoveCamera(button_, e.shift, e.dx, e.dy);
+        break;
+    }
+  }
+
+  void Key(const InputEvent& e) {
+    switch (e.key) {
+      case Key::kEscape:
+        quit_ = true;
+        break;
+      case Key::kSpace:
+        timeline_.TogglePlay();
+        break;
+      case Key::kPeriod:
+        timeline_.StepSamples(1);
+        break;
+      case Key::kComma:
+        timeline_.StepSamples(-1);
+        break;
+      case Key::kLeft:
+        timeline_.Seek(timeline_.time() - kJumpTime);
+        break;
+      case Key::kRight:
+        timeline_.Seek(timeline_.time() + kJumpTime);
+        break;
+      case Key::kHome:
+      case Key::kBackspace:
+        timeline_.Seek(timeline_.start());
+        break;
+      case Key::kEnd:
+        timeline_.Seek(timeline_.end());
+        break;
+      case Key::kMinus:
+        timeline_.Slower();
+        break;
+      case Key::kEqual:
+        timeline_.Faster();
+        break;
+      case Key::kC:
+        view_.NextCamera();
+        view_.Message("camera " + view_.camera_name());
+        break;
+      case Key::kP:
+        view_.Screenshot();
+        break;
+      case Key::kR:
+        view_.ToggleRecord();
+        break;
+      case Key::kO:
+        view_.overlays = !view_.overlays;
+        break;
+      case Key::kG:
+        view_.plots_on = !view_.plots_on;
+        break;
+      case Key::kH:
+        view_.help = !view_.help;
+        break;
+      default:
+        break;
+    }
+  }
+
+  void Draw2d(const mjrRect& vp, mjrContext* con) {
+    const render::OverlayState& s = view_.overlay;
+    std::string v = Fmt("%.3f s", timeline_.time()) +
+                    Fmt(" / %.3f s", timeline_.end()) + "\n";
+    v += std::string(*s.phase ? s.phase : "-") + "\n";
+    v += std::isfinite(s.worst_ratio)
+             ? std::string(s.worst_joint) + Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
+             : std::string("-");
+    v += "\n" + Fmt("x%g", timeline_.speed()) +
+         (timeline_.playing() ? "" : " (paused)") + "\n" +
+         Fmt("%.1f", view_.fps()) + "\n" + view_.camera_name();
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp,
+                "time\nphase\nworst motor\nplay speed\nframes/s\ncamera",
+                v.c_str(), con);
+    // the bar: the whole run, the part played, the cursor
+    const mjrRect bar = Bar();
+    mjr_rectangle(bar, 0.15f, 0.15f, 0.15f, 0.8f);
+    mjrRect done = bar;
+    done.width = static_cast<int>(timeline_.fraction() * bar.width);
+    mjr_rectangle(done, 0.2f, 0.45f, 0.8f, 0.8f);
+    const std::string msg = view_.message();
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT,
+                {vp.left, vp.bottom + kTimelineHeight, vp.width, vp.height},
+                msg.empty() ? "H: keys; click or drag the bar to scrub"
+                            : msg.c_str(),
+                nullptr, con);
+    view_.DrawPlots(vp, con, timeline_.start(), timeline_.end(),
+                    timeline_.time());
+    view_.DrawHelp(vp, con, kHelpReplay, kHelpReplayWhat);
+  }
+
+  Window* win_;
+  render::RunFolder run_;
+  ModelPtr m_;
+  render::RowState state_;
+  View view_;
+  Timeline timeline_;
+  std::unique_ptr<render::OverlayBuilder> builder_;
+  int button_ = -1;
+  bool scrubbing_ = false;
+  bool quit_ = false;
+};
+
+}  // namespace
+
+bool IsRunFolder(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode) &&
+         stat((path + "/" + kSummary).c_str(), &st) == 0;
+}
+
+int RunView(const ViewOptions& o) {
+  const bool replay = IsRunFolder(o.target);
+  if (replay && !o.script.empty())
+    throw Error("kubir view: --script drives a live session, not a replay ('" +
+                o.target + "' is a run folder)");
+  // the window first: without a display nothing is loaded or written
+  Window win(o.width, o.height, "kubir view: " + o.target);
+  if (replay) return Replay(o, &win).Run();
+  return Live(o, &win).Run();
+}
+
+}  // namespace kubir::viewer
