@@ -41,10 +41,10 @@ double Seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
 }
 
-constexpr double kRecordFps = 30;       // the record key's MP4 [frames/s]
-constexpr double kMessageTime = 2.5;    // a status message shows this long [s]
-constexpr double kFpsWindow = 0.5;      // the frame rate's smoothing [s]
-constexpr int kTimelineHeight = 28;     // the replay's bar [px]
+constexpr double kRecordFps = 30;        // the record key's MP4 [frames/s]
+constexpr double kMessageTime = 2.5;     // a status message shows this long [s]
+constexpr double kFpsWindow = 0.5;       // the frame rate's smoothing [s]
+constexpr int kTimelineHeight = 28;      // the replay's bar [px]
 constexpr double kZoomPerScroll = 0.05;  // mjv_moveCamera zoom per notch
 constexpr double kJumpTime = 1.0;        // replay: left / right jump [s]
 constexpr int kTextSize = 1024;
@@ -116,15 +116,16 @@ class View {
 
   // mouse: camera moves (not on a model camera)
   void MoveCamera(int button, bool shift, double dx, double dy) {
-    const int action = button == 0   ? (shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V)
+    const int action = button == 0
+                           ? (shift ? mjMOUSE_ROTATE_H : mjMOUSE_ROTATE_V)
                        : button == 1 ? (shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V)
                                      : mjMOUSE_ZOOM;
-    mjv_moveCamera(m_, action, dx / r_.height(), dy / r_.height(),
-                   &r_.scene(), &r_.camera().cam);
+    mjv_moveCamera(m_, action, dx / r_.height(), dy / r_.height(), &r_.scene(),
+                   &r_.camera().cam);
   }
   void Zoom(double notches) {
-    mjv_moveCamera(m_, mjMOUSE_ZOOM, 0, -kZoomPerScroll * notches,
-                   &r_.scene(), &r_.camera().cam);
+    mjv_moveCamera(m_, mjMOUSE_ZOOM, 0, -kZoomPerScroll * notches, &r_.scene(),
+                   &r_.camera().cam);
   }
 
   void Message(const std::string& s) {
@@ -140,11 +141,7 @@ class View {
   // the frame's pixels as a PNG (a relative name: in the run folder)
   std::string Screenshot(const std::string& name = "") {
     std::string file = name;
-    if (file.empty()) {
-      char b[64];
-      std::snprintf(b, sizeof(b), "screenshot_%03d.png", ++shots_);
-      file = b;
-    }
+    if (file.empty()) file = FreeName("screenshot_%03d.png", &shots_);
     const std::string path = file[0] == '/' ? file : out_dir_ + "/" + file;
     render::WritePng(path, r_.pixels().data(), r_.width(), r_.height());
     Message("screenshot " + path);
@@ -159,12 +156,11 @@ class View {
       enc_.reset();
       return;
     }
-    char b[64];
-    std::snprintf(b, sizeof(b), "record_%03d.mp4", ++records_);
+    const std::string b = FreeName("record_%03d.mp4", &records_);
     enc_ = std::make_unique<render::VideoEncoder>(
         out_dir_ + "/" + b, r_.width(), r_.height(), kRecordFps);
     rec_start_ = Clock::now();
-    Message(std::string("recording ") + out_dir_ + "/" + b);
+    Message("recording " + out_dir_ + "/" + b);
   }
   bool recording() const { return enc_ != nullptr; }
   // the recorder takes the shown frame as often as its clock is due
@@ -177,6 +173,17 @@ class View {
   }
   void Close() {
     if (enc_) ToggleRecord();
+  }
+
+  // the next numbered name not yet in the run folder (a replay adds to a
+  // live session's screenshots)
+  std::string FreeName(const char* pattern, int* counter) const {
+    struct stat st;
+    for (;;) {
+      char b[64];
+      std::snprintf(b, sizeof(b), pattern, ++*counter);
+      if (stat((out_dir_ + "/" + b).c_str(), &st) != 0) return b;
+    }
   }
 
   void Tick() {
@@ -432,8 +439,7 @@ class Live {
                                  : (e.shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V);
           const double h = view_.renderer().height();
           mjv_movePerturb(session_.model(), session_.data(), action, e.dx / h,
-                          e.dy / h,
-                          &view_.renderer().scene(),
+                          e.dy / h, &view_.renderer().scene(),
                           &view_.renderer().perturb());
         } else {
           view_.MoveCamera(button_, e.shift, e.dx, e.dy);
@@ -454,8 +460,7 @@ class Live {
     mjvPerturb& p = view_.renderer().perturb();
     if (e.double_click) Select(e);
     if (e.ctrl && p.select > 0 && e.button < 2) {
-      mjv_initPerturb(m, d, &view_.renderer().scene(),
-                      &p);
+      mjv_initPerturb(m, d, &view_.renderer().scene(), &p);
       p.active = e.button == 1 ? mjPERT_TRANSLATE : mjPERT_ROTATE;
       StartDrag();
     }
@@ -468,9 +473,9 @@ class Live {
     mjtNum pos[3];
     int geom = -1, skin = -1;
     const double aspect = static_cast<double>(r.width()) / r.height();
-    const int body = mjv_select(m, d, &r.options(), aspect, e.x / r.width(),
-                                1 - e.y / r.height(), &r.scene(), pos, &geom,
-                                &skin);
+    const int body =
+        mjv_select(m, d, &r.options(), aspect, e.x / r.width(),
+                   1 - e.y / r.height(), &r.scene(), pos, &geom, &skin);
     mjvPerturb& p = r.perturb();
     if (body <= 0) {
       p.select = 0;
@@ -481,8 +486,7 @@ class Live {
     mjtNum rel[3];
     mju_sub3(rel, pos, d->xpos + 3 * body);
     mju_mulMatTVec(p.localpos, d->xmat + 9 * body, rel, 3, 3);
-    view_.Message(std::string("selected ") +
-                  mj_id2name(m, mjOBJ_BODY, body) +
+    view_.Message(std::string("selected ") + mj_id2name(m, mjOBJ_BODY, body) +
                   " (Ctrl+right drag: force, Ctrl+left drag: torque)");
   }
 
@@ -539,8 +543,8 @@ class Live {
         push_ = std::max(0, push_ - 1);
         break;
       case Key::kRightBracket:
-        push_ = std::min(static_cast<int>(std::size(kPushImpulses)) - 1,
-                         push_ + 1);
+        push_ =
+            std::min(static_cast<int>(std::size(kPushImpulses)) - 1, push_ + 1);
         break;
       case Key::kC:
         view_.NextCamera();
@@ -590,15 +594,18 @@ class Live {
     v += Fmt("%.3f s", session_.time()) + "\n";
     v += std::string(*s.phase ? s.phase : "-") + "\n";
     v += std::isfinite(s.worst_ratio)
-             ? std::string(s.worst_joint) + Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
+             ? std::string(s.worst_joint) +
+                   Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
              : std::string("-");
-    v += "\n" + Fmt("x%g", pacer_.speed()) + Fmt(" (%.2f)", pacer_.rate()) + "\n";
+    v += "\n" + Fmt("x%g", pacer_.speed()) + Fmt(" (%.2f)", pacer_.rate()) +
+         "\n";
     v += Fmt("%.1f", view_.fps()) + "\n";
     v += session_.command_mode()
              ? Fmt("vx %.2f", c.vx) + Fmt(" vy %.3f", c.vy) +
                    Fmt(" yaw %.0f", c.yaw_deg)
              : std::string("(not a command walk)");
-    v += "\n" + Fmt("%g N s", kPushImpulses[push_]) + "\n" + view_.camera_name();
+    v +=
+        "\n" + Fmt("%g N s", kPushImpulses[push_]) + "\n" + view_.camera_name();
     std::snprintf(labels, sizeof(labels),
                   "time\nphase\nworst motor\nspeed (real)\nframes/s\ncommand\n"
                   "push\ncamera");
@@ -652,8 +659,8 @@ class Replay {
         view_(m_.get(), o.width, o.height, o.target),
         timeline_(Times()) {
     try {
-      builder_ = std::make_unique<render::OverlayBuilder>(m_.get(),
-                                                          run_.log.columns);
+      builder_ =
+          std::make_unique<render::OverlayBuilder>(m_.get(), run_.log.columns);
     } catch (const Error&) {
       // no balance columns: no overlays
     }
@@ -694,7 +701,8 @@ class Replay {
   }
   std::vector<double> Times() const {
     std::vector<double> t;
-    for (size_t i = 0; i < run_.log.rows(); ++i) t.push_back(run_.log.row(i)[0]);
+    for (size_t i = 0; i < run_.log.rows(); ++i)
+      t.push_back(run_.log.row(i)[0]);
     return t;
   }
   mjData* Fill(size_t i) {
@@ -707,9 +715,7 @@ class Replay {
   }
 
   // the timeline bar along the bottom edge
-  mjrRect Bar() {
-    return {0, 0, view_.renderer().width(), kTimelineHeight};
-  }
+  mjrRect Bar() { return {0, 0, view_.renderer().width(), kTimelineHeight}; }
   bool OnBar(double y) {
     return y >= view_.renderer().height() - kTimelineHeight;
   }
@@ -802,7 +808,8 @@ class Replay {
                     Fmt(" / %.3f s", timeline_.end()) + "\n";
     v += std::string(*s.phase ? s.phase : "-") + "\n";
     v += std::isfinite(s.worst_ratio)
-             ? std::string(s.worst_joint) + Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
+             ? std::string(s.worst_joint) +
+                   Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
              : std::string("-");
     v += "\n" + Fmt("x%g", timeline_.speed()) +
          (timeline_.playing() ? "" : " (paused)") + "\n" +
@@ -817,11 +824,11 @@ class Replay {
     done.width = static_cast<int>(timeline_.fraction() * bar.width);
     mjr_rectangle(done, 0.2f, 0.45f, 0.8f, 0.8f);
     const std::string msg = view_.message();
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT,
-                {vp.left, vp.bottom + kTimelineHeight, vp.width, vp.height},
-                msg.empty() ? "H: keys; click or drag the bar to scrub"
-                            : msg.c_str(),
-                nullptr, con);
+    mjr_overlay(
+        mjFONT_NORMAL, mjGRID_BOTTOMLEFT,
+        {vp.left, vp.bottom + kTimelineHeight, vp.width, vp.height},
+        msg.empty() ? "H: keys; click or drag the bar to scrub" : msg.c_str(),
+        nullptr, con);
     view_.DrawPlots(vp, con, timeline_.start(), timeline_.end(),
                     timeline_.time());
     view_.DrawHelp(vp, con, kHelpReplay, kHelpReplayWhat);

@@ -33,34 +33,62 @@ void OnGlfwError(int code, const char* what) {
 
 Key KeyOf(int k) {
   switch (k) {
-    case GLFW_KEY_ESCAPE: return Key::kEscape;
-    case GLFW_KEY_SPACE: return Key::kSpace;
-    case GLFW_KEY_PERIOD: return Key::kPeriod;
-    case GLFW_KEY_COMMA: return Key::kComma;
-    case GLFW_KEY_BACKSPACE: return Key::kBackspace;
-    case GLFW_KEY_MINUS: return Key::kMinus;
-    case GLFW_KEY_EQUAL: return Key::kEqual;
-    case GLFW_KEY_0: return Key::kZero;
-    case GLFW_KEY_UP: return Key::kUp;
-    case GLFW_KEY_DOWN: return Key::kDown;
-    case GLFW_KEY_LEFT: return Key::kLeft;
-    case GLFW_KEY_RIGHT: return Key::kRight;
-    case GLFW_KEY_X: return Key::kX;
-    case GLFW_KEY_I: return Key::kI;
-    case GLFW_KEY_K: return Key::kK;
-    case GLFW_KEY_J: return Key::kJ;
-    case GLFW_KEY_L: return Key::kL;
-    case GLFW_KEY_LEFT_BRACKET: return Key::kLeftBracket;
-    case GLFW_KEY_RIGHT_BRACKET: return Key::kRightBracket;
-    case GLFW_KEY_C: return Key::kC;
-    case GLFW_KEY_P: return Key::kP;
-    case GLFW_KEY_R: return Key::kR;
-    case GLFW_KEY_O: return Key::kO;
-    case GLFW_KEY_G: return Key::kG;
-    case GLFW_KEY_H: return Key::kH;
-    case GLFW_KEY_HOME: return Key::kHome;
-    case GLFW_KEY_END: return Key::kEnd;
-    default: return Key::kNone;
+    case GLFW_KEY_ESCAPE:
+      return Key::kEscape;
+    case GLFW_KEY_SPACE:
+      return Key::kSpace;
+    case GLFW_KEY_PERIOD:
+      return Key::kPeriod;
+    case GLFW_KEY_COMMA:
+      return Key::kComma;
+    case GLFW_KEY_BACKSPACE:
+      return Key::kBackspace;
+    case GLFW_KEY_MINUS:
+      return Key::kMinus;
+    case GLFW_KEY_EQUAL:
+      return Key::kEqual;
+    case GLFW_KEY_0:
+      return Key::kZero;
+    case GLFW_KEY_UP:
+      return Key::kUp;
+    case GLFW_KEY_DOWN:
+      return Key::kDown;
+    case GLFW_KEY_LEFT:
+      return Key::kLeft;
+    case GLFW_KEY_RIGHT:
+      return Key::kRight;
+    case GLFW_KEY_X:
+      return Key::kX;
+    case GLFW_KEY_I:
+      return Key::kI;
+    case GLFW_KEY_K:
+      return Key::kK;
+    case GLFW_KEY_J:
+      return Key::kJ;
+    case GLFW_KEY_L:
+      return Key::kL;
+    case GLFW_KEY_LEFT_BRACKET:
+      return Key::kLeftBracket;
+    case GLFW_KEY_RIGHT_BRACKET:
+      return Key::kRightBracket;
+    case GLFW_KEY_C:
+      return Key::kC;
+    case GLFW_KEY_P:
+      return Key::kP;
+    case GLFW_KEY_R:
+      return Key::kR;
+    case GLFW_KEY_O:
+      return Key::kO;
+    case GLFW_KEY_G:
+      return Key::kG;
+    case GLFW_KEY_H:
+      return Key::kH;
+    case GLFW_KEY_HOME:
+      return Key::kHome;
+    case GLFW_KEY_END:
+      return Key::kEnd;
+    default:
+      return Key::kNone;
   }
 }
 
@@ -104,8 +132,8 @@ Window::Window(int width, int height, const std::string& title)
   }
   if (!glfwInit()) {
     delete impl_;
-    throw Error("kubir view: cannot open the display '" +
-                std::string(display) + "': " + GlfwError() +
+    throw Error("kubir view: cannot open the display '" + std::string(display) +
+                "': " + GlfwError() +
                 "; run it on a desktop, with ssh -X, or under xvfb-run");
   }
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
@@ -141,21 +169,21 @@ Window::Window(int width, int height, const std::string& title)
   s.shift_b = shift_of(wa.visual->blue_mask);
   s.gc = XCreateGC(s.dpy, s.xwin, 0, nullptr);
   s.bgrx.resize(static_cast<size_t>(width) * height * 4);
-  s.image = XCreateImage(s.dpy, wa.visual, wa.depth, ZPixmap, 0,
-                         s.bgrx.data(), width, height, 32, 0);
+  s.image = XCreateImage(s.dpy, wa.visual, wa.depth, ZPixmap, 0, s.bgrx.data(),
+                         width, height, 32, 0);
 
   glfwSetWindowUserPointer(s.win, impl_);
-  glfwSetKeyCallback(s.win, [](GLFWwindow* w, int key, int, int action,
-                               int mods) {
-    if (action == GLFW_RELEASE) return;
-    Impl* me = Impl::Of(w);
-    InputEvent e = me->Base(w);
-    e.type = InputEvent::Type::kKey;
-    e.key = KeyOf(key);
-    e.shift = (mods & GLFW_MOD_SHIFT) != 0;
-    e.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
-    if (e.key != Key::kNone) me->events.push_back(e);
-  });
+  glfwSetKeyCallback(s.win,
+                     [](GLFWwindow* w, int key, int, int action, int mods) {
+                       if (action == GLFW_RELEASE) return;
+                       Impl* me = Impl::Of(w);
+                       InputEvent e = me->Base(w);
+                       e.type = InputEvent::Type::kKey;
+                       e.key = KeyOf(key);
+                       e.shift = (mods & GLFW_MOD_SHIFT) != 0;
+                       e.ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+                       if (e.key != Key::kNone) me->events.push_back(e);
+                     });
   glfwSetMouseButtonCallback(s.win, [](GLFWwindow* w, int button, int action,
                                        int mods) {
     Impl* me = Impl::Of(w);

@@ -1,0 +1,192 @@
+// kubir view in a real window, under Xvfb (xvfb-run): a scripted walk with a
+// push key and a drag (screenshots not blank, the robot moved between them,
+// the push moved the pelvis its way, the session's scenario run headless
+// gives the live log byte for byte), a smoke test driving the window with
+// xdotool (live and replay), and the error without a display. Skipped only
+// when xvfb-run (or, for the xdotool tests, xdotool) is not installed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "log/log_reader.h"
+#include "runner/run_folder.h"
+#include "test_util.h"
+#include "viewer/session.h"
+
+namespace kubir::viewer {
+namespace {
+
+using kubir::testing::Exists;
+using kubir::testing::FreshOutDir;
+using kubir::testing::ReadCsv;
+using kubir::testing::ReadFile;
+using kubir::testing::RunCommand;
+using kubir::testing::RunKubir;
+
+constexpr int kWidth = 640, kHeight = 360;  // small frames: a quick test
+// xvfb-run's screen: 24-bit TrueColor, the viewer's need
+const char* const kXvfb = "xvfb-run -a -s '-screen 0 1024x768x24' ";
+
+bool Have(const char* program) {
+  return RunCommand(std::string("command -v ") + program + " >/dev/null")
+             .status == 0;
+}
+
+std::string Kubir() { return std::string(KUBIR_BINARY_DIR) + "/kubir"; }
+
+// a PNG's RGB pixels, decoded by ffmpeg (the project's encoder)
+std::vector<std::uint8_t> Pixels(const std::string& png) {
+  const std::string raw = png + ".rgb";
+  const auto r = RunCommand("ffmpeg -v error -y -i " + png +
+                            " -f rawvideo -pix_fmt rgb24 " + raw);
+  EXPECT_EQ(r.status, 0) << r.out;
+  const std::string s = ReadFile(raw);
+  return std::vector<std::uint8_t>(s.begin(), s.end());
+}
+
+// the standard deviation of the pixels' values: a blank frame has ~0
+double Spread(const std::vector<std::uint8_t>& p) {
+  double sum = 0, sq = 0;
+  for (std::uint8_t v : p) sum += v, sq += double(v) * v;
+  const double n = static_cast<double>(p.size());
+  return n > 0 ? std::sqrt(std::max(0.0, sq / n - (sum / n) * (sum / n))) : 0;
+}
+
+// mean |a - b| over the picture's middle (between the text panel and the
+// plots): where the robot is
+double MiddleChange(const std::vector<std::uint8_t>& a,
+                    const std::vector<std::uint8_t>& b) {
+  if (a.size() != b.size() || a.size() != size_t(kWidth) * kHeight * 3)
+    return -1;
+  double sum = 0;
+  long n = 0;
+  for (int y = kHeight / 4; y < kHeight; ++y) {
+    for (int x = kWidth / 3; x < 2 * kWidth / 3; ++x) {
+      for (int c = 0; c < 3; ++c) {
+        const size_t i = (size_t(y) * kWidth + x) * 3 + c;
+        sum += std::abs(int(a[i]) - int(b[i]));
+        ++n;
+      }
+    }
+  }
+  return sum / n;
+}
+
+// a frame with a scene in it: far from one colour [grey levels]
+constexpr double kMinSpread = 20;
+// the robot walked or swayed between two frames [mean grey levels]
+constexpr double kMinChange = 1.0;
+// the +y push of 20 N s moved the pelvis this much to the left at least,
+// 0.4 s later, against the same walk without it [m]
+constexpr double kMinPushMove = 0.005;
+
+std::string Size() {
+  return " --width " + std::to_string(kWidth) + " --height " +
+         std::to_string(kHeight);
+}
+
+TEST(ViewerWindow, NoDisplayIsOneClearError) {
+  const std::string out = FreshOutDir("viewer", "no_display");
+  const auto r =
+      RunCommand("env -u DISPLAY " + Kubir() + " view stand --out " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("kubir view: no display"), std::string::npos) << r.out;
+  EXPECT_FALSE(Exists(out));  // nothing loaded, nothing written
+  // a display that is not there
+  const auto r2 =
+      RunCommand("env DISPLAY=:97531 " + Kubir() + " view stand --out " + out);
+  EXPECT_NE(r2.status, 0);
+  EXPECT_NE(r2.out.find("kubir view: cannot open the display ':97531'"),
+            std::string::npos)
+      << r2.out;
+  EXPECT_FALSE(Exists(out));
+}
+
+TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
+  if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+  const std::string out = FreshOutDir("viewer", "window_walk");
+  const std::string script = out + ".script";
+  std::ofstream(script) << "0.5 screenshot a.png\n"
+                           "0.6 key j          # 20 N s along +y\n"
+                           "1.2 drag trunk 0 -0.05 0\n"
+                           "1.4 release\n"
+                           "1.8 screenshot b.png\n"
+                           "1.8 quit\n";
+  const auto r = RunCommand(kXvfb + Kubir() + " view walk_command --out " +
+                            out + " --script " + script + Size());
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("live log identical"), std::string::npos) << r.out;
+
+  const auto a = Pixels(out + "/a.png"), b = Pixels(out + "/b.png");
+  EXPECT_GT(Spread(a), kMinSpread);
+  EXPECT_GT(Spread(b), kMinSpread);
+  EXPECT_GT(MiddleChange(a, b), kMinChange);
+
+  // the push: the pelvis left of where the same walk without it is
+  const std::string base = FreshOutDir("viewer", "window_walk_base");
+  ASSERT_EQ(RunKubir("run walk_command --duration 1.1 --out " + base).status,
+            0);
+  const auto live = ReadCsv(out + "/" + kLiveLog);
+  const auto ref = ReadCsv(base + "/" + kLog);
+  const size_t row = 200;  // 1.0 s at 5 ms
+  ASSERT_GT(ref.size(), row);
+  ASSERT_GT(live.size(), row);
+  EXPECT_NEAR(live.At(row, "time"), 1.0, 1e-9);
+  EXPECT_GT(live.At(row, "qpos_1") - ref.At(row, "qpos_1"), kMinPushMove);
+  EXPECT_EQ(live.At(100, "qpos_1"), ref.At(100, "qpos_1"));  // before it
+
+  // the session's scenario (push and drag holds in it) run headless by the
+  // program gives the live log byte for byte
+  const Scenario sc = LoadScenario(out + "/" + kSessionScenario);
+  EXPECT_GT(sc.pushes.size(), 1u);
+  const std::string again = FreshOutDir("viewer", "window_walk_again");
+  const auto run = RunKubir("run " + out + "/" + kSessionScenario + " --out " +
+                            again);
+  ASSERT_EQ(run.status, 0) << run.out;
+  EXPECT_EQ(ReadFile(again + "/" + kLog), ReadFile(out + "/" + kLiveLog));
+}
+
+// xdotool drives the real window: the keys reach it through the X server
+TEST(ViewerWindow, XdotoolDrivesTheLiveWindowAndTheReplay) {
+  if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+  if (!Have("xdotool")) GTEST_SKIP() << "xdotool is not installed";
+  const std::string out = FreshOutDir("viewer", "window_xdotool");
+  const std::string sh = out + ".sh";
+  std::ofstream(sh) << "set -e\n"
+                       "\"$1\" view \"$2\" --out \"$3\" --duration 30 $4 &\n"
+                       "pid=$!\n"
+                       "w=$(xdotool search --sync --name 'kubir view')\n"
+                       "xdotool windowfocus --sync \"$w\" || true\n"
+                       "sleep 1\n"
+                       "for k in $5; do xdotool key \"$k\"; sleep 0.5; done\n"
+                       "xdotool key Escape\n"
+                       "wait $pid\n";
+  // live: a push, a screenshot
+  const auto r = RunCommand(kXvfb + std::string("bash ") + sh + " " + Kubir() +
+                            " stand " + out + " '" + Size() + "' 'j p'");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("push 20 N s along +y"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 pushes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("live log identical"), std::string::npos) << r.out;
+  ASSERT_TRUE(Exists(out + "/screenshot_001.png"));
+  EXPECT_GT(Spread(Pixels(out + "/screenshot_001.png")), kMinSpread);
+
+  // the replay of that run: the end, a screenshot, the start, another
+  const auto rp = RunCommand(kXvfb + std::string("bash ") + sh + " " +
+                             Kubir() + " " + out + " " + out + " '" + Size() +
+                             "' 'space End p Home p'");
+  ASSERT_EQ(rp.status, 0) << rp.out;
+  ASSERT_TRUE(Exists(out + "/screenshot_002.png")) << rp.out;
+  ASSERT_TRUE(Exists(out + "/screenshot_003.png")) << rp.out;
+  const auto end = Pixels(out + "/screenshot_002.png");
+  const auto start = Pixels(out + "/screenshot_003.png");
+  EXPECT_GT(Spread(end), kMinSpread);
+  EXPECT_NE(end, start);  // the time cursor and the robot differ
+}
+
+}  // namespace
+}  // namespace kubir::viewer
