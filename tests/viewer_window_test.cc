@@ -144,8 +144,8 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   const Scenario sc = LoadScenario(out + "/" + kSessionScenario);
   EXPECT_GT(sc.pushes.size(), 1u);
   const std::string again = FreshOutDir("viewer", "window_walk_again");
-  const auto run = RunKubir("run " + out + "/" + kSessionScenario + " --out " +
-                            again);
+  const auto run =
+      RunKubir("run " + out + "/" + kSessionScenario + " --out " + again);
   ASSERT_EQ(run.status, 0) << run.out;
   EXPECT_EQ(ReadFile(again + "/" + kLog), ReadFile(out + "/" + kLiveLog));
 }
@@ -176,9 +176,9 @@ TEST(ViewerWindow, XdotoolDrivesTheLiveWindowAndTheReplay) {
   EXPECT_GT(Spread(Pixels(out + "/screenshot_001.png")), kMinSpread);
 
   // the replay of that run: the end, a screenshot, the start, another
-  const auto rp = RunCommand(kXvfb + std::string("bash ") + sh + " " +
-                             Kubir() + " " + out + " " + out + " '" + Size() +
-                             "' 'space End p Home p'");
+  const auto rp =
+      RunCommand(kXvfb + std::string("bash ") + sh + " " + Kubir() + " " + out +
+                 " " + out + " '" + Size() + "' 'space End p Home p'");
   ASSERT_EQ(rp.status, 0) << rp.out;
   ASSERT_TRUE(Exists(out + "/screenshot_002.png")) << rp.out;
   ASSERT_TRUE(Exists(out + "/screenshot_003.png")) << rp.out;

@@ -3,12 +3,16 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "log/log_reader.h"
@@ -77,9 +81,13 @@ std::string Fmt(const char* f, double v) {
 // the MP4 recorder, and the 2D parts common to live and replay
 class View {
  public:
+  // m is copied: the session's runner (and its model) is made anew on a
+  // restart or a command change
   View(const mjModel* m, int w, int h, const std::string& out_dir)
-      : m_(m),
-        render_model_(render::RenderModel(m, render::Quality::kFast)),
+      : own_(mj_copyModel(nullptr, m)),
+        m_(own_.get()),
+        d_(MakeData(m_)),
+        render_model_(render::RenderModel(m_, render::Quality::kFast)),
         r_(render_model_.get(), w, h, render::Quality::kFast),
         out_dir_(out_dir) {
     render::OverlayFlags f;
@@ -97,6 +105,18 @@ class View {
 
   render::Renderer& renderer() { return r_; }
   const mjModel* model() const { return m_; }
+  mjData* data() { return d_.get(); }
+
+  // the state to draw: time, positions, velocities and applied forces of
+  // src (a model like ours), its kinematics computed here
+  void SetState(const mjData* src) {
+    mjData* d = d_.get();
+    d->time = src->time;
+    mju_copy(d->qpos, src->qpos, m_->nq);
+    mju_copy(d->qvel, src->qvel, m_->nv);
+    mju_copy(d->xfrc_applied, src->xfrc_applied, 6 * m_->nbody);
+    mj_fwdPosition(m_, d);
+  }
   const std::string& camera_name() const { return cameras_[cam_]; }
 
   void NextCamera() { SetCamera((cam_ + 1) % cameras_.size()); }
@@ -198,16 +218,20 @@ class View {
   render::OverlayState overlay;
   PlotSeries plots_{std::vector<std::string>{}};
 
-  // the plots down the right side, over [t0, t1], the cursor at `cursor`
-  void DrawPlots(const mjrRect& vp, mjrContext* con, double t0, double t1,
-                 double cursor) {
-    if (!plots_on || help) return;
-    const int n = plots_.plots();
-    const int w = vp.width / 4, h = std::min(vp.height / 4, vp.height / n);
-    for (int i = 0; i < n; ++i) {
-      plots_.Fill(i, t0, t1, cursor, &fig_);
+  // the plots' figures over [t0, t1], the cursor at `cursor` (before the
+  // frame: the live plots are filled while the physics waits)
+  void FillPlots(double t0, double t1, double cursor) {
+    figures_ = plots_.plots();
+    for (int i = 0; i < figures_; ++i) plots_.Fill(i, t0, t1, cursor, &fig_[i]);
+  }
+  // the plots down the right side
+  void DrawPlots(const mjrRect& vp, mjrContext* con) {
+    if (!plots_on || help || figures_ == 0) return;
+    const int w = vp.width / 4;
+    const int h = std::min(vp.height / 4, vp.height / figures_);
+    for (int i = 0; i < figures_; ++i) {
       const mjrRect r = {vp.width - w, vp.height - (i + 1) * h, w, h};
-      mjr_figure(r, &fig_, con);
+      mjr_figure(r, &fig_[i], con);
     }
   }
   void DrawHelp(const mjrRect& vp, mjrContext* con, const char* keys,
@@ -216,7 +240,9 @@ class View {
   }
 
  private:
+  ModelPtr own_;
   const mjModel* m_;
+  DataPtr d_;
   ModelPtr render_model_;
   render::Renderer r_;
   std::string out_dir_;
@@ -228,7 +254,8 @@ class View {
   std::unique_ptr<render::VideoEncoder> enc_;
   Clock::time_point rec_start_{}, last_frame_ = Clock::now();
   double fps_ = 0;
-  mjvFigure fig_;
+  mjvFigure fig_[kPlotCount];
+  int figures_ = 0;
 };
 
 // ---------------------------------- live -----------------------------------
@@ -265,6 +292,11 @@ class LiveObserver : public RunObserver {
   std::vector<std::string> columns_;
 };
 
+// The live window: the physics runs in its own thread, paced to the wall
+// clock (Pacer); the window's thread takes a snapshot of the state under the
+// lock, draws it and shows it at the rate the machine allows. Input is
+// applied under the lock between steps. A script's screenshot stops the
+// physics until the frame of that state is written.
 class Live {
  public:
   Live(const ViewOptions& o, Window* win)
@@ -285,33 +317,135 @@ class Live {
   }
 
   int Run() {
-    auto last = Clock::now();
-    while (!quit_) {
-      for (const InputEvent& e : win_->Poll()) Handle(e);
-      const auto now = Clock::now();
-      const double wall = Seconds(now - last);
-      last = now;
-      const int due = pacer_.StepsDue(wall);
-      int done = 0;
-      for (int i = 0; i < due && !quit_; ++i) {
-        RunScript();
-        if (quit_ || !session_.Step()) break;
-        ++done;
+    const auto start = Clock::now();
+    std::thread physics([this] { Physics(); });
+    try {
+      while (!quit_) {
+        const std::vector<InputEvent> events = win_->Poll();
+        std::string shot;
+        bool key_shot = false;
+        {
+          std::lock_guard<std::mutex> lk(mu_);
+          for (const InputEvent& e : events) Handle(e);
+          Snapshot();
+          shot = shot_file_;
+          key_shot = pending_shot_;
+          pending_shot_ = false;
+        }
+        Frame();
+        ++frames_;
+        if (key_shot) view_.Screenshot();
+        if (!shot.empty()) {
+          view_.Screenshot(shot);
+          std::lock_guard<std::mutex> lk(mu_);
+          shot_file_.clear();
+          shot_cv_.notify_all();
+        }
       }
-      if (script_) RunScript();  // events at the end time
-      pacer_.Ran(done, wall);
-      if (script_ && session_.ended()) quit_ = true;
-      Frame();
+    } catch (...) {
+      Stop(&physics);
+      throw;
     }
+    Stop(&physics);
+    if (physics_error_) std::rethrow_exception(physics_error_);
+    const double wall = Seconds(Clock::now() - start);
+    std::fprintf(stderr,
+                 "kubir view: %d frames in %.2f s (%.1f frames/s), %.3f s "
+                 "simulated (%.2fx real time, paused time included)\n",
+                 frames_, wall, frames_ / wall, session_.time(),
+                 session_.time() / wall);
     view_.Close();
     return Finish();
   }
 
  private:
+  void Stop(std::thread* physics) {
+    {
+      std::lock_guard<std::mutex> lk(mu_);
+      quit_ = true;
+      shot_cv_.notify_all();
+    }
+    physics->join();
+  }
+
+  // the physics thread: the steps due, one at a time under the lock
+  void Physics() {
+    try {
+      auto last = Clock::now();
+      while (!quit_) {
+        const auto now = Clock::now();
+        const double wall = Seconds(now - last);
+        last = now;
+        int due = 0, done = 0;
+        {
+          std::lock_guard<std::mutex> lk(mu_);
+          due = pacer_.StepsDue(wall);
+        }
+        for (int i = 0; i < due && !quit_; ++i) {
+          std::unique_lock<std::mutex> lk(mu_);
+          RunScript(&lk);
+          if (quit_ || !session_.Step()) break;
+          ++done;
+        }
+        {
+          std::unique_lock<std::mutex> lk(mu_);
+          if (script_) RunScript(&lk);  // events at the end time
+          pacer_.Ran(done, wall);
+          if (script_ && session_.ended()) quit_ = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mu_);
+      physics_error_ = std::current_exception();
+      quit_ = true;
+    }
+  }
+
+  // what the frame shows, taken under the lock
+  void Snapshot() {
+    view_.SetState(session_.data());
+    overlay_ = view_.overlay;
+    const double t = session_.time();
+    view_.FillPlots(std::max(0.0, t - kLiveWindow), std::max(kLiveWindow, t),
+                    NAN);
+    const render::OverlayState& s = overlay_;
+    const Command c = session_.command();
+    std::string v;
+    v += Fmt("%.3f s", t) + "\n";
+    v += std::string(*s.phase ? s.phase : "-") + "\n";
+    v += std::isfinite(s.worst_ratio)
+             ? std::string(s.worst_joint) +
+                   Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
+             : std::string("-");
+    v += "\n" + Fmt("x%g", pacer_.speed()) + Fmt(" (%.2f)", pacer_.rate()) +
+         "\n";
+    v += Fmt("%.1f", view_.fps()) + "\n";
+    v += session_.command_mode()
+             ? Fmt("vx %.2f", c.vx) + Fmt(" vy %.3f", c.vy) +
+                   Fmt(" yaw %.0f", c.yaw_deg)
+             : std::string("(not a command walk)");
+    v +=
+        "\n" + Fmt("%g N s", kPushImpulses[push_]) + "\n" + view_.camera_name();
+    values_ = v;
+    std::string status;
+    if (pacer_.paused()) status += "PAUSED  ";
+    if (session_.fallen())
+      status += "FELL (" + session_.fall_reason() + ")  Backspace restarts  ";
+    else if (session_.ended())
+      status += "END of the scenario  ";
+    if (view_.recording()) status += "REC  ";
+    const int sel = view_.renderer().perturb().select;
+    if (sel > 0)
+      status += std::string("selected ") +
+                mj_id2name(view_.model(), mjOBJ_BODY, sel) + "  ";
+    status += view_.message();
+    status_ = status.empty() ? "H: keys" : status;
+  }
+
   void Frame() {
     view_.Tick();
-    view_.renderer().Render(session_.data(),
-                            view_.overlays ? &view_.overlay : nullptr);
+    view_.renderer().Render(view_.data(), view_.overlays ? &overlay_ : nullptr);
     win_->Show(view_.renderer().pixels().data());
     view_.RecordFrame();
   }
@@ -340,7 +474,8 @@ class Live {
     return 0;
   }
 
-  void RunScript() {
+  // the script's events due now (physics thread, the lock held)
+  void RunScript(std::unique_lock<std::mutex>* lk) {
     if (!script_) return;
     while (const ScriptEvent* e = script_->Next(session_.time())) {
       switch (e->kind) {
@@ -359,8 +494,9 @@ class Live {
           EndDrag();
           break;
         case ScriptEvent::Kind::kScreenshot:
-          Frame();  // the state now
-          view_.Screenshot(e->file);
+          // the window's thread draws this state and writes the file
+          shot_file_ = e->file;
+          shot_cv_.wait(*lk, [this] { return shot_file_.empty() || quit_; });
           break;
         case ScriptEvent::Kind::kQuit:
           quit_ = true;
@@ -378,8 +514,11 @@ class Live {
                   e.body + "': not a body of the model (nor the world)");
     mjvPerturb& p = view_.renderer().perturb();
     p.select = b;
-    mju_copy3(p.localpos, m->body_ipos + 3 * b);  // at the COM
-    mjv_initPerturb(m, d, &view_.renderer().scene(), &p);
+    // grabbed at the COM, the reference where the body is (mjv_initPerturb's
+    // pose, without the scene the window's thread is drawing)
+    mju_copy3(p.localpos, m->body_ipos + 3 * b);
+    mju_copy3(p.refpos, d->xipos + 3 * b);
+    mju_copy4(p.refquat, d->xquat + 4 * b);
     if (e.kind == ScriptEvent::Kind::kDrag) {
       for (int k = 0; k < 3; ++k) p.refpos[k] += e.offset[k];
       p.active = mjPERT_TRANSLATE;
@@ -438,7 +577,7 @@ class Live {
                                  ? mjMOUSE_ROTATE_V
                                  : (e.shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V);
           const double h = view_.renderer().height();
-          mjv_movePerturb(session_.model(), session_.data(), action, e.dx / h,
+          mjv_movePerturb(view_.model(), view_.data(), action, e.dx / h,
                           e.dy / h, &view_.renderer().scene(),
                           &view_.renderer().perturb());
         } else {
@@ -455,20 +594,19 @@ class Live {
       return;
     }
     button_ = e.button;
-    const mjModel* m = session_.model();
-    mjData* d = session_.data();
     mjvPerturb& p = view_.renderer().perturb();
     if (e.double_click) Select(e);
     if (e.ctrl && p.select > 0 && e.button < 2) {
-      mjv_initPerturb(m, d, &view_.renderer().scene(), &p);
+      mjv_initPerturb(view_.model(), view_.data(), &view_.renderer().scene(),
+                      &p);
       p.active = e.button == 1 ? mjPERT_TRANSLATE : mjPERT_ROTATE;
       StartDrag();
     }
   }
 
   void Select(const InputEvent& e) {
-    const mjModel* m = session_.model();
-    mjData* d = session_.data();
+    const mjModel* m = view_.model();
+    mjData* d = view_.data();
     render::Renderer& r = view_.renderer();
     mjtNum pos[3];
     int geom = -1, skin = -1;
@@ -551,7 +689,7 @@ class Live {
         view_.Message("camera " + view_.camera_name());
         break;
       case Key::kP:
-        view_.Screenshot();
+        pending_shot_ = true;  // of the next frame
         break;
       case Key::kR:
         view_.ToggleRecord();
@@ -572,8 +710,7 @@ class Live {
 
   void Steer(const InputEvent& e) {
     if (!session_.command_mode()) {
-      if (e.key != Key::kLeft && e.key != Key::kRight)
-        view_.Message("this walk is not on velocity commands (gait.command)");
+      view_.Message("this walk is not on velocity commands (gait.command)");
       return;
     }
     Steering st(limits_, session_.command());
@@ -586,50 +723,15 @@ class Live {
                   Fmt(" (re-run to now: %.2f s)", Seconds(Clock::now() - t0)));
   }
 
+  // during Render, from the snapshot only
   void Draw2d(const mjrRect& vp, mjrContext* con) {
-    const render::OverlayState& s = view_.overlay;
-    char labels[kTextSize], values[kTextSize];
-    const Command c = session_.command();
-    std::string v;
-    v += Fmt("%.3f s", session_.time()) + "\n";
-    v += std::string(*s.phase ? s.phase : "-") + "\n";
-    v += std::isfinite(s.worst_ratio)
-             ? std::string(s.worst_joint) +
-                   Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
-             : std::string("-");
-    v += "\n" + Fmt("x%g", pacer_.speed()) + Fmt(" (%.2f)", pacer_.rate()) +
-         "\n";
-    v += Fmt("%.1f", view_.fps()) + "\n";
-    v += session_.command_mode()
-             ? Fmt("vx %.2f", c.vx) + Fmt(" vy %.3f", c.vy) +
-                   Fmt(" yaw %.0f", c.yaw_deg)
-             : std::string("(not a command walk)");
-    v +=
-        "\n" + Fmt("%g N s", kPushImpulses[push_]) + "\n" + view_.camera_name();
-    std::snprintf(labels, sizeof(labels),
-                  "time\nphase\nworst motor\nspeed (real)\nframes/s\ncommand\n"
-                  "push\ncamera");
-    std::snprintf(values, sizeof(values), "%s", v.c_str());
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp, labels, values, con);
-
-    std::string status;
-    if (pacer_.paused()) status += "PAUSED  ";
-    if (session_.fallen())
-      status += "FELL (" + session_.fall_reason() + ")  Backspace restarts  ";
-    else if (session_.ended())
-      status += "END of the scenario  ";
-    if (view_.recording()) status += "REC  ";
-    const int sel = view_.renderer().perturb().select;
-    if (sel > 0)
-      status += std::string("selected ") +
-                mj_id2name(session_.model(), mjOBJ_BODY, sel) + "  ";
-    status += view_.message();
-    if (status.empty()) status = "H: keys";
-    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, vp, status.c_str(), nullptr,
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, vp,
+                "time\nphase\nworst motor\nspeed (real)\nframes/s\ncommand\n"
+                "push\ncamera",
+                values_.c_str(), con);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, vp, status_.c_str(), nullptr,
                 con);
-    const double t = session_.time();
-    view_.DrawPlots(vp, con, std::max(0.0, t - kLiveWindow),
-                    std::max(kLiveWindow, t), NAN);
+    view_.DrawPlots(vp, con);
     view_.DrawHelp(vp, con, kHelpLive, kHelpLiveWhat);
   }
 
@@ -644,7 +746,17 @@ class Live {
   std::optional<ScriptPlayer> script_;
   int push_ = kDefaultPushIndex;
   int button_ = -1;
-  bool quit_ = false;
+
+  std::mutex mu_;  // the session, the pacer, the perturbation, the script
+  std::atomic<bool> quit_{false};
+  std::condition_variable shot_cv_;
+  std::string shot_file_;      // a script's screenshot waiting for its frame
+  bool pending_shot_ = false;  // the P key's
+  int frames_ = 0;
+  std::exception_ptr physics_error_;
+  // the snapshot: overlays, panel values, status line
+  render::OverlayState overlay_;
+  std::string values_, status_;
 };
 
 // --------------------------------- replay ----------------------------------
@@ -682,6 +794,7 @@ class Replay {
       last = now;
       view_.Tick();
       mjData* d = Fill(timeline_.index());
+      view_.FillPlots(timeline_.start(), timeline_.end(), timeline_.time());
       view_.renderer().Render(d, view_.overlays ? &view_.overlay : nullptr);
       win_->Show(view_.renderer().pixels().data());
       view_.RecordFrame();
@@ -829,8 +942,7 @@ class Replay {
         {vp.left, vp.bottom + kTimelineHeight, vp.width, vp.height},
         msg.empty() ? "H: keys; click or drag the bar to scrub" : msg.c_str(),
         nullptr, con);
-    view_.DrawPlots(vp, con, timeline_.start(), timeline_.end(),
-                    timeline_.time());
+    view_.DrawPlots(vp, con);
     view_.DrawHelp(vp, con, kHelpReplay, kHelpReplayWhat);
   }
 
