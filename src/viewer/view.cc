@@ -77,6 +77,15 @@ std::string Fmt(const char* f, double v) {
   return b;
 }
 
+// the panel's phase and worst-motor lines
+std::string PhaseAndWorstMotor(const render::OverlayState& s) {
+  return std::string(*s.phase ? s.phase : "-") + "\n" +
+         (std::isfinite(s.worst_ratio)
+              ? std::string(s.worst_joint) +
+                    Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
+              : std::string("-"));
+}
+
 // the 3D view: renderer, camera modes, mouse camera moves, screenshots and
 // the MP4 recorder, and the 2D parts common to live and replay
 class View {
@@ -218,6 +227,38 @@ class View {
   render::OverlayState overlay;
   PlotSeries plots_{std::vector<std::string>{}};
 
+  // the keys live and replay share: cameras, screenshot, record, toggles
+  void Key(viewer::Key k) {
+    switch (k) {
+      case Key::kC:
+        NextCamera();
+        Message("camera " + camera_name());
+        break;
+      case Key::kP:
+        shot_pending_ = true;  // of the next frame
+        break;
+      case Key::kR:
+        ToggleRecord();
+        break;
+      case Key::kO:
+        overlays = !overlays;
+        break;
+      case Key::kG:
+        plots_on = !plots_on;
+        break;
+      case Key::kH:
+        help = !help;
+        break;
+      default:
+        break;
+    }
+  }
+  // after a frame: the P key's screenshot of it
+  void ShotIfAsked() {
+    if (shot_pending_) Screenshot();
+    shot_pending_ = false;
+  }
+
   // the plots' figures over [t0, t1], the cursor at `cursor` (before the
   // frame: the live plots are filled while the physics waits)
   void FillPlots(double t0, double t1, double cursor) {
@@ -251,12 +292,36 @@ class View {
   std::string message_;
   Clock::time_point message_until_{};
   int shots_ = 0, records_ = 0;
+  bool shot_pending_ = false;
   std::unique_ptr<render::VideoEncoder> enc_;
   Clock::time_point rec_start_{}, last_frame_ = Clock::now();
   double fps_ = 0;
   mjvFigure fig_[kPlotCount];
   int figures_ = 0;
 };
+
+// the events live and replay handle alike (closing, keys, the scroll
+// wheel); false for the others (buttons, moves)
+template <typename KeyFn>
+bool CommonEvent(const InputEvent& e, View* view, std::atomic<bool>* quit,
+                 KeyFn key) {
+  switch (e.type) {
+    case InputEvent::Type::kClose:
+      *quit = true;
+      return true;
+    case InputEvent::Type::kKey:
+      if (e.key == Key::kEscape)
+        *quit = true;
+      else
+        key(e);
+      return true;
+    case InputEvent::Type::kScroll:
+      view->Zoom(e.dy);
+      return true;
+    default:
+      return false;
+  }
+}
 
 // ---------------------------------- live -----------------------------------
 
@@ -323,18 +388,15 @@ class Live {
       while (!quit_) {
         const std::vector<InputEvent> events = win_->Poll();
         std::string shot;
-        bool key_shot = false;
         {
           std::lock_guard<std::mutex> lk(mu_);
           for (const InputEvent& e : events) Handle(e);
           Snapshot();
           shot = shot_file_;
-          key_shot = pending_shot_;
-          pending_shot_ = false;
         }
         Frame();
         ++frames_;
-        if (key_shot) view_.Screenshot();
+        view_.ShotIfAsked();
         if (!shot.empty()) {
           view_.Screenshot(shot);
           std::lock_guard<std::mutex> lk(mu_);
@@ -413,11 +475,7 @@ class Live {
     const Command c = session_.command();
     std::string v;
     v += Fmt("%.3f s", t) + "\n";
-    v += std::string(*s.phase ? s.phase : "-") + "\n";
-    v += std::isfinite(s.worst_ratio)
-             ? std::string(s.worst_joint) +
-                   Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
-             : std::string("-");
+    v += PhaseAndWorstMotor(s);
     v += "\n" + Fmt("x%g", pacer_.speed()) + Fmt(" (%.2f)", pacer_.rate()) +
          "\n";
     v += Fmt("%.1f", view_.fps()) + "\n";
@@ -483,6 +541,7 @@ class Live {
           InputEvent k;
           k.key = e->key;
           k.shift = e->shift;
+          if (k.key == Key::kEscape) quit_ = true;
           Key(k);
           break;
         }
@@ -557,16 +616,9 @@ class Live {
   }
 
   void Handle(const InputEvent& e) {
+    if (CommonEvent(e, &view_, &quit_, [this](const InputEvent& k) { Key(k); }))
+      return;
     switch (e.type) {
-      case InputEvent::Type::kClose:
-        quit_ = true;
-        break;
-      case InputEvent::Type::kKey:
-        Key(e);
-        break;
-      case InputEvent::Type::kScroll:
-        view_.Zoom(e.dy);
-        break;
       case InputEvent::Type::kButton:
         Button(e);
         break;
@@ -583,6 +635,8 @@ class Live {
         } else {
           view_.MoveCamera(button_, e.shift, e.dx, e.dy);
         }
+        break;
+      default:
         break;
     }
   }
@@ -630,9 +684,6 @@ class Live {
 
   void Key(const InputEvent& e) {
     switch (e.key) {
-      case Key::kEscape:
-        quit_ = true;
-        break;
       case Key::kSpace:
         pacer_.TogglePause();
         break;
@@ -684,26 +735,8 @@ class Live {
         push_ =
             std::min(static_cast<int>(std::size(kPushImpulses)) - 1, push_ + 1);
         break;
-      case Key::kC:
-        view_.NextCamera();
-        view_.Message("camera " + view_.camera_name());
-        break;
-      case Key::kP:
-        pending_shot_ = true;  // of the next frame
-        break;
-      case Key::kR:
-        view_.ToggleRecord();
-        break;
-      case Key::kO:
-        view_.overlays = !view_.overlays;
-        break;
-      case Key::kG:
-        view_.plots_on = !view_.plots_on;
-        break;
-      case Key::kH:
-        view_.help = !view_.help;
-        break;
       default:
+        view_.Key(e.key);
         break;
     }
   }
@@ -750,8 +783,7 @@ class Live {
   std::mutex mu_;  // the session, the pacer, the perturbation, the script
   std::atomic<bool> quit_{false};
   std::condition_variable shot_cv_;
-  std::string shot_file_;      // a script's screenshot waiting for its frame
-  bool pending_shot_ = false;  // the P key's
+  std::string shot_file_;  // a script's screenshot waiting for its frame
   int frames_ = 0;
   std::exception_ptr physics_error_;
   // the snapshot: overlays, panel values, status line
@@ -798,6 +830,7 @@ class Replay {
       view_.renderer().Render(d, view_.overlays ? &view_.overlay : nullptr);
       win_->Show(view_.renderer().pixels().data());
       view_.RecordFrame();
+      view_.ShotIfAsked();
     }
     view_.Close();
     return 0;
@@ -834,16 +867,9 @@ class Replay {
   }
 
   void Handle(const InputEvent& e) {
+    if (CommonEvent(e, &view_, &quit_, [this](const InputEvent& k) { Key(k); }))
+      return;
     switch (e.type) {
-      case InputEvent::Type::kClose:
-        quit_ = true;
-        break;
-      case InputEvent::Type::kKey:
-        Key(e);
-        break;
-      case InputEvent::Type::kScroll:
-        view_.Zoom(e.dy);
-        break;
       case InputEvent::Type::kButton:
         button_ = e.press ? e.button : -1;
         scrubbing_ = e.press && e.button == 0 && OnBar(e.y);
@@ -855,14 +881,13 @@ class Replay {
         else if (button_ >= 0)
           view_.MoveCamera(button_, e.shift, e.dx, e.dy);
         break;
+      default:
+        break;
     }
   }
 
   void Key(const InputEvent& e) {
     switch (e.key) {
-      case Key::kEscape:
-        quit_ = true;
-        break;
       case Key::kSpace:
         timeline_.TogglePlay();
         break;
@@ -891,26 +916,8 @@ class Replay {
       case Key::kEqual:
         timeline_.Faster();
         break;
-      case Key::kC:
-        view_.NextCamera();
-        view_.Message("camera " + view_.camera_name());
-        break;
-      case Key::kP:
-        view_.Screenshot();
-        break;
-      case Key::kR:
-        view_.ToggleRecord();
-        break;
-      case Key::kO:
-        view_.overlays = !view_.overlays;
-        break;
-      case Key::kG:
-        view_.plots_on = !view_.plots_on;
-        break;
-      case Key::kH:
-        view_.help = !view_.help;
-        break;
       default:
+        view_.Key(e.key);
         break;
     }
   }
@@ -919,11 +926,7 @@ class Replay {
     const render::OverlayState& s = view_.overlay;
     std::string v = Fmt("%.3f s", timeline_.time()) +
                     Fmt(" / %.3f s", timeline_.end()) + "\n";
-    v += std::string(*s.phase ? s.phase : "-") + "\n";
-    v += std::isfinite(s.worst_ratio)
-             ? std::string(s.worst_joint) +
-                   Fmt(" %.0f %% of rated", 100 * s.worst_ratio)
-             : std::string("-");
+    v += PhaseAndWorstMotor(s);
     v += "\n" + Fmt("x%g", timeline_.speed()) +
          (timeline_.playing() ? "" : " (paused)") + "\n" +
          Fmt("%.1f", view_.fps()) + "\n" + view_.camera_name();
@@ -955,7 +958,7 @@ class Replay {
   std::unique_ptr<render::OverlayBuilder> builder_;
   int button_ = -1;
   bool scrubbing_ = false;
-  bool quit_ = false;
+  std::atomic<bool> quit_{false};
 };
 
 }  // namespace
