@@ -89,6 +89,31 @@ TEST(ViewerControls, NotchesUpAndDownComeBackToZero) {
   EXPECT_EQ(st.command().vx, 0);  // exactly: a zero command stands
 }
 
+TEST(ViewerControls, GamepadSticksGiveNotchedCommandsWithinTheLimits) {
+  const CommandLimits l{0.375, -0.1875, 0.0625, 12.5};
+  // at rest, or within the dead zone: zero
+  EXPECT_EQ(CommandFromSticks(0, 0, 0, l), Command());
+  EXPECT_EQ(CommandFromSticks(0.1, -0.1, 0.1, l), Command());
+  // the left stick up all the way (GLFW: -1): forward at the last notch
+  // below the limit
+  Command c = CommandFromSticks(0, -1, 0, l);
+  EXPECT_DOUBLE_EQ(c.vx, 0.35);
+  EXPECT_LE(c.vx, l.vx_max);
+  c = CommandFromSticks(0, 1, 0, l);  // down: backwards
+  EXPECT_DOUBLE_EQ(c.vx, -0.15);
+  EXPECT_GE(c.vx, l.vx_min);
+  // left stick left (-1): to the left; right stick left: turning left
+  c = CommandFromSticks(-1, 0, -1, l);
+  EXPECT_DOUBLE_EQ(c.vy, 0.05);
+  EXPECT_DOUBLE_EQ(c.yaw_deg, 10);
+  c = CommandFromSticks(1, 0, 1, l);
+  EXPECT_DOUBLE_EQ(c.vy, -0.05);
+  EXPECT_DOUBLE_EQ(c.yaw_deg, -10);
+  // a small movement of a held stick stays on its notch
+  EXPECT_EQ(CommandFromSticks(0, -0.5, 0, l),
+            CommandFromSticks(0, -0.52, 0, l));
+}
+
 constexpr double kDt = 0.001;  // [s]
 
 TEST(ViewerPacing, RealTimeStepsWhatTheWallClockGives) {

@@ -126,6 +126,29 @@ bool Steering::Key(viewer::Key k, bool shift) {
   return cmd_ != before;
 }
 
+namespace {
+
+// one stick axis: pushed beyond the dead zone, towards lo or hi, on the
+// notch grid (rounded towards zero, so the limit itself may not be reached
+// unless it is a whole number of notches)
+double Stick(double axis, double lo, double hi, double notch) {
+  const double a = std::clamp(axis, -1.0, 1.0);
+  if (std::fabs(a) < kStickDeadZone) return 0;
+  const double v = a > 0 ? a * hi : -a * lo;
+  return std::trunc(v / notch) * notch;
+}
+
+}  // namespace
+
+Command CommandFromSticks(double left_x, double left_y, double right_x,
+                          const CommandLimits& l) {
+  Command c;
+  c.vx = Stick(-left_y, l.vx_min, l.vx_max, kVxStep);
+  c.vy = Stick(-left_x, -l.vy_max, l.vy_max, kVyStep);
+  c.yaw_deg = Stick(-right_x, -l.yaw_deg_max, l.yaw_deg_max, kYawDegStep);
+  return c;
+}
+
 bool PushForKey(Key k, double impulse, Eigen::Vector3d* force) {
   const double f = impulse / kPushDuration;
   switch (k) {

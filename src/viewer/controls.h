@@ -96,6 +96,15 @@ class Steering {
   Command cmd_;
 };
 
+// A gamepad's sticks as a command (GLFW's axes, each in [-1, 1], up and
+// left negative): the left stick forward / back and sideways, the right
+// stick's x the yaw rate; a dead zone around the rest, the rest scaled to
+// the limits and rounded to the keys' notches, so that a hand holding still
+// does not change the command (each change re-runs the session).
+inline constexpr double kStickDeadZone = 0.15;
+Command CommandFromSticks(double left_x, double left_y, double right_x,
+                          const CommandLimits& limits);
+
 // The push of a push key: the impulse (N s) along +-x / +-y of the world,
 // as a force over kPushDuration; false for any other key.
 bool PushForKey(Key k, double impulse, Eigen::Vector3d* force);

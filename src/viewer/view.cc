@@ -51,6 +51,7 @@ constexpr double kFpsWindow = 0.5;       // the frame rate's smoothing [s]
 constexpr int kTimelineHeight = 28;      // the replay's bar [px]
 constexpr double kZoomPerScroll = 0.05;  // mjv_moveCamera zoom per notch
 constexpr double kJumpTime = 1.0;        // replay: left / right jump [s]
+constexpr double kGamepadInterval = 0.5;  // the sticks' command changes [s]
 constexpr int kTextSize = 1024;
 
 constexpr const char* kHelpLive =
@@ -391,6 +392,7 @@ class Live {
         {
           std::lock_guard<std::mutex> lk(mu_);
           for (const InputEvent& e : events) Handle(e);
+          Gamepad();
           Snapshot();
           shot = shot_file_;
         }
@@ -741,6 +743,22 @@ class Live {
     }
   }
 
+  // a gamepad's sticks steer a walk on commands, a change at most every
+  // kGamepadInterval of wall time
+  void Gamepad() {
+    double lx, ly, rx;
+    if (!session_.command_mode() || !win_->Gamepad(&lx, &ly, &rx)) return;
+    const Command c = CommandFromSticks(lx, ly, rx, limits_);
+    const auto now = Clock::now();
+    if (c == session_.command() || Seconds(now - last_pad_) < kGamepadInterval)
+      return;
+    last_pad_ = now;
+    session_.SetCommand(c);
+    view_.Message(Fmt("gamepad: vx %.2f m/s", c.vx) +
+                  Fmt(" vy %.3f m/s", c.vy) +
+                  Fmt(" yaw %.0f deg/s", c.yaw_deg));
+  }
+
   void Steer(const InputEvent& e) {
     if (!session_.command_mode()) {
       view_.Message("this walk is not on velocity commands (gait.command)");
@@ -785,6 +803,7 @@ class Live {
   std::condition_variable shot_cv_;
   std::string shot_file_;  // a script's screenshot waiting for its frame
   int frames_ = 0;
+  Clock::time_point last_pad_{};
   std::exception_ptr physics_error_;
   // the snapshot: overlays, panel values, status line
   render::OverlayState overlay_;

@@ -262,4 +262,16 @@ std::vector<InputEvent> Window::Poll() {
 
 bool Window::closed() const { return glfwWindowShouldClose(impl_->win); }
 
+bool Window::Gamepad(double* left_x, double* left_y, double* right_x) const {
+  for (int j = GLFW_JOYSTICK_1; j <= GLFW_JOYSTICK_LAST; ++j) {
+    GLFWgamepadstate st;
+    if (!glfwJoystickIsGamepad(j) || !glfwGetGamepadState(j, &st)) continue;
+    *left_x = st.axes[GLFW_GAMEPAD_AXIS_LEFT_X];
+    *left_y = st.axes[GLFW_GAMEPAD_AXIS_LEFT_Y];
+    *right_x = st.axes[GLFW_GAMEPAD_AXIS_RIGHT_X];
+    return true;
+  }
+  return false;
+}
+
 }  // namespace kubir::viewer

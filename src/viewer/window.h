@@ -41,6 +41,9 @@ class Window {
   // pending events (glfwPollEvents)
   std::vector<InputEvent> Poll();
   bool closed() const;
+  // the first gamepad GLFW knows (a mapped joystick): its left stick and
+  // its right stick's x (GLFW's axes); false when there is none
+  bool Gamepad(double* left_x, double* left_y, double* right_x) const;
   int width() const { return width_; }
   int height() const { return height_; }
 
