@@ -140,5 +140,25 @@ TEST(ViewerPlots, SeriesAndFigures) {
   EXPECT_EQ(ideal.plots(), kMotorSpeed);  // margin and load only
 }
 
+TEST(ViewerPlots, CapturePointOfTheInvertedPendulum) {
+  // standing still: the capture point is under the COM
+  const double still[3] = {0.1, 0.2, 0.9};
+  double xi[2] = {NAN, NAN};
+  ASSERT_TRUE(CapturePoint(still, still, 0.005, 0.0, xi));
+  EXPECT_EQ(xi[0], 0.1);
+  EXPECT_EQ(xi[1], 0.2);
+  // moving at 0.3 m/s along x at h = 0.981 m (omega = sqrt(10) 1/s): ahead by
+  // v / omega
+  const double a[3] = {0, 0, 1.081}, b[3] = {0.0015, 0, 1.081};
+  ASSERT_TRUE(CapturePoint(a, b, 0.005, 0.1, xi));
+  EXPECT_NEAR(xi[0], 0.0015 + 0.3 / std::sqrt(10.0), 1e-12);
+  EXPECT_NEAR(xi[1], 0, 1e-15);
+  // below the ground or no time between the samples: none
+  double keep[2] = {7, 7};
+  EXPECT_FALSE(CapturePoint(a, b, 0.005, 2.0, keep));
+  EXPECT_FALSE(CapturePoint(a, b, 0.0, 0.0, keep));
+  EXPECT_EQ(keep[0], 7);
+}
+
 }  // namespace
 }  // namespace kubir::viewer

@@ -15,13 +15,15 @@ constexpr double kComDiscLift = 0.001;     // disc centre above ground [m]
 constexpr double kZmpDiscLift = 0.002;
 constexpr double kCopDiscLift = 0.003;
 constexpr double kSupportLift = 0.004;
+constexpr double kCaptureLift = 0.0025;
 constexpr double kComRadius = 1.0;  // fractions of marker_radius
 constexpr double kZmpRadius = 0.7;
 constexpr double kCopRadius = 0.4;
+constexpr double kCaptureRadius = 0.55;
 constexpr double kComBallRadius = 0.6;
 constexpr double kMinArrowLength = 1e-4;  // shorter arrows are not drawn [m]
 
-constexpr int kMarkerGeoms = 3;    // COM, ZMP, CoP discs
+constexpr int kMarkerGeoms = 4;    // COM, ZMP, CoP, capture point discs
 constexpr int kComExtraGeoms = 2;  // ball at the COM, drop line
 
 void CopyText(char* dst, const char* src) {
@@ -130,6 +132,12 @@ int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
     AddDisc(scn, &dropped, s.cop[0], s.cop[1],
             ground(s.cop[0], s.cop[1]) + kCopDiscLift, kCopRadius * r,
             style.cop_rgba);
+  }
+
+  if (flags.capture && Finite2(s.capture)) {
+    AddDisc(scn, &dropped, s.capture[0], s.capture[1],
+            ground(s.capture[0], s.capture[1]) + kCaptureLift,
+            kCaptureRadius * r, style.capture_rgba);
   }
 
   // support polygon outline: one capsule per edge, closed

@@ -27,6 +27,9 @@ struct OverlayState {
   double zmp[2] = {NAN, NAN};       // model ZMP on the ground [m]
   double cop[2] = {NAN, NAN};       // contact centre of pressure [m]
   double com[3] = {NAN, NAN, NAN};  // whole-body COM [m]
+  // instantaneous capture point on the ground (kubir view fills it; NaN:
+  // not drawn, as in the videos) [m]
+  double capture[2] = {NAN, NAN};
 
   int support_count = 0;  // support polygon, counter-clockwise, ground plane
   double support[kMaxSupportVertices][2] = {};
@@ -58,9 +61,10 @@ struct OverlayFlags {
   bool com = true;
   bool forces = true;
   bool text = true;
+  bool capture = true;  // drawn when OverlayState::capture is finite
 
   static OverlayFlags None() {
-    return {false, false, false, false, false, false};
+    return {false, false, false, false, false, false, false};
   }
 };
 
@@ -79,6 +83,7 @@ struct OverlayStyle {
   float com_rgba[4] = {0.15f, 0.35f, 1.00f, 1.0f};    // blue
   float support_rgba[4] = {1.0f, 0.85f, 0.0f, 1.0f};  // yellow
   float force_rgba[4] = {1.0f, 0.45f, 0.0f, 1.0f};    // orange
+  float capture_rgba[4] = {0.75f, 0.2f, 0.9f, 1.0f};  // purple
 };
 
 // Number of scene geoms the overlays may add at most (size mjvScene with it).

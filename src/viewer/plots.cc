@@ -93,4 +93,15 @@ void PlotSeries::Fill(int plot, double t0, double t1, double cursor,
   }
 }
 
+bool CapturePoint(const double com_prev[3], const double com[3], double dt,
+                  double ground_z, double out[2]) {
+  constexpr double kGravity = 9.81;  // docs/CONVENTIONS.md [m/s^2]
+  const double h = com[2] - ground_z;
+  if (!(h > 0) || !(dt > 0)) return false;
+  const double omega = std::sqrt(kGravity / h);
+  for (int k = 0; k < 2; ++k)
+    out[k] = com[k] + (com[k] - com_prev[k]) / dt / omega;
+  return true;
+}
+
 }  // namespace kubir::viewer

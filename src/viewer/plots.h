@@ -48,6 +48,13 @@ class PlotSeries {
   std::vector<double> v_[kPlotCount];
 };
 
+// The instantaneous capture point the viewer draws: xi = c + c' / omega,
+// omega = sqrt(g / h) (the linear inverted pendulum), h the COM's height
+// above ground_z, c' from two COM samples dt apart (the log's period).
+// False (out untouched) when h <= 0 or dt <= 0.
+bool CapturePoint(const double com_prev[3], const double com[3], double dt,
+                  double ground_z, double out[2]);
+
 }  // namespace kubir::viewer
 
 #endif  // KUBIR_VIEWER_PLOTS_H_

@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "analytic/terrain_surface.h"
 #include "log/log_reader.h"
 #include "render/camera.h"
 #include "render/frame_sink.h"
@@ -340,14 +341,22 @@ class LiveObserver : public RunObserver {
       // a model without feet: no balance overlays
     }
     columns_ = columns;
+    samples_ = 0;
     if (*view_) (*view_)->plots_ = PlotSeries(columns);
   }
   void Sample(const mjModel* m, const mjData* d, const double* row,
-              const BalanceState&, const char* phase) override {
+              const BalanceState& bal, const char* phase) override {
     View* v = *view_;
     if (!v) return;
+    const double t_prev = v->overlay.time;
+    double com_prev[3];
+    std::copy(v->overlay.com, v->overlay.com + 3, com_prev);
     if (builder_) builder_->Fill(m, d, row, phase, &v->overlay);
     v->overlay.time = row[0];
+    v->overlay.capture[0] = v->overlay.capture[1] = NAN;
+    if (samples_++ > 0)
+      CapturePoint(com_prev, v->overlay.com, row[0] - t_prev, bal.ground_z,
+                   v->overlay.capture);
     v->plots_.Add(row, v->overlay.worst_ratio);
   }
   const std::vector<std::string>& columns() const { return columns_; }
@@ -356,6 +365,7 @@ class LiveObserver : public RunObserver {
   View** view_;
   std::unique_ptr<render::OverlayBuilder> builder_;
   std::vector<std::string> columns_;
+  long samples_ = 0;
 };
 
 // The live window: the physics runs in its own thread, paced to the wall
@@ -828,6 +838,7 @@ class Replay {
       // no balance columns: no overlays
     }
     view_.plots_ = PlotSeries(run_.log.columns);
+    com_ = FindColumn(run_.log.columns, "com_x");
     for (size_t i = 0; i < run_.log.rows(); ++i) {
       Fill(i);
       view_.plots_.Add(run_.log.row(i), view_.overlay.worst_ratio);
@@ -872,10 +883,22 @@ class Replay {
   }
   mjData* Fill(size_t i) {
     mjData* d = state_.Set(m_.get(), run_.log.row(i));
+    render::OverlayState& o = view_.overlay;
     if (builder_)
       builder_->Fill(m_.get(), d, run_.log.row(i), run_.log.phases[i].c_str(),
-                     &view_.overlay);
-    view_.overlay.time = run_.log.row(i)[0];
+                     &o);
+    o.time = run_.log.row(i)[0];
+    o.capture[0] = o.capture[1] = NAN;
+    const double* r0 = i > 0 ? run_.log.row(i - 1) : nullptr;
+    if (r0 && com_ >= 0) {
+      // the ground under the COM: the plane of the markers (the floor, or
+      // the terrain's top there)
+      const render::OverlayStyle& st = view_.renderer().overlay_style();
+      const double ground =
+          st.terrain.empty() ? st.ground_z
+                             : SurfaceAt(st.terrain, o.com[0], o.com[1]).height;
+      CapturePoint(r0 + com_, o.com, o.time - r0[0], ground, o.capture);
+    }
     return d;
   }
 
@@ -976,6 +999,7 @@ class Replay {
   Timeline timeline_;
   std::unique_ptr<render::OverlayBuilder> builder_;
   int button_ = -1;
+  int com_ = -1;  // the log's com_x column
   bool scrubbing_ = false;
   std::atomic<bool> quit_{false};
 };
