@@ -14,6 +14,7 @@
 
 #include "log/log_reader.h"
 #include "runner/run_folder.h"
+#include "runner/scenario.h"
 #include "test_util.h"
 #include "viewer/session.h"
 
@@ -150,42 +151,77 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   EXPECT_EQ(ReadFile(again + "/" + kLog), ReadFile(out + "/" + kLiveLog));
 }
 
-// xdotool drives the real window: the keys reach it through the X server
+// xdotool drives the real window: the keys and the mouse reach it through
+// the X server. `actions`: one xdotool command a line, run 0.4 s apart.
+kubir::testing::CommandResult Drive(const std::string& out,
+                                    const std::string& target,
+                                    const std::string& actions) {
+  const std::string sh = out + ".sh", acts = out + ".actions";
+  std::ofstream(acts) << actions;
+  std::ofstream(sh)
+      << "set -e\n"
+         "\"$1\" view \"$2\" --out \"$3\" --duration 30 "
+         "--width $4 --height $5 &\n"
+         "pid=$!\n"
+         "w=$(xdotool search --sync --name 'kubir view')\n"
+         "xdotool windowfocus --sync \"$w\" || true\n"
+         "sleep 1\n"
+         "while read -r a; do xdotool $a; sleep 0.4; done < \"$6\"\n"
+         "xdotool key Escape\n"
+         "wait $pid\n";
+  return RunCommand(kXvfb + std::string("bash ") + sh + " " + Kubir() + " " +
+                    target + " " + out + " " + std::to_string(kWidth) + " " +
+                    std::to_string(kHeight) + " " + acts);
+}
+
 TEST(ViewerWindow, XdotoolDrivesTheLiveWindowAndTheReplay) {
   if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
   if (!Have("xdotool")) GTEST_SKIP() << "xdotool is not installed";
   const std::string out = FreshOutDir("viewer", "window_xdotool");
-  const std::string sh = out + ".sh";
-  std::ofstream(sh) << "set -e\n"
-                       "\"$1\" view \"$2\" --out \"$3\" --duration 30 $4 &\n"
-                       "pid=$!\n"
-                       "w=$(xdotool search --sync --name 'kubir view')\n"
-                       "xdotool windowfocus --sync \"$w\" || true\n"
-                       "sleep 1\n"
-                       "for k in $5; do xdotool key \"$k\"; sleep 0.5; done\n"
-                       "xdotool key Escape\n"
-                       "wait $pid\n";
-  // live: a push, a screenshot
-  const auto r = RunCommand(kXvfb + std::string("bash ") + sh + " " + Kubir() +
-                            " stand " + out + " '" + Size() + "' 'j p'");
+  // live: a push key, a screenshot, a recording; a double click on the
+  // robot (the track camera keeps the pelvis in the middle) and a Ctrl+right
+  // drag of what it selected
+  const std::string mid =
+      std::to_string(kWidth / 2) + " " + std::to_string(kHeight / 2);
+  const auto r =
+      Drive(out, "stand",
+            "key j\nkey p\nkey r\nkey r\n"
+            "mousemove " +
+                mid +
+                "\nclick --repeat 2 --delay 60 1\n"
+                "keydown ctrl\nmousedown 3\n"
+                "mousemove_relative -- 0 30\nmousemove_relative -- 0 30\n"
+                "mouseup 3\nkeyup ctrl\n");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("push 20 N s along +y"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("1 pushes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("selected "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("live log identical"), std::string::npos) << r.out;
   ASSERT_TRUE(Exists(out + "/screenshot_001.png"));
   EXPECT_GT(Spread(Pixels(out + "/screenshot_001.png")), kMinSpread);
+  EXPECT_GT(ReadFile(out + "/record_001.mp4").size(), 0u) << r.out;
+  // the push and the drag's holds are in the session's scenario
+  EXPECT_GT(LoadScenario(out + "/" + kSessionScenario).pushes.size(), 1u)
+      << r.out;
 
-  // the replay of that run: the end, a screenshot, the start, another
-  const auto rp =
-      RunCommand(kXvfb + std::string("bash ") + sh + " " + Kubir() + " " + out +
-                 " " + out + " '" + Size() + "' 'space End p Home p'");
+  // the replay of that run: the end, the start, the middle of the bar
+  // (a click scrubs), a screenshot of each
+  const std::string bar =
+      std::to_string(kWidth / 2) + " " + std::to_string(kHeight - 5);
+  const auto rp = Drive(out, out,
+                        "key space\nkey End\nkey p\nkey Home\nkey p\n"
+                        "mousemove " +
+                            bar + "\nclick 1\nkey p\n");
   ASSERT_EQ(rp.status, 0) << rp.out;
-  ASSERT_TRUE(Exists(out + "/screenshot_002.png")) << rp.out;
-  ASSERT_TRUE(Exists(out + "/screenshot_003.png")) << rp.out;
+  for (const char* f :
+       {"/screenshot_002.png", "/screenshot_003.png", "/screenshot_004.png"})
+    ASSERT_TRUE(Exists(out + f)) << rp.out;
   const auto end = Pixels(out + "/screenshot_002.png");
   const auto start = Pixels(out + "/screenshot_003.png");
+  const auto middle = Pixels(out + "/screenshot_004.png");
   EXPECT_GT(Spread(end), kMinSpread);
   EXPECT_NE(end, start);  // the time cursor and the robot differ
+  EXPECT_NE(middle, start);
+  EXPECT_NE(middle, end);
 }
 
 }  // namespace
