@@ -53,7 +53,6 @@ constexpr int kTimelineHeight = 28;      // the replay's bar [px]
 constexpr double kZoomPerScroll = 0.05;  // mjv_moveCamera zoom per notch
 constexpr double kJumpTime = 1.0;        // replay: left / right jump [s]
 constexpr double kGamepadInterval = 0.5;  // the sticks' command changes [s]
-constexpr int kTextSize = 1024;
 
 constexpr const char* kHelpLive =
     "Space\nN / .\nBackspace\n- / = / 0\nUp / Down\nLeft / Right\n"
