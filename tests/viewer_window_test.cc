@@ -107,6 +107,36 @@ TEST(ViewerWindow, NoDisplayIsOneClearError) {
   EXPECT_FALSE(Exists(out));
 }
 
+TEST(ViewerWindow, BadInputIsReportedBeforeAnyWindow) {
+  const std::string out = FreshOutDir("viewer", "bad_input");
+  const auto r = RunCommand("env -u DISPLAY " + Kubir() +
+                            " view no_such_scenario --out " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("no_such_scenario"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("no display"), std::string::npos) << r.out;
+  const std::string script = out + ".script";
+  std::ofstream(script) << "0.5 key hyperspace\n";
+  const auto r2 =
+      RunCommand("env -u DISPLAY " + Kubir() + " view stand --script " +
+                 script + " --out " + out);
+  EXPECT_NE(r2.status, 0);
+  EXPECT_NE(r2.out.find(script + ":1: key 'hyperspace'"), std::string::npos)
+      << r2.out;
+  EXPECT_FALSE(Exists(out));
+}
+
+TEST(ViewerWindow, A256ColourDisplayIsOneClearError) {
+  if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+  const std::string out = FreshOutDir("viewer", "depth8");
+  const auto r = RunCommand("xvfb-run -a -s '-screen 0 640x480x8' " + Kubir() +
+                            " view stand --out " + out);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.out.find("has depth 8 (24-bit TrueColor needed"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(Exists(out));
+}
+
 TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
   const std::string out = FreshOutDir("viewer", "window_walk");

@@ -26,6 +26,7 @@
 #include "render/replay.h"
 #include "render/video_encoder.h"
 #include "runner/run_folder.h"
+#include "runner/scenario.h"
 #include "sim/error.h"
 #include "sim/mujoco_handles.h"
 #include "viewer/controls.h"
@@ -1016,7 +1017,14 @@ int RunView(const ViewOptions& o) {
   if (replay && !o.script.empty())
     throw Error("kubir view: --script drives a live session, not a replay ('" +
                 o.target + "' is a run folder)");
-  // the window first: without a display nothing is loaded or written
+  // the input checked first, then the window: without a display nothing is
+  // written
+  if (replay) {
+    render::ReadRunFolder(o.target);
+  } else {
+    LoadScenario(ResolveScenarioPath(o.target));
+    if (!o.script.empty()) LoadScript(o.script);
+  }
   Window win(o.width, o.height, "kubir view: " + o.target);
   if (replay) return Replay(o, &win).Run();
   return Live(o, &win).Run();
