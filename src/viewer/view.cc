@@ -159,13 +159,16 @@ class View {
                    &r_.camera().cam);
   }
 
+  // (from either thread)
   void Message(const std::string& s) {
+    std::lock_guard<std::mutex> lk(message_mu_);
     message_ = s;
     message_until_ = Clock::now() + std::chrono::milliseconds(
                                         static_cast<int>(kMessageTime * 1000));
     std::fprintf(stderr, "kubir view: %s\n", s.c_str());
   }
   std::string message() const {
+    std::lock_guard<std::mutex> lk(message_mu_);
     return Clock::now() < message_until_ ? message_ : std::string();
   }
 
@@ -291,6 +294,7 @@ class View {
   std::string out_dir_;
   std::vector<std::string> cameras_;
   size_t cam_ = 0;
+  mutable std::mutex message_mu_;
   std::string message_;
   Clock::time_point message_until_{};
   int shots_ = 0, records_ = 0;
@@ -301,6 +305,12 @@ class View {
   mjvFigure fig_[kPlotCount];
   int figures_ = 0;
 };
+
+// the keys View::Key handles (cameras, screenshot, record, toggles)
+bool IsViewKey(Key k) {
+  return k == Key::kC || k == Key::kP || k == Key::kR || k == Key::kO ||
+         k == Key::kG || k == Key::kH;
+}
 
 // the events live and replay handle alike (closing, keys, the scroll
 // wheel); false for the others (buttons, moves)
@@ -387,7 +397,7 @@ class Live {
     if (session_.command_mode())
       limits_ = ReadCommandLimits(session_.base().params);
     if (!o.script.empty()) script_.emplace(LoadScript(o.script));
-    mjv_defaultPerturb(&view_.renderer().perturb());
+    mjv_defaultPerturb(&pert_);
     view_.renderer().SetDraw2d(
         [this](const mjrRect& vp, mjrContext* con) { Draw2d(vp, con); });
   }
@@ -402,6 +412,8 @@ class Live {
         {
           std::lock_guard<std::mutex> lk(mu_);
           for (const InputEvent& e : events) Handle(e);
+          for (viewer::Key k : view_keys_) view_.Key(k);
+          view_keys_.clear();
           Gamepad();
           Snapshot();
           shot = shot_file_;
@@ -479,6 +491,7 @@ class Live {
   // what the frame shows, taken under the lock
   void Snapshot() {
     view_.SetState(session_.data());
+    view_.renderer().perturb() = pert_;  // drawn from the copy
     overlay_ = view_.overlay;
     const double t = session_.time();
     view_.FillPlots(std::max(0.0, t - kLiveWindow), std::max(kLiveWindow, t),
@@ -505,7 +518,7 @@ class Live {
     else if (session_.ended())
       status += "END of the scenario  ";
     if (view_.recording()) status += "REC  ";
-    const int sel = view_.renderer().perturb().select;
+    const int sel = pert_.select;
     if (sel > 0)
       status += std::string("selected ") +
                 mj_id2name(view_.model(), mjOBJ_BODY, sel) + "  ";
@@ -554,7 +567,10 @@ class Live {
           k.key = e->key;
           k.shift = e->shift;
           if (k.key == Key::kEscape) quit_ = true;
-          Key(k);
+          if (IsViewKey(k.key))
+            view_keys_.push_back(k.key);  // the window's thread owns the view
+          else
+            Key(k);
           break;
         }
         case ScriptEvent::Kind::kDrag:
@@ -583,7 +599,7 @@ class Live {
     if (b <= 0)
       throw Error(o_.script + ":" + std::to_string(e.line) + ": body '" +
                   e.body + "': not a body of the model (nor the world)");
-    mjvPerturb& p = view_.renderer().perturb();
+    mjvPerturb& p = pert_;
     p.select = b;
     // grabbed at the COM, the reference where the body is (mjv_initPerturb's
     // pose, without the scene the window's thread is drawing)
@@ -607,7 +623,7 @@ class Live {
 
   // the session samples the perturbation's force every kDragSteps
   void StartDrag() {
-    mjvPerturb* p = &view_.renderer().perturb();
+    mjvPerturb* p = &pert_;
     session_.SetDrag([p](const mjModel* m, mjData* d, int* body, double x[6]) {
       const int b = p->select;
       if (b <= 0 || !p->active) return false;
@@ -623,7 +639,7 @@ class Live {
     });
   }
   void EndDrag() {
-    view_.renderer().perturb().active = 0;
+    pert_.active = 0;
     session_.SetDrag({});
   }
 
@@ -636,14 +652,13 @@ class Live {
         break;
       case InputEvent::Type::kMove:
         if (button_ < 0) break;
-        if (view_.renderer().perturb().active) {
-          const int action = view_.renderer().perturb().active == mjPERT_ROTATE
+        if (pert_.active) {
+          const int action = pert_.active == mjPERT_ROTATE
                                  ? mjMOUSE_ROTATE_V
                                  : (e.shift ? mjMOUSE_MOVE_H : mjMOUSE_MOVE_V);
           const double h = view_.renderer().height();
           mjv_movePerturb(view_.model(), view_.data(), action, e.dx / h,
-                          e.dy / h, &view_.renderer().scene(),
-                          &view_.renderer().perturb());
+                          e.dy / h, &view_.renderer().scene(), &pert_);
         } else {
           view_.MoveCamera(button_, e.shift, e.dx, e.dy);
         }
@@ -656,11 +671,11 @@ class Live {
   void Button(const InputEvent& e) {
     if (!e.press) {
       button_ = -1;
-      if (view_.renderer().perturb().active) EndDrag();
+      if (pert_.active) EndDrag();
       return;
     }
     button_ = e.button;
-    mjvPerturb& p = view_.renderer().perturb();
+    mjvPerturb& p = pert_;
     if (e.double_click) Select(e);
     if (e.ctrl && p.select > 0 && e.button < 2) {
       mjv_initPerturb(view_.model(), view_.data(), &view_.renderer().scene(),
@@ -680,7 +695,7 @@ class Live {
     const int body =
         mjv_select(m, d, &r.options(), aspect, e.x / r.width(),
                    1 - e.y / r.height(), &r.scene(), pos, &geom, &skin);
-    mjvPerturb& p = r.perturb();
+    mjvPerturb& p = pert_;
     if (body <= 0) {
       p.select = 0;
       return;
@@ -814,6 +829,10 @@ class Live {
   std::string shot_file_;  // a script's screenshot waiting for its frame
   int frames_ = 0;
   Clock::time_point last_pad_{};
+  std::vector<viewer::Key> view_keys_;  // a script's, for the window's thread
+  // the perturbation (selection, drag), under the lock; the renderer draws
+  // its copy of it
+  mjvPerturb pert_;
   std::exception_ptr physics_error_;
   // the snapshot: overlays, panel values, status line
   render::OverlayState overlay_;
