@@ -436,9 +436,12 @@ class Live {
     if (physics_error_) std::rethrow_exception(physics_error_);
     const double wall = Seconds(Clock::now() - start);
     std::fprintf(stderr,
-                 "kubir view: %d frames in %.2f s (%.1f frames/s), %.3f s "
-                 "simulated (%.2fx real time, paused time included)\n",
-                 frames_, wall, frames_ / wall, session_.time(),
+                 "kubir view: %d frames in %.2f s (%.1f frames/s: %.1f ms "
+                 "drawing, %.1f ms showing a frame), %.3f s simulated (%.2fx "
+                 "real time, paused time included)\n",
+                 frames_, wall, frames_ / wall,
+                 1e3 * render_s_ / std::max(1, frames_),
+                 1e3 * show_s_ / std::max(1, frames_), session_.time(),
                  session_.time() / wall);
     view_.Close();
     return Finish();
@@ -528,8 +531,12 @@ class Live {
 
   void Frame() {
     view_.Tick();
+    const auto t0 = Clock::now();
     view_.renderer().Render(view_.data(), view_.overlays ? &overlay_ : nullptr);
+    const auto t1 = Clock::now();
     win_->Show(view_.renderer().pixels().data());
+    render_s_ += Seconds(t1 - t0);
+    show_s_ += Seconds(Clock::now() - t1);
     view_.RecordFrame();
   }
 
@@ -828,6 +835,7 @@ class Live {
   std::condition_variable shot_cv_;
   std::string shot_file_;  // a script's screenshot waiting for its frame
   int frames_ = 0;
+  double render_s_ = 0, show_s_ = 0;  // wall time drawing, showing [s]
   Clock::time_point last_pad_{};
   std::vector<viewer::Key> view_keys_;  // a script's, for the window's thread
   // the perturbation (selection, drag), under the lock; the renderer draws
