@@ -122,6 +122,12 @@ TEST(ViewerWindow, BadInputIsReportedBeforeAnyWindow) {
   EXPECT_NE(r2.status, 0);
   EXPECT_NE(r2.out.find(script + ":1: key 'hyperspace'"), std::string::npos)
       << r2.out;
+  const auto r3 = RunCommand("env -u DISPLAY " + Kubir() +
+                             " view stand --duration -2 --out " + out);
+  EXPECT_EQ(r3.status >> 8, 1) << r3.out;  // kubir::Error's exit status
+  EXPECT_NE(r3.out.find("--duration -2 s: expected a number in (0, 3600] s"),
+            std::string::npos)
+      << r3.out;
   EXPECT_FALSE(Exists(out));
 }
 

@@ -13,14 +13,15 @@ void AddView(CLI::App& app) {
   auto o = std::make_shared<kubir::viewer::ViewOptions>();
   CLI::App* v = app.add_subcommand(
       "view",
-      "watch, push and steer a scenario live in a window (every session is a "
+      "Watch, push and steer a scenario live in a window (every session is a "
       "run: --out), or replay a run folder with a timeline");
   v->add_option("target", o->target,
                 "scenario name or file (live), or a run folder (replay)")
       ->required();
   v->add_option("--out", o->out_dir,
                 "the live session's run folder (log.csv, summary.json, "
-                "scenario.yaml)");
+                "scenario.yaml)")
+      ->capture_default_str();
   v->add_option("--script", o->script,
                 "timed input events (keys, drags, screenshots; "
                 "docs/VIEWER.md)");

@@ -97,6 +97,14 @@ void SessionRecord::SetCommand(double t, const Command& v) {
   commands.push_back({t, v});
 }
 
+void CheckSessionDuration(double duration) {
+  if (duration != -1 && !(duration > 0 && duration <= kMaxRunDuration)) {
+    throw Error("kubir view: --duration " + FormatDouble(duration) +
+                " s: expected a number in (0, " +
+                FormatDouble(kMaxRunDuration) + "] s");
+  }
+}
+
 bool HasCommandSchedule(const Scenario& s) {
   return s.params.Has("gait.command.0.t");
 }
@@ -161,11 +169,8 @@ Session::Session(const std::string& scenario_path, const std::string& out_dir,
   std::ostringstream text;
   text << f.rdbuf();
   base_text_ = text.str();
+  CheckSessionDuration(duration);
   duration_ = duration > 0 ? duration : base_.duration;
-  if (!(duration_ <= kMaxRunDuration)) {
-    throw Error("kubir view: --duration " + FormatDouble(duration_) +
-                " s: at most " + FormatDouble(kMaxRunDuration) + " s");
-  }
   command_mode_ = HasCommandSchedule(base_);
   MakeDirs(out_dir_);
   StartRun(base_);

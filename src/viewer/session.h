@@ -68,6 +68,10 @@ std::string SessionScenarioYaml(const std::string& base_text,
 bool HasCommandSchedule(const Scenario& s);
 Command ScheduledCommand(const Scenario& s, double t);
 
+// a session's --duration: -1 (the scenario's) or in (0, kMaxRunDuration] s;
+// throws kubir::Error otherwise
+void CheckSessionDuration(double duration);
+
 struct SessionEnd {
   std::string run_dir;     // "" when nothing was run (no step)
   bool identical = false;  // live_log.csv == log.csv, byte for byte
@@ -79,9 +83,10 @@ class Session {
  public:
   // Loads the scenario (throws kubir::Error like kubir run); the live log
   // goes to OUT_DIR/live_log.csv (the folder is made). `observer` receives
-  // every logged sample (may be null). duration <= 0: the scenario's.
+  // every logged sample (may be null). duration: the session's longest, in
+  // (0, kMaxRunDuration] s, or -1 for the scenario's.
   Session(const std::string& scenario_path, const std::string& out_dir,
-          RunObserver* observer, double duration = 0);
+          RunObserver* observer, double duration = -1);
   ~Session();
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;

@@ -1050,6 +1050,7 @@ int RunView(const ViewOptions& o) {
     render::ReadRunFolder(o.target);
   } else {
     LoadScenario(ResolveScenarioPath(o.target));
+    CheckSessionDuration(o.duration);
     if (!o.script.empty()) LoadScript(o.script);
   }
   Window win(o.width, o.height, "kubir view: " + o.target);

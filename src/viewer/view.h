@@ -11,7 +11,7 @@ struct ViewOptions {
   std::string target;  // a scenario (name or file) or a run folder
   std::string out_dir = "runs/view";  // the live session's run folder
   std::string script;                 // --script FILE (live only)
-  double duration = 0;                // live: 0 = the scenario's [s]
+  double duration = -1;               // live: -1 = the scenario's [s]
   int width = 1280, height = 720;
 };
 
