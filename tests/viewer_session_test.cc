@@ -157,6 +157,27 @@ TEST(ViewerSession, RestartForgetsTheRecord) {
   EXPECT_TRUE(LoadScenario(out + "/" + kSessionScenario).pushes.empty());
 }
 
+TEST(ViewerSession, AWildDragIsClampedToWhatAScenarioAccepts) {
+  const std::string out = FreshOutDir("viewer", "session_wild_drag");
+  Session s("stand", out, nullptr, 0.2);
+  const int trunk = mj_name2id(s.model(), mjOBJ_BODY, "trunk");
+  s.SetDrag([trunk](const mjModel*, mjData*, int* body, double x[6]) {
+    *body = trunk;
+    const double v[6] = {9000, -9000, 10, 0, 0, -2500};  // beyond the limits
+    std::copy(v, v + 6, x);
+    return true;
+  });
+  StepTo(&s, 0.05);
+  ASSERT_FALSE(s.record().pushes.empty());
+  EXPECT_EQ(s.record().pushes[0].force,
+            Eigen::Vector3d(kMaxPushForce, -kMaxPushForce, 10));
+  EXPECT_EQ(s.record().pushes[0].torque[2], -kMaxPushTorque);
+  s.SetDrag({});
+  StepTo(&s, 0.1);
+  const SessionEnd end = s.Finish();  // the scenario parses, the run agrees
+  EXPECT_TRUE(end.identical) << end.difference;
+}
+
 TEST(ViewerSession, APushNotRecordedShowsAsADifferentLog) {
   // the comparison itself: a push given to the runner behind the record's
   // back is not in the scenario, so the headless run differs

@@ -282,8 +282,7 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
              "the robot, e.g. pelvis or trunk");
     p.start = r.Number(e["start"], path + ".start", 0, 3600);
     p.duration = r.Number(e["duration"], path + ".duration", 0, 3600, true);
-    // 5 kN / 1 kN m: far beyond any sensible push on a 92 kg robot
-    constexpr double kMaxForce = 5000;
+    constexpr double kMaxForce = kMaxPushForce;
     if (e["force"]) p.force = r.Vec3(e["force"], path + ".force", kMaxForce);
     if (e["impulse"]) {
       // 1000 N s: 11 m/s on 92 kg, far beyond any push a robot recovers
@@ -297,7 +296,8 @@ void ReadDisturbances(const Reader& r, const YAML::Node& n, Scenario* s) {
     }
     // 2 m: no body of the robot is larger
     if (e["point"]) p.point = r.Vec3(e["point"], path + ".point", 2);
-    if (e["torque"]) p.torque = r.Vec3(e["torque"], path + ".torque", 1000);
+    if (e["torque"])
+      p.torque = r.Vec3(e["torque"], path + ".torque", kMaxPushTorque);
     s->pushes.push_back(p);
   }
 }

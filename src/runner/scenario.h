@@ -19,6 +19,12 @@ namespace kubir {
 // time bounds a run's disk use (~1 GB log).
 constexpr double kMaxRunDuration = 3600;
 
+// a push's force and torque, per component, at most (the parser's limits;
+// kubir view clamps its drags to them): 5 kN / 1 kN m, far beyond any
+// sensible push on a 92 kg robot
+constexpr double kMaxPushForce = 5000;   // [N]
+constexpr double kMaxPushTorque = 1000;  // [N m]
+
 // a timed push: force (and torque) on `body`, world frame, during
 // [start, start + duration); applied at `point` (body frame, from the body's
 // COM), so a non-zero point adds the force's moment about the COM

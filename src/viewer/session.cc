@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -187,6 +188,12 @@ void Session::StartRun(const Scenario& s) {
 }
 
 double Session::time() const { return runner_->data()->time; }
+
+// half a step before the next step (0 for the first: a scenario's times
+// start at 0)
+double Session::NextStart() const {
+  return std::max(0.0, time() - 0.5 * timestep());
+}
 double Session::timestep() const { return runner_->model()->opt.timestep; }
 
 bool Session::ended() const {
@@ -202,9 +209,12 @@ bool Session::Step() {
     if (drag_(model(), data(), &body, f) && body > 0) {
       kubir::Push p;
       p.body = mj_id2name(model(), mjOBJ_BODY, body);
-      p.force = {f[0], f[1], f[2]};
-      p.torque = {f[3], f[4], f[5]};
-      p.start = time() - 0.5 * timestep();
+      // within what a scenario accepts (a wild mouse pulls harder)
+      for (int k = 0; k < 3; ++k) {
+        p.force[k] = std::clamp(f[k], -kMaxPushForce, kMaxPushForce);
+        p.torque[k] = std::clamp(f[3 + k], -kMaxPushTorque, kMaxPushTorque);
+      }
+      p.start = NextStart();
       p.duration = kDragSteps * timestep();
       AddPush(p);
     }
@@ -230,7 +240,7 @@ void Session::Push(const std::string& body, const Eigen::Vector3d& force,
   kubir::Push p;
   p.body = body;
   p.force = force;
-  p.start = time() - 0.5 * timestep();
+  p.start = NextStart();
   p.duration = duration;
   AddPush(p);
 }

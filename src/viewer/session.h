@@ -16,8 +16,9 @@
 //   present (the same steps: the walk reads the schedule only at the time
 //   it has reached, so the state it comes back to is the one it left).
 // Starts and ends of disturbances lie half a step before the steps they
-// begin and end at, so their times, written in full, select the same steps
-// when read back. Unit-tested in tests/viewer_session_test.cc.
+// begin and end at (a start at the first step: 0), so their times, written
+// in full, select the same steps when read back. Unit-tested in
+// tests/viewer_session_test.cc.
 #ifndef KUBIR_VIEWER_SESSION_H_
 #define KUBIR_VIEWER_SESSION_H_
 
@@ -142,6 +143,7 @@ class Session {
   void StartRun(const Scenario& s);
   void AddPush(const kubir::Push& p);
   std::string Yaml(double duration) const;
+  double NextStart() const;
 
   std::string out_dir_, base_text_;
   Scenario base_;
