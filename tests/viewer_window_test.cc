@@ -187,6 +187,38 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   EXPECT_EQ(ReadFile(again + "/" + kLog), ReadFile(out + "/" + kLiveLog));
 }
 
+TEST(ViewerWindow, CamerasTrackingFreeAndEachOfTheModel) {
+  if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
+  const std::string out = FreshOutDir("viewer", "window_cameras");
+  const std::string script = out + ".script";
+  // ours (tracking, free), then the model's in its order: scene.xml's side
+  // and front, kubir.xml's track, left_eye, right_eye; a screenshot of each
+  std::ofstream f(script);
+  f << "0.1 screenshot c0.png\n";
+  for (int i = 1; i <= 6; ++i)
+    f << "0.1 key c\n0.1 screenshot c" << i << ".png\n";
+  f << "0.1 quit\n";
+  f.close();
+  const auto r = RunCommand(kXvfb + Kubir() + " view stand --out " + out +
+                            " --script " + script + Size());
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* cam :
+       {"camera free", "camera side", "camera front", "camera track",
+        "camera left_eye", "camera right_eye"})
+    EXPECT_NE(r.out.find(cam), std::string::npos) << cam << "\n" << r.out;
+  std::vector<std::vector<std::uint8_t>> shot;
+  for (int i = 0; i <= 6; ++i)
+    shot.push_back(Pixels(out + "/c" + std::to_string(i) + ".png"));
+  // the free camera starts where the tracking one is (only the status
+  // line's text differs); every model camera looks from elsewhere
+  EXPECT_LT(MiddleChange(shot[0], shot[1]), kMinChange);
+  for (int i : {2, 3, 4, 5}) {
+    EXPECT_GT(Spread(shot[i]), kMinSpread) << i;
+    EXPECT_GT(MiddleChange(shot[0], shot[i]), kMinChange) << i;
+    EXPECT_GT(MiddleChange(shot[i], shot[i + 1]), kMinChange) << i;
+  }
+}
+
 // xdotool drives the real window: the keys and the mouse reach it through
 // the X server. `actions`: one xdotool command a line, run 0.4 s apart.
 kubir::testing::CommandResult Drive(const std::string& out,

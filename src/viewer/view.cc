@@ -53,6 +53,7 @@ constexpr double kFpsWindow = 0.5;       // the frame rate's smoothing [s]
 constexpr int kTimelineHeight = 28;      // the replay's bar [px]
 constexpr double kZoomPerScroll = 0.05;  // mjv_moveCamera zoom per notch
 constexpr double kJumpTime = 1.0;        // replay: left / right jump [s]
+constexpr size_t kTrackingCamera = 0, kFreeCamera = 1;  // then the model's
 constexpr double kGamepadInterval = 0.5;  // the sticks' command changes [s]
 
 constexpr const char* kHelpLive =
@@ -106,7 +107,8 @@ class View {
     r_.SetOverlayFlags(f);
     r_.options().flags[mjVIS_PERTFORCE] = 1;
     r_.options().flags[mjVIS_PERTOBJ] = 1;
-    cameras_ = {"track", "free"};
+    // ours first (the model may have a camera named "track" too)
+    cameras_ = {"tracking the pelvis", "free"};
     for (int i = 0; i < m->ncam; ++i) {
       const char* n = mj_id2name(m, mjOBJ_CAMERA, i);
       if (n) cameras_.push_back(n);
@@ -133,9 +135,9 @@ class View {
   void NextCamera() { SetCamera((cam_ + 1) % cameras_.size()); }
   void SetCamera(size_t i) {
     cam_ = i;
-    if (cameras_[i] == "track") {
+    if (i == kTrackingCamera) {
       r_.SetCamera(render::CameraSpec::Track());
-    } else if (cameras_[i] == "free") {
+    } else if (i == kFreeCamera) {
       // the free camera starts where the view is and stays there
       render::ResolvedCamera& c = r_.camera();
       c.follow_body = -1;
