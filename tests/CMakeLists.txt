@@ -64,7 +64,14 @@ foreach(src ${test_srcs})
     KUBIR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     KUBIR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   kubir_target_defaults(${name} TEST)
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(name STREQUAL "viewer_window_test")
+    # one X server at a time: `xvfb-run -a` started twice at once can pick
+    # the same display number
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb)
+  else()
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()
 
 # ---- runner tests (tests/runner_*_test.cc): tiny controller plugins ------

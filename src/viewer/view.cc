@@ -184,19 +184,29 @@ class View {
     return path;
   }
 
+  // The R key: starts a recording with the frame shown now, or ends it. A
+  // failure (ffmpeg) is a message: the session goes on.
   void ToggleRecord() {
-    if (enc_) {
-      enc_->Close();
-      Message("recorded " + enc_->path() + " (" +
-              std::to_string(enc_->frames()) + " frames)");
+    try {
+      if (enc_) {
+        enc_->Close();
+        Message("recorded " + enc_->path() + " (" +
+                std::to_string(enc_->frames()) + " frames)");
+        enc_.reset();
+        return;
+      }
+      const std::string b = FreeName("record_%03d.mp4", &records_);
+      enc_ = std::make_unique<render::VideoEncoder>(
+          out_dir_ + "/" + b, r_.width(), r_.height(), kRecordFps);
+      rec_start_ = Clock::now();
+      // its first frame: the one shown (so even a press and release between
+      // two frames records one)
+      if (!r_.pixels().empty()) enc_->AddFrame(r_.pixels().data());
+      Message("recording " + out_dir_ + "/" + b);
+    } catch (const Error& e) {
       enc_.reset();
-      return;
+      Message(std::string("record failed: ") + e.what());
     }
-    const std::string b = FreeName("record_%03d.mp4", &records_);
-    enc_ = std::make_unique<render::VideoEncoder>(
-        out_dir_ + "/" + b, r_.width(), r_.height(), kRecordFps);
-    rec_start_ = Clock::now();
-    Message("recording " + out_dir_ + "/" + b);
   }
   bool recording() const { return enc_ != nullptr; }
   // the recorder takes the shown frame as often as its clock is due
@@ -204,8 +214,13 @@ class View {
     if (!enc_) return;
     const int due =
         static_cast<int>(Seconds(Clock::now() - rec_start_) * kRecordFps) + 1;
-    for (int k = enc_->frames(); k < due; ++k)
-      enc_->AddFrame(r_.pixels().data());
+    try {
+      for (int k = enc_->frames(); k < due; ++k)
+        enc_->AddFrame(r_.pixels().data());
+    } catch (const Error& e) {
+      enc_.reset();
+      Message(std::string("record failed: ") + e.what());
+    }
   }
   void Close() {
     if (enc_) ToggleRecord();
@@ -260,10 +275,15 @@ class View {
         break;
     }
   }
-  // after a frame: the P key's screenshot of it
+  // after a frame: the P key's screenshot of it (a failure is a message)
   void ShotIfAsked() {
-    if (shot_pending_) Screenshot();
+    if (!shot_pending_) return;
     shot_pending_ = false;
+    try {
+      Screenshot();
+    } catch (const Error& e) {
+      Message(std::string("screenshot failed: ") + e.what());
+    }
   }
 
   // the plots' figures over [t0, t1], the cursor at `cursor` (before the
