@@ -247,8 +247,9 @@ TEST(ViewerWindow, XdotoolDrivesTheLiveWindowAndTheReplay) {
   if (!Have("xdotool")) GTEST_SKIP() << "xdotool is not installed";
   const std::string out = FreshOutDir("viewer", "window_xdotool");
   // live: a push key, a screenshot, a recording; a double click on the
-  // robot (the track camera keeps the pelvis in the middle) and a Ctrl+right
-  // drag of what it selected
+  // robot (the track camera keeps the pelvis in the middle; the two clicks
+  // 1 ms apart, so a slow frame cannot part them beyond the double click's
+  // 0.3 s) and a Ctrl+right drag of what it selected
   const std::string mid =
       std::to_string(kWidth / 2) + " " + std::to_string(kHeight / 2);
   const auto r =
@@ -256,7 +257,7 @@ TEST(ViewerWindow, XdotoolDrivesTheLiveWindowAndTheReplay) {
             "key j\nkey p\nkey r\nkey r\n"
             "mousemove " +
                 mid +
-                "\nclick --repeat 2 --delay 60 1\n"
+                "\nclick --repeat 2 --delay 1 1\n"
                 "keydown ctrl\nmousedown 3\n"
                 "mousemove_relative -- 0 30\nmousemove_relative -- 0 30\n"
                 "mouseup 3\nkeyup ctrl\n");
