@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "runner/run_folder.h"
 #include "runner/scenario.h"
@@ -16,13 +17,15 @@ namespace kubir::viewer {
 namespace {
 
 using kubir::testing::FreshOutDir;
-using kubir::testing::ReadFile;
-using kubir::testing::RunKubir;
 
-// the session's length: a push, a drag and two command changes in it [s]
-constexpr double kSessionTime = 2.5;
+// the session's length: a push, a drag and two command changes in it, the
+// changes after the walk's first lift-off (1.45 s) [s]
+constexpr double kSessionTime = 3.6;
 constexpr double kPushTime = 0.5, kDragStart = 0.8, kDragEnd = 1.0;
-constexpr double kCommand1Time = 1.2, kCommand2Time = 1.6;
+constexpr double kCommand1Time = 3.0, kCommand2Time = 3.2;
+// before the walk has started (walk_command: start_time 1 s), after its
+// start hold (0.3 s) has begun to shift the COM
+constexpr double kEarlyCommandTime = 0.6;
 // the drag's force and torque (world frame, at the trunk's COM)
 constexpr double kDragForce = 60;  // [N] along +y
 constexpr double kDragTorque = 4;  // [N m] about z
@@ -61,8 +64,15 @@ TEST(ViewerSession, RecordedSessionReplaysBitForBit) {
   Steering st(ReadCommandLimits(s.base().params), s.command());
   st.Key(Key::kDown, false);  // 0.2 m/s
   st.Key(Key::kLeft, false);  // and turning left
+  // the re-run comes back to the state it left, bit for bit (once walking,
+  // the walk reads its schedule only at the times it has reached)
+  const int nq = s.model()->nq;
+  const std::vector<double> before(s.data()->qpos, s.data()->qpos + nq);
+  const double t_before = s.time();
   s.SetCommand(st.command());
   EXPECT_EQ(s.command(), st.command());
+  EXPECT_EQ(s.time(), t_before);
+  EXPECT_EQ(std::vector<double>(s.data()->qpos, s.data()->qpos + nq), before);
   StepTo(&s, kCommand2Time);
   st.Key(Key::kX, false);
   s.SetCommand(st.command());
@@ -104,13 +114,25 @@ TEST(ViewerSession, RecordedSessionReplaysBitForBit) {
   EXPECT_EQ(back.params.Double("gait.command.1.yaw_rate_deg"), kYawDegStep);
   EXPECT_EQ(back.params.Double("gait.command.2.vx"), 0);
   EXPECT_FALSE(back.params.Has("gait.command.3.t"));
+  // (kubir run of such a scenario, the program: viewer_window_test)
+}
 
-  // and kubir run of it, the program, gives the live log byte for byte
-  const std::string again = FreshOutDir("viewer", "session_walk_again");
-  const auto res =
-      RunKubir("run " + out + "/" + kSessionScenario + " --out " + again);
-  ASSERT_EQ(res.status, 0) << res.out;
-  EXPECT_EQ(ReadFile(again + "/" + kLog), ReadFile(out + "/" + kLiveLog));
+TEST(ViewerSession, ACommandBeforeTheWalkStartsChangesItsStart) {
+  // the walk plans its first steps at its start from the command then in
+  // force: a command given earlier changes the state it re-runs to
+  // (docs/VIEWER.md)
+  const std::string out = FreshOutDir("viewer", "session_early_command");
+  Session s("walk_command", out, nullptr, 2.0);
+  StepTo(&s, kEarlyCommandTime);
+  const int nq = s.model()->nq;
+  const std::vector<double> before(s.data()->qpos, s.data()->qpos + nq);
+  // a side step to the left instead of forward: the left foot lifts first,
+  // so the COM has been shifting the other way since the start hold
+  s.SetCommand({0, kVyStep, 0});
+  EXPECT_NE(std::vector<double>(s.data()->qpos, s.data()->qpos + nq), before);
+  StepTo(&s, 2.0);
+  const SessionEnd end = s.Finish();
+  EXPECT_TRUE(end.identical) << end.difference;
 }
 
 // the pelvis y of a stand session at time t, with a push of `impulse` N s
