@@ -27,6 +27,8 @@ foreach(src ${test_srcs})
   elseif(name MATCHES "^security_")
     # every command's outputs, the gnuplot escaping and the Slurm script
     set(libs kubir_report kubir_sweep kubir_runner kubir_render kubir_log kubir_sim kubir_analytic)
+  elseif(name MATCHES "^viewer_")
+    set(libs kubir_viewer kubir_runner kubir_render kubir_log kubir_sim kubir_analytic)
   elseif(name MATCHES "^sweep_")
     set(libs kubir_sweep kubir_runner kubir_render kubir_log kubir_sim kubir_analytic)
   elseif(name STREQUAL "walk_preview_control_test")
@@ -66,7 +68,14 @@ foreach(src ${test_srcs})
     KUBIR_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     KUBIR_BINARY_DIR="${CMAKE_BINARY_DIR}")
   kubir_target_defaults(${name} TEST)
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(name STREQUAL "viewer_window_test")
+    # one X server at a time: `xvfb-run -a` started twice at once can pick
+    # the same display number
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
+      PROPERTIES TIMEOUT 600 RESOURCE_LOCK xvfb)
+  else()
+    gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endforeach()
 
 # ---- runner tests (tests/runner_*_test.cc): tiny controller plugins ------
@@ -90,6 +99,10 @@ foreach(t ${test_srcs})
   if(t MATCHES "^runner_")
     target_compile_definitions(${t} PRIVATE KUBIR_TEST_PLUGIN_DIR="${KUBIR_TEST_PLUGIN_DIR}")
     add_dependencies(${t} ${kubir_test_plugins} stand roll_sway kubir)
+  endif()
+  if(t MATCHES "^viewer_")
+    # the live sessions of walk scenarios, and the kubir view program
+    add_dependencies(${t} walk stand kubir)
   endif()
 endforeach()
 
