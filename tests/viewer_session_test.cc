@@ -16,7 +16,7 @@
 namespace kubir::viewer {
 namespace {
 
-using kubir::testing::FreshOutDir;
+using kubir::testing::TestOutDir;
 
 // the session's length: a push, a drag and two command changes in it, the
 // changes after the walk's first lift-off (1.45 s) [s]
@@ -39,7 +39,7 @@ void StepTo(Session* s, double t) {
 int PelvisBody(const mjModel* m) { return mj_name2id(m, mjOBJ_BODY, "pelvis"); }
 
 TEST(ViewerSession, RecordedSessionReplaysBitForBit) {
-  const std::string out = FreshOutDir("viewer", "session_walk");
+  const std::string out = TestOutDir("viewer", "session_walk");
   Session s("walk_command", out, nullptr, kSessionTime);
   ASSERT_TRUE(s.command_mode());
   EXPECT_DOUBLE_EQ(s.command().vx, 0.25);  // the scenario's, from t = 0
@@ -121,7 +121,7 @@ TEST(ViewerSession, ACommandBeforeTheWalkStartsChangesItsStart) {
   // the walk plans its first steps at its start from the command then in
   // force: a command given earlier changes the state it re-runs to
   // (docs/VIEWER.md)
-  const std::string out = FreshOutDir("viewer", "session_early_command");
+  const std::string out = TestOutDir("viewer", "session_early_command");
   Session s("walk_command", out, nullptr, 2.0);
   StepTo(&s, kEarlyCommandTime);
   const int nq = s.model()->nq;
@@ -138,7 +138,7 @@ TEST(ViewerSession, ACommandBeforeTheWalkStartsChangesItsStart) {
 // the pelvis y of a stand session at time t, with a push of `impulse` N s
 // along +y (J key) or -y (L key) at kPushTime, or none
 double PelvisYAfter(Key key, double t) {
-  const std::string out = FreshOutDir("viewer", "session_stand");
+  const std::string out = TestOutDir("viewer", "session_stand");
   Session s("stand", out, nullptr, t);
   StepTo(&s, kPushTime);
   Eigen::Vector3d f;
@@ -158,14 +158,14 @@ TEST(ViewerSession, PushKeysMoveThePelvisTheWayTheyPush) {
 }
 
 TEST(ViewerSession, CommandsNeedAWalkOnCommands) {
-  const std::string out = FreshOutDir("viewer", "session_stand_cmd");
+  const std::string out = TestOutDir("viewer", "session_stand_cmd");
   Session s("stand", out, nullptr, 1.0);
   EXPECT_FALSE(s.command_mode());
   EXPECT_THROW(s.SetCommand({0.1, 0, 0}), Error);
 }
 
 TEST(ViewerSession, RestartForgetsTheRecord) {
-  const std::string out = FreshOutDir("viewer", "session_restart");
+  const std::string out = TestOutDir("viewer", "session_restart");
   Session s("stand", out, nullptr, 1.0);
   StepTo(&s, 0.2);
   s.Push("trunk", {100, 0, 0}, kPushDuration);
@@ -180,7 +180,7 @@ TEST(ViewerSession, RestartForgetsTheRecord) {
 }
 
 TEST(ViewerSession, AWildDragIsClampedToWhatAScenarioAccepts) {
-  const std::string out = FreshOutDir("viewer", "session_wild_drag");
+  const std::string out = TestOutDir("viewer", "session_wild_drag");
   Session s("stand", out, nullptr, 0.2);
   const int trunk = mj_name2id(s.model(), mjOBJ_BODY, "trunk");
   s.SetDrag([trunk](const mjModel*, mjData*, int* body, double x[6]) {
@@ -203,7 +203,7 @@ TEST(ViewerSession, AWildDragIsClampedToWhatAScenarioAccepts) {
 TEST(ViewerSession, APushNotRecordedShowsAsADifferentLog) {
   // the comparison itself: a push given to the runner behind the record's
   // back is not in the scenario, so the headless run differs
-  const std::string out = FreshOutDir("viewer", "session_unrecorded");
+  const std::string out = TestOutDir("viewer", "session_unrecorded");
   Session s("stand", out, nullptr, 1.0);
   StepTo(&s, 0.2);
   kubir::Push p;
@@ -219,7 +219,7 @@ TEST(ViewerSession, APushNotRecordedShowsAsADifferentLog) {
 }
 
 TEST(ViewerSession, SessionWithoutStepsWritesNoRun) {
-  const std::string out = FreshOutDir("viewer", "session_empty");
+  const std::string out = TestOutDir("viewer", "session_empty");
   Session s("stand", out, nullptr, 1.0);
   const SessionEnd end = s.Finish();
   EXPECT_TRUE(end.run_dir.empty());

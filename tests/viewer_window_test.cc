@@ -22,7 +22,7 @@ namespace kubir::viewer {
 namespace {
 
 using kubir::testing::Exists;
-using kubir::testing::FreshOutDir;
+using kubir::testing::TestOutDir;
 using kubir::testing::ReadCsv;
 using kubir::testing::ReadFile;
 using kubir::testing::RunCommand;
@@ -91,7 +91,7 @@ std::string Size() {
 }
 
 TEST(ViewerWindow, NoDisplayIsOneClearError) {
-  const std::string out = FreshOutDir("viewer", "no_display");
+  const std::string out = TestOutDir("viewer", "no_display");
   const auto r =
       RunCommand("env -u DISPLAY " + Kubir() + " view stand --out " + out);
   EXPECT_NE(r.status, 0);
@@ -108,7 +108,7 @@ TEST(ViewerWindow, NoDisplayIsOneClearError) {
 }
 
 TEST(ViewerWindow, BadInputIsReportedBeforeAnyWindow) {
-  const std::string out = FreshOutDir("viewer", "bad_input");
+  const std::string out = TestOutDir("viewer", "bad_input");
   const auto r = RunCommand("env -u DISPLAY " + Kubir() +
                             " view no_such_scenario --out " + out);
   EXPECT_NE(r.status, 0);
@@ -133,7 +133,7 @@ TEST(ViewerWindow, BadInputIsReportedBeforeAnyWindow) {
 
 TEST(ViewerWindow, A256ColourDisplayIsOneClearError) {
   if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
-  const std::string out = FreshOutDir("viewer", "depth8");
+  const std::string out = TestOutDir("viewer", "depth8");
   const auto r = RunCommand("xvfb-run -a -s '-screen 0 640x480x8' " + Kubir() +
                             " view stand --out " + out);
   EXPECT_NE(r.status, 0);
@@ -145,7 +145,7 @@ TEST(ViewerWindow, A256ColourDisplayIsOneClearError) {
 
 TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
-  const std::string out = FreshOutDir("viewer", "window_walk");
+  const std::string out = TestOutDir("viewer", "window_walk");
   const std::string script = out + ".script";
   std::ofstream(script) << "0.5 screenshot a.png\n"
                            "0.6 key j          # 20 N s along +y\n"
@@ -164,7 +164,7 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   EXPECT_GT(MiddleChange(a, b), kMinChange);
 
   // the push: the pelvis left of where the same walk without it is
-  const std::string base = FreshOutDir("viewer", "window_walk_base");
+  const std::string base = TestOutDir("viewer", "window_walk_base");
   ASSERT_EQ(RunKubir("run walk_command --duration 1.1 --out " + base).status,
             0);
   const auto live = ReadCsv(out + "/" + kLiveLog);
@@ -180,7 +180,7 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
   // program gives the live log byte for byte
   const Scenario sc = LoadScenario(out + "/" + kSessionScenario);
   EXPECT_GT(sc.pushes.size(), 1u);
-  const std::string again = FreshOutDir("viewer", "window_walk_again");
+  const std::string again = TestOutDir("viewer", "window_walk_again");
   const auto run =
       RunKubir("run " + out + "/" + kSessionScenario + " --out " + again);
   ASSERT_EQ(run.status, 0) << run.out;
@@ -189,7 +189,7 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
 
 TEST(ViewerWindow, CamerasTrackingFreeAndEachOfTheModel) {
   if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
-  const std::string out = FreshOutDir("viewer", "window_cameras");
+  const std::string out = TestOutDir("viewer", "window_cameras");
   const std::string script = out + ".script";
   // ours (tracking, free), then the model's in its order: scene.xml's side
   // and front, kubir.xml's track, left_eye, right_eye; a screenshot of each
@@ -245,7 +245,7 @@ kubir::testing::CommandResult Drive(const std::string& out,
 TEST(ViewerWindow, XdotoolDrivesTheLiveWindowAndTheReplay) {
   if (!Have("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed";
   if (!Have("xdotool")) GTEST_SKIP() << "xdotool is not installed";
-  const std::string out = FreshOutDir("viewer", "window_xdotool");
+  const std::string out = TestOutDir("viewer", "window_xdotool");
   // live: a push key, a screenshot, a recording; a double click on the
   // robot (the track camera keeps the pelvis in the middle; the two clicks
   // 1 ms apart, so a slow frame cannot part them beyond the double click's
