@@ -420,11 +420,85 @@ TEST(PreviewGenerator, CoarseInterpolatedFollowsFine) {
   EXPECT_LE(worst, kCoarseComAgreement);
 }
 
-// Reset, Step, Fill and Interpolate do not touch the heap
+// the sparse window (ReferenceWindow) drives the servo bit for bit as the
+// dense one does, over a whole walk and its rest, at both transfers and both
+// sample times; on the rests it holds far fewer samples than the horizon
+TEST_P(WalkTest, SparseWindowIsBitIdenticalToTheDenseOne) {
+  const PreviewParams p = Params(GetParam().dt);
+  const ZmpReference zmp(SampleWalk(GetParam().transfer));
+  PreviewGenerator dense(p), sparse(p);
+  dense.Reset(zmp.At(0));
+  sparse.Reset(zmp.At(0));
+  Eigen::Matrix2Xd window(2, dense.horizon() + 1);
+  ReferenceWindow increments(sparse.horizon());
+  const long steps = std::lround((zmp.end_time() + kSettleTime) / p.dt);
+  long held = 0;
+  for (long k = 0; k < steps; ++k) {
+    const double t0 = k * p.dt;
+    zmp.Fill(t0, p.dt, window);
+    zmp.Window(t0, p.dt, &increments);
+    // the same p_ref(t0) and every non-zero increment of the dense window
+    ASSERT_EQ(increments.first(), Vector2d(window.col(0))) << k;
+    int i = 0;
+    for (int j = 1; j <= dense.horizon(); ++j) {
+      const Vector2d d = window.col(j) - window.col(j - 1);
+      if ((d.array() == 0).all()) continue;
+      ASSERT_LT(i, increments.count()) << k << " " << j;
+      ASSERT_EQ(increments.index(i), j) << k;
+      ASSERT_EQ(Vector2d(increments.increment(i)), d) << k << " " << j;
+      ++i;
+    }
+    ASSERT_EQ(i, increments.count()) << k;
+    held += increments.count();
+    const CartTableSample& a = dense.Step(window);
+    const CartTableSample& b = sparse.Step(increments);
+    // bit-identical: compared with ==, no tolerance
+    ASSERT_EQ(a.c, b.c) << k;
+    ASSERT_EQ(a.c_dot, b.c_dot) << k;
+    ASSERT_EQ(a.c_ddot, b.c_ddot) << k;
+    ASSERT_EQ(a.jerk, b.jerk) << k;
+    ASSERT_EQ(a.p, b.p) << k;
+  }
+  // the transfers take 0.2 s of each 0.8 s step: well under half the samples
+  EXPECT_LT(held, steps * dense.horizon() / 2);
+  std::printf("sparse window: %.0f of %d samples held per step on average\n",
+              static_cast<double>(held) / steps, dense.horizon());
+}
+
+// a reference at rest gives a window without increments
+TEST(ReferenceWindow, RestHasNoIncrements) {
+  const ZmpReference zmp(SampleWalk(ZmpTransfer::kLinear));
+  ReferenceWindow w(1600);
+  // before walk_start (1 s) the reference rests at start; the first
+  // transfer starts at 1 s, past a 0.5 s horizon from t = 0.2 s
+  ReferenceWindow short_w(500);
+  zmp.Window(0.2, 0.001, &short_w);
+  EXPECT_EQ(short_w.first(), zmp.At(0.2));
+  EXPECT_EQ(short_w.count(), 0);
+  // long after the end: at rest for good
+  zmp.Window(zmp.end_time() + 1, 0.001, &w);
+  EXPECT_EQ(w.first(), zmp.end());
+  EXPECT_EQ(w.count(), 0);
+  // a horizon into the first transfer holds its samples, from the first
+  // sample past walk_start (at walk_start itself the ZMP is still at start)
+  zmp.Window(0.2, 0.001, &w);
+  ASSERT_GT(w.count(), 0);
+  EXPECT_GT(0.2 + w.index(0) * 0.001, 1.0);
+  EXPECT_LE(0.2 + (w.index(0) - 1) * 0.001, 1.0);
+}
+
+TEST(ReferenceWindow, ShortWindowIsRefused) {
+  PreviewGenerator gen(Params(0.001));
+  const ReferenceWindow w(gen.horizon() - 1);
+  EXPECT_THROW(gen.Step(w), std::invalid_argument);
+}
+
+// Reset, Step, Fill, Window and Interpolate do not touch the heap
 TEST(PreviewGenerator, StepDoesNotAllocate) {
   const ZmpReference zmp(SampleWalk(ZmpTransfer::kCubic));
   PreviewGenerator gen(Params(0.001));
   Eigen::Matrix2Xd window(2, gen.horizon() + 1);
+  ReferenceWindow increments(gen.horizon());
   CartTableSample s;
   Eigen::internal::set_is_malloc_allowed(false);
   gen.Reset(zmp.At(0));
@@ -432,6 +506,8 @@ TEST(PreviewGenerator, StepDoesNotAllocate) {
     zmp.Fill(k * 0.001, 0.001, window);
     gen.Step(window);
     gen.StepWith([&](int j) { return zmp.At((k + j) * 0.001); });
+    zmp.Window(k * 0.001, 0.001, &increments);
+    gen.Step(increments);
     gen.Interpolate(0.0005, &s);
   }
   Eigen::internal::set_is_malloc_allowed(true);

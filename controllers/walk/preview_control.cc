@@ -199,6 +199,27 @@ const CartTableSample& PreviewGenerator::Step(
   for (int j = 1; j <= n_; ++j) {
     preview += gains_.gd(j - 1) * (ref.col(j) - ref.col(j - 1));
   }
+  return Advance(e, preview);
+}
+
+const CartTableSample& PreviewGenerator::Step(const ReferenceWindow& ref) {
+  if (ref.horizon() < n_) {
+    throw std::invalid_argument(
+        "PreviewGenerator::Step: the reference window has " +
+        std::to_string(ref.horizon() + 1) + " samples, the horizon needs " +
+        std::to_string(n_ + 1));
+  }
+  // as the dense Step, without its terms gd * 0 (ReferenceWindow)
+  const Eigen::RowVector2d e = model_.c * x_ - ref.first().transpose();
+  Eigen::Vector2d preview = Eigen::Vector2d::Zero();
+  for (int i = 0; i < ref.count() && ref.index(i) <= n_; ++i) {
+    preview += gains_.gd(ref.index(i) - 1) * ref.increment(i);
+  }
+  return Advance(e, preview);
+}
+
+const CartTableSample& PreviewGenerator::Advance(
+    const Eigen::RowVector2d& e, const Eigen::Vector2d& preview) {
   // incremental servo law (header comment), then the cart-table step
   const Eigen::RowVector2d du =
       -gains_.gi * e - gains_.gx * dx_ - preview.transpose();
@@ -212,6 +233,9 @@ const CartTableSample& PreviewGenerator::Step(
   now_.jerk = u_.transpose();
   return now_;
 }
+
+ReferenceWindow::ReferenceWindow(int horizon)
+    : index_(std::max(horizon, 0)), increment_(2, std::max(horizon, 0)) {}
 
 void PreviewGenerator::Interpolate(double tau, CartTableSample* out) const {
   // the interval [prev_, now_] under the constant jerk now_.jerk
@@ -316,6 +340,58 @@ void ZmpReference::Fill(double t0, double dt,
     // same segment as At(t) would find: the last way-point at or before t
     while (s < last && t_[s + 1] <= t) ++s;
     window.col(j) = OnSegment(s, t);
+  }
+}
+
+void ZmpReference::Window(double t0, double dt,
+                          ReferenceWindow* window) const {
+  if (!(dt > 0)) {
+    throw std::invalid_argument(
+        Bad("ZmpReference::Window dt", dt, "must be > 0"));
+  }
+  const int n = window->horizon();
+  const int last = static_cast<int>(t_.size()) - 1;
+  // as Fill: s is the last way-point at or before the sample's time
+  int s = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t0) -
+                           t_.begin()) -
+          1;
+  // the first j in [lo, n + 1] whose time t0 + j dt (computed as for the
+  // sample) is at or after tb: the times do not decrease with j
+  const auto first_at = [&](double tb, int lo) {
+    int hi = n + 1;
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;
+      if (t0 + mid * dt >= tb) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    return lo;
+  };
+  Eigen::Vector2d before = Eigen::Vector2d::Zero();
+  for (int j = 0; j <= n;) {
+    const double t = t0 + j * dt;
+    while (s < last && t_[s + 1] <= t) ++s;
+    const Eigen::Vector2d now = OnSegment(s, t);
+    if (j == 0) {
+      window->Start(now);
+    } else {
+      const Eigen::Vector2d increment = now - before;
+      if ((increment.array() != 0).any()) window->Add(j, increment);
+    }
+    before = now;
+    ++j;
+    // on the last rest for good
+    if (s >= last) break;
+    // on a rest (equal ends: OnSegment gives pt_[s] + w 0, the same for
+    // every t in it; before t_[0], pt_.front()), every sample up to its end
+    // is `now`: increments exactly zero
+    if (s < 0) {
+      j = first_at(t_[0], j);
+    } else if (pt_[s] == pt_[s + 1]) {
+      j = first_at(t_[s + 1], j);
+    }
   }
 }
 

@@ -118,6 +118,47 @@ struct CartTableSample {
   Eigen::Vector2d p = Eigen::Vector2d::Zero();
 };
 
+// A Step window in sparse form (ZmpReference::Window): p_ref at sample k and
+// the increments p_ref[k + j] - p_ref[k + j - 1], j = 1..N, that are not
+// exactly zero, in ascending j. Step sums the preview term over these only;
+// the terms it leaves out are exactly zero (gd * 0), and adding a zero to
+// the sum changes nothing (it starts at +0 and so is never -0): the result
+// is bit-identical to the dense window's. A walk's reference rests on a foot
+// most of the time, so most increments are zero. Allocates at construction
+// only.
+class ReferenceWindow {
+ public:
+  // room for the increments of a horizon of `horizon` samples
+  explicit ReferenceWindow(int horizon);
+
+  // starts a window: p_ref at sample k, no increments
+  void Start(const Eigen::Vector2d& first) {
+    first_ = first;
+    count_ = 0;
+  }
+  // adds the increment of sample j (> the last one added, <= horizon())
+  void Add(int j, const Eigen::Vector2d& increment) {
+    index_[count_] = j;
+    increment_.col(count_) = increment;
+    ++count_;
+  }
+
+  int horizon() const { return static_cast<int>(index_.size()); }
+  const Eigen::Vector2d& first() const { return first_; }
+  // the increments held: sample index(i), increment(i), i < count()
+  int count() const { return count_; }
+  int index(int i) const { return index_[i]; }
+  Eigen::Ref<const Eigen::Vector2d> increment(int i) const {
+    return increment_.col(i);
+  }
+
+ private:
+  Eigen::Vector2d first_ = Eigen::Vector2d::Zero();
+  std::vector<int> index_;
+  Eigen::Matrix2Xd increment_;
+  int count_ = 0;
+};
+
 // The COM pattern generator: the preview servo driving one cart-table per
 // axis, with shared gains. Everything is allocated at construction; Reset and
 // Step do not allocate.
@@ -144,6 +185,10 @@ class PreviewGenerator {
   // has fewer than N + 1 columns
   const CartTableSample& Step(const Eigen::Ref<const Eigen::Matrix2Xd>& ref);
 
+  // the same from the sparse window (ReferenceWindow: bit-identical to the
+  // dense one); throws std::invalid_argument if its horizon is below N
+  const CartTableSample& Step(const ReferenceWindow& ref);
+
   // the same with the window filled from ref_at(j) -> p_ref at sample k + j
   // (into a buffer owned by the generator)
   template <class RefAt>
@@ -167,6 +212,9 @@ class PreviewGenerator {
 
  private:
   void Publish(CartTableSample* out) const;
+  // the servo law from the ZMP error and the preview sum, then the cart step
+  const CartTableSample& Advance(const Eigen::RowVector2d& e,
+                                 const Eigen::Vector2d& preview);
 
   PreviewParams params_;
   PreviewGains gains_;
@@ -223,6 +271,12 @@ class ZmpReference {
 
   // window.col(j) = p_ref(t0 + j dt) for every column (a Step window)
   void Fill(double t0, double dt, Eigen::Ref<Eigen::Matrix2Xd> window) const;
+  // the same window, j = 0..window->horizon(), in sparse form: the same
+  // values p_ref(t0 + j dt) (as At gives them), evaluated only where they
+  // can change, on the transfers; a run of samples on a rest is skipped to
+  // the rest's end. Per step it costs the samples on transfers in the
+  // horizon, not the whole horizon.
+  void Window(double t0, double dt, ReferenceWindow* window) const;
 
   // when the ZMP reaches end
   double end_time() const { return t_.back(); }

@@ -28,6 +28,7 @@ void PreviewGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   pp.r = p_.preview_r;
   servo_ = std::make_unique<PreviewGenerator>(pp);
   servo_->Reset(start.com);
+  window_ = std::make_unique<ReferenceWindow>(servo_->horizon());
   zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
 }
 
@@ -53,7 +54,8 @@ void PreviewGait::Sample(double t, Reference* out) {
   // sample k is the state at k dt: step until it is the one at t
   while ((servo_->step_count() + 0.5) * dt <= t) {
     const double t0 = servo_->step_count() * dt;
-    servo_->StepWith([&](int j) { return zmp_->At(t0 + j * dt); });
+    zmp_->Window(t0, dt, window_.get());
+    servo_->Step(*window_);
   }
   const CartTableSample& s = servo_->sample();
   out->com = s.c;
