@@ -343,8 +343,7 @@ void ZmpReference::Fill(double t0, double dt,
   }
 }
 
-void ZmpReference::Window(double t0, double dt,
-                          ReferenceWindow* window) const {
+void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
   if (!(dt > 0)) {
     throw std::invalid_argument(
         Bad("ZmpReference::Window dt", dt, "must be > 0"));
