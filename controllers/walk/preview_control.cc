@@ -369,10 +369,8 @@ void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
     return lo;
   };
   Eigen::Vector2d before = Eigen::Vector2d::Zero();
-  for (int j = 0; j <= n;) {
-    const double t = t0 + j * dt;
-    while (s < last && t_[s + 1] <= t) ++s;
-    const Eigen::Vector2d now = OnSegment(s, t);
+  // sample j's value: the window's first, or its increment if not zero
+  const auto put = [&](int j, const Eigen::Vector2d& now) {
     if (j == 0) {
       window->Start(now);
     } else {
@@ -380,16 +378,36 @@ void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
       if ((increment.array() != 0).any()) window->Add(j, increment);
     }
     before = now;
-    ++j;
-    // on the last rest for good
-    if (s >= last) break;
-    // on a rest (equal ends: OnSegment gives pt_[s] + w 0, the same for
-    // every t in it; before t_[0], pt_.front()), every sample up to its end
-    // is `now`: increments exactly zero
-    if (s < 0) {
-      j = first_at(t_[0], j);
-    } else if (pt_[s] == pt_[s + 1]) {
-      j = first_at(t_[s + 1], j);
+  };
+  for (int j = 0; j <= n;) {
+    const double t = t0 + j * dt;
+    while (s < last && t_[s + 1] <= t) ++s;
+    // after the end: at rest for good
+    if (s >= last) {
+      put(j, OnSegment(s, t));
+      break;
+    }
+    // before t_[0] (pt_.front()), or on a rest (equal ends: OnSegment gives
+    // pt_[s] + w 0, the same for every t in it): every sample up to the
+    // segment's end has sample j's value, their increments are exactly zero
+    if (s < 0 || pt_[s] == pt_[s + 1]) {
+      put(j, OnSegment(s, t));
+      j = first_at(t_[s + 1], j + 1);
+      continue;
+    }
+    // on a transfer: each sample up to its end, as OnSegment computes it
+    // (the same operations in the same order, the loop's invariants
+    // hoisted)
+    const double t_start = t_[s], t_end = t_[s + 1];
+    const double span = t_end - t_start;
+    const Eigen::Vector2d from = pt_[s], move = pt_[s + 1] - pt_[s];
+    const bool cubic = plan_.transfer == ZmpTransfer::kCubic;
+    for (double tj = t; tj < t_end;) {
+      const double tau = (tj - t_start) / span;
+      const double w = cubic ? tau * tau * (3 - 2 * tau) : tau;
+      put(j, from + w * move);
+      if (++j > n) break;
+      tj = t0 + j * dt;
     }
   }
 }
