@@ -1,4 +1,4 @@
-# The thesis's Ch. 5 roll motion on the whole robot (spec §5.2, eq 5.19):
+# The thesis's Ch. 5 roll motion on the whole robot (thesis §5.3, eq 5.19):
 # support ankle roll 0 -> 10 deg and support waist roll 0 -> -10 deg by a
 # cubic in 1 s. The other leg plays the same angles, so both feet stay flat
 # and the pelvis level.

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes model/kubir.xml: the KUBIR robot (thesis §2, spec §1–§2).
+"""Writes model/kubir.xml: the KUBIR robot (thesis §2–§4; assumed values: model/README.md).
 
 Every assumed dimension, mass and drive figure of the model lives in the
 tables at the top of this file; model/README.md explains each one. The XML is
@@ -25,9 +25,9 @@ SOLE_PAD = 0.02            # sole box half-height
 TOP_OF_HEAD = 0.72         # head top above the hip axes (straight-leg height 1.74)
 
 # ---------------------------------------------------------------- masses [kg]
-# spec §1.2: foot 3, shank 3, thigh 5 (each including the linkage it carries),
-# pelvis group 12 (pelvis + hip yaw/roll links + hip linkages), trunk 46,
-# head 3, each arm 4.5; 92 in all.
+# from thesis §4.1's joint loads: foot 3, shank 3, thigh 5 (each including the
+# linkage it carries); assumed (model/README.md): pelvis group 12 (pelvis + hip
+# yaw/roll links + hip linkages), trunk 46, head 3, each arm 4.5; 92 in all.
 HOUSING_MASS, NUT_MASS = 0.90, 0.15
 M_FOOT = 3.0
 M_SHANK = 3.0 - HOUSING_MASS - NUT_MASS   # ankle linkage rides on the shank
@@ -38,7 +38,7 @@ M_TRUNK = 46.0
 M_NECK, M_EYE = 2.6, 0.2
 ARM = [("armpit", 0.6), ("upper_arm", 1.6), ("forearm", 1.3), ("wrist", 0.6), ("hand", 0.4)]
 
-# ---------------------------------------------------------------- four-bar (spec §2)
+# ---------------------------------------------------------------- four-bar (assumed)
 A2, A3, A4, ALPHA = 0.03, 0.30, 0.07, math.radians(95.0)
 LINKAGE_Y = 0.075          # linkage plane, outboard of the leg
 # per joint: angle of JN at q = 0 measured in the x-z plane from +z towards +x

@@ -1,4 +1,4 @@
-// Cubic trajectories (eq 5.19, erratum 5-16) against the printed t_f = 1 s
+// Cubic trajectories (eq 5.19, docs/ERRATA.md E7) against the printed t_f = 1 s
 // form, finite differences and the boundary conditions.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // D-H leg kinematics (Table 3.1) against the corrected compact T_0^6 of
-// ERRATA §6, an independent composition of elementary transforms, and the
-// inverse kinematics against the forward map.
+// docs/ERRATA.md E13, an independent composition of elementary transforms, and
+// the inverse kinematics against the forward map.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -56,7 +56,7 @@ TEST(AnalyticDh, LegForwardMatchesCorrectedCompactT06) {
   for (int k = 0; k < 50; ++k) {
     const LegGeometry g = RandomGeometry();
     Vector6d t = RandomAngles();
-    t[0] = 0;  // ERRATA §6 gives T_0^6 for theta1 = 0
+    t[0] = 0;  // the compact T_0^6 holds for theta1 = 0
     const double c2 = std::cos(t[1]), s2 = std::sin(t[1]);
     const double c3 = std::cos(t[2]), s3 = std::sin(t[2]);
     const double c6 = std::cos(t[5]), s6 = std::sin(t[5]);

@@ -1,6 +1,6 @@
-// Four-bar ball-screw linkage (eq 3.8–3.13 and 3.20, ERRATA §3) against a
-// direct 2-D construction of the loop, finite differences, virtual work and
-// the spec's example geometry.
+// Four-bar ball-screw linkage (eq 3.8–3.13 and 3.20, docs/ERRATA.md E9, E14)
+// against a direct 2-D construction of the loop, finite differences, virtual
+// work and the model's four-bar geometry (model/README.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -27,23 +27,24 @@ constexpr double kFiniteDiff1 = 1e-8;
 // round-off ~1e-16 / 1e-8 = 1e-8 relative to O(1..100) values
 constexpr double kStep2 = 1e-4;
 constexpr double kFiniteDiff2 = 1e-5;
-// the spec quotes the example's stroke and arm to two digits (0.26–0.36 m,
-// ≈0.02–0.07 m); the exact ends are 0.2676–0.3627 m and 0.0197–0.0673 m
 // derivatives with respect to d: the stroke scale is ~0.01–0.1 m and
 // dbeta/dd reaches 1e2 /m, so steps are smaller than for beta (relative
 // truncation (h / 0.01 m)^2, round-off 1e-16 / h^2)
 constexpr double kStepD1 = 1e-8;
 constexpr double kStepD2 = 3e-6;
-constexpr double kSpecRounding = 0.005;
+// model/README.md quotes the model's stroke and arm to two digits (0.26–0.36 m,
+// ≈0.02–0.07 m); the exact ends are 0.2676–0.3627 m and 0.0197–0.0673 m
+constexpr double kQuotedRounding = 0.005;
 
 constexpr double kDeg = M_PI / 180.0;
 
-// the spec's example geometry (§2)
-Geometry SpecExample() { return {0.03, 0.30, 0.07, 95 * kDeg}; }
+// the model's four-bar geometry (model/README.md)
+Geometry ModelGeometry() { return {0.03, 0.30, 0.07, 95 * kDeg}; }
 
 std::vector<Geometry> Geometries() {
-  // the spec example, a plain slider-crank (a2 = 0), and ERRATA §3's test set
-  return {SpecExample(), {0.0, 0.25, 0.06, 80 * kDeg}, {0.03, 0.06, 0.04, 1.2}};
+  // the model's, a plain slider-crank (a2 = 0), and a short-lever set
+  return {
+      ModelGeometry(), {0.0, 0.25, 0.06, 80 * kDeg}, {0.03, 0.06, 0.04, 1.2}};
 }
 
 // betas inside 60–160 deg where every geometry above is well defined
@@ -140,7 +141,7 @@ TEST(AnalyticFourbar, CorrectedR1R2R3MatchDerivativesOfBeta) {
       EXPECT_NEAR(R2(g, beta), r2, kFiniteDiff2 * std::max(1.0, std::abs(r2)));
       EXPECT_EQ(R3(g, beta), R1(g, beta));
       EXPECT_NEAR(R1(g, beta) * MomentArm(g, beta), 1.0, kRoundoff);
-      // R2 = R1 dR1/dbeta (ERRATA §3)
+      // R2 = R1 dR1/dbeta (docs/ERRATA.md E9)
       const double dR1 =
           CentralDifference([&](double x) { return R1(g, x); }, beta, kStep1);
       EXPECT_NEAR(R2(g, beta), R1(g, beta) * dR1,
@@ -163,8 +164,8 @@ TEST(AnalyticFourbar, TorqueForceRoundTripAndVirtualWork) {
   }
 }
 
-TEST(AnalyticFourbar, SpecExampleStrokeAndArm) {
-  const Geometry g = SpecExample();
+TEST(AnalyticFourbar, ModelGeometryStrokeAndArm) {
+  const Geometry g = ModelGeometry();
   double dmin = 1e9, dmax = -1e9, lmin = 1e9, lmax = -1e9;
   for (double deg = 60; deg <= 160; deg += 0.5) {
     const double d = ScrewLength(g, deg * kDeg), L = MomentArm(g, deg * kDeg);
@@ -173,10 +174,10 @@ TEST(AnalyticFourbar, SpecExampleStrokeAndArm) {
     lmin = std::min(lmin, L);
     lmax = std::max(lmax, L);
   }
-  EXPECT_GT(dmin, 0.26 - kSpecRounding);
-  EXPECT_LT(dmax, 0.36 + kSpecRounding);
-  EXPECT_GT(lmin, 0.02 - kSpecRounding);
-  EXPECT_LT(lmax, 0.07 + kSpecRounding);
+  EXPECT_GT(dmin, 0.26 - kQuotedRounding);
+  EXPECT_LT(dmax, 0.36 + kQuotedRounding);
+  EXPECT_GT(lmin, 0.02 - kQuotedRounding);
+  EXPECT_LT(lmax, 0.07 + kQuotedRounding);
   // and the range is really used: stroke ~0.095 m
   EXPECT_GT(dmax - dmin, 0.09);
 }
@@ -184,7 +185,7 @@ TEST(AnalyticFourbar, SpecExampleStrokeAndArm) {
 TEST(AnalyticFourbar, SlidingJointSpaceReproducesJointTorques) {
   // the 7-link tree with q4..q6 (swing thigh, knee, ankle) on linkages
   const planar::Tree tree = planar::SagittalSevenLink();
-  const Geometry g = SpecExample();
+  const Geometry g = ModelGeometry();
   const double beta0[3] = {110 * kDeg, 100 * kDeg, 105 * kDeg};
   const double sign[3] = {1, -1, 1};
   std::mt19937 rng(11);

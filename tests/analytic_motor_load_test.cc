@@ -1,5 +1,5 @@
-// Eq 4.4 motor load against the numbers of ERRATA §4 (computed there by hand
-// from l_b = 2 mm, eta = 0.9, A = 1/5.8).
+// Eq 4.4 motor load against hand-computed figures (docs/ERRATA.md E10
+// lists them) from l_b = 2 mm, eta = 0.9, A = 1/5.8.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +9,7 @@
 namespace kubir::motor_load {
 namespace {
 
-// ERRATA §4 prints 6 significant digits
+// the figures are given to 6 significant digits
 constexpr double kPrinted6 = 5e-7;       // on values ~0.06 N m
 constexpr double kPrintedForce = 0.005;  // on values ~1000–3000 N (2 decimals)
 

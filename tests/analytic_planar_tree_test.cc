@@ -1,7 +1,7 @@
 // Planar tree dynamics (eq 3.7) against independent numerical computations:
 // the kinetic energy from finite-differenced COM motion, numerical dD/dq,
 // passivity, energy conservation, and the corrected closed forms of
-// ERRATA §5 (variant b).
+// docs/ERRATA.md E11 (variant b).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -231,7 +231,7 @@ TEST(AnalyticPlanarTree, FreeMotionConservesEnergy) {
   }
 }
 
-// ERRATA §5, corrected D11 of variant (b), transcribed term by term
+// the printed D11 with E11's four slips corrected (variant b), term by term
 double PrintedCorrectD11(const SagittalParams& p, const Eigen::VectorXd& q) {
   const double l1 = p.l[0], l2 = p.l[1], l3 = p.l[2], l4 = p.l[3], l5 = p.l[4];
   const double lc1 = p.lc[0], lc2 = p.lc[1], lc3 = p.lc[2], lc4 = p.lc[3],
@@ -269,7 +269,7 @@ double PrintedCorrectD11(const SagittalParams& p, const Eigen::VectorXd& q) {
          I;
 }
 
-// Phi of variant (b) with the corrections of ERRATA §5 applied
+// Phi of variant (b) with E11's coefficient corrections applied
 Eigen::VectorXd PrintedCorrectPhi(const SagittalParams& p,
                                   const Eigen::VectorXd& q) {
   const double* l = p.l;
@@ -309,7 +309,7 @@ TEST(AnalyticPlanarTree, SevenLinkMatchesCorrectedClosedFormsOfErrata) {
     EXPECT_NEAR(t.MassMatrix(q)(0, 0), PrintedCorrectD11(p, q), kRoundoff);
     EXPECT_LT((t.Gravity(q) - PrintedCorrectPhi(p, q)).cwiseAbs().maxCoeff(),
               kRoundoff);
-    // C_1j1 = 1/2 dD11/dq_j (ERRATA §5), numerically from the closed form
+    // C_1j1 = 1/2 dD11/dq_j (printed right), numerically from the closed form
     for (int j = 1; j < 7; ++j) {
       const Eigen::VectorXd e = Eigen::VectorXd::Unit(7, j);
       const double dD11 = (PrintedCorrectD11(p, q + kStep * e) -
@@ -327,7 +327,7 @@ TEST(AnalyticPlanarTree, SevenLinkGeometryIsVariantB) {
   const auto C = [&](double a) { return std::cos(a); };
   const auto S = [&](double a) { return std::sin(a); };
   const double q12 = q[0] + q[1], q123 = q12 + q[2], q1234 = q123 + q[3];
-  // M_X4 = l1 c1 + l2 c12 + lc4 c1234 (no l3 term: ERRATA §5)
+  // M_X4 = l1 c1 + l2 c12 + lc4 c1234 (no l3 term: E11)
   const Eigen::Vector2d c4 = t.ComPosition(q, 3);
   EXPECT_NEAR(c4.x(), p.l[0] * C(q[0]) + p.l[1] * C(q12) + p.lc[3] * C(q1234),
               kRoundoff);

@@ -1,6 +1,7 @@
-// Two-link roll model (eq 5.14–5.17, ERRATA §1) against an independent
-// Newton–Euler moment balance, the generic planar tree, finite differences,
-// and the printed-correct closed forms of ERRATA §1.2 and §1.4.
+// Two-link roll model (eq 5.14–5.17, docs/ERRATA.md E1–E6) against an
+// independent Newton–Euler moment balance, the generic planar tree, finite
+// differences, and the corrected closed forms of E2–E5 (COM
+// accelerations, gravity) and E1, E4 (y_zmp = tau1 / F_z).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +44,7 @@ TEST(AnalyticRoll2Link, ComAccelerationsMatchErrataClosedForms) {
     const double w1 = s.qd[0], w12 = s.qd[0] + s.qd[1];
     const double a1 = s.qdd[0], a2 = s.qdd[1];
     const double l1 = p.l1, lc1 = p.lc1, lc2 = p.lc2;
-    // ERRATA §1.2, convention H
+    // E2, E3, convention H
     ComKinematics h = Com(p, Convention::kH, s);
     EXPECT_NEAR(h.acc[0].x(), -lc1 * s1 * a1 - lc1 * c1 * w1 * w1, kRoundoff);
     EXPECT_NEAR(h.acc[0].y(), lc1 * c1 * a1 - lc1 * s1 * w1 * w1, kRoundoff);
@@ -55,7 +56,7 @@ TEST(AnalyticRoll2Link, ComAccelerationsMatchErrataClosedForms) {
                 (l1 * c1 + lc2 * c12) * a1 + lc2 * c12 * a2 -
                     l1 * s1 * w1 * w1 - lc2 * s12 * w12 * w12,
                 kRoundoff);
-    // ERRATA §1.1–1.2, convention V
+    // E5, convention V
     ComKinematics v = Com(p, Convention::kV, s);
     EXPECT_NEAR(v.pos[0].x(), -lc1 * s1, kRoundoff);
     EXPECT_NEAR(v.pos[1].y(), l1 * c1 + lc2 * c12, kRoundoff);
@@ -155,7 +156,7 @@ TEST(AnalyticRoll2Link, GravityTermsOfConventionV) {
   const Params p;
   const Eigen::Vector2d q(0.13, -0.41);
   const Eigen::Vector2d phi = Gravity(p, Convention::kV, q);
-  // ERRATA §1.2, V: phi1 = -(m1 lc1 + m2 l1) g s1 - m2 lc2 g s12
+  // E5, V: phi1 = -(m1 lc1 + m2 l1) g s1 - m2 lc2 g s12
   const double s12 = std::sin(q[0] + q[1]);
   EXPECT_NEAR(phi[1], -p.m2 * p.lc2 * p.g * s12, kRoundoff);
   EXPECT_NEAR(phi[0],
@@ -180,7 +181,7 @@ TEST(AnalyticRoll2Link, ZmpEqualsAnkleTorqueOverNormalForce) {
         const Eigen::Vector2d tau = InverseDynamics(p, c, s);
         const ComKinematics com = Com(p, c, s);
         const zmp::Result z = Zmp(p, c, s);
-        // F_z = sum m (z'' + g) (ERRATA §1.4, expanded form for H / V)
+        // F_z = sum m (z'' + g) (E1, E4; expanded form for H / V)
         const double t1 = s.q[0], t12 = s.q[0] + s.q[1];
         const double w1 = s.qd[0], w12 = s.qd[0] + s.qd[1];
         const double a1 = s.qdd[0], a12 = s.qdd[0] + s.qdd[1];
@@ -256,7 +257,7 @@ TEST(AnalyticRoll2Link, InertiaReadingAboutJointIsPointMasses) {
   Params com, joint;
   joint.reading = InertiaReading::kAboutJoint;
   EXPECT_EQ(com.I1com(), com.I1);
-  // Table 5.1 values equal m lc^2 (ERRATA 5-14): nothing is left about the COM
+  // Table 5.1 values equal m lc^2 (E6): nothing is left about the COM
   EXPECT_NEAR(joint.I1com(), 0.0, 1e-4);  // 0.2793 vs 0.279312: print rounding
   EXPECT_NEAR(joint.I2com(), 0.0, 1e-4);  // 0.0587 vs 0.058752
   const double c2 = std::cos(0.3);

@@ -1,5 +1,5 @@
-// ZMP of eq 5.7 (corrected +T_x, ERRATA 5-1) against an independent moment
-// balance about the ZMP, simple cases, and the two-link roll model.
+// ZMP of eq 5.7 (corrected +T_x, docs/ERRATA.md E1) against an independent
+// moment balance about the ZMP, simple cases, and the two-link roll model.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>

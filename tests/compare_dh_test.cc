@@ -1,4 +1,4 @@
-// D-H forward kinematics of the leg (Table 3.1, spec §3, ERRATA §6) vs
+// D-H forward kinematics of the leg (Table 3.1, docs/ERRATA.md E13) vs
 // MuJoCo's sole site for random leg poses and random pelvis poses.
 //
 // Frame 0 sits at the hip-yaw origin (yaw and roll axes intersect: d1 = 0)

@@ -1,4 +1,4 @@
-// Four-bar ball-screw joints (thesis §3.4; spec §2, §6.2): in static holds
+// Four-bar ball-screw joints (thesis §3.4; docs/ERRATA.md E8): in static holds
 // over each joint's range, the screw force F times the moment arm dd/dq
 // (virtual work, tau = F dd/dbeta) vs the torque the pin actually delivers to
 // the joint (qfrc_constraint on the hinge) and vs the rigid variant's joint

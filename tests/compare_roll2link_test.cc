@@ -1,4 +1,4 @@
-// Two-link roll benchmark (thesis §5, eq 5.14–5.17 and 5.7; spec §5.2) vs
+// Two-link roll benchmark (thesis §5, eq 5.14–5.17 and 5.7; thesis §5.3) vs
 // MuJoCo on model/bench/roll2link.xml: inverse dynamics of the prescribed
 // cubic (eq 5.19), a forward simulation that tracks it, and the ZMP from the
 // reaction at the fixed ankle; conventions H and V; the thesis's case

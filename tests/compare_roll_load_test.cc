@@ -1,4 +1,4 @@
-// Roll-joint load (thesis §4.2, Fig 4.7; spec §2.2, §6.4): static holds of
+// Roll-joint load (thesis §4.2, Fig 4.7; docs/ERRATA.md E12): static holds of
 // the 4-link frontal chain over the thesis's angle ranges (theta1, theta2 in
 // 0–7 deg, theta3, theta4 in 0–9 deg) in MuJoCo, on a rig generated from
 // roll_load::DefaultChain(); simulated hold torques vs the true moment

@@ -1,4 +1,4 @@
-// Sagittal 7-link tree (eq 3.7, spec §4, ERRATA §5 variant b) vs MuJoCo's
+// Sagittal 7-link tree (eq 3.7, docs/ERRATA.md E11 variant b) vs MuJoCo's
 // inverse dynamics of the full KUBIR with the left (support) foot held fixed,
 // roll/yaw/arm/head joints locked at 0, and the six leg pitch joints on a
 // cubic (eq 5.19) motion. Rigid variant: joint torques; linkage model: screw

@@ -1,5 +1,5 @@
-// Model ZMP (eq 5.7, corrected +T_x; spec §5.1) vs the contact centre of
-// pressure on the free-standing KUBIR (model/scene.xml, keyframe `stand`),
+// Model ZMP (eq 5.7, corrected +T_x; docs/ERRATA.md E1) vs the contact centre
+// of pressure on the free-standing KUBIR (model/scene.xml, keyframe `stand`),
 // feet flat in double support: a slow lateral sway (pelvis moved sideways by
 // the PD targets of the hip and ankle roll joints) and a faster squat.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // The KUBIR model: it loads cleanly and has the joints, loops, masses and
-// drive data of spec §1–§2.
+// drive data of model/README.md.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -14,11 +14,12 @@
 namespace kubir {
 namespace {
 
-// spec §1: 92 kg, "within ±0.5 kg per part"; the total within the same
+// thesis §2.1: 92 kg; each part within ±0.5 kg (model/README.md), the total
+// within the same
 constexpr double kMassTolerance = 0.5;
-// spec §1: 1.73 m ± 0.02 m standing
+// thesis §2.1: 1.73 m; model/README.md: ± 0.02 m standing
 constexpr double kHeightTolerance = 0.02;
-// spec §1.2 per-part masses: kg, the split fixed by the §4.1 joint loads
+// model/README.md per-part masses: kg, the split fixed by the §4.1 joint loads
 constexpr double kPartTolerance = 0.5;
 
 class ModelTest : public ::testing::Test {
@@ -93,7 +94,7 @@ TEST_F(ModelTest, SixConnectLoopsOneForEachLegPitchJoint) {
 
 TEST_F(ModelTest, TotalMassAndPartSplit) {
   EXPECT_NEAR(TotalMass(m_.get()), 92.0, kMassTolerance);
-  // subtree masses of the leg parts, each including its linkage (spec §1.2)
+  // subtree masses of the leg parts, each with its linkage (model/README.md)
   auto subtree = [&](const std::string& body) {
     return m_->body_subtreemass[RequireId(m_.get(), mjOBJ_BODY, body)];
   };

@@ -1,5 +1,5 @@
 // Four-bar loops: closed at qpos0 and `stand`, closed-form d(beta) and
-// dd/dbeta (spec §2) against the simulated slide, and a 5 s stand.
+// dd/dbeta (docs/ERRATA.md E8) against the simulated slide, and a 5 s stand.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -26,8 +26,8 @@ namespace tol = kubir::tolerance;
 // the two polynomial forms of eq 5.19 at t_f = 1 s: round-off on values up to
 // 60 deg/s^2
 constexpr double kCubicFormsTol = 1e-9;
-// eq 4.4 (ERRATA §4): motor torque per newton of screw force as ERRATA
-// prints it (0.0609789 N m per 1000 N) [N m / N]; half a unit of its last
+// eq 4.4 (docs/ERRATA.md E10): motor torque per newton of screw force as E10
+// gives it (0.0609789 N m per 1000 N) [N m / N]; half a unit of its last
 // digit is 5e-11 N m per N
 constexpr double kMotorPerNewton = 0.0609789e-3;
 constexpr double kMotorPerNewtonTol = 5e-11;  // [N m / N]
@@ -61,7 +61,7 @@ void CheckPageHasEverySectionAndItsPlots(const std::string& out) {
   // each section names its errata (docs/ERRATA.md)
   for (const char* erratum :
        {"docs/ERRATA.md E10", "docs/ERRATA.md E8", "docs/ERRATA.md E5",
-        "E7 of docs/ERRATA.md", "E1 "}) {
+        "E7 of docs/ERRATA.md", "E1 ", "docs/ERRATA.md E12", "(E6)"}) {
     EXPECT_NE(html.find(erratum), std::string::npos) << erratum;
   }
   // both conclusions with a plain verdict each, static and walk

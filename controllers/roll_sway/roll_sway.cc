@@ -1,4 +1,4 @@
-// roll_sway: the thesis's Ch. 5 roll motion on the whole robot (spec §5.2).
+// roll_sway: the thesis's Ch. 5 roll motion on the whole robot (thesis §5.3).
 // From the `stand` keyframe the robot first leans its weight toward the
 // other foot (`preshift_deg` on the ankle rolls, the opposite on the waist
 // rolls, from `preshift_start` for `preshift_duration` s). Then, at `start`,

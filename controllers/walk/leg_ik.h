@@ -1,4 +1,4 @@
-// Closed-form inverse kinematics of KUBIR's 6-axis leg (spec §3; the chain
+// Closed-form inverse kinematics of KUBIR's 6-axis leg (thesis §3.1; the chain
 // of Table 3.1 in the model's own joint convention, docs/CONVENTIONS.md):
 //   pelvis -> hip (0, +-w/2, 0) -> waist yaw (z) -> waist roll (x)
 //   -> down `stack` -> thigh pitch (y) -> down `thigh` -> knee pitch (y)

@@ -1,12 +1,12 @@
-<!-- Two-link roll benchmark of thesis §5 (Fig 5.2, Table 5.1; spec §5.2):
+<!-- Two-link roll benchmark of thesis §5 (Fig 5.2, Table 5.1; thesis §5.3):
      support ankle roll O1 (joint theta1) and support waist roll O2 (theta2),
      both about +x, fixed base. Link 1 points up (+z) at qpos = 0, i.e. the
-     model's angles are convention V of ERRATA §1.1; convention H is
+     model's angles are convention V of docs/ERRATA.md E5; convention H is
      theta1_H = theta1_V + 90 deg (the test maps it).
      Table 5.1: m1 1.32 kg, l1 0.92 m, lc1 0.46 m, I1 0.2793 kg m^2;
-     m2 4.08 kg, l2 0.68 m, lc2 0.12 m (erratum 5-12), I2 0.0587 kg m^2;
+     m2 4.08 kg, l2 0.68 m, lc2 0.12 m (docs/ERRATA.md E6), I2 0.0587 kg m^2;
      g 9.81. I1, I2 are read as inertias about each link's COM, as the text
-     says (roll2link::kTable51Reading; ERRATA 5-14). The other two principal
+     says (roll2link::kTable51Reading; E6). The other two principal
      inertias only keep the tensors valid: the motion is a pure rotation
      about x. O1 sits h_a = 0.10 m above the ground (z = 0). No damping, no
      armature: eq 5.17 has neither. Used by tests/compare_roll2link_test.cc. -->

@@ -1,5 +1,5 @@
-// Cubic joint trajectories (thesis eq 5.18–5.19, general form of erratum
-// 5-16; spec §5.2). Pure math: no MuJoCo.
+// Cubic joint trajectories (thesis eq 5.18–5.19, general form of
+// docs/ERRATA.md E7). Pure math: no MuJoCo.
 #ifndef KUBIR_ANALYTIC_CUBIC_H_
 #define KUBIR_ANALYTIC_CUBIC_H_
 
@@ -18,7 +18,7 @@ struct Sample {
 // clamped: it holds its end position with zero velocity and acceleration.
 class Cubic {
  public:
-  // eq 5.19, general form (erratum 5-16): zero end velocities,
+  // eq 5.19, general form (E7): zero end velocities,
   //   theta(t) = theta0 + 3 D s^2 - 2 D s^3,  s = (t - t0)/(tf - t0),
   //   D = thetaf - theta0.  Requires tf > t0.
   Cubic(double t0, double tf, double theta0, double thetaf);

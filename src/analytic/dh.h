@@ -1,5 +1,5 @@
 // Denavit–Hartenberg kinematics of the 6-axis leg (thesis §3.1, Table 3.1,
-// A1..A6 and T_0^6; spec §3; ERRATA §6). Pure math: no MuJoCo.
+// A1..A6 and T_0^6; docs/ERRATA.md E13). Pure math: no MuJoCo.
 #ifndef KUBIR_ANALYTIC_DH_H_
 #define KUBIR_ANALYTIC_DH_H_
 
@@ -29,7 +29,8 @@ Eigen::Matrix4d Forward(const std::vector<Row>& table,
                         const std::vector<double>& theta);
 
 // the leg's link lengths of Table 3.1 (a_i of the leg, not of the four-bar).
-// Defaults are ASSUMED (spec §1.3): hip-yaw-to-roll offset d1 = 0.02 m,
+// Defaults are ASSUMED (model/README.md; d1 is this default's own, the
+// model's yaw and roll axes meet): hip-yaw-to-roll offset d1 = 0.02 m,
 // roll-to-pitch a2 = 0.04 m, thigh a3 = 0.44 m, shank a4 = 0.44 m, ankle
 // pitch-to-roll a5 = 0, ankle-to-sole a6 = 0.10 m.
 struct LegGeometry {
@@ -41,7 +42,7 @@ struct LegGeometry {
 // knee (pitch), ankle pitch, ankle roll
 std::array<Row, 6> LegTable(const LegGeometry& g);
 
-// T_0^6 built from A1..A6 (never the printed r_ij, ERRATA §6)
+// T_0^6 built from A1..A6 (never the printed r_ij, docs/ERRATA.md E13)
 Eigen::Matrix4d LegForward(const LegGeometry& g, const Vector6d& theta);
 
 // which sign the knee angle theta4 takes (the knee-bent branch)

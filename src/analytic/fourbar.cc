@@ -39,7 +39,7 @@ double ScrewLength(const Geometry& g, double beta) {
 }
 
 double MomentArm(const Geometry& g, double beta) {
-  // virtual work: tau = F dd/dbeta (spec §2, ERRATA §3)
+  // virtual work: tau = F dd/dbeta (docs/ERRATA.md E8)
   const double d = ScrewLength(g, beta);
   return g.a3 * g.a4 * std::sin(beta) / (d - g.a2 * std::cos(g.alpha));
 }
@@ -115,7 +115,7 @@ SlidingDynamics SlidingJointSpace(const Eigen::MatrixXd& D,
   s.H.resize(n, n);
   s.Q.resize(n, n);
   s.L.resize(n);
-  // eq 3.20, corrected (ERRATA §3)
+  // eq 3.20, corrected (docs/ERRATA.md E14)
   for (Eigen::Index j = 0; j < n; ++j) {
     s.H.col(j) = D.col(j) * tr[j].R1;
     s.Q.col(j) = C.col(j) * tr[j].R1 + D.col(j) * (tr[j].R2 * d_dot[j]);

@@ -1,5 +1,5 @@
 // Four-bar ball-screw linkage of the leg pitch joints (thesis §3.4,
-// Fig 3.4–3.6; spec §2). Pure math: no MuJoCo.
+// Fig 3.4–3.6; docs/ERRATA.md E8, E9, E14). Pure math: no MuJoCo.
 //
 //  S ── a3 ── J     S: screw pivot on the proximal link, J: joint axis,
 //   \        /      N: pin on the distal link's lever, |JN| = a4,
@@ -25,7 +25,7 @@ struct Geometry {
 double ScrewLength(const Geometry& g, double beta);
 
 // moment arm dd/dbeta = a3 a4 sin(beta) / (d - a2 cos(alpha)); replaces the
-// printed eq 3.18–3.19 (L = a4 cos psi, wrong; spec §6.2)
+// printed eq 3.18–3.19 (L = a4 cos psi, wrong; E8)
 double MomentArm(const Geometry& g, double beta);
 
 // joint angle from the screw length, eq 3.11: beta = acos((d^2 - A - C d)/B)
@@ -43,7 +43,7 @@ double ScrewRate(const Geometry& g, double beta, double beta_dot);
 double ScrewAccel(const Geometry& g, double beta, double beta_dot,
                   double beta_ddot);
 
-// eq 3.12–3.13, corrected (ERRATA §3): beta' = R1 d', beta'' = R1 d'' + R2 d'^2
+// eq 3.12–3.13, corrected (E9): beta' = R1 d', beta'' = R1 d'' + R2 d'^2
 //   R1 = 1/(dd/dbeta) = -S^(+1/2)/(B sin beta)   (printed exponent and sign
 //   wrong) R2 = R1 dR1/dbeta = -2/(B sin beta) - cot(beta) R1^2   (printed sign
 //   wrong) R3 = R1                                       (printed exponent
@@ -58,7 +58,7 @@ double JointTorque(const Geometry& g, double beta, double force);
 double ScrewForce(const Geometry& g, double beta, double torque);
 
 // Transmission of one joint q of the dynamics to its sliding coordinate d
-// (ERRATA §3, eq 3.20): q' = R1 d', q'' = R1 d'' + R2 d'^2, tau = L F.
+// (E14, eq 3.20): q' = R1 d', q'' = R1 d'' + R2 d'^2, tau = L F.
 // A direct joint (the balance joint q7) is R1 = 1, R2 = 0, L = 1.
 struct Transmission {
   double R1 = 1, R2 = 0, L = 1;
@@ -67,7 +67,7 @@ struct Transmission {
 // L multiply by sign (beta0 does not enter)
 Transmission JointTransmission(const Geometry& g, double beta, double sign);
 
-// Eq 3.20 corrected (ERRATA §3 end): D q'' + C q' + Phi = tau becomes
+// Eq 3.20 corrected (E14): D q'' + C q' + Phi = tau becomes
 //   H d'' + Q d' + h_f = L F,  H_ij = D_ij R1_j,
 //   Q_ij = C_ij R1_j + D_ij R2_j d'_j,  h_f = Phi,  L = diag(dd_i/dq_i)
 // (printed: H_ij = D_ij R3_i, Q = C + H R1 d', both wrong). The force vector

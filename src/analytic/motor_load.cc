@@ -9,7 +9,7 @@ constexpr double kTwoPi = 6.28318530717958647692;
 }  // namespace
 
 double MotorTorque(const ScrewDrive& s, double screw_force) {
-  // eq 4.4 with A = 1/5.8 (ERRATA §4), optional gearhead efficiency
+  // eq 4.4 with A = 1/5.8 (docs/ERRATA.md E10), optional gearhead efficiency
   return screw_force * s.lead / (kTwoPi * s.efficiency) * s.reduction /
          s.gearhead_efficiency;
 }

@@ -1,5 +1,5 @@
 // Motor load of a ball-screw joint (thesis §4.1, eq 4.4, Table 2.1;
-// spec §2.1, ERRATA §4). Pure math: no MuJoCo.
+// docs/ERRATA.md E10). Pure math: no MuJoCo.
 #ifndef KUBIR_ANALYTIC_MOTOR_LOAD_H_
 #define KUBIR_ANALYTIC_MOTOR_LOAD_H_
 
@@ -13,9 +13,9 @@ struct ScrewDrive {
   double lead = 0.002;      // l_b: ball-screw lead [m/rev]
   double efficiency = 0.9;  // eta: ball-screw efficiency
   // A: motor -> screw reduction; the 5.8:1 gearhead means A = 1/5.8
-  // (ERRATA §4: A = 5.8 would be 34x too large)
+  // (E10: A = 5.8 would be 34x too large)
   double reduction = 1.0 / 5.8;
-  // gearhead efficiency: not in the thesis (spec §6.5), default 1
+  // gearhead efficiency: not in the thesis (E10), default 1
   double gearhead_efficiency = 1.0;
 };
 

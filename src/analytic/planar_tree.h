@@ -1,5 +1,5 @@
 // Lagrangian dynamics of a planar kinematic tree (thesis §3.2–3.3, eq 3.7;
-// spec §4). Pure math: no MuJoCo.
+// docs/ANALYTIC.md). Pure math: no MuJoCo.
 //
 // The plane has axes X (horizontal) and Y (up); gravity is -g along Y. Every
 // joint is a revolute joint about the plane normal. Link i has the absolute
@@ -71,7 +71,7 @@ class Tree {
   Eigen::MatrixXd Coriolis(const Eigen::VectorXd& q,
                            const Eigen::VectorXd& qd) const;
   // Phi = dV/dq (the generalized gravity forces; the thesis calls them
-  // "potential energy", erratum in ERRATA §5)
+  // "potential energy", docs/ERRATA.md E11)
   Eigen::VectorXd Gravity(const Eigen::VectorXd& q) const;
 
   // eq 3.7: tau = D q'' + C q' + Phi
@@ -95,10 +95,10 @@ class Tree {
   Eigen::MatrixXi chain_;
 };
 
-// Parameters of the 7-link sagittal tree of spec §4 (q1 support ankle, q2
+// Parameters of the 7-link sagittal tree of thesis §3.2 (q1 support ankle, q2
 // support knee, q3 support thigh, q4 swing thigh, q5 swing knee, q6 swing
 // ankle, q7 upper body on the balance joint). Index 0 is link 1.
-// Defaults are ASSUMED values (spec §1.2–1.3), not thesis data: shank and
+// Defaults are ASSUMED values (model/README.md), not thesis data: shank and
 // thigh 0.44 m, hip-to-balance-joint 0.04 m, foot (ankle to sole) 0.10 m,
 // upper body COM 0.30 m above the balance joint.
 struct SagittalParams {
@@ -109,8 +109,8 @@ struct SagittalParams {
   double g = 9.81;
 };
 
-// Variant (b) of ERRATA §5: the swing leg (link 4) is attached at the support
-// hip O3 (= the tip of link 2 = the joint of link 3) with the angle
+// Variant (b), docs/ERRATA.md E11: the swing leg (link 4) is attached at the
+// support hip O3 (= the tip of link 2 = the joint of link 3) with the angle
 // q1+q2+q3+q4, i.e. at along = 0 of link 3; the upper body (link 7) at the
 // tip of link 3 (M_X7 = l1 c1 + l2 c12 + l3 c123 + lc7 c1237).
 Tree SagittalSevenLink(const SagittalParams& p = {});

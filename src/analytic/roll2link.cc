@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
 
-// V is H with theta1 shifted by 90 deg (ERRATA §1.1)
+// V is H with theta1 shifted by 90 deg (docs/ERRATA.md E5)
 double Theta1H(Convention c, double theta1) {
   return c == Convention::kV ? theta1 + kHalfPi : theta1;
 }
@@ -47,7 +47,7 @@ double CoriolisH(const Params& p, double theta2) {
 Eigen::Vector2d Gravity(const Params& p, Convention c,
                         const Eigen::Vector2d& q) {
   // eq 5.15 in H: phi1 = (m1 lc1 + m2 l1) g cos th1 + m2 lc2 g cos th12;
-  // V follows by th1 -> th1 + 90 deg (cos -> -sin, ERRATA §1.2)
+  // V follows by th1 -> th1 + 90 deg (cos -> -sin, E5)
   const double t1 = Theta1H(c, q[0]), t12 = t1 + q[1];
   const double phi2 = p.m2 * p.lc2 * p.g * std::cos(t12);
   const double phi1 = (p.m1 * p.lc1 + p.m2 * p.l1) * p.g * std::cos(t1) + phi2;
@@ -63,7 +63,7 @@ Eigen::Vector2d InverseDynamics(const Params& p, Convention c, const State& s) {
 }
 
 ComKinematics Com(const Params& p, Convention c, const State& s) {
-  // positions in H (ERRATA §1.1): y = l cos, z = l sin; V by the shift
+  // positions in H (E5): y = l cos, z = l sin; V by the shift
   const double t1 = Theta1H(c, s.q[0]), t12 = t1 + s.q[1];
   const double w1 = s.qd[0], w12 = s.qd[0] + s.qd[1];
   const double a1 = s.qdd[0], a12 = s.qdd[0] + s.qdd[1];
@@ -75,7 +75,7 @@ ComKinematics Com(const Params& p, Convention c, const State& s) {
   k.pos[1] = p.l1 * u1 + p.lc2 * u12;
   k.vel[0] = p.lc1 * w1 * n1;
   k.vel[1] = p.l1 * w1 * n1 + p.lc2 * w12 * n12;
-  // ERRATA §1.2: tangential theta'' n and centripetal -theta'^2 u terms
+  // E2, E3: tangential theta'' n and centripetal -theta'^2 u terms
   k.acc[0] = p.lc1 * (a1 * n1 - w1 * w1 * u1);
   k.acc[1] =
       p.l1 * (a1 * n1 - w1 * w1 * u1) + p.lc2 * (a12 * n12 - w12 * w12 * u12);
@@ -86,7 +86,7 @@ zmp::Result Zmp(const Params& p, Convention c, const State& s) {
   const ComKinematics k = Com(p, c, s);
   std::vector<zmp::BodyState> bodies(2);
   const double mass[2] = {p.m1, p.m2};
-  // T_x = I theta_abs'' (planar, principal axis: no w x Iw), ERRATA §1.4
+  // T_x = I theta_abs'' (planar, principal axis: no w x Iw), E1, E4
   const double Tx[2] = {p.I1com() * s.qdd[0],
                         p.I2com() * (s.qdd[0] + s.qdd[1])};
   for (int i = 0; i < 2; ++i) {

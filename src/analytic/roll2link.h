@@ -1,5 +1,5 @@
 // Two-link roll dynamics of the support leg (thesis §5, Fig 5.2, eq 5.11–5.20,
-// Table 5.1; spec §5.2; ERRATA §1). Pure math: no MuJoCo.
+// Table 5.1; docs/ERRATA.md E1–E6). Pure math: no MuJoCo.
 //
 // Link 1 (support leg) turns about the support ankle roll axis O1 (theta1),
 // link 2 (upper body) about the support waist roll axis O2 (theta2) at the tip
@@ -14,18 +14,18 @@
 
 namespace kubir::roll2link {
 
-// ERRATA §1.1: H = theta from the horizontal +y toward +z (the thesis's
+// E5: H = theta from the horizontal +y toward +z (the thesis's
 // literal convention, Spong two-link arm); V = theta from the vertical +z,
 // right-handed about +x (the upright robot). V is H with theta1 + 90 deg.
 enum class Convention { kH, kV };
 
-// How to read Table 5.1's I1, I2 (ERRATA 5-14): the text says "about the
+// How to read Table 5.1's I1, I2 (E6): the text says "about the
 // COM", but the values equal m lc^2, i.e. the point mass about the joint.
 enum class InertiaReading { kAboutCom, kAboutJoint };
 // The one place the reading is chosen: about the COM, as the text says.
 inline constexpr InertiaReading kTable51Reading = InertiaReading::kAboutCom;
 
-// Table 5.1 (lc2 = 0.12 per erratum 5-12; g in m/s^2 per erratum 5-13)
+// Table 5.1 (lc2 = 0.12 and g in m/s^2 per E6)
 struct Params {
   double m1 = 1.32, l1 = 0.92, lc1 = 0.46, I1 = 0.2793;
   double m2 = 4.08, l2 = 0.68, lc2 = 0.12, I2 = 0.0587;
@@ -50,20 +50,20 @@ struct State {
 Eigen::Matrix2d InertiaMatrix(const Params& p, double theta2);
 // eq 5.16: h = -m2 l1 lc2 sin(theta2)
 double CoriolisH(const Params& p, double theta2);
-// eq 5.15–5.16: phi1, phi2 (H: cos terms; V: -sin terms, ERRATA §1.2)
+// eq 5.15–5.16: phi1, phi2 (H: cos terms; V: -sin terms, E5)
 Eigen::Vector2d Gravity(const Params& p, Convention c,
                         const Eigen::Vector2d& q);
 // eq 5.17: tau = D theta'' + [2h q1' q2' + h q2'^2, -h q1'^2] + phi
 Eigen::Vector2d InverseDynamics(const Params& p, Convention c, const State& s);
 
 // COM positions (y, z) relative to O1, velocities and accelerations
-// (eq 5.8–5.9 corrected, ERRATA 5-2..5-9 and §1.2)
+// (eq 5.8–5.9 corrected, E2, E3)
 struct ComKinematics {
   Eigen::Vector2d pos[2], vel[2], acc[2];
 };
 ComKinematics Com(const Params& p, Convention c, const State& s);
 
-// eq 5.7 (corrected sign, both links, both rotational terms; ERRATA §1.4)
+// eq 5.7 (corrected sign, both links, both rotational terms; E1, E4)
 // via zmp::ModelZmp; the sole is at z = 0 and O1 at z = h_a.
 // y_zmp = (tau1 - h_a sum m y'') / F_z.
 zmp::Result Zmp(const Params& p, Convention c, const State& s);

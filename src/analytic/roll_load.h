@@ -1,5 +1,5 @@
 // Quasi-static load of the roll joints in single support (thesis §4.2,
-// Fig 4.7; spec §2.2, §6.4). Pure math: no MuJoCo.
+// Fig 4.7; docs/ERRATA.md E12). Pure math: no MuJoCo.
 //
 // Frontal (y, z) plane, z up, ground at z = 0. A serial chain of four links,
 // each turning about +x (right-handed: +theta turns +z toward -y):
@@ -36,9 +36,9 @@ struct Chain {
   double ankle_height = 0;  // joint 1 above the sole [m]
 };
 
-// ASSUMED values (spec §1.2–1.3): support leg 8 kg, COM 0.495 m up, 0.92 m
-// ankle-to-waist (Table 5.1); upper body 70 kg, COM 0.30 m above the waist
-// roll; swing leg 8 kg hanging, COM 0.425 m below the hip, 0.92 m long;
+// ASSUMED values (the model's, model/README.md): support leg 8 kg, COM 0.495 m
+// up, 0.92 m ankle-to-waist (Table 5.1); upper body 70 kg, COM 0.30 m above the
+// waist roll; swing leg 8 kg hanging, COM 0.425 m below the hip, 0.92 m long;
 // swing foot 3 kg, COM 0.05 m below the ankle roll. Joints 2 and 3 coincide
 // (lateral 0), as in the thesis's chain; set link[1].lateral to the hip
 // width (0.20 m) for the real pelvis.

@@ -10,7 +10,7 @@ Result ModelZmp(const std::vector<BodyState>& bodies, double g,
   for (const BodyState& b : bodies) {
     const double w = b.mass * (b.com_acc.z() + g);
     const double h = b.com.z() - ground_z;
-    // eq 5.7 (x printed right; y with +T_x, erratum 5-1)
+    // eq 5.7 (x printed right; y with +T_x, docs/ERRATA.md E1)
     num_x += w * b.com.x() - b.mass * b.com_acc.x() * h - b.T.y();
     num_y += w * b.com.y() - b.mass * b.com_acc.y() * h + b.T.x();
     den += w;

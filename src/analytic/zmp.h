@@ -1,5 +1,5 @@
 // Zero-moment point of a multi-body motion (thesis eq 5.7, corrected sign of
-// the T_x term; spec §5.1, ERRATA 5-1), and the centre of pressure measured
+// the T_x term; docs/ERRATA.md E1), and the centre of pressure measured
 // by the feet's force/torque sensors. Pure math: no MuJoCo.
 #ifndef KUBIR_ANALYTIC_ZMP_H_
 #define KUBIR_ANALYTIC_ZMP_H_

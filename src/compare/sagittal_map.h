@@ -1,4 +1,4 @@
-// The thesis's planar 7-link sagittal tree (spec §4, ERRATA §5 variant b)
+// The thesis's planar 7-link sagittal tree (thesis §3.2; docs/ERRATA.md E11)
 // derived from a compiled KUBIR model: q1 support ankle, q2 support knee,
 // q3 support thigh, q4 swing thigh, q5 swing knee, q6 swing ankle, q7 upper
 // body (trunk with head and arms) on the trunk–pelvis weld, which the model

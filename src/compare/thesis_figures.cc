@@ -59,8 +59,8 @@ void Pose(const mjModel* m, mjData* d, int joint, double q,
   mju_zero(d->qacc, m->nv);
 }
 
-// eq 5.20 exactly as printed (ERRATA §1.4: link 2, the rotational terms and
-// the squares are missing, the conventions mixed)
+// eq 5.20 exactly as printed (docs/ERRATA.md E4: link 2, the rotational terms
+// and the squares are missing, the conventions mixed)
 double PrintedZmp(const roll2link::Params& p, const roll2link::State& s) {
   const double c1 = std::cos(s.q[0]), s1 = std::sin(s.q[0]);
   const double num =
@@ -138,7 +138,7 @@ std::vector<PitchLoad> PitchLoads(int samples) {
 
   struct Want {
     const char *figure, *name;
-    double kgf;  // M_i of eq 4.1–4.3 (spec §1.2)
+    double kgf;  // M_i of eq 4.1–4.3 (thesis §4.1)
   };
   const Want want[3] = {
       {"4.4", "ankle", 89}, {"4.5", "knee", 86}, {"4.6", "thigh", 81}};

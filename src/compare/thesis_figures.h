@@ -82,7 +82,7 @@ struct Roll2LinkFigure {
 Roll2LinkFigure Roll2LinkFigures(const std::string& convention);
 
 // Fig 5.3–5.5: the eq 5.19 cubic 0 -> 10 deg in 1 s, printed (t_f = 1 s
-// form) and general (erratum 5-16), beside theta1 of the forward run of a
+// form) and general (docs/ERRATA.md E7), beside theta1 of the forward run of a
 // Roll2LinkFigure. Columns: t, pos_printed, pos, pos_sim, vel_printed, vel,
 // vel_sim, acc_printed, acc, acc_sim [deg, deg/s, deg/s^2].
 struct CubicFigure {

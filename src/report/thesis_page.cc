@@ -275,7 +275,7 @@ void RollSection(const Figures& f, const std::string& data,
       "the 4-link frontal chain (Fig 4.7). <b>Errata corrected:</b> g is "
       "missing (masses in kgf) and each mass gets one lever, where the "
       "horizontal distance of every outboard mass from the joint belongs "
-      "(docs/ERRATA.md E10). <b>Printed:</b> g·Σ m<sub>i</sub> "
+      "(docs/ERRATA.md E12). <b>Printed:</b> g·Σ m<sub>i</sub> "
       "l<sub>i</sub> sin θ<sub>i</sub> (g restored). <b>Corrected:</b> the "
       "true quasi-static moment balance (roll_load::GravityLoad). "
       "<b>Simulated:</b> static holds (MuJoCo inverse dynamics) of a rig "
@@ -375,7 +375,7 @@ void Roll2LinkSection(const Figures& f, const std::string& data,
       "eq 5.14–5.17 are right as printed in the thesis's convention H "
       "(angles from the horizontal); the upright robot's convention V needs "
       "the −sin gravity terms (docs/ERRATA.md E5); Table 5.1's inertias "
-      "are read about the COM (5-14). <b>Simulated:</b> model/bench/"
+      "are read about the COM (E6). <b>Simulated:</b> model/bench/"
       "roll2link.xml (ankle 0.10 m above the ground): MuJoCo's inverse "
       "dynamics of the prescribed motion, and the actuator forces of a "
       "forward run tracking it.");
