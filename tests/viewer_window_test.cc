@@ -22,11 +22,11 @@ namespace kubir::viewer {
 namespace {
 
 using kubir::testing::Exists;
-using kubir::testing::TestOutDir;
 using kubir::testing::ReadCsv;
 using kubir::testing::ReadFile;
 using kubir::testing::RunCommand;
 using kubir::testing::RunKubir;
+using kubir::testing::TestOutDir;
 
 constexpr int kWidth = 640, kHeight = 360;  // small frames: a quick test
 // xvfb-run's screen: 24-bit TrueColor, the viewer's need
