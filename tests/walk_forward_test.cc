@@ -5,10 +5,12 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "../controllers/walk/leg_ik.h"
 #include "runner/runner.h"
@@ -123,6 +125,32 @@ TEST(WalkForward, ShortWalkThroughRunner) {
 
 using kubir::testing::ReadFile;
 
+// the published footstep plan's columns (sig_step<i>_*)
+bool PlannedStepColumn(const std::string& name) {
+  return name.rfind("sig_step", 0) == 0 && name.size() > 9 &&
+         std::isdigit(static_cast<unsigned char>(name[8])) && name[9] == '_';
+}
+
+// a log.csv's text without the footstep plan's columns
+std::string WithoutPlannedSteps(const std::string& text) {
+  std::stringstream in(text), out;
+  std::string line;
+  std::vector<bool> keep;
+  while (std::getline(in, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    bool first_line = keep.empty(), sep = false;
+    for (size_t i = 0; std::getline(cells, cell, ','); ++i) {
+      if (first_line) keep.push_back(!PlannedStepColumn(cell));
+      if (i < keep.size() && !keep[i]) continue;
+      out << (sep ? "," : "") << cell;
+      sep = true;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
 // A walk scenario that sets no parameter gets walk_forward: the plugin's
 // defaults are the shipped scenario's values (bit-identical log).
 TEST(WalkForward, DefaultsAreWalkForward) {
@@ -190,8 +218,23 @@ TEST(WalkForward, ExplicitFootstepsAreTheParamsWalk) {
     logs[i++] = ReadFile(opt.out_dir + "/log.csv");
   }
   ASSERT_FALSE(logs[0].empty());
-  EXPECT_TRUE(logs[0] == logs[1])
+  // the plan's own footsteps differ in the last bit (the list's 0.2 i
+  // against the parameters' sums of 0.2 m steps) [m]
+  constexpr double kPlanRounding = 1e-12;
+  EXPECT_TRUE(WithoutPlannedSteps(logs[0]) == WithoutPlannedSteps(logs[1]))
       << "the footstep list walks differently from the step parameters";
+  const kubir::testing::Csv a =
+      kubir::testing::ReadCsv(base + "footsteps_params/log.csv");
+  const kubir::testing::Csv b =
+      kubir::testing::ReadCsv(base + "footsteps_list/log.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t c = 0; c < a.header.size(); ++c) {
+    if (!PlannedStepColumn(a.header[c])) continue;
+    for (size_t r = 0; r < a.size(); ++r) {
+      ASSERT_NEAR(a.Num(r, int(c)), b.Num(r, int(c)), kPlanRounding)
+          << a.header[c] << " row " << r;
+    }
+  }
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "runner/runner.h"
 #include "runner/scenario.h"
 #include "sim/handlers.h"
+#include "sim/mujoco_handles.h"
 #include "test_util.h"
 
 namespace kubir {
@@ -45,6 +46,11 @@ constexpr double kStartEnd = 1.2;  // [s]
 // the issue's bound on the knee through the gait (IK singularity, four-bar
 // moment arm); 19 deg measured [deg]
 constexpr double kMinKneeDeg = 15.0;
+// the published footsteps (sig_step<i>_*) against walk_forward's plan from
+// the keyframe's feet: the walk reads the feet at its first control step,
+// after the keyframe has settled on the floor for a physics step [m], [rad]
+constexpr double kPlannedStepTol = 1e-3;
+constexpr double kPlannedYawTol = 1e-3;
 
 // walk_preview's first 8 s: the start and 8 steps of 0.25 m at 0.8 s (the
 // full run is `kubir run walk_preview`, docs/WALKING.md); measured 2.12 m,
@@ -217,6 +223,39 @@ TEST(WalkScenarios, WithoutStabilizerDynamicWalksMissZmpCriterion) {
   ExpectMissesZmpCriterion("walk_fast_no_stabilizer", kFastDuration);
   ExpectMissesZmpCriterion("walk_preview_no_stabilizer", kPreviewDuration);
 }
+// walk_forward's footsteps (10 of 0.2 m, 0.2 m apart, right first, then the
+// closing one), from the keyframe's feet: the next three are published from
+// the first single support on, and none after the last step
+void ExpectPublishedPlan(const Log& log) {
+  ModelPtr m = LoadModel(std::string(KUBIR_TEST_DIR) + "/../model/scene.xml");
+  DataPtr d = MakeData(m.get());
+  mj_resetDataKeyframe(m.get(), d.get(),
+                       mj_name2id(m.get(), mjOBJ_KEY, "stand"));
+  mj_forward(m.get(), d.get());
+  const int l = mj_name2id(m.get(), mjOBJ_SITE, "left_sole");
+  const int r = mj_name2id(m.get(), mjOBJ_SITE, "right_sole");
+  ASSERT_GE(std::min(l, r), 0);
+  double mid[2];
+  for (int k = 0; k < 2; ++k) {
+    mid[k] = 0.5 * (d->site_xpos[3 * l + k] + d->site_xpos[3 * r + k]);
+  }
+  size_t first = 0;
+  // the first single support: on the left foot, the right one swings
+  while (first < log.size() && log.Phase(first) != "single_left") ++first;
+  ASSERT_LT(first, log.size());
+  for (int i = 0; i < 3; ++i) {
+    const std::string p = "sig_step" + std::to_string(i) + "_";
+    const bool right = i % 2 == 0;
+    EXPECT_EQ(log.At(first, p + "side"), right ? -1.0 : 1.0) << i;
+    EXPECT_NEAR(log.At(first, p + "x"), mid[0] + 0.2 * (i + 1), kPlannedStepTol)
+        << i;
+    EXPECT_NEAR(log.At(first, p + "y"), mid[1] + (right ? -0.1 : 0.1),
+                kPlannedStepTol)
+        << i;
+    EXPECT_NEAR(log.At(first, p + "yaw"), 0.0, kPlannedYawTol) << i;
+    EXPECT_EQ(log.At(log.size() - 1, p + "side"), 0.0) << i;
+  }
+}
 
 // the full walk_forward against every criterion of the issue
 TEST(WalkScenarios, WalkForwardFull) {
@@ -230,6 +269,7 @@ TEST(WalkScenarios, WalkForwardFull) {
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
   EXPECT_LT(StartCopSway(log, kStartEnd), kQuietStart);
   EXPECT_GE(MinKneeDeg(log, kStartEnd), kMinKneeDeg);
+  ExpectPublishedPlan(log);
 }
 
 // the same walk with the balance loop off misses the ZMP criterion that

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <stdexcept>
+#include <string>
 
 #include "controller.h"
 #include "generators.h"
@@ -80,7 +81,26 @@ const Reference& WalkPlanner::Update(const PlannerInput& in, Stabilizer* stab) {
   if (!fsm_.single_support()) delay_at_liftoff_ = fsm_.delay();
   gen_->Sample(local, &ref_);
   planned_single_ = ref_.single_support() ? 1 : 0;
+  PublishSteps();
   return ref_;
+}
+
+// the plan as it now stands (replanned, landed, adjusted), from the state
+// machine's step on: the footsteps the overlays draw
+void WalkPlanner::PublishSteps() {
+  for (int i = 0; i < kPublishedSteps; ++i) {
+    double* s = step_sig_[i];
+    const int k = fsm_.step() + i;
+    if (k < 0 || k >= plan_.size()) {
+      s[0] = s[1] = s[2] = s[3] = 0;
+      continue;
+    }
+    const PlannedStep& step = plan_.step(k);
+    s[0] = step.side == Side::kLeft ? 1 : -1;
+    s[1] = step.pose.p.x();
+    s[2] = step.pose.p.y();
+    s[3] = step.pose.yaw;
+  }
 }
 
 // the walk's state from the feet's normal forces, stepped once per control
@@ -299,6 +319,13 @@ void WalkPlanner::RegisterSignals(Signals* s) const {
     s->Add("step_adjust_y", &adjust_.offset()[1]);
     s->Add("capture_error_x", &adjust_.error()[0]);
     s->Add("capture_error_y", &adjust_.error()[1]);
+  }
+  // the footstep plan ahead (the overlays' footstep plan)
+  static const char* const kFields[4] = {"side", "x", "y", "yaw"};
+  for (int i = 0; i < kPublishedSteps; ++i) {
+    for (int f = 0; f < 4; ++f) {
+      s->Add("step" + std::to_string(i) + "_" + kFields[f], &step_sig_[i][f]);
+    }
   }
 }
 

@@ -135,6 +135,7 @@ class WalkPlanner {
   void AdjustSteps(double local, const PlannerInput& in,
                    const Stabilizer& stab);
   static MeasuredState Measured(const PlannerInput& in);
+  void PublishSteps();
 
   StepParams sp_;
   GeneratorParams gp_;
@@ -171,6 +172,10 @@ class WalkPlanner {
   double plan_time_ = 0, plan_delay_ = 0, touchdown_offset_ = 0;
   double planned_single_ = 0;  // 1 in the plan's single support, else 0
   double cmd_sig_[3] = {0, 0, 0};
+  // the next footsteps from the state machine's step on (step<i>_*):
+  // side (+1 left, -1 right, 0: no such step), sole point x, y, heading
+  static constexpr int kPublishedSteps = 3;
+  double step_sig_[kPublishedSteps][4] = {};
 };
 
 }  // namespace kubir::walk
