@@ -2,12 +2,15 @@
 // disappears when its flag is off; overlay state fills without allocation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "render/overlay.h"
+#include "render/overlay_builder.h"
 #include "render/renderer.h"
 #include "render/video_encoder.h"
 #include "render_test_models.h"
@@ -178,6 +181,108 @@ TEST(RenderOverlayStateTest, TextShowsTimePhaseAndWorstJoint) {
   FormatOverlayText(s, labels, values, sizeof(values));
   EXPECT_STREQ(values, "1.500 s\ndouble support\n82 % rated (right_knee)");
   EXPECT_STREQ(labels, "time\nphase\nworst torque");
+}
+
+// two feet with box soles (the walk model's: centre 4 cm ahead of the
+// ankle, 0.13 x 0.08 half size)
+constexpr const char* kFeetXml = R"(
+<mujoco model="feet">
+  <worldbody>
+    <geom name="floor" type="plane" size="5 5 0.1"/>
+    <body name="left_foot" pos="0 0.1 0.1">
+      <geom name="left_sole" type="box" pos="0.04 0 -0.08" size="0.13 0.08 0.02"/>
+    </body>
+    <body name="right_foot" pos="0 -0.1 0.1">
+      <geom name="right_sole" type="box" pos="0.04 0 -0.08" size="0.13 0.08 0.02"/>
+    </body>
+  </worldbody>
+</mujoco>)";
+
+// the log columns the builder requires, then the walk's footstep signals
+std::vector<std::string> BalanceColumns() {
+  return {"time",         "zmp_x",   "zmp_y",         "cop_x",
+          "cop_y",        "com_x",   "com_y",         "com_z",
+          "left_contact", "left_fz", "right_contact", "right_fz"};
+}
+
+// the builder reads the published footsteps (sig_step<i>_*) into planned
+// feet, the overlay draws each as a sole-sized outline (4 edges) on the
+// ground; a log without them, or a step side of 0, draws none
+TEST(RenderOverlayBuilderTest, FootstepSignalsDrawSoleOutlines) {
+  // the sole box centre from the sole point, the edges' ends at the
+  // ground plus their lift (<= 5 mm) [m]
+  constexpr double kTol = 1e-9;
+  constexpr double kFloatTol = 1e-6;  // mjvGeom holds floats
+  constexpr double kLiftTol = 0.006;
+  InstallMujocoHandlers();
+  ModelPtr m = LoadModelFromString(kFeetXml, "feet");
+  DataPtr d = MakeData(m.get());
+  mj_forward(m.get(), d.get());
+  std::vector<std::string> cols = BalanceColumns();
+  const std::vector<double> base(cols.size(), 0.0);
+  const double plan[3][4] = {
+      {-1, 0.2, -0.1, 0.0}, {1, 0.4, 0.1, M_PI / 2}, {0, 0.6, -0.1, 0}};
+  std::vector<double> row = base;
+  for (int i = 0; i < 3; ++i) {
+    for (const char* f : {"side", "x", "y", "yaw"}) {
+      cols.push_back("sig_step" + std::to_string(i) + "_" + f);
+    }
+    row.insert(row.end(), plan[i], plan[i] + 4);
+  }
+  OverlayFlags flags = OverlayFlags::None();
+  flags.footsteps = true;
+  OverlayStyle style;
+  mjvScene scn;
+  mjv_defaultScene(&scn);
+  mjv_makeScene(m.get(), &scn, MaxOverlayGeoms());
+
+  OverlayState s;
+  OverlayBuilder(m.get(), cols).Fill(m.get(), d.get(), row.data(), "", &s);
+  ASSERT_EQ(s.step_count, 2);  // the third has no side: no such step
+  EXPECT_FALSE(s.steps[0].left);
+  EXPECT_TRUE(s.steps[1].left);
+  EXPECT_NEAR(s.steps[0].x, 0.24, kTol);  // 4 cm ahead along +x
+  EXPECT_NEAR(s.steps[0].y, -0.1, kTol);
+  EXPECT_NEAR(s.steps[1].x, 0.4, kTol);  // ahead along +y at 90 deg
+  EXPECT_NEAR(s.steps[1].y, 0.14, kTol);
+  EXPECT_NEAR(s.sole_half[0], 0.13, kTol);
+  EXPECT_NEAR(s.sole_half[1], 0.08, kTol);
+  ASSERT_EQ(AddOverlayGeoms(s, flags, style, &scn), 0);
+  ASSERT_EQ(scn.ngeom, 8);
+  for (int g = 0; g < scn.ngeom; ++g) {
+    EXPECT_NEAR(scn.geoms[g].pos[2], 0.0, kLiftTol);
+    EXPECT_GT(scn.geoms[g].pos[2], 0.0);
+  }
+  // the next step brighter than the later one (right pink, left cyan)
+  EXPECT_FLOAT_EQ(scn.geoms[0].rgba[0], style.step_right_rgba[0]);
+  EXPECT_FLOAT_EQ(scn.geoms[4].rgba[1],
+                  style.step_dim * style.step_left_rgba[1]);
+  // the first outline spans the sole around (0.24, -0.1)
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+  for (int g = 0; g < 4; ++g) {
+    for (int k = 0; k < 2; ++k) {
+      lo[k] = std::min(lo[k], double(scn.geoms[g].pos[k]));
+      hi[k] = std::max(hi[k], double(scn.geoms[g].pos[k]));
+    }
+  }
+  EXPECT_NEAR(lo[0], 0.24 - 0.13, kFloatTol);
+  EXPECT_NEAR(hi[0], 0.24 + 0.13, kFloatTol);
+  EXPECT_NEAR(lo[1], -0.1 - 0.08, kFloatTol);
+  EXPECT_NEAR(hi[1], -0.1 + 0.08, kFloatTol);
+  // flag off: none
+  scn.ngeom = 0;
+  ASSERT_EQ(AddOverlayGeoms(s, OverlayFlags::None(), style, &scn), 0);
+  EXPECT_EQ(scn.ngeom, 0);
+
+  // a log without the signals: no planned feet, no outline
+  OverlayState none;
+  OverlayBuilder(m.get(), BalanceColumns())
+      .Fill(m.get(), d.get(), base.data(), "", &none);
+  EXPECT_EQ(none.step_count, 0);
+  scn.ngeom = 0;
+  ASSERT_EQ(AddOverlayGeoms(none, flags, style, &scn), 0);
+  EXPECT_EQ(scn.ngeom, 0);
+  mjv_freeScene(&scn);
 }
 
 }  // namespace

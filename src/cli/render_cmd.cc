@@ -45,7 +45,7 @@ void AddVideoCliOptions(CLI::App* cmd, VideoCliArgs* a) {
   cmd->add_option("--preset", a->preset, "fast (default) or pretty");
   cmd->add_option("--no-overlay", a->no_overlay,
                   "overlays to hide, comma-separated: zmp, cop, support, com, "
-                  "forces, text, all");
+                  "forces, footsteps, text, all");
   cmd->add_option("--frames", a->frames,
                   "write PNG frames DIR/frame_%06d.png instead of a video");
 }

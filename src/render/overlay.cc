@@ -16,7 +16,8 @@ constexpr double kZmpDiscLift = 0.002;
 constexpr double kCopDiscLift = 0.003;
 constexpr double kSupportLift = 0.004;
 constexpr double kCaptureLift = 0.0025;
-constexpr double kComRadius = 1.0;  // fractions of marker_radius
+constexpr double kStepLift = 0.005;  // planned footstep outlines
+constexpr double kComRadius = 1.0;   // fractions of marker_radius
 constexpr double kZmpRadius = 0.7;
 constexpr double kCopRadius = 0.4;
 constexpr double kCaptureRadius = 0.55;
@@ -25,6 +26,7 @@ constexpr double kMinArrowLength = 1e-4;  // shorter arrows are not drawn [m]
 
 constexpr int kMarkerGeoms = 4;    // COM, ZMP, CoP, capture point discs
 constexpr int kComExtraGeoms = 2;  // ball at the COM, drop line
+constexpr int kStepEdges = 4;      // a footstep's outline: one per edge
 
 void CopyText(char* dst, const char* src) {
   std::snprintf(dst, kOverlayTextSize, "%s", src ? src : "");
@@ -93,8 +95,14 @@ void OverlayState::AddFootForce(const double point[3], const double f[3]) {
   ++force_count;
 }
 
+void OverlayState::AddPlannedStep(const PlannedFoot& f) {
+  if (step_count >= kMaxPlannedSteps) return;
+  steps[step_count++] = f;
+}
+
 int MaxOverlayGeoms() {
-  return kMarkerGeoms + kComExtraGeoms + kMaxSupportVertices + kMaxFootForces;
+  return kMarkerGeoms + kComExtraGeoms + kMaxSupportVertices + kMaxFootForces +
+         kStepEdges * kMaxPlannedSteps;
 }
 
 int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
@@ -151,6 +159,32 @@ int AddOverlayGeoms(const OverlayState& s, const OverlayFlags& flags,
       const double b[3] = {q[0], q[1], ground(q[0], q[1]) + kSupportLift};
       AddConnector(scn, &dropped, mjGEOM_CAPSULE, style.line_radius, a, b,
                    style.support_rgba);
+    }
+  }
+
+  // planned footsteps: the sole's outline at each, on the ground under its
+  // corners; the next one bright, the later ones dimmed
+  if (flags.footsteps && s.sole_half[0] > 0 && s.sole_half[1] > 0) {
+    for (int i = 0; i < s.step_count && i < kMaxPlannedSteps; ++i) {
+      const PlannedFoot& f = s.steps[i];
+      if (!std::isfinite(f.x + f.y + f.yaw)) continue;
+      const float* base = f.left ? style.step_left_rgba : style.step_right_rgba;
+      const float dim = i == 0 ? 1.0f : style.step_dim;
+      const float rgba[4] = {dim * base[0], dim * base[1], dim * base[2],
+                             base[3]};
+      const double c = std::cos(f.yaw), sn = std::sin(f.yaw);
+      const double sx[4] = {1, -1, -1, 1}, sy[4] = {1, 1, -1, -1};
+      double corner[4][3];
+      for (int k = 0; k < 4; ++k) {
+        const double lx = sx[k] * s.sole_half[0], ly = sy[k] * s.sole_half[1];
+        corner[k][0] = f.x + c * lx - sn * ly;
+        corner[k][1] = f.y + sn * lx + c * ly;
+        corner[k][2] = ground(corner[k][0], corner[k][1]) + kStepLift;
+      }
+      for (int k = 0; k < kStepEdges; ++k) {
+        AddConnector(scn, &dropped, mjGEOM_CAPSULE, style.line_radius,
+                     corner[k], corner[(k + 1) % 4], rgba);
+      }
     }
   }
 

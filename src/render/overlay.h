@@ -1,5 +1,6 @@
 // Overlays drawn over a rendered frame: ZMP, CoP, support polygon, COM
-// projection, contact force arrows and a corner text.
+// projection, contact force arrows, the walk's footstep plan and a corner
+// text.
 //
 // OverlayState holds only plain numbers: the runner fills it from the same
 // values it writes to its log, so a live frame and a frame rendered from a
@@ -20,6 +21,13 @@ namespace kubir::render {
 inline constexpr int kMaxSupportVertices = 16;  // convex hull of two soles
 inline constexpr int kMaxFootForces = 2;
 inline constexpr int kOverlayTextSize = 32;
+inline constexpr int kMaxPlannedSteps = 3;  // footsteps of the plan drawn
+
+// a planned footstep: where its sole box will lie (its centre and heading)
+struct PlannedFoot {
+  double x = 0, y = 0, yaw = 0;  // [m], [rad]
+  bool left = true;
+};
 
 // Values shown by the overlays; a non-finite zmp / cop hides that marker.
 // Fixed-size: filling it allocates nothing.
@@ -38,6 +46,12 @@ struct OverlayState {
   double force_point[kMaxFootForces][3] = {};  // [m]
   double force[kMaxFootForces][3] = {};        // [N]
 
+  // the walk's next footsteps (the next one first) and the sole's half
+  // length and width they are drawn with
+  int step_count = 0;
+  PlannedFoot steps[kMaxPlannedSteps];
+  double sole_half[2] = {0, 0};  // [m]
+
   double time = 0;                          // simulation time [s]
   char phase[kOverlayTextSize] = "";        // gait phase, e.g. "double support"
   double worst_ratio = NAN;                 // max |tau| / rated over joints
@@ -51,6 +65,8 @@ struct OverlayState {
   // Adds one foot force; ignored beyond kMaxFootForces.
   void AddFootForce(const double point[3], const double f[3]);
   void ClearForces() { force_count = 0; }
+  // Adds one planned footstep; ignored beyond kMaxPlannedSteps.
+  void AddPlannedStep(const PlannedFoot& f);
 };
 
 // Which overlays to draw; all on by default.
@@ -61,10 +77,11 @@ struct OverlayFlags {
   bool com = true;
   bool forces = true;
   bool text = true;
-  bool capture = true;  // drawn when OverlayState::capture is finite
+  bool capture = true;    // drawn when OverlayState::capture is finite
+  bool footsteps = true;  // the walk's footstep plan (OverlayState::steps)
 
   static OverlayFlags None() {
-    return {false, false, false, false, false, false, false};
+    return {false, false, false, false, false, false, false, false};
   }
 };
 
@@ -84,6 +101,10 @@ struct OverlayStyle {
   float support_rgba[4] = {1.0f, 0.85f, 0.0f, 1.0f};  // yellow
   float force_rgba[4] = {1.0f, 0.45f, 0.0f, 1.0f};    // orange
   float capture_rgba[4] = {0.75f, 0.2f, 0.9f, 1.0f};  // purple
+  // planned footsteps: left, right; the later ones dimmed by step_dim
+  float step_left_rgba[4] = {0.0f, 0.9f, 0.9f, 1.0f};    // cyan
+  float step_right_rgba[4] = {1.0f, 0.3f, 0.75f, 1.0f};  // pink
+  float step_dim = 0.5f;
 };
 
 // Number of scene geoms the overlays may add at most (size mjvScene with it).

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <string>
 
 #include "analytic/support_polygon.h"
 #include "log/log_reader.h"
@@ -13,6 +14,8 @@ namespace {
 
 // a foot counts as down when its logged contact flag (0/1) exceeds this
 constexpr double kContactFlag = 0.5;
+// a planned step's side signal: +1 left, -1 right, 0 none
+constexpr double kStepSide = 0.5;
 
 int Require(const std::vector<std::string>& columns, const std::string& name) {
   return RequireColumn(columns, name, "video");
@@ -37,6 +40,23 @@ OverlayBuilder::OverlayBuilder(const mjModel* m,
     const int g =
         mj_name2id(m, mjOBJ_GEOM, (std::string(side[s]) + "_sole").c_str());
     sole_geom_[s] = g >= 0 && m->geom_type[g] == mjGEOM_BOX ? g : -1;
+  }
+  // the footstep plan, when the controller publishes one: four adjacent
+  // columns per step (WalkPlanner::RegisterSignals)
+  for (int i = 0; i < kMaxPlannedSteps; ++i) {
+    const std::string p = "sig_step" + std::to_string(i) + "_";
+    const int c = FindColumn(columns, p + "side");
+    if (c >= 0 && FindColumn(columns, p + "x") == c + 1 &&
+        FindColumn(columns, p + "y") == c + 2 &&
+        FindColumn(columns, p + "yaw") == c + 3) {
+      step_[i] = c;
+    }
+  }
+  const int sole = sole_geom_[0] >= 0 ? sole_geom_[0] : sole_geom_[1];
+  if (sole >= 0) {
+    sole_half_[0] = m->geom_size[3 * sole];
+    sole_half_[1] = m->geom_size[3 * sole + 1];
+    sole_centre_x_ = m->geom_pos[3 * sole];
   }
   // worst motor / rated: linkage joints log it; direct joints' motor torque
   // is the joint torque over the gear
@@ -98,6 +118,21 @@ void OverlayBuilder::Fill(const mjModel* m, const mjData* d, const double* row,
   double xy[8][2];
   for (int i = 0; i < h; ++i) xy[i][0] = hull[i].x(), xy[i][1] = hull[i].y();
   s.SetSupport(xy, h);
+
+  // planned footsteps: the sole box's centre ahead of the sole point
+  s.step_count = 0;
+  s.sole_half[0] = sole_half_[0], s.sole_half[1] = sole_half_[1];
+  for (int i = 0; i < kMaxPlannedSteps; ++i) {
+    if (step_[i] < 0) continue;
+    const double* v = row + step_[i];
+    if (!(std::fabs(v[0]) > kStepSide)) continue;
+    PlannedFoot f;
+    f.left = v[0] > 0;
+    f.yaw = v[3];
+    f.x = v[1] + sole_centre_x_ * std::cos(f.yaw);
+    f.y = v[2] + sole_centre_x_ * std::sin(f.yaw);
+    s.AddPlannedStep(f);
+  }
 
   if (phase && *phase) {
     s.SetPhase(phase);

@@ -25,6 +25,11 @@ class OverlayBuilder {
   int time_ = -1, zmp_ = -1, cop_ = -1, com_ = -1;
   int contact_[2] = {-1, -1}, fz_[2] = {-1, -1};
   int sole_geom_[2] = {-1, -1};
+  // the walk's footstep plan (sig_step<i>_side, _x, _y, _yaw; -1: not
+  // logged) and the sole box it is drawn with: half size, centre ahead of
+  // the sole point
+  int step_[kMaxPlannedSteps] = {-1, -1, -1};
+  double sole_half_[2] = {0, 0}, sole_centre_x_ = 0;
   // worst rated ratio: per actuator, column and divisor (ratio = |v| / div)
   struct Ratio {
     std::string name;

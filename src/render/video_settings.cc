@@ -43,12 +43,14 @@ void DisableOverlays(const std::string& names, OverlayFlags* f) {
       f->com = false;
     } else if (n == "forces") {
       f->forces = false;
+    } else if (n == "footsteps") {
+      f->footsteps = false;
     } else if (n == "text") {
       f->text = false;
     } else if (!n.empty()) {
       throw Error("--no-overlay '" + n +
                   "': unknown overlay; valid: zmp, cop, support, com, "
-                  "forces, text, all");
+                  "forces, footsteps, text, all");
     }
   }
 }

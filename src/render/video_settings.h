@@ -24,7 +24,8 @@ struct VideoSettings {
 
 // "WxH" with even W, H in 16..4096; throws kubir::Error otherwise.
 void ParseVideoSize(const std::string& text, int* width, int* height);
-// Switches off the named overlays: zmp, cop, support, com, forces, text, all.
+// Switches off the named overlays: zmp, cop, support, com, forces,
+// footsteps, text, all.
 void DisableOverlays(const std::string& names, OverlayFlags* flags);
 
 }  // namespace kubir::render
