@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 5.96 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.563 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.00 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.564 s.
 drives: ideal
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one

@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 6.01 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.470 s, first at the voltage limit right_knee at 2.547 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.04 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.469 s, first at the voltage limit right_knee at 2.549 s.
 drives: ideal
 # Rough ground (issue 14): 0.3 m tiles with heights 3 cm +- 3 cm drawn
 # from the seed (0 .. 6 cm above the floor) over 3 m; 0.3 m steps, each

@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 9.08 s (body 'left_shank_link' touches the ground); first drive limit left_waist_roll current at 0.131 s, first at the voltage limit right_knee at 2.576 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 9.18 s (body 'left_shank_link' touches the ground); first drive limit right_waist_roll current at 0.065 s, first at the voltage limit right_knee at 2.579 s.
 drives: ideal
 # Slope down (issue 14): from a landing at 0.54 m, 15 degrees down over
 # 2 m to the floor; walk_forward's 0.2 m steps with the soles turned onto

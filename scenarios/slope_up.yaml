@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 9.73 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.191 s, first at the voltage limit right_knee at 2.552 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 9.89 s (pelvis below 0.6 m); first drive limit left_waist_roll current at 0.180 s, first at the voltage limit right_knee at 2.554 s.
 drives: ideal
 # Slope up (issue 14): 15 degrees over 2 m (0.54 m up), then a landing;
 # 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the

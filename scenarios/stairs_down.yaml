@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 4.54 s (body 'left_shank_link' touches the ground); first drive limit left_thigh current at 0.756 s, first at the voltage limit right_knee at 2.953 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 4.52 s (body 'left_thigh_link' touches the ground); first drive limit right_thigh current at 0.765 s, first at the voltage limit right_knee at 2.953 s.
 drives: ideal
 # Stairs down (issue 14): from a landing at 0.75 m, 5 steps of 0.15 m
 # rise and 0.30 m run down to the floor, step-to (the right foot leads, the

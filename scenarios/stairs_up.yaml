@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 5.12 s (body 'right_thigh_link' touches the ground); first drive limit right_thigh current at 0.734 s, first at the voltage limit right_knee at 2.926 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 5.11 s (body 'right_thigh_link' touches the ground); first drive limit right_thigh current at 0.752 s, first at the voltage limit right_knee at 2.926 s.
 drives: ideal
 # Stairs up (issue 14): 5 steps of 0.15 m rise and 0.30 m run, then a
 # landing, climbed step-to (both feet on every tread: the right foot leads,

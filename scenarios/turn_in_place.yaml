@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 35.11 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.680 s, first at the voltage limit right_knee at 2.615 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it completes but walks 0.02 m (ideal -0.02 m), ZMP inside the planned single support 0.716 (ideal 1.000); first drive limit right_thigh current at 0.750 s, first at the voltage limit right_knee at 2.614 s.
 drives: ideal
 # Turn in place: 18 steps of 0 m with turn_deg 15 (each footprint 15 deg past
 # the heading midway between the feet, so the heading grows by 10 deg a step),

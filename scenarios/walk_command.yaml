@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it completes but walks -0.23 m (ideal -0.02 m), ZMP inside 0.820 (ideal 0.987); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.559 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it completes but walks -0.20 m (ideal -0.02 m), ZMP inside the planned single support 0.890 (ideal 0.989); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.560 s.
 drives: ideal
 # Walking on a velocity command (issue 13): forward 2 m, stop, four side steps
 # to the left, a 180 deg turn in place, back 2 m. The footsteps come from the

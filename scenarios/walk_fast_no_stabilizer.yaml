@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 4.47 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.487 s, first at the voltage limit right_knee at 1.518 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.26 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.493 s, first at the voltage limit right_knee at 1.521 s.
 drives: ideal
 # walk_fast with the stabilizer off (balance.enabled: false; the gait, PD
 # gains, feed-forward, landing control and footstep replanning as they

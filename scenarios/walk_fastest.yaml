@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 3.15 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.510 s, first at the voltage limit right_knee at 1.503 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 3.14 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.504 s, first at the voltage limit right_knee at 1.503 s.
 drives: ideal
 # The fastest walk found that meets issue 11's criteria: walk_preview with
 # 18 steps of 0.3 m (the longest gait.step_length) at 0.5 s per step, 0.35 s

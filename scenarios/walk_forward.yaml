@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 6.70 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.680 s, first at the voltage limit right_knee at 2.578 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.68 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.750 s, first at the voltage limit right_knee at 2.576 s.
 drives: ideal
 # Forward walk: 10 steps of 0.2 m and a closing step, statically stable
 # (COM over the support foot in double support, then lift / swing / place),

@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 7.17 s (pelvis below 0.6 m); first drive limit right_waist_roll current at 0.417 s, first at the voltage limit neck_pitch at 1.794 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 7.06 s (pelvis below 0.6 m); first drive limit right_waist_roll current at 0.727 s, first at the voltage limit neck_pitch at 1.881 s.
 drives: ideal
 # walk_forward with the balance loop OFF (balance.enabled: false), to compare:
 # the same gait, gains and landing control. docs/WALKING.md has both runs.

@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 6.34 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.472 s, first at the voltage limit right_knee at 1.556 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 5.12 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.482 s, first at the voltage limit right_knee at 1.558 s.
 drives: ideal
 # walk_preview with the stabilizer off (balance.enabled: false; the gait,
 # PD gains, feed-forward, landing control and footstep replanning as they

@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor this base completes its 8.2 s, but the shipped push_standing_* fell with dc_motor (5.2-6.0 s) and the push limits of docs/WALKING.md are measured with the ideal drives.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor this base completes its 8.2 s, but the shipped push_standing_* fell with dc_motor (5.2-6.0 s) and the push limits of docs/WALKING.md are measured with the ideal drives.
 drives: ideal
 # The base of the standing push-limit measurement (scripts/push_limit.py,
 # docs/WALKING.md "Push recovery"): walk_preview's controller with no steps

@@ -1,4 +1,4 @@
-# drives: ideal -- measured (docs/DRIVES.md): with dc_motor it fell at 8.84 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s.
+# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 8.87 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s.
 drives: ideal
 # The base of the walking push-limit measurement (scripts/push_limit.py,
 # docs/WALKING.md "Push recovery"): walk_preview (0.25 m steps, 0.15 s
