@@ -92,6 +92,15 @@ TEST_F(ReportCli, WritesPageAndPlots) {
         << png;
   }
   EXPECT_FALSE(Exists(on_ + "/report.html.partial"));
+  // walk_forward runs on ideal drives: no torque-speed figure, and a line
+  // saying why
+  EXPECT_NE(html.find("No torque-speed figures: this run's drives are "),
+            std::string::npos);
+  EXPECT_NE(html.find("'ideal' (summary.json drives.model)"),
+            std::string::npos);
+  for (const char* g : {"thigh", "knee", "ankle_pitch"}) {
+    EXPECT_FALSE(Exists(on_ + "/report/drive_envelope_" + g + ".png")) << g;
+  }
   // every plot starts from the default y range: the ZMP-margin plot's
   // range once carried over and flattened the motor-demand plot after it
   const std::string gp = ReadFile(on_ + "/report/plots.gp");
@@ -294,6 +303,57 @@ TEST(ReportCliDrives, TorqueSpeedPlaneIsTheLogsDensity) {
   // the hold loads the knee enough that the plane in amperes (current for
   // torque) would miss by far more than a cell
   EXPECT_GT(std::fabs(log_torque / kM - log_torque), 2 * half_y);
+}
+
+// a dc_motor run (stand): per leg-pitch group one figure of both sides'
+// motors on the torque-speed plane; each side's points are log samples in
+// motor speed and torque kM I, and the most extreme sample of each side is
+// drawn (within one grid cell of its own value)
+TEST(ReportCliDrives, LegPitchEnvelopeHasBothSidesAndTheExtremes) {
+  const std::string dir =
+      TestOutDir("report_test_out", std::to_string(getpid()) + "_envelope");
+  ASSERT_EQ(RunKubir("run stand --duration 0.5 --out " + dir).status, 0);
+  const nlohmann::json sum =
+      nlohmann::json::parse(ReadFile(dir + "/summary.json"));
+  ASSERT_EQ(sum["drives"]["model"], "dc_motor");
+  const Result r = RunKubir("report " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string html = ReadFile(dir + "/report.html");
+  EXPECT_EQ(html.find("No torque-speed figures"), std::string::npos);
+  const kubir::testing::Csv log = kubir::testing::ReadCsv(dir + "/log.csv");
+  for (const char* g : {"thigh", "knee", "ankle_pitch"}) {
+    const std::string png = std::string("drive_envelope_") + g + ".png";
+    EXPECT_TRUE(Exists(dir + "/report/" + png)) << png;
+    EXPECT_NE(html.find("report/" + png), std::string::npos) << png;
+    for (const char* side : {"left_", "right_"}) {
+      const std::string n = side + std::string(g);
+      const nlohmann::json& j = sum["drives"]["joints"][n];
+      // the leg-pitch drives' GP 32 S: its input-speed limit in the summary
+      EXPECT_GT(j.value("max_input_speed_rpm", 0.0), 0) << n;
+      const double kM = j["kM_nm_per_a"];
+      const kubir::testing::Csv pts = kubir::testing::ReadCsv(
+          dir + "/report/drive_envelope_" + n + ".csv", false);
+      ASSERT_GT(pts.size(), 0u) << n;
+      ASSERT_LE(pts.size(), log.size()) << n;
+      double top = 0, log_top = 0, fast = 0, log_fast = 0;
+      for (size_t k = 0; k < pts.size(); ++k) {
+        top = std::max(top, std::fabs(pts.At(k, "torque_nm")));
+        fast = std::max(fast, std::fabs(pts.At(k, "rpm")));
+      }
+      for (size_t k = 0; k < log.size(); ++k) {
+        log_top = std::max(log_top, std::fabs(kM * log.At(k, n + "_current")));
+        log_fast = std::max(log_fast, std::fabs(log.At(k, n + "_motor_rpm")));
+      }
+      // one cell of the 500-cell grid over [-1.15 x, 1.15 x] (report_cmd.cc
+      // kPointGrid, kMargin), x the largest of the limits and the samples
+      const double cell_y =
+          2 * 1.15 *
+          std::max(log_top, kM * j["current_limit_a"].get<double>()) / 500;
+      EXPECT_LE(top, log_top) << n;
+      EXPECT_GE(top, log_top - cell_y) << n;
+      EXPECT_LE(fast, log_fast) << n;
+    }
+  }
 }
 
 }  // namespace

@@ -165,6 +165,51 @@ class SteadyWinding(unittest.TestCase):
         self.assertEqual(cap.steady_winding(1e4, 0.299, 6.58), math.inf)
 
 
+class ThermalWalk(unittest.TestCase):
+    RE40 = {"Rth1": 1.93, "Rth2": 4.65, "tau_w": 42.8, "tau_m": 809, "T_max": 155}
+
+    def test_network_settles_at_the_steady_state(self):
+        # 6 A for 3 h (13 housing time constants): the winding at the
+        # two-node balance
+        th = cap.Thermal(self.RE40, 0.299)
+        th.advance(36.0, 3 * 3600)
+        # explicit Euler at 1e-3 of tau_w, settled to e^-13 of the rise
+        settled = 1e-3 * (cap.steady_winding(36.0, 0.299, 6.58) - cap.AMBIENT)
+        self.assertAlmostEqual(th.tw, cap.steady_winding(36.0, 0.299, 6.58), delta=settled)
+
+    def test_minutes_to_the_maximum(self):
+        # 10 A (steady state far above 155 C): the replay of a constant-current
+        # log, then the same current on; at no current never
+        times = [0.01 * k for k in range(6001)]
+        at, replayed = cap.minutes_to_max(self.RE40, 0.299, times, [10.0] * len(times), 100.0,
+                                          60.0, 120)
+        self.assertIsNotNone(at)
+        self.assertGreater(at, 1.0)
+        self.assertLess(replayed, 155)
+        th = cap.Thermal(self.RE40, 0.299)
+        th.advance(100.0, 60.0)
+        # the replay steps the log's 10 ms rows, the network its own 43 ms
+        self.assertAlmostEqual(replayed, th.tw, delta=0.05)
+        # the same run continued in one piece reaches 155 C at that minute
+        th2 = cap.Thermal(self.RE40, 0.299)
+        th2.advance(100.0, at * 60 - 10.0)
+        self.assertLess(th2.tw, 155)
+        th2.advance(100.0, 10.0)
+        self.assertGreaterEqual(th2.tw, 155 - 0.05)
+        none, _ = cap.minutes_to_max(self.RE40, 0.299, times, [0.0] * len(times), 0.0, 60.0, 120)
+        self.assertIsNone(none)
+
+    def test_steps_of_a_ten_minute_walk(self):
+        class A:
+            minutes = 10
+        # walk_fast slowed 3.437 x: 2.062 s a step, 290 steps + the closing one
+        self.assertEqual(cap.thermal_steps(A, 2.062345), 290)
+        self.assertGreaterEqual((cap.thermal_steps(A, 2.062345) + 1) * 2.062345, 600)
+        A.minutes = 60
+        with self.assertRaises(SystemExit):
+            cap.thermal_steps(A, 2.0)
+
+
 class PlannedTurn(unittest.TestCase):
     def test_turn_in_places_plan(self):
         # turn_in_place: 18 steps of 15 deg reach 180.8 deg (docs/WALKING.md)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <utility>
 
 #include "params.h"
@@ -129,6 +130,10 @@ void FootstepPlan::Retime() {
 
 namespace {
 constexpr double kDegToRad = M_PI / 180.0;
+// the most steps of a regular walk: a parameter's range, not a robot limit
+// (1000 steps of 2 s: a 33-minute walk; a 10-minute walk at the slowed
+// preview gait's 2.06 s a step takes ~300, docs/CAPABILITIES.md)
+constexpr int kMaxSteps = 1000;
 }  // namespace
 
 void ReadStepTiming(const Params& p, StepParams* st) {
@@ -139,8 +144,8 @@ void ReadStepTiming(const Params& p, StepParams* st) {
 
 void ReadRegularWalk(const Params& p, StepParams* st) {
   st->steps = p.Int("gait.steps", st->steps);
-  if (st->steps < 0 || st->steps > 200) {
-    p.Fail("gait.steps", "expected 0..200");
+  if (st->steps < 0 || st->steps > kMaxSteps) {
+    p.Fail("gait.steps", "expected 0.." + std::to_string(kMaxSteps));
   }
   st->step_length = p.Double("gait.step_length", st->step_length, -0.3, 0.3);
   st->step_width = p.Double("gait.step_width", st->step_width, 0.12, 0.4);

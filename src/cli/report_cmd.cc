@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "analytic/motor_load.h"
@@ -250,7 +251,8 @@ void WritePlaneDensity(const LogTable& log, int c_rpm, int c_current, double kM,
 // of the samples per cell), the motoring and braking voltage lines at 25 C,
 // the current limit and the rated torque; then winding temperature and
 // electrical power over time. The density files go to `img`.
-std::vector<Plot> DrivePlots(const Run& run, const std::string& img) {
+std::vector<Plot> DrivePlots(const Run& run, const LogTable& log,
+                             const std::string& img) {
   std::vector<Plot> plots;
   const nlohmann::json d = run.sum.value("drives", nlohmann::json());
   if (!d.is_object() || d.value("model", "") != "dc_motor") return plots;
@@ -265,18 +267,12 @@ std::vector<Plot> DrivePlots(const Run& run, const std::string& img) {
              "power [W]",
              {},
              "unset arrow"};
-  LogTable log;
-  bool read = false;
   for (const char* j : {"knee", "ankle_pitch", "thigh", "waist_roll",
                         "waist_yaw", "ankle_roll"}) {
     const std::string n = std::string("left_") + j;
     if (!joints.contains(n) || !joints[n].contains("kM_nm_per_a") ||
         !Has(run.cols, n + "_current"))
       continue;
-    if (!read) {
-      log = ReadLog(run.csv);
-      read = true;
-    }
     const nlohmann::json& v = joints[n];
     const double kM = v["kM_nm_per_a"], kn = v["kn_rpm_per_v"],
                  R = v["resistance_ohm"], U = v["supply_voltage_v"],
@@ -324,6 +320,169 @@ std::vector<Plot> DrivePlots(const Run& run, const std::string& img) {
   if (!temp.series.empty()) {
     plots.push_back(temp);
     plots.push_back(power);
+  }
+  return plots;
+}
+
+// the leg-pitch drive groups whose two motors share one torque-speed
+// figure (EnvelopePlots)
+constexpr const char* kLegPitchGroups[] = {"thigh", "knee", "ankle_pitch"};
+
+// one side's operating points for EnvelopePlots: every sample's cell of a
+// kPointGrid x kPointGrid grid over the plot [-x, x] x [-y, y] is drawn
+// once, at the first sample in it (so a long log's extremes all show while
+// the file stays small), to `csv` as rpm,torque_nm
+constexpr int kPointGrid = 500;
+size_t WriteOperatingPoints(const LogTable& log, int c_rpm, int c_current,
+                            double kM, double x, double y,
+                            const std::string& csv) {
+  std::vector<char> seen(kPointGrid * kPointGrid, 0);
+  const auto cell = [](double v, double half) {
+    const int b =
+        static_cast<int>(std::floor((v + half) / (2 * half) * kPointGrid));
+    return std::clamp(b, 0, kPointGrid - 1);
+  };
+  std::ofstream f(csv);
+  f << "rpm,torque_nm\n";
+  f.precision(17);  // round-trip: the points are the log's own
+  size_t written = 0;
+  for (size_t k = 0; k < log.rows(); ++k) {
+    const double* r = log.row(k);
+    const double rpm = r[c_rpm], torque = kM * r[c_current];
+    char& s = seen[cell(torque, y) * kPointGrid + cell(rpm, x)];
+    if (s) continue;
+    s = 1;
+    f << rpm << "," << torque << "\n";
+    ++written;
+  }
+  if (!f) throw Error("report: cannot write '" + csv + "'");
+  return written;
+}
+
+// why a run has no leg-pitch torque-speed figures ("" if it has them)
+std::string NoEnvelopeReason(const Run& run) {
+  const nlohmann::json d = run.sum.value("drives", nlohmann::json());
+  const std::string model =
+      d.is_object() ? d.value("model", std::string("none"))
+                    : std::string("none (no drives in summary.json)");
+  if (model != "dc_motor") {
+    return "this run's drives are '" + model +
+           "' (summary.json drives.model): an ideal drive has no motor "
+           "speed, current or voltage line to plot; run it with `drives: "
+           "dc_motor` (the default)";
+  }
+  for (const char* g : kLegPitchGroups) {
+    for (const char* side : {"left_", "right_"}) {
+      const std::string n = side + std::string(g);
+      if (d["joints"].contains(n) && d["joints"][n].contains("kM_nm_per_a") &&
+          Has(run.cols, n + "_motor_rpm") && Has(run.cols, n + "_current"))
+        return "";
+    }
+  }
+  return "no leg-pitch joint (thigh, knee, ankle pitch) has a DC motor with "
+         "its _motor_rpm and _current columns in log.csv";
+}
+
+// with dc_motor drives, per leg-pitch group (thigh, knee, ankle pitch) one
+// figure of both sides' motors on the torque-speed plane: the run's
+// operating points (log.csv `_motor_rpm` against kM `_current`, the motor's
+// torque at the shaft) against the drive's envelope from summary.json: the
+// lines of the supply voltage U at 25 C (torque kM (+-U - n / kn) / R: from
+// the no-load speed kn U to the stall torque kM U / R, motoring and
+// braking), the current limit kM I_lim, the rated (continuous) torque, and
+// the speed limits at the shaft where the drive has them (the gearhead's
+// input, the RV's or Harmonic Drive's input x the gearhead ratio)
+std::vector<Plot> EnvelopePlots(const Run& run, const LogTable& log,
+                                const std::string& img) {
+  std::vector<Plot> plots;
+  if (!NoEnvelopeReason(run).empty()) return plots;
+  const nlohmann::json& joints = run.sum["drives"]["joints"];
+  for (const char* g : kLegPitchGroups) {
+    std::vector<std::string> sides;
+    for (const char* side : {"left_", "right_"}) {
+      const std::string n = side + std::string(g);
+      if (joints.contains(n) && joints[n].contains("kM_nm_per_a") &&
+          Has(run.cols, n + "_motor_rpm") && Has(run.cols, n + "_current"))
+        sides.push_back(n);
+    }
+    if (sides.empty()) continue;
+    // the envelope is the first side's (drive_overrides act on a group,
+    // both sides alike)
+    const nlohmann::json& v = joints[sides[0]];
+    const double kM = v["kM_nm_per_a"], kn = v["kn_rpm_per_v"],
+                 R = v["resistance_ohm"], U = v["supply_voltage_v"],
+                 I = v["current_limit_a"], M = v["rated_torque_nm"];
+    const double n_in = v.value("max_input_speed_rpm", 0.0),
+                 n_red = v.value("reducer_max_motor_speed_rpm", 0.0);
+    // the plot: every limit and every sample inside, with a margin
+    constexpr double kMargin = 1.15;
+    double x = std::max({kn * U, n_in, n_red}), y = kM * I;
+    for (const std::string& n : sides) {
+      const int c_rpm = log.Require(n + "_motor_rpm"),
+                c_cur = log.Require(n + "_current");
+      const double kMs = joints[n]["kM_nm_per_a"];
+      for (size_t k = 0; k < log.rows(); ++k) {
+        x = std::max(x, std::fabs(log.row(k)[c_rpm]));
+        y = std::max(y, std::fabs(kMs * log.row(k)[c_cur]));
+      }
+    }
+    x *= kMargin;
+    y *= kMargin;
+    std::ostringstream e;
+    e << "unset arrow\nset xrange [" << -x << ":" << x << "]\n"
+      << "set yrange [" << -y << ":" << y << "]\n";
+    for (double u : {U, -U}) {
+      const double a = std::max(-x, kn * (u - y * R / kM)),
+                   b = std::min(x, kn * (u + y * R / kM));
+      if (a >= b) continue;
+      e << "set arrow from " << a << "," << kM * (u - a / kn) / R << " to " << b
+        << "," << kM * (u - b / kn) / R << " nohead lc rgb 'red' lw 2 front\n";
+    }
+    for (double t : {kM * I, -kM * I}) {
+      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
+        << " nohead lc rgb 'orange' lw 2 front\n";
+    }
+    for (double t : {M, -M}) {
+      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
+        << " nohead lc rgb 'dark-green' dt 2 lw 1.5 front\n";
+    }
+    std::string limits;
+    for (const auto& [n, what, colour] :
+         {std::tuple<double, const char*, const char*>{
+              n_in, "gearhead input limit", "purple"},
+          {n_red, "reducer input limit", "brown"}}) {
+      if (n <= 0) continue;
+      for (double w : {n, -n}) {
+        e << "set arrow from " << w << "," << -y << " to " << w << "," << y
+          << " nohead lc rgb '" << colour << "' dt 4 lw 1.5 front\n";
+      }
+      limits += std::string(", ") + what + " " + report::Format(n, "%.0f") +
+                " rpm (" + colour + ")";
+    }
+    Plot p{"drive_envelope_" + std::string(g) + ".png",
+           std::string(g) + " motors " + Text(v["motor"]) + " at " +
+               report::Format(U, "%g") + " V: operating points (both sides)\n" +
+               report::Format(U, "%g") + " V line at 25 C (red, no-load " +
+               report::Format(kn * U, "%.0f") + " rpm, stall " +
+               report::Format(kM * U / R, "%.3g") + " N m), current limit " +
+               report::Format(kM * I, "%.3g") + " N m (orange), rated " +
+               report::Format(M, "%.3g") + " N m (green)" + limits,
+           "motor torque kM I [N m]",
+           {},
+           e.str()};
+    for (const std::string& n : sides) {
+      const std::string csv = img + "/drive_envelope_" + n + ".csv";
+      WriteOperatingPoints(log, log.Require(n + "_motor_rpm"),
+                           log.Require(n + "_current"),
+                           joints[n]["kM_nm_per_a"], x, y, csv);
+      p.series.push_back({"torque_nm", n, csv,
+                          n.rfind("left_", 0) == 0
+                              ? "points pt 7 ps 0.3 lc rgb '#1f77b4'"
+                              : "points pt 7 ps 0.3 lc rgb '#d62728'",
+                          "rpm"});
+    }
+    p.xlabel = "motor speed [rpm]";
+    plots.push_back(p);
   }
   return plots;
 }
@@ -503,12 +662,23 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
   // the plots
   std::vector<Plot> plots = TimePlots(run);
   plots.insert(plots.begin(), TopView(run));
-  for (const Plot& p : DrivePlots(run, img)) plots.push_back(p);
+  // the drives' figures read the whole log (once: a 10-minute log is
+  // 120 000 rows)
+  const nlohmann::json drives = run.sum.value("drives", nlohmann::json());
+  const LogTable log =
+      drives.is_object() && drives.value("model", "") == "dc_motor"
+          ? ReadLog(run.csv)
+          : LogTable{};
+  for (const Plot& p : DrivePlots(run, log, img)) plots.push_back(p);
+  const std::string no_envelope = NoEnvelopeReason(run);
+  const std::vector<Plot> envelope =
+      no_envelope.empty() ? EnvelopePlots(run, log, img) : std::vector<Plot>{};
   const std::vector<Plot> compared =
       compare ? ComparedPlots(run, other) : std::vector<Plot>{};
   report::RunGnuplot(img + "/plots.gp",
                      report::GnuplotPreamble() +
                          report::GnuplotPlots(run.csv, img, plots) +
+                         report::GnuplotPlots(run.csv, img, envelope) +
                          report::GnuplotPlots(run.csv, img, compared),
                      img + "/gnuplot.log", "report");
 
@@ -517,6 +687,24 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
   SummarySection(run, &page);
   if (compare) ComparedSection(run, other, compared, &page);
   if (run.sum.contains("joints")) MotorSection(run, &page);
+  page.Heading(2, "Leg-pitch drives on their torque-speed planes");
+  if (envelope.empty()) {
+    page.Paragraph(
+        "No torque-speed figures: " + report::Escape(no_envelope) + ".", "bad");
+  } else {
+    page.Paragraph(
+        "Each figure: both sides' motors of one leg-pitch drive group, every "
+        "logged sample (motor speed, motor torque kM I at the shaft; one "
+        "point per occupied cell of a " +
+        std::to_string(kPointGrid) + " × " + std::to_string(kPointGrid) +
+        " grid over the plot) against the drive's envelope. Outside the red "
+        "lines the supply cannot drive the current; outside the orange ones "
+        "the amplifier limits it.");
+  }
+  for (const Plot& p : envelope) {
+    page.Heading(3, p.title);
+    page.Image("report/" + p.file);
+  }
   for (const Plot& p : plots) {
     page.Heading(2, p.file == "path.png" ? "Top view" : p.title);
     page.Image("report/" + p.file);
@@ -526,7 +714,7 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
              "summary.json.",
              "report");
   std::fprintf(stderr, "kubir report: wrote %s (%zu plots)\n", out.c_str(),
-               plots.size() + compared.size());
+               plots.size() + envelope.size() + compared.size());
 }
 
 void Register(CLI::App& app) {

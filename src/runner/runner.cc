@@ -1256,6 +1256,15 @@ std::string Runner::Impl::DrivesJson(const RunSummary& sum) const {
       j["supply_voltage_v"] = a.drive.spec().supply_voltage;
       j["current_limit_a"] = a.drive.spec().current_limit;
       j["rated_torque_nm"] = a.rated_torque;
+      // the reductions' speed limits at the motor shaft (the report's
+      // torque-speed plane): the gearhead's input, the RV's or Harmonic
+      // Drive's input times the gearhead ratio
+      if (a.max_input_speed > 0)
+        j["max_input_speed_rpm"] = a.max_input_speed / kRpmToRadS;
+      if (a.reducer_max_input_speed > 0)
+        j["reducer_max_motor_speed_rpm"] = a.reducer_max_input_speed *
+                                           (a.gearhead > 0 ? a.gearhead : 1) /
+                                           kRpmToRadS;
       j["peak_winding_temp_c"] = a.peak_temperature;
       j["winding_temp_margin_c"] = mo.T_max - a.peak_temperature;
       j["electrical_energy_j"] = a.energy;
