@@ -71,7 +71,7 @@ GAIT = "controller.params.gait."
 # a fallen walk's last seconds are the fall, not the walk [s]
 FALL_MARGIN = 5.0
 # the walk controller's largest `gait.steps`
-MAX_WALK_STEPS = 200
+MAX_WALK_STEPS = 1000
 # the drive model's ambient [C] and copper's resistance coefficient [1/K]
 # (model/README.md "Drives", MOTORS.md §6)
 AMBIENT = 25.0
@@ -513,8 +513,8 @@ def write_csv(path, head, rows):
 
 # --------------------------------------------------------------- thermal
 def read_motor_thermal():
-    """name -> (Rth1 + Rth2 [K/W], T_max [C]) from model/motors.csv"""
-    return {n: (float(r["Rth1"]) + float(r["Rth2"]), float(r["T_max"]))
+    """name -> {Rth1, Rth2 [K/W], tau_w, tau_m [s], T_max [C]} from model/motors.csv"""
+    return {n: {k: float(r[k]) for k in ("Rth1", "Rth2", "tau_w", "tau_m", "T_max")}
             for n, r in read_catalogue().items()}
 
 
@@ -526,14 +526,69 @@ def steady_winding(i2, r25, rth, ambient=AMBIENT):
     return math.inf if den <= 0 else (ambient + k * (1 - 25 * COPPER_ALPHA)) / den
 
 
+class Thermal:
+    """the drive model's two-node winding / housing network (src/analytic/
+    drive.cc, MOTORS.md §6): P = R25 (1 + a (Tw - 25)) I^2 into the winding,
+    Rth1 to the housing, Rth2 to the ambient, explicit Euler"""
+
+    def __init__(self, motor, r25, ambient=AMBIENT):
+        self.m, self.r25, self.ambient = motor, r25, ambient
+        self.tw = self.th = ambient
+        # the drive model's own step bound: 1e-3 of the fastest time constant
+        self.h = 1e-3 * min(motor["tau_w"], motor["tau_m"])
+
+    def advance(self, i2, dt):
+        """dt [s] at a mean I^2 [A^2], in steps of at most h"""
+        n = max(1, math.ceil(dt / self.h))
+        m, h = self.m, dt / n
+        cw, ch = m["tau_w"] / m["Rth1"], m["tau_m"] / m["Rth2"]
+        for _ in range(n):
+            p = self.r25 * (1 + COPPER_ALPHA * (self.tw - 25)) * i2
+            q_wh = (self.tw - self.th) / m["Rth1"]
+            q_ha = (self.th - self.ambient) / m["Rth2"]
+            self.tw += h * (p - q_wh) / cw
+            self.th += h * (q_wh - q_ha) / ch
+
+
+def minutes_to_max(motor, r25, times, currents, i2_after, t_from, horizon_min):
+    """the network run over the log's currents up to time t_from, then at a
+    constant I^2 (the walk's last minute) on: (minutes from the start when
+    the winding reaches T_max, or None within horizon_min; the winding at
+    t_from by this replay, to set against the log's own)"""
+    th = Thermal(motor, r25)
+    at = None
+    for k in range(1, len(times)):
+        if times[k] > t_from:
+            break
+        th.advance(currents[k] ** 2, times[k] - times[k - 1])
+        if at is None and th.tw >= motor["T_max"]:
+            at = times[k] / 60
+    replayed = th.tw
+    t, step = t_from, 10.0  # [s] the extrapolation's reporting step
+    while at is None and t < horizon_min * 60:
+        th.advance(i2_after, step)
+        t += step
+        if th.tw >= motor["T_max"]:
+            at = t / 60
+    return at, replayed
+
+
+def thermal_steps(a, period):
+    """the regular walk's steps for a walk of a.minutes at `period` per step:
+    the walk from the first lift-off to the last touchdown ((steps + 1)
+    periods, the closing step included) at least a.minutes long"""
+    steps = max(1, math.ceil(a.minutes * 60 / period) - 1)
+    if steps > MAX_WALK_STEPS:
+        sys.exit("capability.py: thermal: %g min at %.3f s a step needs %d steps, more than the "
+                 "walk controller's %d" % (a.minutes, period, steps, MAX_WALK_STEPS))
+    return steps
+
+
 def cmd_thermal(a):
     ss, ds = timing(a, a.scale)
     period = ss + ds
-    g = a.tree["controller"]["params"]["gait"]
-    steps = max(1, int((a.minutes * 60 - g.get("start_time", 1.0) - g.get("start_hold", 0.3)
-                        - g.get("stop_time", 0.8) - SETTLE_TIME) / period) - 1)
-    steps = min(steps, MAX_WALK_STEPS)
-    duration = min(a.minutes * 60, walk_duration(a, period, steps))
+    steps = thermal_steps(a, period)
+    duration = walk_duration(a, period, steps)
     point = {GAIT + "steps": steps, GAIT + "step_length": a.length,
              GAIT + "single_support_time": round(ss, 6), GAIT + "double_support_time": round(ds, 6),
              "duration": round(duration, 3)}
@@ -546,7 +601,6 @@ def cmd_thermal(a):
     thermal = read_motor_thermal()
     rows = []
     t = log["time"]
-    last_min = next(i for i in range(len(t)) if t[i] >= t[-1] - 60)
     # the walk's steady state: mean I^2 over its last minute of walking
     # (before the closing step, or before the fall's last FALL_MARGIN)
     end_t = t[-1] - (FALL_MARGIN if summary.get("fell") else SETTLE_TIME)
@@ -556,22 +610,43 @@ def cmd_thermal(a):
         col, cur = log.get(j + "_winding_temp"), log.get(j + "_current")
         if not col or d.get("winding_temp_margin_c") is None or d.get("motor") not in thermal:
             continue
+        motor = thermal[d["motor"]]
         t_max = d["peak_winding_temp_c"] + d["winding_temp_margin_c"]
         over = next((t[i] for i in range(len(col)) if col[i] >= t_max), None)
         i2 = sum(c * c for c in cur[walk_min:walk_end]) / max(1, walk_end - walk_min)
-        steady = steady_winding(i2, d["resistance_ohm"], thermal[d["motor"]][0])
+        steady = steady_winding(i2, d["resistance_ohm"], motor["Rth1"] + motor["Rth2"])
+        # past the walk: the network at the last minute's I^2 (only when
+        # the walk itself did not reach the maximum and its steady state lies above)
+        extrapolated, replayed = None, None
+        if over is None and steady > t_max:
+            extrapolated, replayed = minutes_to_max(motor, d["resistance_ohm"], t, cur, i2,
+                                                    t[walk_end], a.horizon)
         rows.append([j, "%.1f" % col[-1], "%.1f" % max(col), "%.1f" % t_max,
-                     "%.2f" % (col[-1] - col[last_min]), "%.1f" % steady,
-                     fmt(over / 60 if over is not None else None, "%.2f")])
+                     "%.2f" % (col[walk_end] - col[walk_min]), "%.1f" % steady,
+                     fmt(over / 60 if over is not None else None, "%.2f"),
+                     fmt(extrapolated, "%.1f"),
+                     fmt(replayed - col[walk_end] if replayed is not None else None, "%.2f")])
     rows.sort(key=lambda r: -float(r[5]))
     write_csv(os.path.join(a.out, "thermal.csv"),
               ["joint", "end_c", "peak_c", "max_c", "rise_last_minute_k", "steady_state_c",
-               "minutes_to_max"], rows)
-    print("thermal: %d steps of %g m at %.3f s per step, %.2f min simulated: %s" %
-          (steps, a.length, period, duration / 60, reason or "completed, no fall"))
-    print("joint, end C, peak C, max C, rise in the last minute K, steady state C, minutes to max")
+               "minutes_to_max", "minutes_to_max_extrapolated", "replay_error_k"], rows)
+    walked = t[walk_end] / 60
+    print("thermal: %d steps of %g m at %.3f s per step, %.2f min simulated (%.2f walking): %s" %
+          (steps, a.length, period, duration / 60, walked, reason or "completed, no fall"))
+    print("joint, end C, peak C, max C, rise over the walk's last minute K, steady state C,"
+          " minutes to max"
+          " (in the walk), minutes to max (extrapolated at the last minute's I^2, up to %g),"
+          " replay error K" % a.horizon)
     for r in rows[:8]:
         print("  " + ", ".join(r))
+    first = [(float(r[6]), r[0], "in the walk") for r in rows if r[6]]
+    first += [(float(r[7]), r[0], "extrapolated") for r in rows if r[7]]
+    if first:
+        m, j, how = min(first)
+        print("first winding at its maximum: %s after %.2f min (%s)" % (j, m, how))
+    else:
+        print("no winding reaches its maximum (in the walk, or within %g min at its last minute's "
+              "current)" % a.horizon)
 
 
 # ------------------------------------------------------- stairs and slope
@@ -721,7 +796,9 @@ def main():
     common(p, "walk_forward", 0)
     p.add_argument("--length", type=float, required=True)
     p.add_argument("--scale", type=float, required=True)
-    p.add_argument("--minutes", type=float, default=10)
+    p.add_argument("--minutes", type=float, default=10, help="the walk's length (steps from the pace)")
+    p.add_argument("--horizon", type=float, default=120,
+                   help="minutes to extrapolate a winding towards its maximum")
     for kind, base, mx, tol in (("stairs", "stairs_%s", 0.30, 0.01), ("slope", "slope_%s", 30.0, 1.0)):
         p = sub.add_parser(kind, help="the highest stair" if kind == "stairs" else "the steepest slope")
         common(p, None, tol)
