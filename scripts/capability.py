@@ -8,6 +8,8 @@
   scripts/capability.py slope   --out DIR --way up|down [--max 30] [--scale S] [common options]
   scripts/capability.py turn    --out DIR [--turn-deg 15] [--scales 0.5:8] [common options]
   scripts/capability.py cot     DIR      (a `walk` folder: cost of transport against cruise speed)
+  scripts/capability.py report  DIR      (a `walk` folder: DIR/report.html, the fastest walk per
+                                design against the lead, the table, the best design's knee)
 
 Common options: --drives dc_motor|ideal (default dc_motor), --drive GROUP.KEY=VALUE
 (drive_overrides, e.g. knee.screw_lead=0.004, knee.motor=RE50_578296), --set PATH=VALUE
@@ -770,6 +772,189 @@ def cmd_cot(a):
         print("%s,%s,%s,%s" % (r["cruise_speed_mps"], r["cost_of_transport"], r["step_length_m"], r["time_scale"]))
 
 
+# ----------------------------------------------------------------- report
+def design_label(head, values):
+    """a design's short name: its motors (one per distinct motor), voltages
+    and other values, the lead left out when it is the plot's x"""
+    parts = []
+    for h, v in zip(head, values):
+        key = h.split(".")[-1]
+        if key == "motor" and v in [p.split(" ")[0] for p in parts]:
+            continue
+        if key == "motor":
+            parts.append(v)
+        elif key == "supply_voltage":
+            parts.append("%s V" % v) if ("%s V" % v) not in parts else None
+        elif key == "current_limit":
+            continue  # follows the motor (drive_motor.yaml's rule)
+        else:
+            parts.append("%s=%s" % (key, v))
+    return ", ".join(parts) or "the base"
+
+
+def html_escape(text):
+    return str(text).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+def gnuplot_string(text):
+    """a double-quoted gnuplot string: every character but letters, digits
+    and inert marks as an octal escape (src/report/plot.cc's rule)"""
+    inert = set(" ,.-_+=:/()[]%!?^*~<>|{}")
+    return '"' + "".join(c if c.isalnum() and c.isascii() or c in inert else
+                         "".join("\\%03o" % b for b in c.encode()) for c in text) + '"'
+
+
+def run_gnuplot(script, path, log):
+    with open(path, "w") as f:
+        f.write(script)
+    with open(path) as f, open(log, "w") as err:
+        r = subprocess.run(["gnuplot"], stdin=f, stdout=subprocess.DEVNULL, stderr=err)
+    if r.returncode != 0:
+        sys.exit("capability.py: report: gnuplot failed on %s (its messages: %s)" % (path, log))
+
+
+def best_designs(limits, head):
+    """per design (its values, in first-seen order) the walk_limits row of
+    its fastest sustained walk over the step lengths, or None"""
+    out = {}
+    for r in limits:
+        key = tuple(r[h] for h in head)
+        out.setdefault(key, None)
+        if r["cruise_speed_mps"] and (out[key] is None or float(r["cruise_speed_mps"])
+                                      > float(out[key]["cruise_speed_mps"])):
+            out[key] = r
+    return out
+
+
+def best_run_folder(walk_rows, head, row):
+    """the run folder of a walk_limits row's sustained sample"""
+    for w in walk_rows:
+        if (all(w[h] == row[h] for h in head) and w["sustained"] == "yes"
+                and w["step_length_m"] == row["step_length_m"]
+                and abs(float(w["time_scale"]) / float(row["sustained_scale"]) - 1) < 1e-6):
+            return w["folder"]
+    return None
+
+
+def cmd_report(a):
+    """DIR/report.html of a `walk` folder (with or without --design): the
+    fastest sustained walk of each design against the screw lead, one curve
+    per motor (or a bar per design without a lead axis), the table, and the
+    best design's knee on its torque-speed plane (`kubir report` of that run)"""
+    limits_path = os.path.join(a.folder, "walk_limits.csv")
+    if not os.path.exists(limits_path):
+        sys.exit("capability.py: report: %s: no walk_limits.csv (not a finished `capability.py "
+                 "walk` folder)" % a.folder)
+    with open(limits_path, newline="") as f:
+        limits = list(csv.DictReader(f))
+    with open(os.path.join(a.folder, "walk.csv"), newline="") as f:
+        walk_rows = list(csv.DictReader(f))
+    if not limits:
+        sys.exit("capability.py: report: %s has no rows" % limits_path)
+    cols = list(limits[0].keys())
+    head = cols[:cols.index("added_motor_mass_kg")]
+    img = os.path.join(a.folder, "report")
+    os.makedirs(img, exist_ok=True)
+    best = best_designs(limits, head)
+    lead = next((h for h in head if h.endswith("screw_lead")), None)
+    others = [h for h in head if h != lead]
+    gp = ["set datafile separator ','",
+          "set terminal pngcairo size 1000,480 font 'sans,10' noenhanced",
+          "set grid lc rgb '#dddddd'", "set key outside right top",
+          "set output %s" % gnuplot_string(os.path.join(img, "fastest_walk.png")),
+          "set ylabel 'fastest sustained cruise speed [m/s]'", "set yrange [0:*]"]
+    if lead:
+        groups = {}
+        for key, r in best.items():
+            g = tuple(v for h, v in zip(head, key) if h != lead)
+            groups.setdefault(g, []).append((float(key[head.index(lead)]) * 1000, r))
+        plots = []
+        for k, (g, pts) in enumerate(groups.items()):
+            data = os.path.join(img, "fastest_walk_%d.csv" % k)
+            with open(data, "w") as f:
+                f.write("lead_mm,cruise_speed_mps\n")
+                for mm, r in sorted(pts, key=lambda p: p[0]):
+                    if r is not None:
+                        f.write("%g,%s\n" % (mm, r["cruise_speed_mps"]))
+            plots.append("%s using 1:2 with linespoints lw 2 pt 7 title %s" %
+                         (gnuplot_string(data), gnuplot_string(design_label(others, g))))
+        gp += ["set xlabel 'leg-pitch screw lead [mm]'",
+               "set title 'Fastest sustained walk within the drives against the screw lead, per motor'",
+               "plot " + ", ".join(plots)]
+    else:
+        data = os.path.join(img, "fastest_walk.csv")
+        with open(data, "w") as f:
+            f.write("index,cruise_speed_mps,label\n")
+            for k, (key, r) in enumerate(best.items()):
+                f.write("%d,%s,%s\n" % (k, r["cruise_speed_mps"] if r else 0,
+                                        design_label(head, key).replace(",", ";")))
+        gp += ["set xlabel 'design'", "set style fill solid 0.6", "set boxwidth 0.6",
+               "set xtics rotate by -20", "set xrange [-0.6:%g]" % (len(best) - 0.4),
+               "set title 'Fastest sustained walk within the drives per design (0: none)'",
+               "plot %s using 1:2:xtic(3) with boxes notitle" % gnuplot_string(data)]
+    run_gnuplot("\n".join(gp) + "\n", os.path.join(img, "design.gp"), os.path.join(img, "gnuplot.log"))
+    # the best design's fastest run, on its torque-speed planes
+    top = max((r for r in best.values() if r), key=lambda r: float(r["cruise_speed_mps"]), default=None)
+    knee = None
+    if top:
+        folder = best_run_folder(walk_rows, head, top)
+        if folder:
+            r = subprocess.run([a.kubir, "report", folder], stdin=subprocess.DEVNULL,
+                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            src = os.path.join(folder, "report", "drive_envelope_knee.png")
+            if r.returncode != 0 or not os.path.exists(src):
+                sys.exit("capability.py: report: `kubir report %s` made no knee figure: %s" %
+                         (folder, r.stderr.strip()))
+            knee = (folder, "best_knee_envelope.png")
+            with open(src, "rb") as f, open(os.path.join(img, knee[1]), "wb") as g:
+                g.write(f.read())
+    # the page
+    h = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>KUBIR-Sim design study</title>",
+         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
+         "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:2px 6px}"
+         "td{text-align:right}</style></head><body>",
+         "<h1>Design study: %s</h1>" % html_escape(os.path.abspath(a.folder)),
+         "<p>Per design the fastest sustained walk within the drives (scripts/capability.py "
+         "walk: the bisection of the gait's time scale per step length; sustained: no fall, "
+         "&ge; %d %% of the planned distance, the model ZMP inside for &ge; %d %% of the planned "
+         "single support, no winding at its maximum; the cruise speed from the log). The "
+         "motors' added mass is both sides' motors of the leg-pitch groups set against the "
+         "model's (model/motors.csv <code>mass</code>), reported, not put on the links.</p>"
+         % (round(DISTANCE_MIN_SHARE * 100), round(ZMP_INSIDE_MIN * 100)),
+         "<img src='report/fastest_walk.png'>", "<h2>The designs</h2><table><tr>"]
+    shown = ["added_motor_mass_kg", "step_length_m", "sustained_scale", "cruise_speed_mps",
+             "cost_of_transport", "most_at_voltage_share", "least_winding_margin_c",
+             "next_faster_scale", "next_faster_reason"]
+    h.append("".join("<th>%s</th>" % html_escape(c) for c in ["design"] + shown) + "</tr>")
+    for key, r in best.items():
+        label = design_label(head, key)
+        if r is None:
+            h.append("<tr><td>%s</td><td colspan='%d'>no sustained walk in the range</td></tr>"
+                     % (html_escape(label), len(shown)))
+            continue
+        bold = " style='font-weight:bold'" if r is top else ""
+        h.append("<tr%s><td>%s</td>%s</tr>" % (bold, html_escape(label), "".join(
+            "<td>%s</td>" % html_escape(r[c]) for c in shown)))
+    h.append("</table>")
+    if knee:
+        h.append("<h2>The best design's knees on their torque-speed plane</h2><p>%s: %s m/s "
+                 "cruise, step %s m at %s &times; the base's step times (run %s; its whole "
+                 "report: %s/report.html)</p><img src='report/%s'>" % (
+                     html_escape(design_label(head, [top[x] for x in head])),
+                     html_escape(top["cruise_speed_mps"]), html_escape(top["step_length_m"]),
+                     html_escape(top["sustained_scale"]), html_escape(knee[0]),
+                     html_escape(os.path.relpath(knee[0], a.folder)), knee[1]))
+    else:
+        h.append("<p>No design walked sustained: no torque-speed figure.</p>")
+    h.append("<p style='color:#777'>Made by <code>scripts/capability.py report</code> from "
+             "walk_limits.csv and walk.csv.</p></body></html>")
+    out = os.path.join(a.folder, "report.html")
+    with open(out + ".partial", "w", encoding="utf-8") as f:
+        f.write("\n".join(h) + "\n")
+    os.replace(out + ".partial", out)
+    print("capability.py report: wrote %s (%d designs)" % (out, len(best)))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -812,9 +997,14 @@ def main():
     p.add_argument("--scales", default="0.5:8")
     p = sub.add_parser("cot", help="cost of transport against cruise speed of a walk folder")
     p.add_argument("folder")
+    p = sub.add_parser("report", help="a walk folder's design-study page (report.html)")
+    p.add_argument("folder")
+    p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
     a = ap.parse_args()
     if a.cmd == "cot":
         return cmd_cot(a)
+    if a.cmd == "report":
+        return cmd_report(a)
     if a.base is None and a.cmd in ("stairs", "slope"):
         a.base = a.base_pattern % a.way
     parse_common(a)

@@ -456,17 +456,27 @@ std::vector<Plot> EnvelopePlots(const Run& run, const LogTable& log,
         e << "set arrow from " << w << "," << -y << " to " << w << "," << y
           << " nohead lc rgb '" << colour << "' dt 4 lw 1.5 front\n";
       }
-      limits += std::string(", ") + what + " " + report::Format(n, "%.0f") +
+      limits += std::string("; ") + what + " " + report::Format(n, "%.0f") +
                 " rpm (" + colour + ")";
     }
+    // the envelope's figures in a label inside the plot (the title holds
+    // only what the figure is)
+    const std::string line1 = report::Format(U, "%g") +
+                              " V line at 25 C (red): no-load " +
+                              report::Format(kn * U, "%.0f") + " rpm, stall " +
+                              report::Format(kM * U / R, "%.3g") + " N m",
+                      line2 =
+                          "current limit " + report::Format(kM * I, "%.3g") +
+                          " N m (orange); rated " + report::Format(M, "%.3g") +
+                          " N m (green)" + limits;
+    e << "set label 1 " << report::GnuplotString(line1)
+      << " at graph 0.01, graph 0.96 left front\n"
+      << "set label 2 " << report::GnuplotString(line2)
+      << " at graph 0.01, graph 0.90 left front\n";
     Plot p{"drive_envelope_" + std::string(g) + ".png",
            std::string(g) + " motors " + Text(v["motor"]) + " at " +
-               report::Format(U, "%g") + " V: operating points (both sides)\n" +
-               report::Format(U, "%g") + " V line at 25 C (red, no-load " +
-               report::Format(kn * U, "%.0f") + " rpm, stall " +
-               report::Format(kM * U / R, "%.3g") + " N m), current limit " +
-               report::Format(kM * I, "%.3g") + " N m (orange), rated " +
-               report::Format(M, "%.3g") + " N m (green)" + limits,
+               report::Format(U, "%g") +
+               " V, both sides: operating points against the envelope",
            "motor torque kM I [N m]",
            {},
            e.str()};
