@@ -856,8 +856,10 @@ def cmd_report(a):
     img = os.path.join(a.folder, "report")
     os.makedirs(img, exist_ok=True)
     best = best_designs(limits, head)
-    lead = next((h for h in head if h.endswith("screw_lead")), None)
-    others = [h for h in head if h != lead]
+    # the lead axis: the first screw_lead path (a file may set it per group)
+    leads = [h for h in head if h.endswith("screw_lead")]
+    lead = leads[0] if leads else None
+    others = [h for h in head if h not in leads]
     gp = ["set datafile separator ','",
           "set terminal pngcairo size 1000,480 font 'sans,10' noenhanced",
           "set grid lc rgb '#dddddd'", "set key outside right top",
@@ -866,7 +868,7 @@ def cmd_report(a):
     if lead:
         groups = {}
         for key, r in best.items():
-            g = tuple(v for h, v in zip(head, key) if h != lead)
+            g = tuple(v for h, v in zip(head, key) if h not in leads)
             groups.setdefault(g, []).append((float(key[head.index(lead)]) * 1000, r))
         plots = []
         for k, (g, pts) in enumerate(groups.items()):

@@ -367,6 +367,20 @@ TEST(SweepFile, ShippedDriveSweepsSetTheLegPitchDrives) {
     EXPECT_EQ(o.supply_voltage, 24) << o.group;
     EXPECT_EQ(o.current_limit, 42.1) << o.group;
   }
+
+  // zip: a (motor, lead) a point, 4 motors x 5 leads, the lead on the six
+  // screws (per group) and the motor on the knees and ankles
+  const Sweep lm = kubir::LoadSweep(kDir + "/drive_lead_motor.yaml");
+  ASSERT_EQ(lm.points.size(), 20u);
+  const kubir::Scenario p13 = PointScenario(lm, 13);  // RE 50 24 V, 8 mm
+  ASSERT_EQ(p13.drives.overrides.size(), 3u);
+  for (const kubir::DriveOverride& o : p13.drives.overrides) {
+    EXPECT_EQ(o.screw_lead, 0.008) << o.group;
+    if (o.group == "thigh") continue;  // keeps its RE 35
+    EXPECT_EQ(o.motor, "RE50_578296") << o.group;
+    EXPECT_EQ(o.supply_voltage, 24) << o.group;
+    EXPECT_EQ(o.current_limit, 42.1) << o.group;
+  }
 }
 
 // model_overrides keys have documented defaults: a sweep reaches them
