@@ -8,6 +8,8 @@
   scripts/capability.py slope   --out DIR --way up|down [--max 30] [--scale S] [common options]
   scripts/capability.py turn    --out DIR [--turn-deg 15] [--scales 0.5:8] [common options]
   scripts/capability.py cot     DIR      (a `walk` folder: cost of transport against cruise speed)
+  scripts/capability.py check   ROWS --out DIR [--long] [--only NAME]  (the table's rows hold:
+                                scenarios/capability/rows.yaml, each row at its recorded figure)
   scripts/capability.py report  DIR      (a `walk` folder: DIR/report.html, the fastest walk per
                                 design against the lead, the table, the best design's knee)
 
@@ -772,6 +774,256 @@ def cmd_cot(a):
         print("%s,%s,%s,%s" % (r["cruise_speed_mps"], r["cost_of_transport"], r["step_length_m"], r["time_scale"]))
 
 
+# -------------------------------------------------- the table's rows' checks
+ROW_KINDS = {
+    # kind: (the figure's keys, the keys `short` may replace)
+    "walk": (("step_length", "time_scale", "steps"), ("steps",)),
+    "thermal": (("step_length", "time_scale", "minutes"), ("minutes",)),
+    "push": (("impulse",), ()),
+    "stairs": (("rise", "time_scale"), ()),
+    "slope": (("angle_deg", "time_scale"), ()),
+    "turn": (("turn_deg", "time_scale"), ()),
+}
+ROW_KEYS = ("name", "row", "kind", "base", "set", "figure", "expect", "short", "measured",
+            "measure")
+PUSH_DIRECTIONS = {"+x": (1, 0), "-x": (-1, 0), "+y": (0, 1), "-y": (0, -1)}
+
+
+class LineLoader(yaml.SafeLoader):
+    """a YAML loader that keeps each mapping's line (as `__line__`, 1-based)"""
+
+
+def _mapping_with_line(loader, node):
+    m = loader.construct_mapping(node, deep=True)
+    m["__line__"] = node.start_mark.line + 1
+    return m
+
+
+LineLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping_with_line)
+
+
+def _plain(v):
+    """a loaded value without the loader's `__line__` keys"""
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items() if k != "__line__"}
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    return v
+
+
+def read_rows(path):
+    """the rows file: [row dict] (every key checked); one message naming
+    file:line, the key and the value, and exit 2, on the first fault"""
+    try:
+        with open(path) as f:
+            doc = yaml.load(f, Loader=LineLoader)
+    except (OSError, yaml.YAMLError) as e:
+        sys.exit("capability.py: %s: %s" % (path, e))
+
+    def fail(line, key, value, why):
+        print("capability.py: %s:%d: %s: %r: %s" % (path, line, key, value, why), file=sys.stderr)
+        sys.exit(2)
+
+    if not isinstance(doc, dict) or not isinstance(doc.get("rows"), list) or not doc["rows"]:
+        fail(1, "rows", None, "expected a list of rows")
+    rows, names = [], set()
+    for r in doc["rows"]:
+        if not isinstance(r, dict):
+            fail(1, "rows", r, "a row is a mapping")
+        line = r["__line__"]
+        for k in r:
+            if k != "__line__" and k not in ROW_KEYS:
+                fail(line, k, r[k], "unknown key (expected one of %s)" % ", ".join(ROW_KEYS))
+        for k in ("name", "kind", "base", "figure"):
+            if k not in r:
+                fail(line, k, None, "missing")
+        if not isinstance(r["name"], str) or not r["name"].replace("_", "").isalnum():
+            fail(line, "name", r["name"], "letters, digits and _ only")
+        if r["name"] in names:
+            fail(line, "name", r["name"], "a second row of that name")
+        names.add(r["name"])
+        if r["kind"] not in ROW_KINDS:
+            fail(line, "kind", r["kind"], "expected one of %s" % ", ".join(ROW_KINDS))
+        keys, short_keys = ROW_KINDS[r["kind"]]
+        fig = r["figure"]
+        if not isinstance(fig, dict):
+            fail(line, "figure", fig, "a mapping")
+        for k in keys:
+            if k not in fig:
+                fail(fig["__line__"], "figure." + k, None, "missing (a %s row needs %s)" %
+                     (r["kind"], ", ".join(keys)))
+        for k in fig:
+            if k != "__line__" and k not in keys:
+                fail(fig["__line__"], "figure." + k, fig[k], "not a key of a %s row" % r["kind"])
+            elif k in ("step_length", "time_scale", "minutes", "rise") and (
+                    not isinstance(fig[k], (int, float)) or isinstance(fig[k], bool) or fig[k] <= 0):
+                fail(fig["__line__"], "figure." + k, fig[k], "a number > 0")
+            elif k in ("steps",) and (not isinstance(fig[k], int) or not 1 <= fig[k] <= MAX_WALK_STEPS):
+                fail(fig["__line__"], "figure." + k, fig[k], "a whole number 1..%d" % MAX_WALK_STEPS)
+            elif k in ("angle_deg", "turn_deg") and (
+                    not isinstance(fig[k], (int, float)) or isinstance(fig[k], bool)):
+                fail(fig["__line__"], "figure." + k, fig[k], "a number")
+        if r["kind"] == "push":
+            imp = fig["impulse"]
+            if not isinstance(imp, dict) or not [k for k in imp if k != "__line__"]:
+                fail(fig["__line__"], "figure.impulse", imp, "a mapping of directions (+x, -x, +y, -y) to N s")
+            for d, j in imp.items():
+                if d == "__line__":
+                    continue
+                if d not in PUSH_DIRECTIONS:
+                    fail(imp["__line__"], "figure.impulse." + str(d), j, "expected +x, -x, +y or -y")
+                if not isinstance(j, (int, float)) or isinstance(j, bool) or j < 0:
+                    fail(imp["__line__"], "figure.impulse." + d, j, "a number >= 0 [N s]")
+        short = r.get("short")
+        if short is not None:
+            if not isinstance(short, dict):
+                fail(line, "short", short, "a mapping (of %s)" % (", ".join(short_keys) or "nothing"))
+            for k in short:
+                if k != "__line__" and k not in short_keys:
+                    fail(short["__line__"], "short." + k, short[k], "a %s row's short check may set "
+                         "only %s" % (r["kind"], ", ".join(short_keys) or "nothing"))
+        if r.get("expect", "ok") not in ("ok", "fails"):
+            fail(line, "expect", r["expect"], "expected ok or fails")
+        if not isinstance(r.get("set", {}), dict):
+            fail(line, "set", r["set"], "a mapping of dotted paths to values")
+        rows.append(_plain(r))
+    return rows
+
+
+def row_checks(row, long):
+    """a row's runs: [(label, point, judge)], judge(summary, folder) -> reason
+    or None (ok); the figure, with `short`'s keys unless `long`"""
+    fig = dict(row["figure"])
+    if not long:
+        fig.update(row.get("short") or {})
+    _, tree = base_tree(os.path.join(SOURCE, row["base"]) if os.sep in row["base"] else row["base"])
+
+    class A:  # the base, as the measurement's commands see it
+        pass
+    a = A()
+    a.tree = tree
+    kind = row["kind"]
+    if kind in ("walk", "thermal"):
+        ss, ds = timing(a, fig["time_scale"])
+        if kind == "walk":
+            steps = fig["steps"]
+        else:
+            a.minutes = fig["minutes"]
+            steps = thermal_steps(a, ss + ds)
+        point = {GAIT + "steps": steps, GAIT + "step_length": fig["step_length"],
+                 GAIT + "single_support_time": round(ss, 6),
+                 GAIT + "double_support_time": round(ds, 6),
+                 "duration": walk_duration(a, ss + ds, steps)}
+        planned = steps * fig["step_length"]
+
+        def judge(summary, folder):
+            if kind == "thermal":
+                reason = common_faults(summary)
+                walked = summary.get("distance_forward_m") or 0
+                if reason is None and walked < DISTANCE_MIN_SHARE * planned:
+                    reason = "walked %.3f m of %.3f m" % (walked, planned)
+                return reason
+            log_path = os.path.join(folder, "log.csv")
+            log = read_log(log_path, ("_power",)) if os.path.exists(log_path) else None
+            return judge_walk(summary, log, planned)[1]["reason"]
+        label = "%d steps of %g m at %g x" % (steps, fig["step_length"], fig["time_scale"])
+        if kind == "thermal":
+            label += " (%g min)" % fig["minutes"]
+        return [(label, point, judge)]
+    if kind == "push":
+        out = []
+        for d, j in fig["impulse"].items():
+            ux, uy = PUSH_DIRECTIONS[d]
+            point = {"disturbances[0].impulse": [ux * j, uy * j, 0]}
+
+            def judge(summary, folder):
+                if summary.get("status") != "completed":
+                    return "run %s: %s" % (summary.get("status"), summary.get("error", ""))
+                if summary.get("fell"):
+                    return "fell %.2f s (%s)" % (summary["fall_time"], summary.get("fall_reason", ""))
+                return None
+            out.append(("%s %g N s" % (d, j), point, judge))
+        return out
+    if kind in ("stairs", "slope"):
+        part = tree["terrain"][0]
+        key = "rise" if kind == "stairs" else "angle_deg"
+        v, scale = fig[key], fig["time_scale"]
+        ss, ds = timing(a, scale)
+        point = {"terrain[0].%s" % key: v, "duration": round(tree["duration"] * scale, 3)}
+        if scale != 1:
+            point[GAIT + "single_support_time"] = round(ss, 6)
+            point[GAIT + "double_support_time"] = round(ds, 6)
+        if kind == "stairs":
+            rise = (-1 if part.get("up", True) is False else 1) * part["count"] * v
+        else:
+            rise = part["length"] * math.sin(math.radians(v))
+        return [("%s %g at %g x" % (key, v, scale), point,
+                 lambda summary, folder: judge_terrain(summary, rise)[1]["reason"])]
+    # turn
+    steps = tree["controller"]["params"]["gait"]["steps"]
+    ss, ds = timing(a, fig["time_scale"])
+    point = {GAIT + "turn_deg": fig["turn_deg"], GAIT + "single_support_time": round(ss, 6),
+             GAIT + "double_support_time": round(ds, 6),
+             "duration": walk_duration(a, ss + ds, steps)}
+    planned = planned_turn(steps, fig["turn_deg"])
+
+    def judge_turn(summary, folder):
+        reason = common_faults(summary) or zmp_fault(summary)
+        turned = (summary.get("walk_end") or {}).get("feet_turned_deg") or 0.0
+        if reason is None and abs(turned) < TURN_MIN_SHARE * abs(planned):
+            reason = "turned %.1f deg of %.1f" % (turned, planned)
+        return reason
+    return [("%g deg a step at %g x" % (fig["turn_deg"], fig["time_scale"]), point, judge_turn)]
+
+
+def cmd_check(a):
+    """every row's check at its recorded figure (the ctest's); exit 1 if one
+    does not hold"""
+    rows = read_rows(a.rows)
+    if a.only:
+        unknown = [n for n in a.only.split(",") if n not in [r["name"] for r in rows]]
+        if unknown:
+            sys.exit("capability.py: check: --only: no row %s in %s" % (", ".join(unknown), a.rows))
+        rows = [r for r in rows if r["name"] in a.only.split(",")]
+    if not a.long:
+        skipped = [r["name"] for r in rows if r.get("short") is None]
+        rows = [r for r in rows if r.get("short") is not None]
+        if skipped:
+            print("check: long only (run with --long): %s" % ", ".join(skipped))
+    os.makedirs(a.out, exist_ok=True)
+    # every run a one-point sweep of its own; up to --jobs at once
+    work = []
+    for r in rows:
+        for k, (label, point, judge) in enumerate(row_checks(r, a.long)):
+            work.append((r, label, point, judge, os.path.join(a.out, "%s_%d" % (r["name"], k))))
+
+    def one(w):
+        r, label, point, judge, name = w
+
+        class S:
+            pass
+        s = S()
+        s.kubir, s.jobs, s.sweep_args = a.kubir, 1, a.sweep_args
+        s.base_path = base_tree(os.path.join(SOURCE, r["base"]) if os.sep in r["base"] else r["base"])[0]
+        s.sets = [(k, yaml_value(v)) for k, v in (r.get("set") or {}).items()]
+        (summary, folder), = run_sweep(s, name, [point])
+        return judge(summary, folder), folder
+
+    from concurrent.futures import ThreadPoolExecutor
+    with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        results = list(pool.map(one, work))
+    failed = 0
+    for (r, label, _, _, _), (reason, folder) in zip(work, results):
+        want_ok = r.get("expect", "ok") == "ok"
+        holds = (reason is None) == want_ok
+        failed += not holds
+        print("%-4s %s: %s: %s (%s)%s" % (
+            "ok" if holds else "FAIL", r["name"], label,
+            reason or "holds", folder, "" if want_ok else " [expected to fail]"))
+    print("check: %d of %d runs hold their row's figure" % (len(work) - failed, len(work)))
+    return 1 if failed else 0
+
+
 # ----------------------------------------------------------------- report
 def design_label(head, values):
     """a design's short name: its motors (one per distinct motor), voltages
@@ -999,6 +1251,14 @@ def main():
     p.add_argument("--scales", default="0.5:8")
     p = sub.add_parser("cot", help="cost of transport against cruise speed of a walk folder")
     p.add_argument("folder")
+    p = sub.add_parser("check", help="every capability row's check at its recorded figure")
+    p.add_argument("rows", help="the rows file (scenarios/capability/rows.yaml)")
+    p.add_argument("--out", required=True)
+    p.add_argument("--long", action="store_true", help="every row at full length")
+    p.add_argument("--only", help="NAME[,NAME]: only these rows")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
+    p.add_argument("sweep_args", nargs="*", help="after --: more `kubir sweep` options")
     p = sub.add_parser("report", help="a walk folder's design-study page (report.html)")
     p.add_argument("folder")
     p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
@@ -1007,6 +1267,8 @@ def main():
         return cmd_cot(a)
     if a.cmd == "report":
         return cmd_report(a)
+    if a.cmd == "check":
+        return cmd_check(a)
     if a.base is None and a.cmd in ("stairs", "slope"):
         a.base = a.base_pattern % a.way
     parse_common(a)
@@ -1021,4 +1283,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

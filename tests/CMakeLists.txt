@@ -114,3 +114,25 @@ add_test(NAME scripts_capability
     $<TARGET_FILE:kubir>
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(scripts_capability PROPERTIES TIMEOUT 60)
+
+# ---- the capability table's rows hold (scenarios/capability/rows.yaml,
+# docs/CAPABILITIES.md): every row with a `short` check run at its recorded
+# figure, shortened (fewer steps, half a minute of the long walk); the
+# walk and stand plugins are the kubir tests' (add_dependencies above)
+add_test(NAME capability_rows
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/capability.py check
+    ${PROJECT_SOURCE_DIR}/scenarios/capability/rows.yaml
+    --out ${CMAKE_BINARY_DIR}/capability_rows_out --jobs 2
+    --kubir $<TARGET_FILE:kubir>
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(capability_rows PROPERTIES TIMEOUT 300 PROCESSORS 2)
+# every row at full length (the 10-minute walk, the stairs, slopes and the
+# turn): minutes, so not in the suite; run it with
+#   scripts/capability.py check scenarios/capability/rows.yaml --long --out DIR
+add_test(NAME capability_rows_long
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/capability.py check
+    ${PROJECT_SOURCE_DIR}/scenarios/capability/rows.yaml --long
+    --out ${CMAKE_BINARY_DIR}/capability_rows_long_out --jobs 2
+    --kubir $<TARGET_FILE:kubir>
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(capability_rows_long PROPERTIES DISABLED TRUE TIMEOUT 1800)

@@ -210,6 +210,67 @@ class ThermalWalk(unittest.TestCase):
             cap.thermal_steps(A, 2.0)
 
 
+class Rows(unittest.TestCase):
+    ROWS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios",
+                        "capability", "rows.yaml")
+
+    def test_the_shipped_rows_and_their_runs(self):
+        rows = cap.read_rows(self.ROWS)
+        names = [r["name"] for r in rows]
+        self.assertEqual(len(names), len(set(names)))
+        for r in rows:
+            for long in (False, True):
+                checks = cap.row_checks(r, long)
+                self.assertGreater(len(checks), 0, r["name"])
+                for label, point, judge in checks:
+                    self.assertTrue(callable(judge))
+        # the 10-minute walk: 290 steps at full length, its short check 14
+        th = next(r for r in rows if r["kind"] == "thermal")
+        (_, long_point, _), = cap.row_checks(th, True)
+        (_, short_point, _), = cap.row_checks(th, False)
+        self.assertEqual(long_point[cap.GAIT + "steps"], 290)
+        self.assertEqual(short_point[cap.GAIT + "steps"], 14)
+        # a push row: one run per direction, the impulse along it
+        push = next(r for r in rows if r["kind"] == "push")
+        impulses = [p["disturbances[0].impulse"] for _, p, _ in cap.row_checks(push, False)]
+        self.assertIn([0, -push["figure"]["impulse"]["-y"], 0], impulses)
+
+    def write(self, text):
+        d = tempfile.mkdtemp()
+        path = os.path.join(d, "rows.yaml")
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def refused(self, text):
+        """the one message (stderr) of a refused rows file"""
+        path = self.write(text)
+        r = subprocess.run([sys.executable, os.path.join(cap.HERE, "capability.py"), "check", path,
+                            "--out", os.path.dirname(path)], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertEqual(r.stdout, "")
+        return r.stderr.replace(path, "FILE")
+
+    def test_bad_rows_name_file_line_key_and_value(self):
+        head = "rows:\n  - name: a\n    kind: walk\n    base: walk_forward\n"
+        fig = "    figure: {step_length: 0.15, time_scale: 1.3, steps: 8}\n"
+        self.assertIn("FILE:2: kind: 'run': expected one of",
+                      self.refused(head.replace("kind: walk", "kind: run") + fig))
+        self.assertIn("FILE:2: colour: 'red': unknown key", self.refused(head + fig + "    colour: red\n"))
+        self.assertIn("FILE:5: figure.steps: 0: a whole number",
+                      self.refused(head + fig.replace("steps: 8", "steps: 0")))
+        self.assertIn("FILE:5: figure.time_scale: None: missing",
+                      self.refused(head + "    figure: {step_length: 0.15, steps: 8}\n"))
+        self.assertIn("FILE:6: short.minutes: 1: a walk row's short check may set only steps",
+                      self.refused(head + fig + "    short: {minutes: 1}\n"))
+        self.assertIn("FILE:2: expect: 'maybe': expected ok or fails",
+                      self.refused(head + fig + "    expect: maybe\n"))
+        push = ("rows:\n  - name: p\n    kind: push\n    base: stand\n"
+                "    figure:\n      impulse: {+z: 3}\n")
+        self.assertIn("FILE:6: figure.impulse.+z: 3: expected +x, -x, +y or -y", self.refused(push))
+
+
 class PlannedTurn(unittest.TestCase):
     def test_turn_in_places_plan(self):
         # turn_in_place: 18 steps of 15 deg reach 180.8 deg (docs/WALKING.md)

@@ -1,0 +1,144 @@
+# The capability table's rows (docs/CAPABILITIES.md, issue 28): each row's
+# recorded figure and the check that it holds there. PROVISIONAL figures
+# (measured before the walk plans within its drives): re-measuring a row is
+# its `measure` command, then one edit of its `figure`.
+#
+#   scripts/capability.py check scenarios/capability/rows.yaml --out DIR [--long] [--only NAME]
+#
+# ctest `capability_rows` runs every row with a `short` entry, shortened so;
+# `capability_rows_long` (disabled: `ctest -R capability_rows_long -C long`
+# does not run it, see docs/CAPABILITIES.md) runs every row at full length.
+#
+# Keys of a row:
+#   name     a short id (letters, digits, _)
+#   row      the table's row
+#   kind     the check, scripts/capability.py's criterion of the measurement:
+#            walk     sustained (judge_walk: no fall, >= 90 % of the planned
+#                     distance, the ZMP criterion, no winding at its maximum)
+#            thermal  a walk of `minutes`: no fall, no winding at its
+#                     maximum, >= 90 % of the planned distance
+#            push     recovered: no fall, one run per direction
+#            stairs, slope  no fall, no winding at its maximum, the height
+#                     changed by the plan within 3 cm (judge_terrain)
+#            turn     no fall, the ZMP criterion, no winding at its maximum,
+#                     the soles turned >= 95 % of the plan
+#   base     the scenario varied (a name in scenarios/ or a path from the repo)
+#   set      {path: value} applied to every run (a sweep's `set`)
+#   figure   the recorded figure, the check's inputs:
+#            walk, thermal: step_length [m], time_scale (x the base's single
+#            and double support times); walk: steps; thermal: minutes
+#            push: impulse {+x: N s, -x, +y, -y}
+#            stairs: rise [m]; slope: angle_deg; both: time_scale
+#            turn: turn_deg (a step), time_scale
+#   expect   ok (default) or fails (a row whose figure is "none": the check
+#            holds while its easiest case still fails)
+#   short    for ctest: the figure's keys replaced (steps, minutes); absent:
+#            the row is checked only with --long
+#   measured the table's text of the figure (for the reader)
+#   measure  the command that measured it
+rows:
+  - name: walk_static
+    row: fastest sustained walk, walk_forward's gait
+    kind: walk
+    base: walk_forward
+    set: {drives: dc_motor}
+    figure: {step_length: 0.15, time_scale: 1.354256, steps: 8}
+    short: {steps: 5}
+    measured: 0.059 m/s cruise (0.15 m steps, 2.30 s a step)
+    measure: scripts/capability.py walk --out DIR --lengths 0.05,0.1,0.15,0.2,0.25,0.3
+
+  - name: walk_preview
+    row: fastest sustained walk, walk_fast's gait
+    kind: walk
+    base: walk_fast
+    set: {drives: dc_motor}
+    figure: {step_length: 0.2, time_scale: 3.437239, steps: 8}
+    short: {steps: 5}
+    measured: 0.100 m/s cruise (0.2 m steps, 2.06 s a step)
+    measure: scripts/capability.py walk --base walk_fast --lengths 0.1,0.15,0.2,0.25 --scales 1:8 --out DIR
+
+  - name: walk_ideal
+    row: fastest sustained walk, walk_forward's gait, ideal drives
+    kind: walk
+    base: walk_forward
+    set: {drives: ideal}
+    figure: {step_length: 0.3, time_scale: 0.878126, steps: 8}
+    short: {steps: 5}
+    measured: 0.174 m/s cruise (0.30 m steps, 1.49 s a step)
+    measure: scripts/capability.py walk --out DIR --drives ideal --lengths 0.05,0.1,0.15,0.2,0.25,0.3
+
+  - name: thermal_preview
+    row: 10-minute walk at the fastest pace, walk_fast's gait
+    kind: thermal
+    base: walk_fast
+    set: {drives: dc_motor}
+    figure: {step_length: 0.2, time_scale: 3.437239, minutes: 10}
+    short: {minutes: 0.5}
+    measured: 10 min walked, no fall, no winding at its maximum (waist roll 131.9 C peak, steady state 280 C, at 155 C after 14.7 min extrapolated)
+    measure: scripts/capability.py thermal --base walk_fast --out DIR --length 0.2 --scale 3.437239 --minutes 10
+
+  - name: push_standing_ankle
+    row: push recovery standing, ankle only
+    kind: push
+    base: scenarios/push_limit/standing.yaml
+    set: {drives: dc_motor}
+    figure: {impulse: {+x: 41, -x: 39, +y: 51, -y: 49}}
+    short: {}
+    measured: 41, 39, 51, 49 N s (+x, -x, +y, -y)
+    measure: scripts/push_limit.py standing --out DIR --set drives=dc_motor
+
+  - name: push_standing_step
+    row: push recovery standing, with stepping
+    kind: push
+    base: scenarios/push_limit/standing.yaml
+    set: {drives: dc_motor, controller.params.step_adjust.enabled: true, controller.params.stand_step.enabled: true}
+    figure: {impulse: {+x: 50, -x: 51, +y: 52, -y: 50}}
+    short: {}
+    measured: 50, 51, 52, 50 N s (+x, -x, +y, -y)
+    measure: scripts/push_limit.py standing --out DIR --set drives=dc_motor --set controller.params.step_adjust.enabled=true --set controller.params.stand_step.enabled=true
+
+  - name: stairs_up
+    row: highest stair up
+    kind: stairs
+    base: stairs_up
+    set: {drives: dc_motor}
+    figure: {rise: 0.09, time_scale: 2}
+    measured: 0.09 m at 2 x stairs_up's step times
+    measure: scripts/capability.py stairs --way up --scale 2 --out DIR
+
+  - name: stairs_down
+    row: highest stair down
+    kind: stairs
+    base: stairs_down
+    set: {drives: dc_motor}
+    figure: {rise: 0.02, time_scale: 2}
+    expect: fails
+    measured: none (0.02 m fell at 2 x stairs_down's step times)
+    measure: scripts/capability.py stairs --way down --scale 2 --out DIR
+
+  - name: slope_up
+    row: steepest slope up
+    kind: slope
+    base: slope_up
+    set: {drives: dc_motor}
+    figure: {angle_deg: 3.75, time_scale: 2}
+    measured: 3.75 deg at 2 x slope_up's step times
+    measure: scripts/capability.py slope --way up --scale 2 --out DIR
+
+  - name: slope_down
+    row: steepest slope down
+    kind: slope
+    base: slope_down
+    set: {drives: dc_motor}
+    figure: {angle_deg: -2, time_scale: 2}
+    measured: 2 deg at 2 x slope_down's step times
+    measure: scripts/capability.py slope --way down --scale 2 --out DIR
+
+  - name: turn
+    row: turn rate in place
+    kind: turn
+    base: turn_in_place
+    set: {drives: dc_motor}
+    figure: {turn_deg: 15, time_scale: 1.138789}
+    measured: 5.1 deg/s cruise (15 deg a step at 1.139 x turn_in_place's times)
+    measure: scripts/capability.py turn --out DIR
