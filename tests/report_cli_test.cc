@@ -260,18 +260,29 @@ TEST(ReportCliOverrides, ARunWithModelOverridesSaysSo) {
   EXPECT_NE(page.find("rating_scale"), std::string::npos);
 }
 
+// a 0.5 s run of stand (whose default drives are the robot's, dc_motor)
+// in its own folder, and its report: the folder, or "" after a test failure
+std::string DcStandReport(const std::string& suffix, nlohmann::json* sum) {
+  const std::string dir =
+      TestOutDir("report_test_out", std::to_string(getpid()) + suffix);
+  if (RunKubir("run stand --duration 0.5 --out " + dir).status != 0) {
+    ADD_FAILURE() << "kubir run stand failed";
+    return "";
+  }
+  *sum = nlohmann::json::parse(ReadFile(dir + "/summary.json"));
+  EXPECT_EQ((*sum)["drives"]["model"], "dc_motor");
+  const Result r = RunKubir("report " + dir);
+  EXPECT_EQ(r.status, 0) << r.out;
+  return r.status == 0 ? dir : "";
+}
+
 // a dc_motor run (stand, whose default drives are the robot's): the
 // torque-speed plane's density has every cell, sums to the whole log, and
 // sits where the log's samples are in motor torque kM I [N m] and speed [rpm]
 TEST(ReportCliDrives, TorqueSpeedPlaneIsTheLogsDensity) {
-  const std::string dir =
-      TestOutDir("report_test_out", std::to_string(getpid()) + "_dc");
-  ASSERT_EQ(RunKubir("run stand --duration 0.5 --out " + dir).status, 0);
-  const nlohmann::json sum =
-      nlohmann::json::parse(ReadFile(dir + "/summary.json"));
-  ASSERT_EQ(sum["drives"]["model"], "dc_motor");
-  const Result r = RunKubir("report " + dir);
-  ASSERT_EQ(r.status, 0) << r.out;
+  nlohmann::json sum;
+  const std::string dir = DcStandReport("_dc", &sum);
+  ASSERT_FALSE(dir.empty());
   const kubir::testing::Csv plane =
       kubir::testing::ReadCsv(dir + "/report/drive_plane_knee.csv", false);
   constexpr size_t kCells = 60 * 60;  // report_cmd.cc kPlaneBins squared
@@ -310,14 +321,9 @@ TEST(ReportCliDrives, TorqueSpeedPlaneIsTheLogsDensity) {
 // motor speed and torque kM I, and the most extreme sample of each side is
 // drawn (within one grid cell of its own value)
 TEST(ReportCliDrives, LegPitchEnvelopeHasBothSidesAndTheExtremes) {
-  const std::string dir =
-      TestOutDir("report_test_out", std::to_string(getpid()) + "_envelope");
-  ASSERT_EQ(RunKubir("run stand --duration 0.5 --out " + dir).status, 0);
-  const nlohmann::json sum =
-      nlohmann::json::parse(ReadFile(dir + "/summary.json"));
-  ASSERT_EQ(sum["drives"]["model"], "dc_motor");
-  const Result r = RunKubir("report " + dir);
-  ASSERT_EQ(r.status, 0) << r.out;
+  nlohmann::json sum;
+  const std::string dir = DcStandReport("_envelope", &sum);
+  ASSERT_FALSE(dir.empty());
   const std::string html = ReadFile(dir + "/report.html");
   EXPECT_EQ(html.find("No torque-speed figures"), std::string::npos);
   const kubir::testing::Csv log = kubir::testing::ReadCsv(dir + "/log.csv");

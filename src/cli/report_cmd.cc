@@ -245,6 +245,37 @@ void WritePlaneDensity(const LogTable& log, int c_rpm, int c_current, double kM,
   if (!f) throw Error("report: cannot write '" + csv + "'");
 }
 
+// a DC drive's envelope on the torque-speed plane [-x, x] rpm x [-y, y] N m
+// as gnuplot arrows, from its summary.json joint `v`: the motoring and
+// braking lines of the supply U at 25 C (torque kM (+-U - n / kn) / R,
+// falling with speed, drawn where they are inside the plot: torque +-y at
+// kn (u -+ y R / kM)) in red, the current limit kM I_lim in orange, the rated
+// torque in green (dashed)
+std::string EnvelopeLines(const nlohmann::json& v, double x, double y,
+                          double lw) {
+  const double kM = v["kM_nm_per_a"], kn = v["kn_rpm_per_v"],
+               R = v["resistance_ohm"], U = v["supply_voltage_v"],
+               I = v["current_limit_a"], M = v["rated_torque_nm"];
+  std::ostringstream e;
+  for (double u : {U, -U}) {
+    const double a = std::max(-x, kn * (u - y * R / kM)),
+                 b = std::min(x, kn * (u + y * R / kM));
+    if (a >= b) continue;
+    e << "set arrow from " << a << "," << kM * (u - a / kn) / R << " to " << b
+      << "," << kM * (u - b / kn) / R << " nohead lc rgb 'red' lw " << lw
+      << " front\n";
+  }
+  for (const auto& [t, style] :
+       {std::pair<double, const char*>{kM * I, "lc rgb 'orange'"},
+        {M, "lc rgb 'dark-green' dt 2"}}) {
+    for (double w : {t, -t}) {
+      e << "set arrow from " << -x << "," << w << " to " << x << "," << w
+        << " nohead " << style << " lw " << lw << " front\n";
+    }
+  }
+  return e.str();
+}
+
 // with dc_motor drives (summary.json `drives`): per motor group (the left
 // side's) the torque-speed plane, motor torque kM I [N m at the shaft]
 // against motor speed [rpm], the run's operating points as a density (share
@@ -275,8 +306,7 @@ std::vector<Plot> DrivePlots(const Run& run, const LogTable& log,
       continue;
     const nlohmann::json& v = joints[n];
     const double kM = v["kM_nm_per_a"], kn = v["kn_rpm_per_v"],
-                 R = v["resistance_ohm"], U = v["supply_voltage_v"],
-                 I = v["current_limit_a"], M = v["rated_torque_nm"];
+                 U = v["supply_voltage_v"], I = v["current_limit_a"];
     const double n0 = kn * U, x = 1.3 * n0, y = 1.3 * kM * I;
     const std::string csv = img + "/drive_plane_" + j + ".csv";
     WritePlaneDensity(log, log.Require(n + "_motor_rpm"),
@@ -286,24 +316,7 @@ std::vector<Plot> DrivePlots(const Run& run, const LogTable& log,
       << "set yrange [" << -y << ":" << y << "]\n"
       << "set palette defined (0 'white', 1 '#9ecae1', 2 '#08306b')\n"
       << "set cbrange [0:*]\nset cblabel 'share of the samples'\n";
-    // the voltage lines: torque kM (+-U - n / kn) / R, falling with speed,
-    // drawn where they are inside the plot (torque +y at kn (u - y R / kM))
-    for (double u : {U, -U}) {
-      const double a = std::max(-x, kn * (u - y * R / kM)),
-                   b = std::min(x, kn * (u + y * R / kM));
-      if (a >= b) continue;
-      e << "set arrow from " << a << "," << kM * (u - a / kn) / R << " to " << b
-        << "," << kM * (u - b / kn) / R
-        << " nohead lc rgb 'red' lw 1.5 front\n";
-    }
-    for (double t : {kM * I, -kM * I}) {
-      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
-        << " nohead lc rgb 'orange' lw 1.5 front\n";
-    }
-    for (double t : {M, -M}) {
-      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
-        << " nohead lc rgb 'dark-green' dt 2 front\n";
-    }
+    e << EnvelopeLines(v, x, y, 1.5);
     Plot p{"drive_plane_" + std::string(j) + ".png",
            n + " " + Text(v["motor"]) + " " + report::Format(U, "%g") +
                " V: voltage lines (red), current limit (orange), rated "
@@ -431,21 +444,7 @@ std::vector<Plot> EnvelopePlots(const Run& run, const LogTable& log,
     std::ostringstream e;
     e << "unset arrow\nset xrange [" << -x << ":" << x << "]\n"
       << "set yrange [" << -y << ":" << y << "]\n";
-    for (double u : {U, -U}) {
-      const double a = std::max(-x, kn * (u - y * R / kM)),
-                   b = std::min(x, kn * (u + y * R / kM));
-      if (a >= b) continue;
-      e << "set arrow from " << a << "," << kM * (u - a / kn) / R << " to " << b
-        << "," << kM * (u - b / kn) / R << " nohead lc rgb 'red' lw 2 front\n";
-    }
-    for (double t : {kM * I, -kM * I}) {
-      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
-        << " nohead lc rgb 'orange' lw 2 front\n";
-    }
-    for (double t : {M, -M}) {
-      e << "set arrow from " << -x << "," << t << " to " << x << "," << t
-        << " nohead lc rgb 'dark-green' dt 2 lw 1.5 front\n";
-    }
+    e << EnvelopeLines(v, x, y, 2);
     std::string limits;
     for (const auto& [n, what, colour] :
          {std::tuple<double, const char*, const char*>{
@@ -469,10 +468,11 @@ std::vector<Plot> EnvelopePlots(const Run& run, const LogTable& log,
                           "current limit " + report::Format(kM * I, "%.3g") +
                           " N m (orange); rated " + report::Format(M, "%.3g") +
                           " N m (green)" + limits;
-    e << "set label 1 " << report::GnuplotString(line1)
-      << " at graph 0.01, graph 0.96 left front\n"
+    e << "set style textbox opaque noborder\n"
+      << "set label 1 " << report::GnuplotString(line1)
+      << " at graph 0.01, graph 0.96 left front boxed\n"
       << "set label 2 " << report::GnuplotString(line2)
-      << " at graph 0.01, graph 0.90 left front\n";
+      << " at graph 0.01, graph 0.90 left front boxed\n";
     Plot p{"drive_envelope_" + std::string(g) + ".png",
            std::string(g) + " motors " + Text(v["motor"]) + " at " +
                report::Format(U, "%g") +
