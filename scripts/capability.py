@@ -40,6 +40,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -1006,6 +1007,9 @@ def cmd_check(a):
         s.kubir, s.jobs, s.sweep_args = a.kubir, 1, a.sweep_args
         s.base_path = base_tree(os.path.join(SOURCE, r["base"]) if os.sep in r["base"] else r["base"])[0]
         s.sets = [(k, yaml_value(v)) for k, v in (r.get("set") or {}).items()]
+        # a fresh run: a sweep resumes what its folder holds, which would
+        # judge an earlier build's run
+        shutil.rmtree(name, ignore_errors=True)
         (summary, folder), = run_sweep(s, name, [point])
         return judge(summary, folder), folder
 

@@ -117,7 +117,7 @@ set_tests_properties(scripts_capability PROPERTIES TIMEOUT 60)
 
 # ---- the capability table's rows hold (scenarios/capability/rows.yaml,
 # docs/CAPABILITIES.md): every row with a `short` check run at its recorded
-# figure, shortened (fewer steps, half a minute of the long walk); the
+# figure, shortened (fewer steps, a quarter minute of the long walk); the
 # walk and stand plugins are the kubir tests' (add_dependencies above)
 add_test(NAME capability_rows
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/capability.py check

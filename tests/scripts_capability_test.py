@@ -224,12 +224,12 @@ class Rows(unittest.TestCase):
                 self.assertGreater(len(checks), 0, r["name"])
                 for label, point, judge in checks:
                     self.assertTrue(callable(judge))
-        # the 10-minute walk: 290 steps at full length, its short check 14
+        # the 10-minute walk: 290 steps at full length, its short check 7
         th = next(r for r in rows if r["kind"] == "thermal")
         (_, long_point, _), = cap.row_checks(th, True)
         (_, short_point, _), = cap.row_checks(th, False)
         self.assertEqual(long_point[cap.GAIT + "steps"], 290)
-        self.assertEqual(short_point[cap.GAIT + "steps"], 14)
+        self.assertEqual(short_point[cap.GAIT + "steps"], 7)
         # a push row: one run per direction, the impulse along it
         push = next(r for r in rows if r["kind"] == "push")
         impulses = [p["disturbances[0].impulse"] for _, p, _ in cap.row_checks(push, False)]

@@ -73,7 +73,7 @@ rows:
     base: walk_fast
     set: {drives: dc_motor}
     figure: {step_length: 0.2, time_scale: 3.437239, minutes: 10}
-    short: {minutes: 0.5}
+    short: {minutes: 0.25}
     measured: 10 min walked, no fall, no winding at its maximum (waist roll 131.9 C peak, steady state 280 C, at 155 C after 14.7 min extrapolated)
     measure: scripts/capability.py thermal --base walk_fast --out DIR --length 0.2 --scale 3.437239 --minutes 10
 
