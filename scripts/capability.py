@@ -1030,21 +1030,17 @@ def cmd_check(a):
 
 # ----------------------------------------------------------------- report
 def design_label(head, values):
-    """a design's short name: its motors (one per distinct motor), voltages
-    and other values, the lead left out when it is the plot's x"""
+    """a design's short name: its values, each distinct one once (a motor or
+    a lead set on several groups), a supply as "U V"; the current limit left
+    out (it follows the motor: drive_motor.yaml's rule)"""
     parts = []
     for h, v in zip(head, values):
         key = h.split(".")[-1]
-        if key == "motor" and v in [p.split(" ")[0] for p in parts]:
+        if key == "current_limit":
             continue
-        if key == "motor":
-            parts.append(v)
-        elif key == "supply_voltage":
-            parts.append("%s V" % v) if ("%s V" % v) not in parts else None
-        elif key == "current_limit":
-            continue  # follows the motor (drive_motor.yaml's rule)
-        else:
-            parts.append("%s=%s" % (key, v))
+        text = {"motor": "%s", "supply_voltage": "%s V"}.get(key, key + "=%s") % v
+        if text not in parts:
+            parts.append(text)
     return ", ".join(parts) or "the base"
 
 

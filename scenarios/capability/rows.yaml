@@ -102,8 +102,8 @@ rows:
     kind: stairs
     base: stairs_up
     set: {drives: dc_motor}
-    figure: {rise: 0.09, time_scale: 2}
-    measured: 0.09 m at 2 x stairs_up's step times
+    figure: {rise: 0.08125, time_scale: 2}
+    measured: 0.081 m at 2 x stairs_up's step times (0.09 m fell at 50.4 s; re-measured at bd94455, study28)
     measure: scripts/capability.py stairs --way up --scale 2 --out DIR
 
   - name: stairs_down
@@ -121,8 +121,8 @@ rows:
     kind: slope
     base: slope_up
     set: {drives: dc_motor}
-    figure: {angle_deg: 3.75, time_scale: 2}
-    measured: 3.75 deg at 2 x slope_up's step times
+    figure: {angle_deg: 2.875, time_scale: 2}
+    measured: 2.9 deg at 2 x slope_up's step times (3.75 deg fell at 62.7 s; re-measured at bd94455, study28)
     measure: scripts/capability.py slope --way up --scale 2 --out DIR
 
   - name: slope_down
