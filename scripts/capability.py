@@ -1152,6 +1152,10 @@ def cmd_report(a):
     knee = None
     if top:
         folder = best_run_folder(walk_rows, head, top)
+        if folder is None:
+            sys.exit("capability.py: report: %s: walk.csv has no sustained run of the best design "
+                     "(%s, step %s m, scale %s)" % (a.folder, design_label(head, [top[x] for x in head]),
+                                                    top["step_length_m"], top["sustained_scale"]))
         if folder:
             r = subprocess.run([a.kubir, "report", folder], stdin=subprocess.DEVNULL,
                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -300,6 +300,45 @@ class RealRun(unittest.TestCase):
             self.assertIn("walked", info["reason"])
 
 
+    def test_design_page_of_a_made_up_walk_folder(self):
+        # two motors x two leads, one design with no sustained walk; the
+        # best design's run is a real 0.3 s `stand` on the drives
+        with tempfile.TemporaryDirectory() as d:
+            run = os.path.join(d, "round_00", "runs", "0000")
+            subprocess.run([KUBIR, "run", "stand", "--duration", "0.3", "--out", run], check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            head = ["drive_overrides.knee.motor", "drive_overrides.knee.screw_lead"]
+            designs = [("M1", "0.002", "0.1000", "2"), ("M1", "0.004", "0.2000", "1.5"),
+                       ("M2", "0.002", "", ""), ("M2", "0.004", "0.1500", "1.7")]
+            limits = [[m, lead, "0.00", "0.2", sc, v, "1.0", "", "", "", "", ""]
+                      for m, lead, v, sc in designs]
+            cap.write_csv(os.path.join(d, "walk_limits.csv"), head + [
+                "added_motor_mass_kg", "step_length_m", "sustained_scale", "cruise_speed_mps",
+                "cost_of_transport", "most_at_voltage_share", "least_winding_margin_c",
+                "next_faster_scale", "next_faster_reason", "verdict"], limits)
+            # walk.csv: the design, then WALK_HEAD (step, scale, ss, ds, planned,
+            # sustained, reason, cruise, ..., folder)
+            walk = [[m, lead, "0.2", sc, "", "", "", "yes", "", v] + [""] * 8 +
+                    [run if lead == "0.004" and m == "M1" else "elsewhere"]
+                    for m, lead, v, sc in designs if v]
+            cap.write_csv(os.path.join(d, "walk.csv"), head + cap.WALK_HEAD, walk)
+            r = subprocess.run([sys.executable, os.path.join(cap.HERE, "capability.py"), "report", d,
+                                "--kubir", KUBIR], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(d, "report.html")) as f:
+                page = f.read()
+            # one curve per motor, its sustained leads in order, in mm
+            with open(os.path.join(d, "report", "fastest_walk_0.csv")) as f:
+                self.assertEqual(f.read(), "lead_mm,cruise_speed_mps\n2,0.1000\n4,0.2000\n")
+            with open(os.path.join(d, "report", "fastest_walk_1.csv")) as f:
+                self.assertEqual(f.read(), "lead_mm,cruise_speed_mps\n4,0.1500\n")
+            self.assertIn("no sustained walk in the range", page)
+            self.assertIn("<tr style='font-weight:bold'><td>M1, screw_lead=0.004</td>", page)
+            for png in ("fastest_walk.png", "best_knee_envelope.png"):
+                self.assertTrue(os.path.exists(os.path.join(d, "report", png)), png)
+            self.assertTrue(os.path.exists(os.path.join(run, "report", "drive_envelope_knee.png")))
+
+
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit("usage: scripts_capability_test.py KUBIR")
