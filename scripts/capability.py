@@ -1156,16 +1156,14 @@ def cmd_report(a):
             sys.exit("capability.py: report: %s: walk.csv has no sustained run of the best design "
                      "(%s, step %s m, scale %s)" % (a.folder, design_label(head, [top[x] for x in head]),
                                                     top["step_length_m"], top["sustained_scale"]))
-        if folder:
-            r = subprocess.run([a.kubir, "report", folder], stdin=subprocess.DEVNULL,
-                               stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-            src = os.path.join(folder, "report", "drive_envelope_knee.png")
-            if r.returncode != 0 or not os.path.exists(src):
-                sys.exit("capability.py: report: `kubir report %s` made no knee figure: %s" %
-                         (folder, r.stderr.strip()))
-            knee = (folder, "best_knee_envelope.png")
-            with open(src, "rb") as f, open(os.path.join(img, knee[1]), "wb") as g:
-                g.write(f.read())
+        r = subprocess.run([a.kubir, "report", folder], stdin=subprocess.DEVNULL,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        src = os.path.join(folder, "report", "drive_envelope_knee.png")
+        if r.returncode != 0 or not os.path.exists(src):
+            sys.exit("capability.py: report: `kubir report %s` made no knee figure: %s" %
+                     (folder, r.stderr.strip()))
+        knee = (folder, "best_knee_envelope.png")
+        shutil.copyfile(src, os.path.join(img, knee[1]))
     # the page
     h = ["<!DOCTYPE html><html><head><meta charset='utf-8'><title>KUBIR-Sim design study</title>",
          "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
