@@ -5,7 +5,7 @@
 add_library(walk_core STATIC footstep_plan.cc gait.cc pattern_generator.cc
   walk_state.cc preview_gait.cc preview_control.cc stabilizer.cc
   velocity_command.cc step_adjust.cc terrain_steps.cc walk_planner.cc
-  walk_planner_params.cc generators.cc)
+  walk_planner_params.cc generators.cc drive_plan.cc)
 target_include_directories(walk_core PUBLIC ${PROJECT_SOURCE_DIR}/controllers ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(walk_core PUBLIC kubir_analytic mujoco::mujoco Eigen3::Eigen)
 # PIC and hidden, as the plugin's own code: only its entry points are exported

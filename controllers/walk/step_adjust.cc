@@ -85,6 +85,7 @@ bool StepAdjuster::Open(double t, int step, const FootstepPlan& plan) {
     step_ = step;
     planned_ = plan.step(step).pose;
     moved_ = cut_ = false;
+    limited_now_ = false;
   }
   if (p_.single_only && t < plan.SingleStart(step)) return false;
   return t <=
@@ -101,9 +102,16 @@ int StepAdjuster::Update(double t, int step, const Eigen::Vector2d& xi_error,
   const PlannedStep& s = plan->step(step);
   bool cut = false;
   const Footprint stance = plan->FootBefore(step, Other(s.side));
-  const Footprint target =
-      AdjustLanding(p_, s.side, stance, planned_, xi_error, omega,
-                    plan->SingleEnd(step) - t, &cut);
+  Footprint target = AdjustLanding(p_, s.side, stance, planned_, xi_error,
+                                   omega, plan->SingleEnd(step) - t, &cut);
+  const Eigen::Vector2d move = target.p - planned_.p;
+  if (p_.max_move >= 0 && move.norm() > p_.max_move) {
+    // a swing the drives cannot make in its time is not planned
+    target.p = planned_.p + p_.max_move * move.normalized();
+    target = ClampLanding(p_, s.side, stance, target);
+    if (!limited_now_) limited_sig_ = ++limited_;
+    limited_now_ = true;
+  }
   return Move(step, target, cut, plan);
 }
 

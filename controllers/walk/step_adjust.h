@@ -57,6 +57,10 @@ struct StepAdjustParams {
   // state, so the next step is measured against where the robot is, not
   // against a reference that moved with the new footsteps
   bool rebase = true;
+  // the drives' bound on a landing's move from its plan (drive_plan.h: a
+  // longer swing than this the motors cannot make in its time) [m]; < 0:
+  // none. Set by the walk on modeled drives, not a scenario parameter.
+  double max_move = -1;
 };
 
 // step_adjust.enabled ... step_adjust.rebase: off by default (the walks
@@ -113,6 +117,8 @@ class StepAdjuster {
     moved_ = cut_ = false;
     adjusted_ = 0;
     clamped_ = 0;
+    limited_ = 0;
+    limited_now_ = false;
   }
   const StepAdjustParams& params() const { return p_; }
 
@@ -134,6 +140,9 @@ class StepAdjuster {
   bool Moved(int step) const { return step == step_ && moved_; }
   int adjusted_steps() const { return adjusted_; }  // steps moved so far
   int clamped_steps() const { return clamped_; }    // of them, cut by a limit
+  // of them, cut to the drives' max_move
+  int drive_limited_steps() const { return limited_; }
+  const double* drive_limited_ptr() const { return &limited_sig_; }
 
  private:
   // moves `step` to `target` (cut: a limit cut it), the later steps with it
@@ -149,6 +158,9 @@ class StepAdjuster {
   Eigen::Vector2d offset_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d error_ = Eigen::Vector2d::Zero();
   int adjusted_ = 0, clamped_ = 0;
+  int limited_ = 0;           // steps cut to max_move
+  bool limited_now_ = false;  // step_ has been cut to it
+  double limited_sig_ = 0;    // limited_ as a signal
 };
 
 }  // namespace kubir::walk

@@ -12,13 +12,17 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "controller.h"
 #include "controller_util.h"
+#include "drive_plan.h"
 #include "landing_control.h"
 #include "leg_ik.h"
 #include "sim/terrain_geoms.h"
@@ -49,6 +53,7 @@ class Walk : public kubir::Controller {
     const mjData* d = s.d;
     const kubir::Params& p = *s.params;
     planner_.ReadParams(p);
+    dplan_ = kubir::walk::ReadDrivePlanParams(p);
     ReadLegParams(p);
     ReadGains(p, m);
     FindJoints(m, d);
@@ -86,6 +91,16 @@ class Walk : public kubir::Controller {
     start.sole_z = sole_z;
     start.dt = m->opt.timestep;
     planner_.Start(feet, start, kubir::TerrainBoxesFromModel(m), sole, p);
+    // what the drive plan replans from at the first step (PlanWithinDrives)
+    params_ = p;
+    feet0_[0] = feet[0];
+    feet0_[1] = feet[1];
+    start0_ = start;
+    sole0_ = sole;
+    qpos0_.assign(d->qpos, d->qpos + m->nq);
+    drives_modeled_ = false;
+    dscale_ = kubir::walk::TimeScale();
+    stab_clipped_ = 0;
     // state
     first_ = true;
     stab_.Reset(std::sqrt(kGravity / start.com_height), com.head<2>());
@@ -98,6 +113,8 @@ class Walk : public kubir::Controller {
   void Step(const mjModel* m, mjData* d,
             const kubir::StepContext& ctx) override {
     const double dt = ctx.control_period();
+    // on modeled drives, before the walk moves: its timing within them
+    if (first_ && dplan_.enabled) PlanWithinDrives(m, ctx);
     // the feet's forces and CoPs from the ankle F/T sensors
     const kubir::SensorReadings& sensed = ctx.sensors();
     kubir::walk::FeetFromSensors(sensed, kGravity, &feet_);
@@ -123,7 +140,7 @@ class Walk : public kubir::Controller {
     knee_sig_[0] = q_ref_[0][kKnee];
     knee_sig_[1] = q_ref_[1][kKnee];
 
-    ControlLegs(m, d, b, gs, dt);
+    ControlLegs(m, d, b, gs, dt, ctx);
     first_ = false;
     TrackPose(d);
     for (size_t i = 0; i < others_.size(); ++i) {
@@ -139,6 +156,7 @@ class Walk : public kubir::Controller {
     planner_.SummaryHead(entries);
     entries->emplace_back("walk_end", track_.Json());
     planner_.SummaryTail(entries);
+    if (drives_modeled_) entries->emplace_back("drive_plan", DrivePlanJson());
   }
 
  private:
@@ -167,10 +185,7 @@ class Walk : public kubir::Controller {
     // pelvis target: the COM target (the stabilizer's, or the generator's
     // with the loop off) - COM offset
     const Eigen::Matrix3d rz = kubir::walk::RotZ(gs.yaw);
-    const Vector2d off = rz.topLeftCorner<2, 2>() * com_offset_;
-    const Vector2d& com_target = stab_.com_target();
-    const Vector3d pelvis(com_target.x() - off.x(), com_target.y() - off.y(),
-                          gs.pelvis_z);
+    const Vector3d pelvis = PelvisFor(stab_.com_target(), gs, rz);
 
     // leg inverse kinematics, then the balance offsets on the stance leg(s)
     // measured pelvis tilt (roll, pitch) with the planned heading: the swing
@@ -190,28 +205,44 @@ class Walk : public kubir::Controller {
       }
       // foot-force control: + dz_diff raises the left sole
       local.z() += 0.5 * kubir::walk::LateralSign(side) * landing_.dz_diff();
-      // out of reach: LegInverse gives the nearest pose (knee at knee_min_),
-      // which is what the joints then track
-      kubir::walk::LegAngles a;
-      kubir::walk::LegInverseOnSurface(
-          dims_, side, local, gs.foot_yaw[i] - gs.yaw,
-          rz.transpose() * gs.foot_normal[i], &a, knee_min_);
       double* q = q_ref_[i].data();
-      q[kYaw] = a.yaw;
-      q[kRoll] = a.roll;
-      q[kThigh] = a.thigh;
-      q[kKnee] = a.knee;
-      q[kAnklePitch] = a.ankle_pitch;
-      q[kAnkleRoll] = a.ankle_roll;
+      SolveLeg(gs, rz, side, local, q);
       if (bal_.enabled && support_.IsStance(side)) {
         q[kRoll] += stab_.roll_offset();
       }
     }
   }
 
+  // the pelvis for the COM ground point `com` of reference gs (heading rz)
+  Vector3d PelvisFor(const Vector2d& com, const kubir::walk::Reference& gs,
+                     const Eigen::Matrix3d& rz) const {
+    const Vector2d off = rz.topLeftCorner<2, 2>() * com_offset_;
+    return Vector3d(com.x() - off.x(), com.y() - off.y(), gs.pelvis_z);
+  }
+
+  // the joint angles q[6] of leg `side` for its sole at `local` (pelvis
+  // frame, heading rz); out of reach: LegInverse gives the nearest pose (knee
+  // at knee_min_), which is what the joints then track
+  void SolveLeg(const kubir::walk::Reference& gs, const Eigen::Matrix3d& rz,
+                Side side, const Vector3d& local, double* q) const {
+    const int i = kubir::walk::Index(side);
+    kubir::walk::LegAngles a;
+    kubir::walk::LegInverseOnSurface(
+        dims_, side, local, gs.foot_yaw[i] - gs.yaw,
+        rz.transpose() * gs.foot_normal[i], &a, knee_min_);
+    q[kYaw] = a.yaw;
+    q[kRoll] = a.roll;
+    q[kThigh] = a.thigh;
+    q[kKnee] = a.knee;
+    q[kAnklePitch] = a.ankle_pitch;
+    q[kAnkleRoll] = a.ankle_roll;
+  }
+
   // PD + static feed-forward on every leg coordinate
   void ControlLegs(const mjModel* m, mjData* d, const kubir::BalanceState& b,
-                   const kubir::walk::Reference& gs, double dt) {
+                   const kubir::walk::Reference& gs, double dt,
+                   const kubir::StepContext& ctx) {
+    bool clipped = false;
     for (const Side side : kubir::walk::kSides) {
       const int i = kubir::walk::Index(side);
       for (int j = 0; j < 6; ++j) {
@@ -226,10 +257,19 @@ class Walk : public kubir::Controller {
         const double gear = m->actuator_gear[6 * c.actuator];
         const double arm = c.DxDq(c.q(d));
         const double ff = (c.linkage ? tau / arm : tau) / gear;
-        d->ctrl[c.actuator] =
-            kubir::ctl::PdJoint(c, d, leg_gain_[i][j], qr, qd, ff);
+        double u = kubir::ctl::PdJoint(c, d, leg_gain_[i][j], qr, qd, ff);
+        // the stabilizer's joints (ankles, stance waist roll) on modeled
+        // drives: their demand within the drive's range at its speed
+        if (drives_modeled_ && (ankle || j == kRoll)) {
+          const kubir::DriveLimitsView l = ctx.drive_limits(c.actuator);
+          const double cut = std::clamp(u, l.ctrl_min, l.ctrl_max);
+          clipped |= cut != u;
+          u = cut;
+        }
+        d->ctrl[c.actuator] = u;
       }
     }
+    if (clipped) ++stab_clipped_;
   }
 
   // leg coordinates, and every other actuator held at its initial angle
@@ -323,24 +363,217 @@ class Walk : public kubir::Controller {
                       const kubir::BalanceState& b, Side side, int j,
                       const Vector2d& cop_xy) const {
     const int i = kubir::walk::Index(side);
+    const kubir::FootContact& f = b.feet[i];
+    if (!f.in_contact) return StaticTorqueAt(m, d, side, j, nullptr, f.force);
+    // on the floor z = 0; on terrain the sole's own height (a CoP taken at
+    // z = 0 under a foot 0.5 m up misplaces the friction's moment)
+    const double cop_z =
+        planner_.on_terrain() ? d->site_xpos[3 * sole_site_[i] + 2] : 0.0;
+    const Vector3d cop(cop_xy.x(), cop_xy.y(), cop_z);
+    return StaticTorqueAt(m, d, side, j, &cop, f.force);
+  }
+
+  // the same for a ground force `force` on the foot at `cop` (null: the
+  // foot off the ground), in the configuration of d
+  double StaticTorqueAt(const mjModel* m, const mjData* d, Side side, int j,
+                        const Vector3d* cop, const Vector3d& force) const {
+    const int i = kubir::walk::Index(side);
     const Coordinate& c = leg_[i][j];
     const int body = leg_body_[i][j];
     const Vector3d p(d->xanchor + 3 * c.joint);
     const Vector3d axis(d->xaxis + 3 * c.joint);
-    const kubir::FootContact& f = b.feet[i];
     Vector3d moment = Vector3d::Zero();
-    if (f.in_contact) {
-      // on the floor z = 0; on terrain the sole's own height (a CoP taken at
-      // z = 0 under a foot 0.5 m up misplaces the friction's moment)
-      const double cop_z =
-          planner_.on_terrain() ? d->site_xpos[3 * sole_site_[i] + 2] : 0.0;
-      const Vector3d cop(cop_xy.x(), cop_xy.y(), cop_z);
-      moment += (cop - p).cross(f.force);
-    }
+    if (cop) moment += (*cop - p).cross(force);
     const Vector3d com(d->subtree_com + 3 * body);
     const Vector3d weight(0, 0, -m->body_subtreemass[body] * kGravity);
     moment += (com - p).cross(weight);
     return -axis.dot(moment);
+  }
+
+  // ---- walking within the drives (drive_plan.h) -----------------------------
+  // On modeled drives, at the first step (the drives are asked through the
+  // step's context): the smallest time scale whose plan fits the drives,
+  // and the walk planned anew with it (nothing has moved yet). With
+  // `drives: ideal` nothing happens.
+  void PlanWithinDrives(const mjModel* m, const kubir::StepContext& ctx) {
+    if (!ctx.drive_limits(leg_[0][kKnee].actuator).modeled) return;
+    drives_modeled_ = true;
+    const auto wall0 = std::chrono::steady_clock::now();
+    if (!scratch_) scratch_.reset(mj_makeData(m));
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        ratio_[i][j] = ctx.drive_limits(leg_[i][j].actuator, 0).ratio;
+      }
+    }
+    const std::vector<kubir::TerrainBox> ground =
+        kubir::TerrainBoxesFromModel(m);
+    dscale_ = kubir::walk::FindTimeScale(
+        [&](double s) { return PredictUse(m, ctx, ground, s); }, dplan_);
+    // a step adjustment's move: the swing's speed grows with its length, and
+    // a recovery step may use the margin the plan keeps: the longest planned
+    // swing may grow by n0 / peak - 1 of it (none where the plan is out)
+    const double share = dscale_.use.worst_speed.speed_use * dplan_.margin;
+    max_move_ =
+        share > 0 && share < 1 ? planner_.LongestSwing() * (1 / share - 1) : 0;
+    planner_.LimitAdjustMove(max_move_);
+    planner_.SetTimeScale(dscale_.scale);
+    planner_.Start(feet0_, start0_, ground, sole0_, params_);
+    plan_wall_ =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+            .count();
+    if (!dscale_.feasible) {
+      const kubir::walk::EnvelopeUse& w = dscale_.use.worst;
+      std::fprintf(
+          stderr,
+          "walk: warning: drive_plan: no time scale up to %g fits "
+          "the drives; walking at %.2f: %s\n",
+          dplan_.s_max, dscale_.scale,
+          kubir::walk::DescribeUse(w, ActuatorName(w.actuator), dplan_.margin)
+              .c_str());
+    }
+  }
+
+  // the envelope use of the walk's plan at time scale s: sampled every
+  // drive_plan.sample x s (the motion s times slower: as many samples per
+  // step at every scale; the preview servo at drive_plan.sample), the leg IK of
+  // the planned COM and feet, the screw lengths, their rates by differences,
+  // the static feed-forward
+  kubir::walk::PlanUse PredictUse(const mjModel* m,
+                                  const kubir::StepContext& ctx,
+                                  const std::vector<kubir::TerrainBox>& ground,
+                                  double s) {
+    planner_.SetTimeScale(s);
+    kubir::walk::GeneratorStart start = start0_;
+    start.dt = dplan_.sample;  // the preview servo at the sampling period
+    planner_.Start(feet0_, start, ground, sole0_, params_);
+    kubir::walk::PatternGenerator& gen = *planner_.mutable_generator();
+    const double h = dplan_.sample * s;
+    const int n = static_cast<int>(std::floor(gen.end_time() / h)) + 1;
+    kubir::walk::PlanUse use;
+    kubir::walk::Reference r;
+    std::array<std::array<double, 6>, 2> q{}, q_prev{}, tau{};
+    for (int k = 0; k < n; ++k) {
+      const double t = k * h;
+      gen.Sample(t, &r);
+      const Eigen::Matrix3d rz = kubir::walk::RotZ(r.yaw);
+      const Vector3d pelvis = PelvisFor(r.com, r, rz);
+      for (const Side side : kubir::walk::kSides) {
+        const int i = kubir::walk::Index(side);
+        SolveLeg(r, rz, side, rz.transpose() * (r.foot[i] - pelvis),
+                 q[i].data());
+      }
+      PlannedFeedForward(m, r, pelvis, q, &tau);
+      for (int i = 0; i < 2 && k > 0; ++i) {
+        for (int j = 0; j < 6; ++j) {
+          const Coordinate& c = leg_[i][j];
+          const double w = kubir::walk::PredictedMotorSpeed(
+              c, ratio_[i][j], q_prev[i][j], q[i][j], h);
+          use.Add(kubir::walk::SampleUse(ctx.drive_limits(c.actuator, w), w,
+                                         tau[i][j], dplan_.margin),
+                  6 * i + j, t);
+        }
+      }
+      q_prev = q;
+    }
+    return use;
+  }
+
+  // the motor torque the walk's feed-forward gives at the planned
+  // configuration (pelvis, joint angles q) under the planned ground reaction:
+  // the robot's weight and the COM's planned acceleration, at the planned
+  // ZMP on the stance foot, in double support split between the feet's
+  // centres by where the ZMP lies between them
+  void PlannedFeedForward(const mjModel* m, const kubir::walk::Reference& r,
+                          const Vector3d& pelvis,
+                          const std::array<std::array<double, 6>, 2>& q,
+                          std::array<std::array<double, 6>, 2>* tau) {
+    mjData* sd = scratch_.get();
+    std::copy(qpos0_.begin(), qpos0_.end(), sd->qpos);
+    const int root = m->jnt_qposadr[m->body_jntadr[pelvis_]];
+    for (int k = 0; k < 3; ++k) sd->qpos[root + k] = pelvis[k];
+    sd->qpos[root + 3] = std::cos(0.5 * r.yaw);
+    sd->qpos[root + 4] = sd->qpos[root + 5] = 0;
+    sd->qpos[root + 6] = std::sin(0.5 * r.yaw);
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 6; ++j) {
+        const Coordinate& c = leg_[i][j];
+        sd->qpos[c.qadr] = q[i][j];
+        if (c.linkage) sd->qpos[c.xadr] = c.XFromQ(q[i][j]);
+      }
+    }
+    mj_kinematics(m, sd);
+    mj_comPos(m, sd);
+    const double mass = m->body_subtreemass[pelvis_];
+    const Vector3d force(mass * r.com_acc.x(), mass * r.com_acc.y(),
+                         mass * kGravity);
+    double share[2] = {0, 0};
+    Vector3d cop[2];
+    Vector2d centre[2];
+    for (int i = 0; i < 2; ++i) {
+      centre[i] = r.foot[i].head<2>() +
+                  sole0_.centre_x * Vector2d(std::cos(r.foot_yaw[i]),
+                                             std::sin(r.foot_yaw[i]));
+    }
+    Vector2d at[2] = {r.zmp, r.zmp};
+    if (r.single_support()) {
+      share[kubir::walk::Index(r.stance)] = 1;
+    } else {
+      const Vector2d span = centre[1] - centre[0];
+      const double a =
+          span.squaredNorm() > 0
+              ? std::clamp((r.zmp - centre[0]).dot(span) / span.squaredNorm(),
+                           0.0, 1.0)
+              : 0.5;
+      share[0] = 1 - a;
+      share[1] = a;
+      // each foot's CoP at its centre, both moved so that together they
+      // are at the ZMP
+      const Vector2d rest = r.zmp - (centre[0] + a * span);
+      at[0] = centre[0] + rest;
+      at[1] = centre[1] + rest;
+    }
+    for (const Side side : kubir::walk::kSides) {
+      const int i = kubir::walk::Index(side);
+      cop[i] = Vector3d(at[i].x(), at[i].y(),
+                        planner_.on_terrain() ? r.foot[i].z() : 0.0);
+      for (int j = 0; j < 6; ++j) {
+        const Coordinate& c = leg_[i][j];
+        const double t =
+            ff_gain_ * StaticTorqueAt(m, sd, side, j,
+                                      share[i] > 0 ? &cop[i] : nullptr,
+                                      share[i] * force);
+        const double gear = m->actuator_gear[6 * c.actuator];
+        const double arm = c.DxDq(q[i][j]);
+        (*tau)[i][j] = (c.linkage ? t / arm : t) / gear;
+      }
+    }
+  }
+
+  std::string ActuatorName(int k) const {
+    return k >= 0 && k < 12 ? leg_[k / 6][k % 6].name : "none";
+  }
+
+  // summary.json's drive_plan record
+  std::string DrivePlanJson() const {
+    const kubir::walk::EnvelopeUse& w = dscale_.use.worst;
+    char buf[1024];
+    std::snprintf(
+        buf, sizeof buf,
+        "{\"scale\": %.4g, \"feasible\": %s, \"speed_only\": %s, "
+        "\"margin\": %.3g, \"s_max\": %.3g, \"evaluations\": %d, "
+        "\"planning_wall_s\": %.3g, \"limit\": {\"actuator\": \"%s\", "
+        "\"bound\": \"%s\", \"plan_time\": %.3f, \"speed_rpm\": %.1f, "
+        "\"no_load_rpm\": %.1f, \"speed_share\": %.4g, \"torque\": %.4g, "
+        "\"torque_limit\": %.4g, \"torque_share\": %.4g}, "
+        "\"step_adjust_max_move\": %.4g, \"stabilizer_clipped_steps\": %d}",
+        dscale_.scale, dscale_.feasible ? "true" : "false",
+        dscale_.speed_only ? "true" : "false", dplan_.margin, dplan_.s_max,
+        dscale_.evaluations, plan_wall_, ActuatorName(w.actuator).c_str(),
+        w.torque_bound() ? "torque" : "speed", w.t,
+        std::abs(w.speed) * 30 / M_PI, w.no_load_speed * 30 / M_PI,
+        w.speed_use * dplan_.margin, w.torque, w.torque_limit,
+        w.torque_use * dplan_.margin, max_move_, stab_clipped_);
+    return buf;
   }
 
   void RegisterSignals(kubir::Signals* s) {
@@ -376,6 +609,25 @@ class Walk : public kubir::Controller {
   }
 
   kubir::walk::WalkPlanner planner_;
+  // the drive plan (drive_plan.h): its parameters, what the walk was planned
+  // from at Reset, a scratch mjData for the planned configurations, the
+  // motor ratios, the scale found
+  kubir::walk::DrivePlanParams dplan_;
+  kubir::Params params_;
+  kubir::walk::Footprint feet0_[2];
+  kubir::walk::GeneratorStart start0_;
+  kubir::walk::SoleGeometry sole0_;
+  std::vector<mjtNum> qpos0_;
+  struct DataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjData, DataDeleter> scratch_;
+  std::array<std::array<double, 6>, 2> ratio_{};
+  bool drives_modeled_ = false;
+  kubir::walk::TimeScale dscale_;
+  double max_move_ = -1;  // step adjustment's bound on the drives [m]
+  double plan_wall_ = 0;  // the search's wall time [s]
+  int stab_clipped_ = 0;  // steps a stabilizer joint's demand was cut
   // summary.json: start and end of the pelvis, headings turned
   kubir::walk::WalkTrack track_;
   kubir::walk::Stabilizer stab_;

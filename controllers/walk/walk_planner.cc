@@ -52,8 +52,9 @@ void WalkPlanner::Start(const Footprint feet[2], const GeneratorStart& start,
 // the step parameters
 FootstepPlan WalkPlanner::FirstPlan(const Footprint feet[2]) const {
   if (command_mode_) {
-    // the command in force when the walk begins
-    const VelocityCommand v = command_.At(gp_.walk_start());
+    // the command in force when the walk begins (at its time as read: the
+    // drive plan's slower start does not wait into another command)
+    const VelocityCommand v = command_.At(nominal_.gp.walk_start());
     return FootstepPlan(
         feet, gp_.walk_start(),
         CommandStepper(cmd_).Plan(
@@ -329,6 +330,16 @@ void WalkPlanner::RegisterSignals(Signals* s) const {
   }
 }
 
+double WalkPlanner::LongestSwing() const {
+  double longest = 0;
+  for (int k = 0; k < plan_.size(); ++k) {
+    const PlannedStep& s = plan_.step(k);
+    longest =
+        std::max(longest, (s.pose.p - plan_.FootBefore(k, s.side).p).norm());
+  }
+  return longest;
+}
+
 void WalkPlanner::SummaryHead(
     std::vector<std::pair<std::string, std::string>>* e) const {
   e->emplace_back("generator", std::string("\"") + gen_->name() + "\"");
@@ -344,6 +355,10 @@ void WalkPlanner::SummaryTail(
                   std::to_string(adjust_.clamped_steps()));
   e->emplace_back("stand_step_triggers", std::to_string(stand_steps_));
   e->emplace_back("step_adjust_rebases", std::to_string(rebases_));
+  if (adjust_params_.max_move >= 0) {
+    e->emplace_back("step_adjust_drive_limited_steps",
+                    std::to_string(adjust_.drive_limited_steps()));
+  }
 }
 
 }  // namespace kubir::walk

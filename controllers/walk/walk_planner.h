@@ -93,6 +93,22 @@ class WalkPlanner {
   void Restart(const Footprint feet[2], const std::vector<PlannedStep>& steps,
                const Eigen::Vector2d& com, double t, double lead);
 
+  // Every phase's time of the walk x s (drive_plan.h): the single and
+  // double support of the steps, of the command's steps and of stand_step's
+  // recovery steps, the start and stop phases (not the initial hold); from
+  // the scenario's times (s = 1: as read). Start plans with it; the
+  // generator is made anew.
+  void SetTimeScale(double s);
+  double time_scale() const { return time_scale_; }
+  // the drives' bound on a step adjustment's move (StepAdjustParams
+  // max_move), from the next Start or Restart on
+  void LimitAdjustMove(double max_move) { adjust_params_.max_move = max_move; }
+  // the longest swing of the plan: from the foot's place before its step to
+  // its landing [m]
+  double LongestSwing() const;
+  // the generator, for sampling the plan before the walk (the drive plan)
+  PatternGenerator* mutable_generator() { return gen_.get(); }
+
   // the state of the last Update
   const Reference& reference() const { return ref_; }
   const WalkStateMachine& state() const { return fsm_; }
@@ -139,6 +155,15 @@ class WalkPlanner {
 
   StepParams sp_;
   GeneratorParams gp_;
+  // the times as read (SetTimeScale scales from them), and the scale
+  struct Nominal {
+    StepParams sp;
+    GeneratorParams gp;
+    std::vector<PlannedStep> footsteps;
+    CommandStepParams cmd;
+    StandStepParams stand_step;
+  } nominal_;
+  double time_scale_ = 1;
   std::vector<PlannedStep> footsteps_;  // gait.footsteps, if given
   FootstepPlan plan_;
   // walking on command (gait.command): the schedule, the stepping limits

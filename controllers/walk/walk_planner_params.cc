@@ -3,6 +3,7 @@
 // pattern_generator.h, walk_state.h, terrain_steps.h, step_adjust.h); here
 // what binds them: the walk's mode, landing.replan, step_adjust.error_from
 // and late_descent, stand_step.*
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,36 @@ void WalkPlanner::ReadParams(const Params& p) {
   terrain_ = ReadTerrainStepParams(p);
   ReadStepAdjust(p);
   ReadStandStep(p);
+  nominal_ = {sp_, gp_, footsteps_, cmd_, stand_step_};
+  time_scale_ = 1;
+}
+
+void WalkPlanner::SetTimeScale(double s) {
+  const Nominal& n = nominal_;
+  time_scale_ = s;
+  sp_ = n.sp;
+  sp_.ss_time *= s;
+  sp_.ds_time *= s;
+  gp_ = n.gp;
+  gp_.start_time *= s;
+  gp_.stop_time *= s;
+  footsteps_ = n.footsteps;
+  for (PlannedStep& f : footsteps_) {
+    f.ss_time *= s;
+    f.ds_time *= s;
+  }
+  cmd_ = n.cmd;
+  cmd_.ss_time *= s;
+  cmd_.ds_time *= s;
+  stand_step_ = n.stand_step;
+  for (double* t : {&stand_step_.ss_time, &stand_step_.ds_time,
+                    &stand_step_.min_ss_time, &stand_step_.min_ds_time}) {
+    *t *= s;
+  }
+  std::string why;
+  gen_ = MakeGenerator(generator_name_, gp_, &why);
+  // made from the same parameters at ReadParams already
+  if (!gen_) throw std::runtime_error("gait.generator: " + why);
 }
 
 // gait.command: the schedule and its stepping limits (velocity_command.h)
