@@ -87,7 +87,7 @@ bool SmallestFitting(const std::function<PlanUse(double)>& eval,
   Probe last = lo;  // the probe before lo, for the secant without a hi
   bool have_last = false;
   bool bisected = false;
-  double prev_width = HUGE_VAL;  // the bracket's log width before
+  double prev_width = HUGE_VAL;          // the bracket's log width before
   double guess = lo.s * metric(lo.use);  // use ~ 1 / s
   for (int iter = 0; iter < 64; ++iter) {
     const double upper = have_hi ? hi->s / (1 + tol) : s_max;
@@ -172,7 +172,8 @@ TimeScale FindTimeScale(const std::function<PlanUse(double)>& use_at,
     out.use = one.use;
     return out;
   }
-  out.speed_only = SmallestFitting(eval, speeds, one, p.s_max, p.tolerance, &hi);
+  out.speed_only =
+      SmallestFitting(eval, speeds, one, p.s_max, p.tolerance, &hi);
   out.scale = out.speed_only ? hi.s : p.s_max;
   out.use = out.speed_only ? hi.use : eval(p.s_max);
   return out;
@@ -185,8 +186,8 @@ std::string DescribeUse(const EnvelopeUse& u, const std::string& name,
     std::snprintf(buf, sizeof buf,
                   "%s torque %.3g N m against %.3g N m at %.0f rpm (%.2f of "
                   "the %.2f margin) at plan time %.2f s",
-                  name.c_str(), u.torque, u.torque_limit,
-                  u.speed * 30 / M_PI, u.torque_use * margin, margin, u.t);
+                  name.c_str(), u.torque, u.torque_limit, u.speed * 30 / M_PI,
+                  u.torque_use * margin, margin, u.t);
   } else {
     std::snprintf(buf, sizeof buf,
                   "%s speed %.0f rpm against no-load %.0f rpm (%.2f of the "

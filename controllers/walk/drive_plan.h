@@ -38,13 +38,14 @@ struct DrivePlanParams {
   // model is static (no inertia, no impacts): 0.8 leaves a fifth of each
   // envelope for what the prediction does not see
   double margin = 0.8;
-  double s_max = 8;         // the largest time scale tried
+  double s_max = 8;  // the largest time scale tried
   // the plan's sampling period at s = 1 (x s at scale s: as many samples
   // per step at every scale) and the preview servo's period in the
   // prediction [s]: 20 ms resolves a 0.35 s swing in 17 samples; the scale
   // found is within 0.5 % of the one at 10 ms (walk_fast: 7.144, 7.175) at
   // half the cost
-  double sample = 0.02;  double tolerance = 0.02;  // the scale search's relative resolution
+  double sample = 0.02;
+  double tolerance = 0.02;  // the scale search's relative resolution
 };
 
 // drive_plan.enabled ... drive_plan.tolerance; bad values fail on p
@@ -52,9 +53,7 @@ DrivePlanParams ReadDrivePlanParams(const Params& p);
 
 // the motor speed of an actuated coordinate moving at x_rate (rad/s or
 // m/s of screw): ratio x x_rate [rad/s]
-inline double MotorSpeed(double ratio, double x_rate) {
-  return ratio * x_rate;
-}
+inline double MotorSpeed(double ratio, double x_rate) { return ratio * x_rate; }
 // the servoed coordinate's rate of a joint moving at qd through dx/dq (1
 // for a direct joint, the screw's moment arm for a linkage)
 inline double CoordinateRate(double dx_dq, double qd) { return dx_dq * qd; }
@@ -69,11 +68,11 @@ inline double PredictedMotorSpeed(const ctl::Coordinate& c, double ratio,
 // The worst use of the envelope found: which actuator, when, at what speed
 // and torque against which limits.
 struct EnvelopeUse {
-  double use = 0;     // max(speed use, torque use); <= 1 fits
-  double speed_use = 0;  // |speed| / (margin x no-load) at that sample
+  double use = 0;         // max(speed use, torque use); <= 1 fits
+  double speed_use = 0;   // |speed| / (margin x no-load) at that sample
   double torque_use = 0;  // torque / (margin x its limit) at that sample
-  int actuator = -1;     // the caller's actuator index (-1: none sampled)
-  double t = 0;          // plan time [s]
+  int actuator = -1;      // the caller's actuator index (-1: none sampled)
+  double t = 0;           // plan time [s]
   double speed = 0, no_load_speed = 0;  // [rad/s]
   double torque = 0, torque_limit = 0;  // motor [N m]; the limit at speed
   bool torque_bound() const { return torque_use > speed_use; }
