@@ -59,7 +59,7 @@ foreach(src ${test_srcs})
     target_link_libraries(${name} PRIVATE kubir_mujoco_test_main ${libs} kubir_sim GTest::gtest)
   endif()
   if(name MATCHES
-     "^walk_(footstep_plan|gait|velocity_command|step_adjust|terrain_steps|planner|stabilizer)_test$")
+     "^walk_(footstep_plan|gait|velocity_command|step_adjust|terrain_steps|planner|stabilizer|drive_plan)_test$")
     # the walk controller's parts but its plugin step (controllers/walk/CMakeLists.txt)
     target_link_libraries(${name} PRIVATE walk_core)
   endif()

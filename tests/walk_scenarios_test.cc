@@ -4,9 +4,11 @@
 // docs/WALKING.md).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "run_scenario.h"
@@ -213,6 +215,58 @@ TEST(WalkScenarios, FastestShortWalk) {
   RunSummary s;
   ExpectDynamicWalkCriteria("walk_fastest", kFastestDuration, &s);
   EXPECT_GT(s.mean_forward_speed, kAnchorBestSpeed);
+}
+
+// walk_fast's gait (0.25 m steps, 0.45 s single and 0.15 s double support)
+// on KUBIR's drives (`drives: dc_motor`), two steps and the closing one,
+// its start and stop shortened to 0.2 s (x the scale): planned within the
+// drives, 7.21 x slower (measured), it takes every step, and no leg drive
+// is at its voltage line (the same gait at its own timing: 24 % of the
+// steps, docs/DRIVES.md)
+constexpr double kDrivesDuration = 16.5;  // the plan at 7.21 x ends at 16.1 s
+constexpr int kDrivesSteps = 3;           // two steps and the closing one
+// the feet land 0.5 m ahead; 0.495 m measured, 0.4 m still proves the
+// steps were taken forward [m]
+constexpr double kDrivesDistance = 0.4;
+// the share of steps a leg drive may spend at its voltage line: 0 measured,
+// 1 % would be a swing or a landing whose motion the plan did not see
+constexpr double kMaxVoltageShare = 0.01;
+
+TEST(WalkScenarios, FastGaitOnTheDrivesPlansWithinThem) {
+  Scenario sc = LoadScenario(ResolveScenarioPath("walk_fast"));
+  sc.drives.mode = DriveMode::kDcMotor;
+  for (const auto& [key, value] :
+       {std::pair<const char*, const char*>{"gait.steps", "2"},
+        {"gait.start_time", "0.2"},
+        {"gait.stop_time", "0.2"}}) {
+    sc.params.Set(key, Params::Value{{value}, false, 0});
+  }
+  const std::string dir =
+      std::string(KUBIR_BINARY_DIR) + "/walk_test_out/walk_fast_dc_motor";
+  const RunSummary s = testing::RunScenarioIn(sc, dir, kDrivesDuration);
+  ExpectCleanRun(s);
+  const nlohmann::json j =
+      nlohmann::json::parse(testing::ReadFile(dir + "/summary.json"));
+  const nlohmann::json& plan = j["drive_plan"];
+  EXPECT_TRUE(plan["feasible"].get<bool>());
+  // its own timing asks ~5 x the knee's speed: slowed, within s_max
+  EXPECT_GT(plan["scale"].get<double>(), 1);
+  EXPECT_LT(plan["scale"].get<double>(), 8);
+  EXPECT_LE(plan["limit"]["speed_share"].get<double>(), 0.8);
+  const Log log = ReadCsv(dir + "/log.csv");
+  EXPECT_EQ(StepsTaken(log), kDrivesSteps);
+  EXPECT_EQ(log.Phase(log.size() - 1), "stop");
+  EXPECT_GT(s.distance_forward, kDrivesDistance);
+  for (const char* side : {"left_", "right_"}) {
+    for (const char* joint : {"waist_yaw", "waist_roll", "thigh", "knee",
+                              "ankle_pitch", "ankle_roll"}) {
+      const std::string name = std::string(side) + joint;
+      EXPECT_LE(j["drives"]["joints"][name]["voltage_limit_fraction"]
+                    .get<double>(),
+                kMaxVoltageShare)
+          << name;
+    }
+  }
 }
 
 // the stabilizer off: walk_fast misses the ZMP criterion (measured 0.857 by
