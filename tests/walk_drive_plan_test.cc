@@ -2,8 +2,6 @@
 // motor speed of a known motion, the envelope use, the time-scale search on
 // a real plan (the walk planner's cubic gait, the leg IK, KUBIR's knee
 // screw) against a DC line, the bound on step adjustment, bad parameters.
-#include "../controllers/walk/drive_plan.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +11,7 @@
 #include <vector>
 
 #include "../controllers/controller_util.h"
+#include "../controllers/walk/drive_plan.h"
 #include "../controllers/walk/leg_ik.h"
 #include "../controllers/walk/step_adjust.h"
 #include "../controllers/walk/walk_planner.h"
@@ -298,12 +297,9 @@ TEST(DrivePlan, StepAdjustmentStaysWithinTheDrivesBound) {
 
 TEST(DrivePlan, BadParametersNameTheFileLineAndKey) {
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"drive_plan.margin", "1.5"},
-      {"drive_plan.margin", "0"},
-      {"drive_plan.s_max", "0.5"},
-      {"drive_plan.sample", "0"},
-      {"drive_plan.tolerance", "-1"},
-      {"drive_plan.enabled", "maybe"}};
+      {"drive_plan.margin", "1.5"},   {"drive_plan.margin", "0"},
+      {"drive_plan.s_max", "0.5"},    {"drive_plan.sample", "0"},
+      {"drive_plan.tolerance", "-1"}, {"drive_plan.enabled", "maybe"}};
   for (const auto& [key, value] : bad) {
     Params p("scenario.yaml");
     Params::Value v;

@@ -4,9 +4,9 @@
 // docs/WALKING.md).
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -261,9 +261,9 @@ TEST(WalkScenarios, FastGaitOnTheDrivesPlansWithinThem) {
     for (const char* joint : {"waist_yaw", "waist_roll", "thigh", "knee",
                               "ankle_pitch", "ankle_roll"}) {
       const std::string name = std::string(side) + joint;
-      EXPECT_LE(j["drives"]["joints"][name]["voltage_limit_fraction"]
-                    .get<double>(),
-                kMaxVoltageShare)
+      EXPECT_LE(
+          j["drives"]["joints"][name]["voltage_limit_fraction"].get<double>(),
+          kMaxVoltageShare)
           << name;
     }
   }

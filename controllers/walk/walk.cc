@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -97,7 +96,6 @@ class Walk : public kubir::Controller {
     feet0_[1] = feet[1];
     start0_ = start;
     sole0_ = sole;
-    qpos0_.assign(d->qpos, d->qpos + m->nq);
     drives_modeled_ = false;
     dscale_ = kubir::walk::TimeScale();
     stab_clipped_ = 0;
@@ -114,7 +112,7 @@ class Walk : public kubir::Controller {
             const kubir::StepContext& ctx) override {
     const double dt = ctx.control_period();
     // on modeled drives, before the walk moves: its timing within them
-    if (first_ && dplan_.enabled) PlanWithinDrives(m, ctx);
+    if (first_ && dplan_.enabled) PlanWithinDrives(m, d, ctx);
     // the feet's forces and CoPs from the ankle F/T sensors
     const kubir::SensorReadings& sensed = ctx.sensors();
     kubir::walk::FeetFromSensors(sensed, kGravity, &feet_);
@@ -394,12 +392,16 @@ class Walk : public kubir::Controller {
   // On modeled drives, at the first step (the drives are asked through the
   // step's context): the smallest time scale whose plan fits the drives,
   // and the walk planned anew with it (nothing has moved yet). With
-  // `drives: ideal` nothing happens.
-  void PlanWithinDrives(const mjModel* m, const kubir::StepContext& ctx) {
+  // `drives: ideal` nothing happens. The planned configurations are posed
+  // in d itself (no second mjData: its arena costs more than the search),
+  // which is then put back: its positions and their kinematics recomputed,
+  // the same numbers as before.
+  void PlanWithinDrives(const mjModel* m, mjData* d,
+                        const kubir::StepContext& ctx) {
     if (!ctx.drive_limits(leg_[0][kKnee].actuator).modeled) return;
     drives_modeled_ = true;
     const auto wall0 = std::chrono::steady_clock::now();
-    if (!scratch_) scratch_.reset(mj_makeData(m));
+    qpos0_.assign(d->qpos, d->qpos + m->nq);
     for (int i = 0; i < 2; ++i) {
       for (int j = 0; j < 6; ++j) {
         ratio_[i][j] = ctx.drive_limits(leg_[i][j].actuator, 0).ratio;
@@ -408,7 +410,10 @@ class Walk : public kubir::Controller {
     const std::vector<kubir::TerrainBox> ground =
         kubir::TerrainBoxesFromModel(m);
     dscale_ = kubir::walk::FindTimeScale(
-        [&](double s) { return PredictUse(m, ctx, ground, s); }, dplan_);
+        [&](double s) { return PredictUse(m, d, ctx, ground, s); }, dplan_);
+    std::copy(qpos0_.begin(), qpos0_.end(), d->qpos);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
     // a step adjustment's move: the swing's speed grows with its length, and
     // a recovery step may use the margin the plan keeps: the longest planned
     // swing may grow by n0 / peak - 1 of it (none where the plan is out)
@@ -438,7 +443,7 @@ class Walk : public kubir::Controller {
   // step at every scale; the preview servo at drive_plan.sample), the leg IK of
   // the planned COM and feet, the screw lengths, their rates by differences,
   // the static feed-forward
-  kubir::walk::PlanUse PredictUse(const mjModel* m,
+  kubir::walk::PlanUse PredictUse(const mjModel* m, mjData* d,
                                   const kubir::StepContext& ctx,
                                   const std::vector<kubir::TerrainBox>& ground,
                                   double s) {
@@ -462,7 +467,7 @@ class Walk : public kubir::Controller {
         SolveLeg(r, rz, side, rz.transpose() * (r.foot[i] - pelvis),
                  q[i].data());
       }
-      PlannedFeedForward(m, r, pelvis, q, &tau);
+      PlannedFeedForward(m, d, r, pelvis, q, &tau);
       for (int i = 0; i < 2 && k > 0; ++i) {
         for (int j = 0; j < 6; ++j) {
           const Coordinate& c = leg_[i][j];
@@ -483,11 +488,12 @@ class Walk : public kubir::Controller {
   // the robot's weight and the COM's planned acceleration, at the planned
   // ZMP on the stance foot, in double support split between the feet's
   // centres by where the ZMP lies between them
-  void PlannedFeedForward(const mjModel* m, const kubir::walk::Reference& r,
+  // (posed in sd)
+  void PlannedFeedForward(const mjModel* m, mjData* sd,
+                          const kubir::walk::Reference& r,
                           const Vector3d& pelvis,
                           const std::array<std::array<double, 6>, 2>& q,
                           std::array<std::array<double, 6>, 2>* tau) {
-    mjData* sd = scratch_.get();
     std::copy(qpos0_.begin(), qpos0_.end(), sd->qpos);
     const int root = m->jnt_qposadr[m->body_jntadr[pelvis_]];
     for (int k = 0; k < 3; ++k) sd->qpos[root + k] = pelvis[k];
@@ -610,18 +616,14 @@ class Walk : public kubir::Controller {
 
   kubir::walk::WalkPlanner planner_;
   // the drive plan (drive_plan.h): its parameters, what the walk was planned
-  // from at Reset, a scratch mjData for the planned configurations, the
-  // motor ratios, the scale found
+  // from at Reset, the positions at the first step (the planned
+  // configurations' arms and head), the motor ratios, the scale found
   kubir::walk::DrivePlanParams dplan_;
   kubir::Params params_;
   kubir::walk::Footprint feet0_[2];
   kubir::walk::GeneratorStart start0_;
   kubir::walk::SoleGeometry sole0_;
   std::vector<mjtNum> qpos0_;
-  struct DataDeleter {
-    void operator()(mjData* d) const { mj_deleteData(d); }
-  };
-  std::unique_ptr<mjData, DataDeleter> scratch_;
   std::array<std::array<double, 6>, 2> ratio_{};
   bool drives_modeled_ = false;
   kubir::walk::TimeScale dscale_;
