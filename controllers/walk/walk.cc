@@ -416,10 +416,13 @@ class Walk : public kubir::Controller {
     mj_comPos(m, d);
     // a step adjustment's move: the swing's speed grows with its length, and
     // a recovery step may use the margin the plan keeps: the longest planned
-    // swing may grow by n0 / peak - 1 of it (none where the plan is out)
+    // swing may grow by n0 / peak - 1 of it (none where the plan is out; a
+    // plan without a swing (standing) says nothing of one: no bound)
     const double share = dscale_.use.worst_speed.speed_use * dplan_.margin;
-    max_move_ =
-        share > 0 && share < 1 ? planner_.LongestSwing() * (1 / share - 1) : 0;
+    const double swing = planner_.LongestSwing();
+    max_move_ = !(swing > 0)             ? -1
+                : share > 0 && share < 1 ? swing * (1 / share - 1)
+                                         : 0;
     planner_.LimitAdjustMove(max_move_);
     planner_.SetTimeScale(dscale_.scale);
     planner_.Start(feet0_, start0_, ground, sole0_, params_);
