@@ -39,23 +39,19 @@ void WalkPlanner::SetTimeScale(double s) {
   const Nominal& n = nominal_;
   time_scale_ = s;
   sp_ = n.sp;
-  sp_.ss_time *= s;
-  sp_.ds_time *= s;
   gp_ = n.gp;
-  gp_.start_time *= s;
-  gp_.stop_time *= s;
   footsteps_ = n.footsteps;
+  cmd_ = n.cmd;
+  stand_step_ = n.stand_step;
+  for (double* t : {&sp_.ss_time, &sp_.ds_time, &gp_.start_time, &gp_.stop_time,
+                    &cmd_.ss_time, &cmd_.ds_time, &stand_step_.ss_time,
+                    &stand_step_.ds_time, &stand_step_.min_ss_time,
+                    &stand_step_.min_ds_time}) {
+    *t *= s;
+  }
   for (PlannedStep& f : footsteps_) {
     f.ss_time *= s;
     f.ds_time *= s;
-  }
-  cmd_ = n.cmd;
-  cmd_.ss_time *= s;
-  cmd_.ds_time *= s;
-  stand_step_ = n.stand_step;
-  for (double* t : {&stand_step_.ss_time, &stand_step_.ds_time,
-                    &stand_step_.min_ss_time, &stand_step_.min_ds_time}) {
-    *t *= s;
   }
   std::string why;
   gen_ = MakeGenerator(generator_name_, gp_, &why);
