@@ -69,6 +69,9 @@ void PlanUse::Add(const EnvelopeUse& u, int actuator, double t) {
 
 namespace {
 
+// the least use the secant takes the logarithm of
+constexpr double kLeastUse = 1e-9;
+
 struct Probe {
   double s = 1;
   PlanUse use;
@@ -110,8 +113,9 @@ bool SmallestFitting(const std::function<PlanUse(double)>& eval,
     // secant that did not halve the bracket
     const Probe& pa = have_hi ? lo : last;
     const Probe& pb = have_hi ? *hi : lo;
-    const double la = std::log(metric(pa.use));
-    const double lb = std::log(metric(pb.use));
+    // (a use of 0, a plan that asks nothing, kept finite in the logarithm)
+    const double la = std::log(std::max(kLeastUse, metric(pa.use)));
+    const double lb = std::log(std::max(kLeastUse, metric(pb.use)));
     const double slope = (have_hi || have_last) && pb.s != pa.s
                              ? (lb - la) / std::log(pb.s / pa.s)
                              : 0;
