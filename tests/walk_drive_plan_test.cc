@@ -229,6 +229,31 @@ TEST(DrivePlan, TimeScaleOneIsThePlanAsRead) {
               kUseTol);
 }
 
+TEST(DrivePlan, ARestartIsPlannedAgainAtAnotherScale) {
+  KneePlan a;
+  a.planner.Start(a.feet, a.start, {}, SoleGeometry{}, a.p);
+  std::vector<PlannedStep> steps(2);
+  steps[0].side = Side::kRight;
+  steps[0].pose = a.feet[Index(Side::kRight)];
+  steps[1].side = Side::kLeft;
+  steps[1].pose = a.feet[Index(Side::kLeft)];
+  const double t = 20, lead = 0.05;
+  a.planner.Restart(a.feet, steps, Vector2d::Zero(), t, lead);
+  EXPECT_EQ(a.planner.restarts(), 1);
+  EXPECT_EQ(a.planner.restart_time(), t);
+  a.planner.SetTimeScale(3);
+  a.planner.RedoRestart(3, 0.01);
+  const FootstepPlan& plan = a.planner.plan();
+  ASSERT_EQ(plan.size(), 2);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_NEAR(plan.step(k).ss_time, 3 * steps[k].ss_time, kUseTol);
+    EXPECT_NEAR(plan.step(k).ds_time, 3 * steps[k].ds_time, kUseTol);
+  }
+  // it starts where it did, after its (stand_step-style, unscaled) lead
+  EXPECT_NEAR(plan.walk_start(), t + lead, kUseTol);
+  EXPECT_EQ(a.planner.restarts(), 1);  // planned again, not restarted
+}
+
 TEST(DrivePlan, AStaticTorqueNoSlowingBringsDownIsSaidAndTheSpeedsFitted) {
   KneePlan plan;
   double nominal_peak = 0;

@@ -98,6 +98,9 @@ class Walk : public kubir::Controller {
     sole0_ = sole;
     drives_modeled_ = false;
     dscale_ = kubir::walk::TimeScale();
+    restarts_seen_ = 0;
+    restart_scales_.clear();
+    restart_scales_.reserve(kMaxRestartsKept);
     stab_clipped_ = 0;
     // state
     first_ = true;
@@ -120,6 +123,10 @@ class Walk : public kubir::Controller {
     ft_sig_[1] = feet_.feet[1].force.z();
     const kubir::BalanceState& b = feet_;
     const kubir::walk::Reference& gs = PlanStep(d, ctx.time(), b);
+    // a new walk from standing (stand_step, the command): its timing too
+    if (drives_modeled_ && planner_.restarts() != restarts_seen_) {
+      RestartWithinDrives(m, d, ctx);
+    }
 
     // the IMU's orientation: the pelvis's (the imu site's trunk is fixed to
     // it); trunk roll about +x from its z axis (> 0: leans to the right)
@@ -410,10 +417,15 @@ class Walk : public kubir::Controller {
     const std::vector<kubir::TerrainBox> ground =
         kubir::TerrainBoxesFromModel(m);
     dscale_ = kubir::walk::FindTimeScale(
-        [&](double s) { return PredictUse(m, d, ctx, ground, s); }, dplan_);
-    std::copy(qpos0_.begin(), qpos0_.end(), d->qpos);
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
+        [&](double s) {
+          planner_.SetTimeScale(s);
+          kubir::walk::GeneratorStart start = start0_;
+          start.dt = dplan_.sample;  // the preview servo at the sampling
+          planner_.Start(feet0_, start, ground, sole0_, params_);
+          return PredictUse(m, d, ctx, s, 0);
+        },
+        dplan_);
+    PutBack(m, d);
     // a step adjustment's move: the swing's speed grows with its length, and
     // a recovery step may use the margin the plan keeps: the longest planned
     // swing may grow by n0 / peak - 1 of it (none where the plan is out; a
@@ -429,39 +441,71 @@ class Walk : public kubir::Controller {
     plan_wall_ =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
             .count();
-    if (!dscale_.feasible) {
-      const kubir::walk::EnvelopeUse& w = dscale_.use.worst;
-      std::fprintf(
-          stderr,
-          "walk: warning: drive_plan: no time scale up to %g fits "
-          "the drives; walking at %.2f: %s\n",
-          dplan_.s_max, dscale_.scale,
-          kubir::walk::DescribeUse(w, ActuatorName(w.actuator), dplan_.margin)
-              .c_str());
-    }
+    if (!dscale_.feasible) Warn(dscale_, 0);
   }
 
-  // the envelope use of the walk's plan at time scale s: sampled every
-  // drive_plan.sample x s (the motion s times slower: as many samples per
-  // step at every scale; the preview servo at drive_plan.sample), the leg IK of
-  // the planned COM and feet, the screw lengths, their rates by differences,
+  // the same for the new walk of a restart at plan time t (stand_step's
+  // recovery steps, a command walk from standing), planned again at the
+  // scale found, sampled from t on; the walk goes on at that scale
+  void RestartWithinDrives(const mjModel* m, mjData* d,
+                           const kubir::StepContext& ctx) {
+    restarts_seen_ = planner_.restarts();
+    const auto wall0 = std::chrono::steady_clock::now();
+    qpos0_.assign(d->qpos, d->qpos + m->nq);
+    const double t0 = planner_.restart_time();
+    const kubir::walk::TimeScale ts = kubir::walk::FindTimeScale(
+        [&](double s) {
+          planner_.SetTimeScale(s);
+          planner_.RedoRestart(s, dplan_.sample);
+          return PredictUse(m, d, ctx, s, t0);
+        },
+        dplan_);
+    PutBack(m, d);
+    planner_.SetTimeScale(ts.scale);
+    planner_.RedoRestart(ts.scale, start0_.dt);
+    if (restart_scales_.size() < kMaxRestartsKept) {
+      restart_scales_.push_back(ts.scale);
+    }
+    if (!ts.feasible) Warn(ts, t0);
+    plan_wall_ +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+            .count();
+  }
+
+  // d back as it was: its positions (qpos0_), their kinematics recomputed
+  void PutBack(const mjModel* m, mjData* d) const {
+    std::copy(qpos0_.begin(), qpos0_.end(), d->qpos);
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+  }
+
+  void Warn(const kubir::walk::TimeScale& ts, double t) const {
+    const kubir::walk::EnvelopeUse& w = ts.use.worst;
+    std::fprintf(
+        stderr,
+        "walk: warning: drive_plan: no time scale up to %g fits the "
+        "drives (walk from %.2f s); walking at %.2f: %s\n",
+        dplan_.s_max, t, ts.scale,
+        kubir::walk::DescribeUse(w, ActuatorName(w.actuator), dplan_.margin)
+            .c_str());
+  }
+
+  // the envelope use of the planner's plan (planned at time scale s) from
+  // plan time t0 on: sampled every drive_plan.sample x s (the motion s times
+  // slower: as many samples per step at every scale), the leg IK of the
+  // planned COM and feet, the screw lengths, their rates by differences,
   // the static feed-forward
   kubir::walk::PlanUse PredictUse(const mjModel* m, mjData* d,
-                                  const kubir::StepContext& ctx,
-                                  const std::vector<kubir::TerrainBox>& ground,
-                                  double s) {
-    planner_.SetTimeScale(s);
-    kubir::walk::GeneratorStart start = start0_;
-    start.dt = dplan_.sample;  // the preview servo at the sampling period
-    planner_.Start(feet0_, start, ground, sole0_, params_);
+                                  const kubir::StepContext& ctx, double s,
+                                  double t0) {
     kubir::walk::PatternGenerator& gen = *planner_.mutable_generator();
     const double h = dplan_.sample * s;
-    const int n = static_cast<int>(std::floor(gen.end_time() / h)) + 1;
+    const int n = static_cast<int>(std::floor((gen.end_time() - t0) / h)) + 1;
     kubir::walk::PlanUse use;
     kubir::walk::Reference r;
     std::array<std::array<double, 6>, 2> q{}, q_prev{}, tau{};
     for (int k = 0; k < n; ++k) {
-      const double t = k * h;
+      const double t = t0 + k * h;
       gen.Sample(t, &r);
       const Eigen::Matrix3d rz = kubir::walk::RotZ(r.yaw);
       const Vector3d pelvis = PelvisFor(r.com, r, rz);
@@ -574,15 +618,22 @@ class Walk : public kubir::Controller {
         "\"bound\": \"%s\", \"plan_time\": %.3f, \"speed_rpm\": %.1f, "
         "\"no_load_rpm\": %.1f, \"speed_share\": %.4g, \"torque\": %.4g, "
         "\"torque_limit\": %.4g, \"torque_share\": %.4g}, "
-        "\"step_adjust_max_move\": %.4g, \"stabilizer_clipped_steps\": %d}",
+        "\"step_adjust_max_move\": %.4g, \"stabilizer_clipped_steps\": %d, "
+        "\"restarts\": %d, \"restart_scales\": [",
         dscale_.scale, dscale_.feasible ? "true" : "false",
         dscale_.speed_only ? "true" : "false", dplan_.margin, dplan_.s_max,
         dscale_.evaluations, plan_wall_, ActuatorName(w.actuator).c_str(),
         w.torque_bound() ? "torque" : "speed", w.t,
         std::abs(w.speed) * 30 / M_PI, w.no_load_speed * 30 / M_PI,
         w.speed_use * dplan_.margin, w.torque, w.torque_limit,
-        w.torque_use * dplan_.margin, max_move_, stab_clipped_);
-    return buf;
+        w.torque_use * dplan_.margin, max_move_, stab_clipped_, restarts_seen_);
+    std::string out = buf;
+    for (size_t i = 0; i < restart_scales_.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s%.4g", i ? ", " : "",
+                    restart_scales_[i]);
+      out += buf;
+    }
+    return out + "]}";
   }
 
   void RegisterSignals(kubir::Signals* s) {
@@ -630,9 +681,13 @@ class Walk : public kubir::Controller {
   std::array<std::array<double, 6>, 2> ratio_{};
   bool drives_modeled_ = false;
   kubir::walk::TimeScale dscale_;
-  double max_move_ = -1;  // step adjustment's bound on the drives [m]
-  double plan_wall_ = 0;  // the search's wall time [s]
-  int stab_clipped_ = 0;  // steps a stabilizer joint's demand was cut
+  double max_move_ = -1;   // step adjustment's bound on the drives [m]
+  double plan_wall_ = 0;   // the search's wall time [s]
+  int stab_clipped_ = 0;   // steps a stabilizer joint's demand was cut
+  int restarts_seen_ = 0;  // the planner's restarts planned within them
+  // the restarts' scales (summary.json: the first kMaxRestartsKept)
+  static constexpr size_t kMaxRestartsKept = 64;
+  std::vector<double> restart_scales_;
   // summary.json: start and end of the pelvis, headings turned
   kubir::walk::WalkTrack track_;
   kubir::walk::Stabilizer stab_;

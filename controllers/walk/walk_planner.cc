@@ -228,6 +228,32 @@ StepTiming WalkPlanner::RecoveryTiming(const Footprint feet[2], Side first,
 void WalkPlanner::Restart(const Footprint feet[2],
                           const std::vector<PlannedStep>& steps,
                           const Vector2d& com, double t, double lead) {
+  ++restarts_;
+  last_restart_.feet[0] = feet[0];
+  last_restart_.feet[1] = feet[1];
+  last_restart_.steps = steps;
+  last_restart_.com = com;
+  last_restart_.t = t;
+  last_restart_.lead = lead;
+  last_restart_.scale = time_scale_;
+  last_restart_.lead_scaled = false;  // the command's: set after this
+  Begin(feet, steps, com, t, lead, start_.dt);
+}
+
+void WalkPlanner::RedoRestart(double s, double dt) {
+  const RestartArgs& r = last_restart_;
+  const double k = s / r.scale;
+  std::vector<PlannedStep> steps = r.steps;
+  for (PlannedStep& f : steps) {
+    f.ss_time *= k;
+    f.ds_time *= k;
+  }
+  Begin(r.feet, steps, r.com, r.t, r.lead_scaled ? r.lead * k : r.lead, dt);
+}
+
+void WalkPlanner::Begin(const Footprint feet[2],
+                        const std::vector<PlannedStep>& steps,
+                        const Vector2d& com, double t, double lead, double dt) {
   // the walk's clock goes on: the new walk holds until now, then `lead`
   // to its first double support
   GeneratorParams g = gp_;
@@ -243,6 +269,7 @@ void WalkPlanner::Restart(const Footprint feet[2],
   GeneratorStart start = start_;
   start.com = com;
   start.pelvis_z = ref_.pelvis_z;
+  start.dt = dt;
   gen_->Plan(plan_, start);
   fsm_.Reset(&plan_, touchdown_);
   adjust_.Reset(adjust_params_);
@@ -263,6 +290,7 @@ void WalkPlanner::StartOnCommand(double t) {
           CommandStepper(cmd_).Plan(
               feet, CommandStepper::FirstSwing(v, first_swing_), v),
           ref_.com, t, gp_.start_time);
+  last_restart_.lead_scaled = true;
   ++walks_;
 }
 

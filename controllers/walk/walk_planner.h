@@ -108,6 +108,13 @@ class WalkPlanner {
   double LongestSwing() const;
   // the generator, for sampling the plan before the walk (the drive plan)
   PatternGenerator* mutable_generator() { return gen_.get(); }
+  // Restarts so far (stand_step's, the command's), and the last one again
+  // at time scale s (SetTimeScale(s) first): its steps' times and (the
+  // command's) lead as at scale s, the generator's sample period dt (the
+  // drive plan's prediction samples coarser)
+  int restarts() const { return restarts_; }
+  double restart_time() const { return last_restart_.t; }
+  void RedoRestart(double s, double dt);
 
   // the state of the last Update
   const Reference& reference() const { return ref_; }
@@ -147,6 +154,9 @@ class WalkPlanner {
                             const Eigen::Vector2d& e,
                             const Stabilizer& stab) const;
   void StartOnCommand(double t);
+  // Restart's new walk (its generator's sample period dt)
+  void Begin(const Footprint feet[2], const std::vector<PlannedStep>& steps,
+             const Eigen::Vector2d& com, double t, double lead, double dt);
   void PlanFromCommand(double t, const PlannerInput& in);
   void AdjustSteps(double local, const PlannerInput& in,
                    const Stabilizer& stab);
@@ -164,6 +174,16 @@ class WalkPlanner {
     StandStepParams stand_step;
   } nominal_;
   double time_scale_ = 1;
+  // the last Restart's arguments, the scale its times were made at, and
+  // whether its lead is the (scaled) start phase
+  struct RestartArgs {
+    Footprint feet[2];
+    std::vector<PlannedStep> steps;
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();
+    double t = 0, lead = 0, scale = 1;
+    bool lead_scaled = false;
+  } last_restart_;
+  int restarts_ = 0;
   std::vector<PlannedStep> footsteps_;  // gait.footsteps, if given
   FootstepPlan plan_;
   // walking on command (gait.command): the schedule, the stepping limits
