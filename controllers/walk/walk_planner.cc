@@ -52,8 +52,9 @@ void WalkPlanner::Start(const Footprint feet[2], const GeneratorStart& start,
 // the step parameters
 FootstepPlan WalkPlanner::FirstPlan(const Footprint feet[2]) const {
   if (command_mode_) {
-    // the command in force when the walk begins
-    const VelocityCommand v = command_.At(gp_.walk_start());
+    // the command in force when the walk begins (at its time as read: the
+    // drive plan's slower start does not wait into another command)
+    const VelocityCommand v = command_.At(nominal_.gp.walk_start());
     return FootstepPlan(
         feet, gp_.walk_start(),
         CommandStepper(cmd_).Plan(
@@ -227,6 +228,32 @@ StepTiming WalkPlanner::RecoveryTiming(const Footprint feet[2], Side first,
 void WalkPlanner::Restart(const Footprint feet[2],
                           const std::vector<PlannedStep>& steps,
                           const Vector2d& com, double t, double lead) {
+  ++restarts_;
+  last_restart_.feet[0] = feet[0];
+  last_restart_.feet[1] = feet[1];
+  last_restart_.steps = steps;
+  last_restart_.com = com;
+  last_restart_.t = t;
+  last_restart_.lead = lead;
+  last_restart_.scale = time_scale_;
+  last_restart_.lead_scaled = false;  // the command's: set after this
+  Begin(feet, steps, com, t, lead, start_.dt);
+}
+
+void WalkPlanner::RedoRestart(double s, double dt) {
+  const RestartArgs& r = last_restart_;
+  const double k = s / r.scale;
+  std::vector<PlannedStep> steps = r.steps;
+  for (PlannedStep& f : steps) {
+    f.ss_time *= k;
+    f.ds_time *= k;
+  }
+  Begin(r.feet, steps, r.com, r.t, r.lead_scaled ? r.lead * k : r.lead, dt);
+}
+
+void WalkPlanner::Begin(const Footprint feet[2],
+                        const std::vector<PlannedStep>& steps,
+                        const Vector2d& com, double t, double lead, double dt) {
   // the walk's clock goes on: the new walk holds until now, then `lead`
   // to its first double support
   GeneratorParams g = gp_;
@@ -242,6 +269,7 @@ void WalkPlanner::Restart(const Footprint feet[2],
   GeneratorStart start = start_;
   start.com = com;
   start.pelvis_z = ref_.pelvis_z;
+  start.dt = dt;
   gen_->Plan(plan_, start);
   fsm_.Reset(&plan_, touchdown_);
   adjust_.Reset(adjust_params_);
@@ -262,6 +290,7 @@ void WalkPlanner::StartOnCommand(double t) {
           CommandStepper(cmd_).Plan(
               feet, CommandStepper::FirstSwing(v, first_swing_), v),
           ref_.com, t, gp_.start_time);
+  last_restart_.lead_scaled = true;
   ++walks_;
 }
 
@@ -329,6 +358,16 @@ void WalkPlanner::RegisterSignals(Signals* s) const {
   }
 }
 
+double WalkPlanner::LongestSwing() const {
+  double longest = 0;
+  for (int k = 0; k < plan_.size(); ++k) {
+    const PlannedStep& s = plan_.step(k);
+    longest =
+        std::max(longest, (s.pose.p - plan_.FootBefore(k, s.side).p).norm());
+  }
+  return longest;
+}
+
 void WalkPlanner::SummaryHead(
     std::vector<std::pair<std::string, std::string>>* e) const {
   e->emplace_back("generator", std::string("\"") + gen_->name() + "\"");
@@ -344,6 +383,10 @@ void WalkPlanner::SummaryTail(
                   std::to_string(adjust_.clamped_steps()));
   e->emplace_back("stand_step_triggers", std::to_string(stand_steps_));
   e->emplace_back("step_adjust_rebases", std::to_string(rebases_));
+  if (adjust_params_.max_move >= 0) {
+    e->emplace_back("step_adjust_drive_limited_steps",
+                    std::to_string(adjust_.drive_limited_steps()));
+  }
 }
 
 }  // namespace kubir::walk

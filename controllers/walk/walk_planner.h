@@ -93,6 +93,29 @@ class WalkPlanner {
   void Restart(const Footprint feet[2], const std::vector<PlannedStep>& steps,
                const Eigen::Vector2d& com, double t, double lead);
 
+  // Every phase's time of the walk x s (drive_plan.h): the single and
+  // double support of the steps, of the command's steps and of stand_step's
+  // recovery steps, the start and stop phases (not the initial hold); from
+  // the scenario's times (s = 1: as read). Start plans with it; the
+  // generator is made anew.
+  void SetTimeScale(double s);
+  double time_scale() const { return time_scale_; }
+  // the drives' bound on a step adjustment's move (StepAdjustParams
+  // max_move), from the next Start or Restart on
+  void LimitAdjustMove(double max_move) { adjust_params_.max_move = max_move; }
+  // the longest swing of the plan: from the foot's place before its step to
+  // its landing [m]
+  double LongestSwing() const;
+  // the generator, for sampling the plan before the walk (the drive plan)
+  PatternGenerator* mutable_generator() { return gen_.get(); }
+  // Restarts so far (stand_step's, the command's), and the last one again
+  // at time scale s (SetTimeScale(s) first): its steps' times and (the
+  // command's) lead as at scale s, the generator's sample period dt (the
+  // drive plan's prediction samples coarser)
+  int restarts() const { return restarts_; }
+  double restart_time() const { return last_restart_.t; }
+  void RedoRestart(double s, double dt);
+
   // the state of the last Update
   const Reference& reference() const { return ref_; }
   const WalkStateMachine& state() const { return fsm_; }
@@ -131,6 +154,9 @@ class WalkPlanner {
                             const Eigen::Vector2d& e,
                             const Stabilizer& stab) const;
   void StartOnCommand(double t);
+  // Restart's new walk (its generator's sample period dt)
+  void Begin(const Footprint feet[2], const std::vector<PlannedStep>& steps,
+             const Eigen::Vector2d& com, double t, double lead, double dt);
   void PlanFromCommand(double t, const PlannerInput& in);
   void AdjustSteps(double local, const PlannerInput& in,
                    const Stabilizer& stab);
@@ -139,6 +165,25 @@ class WalkPlanner {
 
   StepParams sp_;
   GeneratorParams gp_;
+  // the times as read (SetTimeScale scales from them), and the scale
+  struct Nominal {
+    StepParams sp;
+    GeneratorParams gp;
+    std::vector<PlannedStep> footsteps;
+    CommandStepParams cmd;
+    StandStepParams stand_step;
+  } nominal_;
+  double time_scale_ = 1;
+  // the last Restart's arguments, the scale its times were made at, and
+  // whether its lead is the (scaled) start phase
+  struct RestartArgs {
+    Footprint feet[2];
+    std::vector<PlannedStep> steps;
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();
+    double t = 0, lead = 0, scale = 1;
+    bool lead_scaled = false;
+  } last_restart_;
+  int restarts_ = 0;
   std::vector<PlannedStep> footsteps_;  // gait.footsteps, if given
   FootstepPlan plan_;
   // walking on command (gait.command): the schedule, the stepping limits
