@@ -287,6 +287,25 @@ def base_tree(name):
         return path, yaml.safe_load(f)
 
 
+def planned_base(path, tree, drive_plan, out):
+    """the base as run: with `--drive-plan off` (the default) a copy in OUT
+    with the walk's drive plan off (controller.params.drive_plan.enabled),
+    so the search's own timing is what the robot walks; `on` keeps the
+    base, whose walk stretches any timing its drives cannot follow"""
+    ctl = tree.get("controller") or {}
+    if drive_plan == "on" or ctl.get("name") != "walk":
+        return path
+    params = ctl.setdefault("params", {})
+    params.setdefault("drive_plan", {})["enabled"] = False
+    os.makedirs(out, exist_ok=True)
+    copy = os.path.join(os.path.abspath(out), "base_" + os.path.basename(path))
+    with open(copy + ".partial", "w") as f:
+        f.write("# written by scripts/capability.py: %s with the walk's drive plan off\n" % path)
+        yaml.safe_dump(tree, f, sort_keys=False)
+    os.replace(copy + ".partial", copy)
+    return copy
+
+
 def get(tree, dotted):
     for k in dotted.split("."):
         tree = tree[k]
@@ -351,6 +370,7 @@ def parse_common(a):
     a.base = a.base or "walk_forward"
     a.base_path, a.tree = base_tree(a.base)
     os.makedirs(a.out, exist_ok=True)
+    a.base_path = planned_base(a.base_path, a.tree, a.drive_plan, a.out)
 
 
 def scale_range(text):
@@ -1005,7 +1025,8 @@ def cmd_check(a):
             pass
         s = S()
         s.kubir, s.jobs, s.sweep_args = a.kubir, 1, a.sweep_args
-        s.base_path = base_tree(os.path.join(SOURCE, r["base"]) if os.sep in r["base"] else r["base"])[0]
+        path, tree = base_tree(os.path.join(SOURCE, r["base"]) if os.sep in r["base"] else r["base"])
+        s.base_path = planned_base(path, tree, a.drive_plan, name + "_base")
         s.sets = [(k, yaml_value(v)) for k, v in (r.get("set") or {}).items()]
         # a fresh run: a sweep resumes what its folder holds, which would
         # judge an earlier build's run
@@ -1211,6 +1232,12 @@ def cmd_report(a):
     print("capability.py report: wrote %s (%d designs)" % (out, len(best)))
 
 
+def drive_plan_option(p):
+    p.add_argument("--drive-plan", default="off", choices=["off", "on"],
+                   help="the walk's own drive plan (docs/WALKING.md 'Walking within the drives'): "
+                   "off (default) runs the searched timing as given, on lets the walk stretch it")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -1220,6 +1247,7 @@ def main():
         p.add_argument("--base", default=base, help="the scenario varied (a name or a file)")
         p.add_argument("--drives", default="dc_motor", choices=["dc_motor", "ideal"])
         p.add_argument("--drive", action="append", default=[], help="GROUP.KEY=VALUE: drive_overrides")
+        drive_plan_option(p)
         p.add_argument("--set", action="append", default=[], help="PATH=VALUE: a sweep `set`")
         p.add_argument("--rounds", type=int, default=8)
         p.add_argument("--tol", type=float, default=tol, help="the search's resolution")
@@ -1261,6 +1289,7 @@ def main():
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
     p.add_argument("sweep_args", nargs="*", help="after --: more `kubir sweep` options")
+    drive_plan_option(p)
     p = sub.add_parser("report", help="a walk folder's design-study page (report.html)")
     p.add_argument("folder")
     p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))

@@ -36,6 +36,11 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
+    # the walk's drive plan (docs/WALKING.md "Walking within the drives"): on, as
+    # by default; push_limit.py's --set controller.params.drive_plan.enabled=false
+    # measures the drives with the scenario's own timing
+    drive_plan:
+      enabled: true
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4
