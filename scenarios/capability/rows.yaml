@@ -52,10 +52,10 @@ rows:
     kind: walk
     base: walk_fast
     set: {drives: dc_motor}
-    figure: {step_length: 0.2, time_scale: 3.437239, steps: 8}
+    figure: {step_length: 0.2, time_scale: 2.828427, steps: 8}
     short: {steps: 5}
-    measured: 0.100 m/s cruise (0.2 m steps, 2.06 s a step)
-    measure: scripts/capability.py walk --base walk_fast --lengths 0.1,0.15,0.2,0.25 --scales 1:8 --out DIR
+    measured: 0.110 m/s cruise (0.2 m steps, 1.70 s a step; scenarios/walk_drives.yaml, the main job)
+    measure: scripts/capability.py walk --base walk_fast --lengths 0.2 --scales 1:4 --out DIR
 
   - name: walk_ideal
     row: fastest sustained walk, walk_forward's gait, ideal drives
