@@ -41,6 +41,9 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(GLFW3 REQUIRED IMPORTED_TARGET glfw3)
 find_package(X11 REQUIRED)
 find_package(Threads REQUIRED)
+# kubir optimize's evolutionary algorithms (Debian libpagmo-dev 2.18; its
+# headers are included by one translation unit, src/optimize/pagmo_evolve.cc)
+find_package(Pagmo REQUIRED)
 
 # where things land: build/kubir, build/plugins/<name>.so
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -12,6 +12,7 @@ packages=(
   clang clang-format libclang-rt-14-dev ninja-build python3
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-yaml
   slurm-wlm munge
+  libpagmo-dev
   libglfw3-dev libx11-dev xvfb xauth xdotool
 )
 

@@ -47,6 +47,12 @@ target_link_libraries(kubir_runner PUBLIC kubir_log kubir_sim kubir_render yaml-
 kubir_area_library(kubir_sweep sweep)
 target_link_libraries(kubir_sweep PUBLIC kubir_runner kubir_log kubir_sim yaml-cpp nlohmann_json::nlohmann_json)
 
+# kubir optimize: optimisation files, each generation's candidates run as a
+# sweep (local or Slurm), the history, the best design; pagmo2's algorithms
+# (one translation unit, pagmo_evolve.cc)
+kubir_area_library(kubir_optimize optimize)
+target_link_libraries(kubir_optimize PUBLIC kubir_sweep kubir_runner kubir_log kubir_sim yaml-cpp nlohmann_json::nlohmann_json PRIVATE Pagmo::pagmo)
+
 # HTML pages and gnuplot plots of `kubir report` and `kubir thesis`
 kubir_area_library(kubir_report report)
 target_link_libraries(kubir_report PUBLIC kubir_compare kubir_log kubir_sim nlohmann_json::nlohmann_json)
@@ -60,6 +66,6 @@ target_link_libraries(kubir_viewer PUBLIC kubir_runner kubir_render kubir_log ku
 # the command line
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 add_executable(kubir ${cli_srcs})
-target_link_libraries(kubir PRIVATE kubir_viewer kubir_sweep kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(kubir PRIVATE kubir_viewer kubir_optimize kubir_sweep kubir_report kubir_compare kubir_runner kubir_render kubir_log kubir_sim kubir_analytic CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(kubir PROPERTIES ENABLE_EXPORTS ON)
 kubir_target_defaults(kubir)

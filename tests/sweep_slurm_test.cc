@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "slurm_cluster.h"
 #include "test_util.h"
 
 namespace {
@@ -21,35 +22,9 @@ using kubir::testing::RunCommand;
 using kubir::testing::RunKubir;
 using Result = kubir::testing::CommandResult;
 
-const std::string kScript = std::string(KUBIR_TEST_DIR) + "/slurm_cluster.sh";
 const std::string kQuick =
     std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps/quick.yaml";
 
-// the cluster for one scope: started in the constructor, stopped (daemons
-// killed by pid, folder removed) in the destructor
-struct Cluster {
-  Cluster() {
-    char tmpl[] = "/tmp/kubir_slurm_XXXXXX";  // short: munge's socket path
-    if (!mkdtemp(tmpl)) {
-      reason = "cannot create a temporary folder";
-      return;
-    }
-    dir = tmpl;
-    const Result r = RunCommand(kScript + " start " + dir);
-    ok = r.status == 0;
-    reason = r.out;
-    for (const char* f : {"/munged.pid", "/slurmctld.pid", "/slurmd.pid"}) {
-      const std::string s = ReadFile(dir + f);
-      if (!s.empty()) pids.push_back(std::atoi(s.c_str()));
-    }
-  }
-  ~Cluster() {
-    if (!dir.empty()) RunCommand(kScript + " stop " + dir);
-  }
-  std::string dir, reason;
-  bool ok = false;
-  std::vector<pid_t> pids;
-};
 
 // the table without its wall_time_s column (the one figure that differs)
 std::vector<std::string> Figures(const std::string& csv_path) {
@@ -117,7 +92,7 @@ void SweepBothWays(const std::string& conf) {
 TEST(SweepSlurm, JobArrayGivesTheLocalBackendsTable) {
   std::vector<pid_t> pids;
   {
-    Cluster c;
+    kubir::testing::SlurmCluster c;
     pids = c.pids;
     if (!c.ok) GTEST_SKIP() << "Slurm cannot start here: " << c.reason;
     ASSERT_EQ(pids.size(), 3u);

@@ -22,6 +22,7 @@
 #include "log/log_writer.h"
 #include "report/page.h"
 #include "report/plot.h"
+#include "report/optimize_report.h"
 #include "report/sweep_report.h"
 #include "sim/mujoco_handles.h"
 #include "sweep/sweep_run.h"
@@ -480,6 +481,20 @@ void MakeSweepReport(const std::string& dir, const std::string& compare_dir) {
 }
 
 void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
+  // an optimisation folder (DIR/optimize.json, docs/OPTIMIZE.md)
+  if (report::IsOptimizeFolder(run_dir)) {
+    if (!compare_dir.empty())
+      throw Error("report: '" + run_dir +
+                  "' is an optimisation folder: --compare takes two run "
+                  "folders");
+    const std::vector<std::string> plots =
+        report::WriteOptimizeReport(run_dir);
+    std::fprintf(stderr,
+                 "kubir report: wrote %s/report.html (optimisation, %zu "
+                 "plots)\n",
+                 run_dir.c_str(), plots.size());
+    return;
+  }
   if (Exists(run_dir + "/points.json")) {
     MakeSweepReport(run_dir, compare_dir);
     return;

@@ -18,6 +18,7 @@
 #include "controllers/controller.h"
 #include "log/log_writer.h"
 #include "log/progress.h"
+#include "runner/cruise_observer.h"
 #include "runner/plugin.h"
 #include "runner/run_folder.h"
 #include "runner/sensor_readout.h"
@@ -218,6 +219,8 @@ struct Runner::Impl : public StepContext {
   std::vector<ActuatedJoint> joints;
   std::unique_ptr<BalanceProbe> probe;
   std::unique_ptr<RunObserver> video;
+  // summary.json `walk`: the cruise speed from the logged samples
+  CruiseObserver cruise;
   AppliedOverrides overridden;  // the scenario's model_overrides, applied
   std::string model_xml;        // the model that runs (run folder model.xml)
   std::string model_mjb;        // the same, exact (model.mjb)
@@ -960,6 +963,7 @@ void Runner::Impl::BeginOutputs(const RunFolder* folder,
     csv->Open(folder->Temp(kLogPartial), columns);
   }
   observers.clear();
+  observers.push_back(&cruise);
   if (video) observers.push_back(video.get());
   if (observer) observers.push_back(observer);
   for (RunObserver* o : observers)
