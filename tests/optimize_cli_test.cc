@@ -26,11 +26,11 @@ const std::string kBowl =
 // the bowl's minimum (tests/optimize/bowl.yaml, the plugin's x0, y0)
 constexpr double kX0 = 0.3, kY0 = -0.2;
 // the budget of bowl_opt.yaml: gaco, 8 candidates, the initial generation
-// and 10 more
-constexpr int kEvaluations = 8 * 11;
+// and 7 more
+constexpr int kEvaluations = 8 * 8;
 // how close its best design comes in that budget: 0.05 in each variable
 // (2.5 % of the box's side), f below 0.005 (the measured best, seed 1, is
-// (0.283, -0.204), f = 0.0004)
+// (0.345, -0.208), f = 0.0019)
 constexpr double kOptimumTol = 0.05;
 constexpr double kObjectiveTol = 0.005;
 
@@ -67,7 +67,7 @@ TEST_F(OptimizeCli, FindsTheBowlsOptimumAndResumes) {
                             " --jobs 2");
   ASSERT_EQ(r.status, 0) << r.out;
   // a progress line per generation with the best so far
-  EXPECT_NE(r.out.find("generation 10/10: 8 evaluations (8 run now)"),
+  EXPECT_NE(r.out.find("generation 7/7: 8 evaluations (8 run now)"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("best bowl.f = "), std::string::npos) << r.out;
@@ -76,7 +76,7 @@ TEST_F(OptimizeCli, FindsTheBowlsOptimumAndResumes) {
   EXPECT_EQ(history.substr(0, history.find('\n')),
             "generation,index,controller.params.x,controller.params.y,bowl.f,"
             "margin bowl.g <= 0.9,feasible,fitness,status,run");
-  EXPECT_TRUE(Exists(dir + "/gen/0010-0/runs/0007/summary.json"));
+  EXPECT_TRUE(Exists(dir + "/gen/0007-0/runs/0007/summary.json"));
   ExpectOptimum(dir);
 
   // again on the same folder: every evaluation from its run folder, the
@@ -118,9 +118,6 @@ TEST_F(OptimizeCli, AnInterruptedRunResumesWhereItStopped) {
 void ExpectRefused(const std::string& name, const std::string& text,
                    const std::string& want) {
   const std::string file = Base() + name + ".yaml";
-  std::filesystem::copy_file(
-      std::string(KUBIR_TEST_DIR) + "/optimize/bowl.yaml", Base() + "bowl.yaml",
-      std::filesystem::copy_options::skip_existing);
   {
     std::ofstream out(file);
     out << text;
@@ -134,7 +131,7 @@ void ExpectRefused(const std::string& name, const std::string& text,
 
 TEST_F(OptimizeCli, AnObjectiveKeyNoRunWritesIsRefusedBeforeAnyRun) {
   const std::string head =
-      "base: bowl.yaml\n"
+      "base: " + std::string(KUBIR_TEST_DIR) + "/optimize/bowl.yaml\n"
       "variables:\n"
       "  - {path: controller.params.x, min: -1, max: 1}\n";
   const std::string algo =

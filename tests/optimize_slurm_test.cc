@@ -42,10 +42,10 @@ void OptimizeBothWays(const std::string& conf) {
                  std::string(KUBIR_BINARY_DIR) + "/kubir optimize " + kBowl +
                  " --out " + slurm + " --slurm");
   ASSERT_EQ(s.status, 0) << s.out;
-  EXPECT_NE(s.out.find("generation 10: submitted job"), std::string::npos)
+  EXPECT_NE(s.out.find("generation 7: submitted job"), std::string::npos)
       << s.out;
   // Slurm ran the tasks: each left its output file
-  EXPECT_TRUE(Exists(slurm + "/gen/0010-0/slurm/task_7.out"));
+  EXPECT_TRUE(Exists(slurm + "/gen/0007-0/slurm/task_7.out"));
   const std::string h = ReadFile(local + "/history.csv");
   EXPECT_FALSE(h.empty());
   EXPECT_TRUE(h == ReadFile(slurm + "/history.csv"));

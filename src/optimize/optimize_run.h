@@ -24,7 +24,7 @@ struct OptimizeOptions {
   bool slurm = false;
   SlurmOptions slurm_opt;
   std::string sbatch, squeue;  // found on PATH (--slurm)
-  double poll_s = 1.0;         // squeue polling
+  double poll_s = 0.25;  // [s] squeue polling (a generation waits for its job)
 };
 
 // one evaluation: a candidate on every base

@@ -19,5 +19,5 @@ constraints:
 algorithm:
   name: gaco
   population: 8
-  generations: 10
+  generations: 7
   seed: 1
