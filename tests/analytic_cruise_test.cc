@@ -2,11 +2,11 @@
 // supports from the feet's contacts, a landing's bounces joined, short
 // spans dropped, the cruise from the third lift-off to the second-to-last,
 // as scripts/capability.py's `cruise`.
-#include "analytic/cruise.h"
-
 #include <gtest/gtest.h>
 
 #include <vector>
+
+#include "analytic/cruise.h"
 
 namespace {
 

@@ -63,8 +63,8 @@ void ExpectOptimum(const std::string& dir) {
 
 TEST_F(OptimizeCli, FindsTheBowlsOptimumAndResumes) {
   const std::string dir = Base() + "bowl";
-  const Result r = RunKubir("optimize " + kBowl + " --out " + dir +
-                            " --jobs 2");
+  const Result r =
+      RunKubir("optimize " + kBowl + " --out " + dir + " --jobs 2");
   ASSERT_EQ(r.status, 0) << r.out;
   // a progress line per generation with the best so far
   EXPECT_NE(r.out.find("generation 7/7: 8 evaluations (8 run now)"),
@@ -130,20 +130,20 @@ void ExpectRefused(const std::string& name, const std::string& text,
 }
 
 TEST_F(OptimizeCli, AnObjectiveKeyNoRunWritesIsRefusedBeforeAnyRun) {
-  const std::string head =
-      "base: " + std::string(KUBIR_TEST_DIR) + "/optimize/bowl.yaml\n"
-      "variables:\n"
-      "  - {path: controller.params.x, min: -1, max: 1}\n";
+  const std::string head = "base: " + std::string(KUBIR_TEST_DIR) +
+                           "/optimize/bowl.yaml\n"
+                           "variables:\n"
+                           "  - {path: controller.params.x, min: -1, max: 1}\n";
   const std::string algo =
       "algorithm: {name: gaco, population: 4, generations: 1}\n";
   ExpectRefused("no_key", head + "objective: {key: bowl.h, goal: min}\n" + algo,
                 "4: 'bowl.h': no such key in summary.json (a probe run of "
                 "bowl has under 'bowl': f, g)");
-  ExpectRefused("no_constraint_key",
-                head + "objective: {key: bowl.f, goal: min}\n" +
-                    "constraints:\n  - {key: drives.joints.*.margin, min: 0}\n" +
-                    algo,
-                "6: 'drives.joints.*.margin': no such key");
+  ExpectRefused(
+      "no_constraint_key",
+      head + "objective: {key: bowl.f, goal: min}\n" +
+          "constraints:\n  - {key: drives.joints.*.margin, min: 0}\n" + algo,
+      "6: 'drives.joints.*.margin': no such key");
   ExpectRefused("bad_path",
                 head + "  - {path: controller.params.q, min: 0, max: 1}\n" +
                     "objective: {key: bowl.f, goal: min}\n" + algo,

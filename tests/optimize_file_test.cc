@@ -2,12 +2,13 @@
 // and the key, before any run (a probe run for the summary keys is tested
 // through the command, tests/optimize_cli_test.cc); the mapping of integer
 // and choice variables from the algorithm's box.
+#include "optimize/optimize_file.h"
+
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <string>
 
-#include "optimize/optimize_file.h"
 #include "sim/error.h"
 
 namespace {
@@ -27,10 +28,11 @@ class OptimizeFileTest : public ::testing::Test {
 // the bowl file with `vars` as its variables and `tail` after them
 std::string File(const std::string& vars, const std::string& objective,
                  const std::string& algorithm) {
-  return "base: bowl.yaml\n"          // 1
-         "variables:\n" +             // 2
-         vars +                       // 3...
-         "objective: " + objective + "\n" + "algorithm: " + algorithm + "\n";
+  return "base: bowl.yaml\n"  // 1
+         "variables:\n" +     // 2
+         vars +               // 3...
+         "objective: " +
+         objective + "\n" + "algorithm: " + algorithm + "\n";
 }
 const std::string kVars =
     "  - {path: controller.params.x, min: -1, max: 1}\n"
@@ -64,22 +66,21 @@ TEST_F(OptimizeFileTest, UnknownPathNamesItsLine) {
       Error(File("  - {path: controller.params.x, min: -1, max: 1}\n"
                  "  - {path: controller.params.z, min: -1, max: 1}\n",
                  kObjective, kAlgorithm));
-  EXPECT_NE(e.find("bad.yaml:4: 'variables[1].path'"), std::string::npos)
-      << e;
+  EXPECT_NE(e.find("bad.yaml:4: 'variables[1].path'"), std::string::npos) << e;
   EXPECT_NE(e.find("controller.params.z"), std::string::npos) << e;
 }
 
 TEST_F(OptimizeFileTest, AValueOfTheWrongKindIsRefused) {
-  const std::string e = Error(
-      File("  - {path: controller.params.x, choice: [a, b]}\n", kObjective,
-           kAlgorithm));
-  EXPECT_NE(e.find("bad.yaml:3: 'variables[0].path'"), std::string::npos)
-      << e;
+  const std::string e =
+      Error(File("  - {path: controller.params.x, choice: [a, b]}\n",
+                 kObjective, kAlgorithm));
+  EXPECT_NE(e.find("bad.yaml:3: 'variables[0].path'"), std::string::npos) << e;
 }
 
 TEST_F(OptimizeFileTest, EmptyAndInvertedBoundsAreRefused) {
-  std::string e = Error(File("  - {path: controller.params.x, min: 1, max: 1}\n",
-                             kObjective, kAlgorithm));
+  std::string e =
+      Error(File("  - {path: controller.params.x, min: 1, max: 1}\n",
+                 kObjective, kAlgorithm));
   EXPECT_NE(e.find("bad.yaml:3: 'variables[0].max'"), std::string::npos) << e;
   EXPECT_NE(e.find("empty"), std::string::npos) << e;
   e = Error(File("  - {path: controller.params.x, min: 1, max: -1}\n",
@@ -92,8 +93,8 @@ TEST_F(OptimizeFileTest, EmptyAndInvertedBoundsAreRefused) {
 }
 
 TEST_F(OptimizeFileTest, UnknownAlgorithmAndOptionAreRefused) {
-  std::string e = Error(File(kVars, kObjective,
-                             "{name: cmaes, population: 4, generations: 2}"));
+  std::string e = Error(
+      File(kVars, kObjective, "{name: cmaes, population: 4, generations: 2}"));
   EXPECT_NE(e.find("bad.yaml:6: 'algorithm.name'"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown algorithm 'cmaes'"), std::string::npos) << e;
   EXPECT_NE(e.find("pso_gen, gaco"), std::string::npos) << e;
@@ -114,8 +115,7 @@ TEST_F(OptimizeFileTest, ObjectiveNeedsAGoalAndOneFigure) {
 
 TEST_F(OptimizeFileTest, UnknownKeyIsRefused) {
   const std::string e = Error("bases: bowl.yaml\n");
-  EXPECT_NE(e.find("bad.yaml:1: 'bases': unknown key"), std::string::npos)
-      << e;
+  EXPECT_NE(e.find("bad.yaml:1: 'bases': unknown key"), std::string::npos) << e;
 }
 
 TEST_F(OptimizeFileTest, IntegerAndChoiceVariablesAreRoundedFromTheBox) {

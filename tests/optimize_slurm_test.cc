@@ -26,7 +26,6 @@ using Result = kubir::testing::CommandResult;
 const std::string kBowl =
     std::string(KUBIR_TEST_DIR) + "/optimize/bowl_opt.yaml";
 
-
 void OptimizeBothWays(const std::string& conf) {
   setenv("KUBIR_PLUGIN_PATH", KUBIR_TEST_PLUGIN_DIR, 1);
   const std::string base = std::string(KUBIR_BINARY_DIR) +

@@ -25,7 +25,6 @@ using Result = kubir::testing::CommandResult;
 const std::string kQuick =
     std::string(KUBIR_SOURCE_DIR) + "/scenarios/sweeps/quick.yaml";
 
-
 // the table without its wall_time_s column (the one figure that differs)
 std::vector<std::string> Figures(const std::string& csv_path) {
   const std::string csv = ReadFile(csv_path);

@@ -19,8 +19,8 @@ constexpr int kCruiseSkipStart = 2;
 constexpr int kCruiseSkipEnd = 1;
 
 struct Cruise {
-  bool found = false;  // false: fewer than 5 lift-offs
-  int lift_offs = 0;   // single supports found in the whole walk
+  bool found = false;     // false: fewer than 5 lift-offs
+  int lift_offs = 0;      // single supports found in the whole walk
   double t0 = 0, t1 = 0;  // [s] the cruise's first and last lift-off
   double distance = 0;    // [m] pelvis x over it
   double speed = 0;       // [m/s]

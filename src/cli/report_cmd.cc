@@ -20,9 +20,9 @@
 #include "cli/registry.h"
 #include "log/log_reader.h"
 #include "log/log_writer.h"
+#include "report/optimize_report.h"
 #include "report/page.h"
 #include "report/plot.h"
-#include "report/optimize_report.h"
 #include "report/sweep_report.h"
 #include "sim/mujoco_handles.h"
 #include "sweep/sweep_run.h"
@@ -487,8 +487,7 @@ void MakeReport(const std::string& run_dir, const std::string& compare_dir) {
       throw Error("report: '" + run_dir +
                   "' is an optimisation folder: --compare takes two run "
                   "folders");
-    const std::vector<std::string> plots =
-        report::WriteOptimizeReport(run_dir);
+    const std::vector<std::string> plots = report::WriteOptimizeReport(run_dir);
     std::fprintf(stderr,
                  "kubir report: wrote %s/report.html (optimisation, %zu "
                  "plots)\n",

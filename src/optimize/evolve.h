@@ -19,7 +19,7 @@ struct EvolveSpec {
   int population = 0;     // candidates per generation
   int generations = 0;    // generations after the initial one
   unsigned seed = 0;
-  std::map<std::string, double> options;  // algorithm-specific, checked
+  std::map<std::string, double> options;          // algorithm-specific, checked
   std::vector<std::pair<double, double>> bounds;  // per decision variable
 };
 

@@ -133,8 +133,10 @@ class Reader {
     std::stringstream s(k.text);
     while (std::getline(s, seg, '.')) {
       if (seg.empty())
-        Fail(n, at, "'" + k.text + "': an empty part (two dots, or a dot "
-                    "at an end)");
+        Fail(n, at,
+             "'" + k.text +
+                 "': an empty part (two dots, or a dot "
+                 "at an end)");
       for (const char c : seg)
         if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' ||
               c == '-' || c == '*'))
@@ -145,8 +147,9 @@ class Reader {
         Fail(n, at, "'" + k.text + "': '*' stands for a whole part only");
       if (seg == "*" && !wildcard)
         Fail(n, at,
-             "'" + k.text + "': the objective is one figure ('*' is for "
-                            "constraints)");
+             "'" + k.text +
+                 "': the objective is one figure ('*' is for "
+                 "constraints)");
       k.segments.push_back(seg);
     }
     if (!k.text.empty() && k.text.back() == '.')
@@ -199,8 +202,7 @@ std::string SweepText(const OptimizeFile& f, size_t base,
   sw["axes"] = axes;
   YAML::Emitter e;
   e << sw;
-  return "# written by kubir optimize from " + f.path + "\n" + e.c_str() +
-         "\n";
+  return "# written by kubir optimize from " + f.path + "\n" + e.c_str() + "\n";
 }
 
 // the variable's extreme values (every choice), as sweep points
@@ -513,13 +515,13 @@ OptimizeFile ParseOptimizeFile(const std::string& text,
   const AlgorithmInfo* info = FindAlgorithm(f.algorithm.algorithm);
   if (!info)
     rd.Fail(al["name"], "algorithm.name",
-            "unknown algorithm '" + f.algorithm.algorithm + "' (known: " +
-                known + "; docs/OPTIMIZE.md says why these)");
+            "unknown algorithm '" + f.algorithm.algorithm +
+                "' (known: " + known + "; docs/OPTIMIZE.md says why these)");
   for (const char* k : {"population", "generations"})
     if (!al[k]) rd.Fail(al, std::string("algorithm.") + k, "required");
-  f.algorithm.population = static_cast<int>(
-      rd.Whole(al["population"], "algorithm.population", info->min_population,
-               kMaxPopulation));
+  f.algorithm.population =
+      static_cast<int>(rd.Whole(al["population"], "algorithm.population",
+                                info->min_population, kMaxPopulation));
   f.algorithm.generations = static_cast<int>(
       rd.Whole(al["generations"], "algorithm.generations", 0, kMaxGenerations));
   if (al["seed"])
@@ -536,12 +538,11 @@ OptimizeFile ParseOptimizeFile(const std::string& text,
         std::string list;
         for (const auto& o : info->options)
           list += (list.empty() ? "" : ", ") + o.first;
-        rd.Fail(it->first, "algorithm.options." + k,
-                "not an option of " + info->name + " (its options: " + list +
-                    ")");
+        rd.Fail(
+            it->first, "algorithm.options." + k,
+            "not an option of " + info->name + " (its options: " + list + ")");
       }
-      f.algorithm.options[k] =
-          rd.Number(it->second, "algorithm.options." + k);
+      f.algorithm.options[k] = rd.Number(it->second, "algorithm.options." + k);
     }
   }
   if (f.algorithm.algorithm == "gaco") {
@@ -562,8 +563,7 @@ OptimizeFile ParseOptimizeFile(const std::string& text,
         ScenarioWithValues(f.bases[b], f.set_yaml, kProbeOrigin);
       } catch (const Error& e) {
         rd.Fail(f.set_line, "set",
-                StripOrigin(e.what()) + " (base " + PathStem(f.bases[b]) +
-                    ")");
+                StripOrigin(e.what()) + " (base " + PathStem(f.bases[b]) + ")");
       }
     }
     for (size_t k = 0; k < f.variables.size(); ++k) {
@@ -602,8 +602,10 @@ void ProbeSummaryKeys(const OptimizeFile& f, const std::string& kubir_exe) {
   for (const Constraint& c : f.constraints) keys.push_back(&c.key);
   for (size_t b = 0; b < f.bases.size(); ++b) {
     char tmpl[] = "/tmp/kubir_probe_XXXXXX";
-    if (!mkdtemp(tmpl)) throw Error("kubir optimize: cannot make a folder "
-                                    "for the probe run in /tmp");
+    if (!mkdtemp(tmpl))
+      throw Error(
+          "kubir optimize: cannot make a folder "
+          "for the probe run in /tmp");
     const std::string tmp = tmpl;
     struct Remove {
       std::string dir;
@@ -642,8 +644,8 @@ void ProbeSummaryKeys(const OptimizeFile& f, const std::string& kubir_exe) {
       summary = nlohmann::json::parse(summary_text);
     } catch (const nlohmann::json::exception&) {
       throw Error(f.path + ":" + std::to_string(f.bases_line) +
-                  ": 'base': the probe run of " + PathStem(f.bases[b]) +
-                  " (" + FormatDouble(f.probe_duration) +
+                  ": 'base': the probe run of " + PathStem(f.bases[b]) + " (" +
+                  FormatDouble(f.probe_duration) +
                   " s, to learn its summary's keys) wrote no summary.json: " +
                   ReadText(tmp + "/run.log"));
     }

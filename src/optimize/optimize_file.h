@@ -45,7 +45,7 @@ struct Constraint {
   SummaryKey key;
   bool has_min = false, has_max = false, has_equals = false;
   double min = 0, max = 0;
-  std::string equals;  // JSON text of the value (true, false, 3, "x")
+  std::string equals;         // JSON text of the value (true, false, 3, "x")
   std::string Label() const;  // "fell == false", "k >= 0", "0 <= k <= 1"
 };
 
@@ -62,7 +62,7 @@ struct OptimizeFile {
   std::vector<Constraint> constraints;
   EvolveSpec algorithm;  // bounds from the variables
   int algorithm_line = 0;
-  bool model_mjb = false;  // the evaluations keep model.mjb
+  bool model_mjb = false;        // the evaluations keep model.mjb
   double probe_duration = 0.05;  // [s] of the key probe run
 };
 

@@ -62,7 +62,8 @@ void MakeDirs(const std::string& dir) {
 std::string Cell(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
-  for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (const char c : s)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
 
@@ -102,8 +103,10 @@ class Optimizer {
   OptimizeResult Run() {
     MakeDirs(opt_.out_dir + "/gen");
     WriteWhole(opt_.out_dir + "/optimize.json", Description());
-    Evolve(f_.algorithm, [this](int g, const std::vector<std::vector<double>>&
-                                           xs) { return Generation(g, xs); });
+    Evolve(f_.algorithm,
+           [this](int g, const std::vector<std::vector<double>>& xs) {
+             return Generation(g, xs);
+           });
     WriteBest();
     return result_;
   }
@@ -156,8 +159,8 @@ class Optimizer {
       if (e.feasible) {
         ++feasible;
         if (result_.best < 0 ||
-            e.fitness < result_.history[static_cast<size_t>(result_.best)]
-                            .fitness)
+            e.fitness <
+                result_.history[static_cast<size_t>(result_.best)].fitness)
           result_.best = static_cast<int>(result_.history.size());
       }
       if (e.status != "completed") ++result_.failed;
@@ -182,9 +185,9 @@ class Optimizer {
       const SweepRunResult r = RunSweep(sweeps[b], so);
       if (r.interrupted)
         throw OptimizeInterrupted(
-            r.signal, "kubir optimize: interrupted by " +
-                          SignalName(r.signal) + " in generation " +
-                          std::to_string(g) + " (re-run to resume)");
+            r.signal, "kubir optimize: interrupted by " + SignalName(r.signal) +
+                          " in generation " + std::to_string(g) +
+                          " (re-run to resume)");
       if (!r.error.empty())
         throw Error("kubir optimize: generation " + std::to_string(g) + ": " +
                     r.error);
@@ -200,9 +203,9 @@ class Optimizer {
       CheckDiskSpace(sweeps[b], todo[b], dir);
       MakeDirs(dir + "/slurm");
       const std::string script = dir + "/sweep.sbatch";
-      WriteWhole(script,
-                 SlurmScript(sweeps[b].name, opt_.kubir_exe, dir + "/sweep.yaml",
-                             dir, todo[b], opt_.slurm_opt));
+      WriteWhole(script, SlurmScript(sweeps[b].name, opt_.kubir_exe,
+                                     dir + "/sweep.yaml", dir, todo[b],
+                                     opt_.slurm_opt));
       jobs.push_back(SubmitSlurm(opt_.sbatch, script, dir));
       std::fprintf(stderr,
                    "kubir optimize: generation %d: submitted job %s (%zu "
@@ -224,8 +227,7 @@ class Optimizer {
     e.has_margin.assign(f_.constraints.size(), true);
     bool objective = true;
     for (size_t b = 0; b < f_.bases.size(); ++b) {
-      const std::string run =
-          PointDir(GenFolder(g, b), i);  // relative to DIR
+      const std::string run = PointDir(GenFolder(g, b), i);  // relative to DIR
       e.runs.push_back(run);
       json s;
       try {
@@ -245,8 +247,8 @@ class Optimizer {
       } else {
         const double v = obj[0].get<double>();
         // the worst over the bases
-        if (!e.has_objective || (f_.maximize ? v < e.objective
-                                             : v > e.objective))
+        if (!e.has_objective ||
+            (f_.maximize ? v < e.objective : v > e.objective))
           e.objective = v;
         e.has_objective = true;
       }
@@ -321,8 +323,8 @@ class Optimizer {
         j["kind"] = "choice";
         j["choices"] = v.choices;
       } else {
-        j["kind"] = v.kind == DesignVariable::Kind::kInteger ? "integer"
-                                                              : "continuous";
+        j["kind"] =
+            v.kind == DesignVariable::Kind::kInteger ? "integer" : "continuous";
         j["min"] = v.min;
         j["max"] = v.max;
       }
@@ -382,8 +384,8 @@ class Optimizer {
         fs::copy_file(d.path(), to + "/" + d.path().filename().string(),
                       fs::copy_options::overwrite_existing, ec);
         if (ec)
-          throw Error("cannot copy '" + d.path().string() + "': " +
-                      ec.message());
+          throw Error("cannot copy '" + d.path().string() +
+                      "': " + ec.message());
       }
     }
     json vars = json::object();
@@ -392,10 +394,13 @@ class Optimizer {
     json margins = json::object();
     for (size_t c = 0; c < f_.constraints.size(); ++c)
       margins[f_.constraints[c].Label()] = e.margins[c];
-    const json j{{"generation", e.generation}, {"index", e.index},
-                 {"variables", vars},           {"objective", e.objective},
+    const json j{{"generation", e.generation},
+                 {"index", e.index},
+                 {"variables", vars},
+                 {"objective", e.objective},
                  {"objective_key", f_.objective.text},
-                 {"margins", margins},          {"runs", e.runs}};
+                 {"margins", margins},
+                 {"runs", e.runs}};
     WriteWhole(tmp + "/best.json", j.dump(2) + "\n");
     fs::rename(tmp, best, ec);
     if (ec) throw Error("cannot rename '" + tmp + "': " + ec.message());
@@ -416,7 +421,8 @@ std::string HistoryCsv(const OptimizeFile& f,
   std::string s = "generation,index";
   for (const DesignVariable& v : f.variables) s += "," + Cell(v.path);
   s += "," + Cell(f.objective.text);
-  for (const Constraint& c : f.constraints) s += "," + Cell("margin " + c.Label());
+  for (const Constraint& c : f.constraints)
+    s += "," + Cell("margin " + c.Label());
   s += ",feasible,fitness,status,run\n";
   for (const Evaluation& e : history) {
     s += std::to_string(e.generation) + "," + std::to_string(e.index);

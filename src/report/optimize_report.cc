@@ -140,9 +140,8 @@ std::vector<std::string> WriteOptimizeReport(const std::string& dir) {
     const std::vector<std::string>& row = rows[r];
     if (row.size() != head.size())
       throw Error("report: '" + dir + "/history.csv' row " +
-                  std::to_string(r + 1) + " has " +
-                  std::to_string(row.size()) + " cells, the header " +
-                  std::to_string(head.size()));
+                  std::to_string(r + 1) + " has " + std::to_string(row.size()) +
+                  " cells, the header " + std::to_string(head.size()));
     const bool ok = row[c_feas] == "true";
     double obj = 0;
     const bool has_obj = Number(row[c_obj], &obj);
@@ -192,9 +191,10 @@ std::vector<std::string> WriteOptimizeReport(const std::string& dir) {
     p.ylabel = key;
     p.xcol = "evaluation";
     p.xlabel = "evaluation (in generation order)";
-    p.series = {{"feasible_objective", "feasible", "", "points pt 7 ps 0.8"},
-                {"infeasible_objective", "infeasible", "", "points pt 2 ps 0.8"},
-                {"best", "best feasible so far", "", "steps lw 2"}};
+    p.series = {
+        {"feasible_objective", "feasible", "", "points pt 7 ps 0.8"},
+        {"infeasible_objective", "infeasible", "", "points pt 2 ps 0.8"},
+        {"best", "best feasible so far", "", "steps lw 2"}};
     plots.push_back(p);
   }
   for (size_t k = 0; k < vars.size(); ++k) {
@@ -227,21 +227,21 @@ std::vector<std::string> WriteOptimizeReport(const std::string& dir) {
   }
   for (Plot& p : plots)
     for (Series& s : p.series) s.csv = data;
-  RunGnuplot(img + "/plots.gp", GnuplotPreamble() + GnuplotPlots(data, img, plots),
+  RunGnuplot(img + "/plots.gp",
+             GnuplotPreamble() + GnuplotPlots(data, img, plots),
              img + "/gnuplot.log", "report");
 
   const std::string name = d.value("name", std::string("optimisation"));
   Page page("KUBIR-Sim optimisation: " + name,
             "KUBIR-Sim optimisation: " + name);
   const json& al = d.at("algorithm");
-  page.Paragraph(Escape(
-      std::to_string(rows.size() - 1) + " evaluations (" +
-      al.at("name").get<std::string>() + ", population " +
-      std::to_string(al.at("population").get<int>()) + ", " +
-      std::to_string(al.at("generations").get<int>()) +
-      " generations after the initial one, seed " +
-      std::to_string(al.at("seed").get<unsigned>()) + "), " +
-      std::to_string(feasible) + " feasible."));
+  page.Paragraph(Escape(std::to_string(rows.size() - 1) + " evaluations (" +
+                        al.at("name").get<std::string>() + ", population " +
+                        std::to_string(al.at("population").get<int>()) + ", " +
+                        std::to_string(al.at("generations").get<int>()) +
+                        " generations after the initial one, seed " +
+                        std::to_string(al.at("seed").get<unsigned>()) + "), " +
+                        std::to_string(feasible) + " feasible."));
   if (best_row > 0) {
     std::vector<std::string> h = {"generation", "index"};
     std::vector<Cell> r = {{Escape(rows[best_row][c_gen])},

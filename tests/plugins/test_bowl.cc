@@ -29,8 +29,7 @@ class TestBowl : public kubir::Controller {
     (void)ctx;
     for (int i = 0; i < m->nu; ++i) d->ctrl[i] = 0;
   }
-  void SummaryEntries(
-      std::vector<std::pair<std::string, std::string>>* entries)
+  void SummaryEntries(std::vector<std::pair<std::string, std::string>>* entries)
       const override {
     char buf[128];
     std::snprintf(buf, sizeof buf, "{\"f\": %.17g, \"g\": %.17g}", f_, g_);
