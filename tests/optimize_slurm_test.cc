@@ -57,16 +57,7 @@ void OptimizeBothWays(const std::string& conf) {
 }
 
 TEST(OptimizeSlurm, JobArraysGiveTheLocalBackendsHistory) {
-  std::vector<pid_t> pids;
-  {
-    kubir::testing::SlurmCluster c;
-    pids = c.pids;
-    if (!c.ok) GTEST_SKIP() << "Slurm cannot start here: " << c.reason;
-    ASSERT_EQ(pids.size(), 3u);
-    OptimizeBothWays(c.dir + "/slurm.conf");
-  }
-  // torn down: no daemon left running
-  for (pid_t p : pids) EXPECT_NE(kill(p, 0), 0) << "daemon " << p << " alive";
+  kubir::testing::WithSlurmCluster(OptimizeBothWays);
 }
 
 }  // namespace

@@ -5,9 +5,11 @@
 #ifndef KUBIR_TESTS_SLURM_CLUSTER_H_
 #define KUBIR_TESTS_SLURM_CLUSTER_H_
 
+#include <signal.h>
 #include <stdlib.h>
 #include <sys/types.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,22 @@ struct SlurmCluster {
   bool ok = false;
   std::vector<pid_t> pids;
 };
+
+// Runs `body` with the cluster's slurm.conf; skips the test, saying why,
+// when Slurm cannot start here; after the cluster's scope, no daemon of it
+// may be left running.
+inline void WithSlurmCluster(
+    const std::function<void(const std::string& conf)>& body) {
+  std::vector<pid_t> pids;
+  {
+    SlurmCluster c;
+    pids = c.pids;
+    if (!c.ok) GTEST_SKIP() << "Slurm cannot start here: " << c.reason;
+    ASSERT_EQ(pids.size(), 3u);
+    body(c.dir + "/slurm.conf");
+  }
+  for (pid_t p : pids) EXPECT_NE(kill(p, 0), 0) << "daemon " << p << " alive";
+}
 
 }  // namespace kubir::testing
 

@@ -51,5 +51,5 @@ constraints:
 algorithm:
   name: gaco
   population: 10
-  generations: 5
+  generations: 11
   seed: 1

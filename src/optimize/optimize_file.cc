@@ -83,18 +83,7 @@ class Reader {
 
   void Keys(const YAML::Node& n, const std::string& at,
             std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) Fail(n, at, "expected a map of keys");
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(),
-                       [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed)
-          list += std::string(list.empty() ? "" : ", ") + a;
-        Fail(it->first, at.empty() ? key : at + "." + key,
-             "unknown key (allowed here: " + list + ")");
-      }
-    }
+    CheckYamlKeys(n, origin_, at, allowed);
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {

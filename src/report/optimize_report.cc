@@ -202,7 +202,11 @@ std::vector<std::string> WriteOptimizeReport(const std::string& dir) {
     p.file = "variable" + std::to_string(k) + ".png";
     const std::string path = vars[k].at("path");
     p.title = path + " over the generations";
-    p.ylabel = vars[k].at("kind") == "choice" ? path + " (choice index)" : path;
+    // tied paths: the first names the axis
+    const std::string first = path.substr(0, path.find(" & "));
+    const std::string more = first.size() < path.size() ? " & ..." : "";
+    p.ylabel = first + more +
+               (vars[k].at("kind") == "choice" ? " (choice index)" : "");
     p.xcol = "generation";
     p.xlabel = "generation";
     const std::string v = "v" + std::to_string(k);

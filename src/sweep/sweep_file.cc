@@ -175,18 +175,7 @@ class SweepReader {
 
   void Keys(const YAML::Node& n, const std::string& at,
             std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) Fail(n, at, "expected a map of keys");
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(),
-                       [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed)
-          list += std::string(list.empty() ? "" : ", ") + a;
-        Fail(it->first, at.empty() ? key : at + "." + key,
-             "unknown key (allowed here: " + list + ")");
-      }
-    }
+    CheckYamlKeys(n, origin_, at, allowed);
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
@@ -425,6 +414,29 @@ std::string ResolveBase(const std::string& base, const std::string& dir) {
 }
 
 }  // namespace
+
+void CheckYamlKeys(const YAML::Node& n, const std::string& origin,
+                   const std::string& at,
+                   std::initializer_list<const char*> allowed) {
+  const auto fail = [&](const YAML::Node& where, const std::string& key,
+                        const std::string& what) {
+    const int line0 = where.Mark().line;
+    throw Error(origin + (line0 >= 0 ? ":" + std::to_string(line0 + 1) : "") +
+                ": '" + key + "': " + what);
+  };
+  if (!n.IsMap()) fail(n, at, "expected a map of keys");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::none_of(allowed.begin(), allowed.end(),
+                     [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed)
+        list += std::string(list.empty() ? "" : ", ") + a;
+      fail(it->first, at.empty() ? key : at + "." + key,
+           "unknown key (allowed here: " + list + ")");
+    }
+  }
+}
 
 std::vector<PathSegment> ParsePath(const std::string& path) {
   std::vector<PathSegment> out;

@@ -5,6 +5,9 @@
 #ifndef KUBIR_SWEEP_SWEEP_FILE_H_
 #define KUBIR_SWEEP_SWEEP_FILE_H_
 
+#include <yaml-cpp/yaml.h>
+
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -46,6 +49,13 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
 std::string ScenarioWithValues(const std::string& base,
                                const std::string& values_yaml,
                                const std::string& origin);
+
+// The keys of the map `n` against `allowed`; throws kubir::Error
+// "ORIGIN:LINE: 'AT.KEY': unknown key (allowed here: ...)" (or "expected a
+// map of keys"). The sweep and optimisation files' key check.
+void CheckYamlKeys(const YAML::Node& n, const std::string& origin,
+                   const std::string& at,
+                   std::initializer_list<const char*> allowed);
 
 // "controller.params.gait.step_length", "disturbances[0].force[1]", "seed":
 // one segment per key or index; throws on a malformed path.
