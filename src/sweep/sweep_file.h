@@ -5,11 +5,13 @@
 #ifndef KUBIR_SWEEP_SWEEP_FILE_H_
 #define KUBIR_SWEEP_SWEEP_FILE_H_
 
-#include <yaml-cpp/yaml.h>
-
 #include <initializer_list>
 #include <string>
 #include <vector>
+
+namespace YAML {
+class Node;
+}  // namespace YAML
 
 namespace kubir {
 
