@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_util.h"
 
@@ -112,6 +114,63 @@ TEST_F(OptimizeCli, AnInterruptedRunResumesWhereItStopped) {
             std::string::npos)
       << again.out;
   EXPECT_TRUE(ReadFile(dir + "/history.csv") == history);
+}
+
+// a file in this test's folder
+std::string Write(const std::string& name, const std::string& text) {
+  const std::string file = Base() + name + ".yaml";
+  std::ofstream out(file);
+  out << text;
+  return file;
+}
+
+TEST_F(OptimizeCli, PsoGenIntegerChoiceAndTwoBases) {
+  // pso_gen; x a whole number, y a choice; every design on both bowls, the
+  // objective the worse of the two
+  const std::string dir = Base() + "two";
+  const std::string opt = std::string(KUBIR_TEST_DIR) + "/optimize/";
+  const std::string file = Write(
+      "two", "base: [" + opt + "bowl.yaml, " + opt + "bowl_shifted.yaml]\n" +
+                 "variables:\n"
+                 "  - {path: controller.params.x, min: -1, max: 1, integer: "
+                 "true}\n"
+                 "  - {path: controller.params.y, choice: [-0.2, 0.5]}\n"
+                 "objective: {key: bowl.f, goal: min}\n"
+                 "algorithm: {name: pso_gen, population: 4, generations: 1}\n");
+  const Result r = RunKubir("optimize " + file + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  // history.csv (no quoted cells here): x, y, bowl.f are columns 2-4
+  std::istringstream in(ReadFile(dir + "/history.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.substr(0, line.find(",feasible")),
+            "generation,index,controller.params.x,controller.params.y,bowl.f");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string cell;
+    for (int c = 0; c < 5 && std::getline(ls, cell, ','); ++c)
+      v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 5u) << line;
+    const double x = v[2], y = v[3];
+    // a whole number in [-1, 1], one of the choices
+    EXPECT_EQ(x, std::round(x));
+    EXPECT_LE(std::abs(x), 1);
+    EXPECT_TRUE(y == -0.2 || y == 0.5) << y;
+    // the worse bowl: f at x0 = 0.3 and at x0 = 0.5
+    const double b = y + 0.2;
+    const auto bowl = [&](double x0) {
+      const double a = x - x0;
+      return a * a + 4 * b * b + a * b;
+    };
+    EXPECT_DOUBLE_EQ(v[4], std::max(bowl(0.3), bowl(0.5)));
+    // both bases' run folders
+    EXPECT_NE(line.find(" gen/"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 8);
+  EXPECT_TRUE(Exists(dir + "/gen/0001-1/runs/0003/summary.json"));
 }
 
 // a bad file: exit 1, one message naming file:line, no folder made
