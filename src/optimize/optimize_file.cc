@@ -4,14 +4,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "log/log_writer.h"
 #include "runner/scenario.h"
 #include "runner/yaml_document.h"
 #include "sim/error.h"
@@ -28,21 +27,6 @@ constexpr long kMaxPopulation = 10000;
 constexpr long kMaxGenerations = 10000;
 // the origin of the check sweeps, stripped from their messages
 constexpr const char* kProbeOrigin = "kubir-optimize-check";
-
-std::string FormatDouble(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-bool ParseDouble(const std::string& s, double* v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  *v = std::strtod(s.c_str(), &end);
-  return *end == '\0' && errno != ERANGE && std::isfinite(*v) &&
-         s.find_first_of("xXpP") == std::string::npos;
-}
 
 // a YAML value as one line of flow YAML ("0.2", "RE40_148867", "[0, 60, 0]")
 std::string FlowText(const YAML::Node& n) {
@@ -88,7 +72,7 @@ class Reader {
 
   double Number(const YAML::Node& n, const std::string& key) const {
     double v;
-    if (!n.IsScalar() || !ParseDouble(n.Scalar(), &v))
+    if (!n.IsScalar() || !ParseFiniteNumber(n.Scalar(), &v))
       Fail(n, key, "expected a finite number, got '" + FlowText(n) + "'");
     return v;
   }
@@ -468,7 +452,7 @@ OptimizeFile ParseOptimizeFile(const std::string& text,
         double v;
         if (e.Tag() != "!" && (e.Scalar() == "true" || e.Scalar() == "false"))
           c.equals = e.Scalar();
-        else if (e.Tag() != "!" && ParseDouble(e.Scalar(), &v))
+        else if (e.Tag() != "!" && ParseFiniteNumber(e.Scalar(), &v))
           c.equals = nlohmann::json(v).dump();
         else
           c.equals = nlohmann::json(e.Scalar()).dump();

@@ -34,7 +34,9 @@ std::string FormatDouble(double v) {
   return std::string(buf, r.ptr);
 }
 
-bool ParseDouble(const std::string& s, double* v) {
+}  // namespace
+
+bool ParseFiniteNumber(const std::string& s, double* v) {
   if (s.empty()) return false;
   char* end = nullptr;
   errno = 0;
@@ -42,6 +44,8 @@ bool ParseDouble(const std::string& s, double* v) {
   return *end == '\0' && errno != ERANGE && std::isfinite(*v) &&
          s.find_first_of("xXpP") == std::string::npos;
 }
+
+namespace {
 
 bool IsInteger(const std::string& s) {
   if (s.empty()) return false;
@@ -61,7 +65,7 @@ Kind KindOf(const YAML::Node& n) {
   if (n.Tag() == "!") return Kind::kText;  // quoted
   if (s == "true" || s == "false") return Kind::kBool;
   double v;
-  if (ParseDouble(s, &v)) return Kind::kNumber;
+  if (ParseFiniteNumber(s, &v)) return Kind::kNumber;
   return Kind::kText;
 }
 
@@ -180,7 +184,7 @@ class SweepReader {
 
   double Number(const YAML::Node& n, const std::string& key) const {
     double v;
-    if (!n.IsScalar() || !ParseDouble(n.Scalar(), &v))
+    if (!n.IsScalar() || !ParseFiniteNumber(n.Scalar(), &v))
       Fail(n, key, "expected a finite number, got '" + InlineText(n) + "'");
     return v;
   }

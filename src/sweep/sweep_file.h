@@ -52,6 +52,10 @@ std::string ScenarioWithValues(const std::string& base,
                                const std::string& values_yaml,
                                const std::string& origin);
 
+// A finite number in decimal form ("0.2", "1e-3"; not hex, inf or nan);
+// the sweep and optimisation files' number check.
+bool ParseFiniteNumber(const std::string& s, double* v);
+
 // The keys of the map `n` against `allowed`; throws kubir::Error
 // "ORIGIN:LINE: 'AT.KEY': unknown key (allowed here: ...)" (or "expected a
 // map of keys"). The sweep and optimisation files' key check.
