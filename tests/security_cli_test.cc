@@ -170,6 +170,40 @@ TEST(SecurityCli, HostileSweepNamesValuesAndReport) {
   ExpectNotPwned(dir);
 }
 
+// kubir optimize and its report with an attacker's names: the file's
+// folder and name, the optimisation's `name`, a choice's values (written
+// into the generations' sweep files, history.csv and the gnuplot script)
+TEST(SecurityCli, HostileOptimizeNamesValuesAndReport) {
+  const std::string dir = Scratch("optimize");
+  const std::string folder = "kim's `touch PWNED` $(touch PWNED)";
+  fs::create_directories(dir + "/" + folder);
+  const std::string file = folder + "/o'p`touch PWNED`.yaml";
+  std::ofstream(dir + "/" + file)
+      << "name: \"x';touch PWNED;'y `touch PWNED` $(touch PWNED)\"\n"
+         "base: stand\n"
+         "set: {duration: 0.1}\n"
+         "variables:\n"
+         "  - path: name\n"
+         "    choice: [\"a`touch PWNED`\", \"b'$(touch PWNED)'\\\\\"]\n"
+         "  - path: fall.pelvis_min_height\n"
+         "    min: 0.1\n"
+         "    max: 0.2\n"
+         "objective: {key: distance_forward_m, goal: max}\n"
+         "algorithm: {name: gaco, population: 2, generations: 1}\n";
+  const std::string out = folder + "/out" + EveryPrintable();
+  const Ran o = Kubir({"optimize", file, "--out", out, "--jobs", "2"}, dir);
+  ASSERT_EQ(o.code, 0) << o.out;
+  const std::string history = ReadFile(dir + "/" + out + "/history.csv");
+  EXPECT_NE(history.find("$(touch PWNED)"), std::string::npos) << history;
+  const Ran r = Kubir({"report", out}, dir);
+  ASSERT_EQ(r.code, 0) << r.out;
+  ExpectPng(dir + "/" + out + "/report/convergence.png");
+  const std::string gp = ReadFile(dir + "/" + out + "/report/plots.gp");
+  EXPECT_EQ(gp.find('`'), std::string::npos) << gp;
+  EXPECT_EQ(gp.find("$("), std::string::npos) << gp;
+  ExpectNotPwned(dir);
+}
+
 // the one escaping function: nothing gnuplot reads as syntax survives
 TEST(SecurityCli, GnuplotStringEscapesEverySpecialCharacter) {
   const std::string all = EveryPrintable() + "/\n\r\t\x01\x7f" + "é";
