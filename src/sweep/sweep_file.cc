@@ -34,7 +34,9 @@ std::string FormatDouble(double v) {
   return std::string(buf, r.ptr);
 }
 
-bool ParseDouble(const std::string& s, double* v) {
+}  // namespace
+
+bool ParseFiniteNumber(const std::string& s, double* v) {
   if (s.empty()) return false;
   char* end = nullptr;
   errno = 0;
@@ -42,6 +44,8 @@ bool ParseDouble(const std::string& s, double* v) {
   return *end == '\0' && errno != ERANGE && std::isfinite(*v) &&
          s.find_first_of("xXpP") == std::string::npos;
 }
+
+namespace {
 
 bool IsInteger(const std::string& s) {
   if (s.empty()) return false;
@@ -61,7 +65,7 @@ Kind KindOf(const YAML::Node& n) {
   if (n.Tag() == "!") return Kind::kText;  // quoted
   if (s == "true" || s == "false") return Kind::kBool;
   double v;
-  if (ParseDouble(s, &v)) return Kind::kNumber;
+  if (ParseFiniteNumber(s, &v)) return Kind::kNumber;
   return Kind::kText;
 }
 
@@ -175,23 +179,12 @@ class SweepReader {
 
   void Keys(const YAML::Node& n, const std::string& at,
             std::initializer_list<const char*> allowed) const {
-    if (!n.IsMap()) Fail(n, at, "expected a map of keys");
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      const std::string key = it->first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(),
-                       [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed)
-          list += std::string(list.empty() ? "" : ", ") + a;
-        Fail(it->first, at.empty() ? key : at + "." + key,
-             "unknown key (allowed here: " + list + ")");
-      }
-    }
+    CheckYamlKeys(n, origin_, at, allowed);
   }
 
   double Number(const YAML::Node& n, const std::string& key) const {
     double v;
-    if (!n.IsScalar() || !ParseDouble(n.Scalar(), &v))
+    if (!n.IsScalar() || !ParseFiniteNumber(n.Scalar(), &v))
       Fail(n, key, "expected a finite number, got '" + InlineText(n) + "'");
     return v;
   }
@@ -425,6 +418,29 @@ std::string ResolveBase(const std::string& base, const std::string& dir) {
 }
 
 }  // namespace
+
+void CheckYamlKeys(const YAML::Node& n, const std::string& origin,
+                   const std::string& at,
+                   std::initializer_list<const char*> allowed) {
+  const auto fail = [&](const YAML::Node& where, const std::string& key,
+                        const std::string& what) {
+    const int line0 = where.Mark().line;
+    throw Error(origin + (line0 >= 0 ? ":" + std::to_string(line0 + 1) : "") +
+                ": '" + key + "': " + what);
+  };
+  if (!n.IsMap()) fail(n, at, "expected a map of keys");
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (std::none_of(allowed.begin(), allowed.end(),
+                     [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed)
+        list += std::string(list.empty() ? "" : ", ") + a;
+      fail(it->first, at.empty() ? key : at + "." + key,
+           "unknown key (allowed here: " + list + ")");
+    }
+  }
+}
 
 std::vector<PathSegment> ParsePath(const std::string& path) {
   std::vector<PathSegment> out;

@@ -5,8 +5,13 @@
 #ifndef KUBIR_SWEEP_SWEEP_FILE_H_
 #define KUBIR_SWEEP_SWEEP_FILE_H_
 
+#include <initializer_list>
 #include <string>
 #include <vector>
+
+namespace YAML {
+class Node;
+}  // namespace YAML
 
 namespace kubir {
 
@@ -46,6 +51,17 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
 std::string ScenarioWithValues(const std::string& base,
                                const std::string& values_yaml,
                                const std::string& origin);
+
+// A finite number in decimal form ("0.2", "1e-3"; not hex, inf or nan);
+// the sweep and optimisation files' number check.
+bool ParseFiniteNumber(const std::string& s, double* v);
+
+// The keys of the map `n` against `allowed`; throws kubir::Error
+// "ORIGIN:LINE: 'AT.KEY': unknown key (allowed here: ...)" (or "expected a
+// map of keys"). The sweep and optimisation files' key check.
+void CheckYamlKeys(const YAML::Node& n, const std::string& origin,
+                   const std::string& at,
+                   std::initializer_list<const char*> allowed);
 
 // "controller.params.gait.step_length", "disturbances[0].force[1]", "seed":
 // one segment per key or index; throws on a malformed path.
