@@ -33,6 +33,11 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
+    # the walk's drive plan (docs/WALKING.md "Walking within the drives"): on,
+    # as by default; it does nothing on `drives: ideal` (this file's), and on
+    # the robot's drives it stretches the step times to what they can follow
+    drive_plan:
+      enabled: true
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

@@ -9,6 +9,10 @@ description: leg-pitch screw lead, gearhead, knee motor and supply, gait timing;
 base: walk_fast
 set:
   drives: dc_motor
+  # the timing is a design variable here: the walk's drive plan, which would
+  # stretch it (docs/WALKING.md "Walking within the drives"), off, as in
+  # docs/CAPABILITIES.md's searches
+  controller.params.drive_plan.enabled: false
   controller.params.gait.steps: 8
   duration: 16
 variables:
