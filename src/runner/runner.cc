@@ -1100,7 +1100,9 @@ void Runner::Impl::LogSample(RunSummary* sum) {
   std::copy(saved_qvel.begin(), saved_qvel.end(), d->qvel);
   std::copy(saved_act.begin(), saved_act.end(), d->act);
   d->time = t;
-  if (probe) probe->Evaluate(m, d, &bal);
+  // cacc: mj_step2's own (its sensor stage ran mj_rnePostConstraint on
+  // this state) where the model's sensors make it compute it
+  if (probe) probe->EvaluateAfterStep(m, d, &bal);
   if (probe) terrain->Sample(m, d, bal, t);
   FillRow(d);
   const char* phase = has_phase ? ctl->Phase() : nullptr;

@@ -55,6 +55,20 @@ BalanceProbe::BalanceProbe(const mjModel* m) {
   for (int b = 1; b < m->nbody; ++b) {
     if (m->body_mass[b] > 0) bodies_.emplace_back();
   }
+  step_computes_cacc_ = StepComputesBodyAccelerations(m);
+}
+
+bool StepComputesBodyAccelerations(const mjModel* m) {
+  if (m->opt.disableflags & mjDSBL_SENSOR) return false;
+  for (int i = 0; i < m->nsensor; ++i) {
+    if (m->sensor_needstage[i] != mjSTAGE_ACC) continue;
+    const int type = m->sensor_type[i];
+    if (type != mjSENS_TOUCH && type != mjSENS_ACTUATORFRC &&
+        type != mjSENS_JOINTLIMITFRC && type != mjSENS_TENDONLIMITFRC) {
+      return true;
+    }
+  }
+  return false;
 }
 
 void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
@@ -62,10 +76,25 @@ void BalanceProbe::Evaluate(const mjModel* m, mjData* d, BalanceState* out) {
   EvaluateZmp(m, d, out);
 }
 
+void BalanceProbe::EvaluateAfterStep(const mjModel* m, mjData* d,
+                                     BalanceState* out) {
+  // the flag is read here: a caller may change m->opt between steps
+  if (!step_computes_cacc_ || (m->opt.disableflags & mjDSBL_SENSOR)) {
+    Evaluate(m, d, out);
+    return;
+  }
+  EvaluateContacts(m, d, out);
+  ZmpFromCacc(m, d, out);
+}
+
 void BalanceProbe::EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out) {
   // body accelerations (cacc) of the last forward pass
   mj_rnePostConstraint(m, d);
+  ZmpFromCacc(m, d, out);
+}
 
+void BalanceProbe::ZmpFromCacc(const mjModel* m, const mjData* d,
+                               BalanceState* out) {
   // model ZMP, eq 5.7: every body's COM acceleration and angular momentum rate
   size_t k = 0;
   for (int b = 1; b < m->nbody; ++b) {

@@ -58,6 +58,13 @@ class BalanceProbe {
   // mj_rnePostConstraint on d. Needs EvaluateContacts of the same state.
   void EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out);
 
+  // Evaluate right after mj_step2 with the step's state put back (qpos,
+  // qvel, act, time of the step's start; nothing else touched): when the
+  // step's sensor stage has already run mj_rnePostConstraint on that state
+  // (StepComputesBodyAccelerations), its cacc is used as it is, the same
+  // doubles a second call would compute; otherwise the same as Evaluate.
+  void EvaluateAfterStep(const mjModel* m, mjData* d, BalanceState* out);
+
   int foot_body(int side) const { return foot_body_[side]; }
 
  private:
@@ -68,10 +75,21 @@ class BalanceProbe {
   bool IsGround(const mjModel* m, int g) const {
     return g == floor_geom_ || (terrain_ && m->geom_bodyid[g] == 0);
   }
+  bool step_computes_cacc_ = false;  // StepComputesBodyAccelerations(m)
+  // the model ZMP from the cacc now in d (EvaluateZmp without the rne pass)
+  void ZmpFromCacc(const mjModel* m, const mjData* d, BalanceState* out);
   std::vector<zmp::BodyState> bodies_;  // scratch, sized at construction
   // sole rectangle corners in each foot's frame (from the sole geom)
   std::array<std::array<Eigen::Vector3d, 4>, 2> sole_corners_;
 };
+
+// Whether mj_step2 (its sensor stage, mj_sensorAcc) calls
+// mj_rnePostConstraint for this model, leaving cacc, cfrc_int and cfrc_ext of
+// the state it stepped from in mjData: MuJoCo 2.2.2 does when sensors are not
+// disabled and the model has an acceleration-stage sensor other than touch,
+// actuatorfrc, jointlimitfrc and tendonlimitfrc (engine_sensor.c; the
+// accelerometers and the ankles' force/torque sensors of model/kubir.xml).
+bool StepComputesBodyAccelerations(const mjModel* m);
 
 }  // namespace kubir
 
