@@ -1,9 +1,9 @@
 #include "log/log_writer.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cstring>
 
+#include "log/shortest_double.h"
 #include "sim/error.h"
 
 namespace kubir {
@@ -13,16 +13,17 @@ namespace {
 constexpr size_t kBufferBytes = 1 << 20;  // one write per MiB of log
 constexpr size_t kMaxCell = 40;  // longest shortest-form double + comma
 
-char* PutDouble(char* p, char* end, double v) {
-  std::to_chars_result r = std::to_chars(p, end, v);
-  return r.ptr;
-}
+static_assert(kShortestDoubleRoom <= static_cast<int>(kMaxCell),
+              "a cell has the room WriteShortest needs");
+
+// the bytes std::to_chars writes (log/shortest_double.h)
+char* PutDouble(char* p, double v) { return WriteShortest(p, v); }
 
 }  // namespace
 
 std::string FormatDouble(double v) {
   char buf[kMaxCell];
-  char* e = PutDouble(buf, buf + sizeof(buf), v);
+  char* e = PutDouble(buf, v);
   return std::string(buf, e);
 }
 
@@ -40,6 +41,8 @@ void LogWriter::Open(const std::string& path,
   }
   buf_.assign(kBufferBytes, '\0');
   used_ = 0;
+  cells_.clear();
+  PrepareShortest();
   std::string header;
   for (size_t i = 0; i < columns.size(); ++i) {
     if (i) header += ',';
@@ -59,10 +62,26 @@ void LogWriter::Row(const double* values, int n, const char* text) {
     if (need > buf_.size()) buf_.resize(need);
   }
   char* p = buf_.data() + used_;
-  char* end = buf_.data() + buf_.size();
+  static_assert(sizeof(Cell::text) < kMaxCell,
+                "a cached cell is copied whole into a cell's room");
+  if (cells_.size() != static_cast<size_t>(n)) cells_.assign(n, Cell());
   for (int i = 0; i < n; ++i) {
     if (i) *p++ = ',';
-    p = PutDouble(p, end, values[i]);
+    std::uint64_t bits;
+    std::memcpy(&bits, values + i, sizeof bits);
+    Cell& c = cells_[i];
+    // the whole text array is copied (fixed size, no call): each cell has
+    // kMaxCell bytes of room in the buffer
+    if (c.len > 0 && c.bits == bits) {
+      std::memcpy(p, c.text, sizeof c.text);
+      p += c.len;
+      continue;
+    }
+    char* e = PutDouble(p, values[i]);
+    c.bits = bits;
+    c.len = static_cast<std::uint8_t>(e - p);
+    std::memcpy(c.text, p, sizeof c.text);
+    p = e;
   }
   if (text) {
     *p++ = ',';

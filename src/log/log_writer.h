@@ -6,6 +6,7 @@
 #ifndef KUBIR_LOG_LOG_WRITER_H_
 #define KUBIR_LOG_LOG_WRITER_H_
 
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -34,7 +35,17 @@ class LogWriter {
  private:
   void Flush();
 
+  // a column's last number and its text: a cell whose double is bit-equal
+  // to the previous row's (a constant, a held signal, a flag) copies the
+  // bytes instead of formatting again; bit-equal, so -0 and +0 stay apart
+  struct Cell {
+    std::uint64_t bits = 0;
+    std::uint8_t len = 0;  // 0: nothing cached yet
+    char text[31];         // the longest shortest-form double is 24 chars
+  };
+
   std::FILE* file_ = nullptr;
+  std::vector<Cell> cells_;
   std::string path_;
   std::vector<char> buf_;
   size_t used_ = 0;
