@@ -63,6 +63,7 @@ struct Coordinate {
   bool linkage = false;
   int xadr = -1, vadr = -1;  // servoed coordinate's qpos / dof address
   fourbar::Geometry geom;    // linkage only
+  fourbar::Linkage link;     // geom's constants (fourbar::Prepare)
   double beta0 = 0, sign = 1;
   double ctrl_lo = -mjMAXVAL, ctrl_hi = mjMAXVAL;
   double rated = 0;  // rated motor torque [N m] (0 if unknown)
@@ -77,11 +78,11 @@ struct Coordinate {
 
   // servoed coordinate for a joint angle: q itself, or the screw length
   double XFromQ(double qj) const {
-    return linkage ? fourbar::ScrewLength(geom, beta0 + sign * qj) : qj;
+    return linkage ? fourbar::ScrewLength(link, beta0 + sign * qj) : qj;
   }
   // dx/dq: 1, or the moment arm sign * dd/dbeta
   double DxDq(double qj) const {
-    return linkage ? sign * fourbar::MomentArm(geom, beta0 + sign * qj) : 1.0;
+    return linkage ? sign * fourbar::MomentArm(link, beta0 + sign * qj) : 1.0;
   }
 };
 
@@ -106,6 +107,7 @@ inline Coordinate FindCoordinate(const mjModel* m, const std::string& name) {
     }
     const mjtNum* fb = Numeric(m, "fourbar/" + name, 6);
     c.geom = {fb[0], fb[1], fb[2], fb[3]};
+    c.link = fourbar::Prepare(c.geom);
     c.beta0 = fb[4];
     c.sign = fb[5];
   }
@@ -143,7 +145,11 @@ inline double Pd(const Coordinate& c, const mjData* d, const Gains& g,
 // screw length and rate through the four-bar relation
 inline double PdJoint(const Coordinate& c, const mjData* d, const Gains& g,
                       double q_ref, double qd_ref = 0, double ff = 0) {
-  return Pd(c, d, g, c.XFromQ(q_ref), c.DxDq(q_ref) * qd_ref, ff);
+  if (!c.linkage) return Pd(c, d, g, q_ref, qd_ref, ff);
+  // XFromQ and DxDq at q_ref, the screw length computed once
+  double x, arm;
+  fourbar::LengthAndArm(c.link, c.beta0 + c.sign * q_ref, &x, &arm);
+  return Pd(c, d, g, x, c.sign * arm * qd_ref, ff);
 }
 
 }  // namespace kubir::ctl

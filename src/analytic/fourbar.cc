@@ -31,17 +31,42 @@ double Diagonal(const Geometry& g, double beta) {
                    2.0 * g.a3 * g.a4 * std::cos(beta));
 }
 
-double ScrewLength(const Geometry& g, double beta) {
-  // eq 3.8: d = (C + sqrt(C^2 + 4(A + B cos beta))) / 2
+Linkage Prepare(const Geometry& g) {
   const Coefficients k = Coeffs(g);
+  Linkage l;
+  l.A = k.A;
+  l.B = k.B;
+  l.C = k.C;
+  l.a2_cos_alpha = g.a2 * std::cos(g.alpha);
+  l.a3_a4 = g.a3 * g.a4;
+  return l;
+}
+
+double ScrewLength(const Linkage& k, double beta) {
+  // eq 3.8: d = (C + sqrt(C^2 + 4(A + B cos beta))) / 2
   return 0.5 *
          (k.C + std::sqrt(k.C * k.C + 4.0 * (k.A + k.B * std::cos(beta))));
 }
 
-double MomentArm(const Geometry& g, double beta) {
+double ScrewLength(const Geometry& g, double beta) {
+  return ScrewLength(Prepare(g), beta);
+}
+
+double MomentArm(const Linkage& k, double beta) {
+  double d, arm;
+  LengthAndArm(k, beta, &d, &arm);
+  return arm;
+}
+
+void LengthAndArm(const Linkage& k, double beta, double* length, double* arm) {
   // virtual work: tau = F dd/dbeta (docs/ERRATA.md E8)
-  const double d = ScrewLength(g, beta);
-  return g.a3 * g.a4 * std::sin(beta) / (d - g.a2 * std::cos(g.alpha));
+  const double d = ScrewLength(k, beta);
+  *length = d;
+  *arm = k.a3_a4 * std::sin(beta) / (d - k.a2_cos_alpha);
+}
+
+double MomentArm(const Geometry& g, double beta) {
+  return MomentArm(Prepare(g), beta);
 }
 
 double BetaFromLength(const Geometry& g, double d) {

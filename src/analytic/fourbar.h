@@ -21,12 +21,27 @@ struct Geometry {
   double alpha = 0;  // fixed bracket angle at the nut [rad]
 };
 
+// eq 3.8's constants of one linkage, computed once for the per-step
+// evaluations below: A = a3^2 + a4^2 - a2^2, B = -2 a3 a4, C = 2 a2
+// cos(alpha), and a2 cos(alpha), a3 a4 of the moment arm. The functions of a
+// Linkage give the same doubles as those of its Geometry.
+struct Linkage {
+  double A = 0, B = 0, C = 0;
+  double a2_cos_alpha = 0;  // a2 cos(alpha)
+  double a3_a4 = 0;         // a3 a4
+};
+Linkage Prepare(const Geometry& g);
+
 // screw length d(beta), eq 3.8 (correct as printed; + root)
 double ScrewLength(const Geometry& g, double beta);
+double ScrewLength(const Linkage& k, double beta);
 
 // moment arm dd/dbeta = a3 a4 sin(beta) / (d - a2 cos(alpha)); replaces the
 // printed eq 3.18–3.19 (L = a4 cos psi, wrong; E8)
 double MomentArm(const Geometry& g, double beta);
+double MomentArm(const Linkage& k, double beta);
+// both at one beta, the screw length computed once
+void LengthAndArm(const Linkage& k, double beta, double* length, double* arm);
 
 // joint angle from the screw length, eq 3.11: beta = acos((d^2 - A - C d)/B)
 double BetaFromLength(const Geometry& g, double d);
