@@ -39,6 +39,11 @@ constexpr std::uint64_t kSeedMix[4] = {
 SensorReadout::SensorReadout(const mjModel* m, const mjData* d,
                              const SensorConfig& config)
     : cfg_(config), nu_(m->nu) {
+  for (const SensorChannel* c :
+       {&cfg_.force, &cfg_.torque, &cfg_.gyro, &cfg_.accel, &cfg_.orientation,
+        &cfg_.position, &cfg_.velocity, &cfg_.current}) {
+    noisy_ = noisy_ || !c->Zero();
+  }
   const char* sides[2] = {"left", "right"};
   for (int s = 0; s < 2; ++s) {
     FtLayout& f = ft_[s];
@@ -173,6 +178,7 @@ void SensorReadout::Write(double t, const mjData* d,
 // the scenario's noise and bias; a channel with neither is left exactly
 // as read (no draw, no addition)
 void SensorReadout::AddNoise(double* slot) {
+  if (!noisy_) return;  // every channel exactly as read
   const auto add = [](const SensorChannel& c, std::mt19937_64* rng, double* v,
                       int n) {
     if (c.Zero()) return;

@@ -81,6 +81,7 @@ class SensorReadout {
   std::vector<double> ring_;
   std::int64_t recorded_ = 0;  // readings recorded so far (the next index)
   bool currents_ = false;      // the drives are modelled
+  bool noisy_ = false;         // a channel has noise or bias (AddNoise)
   // one generator per sensor group, so that one group's noise does not
   // change another's draws
   std::mt19937_64 rng_ft_, rng_imu_, rng_enc_, rng_cur_;
