@@ -27,8 +27,7 @@ constexpr int kTableSize = 326;
 
 // ceil(log2(5^e)) for e >= 1, and 1 for e = 0 (0 <= e <= 3528)
 int Pow5Bits(int e) {
-  return static_cast<int>((static_cast<std::uint32_t>(e) * 1217359) >> 19) +
-         1;
+  return static_cast<int>((static_cast<std::uint32_t>(e) * 1217359) >> 19) + 1;
 }
 // floor(log10(2^e)), floor(log10(5^e)) for 0 <= e <= 1650, 2620
 int Log10Pow2(int e) {
@@ -217,48 +216,40 @@ Decimal Shortest(u64 ieee_mantissa, int ieee_exponent) {
   // drop digits while the interval still holds a shorter number
   int removed = 0;
   int last_removed = 0;
+  // one digit off vr, vp and vm; last_removed: vr's
+  const auto drop = [&] {
+    vr_trailing_zeros &= last_removed == 0;
+    last_removed = static_cast<int>(vr % 10);
+    vr /= 10;
+    vp /= 10;
+    vm /= 10;
+    ++removed;
+  };
   u64 output;
   if (vm_trailing_zeros || vr_trailing_zeros) {
     while (vp / 10 > vm / 10) {
       vm_trailing_zeros &= vm % 10 == 0;
-      vr_trailing_zeros &= last_removed == 0;
-      last_removed = static_cast<int>(vr % 10);
-      vr /= 10;
-      vp /= 10;
-      vm /= 10;
-      ++removed;
+      drop();
     }
     if (vm_trailing_zeros) {
-      while (vm % 10 == 0) {
-        vr_trailing_zeros &= last_removed == 0;
-        last_removed = static_cast<int>(vr % 10);
-        vr /= 10;
-        vp /= 10;
-        vm /= 10;
-        ++removed;
-      }
+      while (vm % 10 == 0) drop();
     }
     // exactly halfway: round to even
     if (vr_trailing_zeros && last_removed == 5 && vr % 2 == 0) last_removed = 4;
     output = vr + ((vr == vm && (!accept_bounds || !vm_trailing_zeros)) ||
                    last_removed >= 5);
   } else {
-    bool round_up = false;
+    // the common case: two digits at once first; the rounding looks at the
+    // last digit removed (the most significant of them)
     if (vp / 100 > vm / 100) {
-      round_up = vr % 100 >= 50;
+      last_removed = static_cast<int>(vr % 100) / 10;
       vr /= 100;
       vp /= 100;
       vm /= 100;
       removed += 2;
     }
-    while (vp / 10 > vm / 10) {
-      round_up = vr % 10 >= 5;
-      vr /= 10;
-      vp /= 10;
-      vm /= 10;
-      ++removed;
-    }
-    output = vr + (vr == vm || round_up);
+    while (vp / 10 > vm / 10) drop();
+    output = vr + (vr == vm || last_removed >= 5);
   }
   return {output, e10 + removed};
 }
