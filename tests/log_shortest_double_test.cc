@@ -20,8 +20,8 @@
 namespace kubir {
 namespace {
 
-constexpr int kRandomBits = 300000;    // random bit patterns
-constexpr int kRandomScaled = 200000;  // uniform mantissas times 10^[-20, 20)
+constexpr int kRandomBits = 300000;     // random bit patterns
+constexpr int kRandomScaled = 200000;   // uniform mantissas times 10^[-20, 20)
 constexpr int kShortDecimals = 200000;  // up to 7 digits, 10^0 to 10^-11
 constexpr std::uint64_t kSeed = 27;
 
@@ -86,13 +86,12 @@ TEST(ShortestDouble, IsByteForByteStdToChars) {
     c.Check(std::nextafter(v, inf));
   }
   for (double v = 1; v < 1e22; v *= 3) c.Check(std::round(v));
-  for (const double v : {0.0, -0.0, inf, -inf,
-                         std::numeric_limits<double>::quiet_NaN(),
-                         -std::numeric_limits<double>::quiet_NaN(),
-                         std::numeric_limits<double>::denorm_min(),
-                         std::numeric_limits<double>::min(),
-                         std::numeric_limits<double>::max(), 0.1, 1e-4,
-                         1.2e-4, 1e5, 1.5e5, 9007199254740993.0}) {
+  for (const double v :
+       {0.0, -0.0, inf, -inf, std::numeric_limits<double>::quiet_NaN(),
+        -std::numeric_limits<double>::quiet_NaN(),
+        std::numeric_limits<double>::denorm_min(),
+        std::numeric_limits<double>::min(), std::numeric_limits<double>::max(),
+        0.1, 1e-4, 1.2e-4, 1e5, 1.5e5, 9007199254740993.0}) {
     c.Check(v);
   }
   EXPECT_EQ(c.bad(), 0) << "of " << c.count();

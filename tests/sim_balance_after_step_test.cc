@@ -6,9 +6,9 @@
 // exactly for the sensors that make MuJoCo 2.2.2 compute cacc.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -21,25 +21,27 @@
 namespace kubir {
 namespace {
 
-constexpr int kSteps = 600;       // 0.6 s at 1 ms: settling, then swaying
-constexpr int kSampleEvery = 7;   // log-like samples, not on a round period
+constexpr int kSteps = 600;           // 0.6 s at 1 ms: settling, then swaying
+constexpr int kSampleEvery = 7;       // log-like samples, not on a round period
 constexpr double kSwayTorque = 50.0;  // hip roll motor torque of the sway [N m]
 
 // bit-equal doubles (== would take -0 for +0)
 bool Same(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 void ExpectSameState(const BalanceState& a, const BalanceState& b, int k) {
-  const double x[] = {a.zmp.x(),  a.zmp.y(),          a.zmp_margin, a.fz_model,
-                      a.cop.x(),  a.cop.y(),          a.com.x(),    a.com.y(),
-                      a.com.z(),  a.feet[0].force.z(), a.feet[1].force.z(),
-                      a.ground_z, a.fz_contact};
-  const double y[] = {b.zmp.x(),  b.zmp.y(),          b.zmp_margin, b.fz_model,
-                      b.cop.x(),  b.cop.y(),          b.com.x(),    b.com.y(),
-                      b.com.z(),  b.feet[0].force.z(), b.feet[1].force.z(),
-                      b.ground_z, b.fz_contact};
+  const double x[] = {a.zmp.x(),           a.zmp.y(),           a.zmp_margin,
+                      a.fz_model,          a.cop.x(),           a.cop.y(),
+                      a.com.x(),           a.com.y(),           a.com.z(),
+                      a.feet[0].force.z(), a.feet[1].force.z(), a.ground_z,
+                      a.fz_contact};
+  const double y[] = {b.zmp.x(),           b.zmp.y(),           b.zmp_margin,
+                      b.fz_model,          b.cop.x(),           b.cop.y(),
+                      b.com.x(),           b.com.y(),           b.com.z(),
+                      b.feet[0].force.z(), b.feet[1].force.z(), b.ground_z,
+                      b.fz_contact};
   for (size_t i = 0; i < sizeof x / sizeof x[0]; ++i)
-    EXPECT_TRUE(Same(x[i], y[i])) << "step " << k << " value " << i << ": "
-                                  << x[i] << " vs " << y[i];
+    EXPECT_TRUE(Same(x[i], y[i]))
+        << "step " << k << " value " << i << ": " << x[i] << " vs " << y[i];
 }
 
 TEST(BalanceAfterStep, ReusesTheStepsCaccBitForBit) {
@@ -53,9 +55,8 @@ TEST(BalanceAfterStep, ReusesTheStepsCaccBitForBit) {
   mj_forward(m, d);
   testing::KeyframeHold hold(m, d);
   BalanceProbe probe(m);
-  const int hip_roll[2] = {
-      mj_name2id(m, mjOBJ_ACTUATOR, "left_waist_roll"),
-      mj_name2id(m, mjOBJ_ACTUATOR, "right_waist_roll")};
+  const int hip_roll[2] = {mj_name2id(m, mjOBJ_ACTUATOR, "left_waist_roll"),
+                           mj_name2id(m, mjOBJ_ACTUATOR, "right_waist_roll")};
   ASSERT_GE(hip_roll[0], 0);
   ASSERT_GE(hip_roll[1], 0);
   std::vector<double> qpos(m->nq), qvel(m->nv), act(m->na);
@@ -108,8 +109,8 @@ std::string WithSensors(const std::string& sensors,
   <body name="b"><freejoint/><geom type="box" size="0.1 0.1 0.1"/>
     <site name="s"/></body></worldbody>
   <actuator><motor name="a" joint="j"/></actuator>
-  <sensor>)" + sensors +
-         R"(</sensor></mujoco>)";
+  <sensor>)" +
+         sensors + R"(</sensor></mujoco>)";
 }
 
 bool Computes(const std::string& sensors, const std::string& option = "") {
@@ -130,8 +131,8 @@ TEST(BalanceAfterStep, KnowsWhichSensorsMakeTheStepComputeCacc) {
   EXPECT_TRUE(Computes(R"(<accelerometer site="s"/>)"));
   EXPECT_TRUE(Computes(R"(<force site="s"/>)"));
   EXPECT_TRUE(Computes(R"(<touch site="s"/><torque site="s"/>)"));
-  EXPECT_FALSE(Computes(R"(<accelerometer site="s"/>)",
-                        R"(<flag sensor="disable"/>)"));
+  EXPECT_FALSE(
+      Computes(R"(<accelerometer site="s"/>)", R"(<flag sensor="disable"/>)"));
 }
 
 }  // namespace
