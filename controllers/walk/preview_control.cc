@@ -211,11 +211,18 @@ const CartTableSample& PreviewGenerator::Step(const ReferenceWindow& ref) {
   }
   // as the dense Step, without its terms gd * 0 (ReferenceWindow)
   const Eigen::RowVector2d e = model_.c * x_ - ref.first().transpose();
-  Eigen::Vector2d preview = Eigen::Vector2d::Zero();
-  for (int i = 0; i < ref.count() && ref.index(i) <= n_; ++i) {
-    preview += gains_.gd(ref.index(i) - 1) * ref.increment(i);
+  // on the raw arrays: per axis the same product and sum as
+  // preview += gd * increment
+  const int* index = ref.indices();
+  const double* inc = ref.increments();
+  const double* gd = gains_.gd.data();
+  double px = 0, py = 0;
+  for (int i = 0; i < ref.count() && index[i] <= n_; ++i) {
+    const double g = gd[index[i] - 1];
+    px += g * inc[2 * i];
+    py += g * inc[2 * i + 1];
   }
-  return Advance(e, preview);
+  return Advance(e, Eigen::Vector2d(px, py));
 }
 
 const CartTableSample& PreviewGenerator::Advance(

@@ -151,6 +151,10 @@ class ReferenceWindow {
   Eigen::Ref<const Eigen::Vector2d> increment(int i) const {
     return increment_.col(i);
   }
+  // the same, as arrays: index(i) = indices()[i], increment(i) = the pair
+  // increments()[2 i], [2 i + 1]
+  const int* indices() const { return index_.data(); }
+  const double* increments() const { return increment_.data(); }
 
  private:
   Eigen::Vector2d first_ = Eigen::Vector2d::Zero();
