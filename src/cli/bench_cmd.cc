@@ -115,7 +115,8 @@ class StepStats : public RunObserver {
 
 struct BareResult {
   double steps_per_s = 0;
-  bool warned = false;  // MuJoCo warnings in the replay
+  double cpu_steps_per_s = 0;  // per second of the thread's CPU time
+  bool warned = false;         // MuJoCo warnings in the replay
   mjData* data = nullptr;
 };
 
@@ -134,6 +135,7 @@ BareResult BareSteps(const mjModel* m, const mjData* init,
     p += count;
   };
   const auto t0 = Clock::now();
+  const double cpu0 = ThreadCpuSeconds();
   for (std::int64_t k = 0; k < steps; ++k) {
     const double* p = rec.data() + k * n;
     d->time = *p++;
@@ -145,15 +147,18 @@ BareResult BareSteps(const mjModel* m, const mjData* init,
     put(p, d->xfrc_applied, 6 * m->nbody);
     mj_step(m, d);
   }
+  const double cpu = ThreadCpuSeconds() - cpu0;
   BareResult r;
   r.steps_per_s = steps / Seconds(Clock::now() - t0);
+  r.cpu_steps_per_s = cpu > 0 ? steps / cpu : 0;
   r.warned = WarningCount(d) > 0;
   r.data = d;
   return r;
 }
 
 struct Measurement {
-  double full = 0, bare = 0;  // steps per second
+  double full = 0, bare = 0;          // steps per second
+  double full_cpu = 0, bare_cpu = 0;  // steps per second of CPU time
   bool bare_warned = false;
   double drift = 0;  // largest |qpos| difference, run vs bare, at the end
   double iterations = 0, contacts = 0;  // per sample, mean
@@ -176,12 +181,15 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
   Measurement r;
   r.summary = runner.Run(&stats);
   r.full = r.summary.steps_per_s;
+  r.full_cpu =
+      r.summary.cpu_time > 0 ? r.summary.steps / r.summary.cpu_time : 0;
   r.iterations = stats.iterations();
   r.contacts = stats.contacts();
   DataPtr bare = MakeData(m);
   const BareResult b =
       BareSteps(m, runner.initial_data(), ctrl, r.summary.steps, bare.get());
   r.bare = b.steps_per_s;
+  r.bare_cpu = b.cpu_steps_per_s;
   r.bare_warned = b.warned;
   if (const mjData* d = stats.data()) {
     for (int i = 0; i < m->nq; ++i)
@@ -192,8 +200,9 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
 
 struct Series {
   double best_full = 0, best_bare = 0, rtf = 0;
-  double ratio_min = 1e300, ratio_max = 0;  // runner / bare per repeat
-  double drift = 0;                         // largest over the repeats
+  double best_full_cpu = 0, best_bare_cpu = 0;  // of CPU time
+  double ratio_min = 1e300, ratio_max = 0;      // runner / bare per repeat
+  double drift = 0;                             // largest over the repeats
   std::int64_t steps = 0;
 };
 
@@ -209,6 +218,8 @@ Series Measure(const Scenario& sc, double duration, int repeats,
       s.rtf = m.summary.realtime_factor;
     }
     s.best_bare = std::max(s.best_bare, m.bare);
+    s.best_full_cpu = std::max(s.best_full_cpu, m.full_cpu);
+    s.best_bare_cpu = std::max(s.best_bare_cpu, m.bare_cpu);
     s.ratio_min = std::min(s.ratio_min, m.full / m.bare);
     s.ratio_max = std::max(s.ratio_max, m.full / m.bare);
     s.drift = std::max(s.drift, m.drift);
@@ -227,6 +238,9 @@ void PrintOne(const Scenario& sc, const Series& s, int repeats) {
   std::printf("  runner (ctrl + log)   %10.0f steps/s\n", s.best_full);
   std::printf("  ratio runner / bare   %10.3f  (per repeat %.3f - %.3f)\n",
               s.best_full / s.best_bare, s.ratio_min, s.ratio_max);
+  std::printf(
+      "  ratio in CPU time     %10.3f  (best / best, the thread's CPU time)\n",
+      s.best_full_cpu / s.best_bare_cpu);
   std::printf("  real-time factor      %10.2f\n", s.rtf);
   std::printf(
       "  replay drift          %10.3g  (largest |qpos| difference at the "
@@ -237,17 +251,19 @@ void PrintOne(const Scenario& sc, const Series& s, int repeats) {
 void All(const BenchArgs& a, double duration) {
   std::printf(
       "bench --all: %g s simulated per measurement, best of %d (ratio: best "
-      "runner / best bare; range: runner / bare within each repeat)\n",
+      "runner / best bare; range: runner / bare within each repeat; cpu ratio: "
+      "the same in the threads' CPU time)\n",
       duration, a.repeats);
-  std::printf("%-16s %10s %10s %7s %15s %8s %9s\n", "scenario", "bare/s",
-              "runner/s", "ratio", "ratio range", "x real", "drift");
+  std::printf("%-16s %10s %10s %7s %15s %8s %9s %9s\n", "scenario", "bare/s",
+              "runner/s", "ratio", "ratio range", "x real", "drift",
+              "cpu ratio");
   for (const std::string& name : ListScenarios()) {
     const Scenario sc = LoadScenario(ResolveScenarioPath(name));
     const Series s = Measure(sc, duration, a.repeats);
-    std::printf("%-16s %10.0f %10.0f %7.3f %7.3f-%-7.3f %8.2f %9.2g\n",
+    std::printf("%-16s %10.0f %10.0f %7.3f %7.3f-%-7.3f %8.2f %9.2g %9.3f\n",
                 sc.name.c_str(), s.best_bare, s.best_full,
                 s.best_full / s.best_bare, s.ratio_min, s.ratio_max, s.rtf,
-                s.drift);
+                s.drift, s.best_full_cpu / s.best_bare_cpu);
     std::fflush(stdout);
   }
 }

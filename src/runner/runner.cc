@@ -1,6 +1,7 @@
 #include "runner/runner.h"
 
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -268,6 +269,7 @@ struct Runner::Impl : public StepContext {
   int feet_down_prev = -1, pelvis_qx = -1;
   double lift_t = -1, lift_x = 0, land_t = -1, land_x = 0;
   std::chrono::steady_clock::time_point wall0, last_draw;
+  double cpu0 = 0;  // ThreadCpuSeconds() at wall0
 
   // step-wise use (StepOnce): its samples' statistics and the fall
   RunSummary stepwise;
@@ -813,6 +815,13 @@ void Runner::Impl::GuardControls(mjData* d) {
   }
 }
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) +
+         1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 Runner::Runner(const Scenario& scenario, const RunOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->sc = scenario;
@@ -988,6 +997,7 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   }
   ClearMujocoWarnings();
   wall0 = last_draw = std::chrono::steady_clock::now();
+  cpu0 = ThreadCpuSeconds();
   for (k = 0; k < n_steps; ++k) {
     ThrowIfSignalled();
     if (OneStep(sum)) {
@@ -1184,6 +1194,7 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
   sum->steps = steps;
   sum->sim_time = d->time - initial->time;
   sum->wall_time = wall;
+  sum->cpu_time = ThreadCpuSeconds() - cpu0;
   sum->steps_per_s = wall > 0 ? steps / wall : 0;
   sum->realtime_factor = wall > 0 ? sum->sim_time / wall : 0;
   // d->xpos is of the last step's start; run kinematics for the end state

@@ -68,6 +68,7 @@ struct RunSummary {
   std::int64_t steps = 0;
   std::int64_t samples = 0;  // log rows
   double wall_time = 0;      // [s] of the stepping loop
+  double cpu_time = 0;       // [s] CPU time of the stepping loop's thread
   double steps_per_s = 0;
   double realtime_factor = 0;
   bool fell = false;
@@ -94,6 +95,10 @@ struct RunSummary {
   // ("video", "{...}"), filled in RunObserver::Finish
   std::vector<std::pair<std::string, std::string>> extra;
 };
+
+// CPU time of the calling thread [s] (CLOCK_THREAD_CPUTIME_ID): what a
+// loop costs whatever else the machine runs (bench)
+double ThreadCpuSeconds();
 
 // Receives every logged sample (the hook for video, src/render). Called with
 // the state of the sample's time restored in d.
