@@ -1,6 +1,7 @@
 #include "runner/runner.h"
 
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -271,6 +272,7 @@ struct Runner::Impl : public StepContext {
   int feet_down_prev = -1, pelvis_qx = -1;
   double lift_t = -1, lift_x = 0, land_t = -1, land_x = 0;
   std::chrono::steady_clock::time_point wall0, last_draw;
+  double cpu0 = 0;  // ThreadCpuSeconds() at wall0
 
   // step-wise use (StepOnce): its samples' statistics and the fall
   RunSummary stepwise;
@@ -816,6 +818,13 @@ void Runner::Impl::GuardControls(mjData* d) {
   }
 }
 
+double ThreadCpuSeconds() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) +
+         1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 Runner::Runner(const Scenario& scenario, const RunOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->sc = scenario;
@@ -992,6 +1001,7 @@ void Runner::Impl::StepAll(RunSummary* sum) {
   }
   ClearMujocoWarnings();
   wall0 = last_draw = std::chrono::steady_clock::now();
+  cpu0 = ThreadCpuSeconds();
   for (k = 0; k < n_steps; ++k) {
     ThrowIfSignalled();
     if (OneStep(sum)) {
@@ -1104,7 +1114,9 @@ void Runner::Impl::LogSample(RunSummary* sum) {
   std::copy(saved_qvel.begin(), saved_qvel.end(), d->qvel);
   std::copy(saved_act.begin(), saved_act.end(), d->act);
   d->time = t;
-  if (probe) probe->Evaluate(m, d, &bal);
+  // cacc: mj_step2's own (its sensor stage ran mj_rnePostConstraint on
+  // this state) where the model's sensors make it compute it
+  if (probe) probe->EvaluateAfterStep(m, d, &bal);
   if (probe) terrain->Sample(m, d, bal, t);
   FillRow(d);
   const char* phase = has_phase ? ctl->Phase() : nullptr;
@@ -1186,6 +1198,7 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
   sum->steps = steps;
   sum->sim_time = d->time - initial->time;
   sum->wall_time = wall;
+  sum->cpu_time = ThreadCpuSeconds() - cpu0;
   sum->steps_per_s = wall > 0 ? steps / wall : 0;
   sum->realtime_factor = wall > 0 ? sum->sim_time / wall : 0;
   // d->xpos is of the last step's start; run kinematics for the end state
