@@ -5,10 +5,15 @@
   scripts/push_limit.py standing --out DIR [--jobs 2] [--set PATH=VALUE ...]
   scripts/push_limit.py walk --out DIR [--jobs 2] [--set PATH=VALUE ...]
   scripts/push_limit.py walk --out DIR --check 40,30 [...]   # one impulse
+  scripts/push_limit.py walk --base FILE --stride-start T --stride S --out DIR [...]
 
 `standing` pushes scenarios/push_limit/standing.yaml at 4.0 s, `walk` pushes
 scenarios/push_limit/walk.yaml at each of 10 phases of one stride (every
-0.16 s from 7.7 s); each 0.2 s on the trunk along +x, -x, +y, -y. Per cell
+0.16 s from 7.7 s); each 0.2 s on the trunk along +x, -x, +y, -y. `walk` takes another base with
+`--base FILE` (a scenario with disturbances[0], a push, as walk.yaml's) and
+its stride with `--stride-start T` (a double support's start mid-walk, plan
+time [s]) and `--stride S` (two steps [s]): the 10 phases are every S/10
+from T; the defaults are walk.yaml and its 7.7 s and 1.6 s. Per cell
 the impulse is bisected over whole N s in [0, --max]: every round is one
 `kubir sweep` (zip mode, one point per open cell) in DIR/round_NN, so the
 runs are ordinary run folders and `--slurm --wait` (after `--`) works as for
@@ -41,14 +46,14 @@ PHASES = 10
 STANDING_START = 4.0
 
 
-def cells(mode):
+def cells(mode, stride_start=STRIDE_START, stride=STRIDE):
     out = []
     for d in DIRECTIONS:
         if mode == "standing":
             out.append((d, -1, STANDING_START))
         else:
             for k in range(PHASES):
-                start = round(STRIDE_START + k * STRIDE / PHASES, 6)
+                start = round(stride_start + k * stride / PHASES, 6)
                 out.append((d, k, start))
     return out
 
@@ -89,6 +94,13 @@ def main():
                     help="walk: comma-separated phase indices (default all)")
     ap.add_argument("--check", default="",
                     help="X,Y: one round at X N s (x) and Y N s (y)")
+    ap.add_argument("--base", default="",
+                    help="walk: the scenario pushed (default "
+                    "scenarios/push_limit/walk.yaml)")
+    ap.add_argument("--stride-start", type=float, default=STRIDE_START,
+                    help="walk: the pushed stride's start [s] (plan time)")
+    ap.add_argument("--stride", type=float, default=STRIDE,
+                    help="walk: the pushed stride's length [s] (two steps)")
     ap.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
     ap.add_argument("sweep_args", nargs="*",
                     help="after --: more `kubir sweep` options")
@@ -106,9 +118,19 @@ def main():
     phases = None
     if a.phases:
         phases = [int(x) for x in a.phases.split(",")]
+    if a.mode == "standing" and (a.base or a.stride_start != STRIDE_START
+                                 or a.stride != STRIDE):
+        sys.exit("push_limit.py: --base, --stride-start and --stride are "
+                 "walk options")
+    if a.stride <= 0:
+        sys.exit("push_limit.py: --stride %g: expected > 0 [s]" % a.stride)
     base = os.path.join(SOURCE, "scenarios", "push_limit", a.mode + ".yaml")
+    if a.base:
+        base = os.path.abspath(a.base)
+        if not os.path.isfile(base):
+            sys.exit("push_limit.py: --base %s: no such file" % a.base)
     os.makedirs(a.out, exist_ok=True)
-    todo = [c for c in cells(a.mode)
+    todo = [c for c in cells(a.mode, a.stride_start, a.stride)
             if c[0] in dirs and (phases is None or c[1] in phases)]
     lo = {c: 0 for c in todo}      # recovered (0: no push)
     hi = {c: a.max + 1 for c in todo}  # fell (max + 1: not seen)
