@@ -800,11 +800,14 @@ ROW_KINDS = {
     # kind: (the figure's keys, the keys `short` may replace)
     "walk": (("step_length", "time_scale", "steps"), ("steps",)),
     "thermal": (("step_length", "time_scale", "minutes"), ("minutes",)),
-    "push": (("impulse",), ()),
+    "push": (("impulse",), ("impulse",)),
     "stairs": (("rise", "time_scale"), ()),
     "slope": (("angle_deg", "time_scale"), ()),
     "turn": (("turn_deg", "time_scale"), ()),
 }
+# a figure's optional keys: push: start, the push's start [s] (absent: the
+# base's disturbances[0].start), e.g. a phase of a walk
+ROW_OPTIONAL = {"push": ("start",)}
 ROW_KEYS = ("name", "row", "kind", "base", "set", "figure", "expect", "short", "measured",
             "measure")
 PUSH_DIRECTIONS = {"+x": (1, 0), "-x": (-1, 0), "+y": (0, 1), "-y": (0, -1)}
@@ -874,9 +877,9 @@ def read_rows(path):
                 fail(fig["__line__"], "figure." + k, None, "missing (a %s row needs %s)" %
                      (r["kind"], ", ".join(keys)))
         for k in fig:
-            if k != "__line__" and k not in keys:
+            if k != "__line__" and k not in keys + ROW_OPTIONAL.get(r["kind"], ()):
                 fail(fig["__line__"], "figure." + k, fig[k], "not a key of a %s row" % r["kind"])
-            elif k in ("step_length", "time_scale", "minutes", "rise") and (
+            elif k in ("step_length", "time_scale", "minutes", "rise", "start") and (
                     not isinstance(fig[k], (int, float)) or isinstance(fig[k], bool) or fig[k] <= 0):
                 fail(fig["__line__"], "figure." + k, fig[k], "a number > 0")
             elif k in ("steps",) and (not isinstance(fig[k], int) or not 1 <= fig[k] <= MAX_WALK_STEPS):
@@ -903,6 +906,16 @@ def read_rows(path):
                 if k != "__line__" and k not in short_keys:
                     fail(short["__line__"], "short." + k, short[k], "a %s row's short check may set "
                          "only %s" % (r["kind"], ", ".join(short_keys) or "nothing"))
+            # a push row's short check: some of the figure's directions, at the figure's impulse
+            imp = short.get("impulse")
+            if imp is not None:
+                if not isinstance(imp, dict) or not [k for k in imp if k != "__line__"]:
+                    fail(short["__line__"], "short.impulse", imp, "a mapping of some of the "
+                         "figure's directions to their impulse")
+                for d, j in imp.items():
+                    if d != "__line__" and fig["impulse"].get(d) != j:
+                        fail(imp["__line__"], "short.impulse." + str(d), j, "not the figure's "
+                             "(figure.impulse.%s: %s)" % (d, fig["impulse"].get(d, "absent")))
         if r.get("expect", "ok") not in ("ok", "fails"):
             fail(line, "expect", r["expect"], "expected ok or fails")
         if not isinstance(r.get("set", {}), dict):
@@ -956,6 +969,10 @@ def row_checks(row, long):
         for d, j in fig["impulse"].items():
             ux, uy = PUSH_DIRECTIONS[d]
             point = {"disturbances[0].impulse": [ux * j, uy * j, 0]}
+            at = ""
+            if "start" in fig:
+                point["disturbances[0].start"] = fig["start"]
+                at = " at %g s" % fig["start"]
 
             def judge(summary, folder):
                 if summary.get("status") != "completed":
@@ -963,7 +980,7 @@ def row_checks(row, long):
                 if summary.get("fell"):
                     return "fell %.2f s (%s)" % (summary["fall_time"], summary.get("fall_reason", ""))
                 return None
-            out.append(("%s %g N s" % (d, j), point, judge))
+            out.append(("%s %g N s%s" % (d, j, at), point, judge))
         return out
     if kind in ("stairs", "slope"):
         part = tree["terrain"][0]

@@ -269,6 +269,32 @@ class Rows(unittest.TestCase):
         push = ("rows:\n  - name: p\n    kind: push\n    base: stand\n"
                 "    figure:\n      impulse: {+z: 3}\n")
         self.assertIn("FILE:6: figure.impulse.+z: 3: expected +x, -x, +y or -y", self.refused(push))
+        walk_push = ("rows:\n  - name: p\n    kind: push\n    base: stand\n"
+                     "    figure: {impulse: {+x: 30, +y: 11}, start: 9.8}\n")
+        self.assertIn("FILE:5: figure.start: -1: a number > 0",
+                      self.refused(walk_push.replace("9.8", "-1")))
+        self.assertIn("FILE:6: short.impulse.+y: 12: not the figure's (figure.impulse.+y: 11)",
+                      self.refused(walk_push + "    short: {impulse: {+y: 12}}\n"))
+        self.assertIn("FILE:6: short.impulse.-x: 30: not the figure's (figure.impulse.-x: absent)",
+                      self.refused(walk_push + "    short: {impulse: {-x: 30}}\n"))
+
+    def test_a_push_at_a_phase_of_a_walk(self):
+        # figure.start sets the push's start; short runs some of its directions
+        row = {"name": "p", "kind": "push", "base": "scenarios/push_limit/walk_drives.yaml",
+               "figure": {"impulse": {"+x": 30, "-y": 15}, "start": 11.82},
+               "short": {"impulse": {"-y": 15}}}
+        long_checks = cap.row_checks(row, True)
+        self.assertEqual([p["disturbances[0].impulse"] for _, p, _ in long_checks],
+                         [[30, 0, 0], [0, -15, 0]])
+        self.assertEqual({p["disturbances[0].start"] for _, p, _ in long_checks}, {11.82})
+        (label, point, _), = cap.row_checks(row, False)
+        self.assertEqual(label, "-y 15 N s at 11.82 s")
+        self.assertEqual(point, {"disturbances[0].impulse": [0, -15, 0],
+                                 "disturbances[0].start": 11.82})
+        # without a start the base's own stands
+        del row["figure"]["start"]
+        for _, p, _ in cap.row_checks(row, True):
+            self.assertNotIn("disturbances[0].start", p)
 
 
 class PlannedTurn(unittest.TestCase):
