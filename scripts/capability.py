@@ -806,7 +806,8 @@ ROW_KINDS = {
     "turn": (("turn_deg", "time_scale"), ()),
 }
 # a figure's optional keys: push: start, the push's start [s] (absent: the
-# base's disturbances[0].start), e.g. a phase of a walk
+# base's disturbances[0].start), e.g. a phase of a walk: one for every
+# direction, or a mapping of the impulse's directions to theirs
 ROW_OPTIONAL = {"push": ("start",)}
 ROW_KEYS = ("name", "row", "kind", "base", "set", "figure", "expect", "short", "measured",
             "measure")
@@ -879,7 +880,7 @@ def read_rows(path):
         for k in fig:
             if k != "__line__" and k not in keys + ROW_OPTIONAL.get(r["kind"], ()):
                 fail(fig["__line__"], "figure." + k, fig[k], "not a key of a %s row" % r["kind"])
-            elif k in ("step_length", "time_scale", "minutes", "rise", "start") and (
+            elif k in ("step_length", "time_scale", "minutes", "rise") and (
                     not isinstance(fig[k], (int, float)) or isinstance(fig[k], bool) or fig[k] <= 0):
                 fail(fig["__line__"], "figure." + k, fig[k], "a number > 0")
             elif k in ("steps",) and (not isinstance(fig[k], int) or not 1 <= fig[k] <= MAX_WALK_STEPS):
@@ -898,6 +899,19 @@ def read_rows(path):
                     fail(imp["__line__"], "figure.impulse." + str(d), j, "expected +x, -x, +y or -y")
                 if not isinstance(j, (int, float)) or isinstance(j, bool) or j < 0:
                     fail(imp["__line__"], "figure.impulse." + d, j, "a number >= 0 [N s]")
+            start = fig.get("start")
+            if isinstance(start, dict):
+                dirs = sorted(k for k in imp if k != "__line__")
+                if sorted(k for k in start if k != "__line__") != dirs:
+                    fail(start["__line__"], "figure.start", _plain(start), "a start [s] for each "
+                         "of the impulse's directions (%s)" % ", ".join(dirs))
+                starts = [("figure.start." + d, start[d]) for d in dirs]
+            else:
+                starts = [] if start is None else [("figure.start", start)]
+            for k, v in starts:
+                if not isinstance(v, (int, float)) or isinstance(v, bool) or v <= 0:
+                    fail(fig["__line__"] if k == "figure.start" else start["__line__"], k, v,
+                         "a number > 0 [s]")
         short = r.get("short")
         if short is not None:
             if not isinstance(short, dict):
@@ -971,8 +985,9 @@ def row_checks(row, long):
             point = {"disturbances[0].impulse": [ux * j, uy * j, 0]}
             at = ""
             if "start" in fig:
-                point["disturbances[0].start"] = fig["start"]
-                at = " at %g s" % fig["start"]
+                start = fig["start"][d] if isinstance(fig["start"], dict) else fig["start"]
+                point["disturbances[0].start"] = start
+                at = " at %g s" % start
 
             def judge(summary, folder):
                 if summary.get("status") != "completed":

@@ -271,8 +271,12 @@ class Rows(unittest.TestCase):
         self.assertIn("FILE:6: figure.impulse.+z: 3: expected +x, -x, +y or -y", self.refused(push))
         walk_push = ("rows:\n  - name: p\n    kind: push\n    base: stand\n"
                      "    figure: {impulse: {+x: 30, +y: 11}, start: 9.8}\n")
-        self.assertIn("FILE:5: figure.start: -1: a number > 0",
+        self.assertIn("FILE:5: figure.start: -1: a number > 0 [s]",
                       self.refused(walk_push.replace("9.8", "-1")))
+        self.assertIn("FILE:5: figure.start.+y: 0: a number > 0 [s]",
+                      self.refused(walk_push.replace("9.8", "{+x: 9.8, +y: 0}")))
+        self.assertIn("FILE:5: figure.start: {'+x': 9.8}: a start [s] for each of the impulse's "
+                      "directions (+x, +y)", self.refused(walk_push.replace("9.8", "{+x: 9.8}")))
         self.assertIn("FILE:6: short.impulse.+y: 12: not the figure's (figure.impulse.+y: 11)",
                       self.refused(walk_push + "    short: {impulse: {+y: 12}}\n"))
         self.assertIn("FILE:6: short.impulse.-x: 30: not the figure's (figure.impulse.-x: absent)",
@@ -291,6 +295,10 @@ class Rows(unittest.TestCase):
         self.assertEqual(label, "-y 15 N s at 11.82 s")
         self.assertEqual(point, {"disturbances[0].impulse": [0, -15, 0],
                                  "disturbances[0].start": 11.82})
+        # a start for each direction
+        row["figure"]["start"] = {"+x": 11.82, "-y": 12.16}
+        self.assertEqual([p["disturbances[0].start"] for _, p, _ in cap.row_checks(row, True)],
+                         [11.82, 12.16])
         # without a start the base's own stands
         del row["figure"]["start"]
         for _, p, _ in cap.row_checks(row, True):

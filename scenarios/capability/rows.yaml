@@ -27,12 +27,15 @@
 #   figure   the recorded figure, the check's inputs:
 #            walk, thermal: step_length [m], time_scale (x the base's single
 #            and double support times); walk: steps; thermal: minutes
-#            push: impulse {+x: N s, -x, +y, -y}
+#            push: impulse {+x: N s, -x, +y, -y}; start [s], optional: the
+#            push's start (one, or {+x: s, ...} one for each direction;
+#            absent: the base's), e.g. a phase of a walk
 #            stairs: rise [m]; slope: angle_deg; both: time_scale
 #            turn: turn_deg (a step), time_scale
 #   expect   ok (default) or fails (a row whose figure is "none": the check
 #            holds while its easiest case still fails)
-#   short    for ctest: the figure's keys replaced (steps, minutes); absent:
+#   short    for ctest: the figure's keys replaced (steps, minutes; push:
+#            impulse, some of the figure's directions at its values); absent:
 #            the row is checked only with --long
 #   measured the table's text of the figure (for the reader)
 #   measure  the command that measured it
