@@ -11,17 +11,18 @@
 # sig_support: step 6 swings the left foot from 10.209544 s, step 7 the
 # right from 11.906600 s). The script sets the start (10 phases, every
 # 0.339411 s from 9.785280 s: --stride-start 9.78528 --stride 3.394112) and
-# the impulse. Recovered: no fall by 26 s (at least 12.9 s after the last
+# the impulse. Recovered: no fall by 32 s (at least 18.9 s after the last
 # phase's push ends; the walk's 12 steps end at about 24.2 s, then it
-# stands). Falls come late on the drives: at 0c4bdb6 the ankle-only
-# measurement's 116 falls came 1-7.7 s after the push, the latest at
-# 19.2 s (a 19 s run called that push recovered). `step_adjust` off (the
-# ankle-only limit), set on with --set.
+# stands). Falls come late on the drives: at 0c4bdb6, with 26 s runs, the
+# ankle-only measurement's 116 falls came 1.5-7.7 s after the push (the
+# latest at 19.2 s: a 19 s run had called that push recovered), with
+# stepping 113 falls 1.4-13.4 s after it, the latest at 24.5 s; hence 32 s.
+# `step_adjust` off (the ankle-only limit), set on with --set.
 drives: dc_motor
 name: push_limit_walk_drives
-description: walk_drives (on the drives, 12 steps) to 26 s, one 0.2 s push on the trunk in steps 6-7
+description: walk_drives (on the drives, 12 steps) to 32 s, one 0.2 s push on the trunk in steps 6-7
 model: model/scene.xml
-duration: 26.0
+duration: 32.0
 initial:
   keyframe: stand
 seed: 1
