@@ -100,6 +100,33 @@ rows:
     measured: 50, 51, 52, 50 N s (+x, -x, +y, -y)
     measure: scripts/push_limit.py standing --out DIR --set drives=dc_motor --set controller.params.step_adjust.enabled=true --set controller.params.stand_step.enabled=true
 
+  # walking: the smallest over the 10 phases of the largest impulse recovered,
+  # each direction at its weakest phase (start); the short check the weakest
+  # cell (+y at the double support's start); 32 s runs, a sparse log
+  - name: push_walking_ankle
+    row: push recovery walking (10 phases x 4 directions), ankle only
+    kind: push
+    base: scenarios/push_limit/walk_drives.yaml
+    set: {drives: dc_motor, outputs.log_period: 0.05}
+    figure:
+      impulse: {+x: 31, -x: 35, +y: 11, -y: 15}
+      start: {+x: 11.821747, -x: 10.464102, +y: 9.78528, -y: 12.161158}
+    short: {impulse: {+y: 11}}
+    measured: 31, 35, 11, 15 N s (+x, -x, +y, -y; phases 6, 2 and 7, 0, 7 of walk_drives' gait)
+    measure: scripts/push_limit.py walk --base scenarios/push_limit/walk_drives.yaml --stride-start 9.78528 --stride 3.394112 --out DIR --max 63 --set outputs.log_period=0.05
+
+  - name: push_walking_step
+    row: push recovery walking (10 phases x 4 directions), with stepping
+    kind: push
+    base: scenarios/push_limit/walk_drives.yaml
+    set: {drives: dc_motor, outputs.log_period: 0.05, controller.params.step_adjust.enabled: true}
+    figure:
+      impulse: {+x: 31, -x: 37, +y: 17, -y: 17}
+      start: {+x: 11.821747, -x: 10.464102, +y: 9.78528, -y: 11.482336}
+    short: {impulse: {+y: 17}}
+    measured: 31, 37, 17, 17 N s (+x, -x, +y, -y; phases 6, 2 5 and 7, 0, 5 of walk_drives' gait)
+    measure: scripts/push_limit.py walk --base scenarios/push_limit/walk_drives.yaml --stride-start 9.78528 --stride 3.394112 --out DIR --max 63 --set outputs.log_period=0.05 --set controller.params.step_adjust.enabled=true
+
   - name: stairs_up
     row: highest stair up
     kind: stairs
