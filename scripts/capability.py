@@ -800,11 +800,15 @@ ROW_KINDS = {
     # kind: (the figure's keys, the keys `short` may replace)
     "walk": (("step_length", "time_scale", "steps"), ("steps",)),
     "thermal": (("step_length", "time_scale", "minutes"), ("minutes",)),
-    "push": (("impulse",), ()),
+    "push": (("impulse",), ("impulse",)),
     "stairs": (("rise", "time_scale"), ()),
     "slope": (("angle_deg", "time_scale"), ()),
     "turn": (("turn_deg", "time_scale"), ()),
 }
+# a figure's optional keys: push: start, the push's start [s] (absent: the
+# base's disturbances[0].start), e.g. a phase of a walk: one for every
+# direction, or a mapping of the impulse's directions to theirs
+ROW_OPTIONAL = {"push": ("start",)}
 ROW_KEYS = ("name", "row", "kind", "base", "set", "figure", "expect", "short", "measured",
             "measure")
 PUSH_DIRECTIONS = {"+x": (1, 0), "-x": (-1, 0), "+y": (0, 1), "-y": (0, -1)}
@@ -874,7 +878,7 @@ def read_rows(path):
                 fail(fig["__line__"], "figure." + k, None, "missing (a %s row needs %s)" %
                      (r["kind"], ", ".join(keys)))
         for k in fig:
-            if k != "__line__" and k not in keys:
+            if k != "__line__" and k not in keys + ROW_OPTIONAL.get(r["kind"], ()):
                 fail(fig["__line__"], "figure." + k, fig[k], "not a key of a %s row" % r["kind"])
             elif k in ("step_length", "time_scale", "minutes", "rise") and (
                     not isinstance(fig[k], (int, float)) or isinstance(fig[k], bool) or fig[k] <= 0):
@@ -895,6 +899,19 @@ def read_rows(path):
                     fail(imp["__line__"], "figure.impulse." + str(d), j, "expected +x, -x, +y or -y")
                 if not isinstance(j, (int, float)) or isinstance(j, bool) or j < 0:
                     fail(imp["__line__"], "figure.impulse." + d, j, "a number >= 0 [N s]")
+            start = fig.get("start")
+            if isinstance(start, dict):
+                dirs = sorted(k for k in imp if k != "__line__")
+                if sorted(k for k in start if k != "__line__") != dirs:
+                    fail(start["__line__"], "figure.start", _plain(start), "a start [s] for each "
+                         "of the impulse's directions (%s)" % ", ".join(dirs))
+                starts = [("figure.start." + d, start[d]) for d in dirs]
+            else:
+                starts = [] if start is None else [("figure.start", start)]
+            for k, v in starts:
+                if not isinstance(v, (int, float)) or isinstance(v, bool) or v <= 0:
+                    fail(fig["__line__"] if k == "figure.start" else start["__line__"], k, v,
+                         "a number > 0 [s]")
         short = r.get("short")
         if short is not None:
             if not isinstance(short, dict):
@@ -903,6 +920,16 @@ def read_rows(path):
                 if k != "__line__" and k not in short_keys:
                     fail(short["__line__"], "short." + k, short[k], "a %s row's short check may set "
                          "only %s" % (r["kind"], ", ".join(short_keys) or "nothing"))
+            # a push row's short check: some of the figure's directions, at the figure's impulse
+            imp = short.get("impulse")
+            if imp is not None:
+                if not isinstance(imp, dict) or not [k for k in imp if k != "__line__"]:
+                    fail(short["__line__"], "short.impulse", imp, "a mapping of some of the "
+                         "figure's directions to their impulse")
+                for d, j in imp.items():
+                    if d != "__line__" and fig["impulse"].get(d) != j:
+                        fail(imp["__line__"], "short.impulse." + str(d), j, "not the figure's "
+                             "(figure.impulse.%s: %s)" % (d, fig["impulse"].get(d, "absent")))
         if r.get("expect", "ok") not in ("ok", "fails"):
             fail(line, "expect", r["expect"], "expected ok or fails")
         if not isinstance(r.get("set", {}), dict):
@@ -956,6 +983,11 @@ def row_checks(row, long):
         for d, j in fig["impulse"].items():
             ux, uy = PUSH_DIRECTIONS[d]
             point = {"disturbances[0].impulse": [ux * j, uy * j, 0]}
+            at = ""
+            if "start" in fig:
+                start = fig["start"][d] if isinstance(fig["start"], dict) else fig["start"]
+                point["disturbances[0].start"] = start
+                at = " at %g s" % start
 
             def judge(summary, folder):
                 if summary.get("status") != "completed":
@@ -963,7 +995,7 @@ def row_checks(row, long):
                 if summary.get("fell"):
                     return "fell %.2f s (%s)" % (summary["fall_time"], summary.get("fall_reason", ""))
                 return None
-            out.append(("%s %g N s" % (d, j), point, judge))
+            out.append(("%s %g N s%s" % (d, j, at), point, judge))
         return out
     if kind in ("stairs", "slope"):
         part = tree["terrain"][0]

@@ -27,12 +27,15 @@
 #   figure   the recorded figure, the check's inputs:
 #            walk, thermal: step_length [m], time_scale (x the base's single
 #            and double support times); walk: steps; thermal: minutes
-#            push: impulse {+x: N s, -x, +y, -y}
+#            push: impulse {+x: N s, -x, +y, -y}; start [s], optional: the
+#            push's start (one, or {+x: s, ...} one for each direction;
+#            absent: the base's), e.g. a phase of a walk
 #            stairs: rise [m]; slope: angle_deg; both: time_scale
 #            turn: turn_deg (a step), time_scale
 #   expect   ok (default) or fails (a row whose figure is "none": the check
 #            holds while its easiest case still fails)
-#   short    for ctest: the figure's keys replaced (steps, minutes); absent:
+#   short    for ctest: the figure's keys replaced (steps, minutes; push:
+#            impulse, some of the figure's directions at its values); absent:
 #            the row is checked only with --long
 #   measured the table's text of the figure (for the reader)
 #   measure  the command that measured it
@@ -96,6 +99,33 @@ rows:
     short: {}
     measured: 50, 51, 52, 50 N s (+x, -x, +y, -y)
     measure: scripts/push_limit.py standing --out DIR --set drives=dc_motor --set controller.params.step_adjust.enabled=true --set controller.params.stand_step.enabled=true
+
+  # walking: the smallest over the 10 phases of the largest impulse recovered,
+  # each direction at its weakest phase (start); the short check the weakest
+  # cell (+y at the double support's start); 32 s runs, a sparse log
+  - name: push_walking_ankle
+    row: push recovery walking (10 phases x 4 directions), ankle only
+    kind: push
+    base: scenarios/push_limit/walk_drives.yaml
+    set: {drives: dc_motor, outputs.log_period: 0.05}
+    figure:
+      impulse: {+x: 31, -x: 35, +y: 11, -y: 15}
+      start: {+x: 11.821747, -x: 10.464102, +y: 9.78528, -y: 12.161158}
+    short: {impulse: {+y: 11}}
+    measured: 31, 35, 11, 15 N s (+x, -x, +y, -y; phases 6, 2 and 7, 0, 7 of walk_drives' gait)
+    measure: scripts/push_limit.py walk --base scenarios/push_limit/walk_drives.yaml --stride-start 9.78528 --stride 3.394112 --out DIR --max 63 --set outputs.log_period=0.05
+
+  - name: push_walking_step
+    row: push recovery walking (10 phases x 4 directions), with stepping
+    kind: push
+    base: scenarios/push_limit/walk_drives.yaml
+    set: {drives: dc_motor, outputs.log_period: 0.05, controller.params.step_adjust.enabled: true}
+    figure:
+      impulse: {+x: 31, -x: 37, +y: 17, -y: 17}
+      start: {+x: 11.821747, -x: 10.464102, +y: 9.78528, -y: 11.482336}
+    short: {impulse: {+y: 17}}
+    measured: 31, 37, 17, 17 N s (+x, -x, +y, -y; phases 6, 2 5 and 7, 0, 5 of walk_drives' gait)
+    measure: scripts/push_limit.py walk --base scenarios/push_limit/walk_drives.yaml --stride-start 9.78528 --stride 3.394112 --out DIR --max 63 --set outputs.log_period=0.05 --set controller.params.step_adjust.enabled=true
 
   - name: stairs_up
     row: highest stair up
