@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 5.28 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.564 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.14 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it completes but walks 3.49 m (ideal 5.46 m), ZMP inside the planned single support 0.774 (ideal 0.915); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.559 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and it falls at 10.50 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Walking push (issue 13; docs/WALKING.md, "Push recovery"): walk_preview
 # (20 x 0.25 m, 0.15 + 0.65 s per step) with step adjustment on, and a

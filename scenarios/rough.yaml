@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.04 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.469 s, first at the voltage limit right_knee at 2.549 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 25 s it covers 0.02 m (ideal 3.18 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Rough ground (issue 14): 0.3 m tiles with heights 3 cm +- 3 cm drawn
 # from the seed (0 .. 6 cm above the floor) over 3 m; 0.3 m steps, each

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 9.89 s (pelvis below 0.6 m); first drive limit left_waist_roll current at 0.180 s, first at the voltage limit right_knee at 2.554 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 32 s it covers 0.17 m (ideal 2.85 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Slope up (issue 14): 15 degrees over 2 m (0.54 m up), then a landing;
 # 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 4.52 s (body 'left_thigh_link' touches the ground); first drive limit right_thigh current at 0.765 s, first at the voltage limit right_knee at 2.953 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.61 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Stairs down (issue 14): from a landing at 0.75 m, 5 steps of 0.15 m
 # rise and 0.30 m run down to the floor, step-to (the right foot leads, the

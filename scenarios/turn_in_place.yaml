@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it completes but walks 0.02 m (ideal -0.02 m), ZMP inside the planned single support 0.716 (ideal 1.000); first drive limit right_thigh current at 0.750 s, first at the voltage limit right_knee at 2.614 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.91 x, and in the shipped 40 s it covers -0.05 m (ideal -0.02 m), turns 114 deg (ideal 181 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Turn in place: 18 steps of 0 m with turn_deg 15 (each footprint 15 deg past
 # the heading midway between the feet, so the heading grows by 10 deg a step),

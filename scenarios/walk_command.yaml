@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it completes but walks -0.20 m (ideal -0.02 m), ZMP inside the planned single support 0.890 (ideal 0.989); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.560 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 52 s it covers 0.27 m (ideal -0.02 m), turns 54 deg (ideal 180 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Walking on a velocity command (issue 13): forward 2 m, stop, four side steps
 # to the left, a 180 deg turn in place, back 2 m. The footsteps come from the

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 3.69 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.505 s, first at the voltage limit right_knee at 1.517 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.26 m (ideal 5.26 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Fast dynamic walk (issue 11: >= 0.4 m/s over >= 4 m): walk_preview with
 # 18 steps of 0.25 m at 0.6 s per step, 0.45 s single and 0.15 s double

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.26 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.493 s, first at the voltage limit right_knee at 1.521 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.28 m (ideal 5.33 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # walk_fast with the stabilizer off (balance.enabled: false; the gait, PD
 # gains, feed-forward, landing control and footstep replanning as they

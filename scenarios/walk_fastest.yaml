@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 3.14 s (pelvis below 0.6 m); first drive limit left_thigh current at 0.504 s, first at the voltage limit right_knee at 1.503 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 13 s it covers 0.17 m (ideal 6.58 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # The fastest walk found that meets issue 11's criteria: walk_preview with
 # 18 steps of 0.3 m (the longest gait.step_length) at 0.5 s per step, 0.35 s

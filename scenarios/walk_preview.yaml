@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it completes but walks 3.31 m (ideal 5.43 m), ZMP inside the planned single support 0.694 (ideal 0.995); first drive limit left_thigh current at 0.492 s, first at the voltage limit right_knee at 1.559 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.84 m (ideal 5.43 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.65 s
 # single, 0.15 s double support), the COM by ZMP preview control on the

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 5.12 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.482 s, first at the voltage limit right_knee at 1.558 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.85 m (ideal 5.51 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # walk_preview with the stabilizer off (balance.enabled: false; the gait,
 # PD gains, feed-forward, landing control and footstep replanning as they

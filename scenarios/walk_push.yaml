@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 4b9cfb0 (docs/DRIVES.md): with dc_motor it fell at 6.68 s (pelvis below 0.6 m); first drive limit right_thigh current at 0.750 s, first at the voltage limit right_knee at 2.576 s.
+# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # walk_forward (same gait, gains and balance settings) with a lateral push:
 # 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
