@@ -27,7 +27,7 @@ target_compile_definitions(kubir_sim PUBLIC
 # the run log: log.csv writer and reader, the progress line (kubir::Error
 # is its only use of sim)
 kubir_area_library(kubir_log log)
-target_link_libraries(kubir_log PUBLIC kubir_sim)
+target_link_libraries(kubir_log PUBLIC kubir_sim Threads::Threads)
 
 # tools that serve only the sim-vs-analytic comparisons (tests, kubir thesis):
 # the rigid model variant, closed-chain inverse dynamics, the 7-link map

@@ -176,7 +176,12 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
   opt.edit_model = edit;
   Runner runner(sc, opt);
   const mjModel* m = runner.model();
-  ctrl.reserve(static_cast<size_t>(runner.planned_steps()) * StepRecordSize(m));
+  // the record's memory mapped and touched before the run (resize writes
+  // it, clear keeps it): the runner's loop then appends into resident pages
+  // instead of taking a page fault every few steps, which the bare replay,
+  // reading the pages afterwards, would not pay
+  ctrl.resize(static_cast<size_t>(runner.planned_steps()) * StepRecordSize(m));
+  ctrl.clear();
   StepStats stats;
   Measurement r;
   r.summary = runner.Run(&stats);

@@ -1187,6 +1187,9 @@ void Runner::Impl::ShowProgress(std::int64_t step) {
 void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
   const mjModel* m = model.get();
   mjData* d = data.get();
+  // the log's formatting thread finishes the rows so far: its work is part
+  // of the loop's wall time, and its CPU time part of the loop's
+  if (csv) csv->Drain();
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
           .count();
@@ -1198,7 +1201,8 @@ void Runner::Impl::Summarize(RunSummary* sum, std::int64_t steps) {
   sum->steps = steps;
   sum->sim_time = d->time - initial->time;
   sum->wall_time = wall;
-  sum->cpu_time = ThreadCpuSeconds() - cpu0;
+  sum->cpu_time =
+      ThreadCpuSeconds() - cpu0 + (csv ? csv->formatter_cpu_seconds() : 0.0);
   sum->steps_per_s = wall > 0 ? steps / wall : 0;
   sum->realtime_factor = wall > 0 ? sum->sim_time / wall : 0;
   // d->xpos is of the last step's start; run kinematics for the end state

@@ -69,6 +69,7 @@ struct RunSummary {
   std::int64_t samples = 0;  // log rows
   double wall_time = 0;      // [s] of the stepping loop
   double cpu_time = 0;       // [s] CPU time of the stepping loop's thread
+                             // and of the log's formatting thread
   double steps_per_s = 0;
   double realtime_factor = 0;
   bool fell = false;
