@@ -426,9 +426,10 @@ TEST(PreviewGenerator, CoarseInterpolatedFollowsFine) {
 TEST_P(WalkTest, SparseWindowIsBitIdenticalToTheDenseOne) {
   const PreviewParams p = Params(GetParam().dt);
   const ZmpReference zmp(SampleWalk(GetParam().transfer));
-  PreviewGenerator dense(p), sparse(p);
+  PreviewGenerator dense(p), sparse(p), fused(p);
   dense.Reset(zmp.At(0));
   sparse.Reset(zmp.At(0));
+  fused.Reset(zmp.At(0));
   Eigen::Matrix2Xd window(2, dense.horizon() + 1);
   ReferenceWindow increments(sparse.horizon());
   const long steps = std::lround((zmp.end_time() + kSettleTime) / p.dt);
@@ -452,12 +453,16 @@ TEST_P(WalkTest, SparseWindowIsBitIdenticalToTheDenseOne) {
     held += increments.count();
     const CartTableSample& a = dense.Step(window);
     const CartTableSample& b = sparse.Step(increments);
+    // the window's terms summed as they are evaluated (PreviewGait's way)
+    const CartTableSample& c = fused.Step(zmp, t0);
     // bit-identical: compared with ==, no tolerance
-    ASSERT_EQ(a.c, b.c) << k;
-    ASSERT_EQ(a.c_dot, b.c_dot) << k;
-    ASSERT_EQ(a.c_ddot, b.c_ddot) << k;
-    ASSERT_EQ(a.jerk, b.jerk) << k;
-    ASSERT_EQ(a.p, b.p) << k;
+    for (const CartTableSample* x : {&b, &c}) {
+      ASSERT_EQ(a.c, x->c) << k;
+      ASSERT_EQ(a.c_dot, x->c_dot) << k;
+      ASSERT_EQ(a.c_ddot, x->c_ddot) << k;
+      ASSERT_EQ(a.jerk, x->jerk) << k;
+      ASSERT_EQ(a.p, x->p) << k;
+    }
   }
   // the transfers take 0.2 s of each 0.8 s step: well under half the samples
   EXPECT_LT(held, steps * dense.horizon() / 2);

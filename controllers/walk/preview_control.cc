@@ -225,6 +225,15 @@ const CartTableSample& PreviewGenerator::Step(const ReferenceWindow& ref) {
   return Advance(e, Eigen::Vector2d(px, py));
 }
 
+const CartTableSample& PreviewGenerator::Step(const ZmpReference& ref,
+                                              double t0) {
+  Eigen::Vector2d first;
+  const Eigen::Vector2d preview =
+      ref.PreviewSum(t0, params_.dt, gains_.gd.data(), n_, &first);
+  const Eigen::RowVector2d e = model_.c * x_ - first.transpose();
+  return Advance(e, preview);
+}
+
 const CartTableSample& PreviewGenerator::Advance(
     const Eigen::RowVector2d& e, const Eigen::Vector2d& preview) {
   // incremental servo law (header comment), then the cart-table step
@@ -350,12 +359,8 @@ void ZmpReference::Fill(double t0, double dt,
   }
 }
 
-void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
-  if (!(dt > 0)) {
-    throw std::invalid_argument(
-        Bad("ZmpReference::Window dt", dt, "must be > 0"));
-  }
-  const int n = window->horizon();
+template <class Put>
+void ZmpReference::Traverse(double t0, double dt, int n, Put&& put) const {
   const int last = static_cast<int>(t_.size()) - 1;
   // as Fill: s is the last way-point at or before the sample's time
   int s = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t0) -
@@ -374,17 +379,6 @@ void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
       }
     }
     return lo;
-  };
-  Eigen::Vector2d before = Eigen::Vector2d::Zero();
-  // sample j's value: the window's first, or its increment if not zero
-  const auto put = [&](int j, const Eigen::Vector2d& now) {
-    if (j == 0) {
-      window->Start(now);
-    } else {
-      const Eigen::Vector2d increment = now - before;
-      if ((increment.array() != 0).any()) window->Add(j, increment);
-    }
-    before = now;
   };
   for (int j = 0; j <= n;) {
     const double t = t0 + j * dt;
@@ -417,6 +411,45 @@ void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
       tj = t0 + j * dt;
     }
   }
+}
+
+void ZmpReference::Window(double t0, double dt, ReferenceWindow* window) const {
+  if (!(dt > 0)) {
+    throw std::invalid_argument(
+        Bad("ZmpReference::Window dt", dt, "must be > 0"));
+  }
+  Eigen::Vector2d before = Eigen::Vector2d::Zero();
+  // sample j's value: the window's first, or its increment if not zero
+  Traverse(t0, dt, window->horizon(), [&](int j, const Eigen::Vector2d& now) {
+    if (j == 0) {
+      window->Start(now);
+    } else {
+      const Eigen::Vector2d increment = now - before;
+      if ((increment.array() != 0).any()) window->Add(j, increment);
+    }
+    before = now;
+  });
+}
+
+Eigen::Vector2d ZmpReference::PreviewSum(double t0, double dt, const double* gd,
+                                         int n, Eigen::Vector2d* first) const {
+  if (!(dt > 0)) {
+    throw std::invalid_argument(
+        Bad("ZmpReference::PreviewSum dt", dt, "must be > 0"));
+  }
+  Eigen::Vector2d before = Eigen::Vector2d::Zero();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  // as Window then Step(ReferenceWindow): per axis sum += gd * increment
+  Traverse(t0, dt, n, [&](int j, const Eigen::Vector2d& now) {
+    if (j == 0) {
+      *first = now;
+    } else {
+      const Eigen::Vector2d increment = now - before;
+      if ((increment.array() != 0).any()) sum += gd[j - 1] * increment;
+    }
+    before = now;
+  });
+  return sum;
 }
 
 }  // namespace kubir::walk

@@ -163,6 +163,8 @@ class ReferenceWindow {
   int count_ = 0;
 };
 
+class ZmpReference;
+
 // The COM pattern generator: the preview servo driving one cart-table per
 // axis, with shared gains. Everything is allocated at construction; Reset and
 // Step do not allocate.
@@ -192,6 +194,13 @@ class PreviewGenerator {
   // the same from the sparse window (ReferenceWindow: bit-identical to the
   // dense one); throws std::invalid_argument if its horizon is below N
   const CartTableSample& Step(const ReferenceWindow& ref);
+
+  // the same straight from the reference, p_ref(t0 + j dt) for the window
+  // (ZmpReference::PreviewSum: the sparse window's terms summed as they are
+  // evaluated, bit-identical to Step(ReferenceWindow) on
+  // ZmpReference::Window(t0, dt)); throws std::invalid_argument if dt is
+  // not > 0
+  const CartTableSample& Step(const ZmpReference& ref, double t0);
 
   // the same with the window filled from ref_at(j) -> p_ref at sample k + j
   // (into a buffer owned by the generator)
@@ -281,6 +290,13 @@ class ZmpReference {
   // the rest's end. Per step it costs the samples on transfers in the
   // horizon, not the whole horizon.
   void Window(double t0, double dt, ReferenceWindow* window) const;
+  // the preview sum over that window without holding it: sum over the
+  // non-zero increments p_ref[j] - p_ref[j - 1], j = 1..n, of gd[j - 1]
+  // times the increment, added in ascending j from +0 (the products and
+  // sums of PreviewGenerator::Step(ReferenceWindow), in its order); *first
+  // = p_ref(t0)
+  Eigen::Vector2d PreviewSum(double t0, double dt, const double* gd, int n,
+                             Eigen::Vector2d* first) const;
 
   // when the ZMP reaches end
   double end_time() const { return t_.back(); }
@@ -303,6 +319,10 @@ class ZmpReference {
   // segment s covers [t_[s], t_[s + 1]]: a rest (even s, equal points) or
   // a transfer (odd s)
   Eigen::Vector2d OnSegment(int s, double t) const;
+  // p_ref(t0 + j dt), j = 0..n, given to put(j, value) where it can change
+  // (Window's walk: every sample on a transfer, the first of each rest)
+  template <class Put>
+  void Traverse(double t0, double dt, int n, Put&& put) const;
 };
 
 }  // namespace kubir::walk

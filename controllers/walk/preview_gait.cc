@@ -28,7 +28,6 @@ void PreviewGait::Plan(const FootstepPlan& plan, const GeneratorStart& start) {
   pp.r = p_.preview_r;
   servo_ = std::make_unique<PreviewGenerator>(pp);
   servo_->Reset(start.com);
-  window_ = std::make_unique<ReferenceWindow>(servo_->horizon());
   zmp_ = std::make_unique<ZmpReference>(MakeZmpPlan(plan));
 }
 
@@ -54,8 +53,7 @@ void PreviewGait::Sample(double t, Reference* out) {
   // sample k is the state at k dt: step until it is the one at t
   while ((servo_->step_count() + 0.5) * dt <= t) {
     const double t0 = servo_->step_count() * dt;
-    zmp_->Window(t0, dt, window_.get());
-    servo_->Step(*window_);
+    servo_->Step(*zmp_, t0);
   }
   const CartTableSample& s = servo_->sample();
   out->com = s.c;

@@ -37,9 +37,6 @@ class PreviewGait : public PatternGenerator {
   CubicGait feet_;  // feet, pelvis, heading and phases
   std::unique_ptr<PreviewGenerator> servo_;
   std::unique_ptr<ZmpReference> zmp_;
-  // the servo's reference window, refilled at each sample (sparse: only the
-  // samples on the ZMP's transfers are evaluated)
-  std::unique_ptr<ReferenceWindow> window_;
   // after a re-base at the touchdown of step rebased_step_ (MeasuredState
   // rebase): the ZMP reference leaves the support before it from
   // rebased_zmp_, the measured ZMP the cart started on, not from that

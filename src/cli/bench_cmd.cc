@@ -40,6 +40,9 @@ struct BenchArgs {
   std::string scenario;
   std::string duration = "5";
   int repeats = 3;
+  // steps per turn of the interleaved measurement (0: the whole run, then
+  // the whole bare replay)
+  int interleave = 0;
   bool all = false, stages = false, solvers = false, no_render = false;
 };
 
@@ -124,19 +127,15 @@ struct BareResult {
 // mj_step2: RunOptions::step_record), so it steps exactly the run's
 // trajectory; copying them in costs ~1 % of a step. `d` is stepped (its
 // timers).
-BareResult BareSteps(const mjModel* m, const mjData* init,
-                     const std::vector<double>& rec, std::int64_t steps,
-                     mjData* d) {
-  mj_copyData(d, m, init);
-  for (mjTimerStat& t : d->timer) t = mjTimerStat{};
+// mj_step from the recorded states of steps [from, to)
+void BareChunk(const mjModel* m, const std::vector<double>& rec,
+               std::int64_t from, std::int64_t to, mjData* d) {
   const int n = StepRecordSize(m);
   const auto put = [](const double*& p, mjtNum* to, int count) {
     std::copy(p, p + count, to);
     p += count;
   };
-  const auto t0 = Clock::now();
-  const double cpu0 = ThreadCpuSeconds();
-  for (std::int64_t k = 0; k < steps; ++k) {
+  for (std::int64_t k = from; k < to; ++k) {
     const double* p = rec.data() + k * n;
     d->time = *p++;
     put(p, d->qpos, m->nq);
@@ -147,6 +146,16 @@ BareResult BareSteps(const mjModel* m, const mjData* init,
     put(p, d->xfrc_applied, 6 * m->nbody);
     mj_step(m, d);
   }
+}
+
+BareResult BareSteps(const mjModel* m, const mjData* init,
+                     const std::vector<double>& rec, std::int64_t steps,
+                     mjData* d) {
+  mj_copyData(d, m, init);
+  for (mjTimerStat& t : d->timer) t = mjTimerStat{};
+  const auto t0 = Clock::now();
+  const double cpu0 = ThreadCpuSeconds();
+  BareChunk(m, rec, 0, steps, d);
   const double cpu = ThreadCpuSeconds() - cpu0;
   BareResult r;
   r.steps_per_s = steps / Seconds(Clock::now() - t0);
@@ -203,6 +212,61 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
   return r;
 }
 
+// The same two measurements in turns of `chunk` steps: the runner steps
+// (Runner::StepOnce, Run's own step and log) a turn, then the bare replay
+// steps the same turn from its recorded states, and so on; each side's
+// times are summed over its turns. The two share the machine's state of the
+// moment (load, frequency, the host), which a whole run followed by a whole
+// replay does not. The runner's side includes closing its log (the
+// formatter thread's last rows) and its CPU time the formatter's.
+Measurement MeasureInterleaved(const Scenario& sc, double duration,
+                               const std::string& dir, int chunk) {
+  std::vector<double> rec;
+  RunOptions opt;
+  opt.duration = duration;
+  opt.step_record = &rec;
+  Runner runner(sc, opt);
+  const mjModel* m = runner.model();
+  const std::int64_t steps = runner.planned_steps();
+  // resident before the run, as in MeasureOnce
+  rec.resize(static_cast<size_t>(steps) * StepRecordSize(m));
+  rec.clear();
+  runner.LogSteps(dir + "/log.csv", nullptr);
+  DataPtr bare = MakeData(m);
+  mj_copyData(bare.get(), m, runner.initial_data());
+  double run_wall = 0, run_cpu = 0, bare_wall = 0, bare_cpu = 0;
+  std::int64_t done = 0;
+  while (done < steps) {
+    const std::int64_t end = std::min(steps, done + chunk);
+    auto t0 = Clock::now();
+    double c0 = ThreadCpuSeconds();
+    for (std::int64_t k = done; k < end; ++k) runner.StepOnce();
+    if (end == steps) runner.CloseStepLog();
+    run_wall += Seconds(Clock::now() - t0);
+    run_cpu += ThreadCpuSeconds() - c0;
+    t0 = Clock::now();
+    c0 = ThreadCpuSeconds();
+    BareChunk(m, rec, done, end, bare.get());
+    bare_wall += Seconds(Clock::now() - t0);
+    bare_cpu += ThreadCpuSeconds() - c0;
+    done = end;
+  }
+  run_cpu += runner.step_log_cpu_seconds();
+  Measurement r;
+  r.summary.steps = steps;
+  r.summary.sim_time = steps * m->opt.timestep;
+  r.summary.realtime_factor = run_wall > 0 ? r.summary.sim_time / run_wall : 0;
+  r.full = run_wall > 0 ? steps / run_wall : 0;
+  r.full_cpu = run_cpu > 0 ? steps / run_cpu : 0;
+  r.bare = bare_wall > 0 ? steps / bare_wall : 0;
+  r.bare_cpu = bare_cpu > 0 ? steps / bare_cpu : 0;
+  r.bare_warned = WarningCount(bare.get()) > 0;
+  const mjData* d = runner.data();
+  for (int i = 0; i < m->nq; ++i)
+    r.drift = std::max(r.drift, std::fabs(d->qpos[i] - bare->qpos[i]));
+  return r;
+}
+
 struct Series {
   double best_full = 0, best_bare = 0, rtf = 0;
   double best_full_cpu = 0, best_bare_cpu = 0;  // of CPU time
@@ -212,11 +276,14 @@ struct Series {
 };
 
 Series Measure(const Scenario& sc, double duration, int repeats,
-               const ModelEdit& edit = nullptr) {
+               int interleave = 0, const ModelEdit& edit = nullptr) {
   TempDir dir;
   Series s;
   for (int r = 0; r < repeats; ++r) {
-    const Measurement m = MeasureOnce(sc, duration, dir.path(), edit);
+    const Measurement m =
+        interleave > 0
+            ? MeasureInterleaved(sc, duration, dir.path(), interleave)
+            : MeasureOnce(sc, duration, dir.path(), edit);
     s.steps = m.summary.steps;
     if (m.full > s.best_full) {
       s.best_full = m.full;
@@ -236,9 +303,17 @@ Series Measure(const Scenario& sc, double duration, int repeats,
   return s;
 }
 
-void PrintOne(const Scenario& sc, const Series& s, int repeats) {
-  std::printf("bench %s: %lld steps, best of %d\n", sc.name.c_str(),
-              static_cast<long long>(s.steps), repeats);
+// how the two sides were timed, for the headers
+std::string Method(int interleave) {
+  if (interleave <= 0) return "the whole run, then the whole bare replay";
+  return "interleaved, turns of " + std::to_string(interleave) + " steps";
+}
+
+void PrintOne(const Scenario& sc, const Series& s, int repeats,
+              int interleave) {
+  std::printf("bench %s: %lld steps, best of %d (%s)\n", sc.name.c_str(),
+              static_cast<long long>(s.steps), repeats,
+              Method(interleave).c_str());
   std::printf("  bare mj_step          %10.0f steps/s\n", s.best_bare);
   std::printf("  runner (ctrl + log)   %10.0f steps/s\n", s.best_full);
   std::printf("  ratio runner / bare   %10.3f  (per repeat %.3f - %.3f)\n",
@@ -257,14 +332,14 @@ void All(const BenchArgs& a, double duration) {
   std::printf(
       "bench --all: %g s simulated per measurement, best of %d (ratio: best "
       "runner / best bare; range: runner / bare within each repeat; cpu ratio: "
-      "the same in the threads' CPU time)\n",
-      duration, a.repeats);
+      "the same in the threads' CPU time; %s)\n",
+      duration, a.repeats, Method(a.interleave).c_str());
   std::printf("%-16s %10s %10s %7s %15s %8s %9s %9s\n", "scenario", "bare/s",
               "runner/s", "ratio", "ratio range", "x real", "drift",
               "cpu ratio");
   for (const std::string& name : ListScenarios()) {
     const Scenario sc = LoadScenario(ResolveScenarioPath(name));
-    const Series s = Measure(sc, duration, a.repeats);
+    const Series s = Measure(sc, duration, a.repeats, a.interleave);
     std::printf("%-16s %10.0f %10.0f %7.3f %7.3f-%-7.3f %8.2f %9.2g %9.3f\n",
                 sc.name.c_str(), s.best_bare, s.best_full,
                 s.best_full / s.best_bare, s.ratio_min, s.ratio_max, s.rtf,
@@ -438,7 +513,8 @@ void Bench(const BenchArgs& a) {
   if (a.all) {
     All(a, duration);
   } else {
-    PrintOne(sc, Measure(sc, duration, a.repeats), a.repeats);
+    PrintOne(sc, Measure(sc, duration, a.repeats, a.interleave), a.repeats,
+             a.interleave);
   }
   if (a.stages) Stages(sc, duration);
   if (a.solvers) Solvers(sc, duration);
@@ -461,6 +537,13 @@ void RegisterBench(CLI::App& app) {
       ->add_option("--repeats", args->repeats, "measurements (the best counts)")
       ->capture_default_str()
       ->check(CLI::Range(1, 100));
+  bench
+      ->add_option("--interleave", args->interleave,
+                   "time the runner and the bare replay in alternating turns "
+                   "of this many steps (0: the whole run, then the whole "
+                   "replay)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   bench->add_flag("--all", args->all, "every shipped scenario, one table");
   bench->add_flag("--stages", args->stages,
                   "MuJoCo's stage timers, bare vs runner");

@@ -259,6 +259,7 @@ struct Runner::Impl : public StepContext {
 
   // one run: outputs, observers, statistics over the samples
   std::optional<LogWriter> csv;
+  double step_log_cpu = 0;  // the closed step log's formatter CPU time [s]
   std::vector<RunObserver*> observers;
   double x0 = 0;  // pelvis x at the start [m]
   // pelvis above this height [m] = thrown into the air (a fall too)
@@ -924,8 +925,16 @@ void Runner::LogSteps(const std::string& path, RunObserver* observer) {
 
 void Runner::CloseStepLog() {
   Impl& s = *impl_;
-  if (s.csv) s.csv->Close();
+  if (s.csv) {
+    s.csv->Close();
+    s.step_log_cpu = s.csv->formatter_cpu_seconds();
+  }
   s.csv.reset();
+}
+
+double Runner::step_log_cpu_seconds() const {
+  const Impl& s = *impl_;
+  return s.csv ? s.csv->formatter_cpu_seconds() : s.step_log_cpu;
 }
 
 // ----------------------------------- run ------------------------------------

@@ -190,6 +190,9 @@ class Runner {
   void LogSteps(const std::string& path, RunObserver* observer);
   // flushes and closes LogSteps' file; throws kubir::Error on a write error
   void CloseStepLog();
+  // CPU seconds the LogSteps file's formatting thread has spent (after
+  // CloseStepLog: all of it; LogWriter::formatter_cpu_seconds)
+  double step_log_cpu_seconds() const;
   const std::vector<std::string>& columns() const;
   std::int64_t planned_steps() const;
 
