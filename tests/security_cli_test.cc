@@ -549,4 +549,30 @@ TEST(SecurityCli, BenchLeavesNoTemporaryFolders) {
   EXPECT_EQ(count(), before);
 }
 
+// the bare replay's mj_step and the runner's mj_step1 + mj_step2 from the
+// same recorded state end apart by round-off only (1.6e-15 m measured on
+// walk_forward), a replay that left the trajectory by far more [m]
+constexpr double kReplayRoundOff = 1e-12;
+
+// kubir bench --interleave: the runner and the bare replay in turns step the
+// same trajectory (the replay starts each step from the run's own state);
+// a negative turn is refused
+TEST(SecurityCli, BenchInterleavedReplaysTheRunsTrajectory) {
+  const Ran r = Kubir({"bench", "walk_forward", "--duration", "0.2",
+                       "--repeats", "1", "--no-render", "--interleave", "50"},
+                      Scratch("bench_interleave"));
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("200 steps, best of 1 (interleaved, turns of 50 steps)"),
+            std::string::npos)
+      << r.out;
+  const size_t at = r.out.find("replay drift");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double drift = std::stod(r.out.substr(at + 12));
+  EXPECT_LT(drift, kReplayRoundOff) << r.out;
+  const Ran bad = Kubir({"bench", "stand", "--interleave", "-1", "--no-render"},
+                        Scratch("bench_interleave_bad"));
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.out.find("--interleave"), std::string::npos) << bad.out;
+}
+
 }  // namespace
