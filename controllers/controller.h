@@ -56,7 +56,7 @@
 // 8: StepContext::sensors() (the robot's sensors as MuJoCo computes them in
 //    mj_step) and control_period(); contacts() and balance() removed (they
 //    cost a second constraint solve per step, issue 27)
-#define KUBIR_CONTROLLER_ABI_VERSION 8
+#define KUBIR_CONTROLLER_ABI_VERSION 9
 
 #define KUBIR_CONTROLLER_STR2(x) #x
 #define KUBIR_CONTROLLER_STR(x) KUBIR_CONTROLLER_STR2(x)
@@ -128,11 +128,19 @@ class Signals {
   std::vector<std::pair<SignalRole, const double*>> roles_;
 };
 
+class StepContext;
+
 // What a controller receives once, before the first step. `d` holds the
 // initial state (keyframe, perturbation) after mj_forward.
 struct ControllerSetup {
   const mjModel* m = nullptr;
   const mjData* d = nullptr;
+  // the step context as the first step will see it, for planning before the
+  // run (ABI 9): its drive_limits are the drives' at the initial state (the
+  // windings at ambient), as at the first step, whose drives have not yet
+  // stepped; time and sensors are the initial ones. Null when a controller
+  // is reset outside a run (then plan at the first step).
+  const StepContext* context = nullptr;
   const Params* params = nullptr;
   Signals* signals = nullptr;  // register log signals here
   std::uint64_t seed = 0;      // the scenario's seed (for your own mt19937_64)

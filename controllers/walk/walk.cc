@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -109,13 +110,27 @@ class Walk : public kubir::Controller {
     phase_ = "start";
     track_.Start(pel.head<2>(), yaw0, 0.5 * (feet[0].yaw + feet[1].yaw));
     RegisterSignals(s.signals);
+    // on modeled drives the walk's timing within them is found now, before
+    // the run, from what the first step would see (the initial state, the
+    // drives at rest): the search poses the plan's configurations in a copy
+    // of the initial state
+    planned_ = false;
+    if (dplan_.enabled && s.context) {
+      std::unique_ptr<mjData, void (*)(mjData*)> scratch(mj_makeData(m),
+                                                         mj_deleteData);
+      if (!scratch) throw kubir::Error("walk: cannot allocate mjData");
+      mj_copyData(scratch.get(), m, d);
+      PlanWithinDrives(m, scratch.get(), *s.context);
+      planned_ = true;
+    }
   }
 
   void Step(const mjModel* m, mjData* d,
             const kubir::StepContext& ctx) override {
     const double dt = ctx.control_period();
     // on modeled drives, before the walk moves: its timing within them
-    if (first_ && dplan_.enabled) PlanWithinDrives(m, d, ctx);
+    // (found at Reset when the host gave the step context there)
+    if (first_ && dplan_.enabled && !planned_) PlanWithinDrives(m, d, ctx);
     // the feet's forces and CoPs from the ankle F/T sensors
     const kubir::SensorReadings& sensed = ctx.sensors();
     kubir::walk::FeetFromSensors(sensed, kGravity, &feet_);
@@ -683,6 +698,7 @@ class Walk : public kubir::Controller {
   kubir::walk::TimeScale dscale_;
   double max_move_ = -1;   // step adjustment's bound on the drives [m]
   double plan_wall_ = 0;   // the search's wall time [s]
+  bool planned_ = false;   // the drive plan was made at Reset
   int stab_clipped_ = 0;   // steps a stabilizer joint's demand was cut
   int restarts_seen_ = 0;  // the planner's restarts planned within them
   // the restarts' scales (summary.json: the first kMaxRestartsKept)

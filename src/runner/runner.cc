@@ -615,6 +615,7 @@ void Runner::Impl::CreateController() {
   setup.signals = &signals;
   setup.seed = sc.seed;
   setup.scenario_dir = sc.Dir();
+  setup.context = this;  // the drives and readings of the initial state
   ctl->Reset(setup);
   for (const std::string& key : params.Unused()) {
     const int line = params.LineOf(key);
