@@ -367,7 +367,7 @@ def parse_common(a):
         base, sets, a.designs = read_designs(a.design)
         a.base = a.base or base
         a.sets = [(k, v) for k, v in sets if k != "drives" or not a.drives] + a.sets
-    a.base = a.base or "walk_forward"
+    a.base = a.base or "walk_forward_ideal"
     a.base_path, a.tree = base_tree(a.base)
     os.makedirs(a.out, exist_ok=True)
     a.base_path = planned_base(a.base_path, a.tree, a.drive_plan, a.out)
@@ -1288,19 +1288,19 @@ def main():
         p.add_argument("sweep_args", nargs="*", help="after --: more `kubir sweep` options")
 
     p = sub.add_parser("walk", help="the fastest sustained walk")
-    common(p, None, 0.04)  # the base: --base, else the --design file's, else walk_forward
+    common(p, None, 0.04)  # the base: --base, else the --design file's, else walk_forward_ideal
     p.add_argument("--lengths", default="0.05,0.1,0.15,0.2")
     p.add_argument("--scales", default="0.5:8", help="time scale range LOW:HIGH of the base's step times")
     p.add_argument("--steps", type=int, default=8)
     p.add_argument("--design", help="a sweep file (scenarios/sweeps/drive_*.yaml): the search per point")
     p = sub.add_parser("thermal", help="a long walk's winding temperatures")
-    common(p, "walk_forward", 0)
+    common(p, "walk_forward_ideal", 0)
     p.add_argument("--length", type=float, required=True)
     p.add_argument("--scale", type=float, required=True)
     p.add_argument("--minutes", type=float, default=10, help="the walk's length (steps from the pace)")
     p.add_argument("--horizon", type=float, default=120,
                    help="minutes to extrapolate a winding towards its maximum")
-    for kind, base, mx, tol in (("stairs", "stairs_%s", 0.30, 0.01), ("slope", "slope_%s", 30.0, 1.0)):
+    for kind, base, mx, tol in (("stairs", "stairs_%s_ideal", 0.30, 0.01), ("slope", "slope_%s_ideal", 30.0, 1.0)):
         p = sub.add_parser(kind, help="the highest stair" if kind == "stairs" else "the steepest slope")
         common(p, None, tol)
         p.add_argument("--way", choices=["up", "down"], required=True)
@@ -1308,7 +1308,7 @@ def main():
         p.add_argument("--scale", type=float, default=1.0, help="time scale of the base's step times")
         p.set_defaults(base_pattern=base)
     p = sub.add_parser("turn", help="the fastest turn in place")
-    common(p, "turn_in_place", 0.04)
+    common(p, "turn_in_place_ideal", 0.04)
     p.add_argument("--turn-deg", type=float, default=15)
     p.add_argument("--scales", default="0.5:8")
     p = sub.add_parser("cot", help="cost of transport against cruise speed of a walk folder")

@@ -3,7 +3,7 @@
 # (docs/PERFORMANCE.md): prints "wall_s rss_kib" lines, then the first,
 # last and largest sample. Usage: scripts/measure-rss.sh [SCENARIO] [SIM_S] [OUT]
 set -eu
-scenario=${1:-walk_forward}
+scenario=${1:-walk_forward_ideal}
 sim_s=${2:-600}
 out=${3:-/tmp/kubir_rss_run}
 bin=$(dirname "$0")/../build/kubir

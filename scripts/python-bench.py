@@ -67,7 +67,7 @@ def per_step_us(sim, steps):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("scenario", nargs="?", default="walk_fast")
+    ap.add_argument("scenario", nargs="?", default="walk_fast_ideal")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--duration", type=float, default=None)
     ap.add_argument("--sim-steps", type=int, default=3000)

@@ -11,10 +11,12 @@
 #   report.html, report/    plots and tables (kubir report), the ideal-drive
 #                           run beside it, the leg motors on their
 #                           torque-speed planes
-#   dynamic_walk_ideal/     walk_fast, the 0.46 m/s dynamic walk, which needs
-#                           ideal drives, with its report beside the same walk
-#                           with the stabilizer off (no_stabilizer/)
-# (`kubir run` with no scenario runs the thesis's static walk, walk_forward.)
+#   dynamic_walk_ideal/     walk_fast_ideal, the 0.46 m/s dynamic walk, which
+#                           needs ideal drives, with its report beside the same
+#                           walk with the stabilizer off (no_stabilizer/,
+#                           walk_fast_no_stabilizer_ideal)
+# (`kubir run` with no scenario runs the thesis's static walk, walk_forward, on
+# KUBIR's drives.)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -26,8 +28,8 @@ mkdir -p "$out"
 ./build/kubir run walk_drives_ideal --out "$out/ideal"
 ./build/kubir report "$out" --compare "$out/ideal"
 fast="$out/dynamic_walk_ideal"
-./build/kubir run walk_fast --out "$fast"
-./build/kubir run walk_fast_no_stabilizer --out "$fast/no_stabilizer"
+./build/kubir run walk_fast_ideal --out "$fast"
+./build/kubir run walk_fast_no_stabilizer_ideal --out "$fast/no_stabilizer"
 ./build/kubir report "$fast" --compare "$fast/no_stabilizer"
 echo "main job done: $out/summary.json, $out/video.mp4, $out/report.html" \
   "(and $fast/report.html)"

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The walk against its sensors' realism (docs/WALKING.md, "Sensor
-robustness"): walk_forward, walk_fast and push_walk, each with one setting of
+robustness"): walk_forward_ideal, walk_fast_ideal and push_walk_ideal (the
+ideal-drive variants the measurements were made on), each with one setting of
 the scenario's `sensors` block changed at a time (scenarios/README.md,
 "Sensors"):
 
@@ -31,7 +32,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.dirname(HERE)
-SCENARIOS = ["walk_forward", "walk_fast", "push_walk"]
+SCENARIOS = ["walk_forward_ideal", "walk_fast_ideal", "push_walk_ideal"]
 GROUPS = ("force_torque", "imu", "encoders", "currents")
 
 

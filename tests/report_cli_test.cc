@@ -33,8 +33,8 @@ class ReportCli : public ::testing::Test {
     on_ = base + "/on";
     off_ = base + "/off";
     ok_ =
-        RunKubir("run walk_forward --duration 2 --out " + on_).status == 0 &&
-        RunKubir("run walk_no_balance --duration 2 --out " + off_).status == 0;
+        RunKubir("run walk_forward_ideal --duration 2 --out " + on_).status == 0 &&
+        RunKubir("run walk_no_balance_ideal --duration 2 --out " + off_).status == 0;
   }
   // a copy of the balance-on run in a folder of this test's own, holding
   // an old report.html; `log` and `summary` replace the run's files if set
@@ -72,7 +72,7 @@ TEST_F(ReportCli, WritesPageAndPlots) {
   const Result r = RunKubir("report " + on_);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string html = ReadFile(on_ + "/report.html");
-  EXPECT_NE(html.find("walk_forward"), std::string::npos);
+  EXPECT_NE(html.find("walk_forward_ideal"), std::string::npos);
   EXPECT_NE(html.find("Motor demand against rating"), std::string::npos);
   // the contact-based and the planned single-support figures, both, and
   // the walk's generator

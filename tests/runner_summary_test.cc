@@ -77,7 +77,7 @@ class RunnerSummary : public ::testing::Test {
 
 TEST_F(RunnerSummary, EveryFigureIsRecomputedFromTheLog) {
   const std::string out = TestOutDir(kOut, "walk_forward_4s");
-  const Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward"));
+  const Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward_ideal"));
   RunOptions opt;
   opt.out_dir = out;
   opt.duration = kWalkSeconds;

@@ -216,7 +216,7 @@ TEST_F(RunnerTerrain, RunFolderKeepsTheModelThatRan) {
 TEST_F(RunnerTerrain, ModelZmpIsOnTheGroundUnderTheFeet) {
   const std::string out =
       kubir::testing::TestOutDir("runner_terrain", "zmp_platform");
-  const std::string path = ResolveScenarioPath("walk_forward");
+  const std::string path = ResolveScenarioPath("walk_forward_ideal");
   const Scenario sc = ParseScenario(
       ReadFile(path) +
           "terrain:\n  - {type: platform, x: 1.0, size_x: 6, size_y: 2, "

@@ -253,7 +253,7 @@ class Rows(unittest.TestCase):
         return r.stderr.replace(path, "FILE")
 
     def test_bad_rows_name_file_line_key_and_value(self):
-        head = "rows:\n  - name: a\n    kind: walk\n    base: walk_forward\n"
+        head = "rows:\n  - name: a\n    kind: walk\n    base: walk_forward_ideal\n"
         fig = "    figure: {step_length: 0.15, time_scale: 1.3, steps: 8}\n"
         self.assertIn("FILE:2: kind: 'run': expected one of",
                       self.refused(head.replace("kind: walk", "kind: run") + fig))

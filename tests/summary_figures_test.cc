@@ -452,7 +452,7 @@ void ExpectSummaryFromLog(const RunFiles& f, BalanceCounts* counts) {
 // the foot and the contact CoP in it
 TEST(SummaryFigures, WalkWithPushEveryFigureFromTheLog) {
   const Scenario sc = FromText(
-      ReadText(SourceDir() + "/scenarios/walk_forward.yaml") + kWalkPush,
+      ReadText(SourceDir() + "/scenarios/walk_forward_ideal.yaml") + kWalkPush,
       "walk_forward_push");
   const RunFiles f = RunInto(sc, "walk_push_figures", kWalkDuration);
   BalanceCounts c;
@@ -489,7 +489,7 @@ constexpr double kPreviewWalkStart = 1.3, kPreviewDouble = 0.15,
 constexpr int kBoundaryRows = 1;
 TEST(SummaryFigures, PreviewWalkPlannedSingleSupport) {
   const Scenario sc = FromText(
-      ReadText(SourceDir() + "/scenarios/walk_preview.yaml"), "walk_preview");
+      ReadText(SourceDir() + "/scenarios/walk_preview_ideal.yaml"), "walk_preview_ideal");
   const RunFiles f = RunInto(sc, "walk_preview_figures", kPreviewDuration);
   BalanceCounts c;
   ExpectSummaryFromLog(f, &c);
@@ -561,7 +561,7 @@ std::string WithoutPush(const std::string& text) {
 
 TEST(SummaryFigures, PushControlWithoutBalanceDoesNotFall) {
   std::string text =
-      WithoutPush(ReadText(SourceDir() + "/scenarios/walk_push.yaml"));
+      WithoutPush(ReadText(SourceDir() + "/scenarios/walk_push_ideal.yaml"));
   text = Replace(text, "enabled: true", "enabled: false");
   const RunFiles f = RunInto(FromText(text, "walk_push_no_push_no_balance"),
                              "push_control_balance_off", kPushTestDuration);

@@ -18,7 +18,7 @@ constexpr auto& Parse = kubir::testing::ParseSweepText;
 constexpr auto& ErrorOf = kubir::testing::SweepErrorOf;
 
 std::string Axis(const std::string& path, const std::string& kind) {
-  return "base: walk_forward\naxes:\n  - path: " + path + "\n    " + kind +
+  return "base: walk_forward_ideal\naxes:\n  - path: " + path + "\n    " + kind +
          "\n";
 }
 
@@ -59,7 +59,7 @@ TEST(SweepAxisBounds, RangeSpacingAndCount) {
 TEST(SweepAxisBounds, GridCapCountsTheProduct) {
   // 400 x 400 = 160000 points: over the cap though each axis is under it
   const std::string text =
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    range: {start: 0.1, stop: 0.3, count: 400}\n"
       "  - path: seed\n"
@@ -84,7 +84,7 @@ TEST(SweepAxisBounds, CapsAcceptTheirBound) {
       "    values: [1, 2]\n"};
   for (const std::string& axes : cases) {
     const std::string e =
-        ErrorOf("base: walk_forward\naxes:\n" + axes +
+        ErrorOf("base: walk_forward_ideal\naxes:\n" + axes +
                 "  - path: model_overrides.motors.kne.rating_scale\n"
                 "    values: [2]\n");
     EXPECT_NE(e.find("point 0"), std::string::npos) << e;
@@ -151,7 +151,7 @@ TEST(SweepAxisBounds, ValuesAndZipLengths) {
   const std::string empty = ErrorOf(Axis(kLength, "values: []"));
   EXPECT_NE(empty.find("'axes[0].values': empty"), std::string::npos) << empty;
   const std::string zip = ErrorOf(
-      "base: walk_forward\nmode: zip\naxes:\n"
+      "base: walk_forward_ideal\nmode: zip\naxes:\n"
       "  - path: controller.params.gait.step_length\n    values: [0.1, 0.2]\n"
       "  - path: seed\n    values: [1, 2, 3]\n");
   EXPECT_NE(zip.find("'seed': has 3 values, the first axis 2"),

@@ -73,7 +73,7 @@ std::string SweepFile(const std::string& dir, double duration, int points) {
   const std::string f = dir + "/bench.yaml";
   FILE* out = std::fopen(f.c_str(), "w");
   std::fprintf(out,
-               "name: bench\nbase: walk_forward\nset: {duration: %g}\n"
+               "name: bench\nbase: walk_forward_ideal\nset: {duration: %g}\n"
                "axes:\n  - path: seed\n    range: {start: 0, stop: %d, "
                "count: %d}\n",
                duration, points - 1, points);

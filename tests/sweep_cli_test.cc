@@ -87,7 +87,7 @@ TEST(SweepCli, RunsEveryPointAsTheRunAloneAndWritesTheTable) {
   }
   // a point is the run `kubir run` makes of the same scenario alone
   const std::string alone = Base() + "alone";
-  const Result r = RunKubir("run walk_forward --duration 2 --out " + alone);
+  const Result r = RunKubir("run walk_forward_ideal --duration 2 --out " + alone);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string a = ReadFile(alone + "/log.csv");
   ASSERT_FALSE(a.empty());
@@ -105,7 +105,7 @@ TEST(SweepCli, RunsEveryPointAsTheRunAloneAndWritesTheTable) {
 
 TEST(SweepCli, ResumeSkipsCompletePointsAndRerunsTheRest) {
   const std::string f = WriteFile(Base() + "resume/sweep.yaml",
-                                  "base: walk_forward\n"
+                                  "base: walk_forward_ideal\n"
                                   "set: {duration: 0.2}\n"
                                   "axes:\n"
                                   "  - path: seed\n"
@@ -130,7 +130,7 @@ TEST(SweepCli, ResumeSkipsCompletePointsAndRerunsTheRest) {
   EXPECT_TRUE(ReadFile(dir + "/runs/0001/log.csv") == log1);
   // a point whose scenario changed (an edited sweep file) runs again
   WriteFile(f,
-            "base: walk_forward\nset: {duration: 0.2}\n"
+            "base: walk_forward_ideal\nset: {duration: 0.2}\n"
             "axes:\n  - path: seed\n    values: [1, 2, 3, 5]\n");
   r = RunKubir("sweep " + f + " --out " + dir + " --jobs 1");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -148,7 +148,7 @@ TEST(SweepCli, ResumeSkipsCompletePointsAndRerunsTheRest) {
 
 TEST(SweepCliPoints, AFailingPointEndsOnlyItself) {
   const std::string f = WriteFile(Base() + "fail/sweep.yaml",
-                                  "base: walk_forward\n"
+                                  "base: walk_forward_ideal\n"
                                   "set: {duration: 0.1}\n"
                                   "axes:\n"
                                   "  - path: controller.params.balance.com_kp\n"
@@ -170,7 +170,7 @@ TEST(SweepCliPoints, AFailingPointEndsOnlyItself) {
 // table is written, exit 143 (128 + SIGTERM, as `kubir run`)
 TEST(SweepCliPoints, InterruptStopsTheSweep) {
   const std::string f = WriteFile(Base() + "stop/sweep.yaml",
-                                  "base: walk_forward\n"
+                                  "base: walk_forward_ideal\n"
                                   "set: {duration: 60}\n"
                                   "axes:\n"
                                   "  - path: seed\n"
@@ -195,7 +195,7 @@ struct Background {
 };
 Background StartLongSweep(const std::string& name) {
   const std::string f = WriteFile(Base() + name + "/sweep.yaml",
-                                  "base: walk_forward\n"
+                                  "base: walk_forward_ideal\n"
                                   "set: {duration: 60}\n"
                                   "axes:\n"
                                   "  - path: seed\n"
@@ -347,18 +347,18 @@ TEST(SweepCliBadInput, OneClearErrorBeforeAnyRun) {
   const std::string b = Base() + "bad";
   const std::string dir = b + "/out";
   ExpectRefused(WriteFile(b + "/path.yaml",
-                          "base: walk_forward\naxes:\n"
+                          "base: walk_forward_ideal\naxes:\n"
                           "  - path: controller.params.gait.no_such\n"
                           "    values: [1]\n") +
                     " --out " + dir,
                 dir, "path.yaml:3: 'controller.params.gait.no_such'");
   ExpectRefused(WriteFile(b + "/type.yaml",
-                          "base: walk_forward\naxes:\n"
+                          "base: walk_forward_ideal\naxes:\n"
                           "  - path: duration\n    values: [2, [1, 2]]\n") +
                     " --out " + dir,
                 dir, "type.yaml:4: 'duration': value '[1, 2]' is a list");
   ExpectRefused(WriteFile(b + "/empty.yaml",
-                          "base: walk_forward\naxes:\n"
+                          "base: walk_forward_ideal\naxes:\n"
                           "  - path: seed\n    values: []\n") +
                     " --out " + dir,
                 dir, "empty.yaml:4: 'axes[0].values': empty");
@@ -373,7 +373,7 @@ TEST(SweepCliBadInput, OneClearErrorBeforeAnyRun) {
   // a model-override group the model lacks: refused with the point, before
   // any run (the groups are checked against the loaded model)
   ExpectRefused(WriteFile(b + "/group.yaml",
-                          "base: walk_forward\naxes:\n"
+                          "base: walk_forward_ideal\naxes:\n"
                           "  - path: model_overrides.motors.kne.rating_scale\n"
                           "    values: [2]\n") +
                     " --out " + dir,
@@ -390,7 +390,7 @@ TEST(SweepReport, HeatMapAndFiguresFromASmallSweep) {
   const std::string b = Base() + "report";
   const std::string f =
       WriteFile(b + "/sweep.yaml",
-                "base: walk_forward\n"
+                "base: walk_forward_ideal\n"
                 "set: {duration: 0.2}\n"
                 "axes:\n"
                 "  - path: fall.pelvis_min_height\n"

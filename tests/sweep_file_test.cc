@@ -34,7 +34,7 @@ kubir::Scenario PointScenario(const Sweep& s, int i) {
 
 TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
   const Sweep s = Parse(
-      "base: walk_forward\n"
+      "base: walk_forward_ideal\n"
       "set: {duration: 2}\n"
       "axes:\n"
       "  - path: controller.params.gait.step_length\n"
@@ -47,7 +47,7 @@ TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
   for (int i = 0; i < 6; ++i) {
     const kubir::Scenario sc = PointScenario(s, i);
     EXPECT_EQ(sc.duration, 2);
-    EXPECT_EQ(sc.name, "walk_forward");
+    EXPECT_EQ(sc.name, "walk_forward_ideal");
     EXPECT_EQ(sc.seed, static_cast<std::uint64_t>(4 + i % 3)) << i;
     EXPECT_EQ(sc.params.Double("gait.step_length", 0, 0, 1), i < 3 ? 0.1 : 0.3)
         << i;
@@ -58,7 +58,7 @@ TEST(SweepFile, GridIsEveryCombinationFirstAxisSlowest) {
 
 TEST(SweepFile, ZipWalksAxesSideBySide) {
   const Sweep s = Parse(
-      "base: walk_forward\n"
+      "base: walk_forward_ideal\n"
       "mode: zip\n"
       "axes:\n"
       "  - path: controller.params.gait.step_length\n"
@@ -70,7 +70,7 @@ TEST(SweepFile, ZipWalksAxesSideBySide) {
   EXPECT_EQ(PointScenario(s, 1).params.Double("gait.step_length", 0, 0, 1),
             0.3);
   const std::string e = ErrorOf(
-      "base: walk_forward\nmode: zip\naxes:\n"
+      "base: walk_forward_ideal\nmode: zip\naxes:\n"
       "  - path: seed\n    values: [1, 2]\n"
       "  - path: duration\n    values: [1, 2, 3]\n");
   EXPECT_NE(e.find("t.yaml:6: 'duration'"), std::string::npos) << e;
@@ -79,7 +79,7 @@ TEST(SweepFile, ZipWalksAxesSideBySide) {
 
 TEST(SweepFile, RangeHitsBothEnds) {
   const Sweep s = Parse(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    range: {start: 0.1, stop: 0.3, count: 5}\n");
   ASSERT_EQ(s.points.size(), 5u);
@@ -90,7 +90,7 @@ TEST(SweepFile, RangeHitsBothEnds) {
 
 TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
   const std::string text =
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    random: {min: 0.1, max: 0.2, count: 20, seed: 3}\n"
       "  - path: seed\n"
@@ -112,7 +112,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
   EXPECT_EQ(lengths.size(), 20u);  // distinct draws
   EXPECT_GE(seeds.size(), 3u);     // not one value repeated
   const Sweep c = Parse(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: controller.params.gait.step_length\n"
       "    random: {min: 0.1, max: 0.2, count: 20, seed: 4}\n");
   EXPECT_NE(c.points[0].values[0], a.points[0].values[0]);
@@ -120,7 +120,7 @@ TEST(SweepFile, RandomDrawsAreSeededAndInRange) {
 
 TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
   const Sweep s = Parse(
-      "base: walk_push\naxes:\n"
+      "base: walk_push_ideal\naxes:\n"
       "  - path: disturbances[0].force\n"
       "    values: [[0, 40, 0], [0, -80, 0]]\n"
       "  - path: disturbances[0].start\n"
@@ -132,7 +132,7 @@ TEST(SweepFile, ListsAndIndicesIntoDisturbances) {
   EXPECT_EQ(sc.pushes[0].force.y(), -80);
   EXPECT_EQ(sc.pushes[0].start, 11.9);
   const Sweep one = Parse(
-      "base: walk_push\naxes:\n"
+      "base: walk_push_ideal\naxes:\n"
       "  - path: disturbances[0].force[1]\n    values: [25]\n");
   EXPECT_EQ(PointScenario(one, 0).pushes[0].force.y(), 25);
 }
@@ -145,91 +145,91 @@ struct BadCase {
 
 TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
   const BadCase cases[] = {
-      {"unknown top key", "base: walk_forward\naxis: []\n",
+      {"unknown top key", "base: walk_forward_ideal\naxis: []\n",
        "t.yaml:2: 'axis': unknown key"},
       {"unknown axis key",
-       "base: walk_forward\naxes:\n  - path: seed\n    valuez: [1]\n",
+       "base: walk_forward_ideal\naxes:\n  - path: seed\n    valuez: [1]\n",
        "t.yaml:4: 'axes[0].valuez': unknown key"},
       {"path not in the scenario",
-       "base: walk_forward\naxes:\n"
+       "base: walk_forward_ideal\naxes:\n"
        "  - path: controller.params.gait.step_lenght\n    values: [0.2]\n",
        "t.yaml:3: 'controller.params.gait.step_lenght': not in the base"},
       {"index beyond the list",
-       "base: walk_push\naxes:\n"
+       "base: walk_push_ideal\naxes:\n"
        "  - path: disturbances[1].start\n    values: [1]\n",
        "t.yaml:3: 'disturbances[1].start'"},
       {"bad path syntax",
-       "base: walk_forward\naxes:\n  - path: gait..x\n    values: [1]\n",
+       "base: walk_forward_ideal\naxes:\n  - path: gait..x\n    values: [1]\n",
        "empty key"},
       {"number given text",
-       "base: walk_forward\naxes:\n"
+       "base: walk_forward_ideal\naxes:\n"
        "  - path: controller.params.gait.step_length\n"
        "    values: [0.2, long]\n",
        "t.yaml:4: 'controller.params.gait.step_length': value 'long' is text"},
       {"bool given a number",
-       "base: walk_forward\naxes:\n"
+       "base: walk_forward_ideal\naxes:\n"
        "  - path: controller.params.balance.enabled\n    values: [1]\n",
        "value '1' is a number, the base scenario has true/false"},
       {"list of the wrong length",
-       "base: walk_push\naxes:\n"
+       "base: walk_push_ideal\naxes:\n"
        "  - path: disturbances[0].force\n    values: [[0, 60]]\n",
        "has 2 entries, the base scenario's has 3"},
       {"a map swept whole",
-       "base: walk_forward\naxes:\n"
+       "base: walk_forward_ideal\naxes:\n"
        "  - path: controller.params.gait\n    values: [1]\n",
        "is a map in the base scenario"},
       {"empty axis",
-       "base: walk_forward\naxes:\n  - path: seed\n    values: []\n",
+       "base: walk_forward_ideal\naxes:\n  - path: seed\n    values: []\n",
        "t.yaml:4: 'axes[0].values': empty"},
       {"zero count",
-       "base: walk_forward\naxes:\n  - path: duration\n"
+       "base: walk_forward_ideal\naxes:\n  - path: duration\n"
        "    range: {start: 1, stop: 2, count: 0}\n",
        "'axes[0].range.count': value 0 is outside"},
-      {"no axes", "base: walk_forward\naxes: []\n", "'axes': required"},
+      {"no axes", "base: walk_forward_ideal\naxes: []\n", "'axes': required"},
       {"no base", "axes:\n  - path: seed\n    values: [1]\n", "'base'"},
       {"unknown base", "base: no_such_scenario\naxes: []\n",
        "no_such_scenario"},
       {"two sources",
-       "base: walk_forward\naxes:\n  - path: seed\n    values: [1]\n"
+       "base: walk_forward_ideal\naxes:\n  - path: seed\n    values: [1]\n"
        "    range: {start: 1, stop: 2, count: 2}\n",
        "exactly one of values, range, random"},
       {"a point the scenario refuses",
-       "base: walk_forward\naxes:\n  - path: duration\n    values: [2, -1]\n",
+       "base: walk_forward_ideal\naxes:\n  - path: duration\n    values: [2, -1]\n",
        "point 1 (duration = -1)"},
       {"seed not whole",
-       "base: walk_forward\naxes:\n  - path: seed\n    values: [1.5]\n",
+       "base: walk_forward_ideal\naxes:\n  - path: seed\n    values: [1.5]\n",
        "'seed'"},
       {"a second document",
-       "base: walk_forward\naxes:\n  - path: seed\n    values: [1]\n"
+       "base: walk_forward_ideal\naxes:\n  - path: seed\n    values: [1]\n"
        "---\nbase: stand\n",
        "t.yaml:6: a second YAML document: a sweep file holds one"},
-      {"not UTF-8", "base: walk_forward\nname: \xff\n",
+      {"not UTF-8", "base: walk_forward_ideal\nname: \xff\n",
        "t.yaml:2: not valid UTF-8"},
       // issue 26: text that would split a line of a job script or a table
       {"a line break in the name",
-       "base: walk_forward\nname: \"a\\nb\"\naxes:\n  - path: seed\n"
+       "base: walk_forward_ideal\nname: \"a\\nb\"\naxes:\n  - path: seed\n"
        "    values: [1]\n",
        "t.yaml:2: 'name': holds a control character"},
       {"a tab in the name",
-       "base: walk_forward\nname: \"a\\tb\"\naxes:\n  - path: seed\n"
+       "base: walk_forward_ideal\nname: \"a\\tb\"\naxes:\n  - path: seed\n"
        "    values: [1]\n",
        "t.yaml:2: 'name': holds a control character"},
       {"a NUL escape in the name",
-       "base: walk_forward\nname: \"ab\\0cd\"\naxes:\n  - path: seed\n"
+       "base: walk_forward_ideal\nname: \"ab\\0cd\"\naxes:\n  - path: seed\n"
        "    values: [1]\n",
        "t.yaml:2: the value 'ab\\0...' holds a NUL character"},
       {"a NUL escape in a value",
-       "base: walk_forward\naxes:\n  - path: name\n"
+       "base: walk_forward_ideal\naxes:\n  - path: name\n"
        "    values: [\"x\\x00y\"]\n",
        "t.yaml:4: the value 'x\\0...' holds a NUL character"},
       {"an axis inside another",
-       "base: walk_push\naxes:\n  - path: disturbances[0].force\n"
+       "base: walk_push_ideal\naxes:\n  - path: disturbances[0].force\n"
        "    values: [[0, 60, 0]]\n  - path: disturbances[0].force[1]\n"
        "    values: [10, 20]\n",
        "t.yaml:5: 'disturbances[0].force[1]': overlaps the axis "
        "'disturbances[0].force' (line 3)"},
       {"an axis around another",
-       "base: walk_push\naxes:\n  - path: disturbances[0].force[1]\n"
+       "base: walk_push_ideal\naxes:\n  - path: disturbances[0].force[1]\n"
        "    values: [10, 20]\n  - path: disturbances[0].force\n"
        "    values: [[0, 60, 0]]\n",
        "t.yaml:5: 'disturbances[0].force': overlaps the axis "
@@ -246,7 +246,7 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
 // neighbours that share a prefix of text but not of path are two axes
 TEST(SweepFile, AxesWithACommonTextPrefixAreNotOverlapping) {
   const Sweep s = Parse(
-      "base: walk_push\naxes:\n  - path: disturbances[0].force[1]\n"
+      "base: walk_push_ideal\naxes:\n  - path: disturbances[0].force[1]\n"
       "    values: [10, 20]\n  - path: disturbances[0].force[0]\n"
       "    values: [0, 5]\n");
   EXPECT_EQ(s.points.size(), 4u);
@@ -388,7 +388,7 @@ TEST(SweepFile, ShippedDriveSweepsSetTheLegPitchDrives) {
 // before anything runs
 TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
   const Sweep s = Parse(
-      "base: walk_forward\n"
+      "base: walk_forward_ideal\n"
       "set: {model_overrides.body_mass_scale: 0.9}\n"
       "axes:\n"
       "  - path: model_overrides.motors.knee.rating_scale\n"
@@ -400,20 +400,20 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
   EXPECT_EQ(sc.overrides.motors[0].rating_scale, 2);
 
   const std::string group = ErrorOf(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: model_overrides.motors.kne.rating_scale\n"
       "    values: [2]\n");
   EXPECT_NE(group.find("point 0"), std::string::npos) << group;
   EXPECT_NE(group.find("no actuator group 'kne'"), std::string::npos) << group;
   const std::string field = ErrorOf(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: model_overrides.motors.knee.lead\n"
       "    values: [0.001]\n");
   EXPECT_NE(field.find("'model_overrides.motors.knee.lead': unknown key"),
             std::string::npos)
       << field;
   const std::string type = ErrorOf(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: model_overrides.body_mass_scale\n"
       "    values: [heavy]\n");
   EXPECT_NE(type.find("t.yaml:4: 'model_overrides.body_mass_scale': value "
@@ -422,7 +422,7 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
       << type;
   // not a leaf of model_overrides: the ordinary rule (written in the base)
   const std::string map = ErrorOf(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: model_overrides.motors\n    values: [1]\n");
   EXPECT_NE(map.find("not in the base"), std::string::npos) << map;
 }
@@ -432,7 +432,7 @@ TEST(SweepFile, ModelOverridesNeedNotBeInTheBase) {
 // drives), the drives set to dc_motor; a motor is a name, the rest numbers
 TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
   const Sweep s = Parse(
-      "base: walk_forward\n"
+      "base: walk_forward_ideal\n"
       "set: {drives: dc_motor, drive_overrides.knee.supply_voltage: 36}\n"
       "axes:\n"
       "  - path: drive_overrides.knee.motor\n"
@@ -454,7 +454,7 @@ TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
 
   // the base's ideal drives kept: the scenario parser refuses the point
   const std::string ideal = ErrorOf(
-      "base: walk_forward\naxes:\n"
+      "base: walk_forward_ideal\naxes:\n"
       "  - path: drive_overrides.knee.screw_lead\n    values: [0.004]\n");
   EXPECT_NE(ideal.find("point 0"), std::string::npos) << ideal;
   EXPECT_NE(ideal.find("'drive_overrides': the ideal drives have no motor"),
@@ -462,14 +462,14 @@ TEST(SweepFile, DriveOverridesNeedNotBeInTheBase) {
       << ideal;
   // a key no drive has: the scenario parser's error
   const std::string key = ErrorOf(
-      "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
+      "base: walk_forward_ideal\nset: {drives: dc_motor}\naxes:\n"
       "  - path: drive_overrides.knee.lead\n    values: [0.004]\n");
   EXPECT_NE(key.find("'drive_overrides.knee.lead': unknown key"),
             std::string::npos)
       << key;
   // a number where the motor's name goes
   const std::string motor = ErrorOf(
-      "base: walk_forward\nset: {drives: dc_motor}\naxes:\n"
+      "base: walk_forward_ideal\nset: {drives: dc_motor}\naxes:\n"
       "  - path: drive_overrides.knee.motor\n    values: [[1, 2]]\n");
   EXPECT_NE(motor.find("t.yaml:5: 'drive_overrides.knee.motor': value '[1, "
                        "2]' is a list, the base scenario has text"),

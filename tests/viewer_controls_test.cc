@@ -42,7 +42,7 @@ TEST(ViewerControls, PushKeysPushAlongTheWorldAxes) {
 }
 
 TEST(ViewerControls, CommandLimitsFollowTheWalksSteppingLimits) {
-  const Scenario s = LoadScenario(ResolveScenarioPath("walk_command"));
+  const Scenario s = LoadScenario(ResolveScenarioPath("walk_command_ideal"));
   const CommandLimits l = ReadCommandLimits(s.params);
   // walk_command sets none of max_step_length etc.: the walk's defaults
   EXPECT_NEAR(l.vx_max, 0.3 / kStep, kLimitTol);

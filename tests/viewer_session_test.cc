@@ -40,7 +40,7 @@ int PelvisBody(const mjModel* m) { return mj_name2id(m, mjOBJ_BODY, "pelvis"); }
 
 TEST(ViewerSession, RecordedSessionReplaysBitForBit) {
   const std::string out = TestOutDir("viewer", "session_walk");
-  Session s("walk_command", out, nullptr, kSessionTime);
+  Session s("walk_command_ideal", out, nullptr, kSessionTime);
   ASSERT_TRUE(s.command_mode());
   EXPECT_DOUBLE_EQ(s.command().vx, 0.25);  // the scenario's, from t = 0
 
@@ -122,7 +122,7 @@ TEST(ViewerSession, ACommandBeforeTheWalkStartsChangesItsStart) {
   // force: a command given earlier changes the state it re-runs to
   // (docs/VIEWER.md)
   const std::string out = TestOutDir("viewer", "session_early_command");
-  Session s("walk_command", out, nullptr, 2.0);
+  Session s("walk_command_ideal", out, nullptr, 2.0);
   StepTo(&s, kEarlyCommandTime);
   const int nq = s.model()->nq;
   const std::vector<double> before(s.data()->qpos, s.data()->qpos + nq);

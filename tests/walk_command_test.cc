@@ -121,7 +121,7 @@ void ExpectWalkCriteria(const WalkRun& r) {
 }
 
 TEST(WalkCommand, ForwardStopSideStepAndTurnStart) {
-  const WalkRun r = RunScenario("walk_command", kShortDuration);
+  const WalkRun r = RunScenario("walk_command_ideal", kShortDuration);
   ExpectWalkCriteria(r);
   const auto walks = Walks(r.log);
   ASSERT_EQ(walks.size(), 3u);  // forward, side step, turn (begun)
@@ -148,7 +148,7 @@ TEST(WalkCommand, ForwardStopSideStepAndTurnStart) {
 
 // the full walk: forward 2 m, stop, 4 side steps, 180 deg turn, back 2 m
 TEST(WalkCommand, DISABLED_Full) {
-  const WalkRun r = RunScenario("walk_command", 0);
+  const WalkRun r = RunScenario("walk_command_ideal", 0);
   ExpectWalkCriteria(r);
   const nlohmann::json& end = r.summary["walk_end"];
   EXPECT_LT(end["offset_m"].get<double>(), kMaxEndOffset);
@@ -165,7 +165,7 @@ TEST(WalkCommand, DISABLED_Full) {
 // turn_in_place in full: the heading reached, measured on the feet and the
 // pelvis; it stays on the spot
 TEST(WalkCommand, DISABLED_TurnInPlaceFull) {
-  const WalkRun r = RunScenario("turn_in_place", 0);
+  const WalkRun r = RunScenario("turn_in_place_ideal", 0);
   EXPECT_FALSE(r.s.fell) << r.s.fall_reason;
   EXPECT_TRUE(r.s.warnings.empty());
   EXPECT_LT(r.s.max_loop_gap, kMaxLoopGap);
@@ -183,7 +183,7 @@ TEST(WalkCommand, DISABLED_TurnInPlaceFull) {
 TEST(WalkCommand, CubicWalkStartsFromStandingAndStops) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
-  std::ifstream in(ResolveScenarioPath("walk_forward"));
+  std::ifstream in(ResolveScenarioPath("walk_forward_ideal"));
   std::stringstream yaml;
   std::string text;
   while (std::getline(in, text)) {
@@ -231,7 +231,7 @@ TEST(WalkCommand, CubicWalkStartsFromStandingAndStops) {
 // the line the replaced text is on
 std::string BadCommandError(const std::string& from, const std::string& to,
                             const std::string& extra, int* line) {
-  std::ifstream in(ResolveScenarioPath("walk_command"));
+  std::ifstream in(ResolveScenarioPath("walk_command_ideal"));
   std::stringstream yaml;
   std::string text;
   int n = 0;

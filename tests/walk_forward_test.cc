@@ -97,7 +97,7 @@ TEST(WalkIk, MatchesMujocoForwardKinematics) {
 TEST(WalkForward, ShortWalkThroughRunner) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
-  Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward"));
+  Scenario sc = LoadScenario(ResolveScenarioPath("walk_forward_ideal"));
   RunOptions opt;
   // its own folder: walk_scenarios_test writes walk_test_out/walk_forward
   opt.out_dir = std::string(KUBIR_BINARY_DIR) +
@@ -157,7 +157,7 @@ TEST(WalkForward, DefaultsAreWalkForward) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
   const std::string base = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/";
-  Scenario shipped = LoadScenario(ResolveScenarioPath("walk_forward"));
+  Scenario shipped = LoadScenario(ResolveScenarioPath("walk_forward_ideal"));
   Scenario bare = shipped;
   bare.params = Params(shipped.params.origin());
   std::string logs[2];
@@ -173,7 +173,7 @@ TEST(WalkForward, DefaultsAreWalkForward) {
   }
   ASSERT_FALSE(logs[0].empty());
   EXPECT_TRUE(logs[0] == logs[1])
-      << "the walk plugin's defaults differ from walk_forward.yaml";
+      << "the walk plugin's defaults differ from walk_forward_ideal.yaml";
 }
 
 // walk_forward's footsteps given as an explicit gait.footsteps list (in the
@@ -183,7 +183,7 @@ TEST(WalkForward, ExplicitFootstepsAreTheParamsWalk) {
   InstallMujocoHandlers();
   ClearMujocoWarnings();
   const std::string base = std::string(KUBIR_BINARY_DIR) + "/walk_test_out/";
-  std::ifstream in(ResolveScenarioPath("walk_forward"));
+  std::ifstream in(ResolveScenarioPath("walk_forward_ideal"));
   std::stringstream yaml;
   std::string line;
   while (std::getline(in, line)) {
@@ -207,7 +207,7 @@ TEST(WalkForward, ExplicitFootstepsAreTheParamsWalk) {
   std::ofstream(file) << yaml.str();
   std::string logs[2];
   int i = 0;
-  for (const std::string& path : {ResolveScenarioPath("walk_forward"), file}) {
+  for (const std::string& path : {ResolveScenarioPath("walk_forward_ideal"), file}) {
     Scenario sc = LoadScenario(path);
     RunOptions opt;
     opt.out_dir = base + (i == 0 ? "footsteps_params" : "footsteps_list");

@@ -144,22 +144,22 @@ void ExpectFallsWithoutStepping(const std::string& name) {
 
 TEST(PushRecovery, StandingForwardRecoveredByStepping) {
   ExpectRecoveredStanding(
-      "push_standing_forward",
+      "push_standing_forward_ideal",
       std::max(kMinForeAftImpulse, kOverAnkleLimit * kAnkleOnlyForeAft));
 }
 TEST(PushRecovery, StandingForwardFallsWithoutStepping) {
-  ExpectFallsWithoutStepping("push_standing_forward");
+  ExpectFallsWithoutStepping("push_standing_forward_ideal");
 }
 TEST(PushRecovery, DISABLED_StandingBackward) {
   ExpectRecoveredStanding(
-      "push_standing_backward",
+      "push_standing_backward_ideal",
       std::max(kMinForeAftImpulse, kOverAnkleLimit * kAnkleOnlyForeAft));
-  ExpectFallsWithoutStepping("push_standing_backward");
+  ExpectFallsWithoutStepping("push_standing_backward_ideal");
 }
 // sideways: 69 N s, 1.5 x the ankle's 46 N s, with the wide, high, timed
 // recovery steps (docs/WALKING.md, "Sideways")
 TEST(PushRecovery, DISABLED_StandingSideways) {
-  for (const char* name : {"push_standing_left", "push_standing_right"}) {
+  for (const char* name : {"push_standing_left_ideal", "push_standing_right_ideal"}) {
     ExpectRecoveredStanding(
         name,
         std::max(kMinSidewaysImpulse, kOverAnkleLimit * kAnkleOnlySideways),
@@ -175,31 +175,31 @@ constexpr double kSidewaysShortDuration = 5.5;
 TEST(PushRecovery, StandingSidewaysShort) {
   Scenario sc;
   const RunSummary s =
-      RunPush("push_standing_left", true, kSidewaysShortDuration, &sc);
+      RunPush("push_standing_left_ideal", true, kSidewaysShortDuration, &sc);
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_GE(Impulse(sc.pushes[0]), kOverAnkleLimit * kAnkleOnlySideways);
   EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_GT(LandingMoveAlongY("push_standing_left", +1), kMovedLanding);
+  EXPECT_GT(LandingMoveAlongY("push_standing_left_ideal", +1), kMovedLanding);
 }
 
 // push_walk: the 30 N s sideways push towards the swing side in mid
 // single support; the walk goes on to its end, a landing moved outwards
 TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
   Scenario sc;
-  const RunSummary s = RunPush("push_walk", true, 0, &sc);
+  const RunSummary s = RunPush("push_walk_ideal", true, 0, &sc);
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_TRUE(s.warnings.empty());
   // the push is along -y: the right foot steps out
-  EXPECT_GT(LandingMoveAlongY("push_walk", -1), kMovedLanding);
+  EXPECT_GT(LandingMoveAlongY("push_walk_ideal", -1), kMovedLanding);
   // without stepping, and with stepping but no re-base, it falls
   Scenario off;
-  const RunSummary no_step = RunPush("push_walk", false, 0, &off);
+  const RunSummary no_step = RunPush("push_walk_ideal", false, 0, &off);
   EXPECT_TRUE(no_step.fell);
   EXPECT_GT(no_step.fall_time, off.pushes[0].start);
   const RunSummary no_rebase =
-      RunPush("push_walk", true, 0, &off, "step_adjust.rebase");
+      RunPush("push_walk_ideal", true, 0, &off, "step_adjust.rebase");
   EXPECT_TRUE(no_rebase.fell);
   EXPECT_GT(no_rebase.fall_time, off.pushes[0].start);
 }
@@ -208,11 +208,11 @@ TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
 constexpr double kWalkShortDuration = 10.0;
 TEST(PushRecovery, WalkSidewaysShort) {
   Scenario sc;
-  const RunSummary s = RunPush("push_walk", true, kWalkShortDuration, &sc);
+  const RunSummary s = RunPush("push_walk_ideal", true, kWalkShortDuration, &sc);
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
   EXPECT_FALSE(s.fell) << s.fall_reason;
-  EXPECT_GT(LandingMoveAlongY("push_walk", -1), kMovedLanding);
+  EXPECT_GT(LandingMoveAlongY("push_walk_ideal", -1), kMovedLanding);
 }
 
 // The walking push-limit base (scenarios/push_limit/walk.yaml) with step

@@ -161,7 +161,7 @@ double LateralDrift(const Log& log) {
 
 TEST(WalkScenarios, TurnInPlaceTurns) {
   std::string dir;
-  RunSummary s = RunScenario("turn_in_place", kTurnDuration, &dir);
+  RunSummary s = RunScenario("turn_in_place_ideal", kTurnDuration, &dir);
   ExpectCleanRun(s);
   EXPECT_GT(FinalYawDeg(ReadCsv(dir + "/log.csv")), kMinTurnDeg);
 }
@@ -197,7 +197,7 @@ void ExpectMissesZmpCriterion(const std::string& scenario, double duration) {
 TEST(WalkScenarios, PreviewShortWalk) {
   RunSummary s;
   const Log log =
-      ExpectDynamicWalkCriteria("walk_preview", kPreviewDuration, &s);
+      ExpectDynamicWalkCriteria("walk_preview_ideal", kPreviewDuration, &s);
   EXPECT_GE(StepsTaken(log), kMinPreviewSteps);
   EXPECT_GT(s.distance_forward, kMinPreviewDistance);
   EXPECT_GE(s.zmp_inside_fraction, kMinZmpInside);
@@ -206,14 +206,14 @@ TEST(WalkScenarios, PreviewShortWalk) {
 // the walk the issue asks for at >= 0.4 m/s, its first 7 steps
 TEST(WalkScenarios, FastShortWalk) {
   RunSummary s;
-  ExpectDynamicWalkCriteria("walk_fast", kFastDuration, &s);
+  ExpectDynamicWalkCriteria("walk_fast_ideal", kFastDuration, &s);
   EXPECT_GE(s.mean_forward_speed, kMinFastSpeed);
 }
 
 // the fastest walk found, its first 11 steps
 TEST(WalkScenarios, FastestShortWalk) {
   RunSummary s;
-  ExpectDynamicWalkCriteria("walk_fastest", kFastestDuration, &s);
+  ExpectDynamicWalkCriteria("walk_fastest_ideal", kFastestDuration, &s);
   EXPECT_GT(s.mean_forward_speed, kAnchorBestSpeed);
 }
 
@@ -233,7 +233,7 @@ constexpr double kDrivesDistance = 0.4;
 constexpr double kMaxVoltageShare = 0.01;
 
 TEST(WalkScenarios, FastGaitOnTheDrivesPlansWithinThem) {
-  Scenario sc = LoadScenario(ResolveScenarioPath("walk_fast"));
+  Scenario sc = LoadScenario(ResolveScenarioPath("walk_fast_ideal"));
   sc.drives.mode = DriveMode::kDcMotor;
   for (const auto& [key, value] :
        {std::pair<const char*, const char*>{"gait.steps", "2"},
@@ -274,8 +274,8 @@ TEST(WalkScenarios, FastGaitOnTheDrivesPlansWithinThem) {
 // full; at 0.6 s single + 0.2 s double support it met it, 1.000,
 // docs/WALKING.md)
 TEST(WalkScenarios, WithoutStabilizerDynamicWalksMissZmpCriterion) {
-  ExpectMissesZmpCriterion("walk_fast_no_stabilizer", kFastDuration);
-  ExpectMissesZmpCriterion("walk_preview_no_stabilizer", kPreviewDuration);
+  ExpectMissesZmpCriterion("walk_fast_no_stabilizer_ideal", kFastDuration);
+  ExpectMissesZmpCriterion("walk_preview_no_stabilizer_ideal", kPreviewDuration);
 }
 // walk_forward's footsteps (10 of 0.2 m, 0.2 m apart, right first, then the
 // closing one), from the keyframe's feet: the next three are published from
@@ -314,7 +314,7 @@ void ExpectPublishedPlan(const Log& log) {
 // the full walk_forward against every criterion of the issue
 TEST(WalkScenarios, WalkForwardFull) {
   std::string dir;
-  RunSummary s = RunScenario("walk_forward", 0, &dir);
+  RunSummary s = RunScenario("walk_forward_ideal", 0, &dir);
   const Log log = ReadCsv(dir + "/log.csv");
   ExpectCleanRun(s);
   EXPECT_GE(StepsTaken(log), kMinSteps);
@@ -330,7 +330,7 @@ TEST(WalkScenarios, WalkForwardFull) {
 // walk_forward meets (measured 0.802 against 1.000, docs/WALKING.md)
 TEST(WalkScenarios, WalkWithoutBalanceMissesZmpCriterion) {
   std::string dir;
-  RunSummary s = RunScenario("walk_no_balance", 0, &dir);
+  RunSummary s = RunScenario("walk_no_balance_ideal", 0, &dir);
   EXPECT_TRUE(s.warnings.empty());
   EXPECT_GE(s.zmp_inside_fraction, 0.0);
   EXPECT_LT(s.zmp_inside_fraction, kMinZmpInside);
@@ -338,14 +338,14 @@ TEST(WalkScenarios, WalkWithoutBalanceMissesZmpCriterion) {
 
 TEST(WalkScenarios, PushRecovered) {
   std::string dir;
-  RunSummary s = RunScenario("walk_push", kPushDuration, &dir);
+  RunSummary s = RunScenario("walk_push_ideal", kPushDuration, &dir);
   ExpectCleanRun(s);
 }
 
 // the balance loop is what recovers the push: without it the robot falls
 TEST(WalkScenarios, PushFallsWithoutBalance) {
   std::string dir;
-  RunSummary s = RunScenario("walk_push", kPushDuration, &dir, false);
+  RunSummary s = RunScenario("walk_push_ideal", kPushDuration, &dir, false);
   EXPECT_TRUE(s.fell);
   EXPECT_GT(s.fall_time, kPushStart);
 }

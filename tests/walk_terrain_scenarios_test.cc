@@ -52,11 +52,11 @@ void ExpectClimbed(const nlohmann::json& j, double height) {
 
 // stairs_up in full (28 s simulated, ~5 s of wall time): 0.75 m climbed
 TEST(WalkTerrain, StairsUp) {
-  ExpectClimbed(RunTerrain("stairs_up", -1), 0.75);
+  ExpectClimbed(RunTerrain("stairs_up_ideal", -1), 0.75);
 }
 // stairs_down in full (28 s simulated, ~4 s of wall time): 0.75 m down
 TEST(WalkTerrain, StairsDown) {
-  ExpectClimbed(RunTerrain("stairs_down", -1), -0.75);
+  ExpectClimbed(RunTerrain("stairs_down_ideal", -1), -0.75);
 }
 // no fall, every stance's slip under the bound, the ramp's height climbed
 // (the soles end on the top), only the soles on the ground
@@ -69,16 +69,16 @@ void ExpectSlope(const nlohmann::json& j, double height) {
 }
 // slope_up in full (32 s simulated, ~3 s of wall time)
 TEST(WalkTerrain, SlopeUp) {
-  ExpectSlope(RunTerrain("slope_up", -1), kSlopeRise);
+  ExpectSlope(RunTerrain("slope_up_ideal", -1), kSlopeRise);
 }
 // slope_down in full (33 s simulated, ~4 s of wall time)
 TEST(WalkTerrain, SlopeDown) {
-  ExpectSlope(RunTerrain("slope_down", -1), -kSlopeRise);
+  ExpectSlope(RunTerrain("slope_down_ideal", -1), -kSlopeRise);
 }
 // rough.yaml in full (25 s simulated, ~4 s of wall time): the issue's
 // criteria, met, and no stub of a sole's side face on a tile edge
 TEST(WalkTerrain, Rough) {
-  const nlohmann::json j = RunTerrain("rough", -1);
+  const nlohmann::json j = RunTerrain("rough_ideal", -1);
   EXPECT_FALSE(j["fell"].get<bool>());
   EXPECT_GE(j["distance_forward_m"].get<double>(), kRoughDistance);
   const nlohmann::json& t = j["terrain"];

@@ -43,7 +43,7 @@ rows:
   - name: walk_static
     row: fastest sustained walk, walk_forward's gait
     kind: walk
-    base: walk_forward
+    base: walk_forward_ideal
     set: {drives: dc_motor}
     figure: {step_length: 0.15, time_scale: 1.354256, steps: 8}
     short: {steps: 5}
@@ -53,17 +53,17 @@ rows:
   - name: walk_preview
     row: fastest sustained walk, walk_fast's gait
     kind: walk
-    base: walk_fast
+    base: walk_fast_ideal
     set: {drives: dc_motor}
     figure: {step_length: 0.2, time_scale: 2.828427, steps: 8}
     short: {steps: 5}
     measured: 0.110 m/s cruise (0.2 m steps, 1.70 s a step; scenarios/walk_drives.yaml, the main job)
-    measure: scripts/capability.py walk --base walk_fast --lengths 0.2 --scales 1:4 --out DIR
+    measure: scripts/capability.py walk --base walk_fast_ideal --lengths 0.2 --scales 1:4 --out DIR
 
   - name: walk_ideal
     row: fastest sustained walk, walk_forward's gait, ideal drives
     kind: walk
-    base: walk_forward
+    base: walk_forward_ideal
     set: {drives: ideal}
     figure: {step_length: 0.3, time_scale: 0.878126, steps: 8}
     short: {steps: 5}
@@ -73,12 +73,12 @@ rows:
   - name: thermal_preview
     row: 10-minute walk at the fastest pace, walk_fast's gait
     kind: thermal
-    base: walk_fast
+    base: walk_fast_ideal
     set: {drives: dc_motor}
     figure: {step_length: 0.2, time_scale: 3.437239, minutes: 10}
     short: {minutes: 0.25}
     measured: 10 min walked, no fall, no winding at its maximum (waist roll 131.9 C peak, steady state 280 C, at 155 C after 14.7 min extrapolated)
-    measure: scripts/capability.py thermal --base walk_fast --out DIR --length 0.2 --scale 3.437239 --minutes 10
+    measure: scripts/capability.py thermal --base walk_fast_ideal --out DIR --length 0.2 --scale 3.437239 --minutes 10
 
   - name: push_standing_ankle
     row: push recovery standing, ankle only
@@ -130,7 +130,7 @@ rows:
   - name: stairs_up
     row: highest stair up
     kind: stairs
-    base: stairs_up
+    base: stairs_up_ideal
     set: {drives: dc_motor}
     figure: {rise: 0.08125, time_scale: 2}
     measured: 0.081 m at 2 x stairs_up's step times (0.09 m fell at 50.4 s; re-measured at bd94455, study28)
@@ -139,7 +139,7 @@ rows:
   - name: stairs_down
     row: highest stair down
     kind: stairs
-    base: stairs_down
+    base: stairs_down_ideal
     set: {drives: dc_motor}
     figure: {rise: 0.02, time_scale: 2}
     expect: fails
@@ -149,7 +149,7 @@ rows:
   - name: slope_up
     row: steepest slope up
     kind: slope
-    base: slope_up
+    base: slope_up_ideal
     set: {drives: dc_motor}
     figure: {angle_deg: 2.875, time_scale: 2}
     measured: 2.9 deg at 2 x slope_up's step times (3.75 deg fell at 62.7 s; re-measured at bd94455, study28)
@@ -158,7 +158,7 @@ rows:
   - name: slope_down
     row: steepest slope down
     kind: slope
-    base: slope_down
+    base: slope_down_ideal
     set: {drives: dc_motor}
     figure: {angle_deg: -2, time_scale: 2}
     measured: 2 deg at 2 x slope_down's step times
@@ -167,7 +167,7 @@ rows:
   - name: turn
     row: turn rate in place
     kind: turn
-    base: turn_in_place
+    base: turn_in_place_ideal
     set: {drives: dc_motor}
     figure: {turn_deg: 15, time_scale: 1.138789}
     measured: 5.1 deg/s cruise (15 deg a step at 1.139 x turn_in_place's times)

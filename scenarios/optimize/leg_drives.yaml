@@ -6,7 +6,7 @@
 # planned single support, every winding below its maximum.
 name: leg_drives
 description: leg-pitch screw lead, gearhead, knee motor and supply, gait timing; max cruise speed
-base: walk_fast
+base: walk_fast_ideal
 set:
   drives: dc_motor
   # the timing is a design variable here: the walk's drive plan, which would

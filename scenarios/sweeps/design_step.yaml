@@ -5,7 +5,7 @@
 # 4 x 4 = 16 points; results in docs/SWEEPS.md.
 name: design_step
 description: walk_forward (6 steps), step length x single-support time
-base: walk_forward
+base: walk_forward_ideal
 set:
   controller.params.gait.steps: 6
   duration: 18

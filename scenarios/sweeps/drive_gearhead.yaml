@@ -8,7 +8,7 @@
 #   scripts/capability.py walk --design scenarios/sweeps/drive_gearhead.yaml --out DIR
 name: drive_gearhead
 description: walk_forward on KUBIR's drives, leg-pitch gearhead 1-5.8
-base: walk_forward
+base: walk_forward_ideal
 set:
   drives: dc_motor
   controller.params.gait.steps: 8

@@ -8,7 +8,7 @@
 #   scripts/capability.py walk --design scenarios/sweeps/drive_lead.yaml --out DIR
 name: drive_lead
 description: walk_forward on KUBIR's drives, leg-pitch screw lead 2-16 mm
-base: walk_forward
+base: walk_forward_ideal
 set:
   drives: dc_motor
   controller.params.gait.steps: 8

@@ -9,11 +9,11 @@
 # capability.py (model/motors.csv `mass`), not put on the links.
 # The figure "fastest walk against lead for each motor":
 #   scripts/capability.py walk --design scenarios/sweeps/drive_lead_motor.yaml \
-#     --base walk_fast --lengths 0.2 --scales 1:4 --rounds 7 --out DIR
+#     --base walk_fast_ideal --lengths 0.2 --scales 1:4 --rounds 7 --out DIR
 #   scripts/capability.py report DIR
 name: drive_lead_motor
 description: walk_forward on KUBIR's drives, leg-pitch screw lead x knee and ankle-pitch motor
-base: walk_forward
+base: walk_forward_ideal
 mode: zip
 set:
   drives: dc_motor

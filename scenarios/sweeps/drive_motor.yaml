@@ -11,7 +11,7 @@
 #   scripts/capability.py walk --design scenarios/sweeps/drive_motor.yaml --out DIR
 name: drive_motor
 description: walk_forward on KUBIR's drives, knee and ankle-pitch motor from the catalogue
-base: walk_forward
+base: walk_forward_ideal
 mode: zip
 set:
   drives: dc_motor

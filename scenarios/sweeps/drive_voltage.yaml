@@ -9,7 +9,7 @@
 #   scripts/capability.py walk --design scenarios/sweeps/drive_voltage.yaml --out DIR
 name: drive_voltage
 description: walk_forward on KUBIR's drives, leg-pitch supply x 1-2
-base: walk_forward
+base: walk_forward_ideal
 mode: zip
 set:
   drives: dc_motor

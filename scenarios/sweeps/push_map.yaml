@@ -5,7 +5,7 @@
 # 4 x 5 = 20 points; results in docs/SWEEPS.md.
 name: push_map
 description: walk_push, lateral push force/direction x push time (gait phase)
-base: walk_push
+base: walk_push_ideal
 axes:
   - path: disturbances[0].force
     values: [[0, 60, 0], [0, -60, 0], [0, 100, 0], [0, -100, 0]]

@@ -3,7 +3,7 @@
 # two pelvis drops. The README's example and the tests' sweep.
 name: quick
 description: walk_forward for 2 s, balance on/off x pelvis drop
-base: walk_forward
+base: walk_forward_ideal
 set:
   duration: 2
 axes:

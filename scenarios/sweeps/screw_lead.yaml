@@ -5,7 +5,7 @@
 # results in docs/SWEEPS.md.
 name: screw_lead
 description: walk_forward with ball-screw leads 1, 2, 4 mm
-base: walk_forward
+base: walk_forward_ideal
 axes:
   - path: model_overrides.motors.screw.screw_lead
     values: [0.001, 0.002, 0.004]

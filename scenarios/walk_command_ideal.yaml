@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 52 s it covers 0.27 m (ideal -0.02 m), turns 54 deg (ideal 180 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_command.yaml; on KUBIR's drives see walk_command.yaml. Before the split (at 1f1cf1a) this file was walk_command.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 52 s it covers 0.27 m (ideal -0.02 m), turns 54 deg (ideal 180 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Walking on a velocity command (issue 13): forward 2 m, stop, four side steps
 # to the left, a 180 deg turn in place, back 2 m. The footsteps come from the
@@ -18,7 +18,7 @@ drives: ideal
 #            180 deg
 #   40 s     0.25 m/s again (now towards the start): ten steps and closing
 # docs/WALKING.md ("Walking on command") has what it gives.
-name: walk_command
+name: walk_command_ideal
 description: forward 2 m, stop, 4 side steps left, turn 180 deg, back 2 m on a velocity command
 model: model/scene.xml
 duration: 52.0

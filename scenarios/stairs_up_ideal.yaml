@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.54 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of stairs_up.yaml; on KUBIR's drives see stairs_up.yaml. Before the split (at 1f1cf1a) this file was stairs_up.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.54 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Stairs up (issue 14): 5 steps of 0.15 m rise and 0.30 m run, then a
 # landing, climbed step-to (both feet on every tread: the right foot leads,
@@ -8,7 +8,7 @@ drives: ideal
 # controller knows the terrain from the model's terrain_* geoms
 # (controllers/walk/terrain_steps.h): footholds, pelvis level, swing apex
 # 5 cm above the step edge. docs/TERRAIN.md has what it gives.
-name: stairs_up
+name: stairs_up_ideal
 description: 5 stairs of 0.15 m up, step-to, cubic gait
 model: model/scene.xml
 duration: 28.0

@@ -1,12 +1,9 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_no_balance.yaml; on KUBIR's drives see walk_no_balance.yaml. Before the split (at 1f1cf1a) this file was walk_no_balance.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
-# walk_forward (same gait, gains and balance settings) with a lateral push:
-# 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
-# double support. With the balance loop off the same push tips the robot
-# over (fall at 15.4 s). docs/WALKING.md lists the push times and forces the
-# gait survives with the loop on and off.
-name: walk_push
-description: walk_forward with a lateral push on the trunk mid-walk
+# walk_forward with the balance loop OFF (balance.enabled: false), to compare:
+# the same gait, gains and landing control. docs/WALKING.md has both runs.
+name: walk_no_balance_ideal
+description: walk_forward with the balance loop off (comparison)
 model: model/scene.xml
 duration: 24.0
 initial:
@@ -43,7 +40,7 @@ controller:
       relax_time: 0.3
       limit: 0.01
     balance:
-      enabled: true
+      enabled: false
       capture_gain: 1.0
       ankle_share: 0.7
       ankle_pitch: true
@@ -53,12 +50,6 @@ controller:
       zmp_margin: 0.02
       roll_kp: 0.5
       waist_limit_deg: 6
-disturbances:
-  - type: push
-    body: trunk
-    force: [0, 60, 0]
-    start: 12.1
-    duration: 0.2
 outputs:
   log_period: 0.005
 fall:

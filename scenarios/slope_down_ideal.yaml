@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 33 s it covers 0.21 m (ideal 2.88 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of slope_down.yaml; on KUBIR's drives see slope_down.yaml. Before the split (at 1f1cf1a) this file was slope_down.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 33 s it covers 0.21 m (ideal 2.88 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Slope down (issue 14): from a landing at 0.54 m, 15 degrees down over
 # 2 m to the floor; walk_forward's 0.2 m steps with the soles turned onto
@@ -9,7 +9,7 @@ drives: ideal
 # of -11) it walks down without a fall, the largest stance slip 6.1 mm
 # (14.2 mm with 0.25). The touchdowns wait for the lower foot (0.7 s in
 # all): 33 s lets the stop end.
-name: slope_down
+name: slope_down_ideal
 description: 15 degree slope down over 2 m, 0.2 m steps, cubic gait, slow descent of the swing
 model: model/scene.xml
 duration: 33.0

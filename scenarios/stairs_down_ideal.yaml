@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.61 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of stairs_down.yaml; on KUBIR's drives see stairs_down.yaml. Before the split (at 1f1cf1a) this file was stairs_down.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.61 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Stairs down (issue 14): from a landing at 0.75 m, 5 steps of 0.15 m
 # rise and 0.30 m run down to the floor, step-to (the right foot leads, the
@@ -13,7 +13,7 @@ drives: ideal
 # (landing.limit; the flat walk's 1 cm left the leading foot 5-8 mm above
 # its tread while the COM moved over it, and the robot fell). It meets the
 # issue's criterion (docs/TERRAIN.md).
-name: stairs_down
+name: stairs_down_ideal
 description: 5 stairs of 0.15 m down, step-to, cubic gait
 model: model/scene.xml
 duration: 28.0

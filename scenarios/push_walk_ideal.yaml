@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and it falls at 10.50 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of push_walk.yaml; on KUBIR's drives see push_walk.yaml. Before the split (at 1f1cf1a) this file was push_walk.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and it falls at 10.50 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Walking push (issue 13; docs/WALKING.md, "Push recovery"): walk_preview
 # (20 x 0.25 m, 0.15 + 0.65 s per step) with step adjustment on, and a
@@ -8,7 +8,7 @@ drives: ideal
 # re-bases the reference on the measured state (step_adjust.rebase): the
 # walk goes on to the end. With step_adjust off it falls at 12.84 s, with
 # rebase off at 11.77 s (tests/walk_push_recovery_test.cc).
-name: push_walk
+name: push_walk_ideal
 description: walk_preview, 30 N s sideways push towards the swing side mid single support, step adjustment on
 model: model/scene.xml
 duration: 21.0

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.14 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of push_standing_left.yaml; on KUBIR's drives see push_standing_left.yaml. Before the split (at 1f1cf1a) this file was push_standing_left.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.14 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one
@@ -12,7 +12,7 @@ drives: ideal
 # swing (to 0.25 s) when the capture point would run past the landing's
 # reach (docs/WALKING.md, "Step timing", "Sideways": the pushes between
 # 46 and 72 N s, recovered and not).
-name: push_standing_left
+name: push_standing_left_ideal
 description: standing, 69 N s push to the left on the trunk at 4 s, recovered by stepping
 model: model/scene.xml
 duration: 12.0

@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 25 s it covers 0.02 m (ideal 3.18 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of rough.yaml; on KUBIR's drives see rough.yaml. Before the split (at 1f1cf1a) this file was rough.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 25 s it covers 0.02 m (ideal 3.18 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Rough ground (issue 14): 0.3 m tiles with heights 3 cm +- 3 cm drawn
 # from the seed (0 .. 6 cm above the floor) over 3 m; 0.3 m steps, each
@@ -9,7 +9,7 @@ drives: ideal
 # the leg did not reach a lower tile, the leg IK's nearest pose pulled the
 # foot 2 cm back and its heel face struck the higher tile behind (15
 # samples). docs/TERRAIN.md has the results.
-name: rough
+name: rough_ideal
 description: +-3 cm tiles over 3 m, 0.3 m steps, cubic gait
 model: model/scene.xml
 duration: 25.0

@@ -1,11 +1,11 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 13 s it covers 0.17 m (ideal 6.58 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_fastest.yaml; on KUBIR's drives see walk_fastest.yaml. Before the split (at 1f1cf1a) this file was walk_fastest.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 13 s it covers 0.17 m (ideal 6.58 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # The fastest walk found that meets issue 11's criteria: walk_preview with
 # 18 steps of 0.3 m (the longest gait.step_length) at 0.5 s per step, 0.35 s
 # single and 0.15 s double support (0.6 m/s planned, about 0.64 m/s
 # measured). The search and what limits it: docs/WALKING.md. No motor limit
 # changed.
-name: walk_fastest
+name: walk_fastest_ideal
 description: 18 steps of 0.3 m at 0.5 s per step (0.35 s single, 0.15 s double support), ZMP preview control
 model: model/scene.xml
 duration: 13.0

@@ -1,13 +1,12 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.85 m (ideal 5.51 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_fast_no_stabilizer.yaml; on KUBIR's drives see walk_fast_no_stabilizer.yaml. Before the split (at 1f1cf1a) this file was walk_fast_no_stabilizer.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.28 m (ideal 5.33 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
-# walk_preview with the stabilizer off (balance.enabled: false; the gait,
-# PD gains, feed-forward, landing control and footstep replanning as they
-# are): it misses the ZMP criterion (docs/WALKING.md; with 0.6 s single and
-# 0.2 s double support both walks meet it, so walk_preview uses 0.65 + 0.15).
-name: walk_preview_no_stabilizer
-description: walk_preview with the stabilizer off (balance.enabled false)
+# walk_fast with the stabilizer off (balance.enabled: false; the gait, PD
+# gains, feed-forward, landing control and footstep replanning as they
+# are): it misses the ZMP criterion (docs/WALKING.md).
+name: walk_fast_no_stabilizer_ideal
+description: walk_fast with the stabilizer off (balance.enabled false)
 model: model/scene.xml
-duration: 21.0
+duration: 15.0
 initial:
   keyframe: stand
 seed: 1
@@ -16,11 +15,11 @@ controller:
   params:
     gait:
       generator: preview
-      steps: 20
+      steps: 18
       step_length: 0.25
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.65
+      single_support_time: 0.45
       double_support_time: 0.15
       turn_deg: 0
       start_hold: 0.3

@@ -1,11 +1,11 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_forward.yaml; on KUBIR's drives see walk_forward.yaml. Before the split (at 1f1cf1a) this file was walk_forward.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Forward walk: 10 steps of 0.2 m and a closing step, statically stable
 # (COM over the support foot in double support, then lift / swing / place),
 # with the balance loop on: the robot's capture point tracks the gait's
 # pendulum reference through the ankle torques (lateral), and the trunk is
 # levelled by the stance waist roll. docs/WALKING.md explains every parameter.
-name: walk_forward
+name: walk_forward_ideal
 description: 10 steps forward (0.2 m), cubic gait with ZMP balance control
 model: model/scene.xml
 duration: 24.0

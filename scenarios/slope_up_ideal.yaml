@@ -1,4 +1,4 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 32 s it covers 0.17 m (ideal 2.85 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of slope_up.yaml; on KUBIR's drives see slope_up.yaml. Before the split (at 1f1cf1a) this file was slope_up.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 32 s it covers 0.17 m (ideal 2.85 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Slope up (issue 14): 15 degrees over 2 m (0.54 m up), then a landing;
 # 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the
@@ -13,7 +13,7 @@ drives: ideal
 # the 1 cm limit within 20 ms, lifting the landed foot and rolling the pelvis
 # (fell at 22.7 s; with 1e-4 it walks with F/T latency up to 5 steps, 5 N of
 # noise, 500 Hz control, initial joint noise; docs/TERRAIN.md, "Slopes").
-name: slope_up
+name: slope_up_ideal
 description: 15 degree slope up over 2 m, 0.2 m steps, cubic gait
 model: model/scene.xml
 duration: 32.0

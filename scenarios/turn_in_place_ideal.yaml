@@ -1,10 +1,10 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.91 x, and in the shipped 40 s it covers -0.05 m (ideal -0.02 m), turns 114 deg (ideal 181 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of turn_in_place.yaml; on KUBIR's drives see turn_in_place.yaml. Before the split (at 1f1cf1a) this file was turn_in_place.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.91 x, and in the shipped 40 s it covers -0.05 m (ideal -0.02 m), turns 114 deg (ideal 181 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Turn in place: 18 steps of 0 m with turn_deg 15 (each footprint 15 deg past
 # the heading midway between the feet, so the heading grows by 10 deg a step),
 # then a closing step: 180.8 deg planned; otherwise walk_forward's gait and
 # gains. docs/WALKING.md has the heading reached.
-name: turn_in_place
+name: turn_in_place_ideal
 description: turn in place by 180 deg, 18 steps through the waist yaw joints
 model: model/scene.xml
 duration: 40.0

@@ -1,9 +1,9 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.23 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of push_standing_backward.yaml; on KUBIR's drives see push_standing_backward.yaml. Before the split (at 1f1cf1a) this file was push_standing_backward.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.29 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
 # recovery"): walk_preview's controller standing (no planned steps; one
-# closing step in place ends by 2.9 s), a 0.2 s push of 60 N s forward
-# (+x) on the trunk at 4.0 s (1.5 x the 40 N s the ankle alone recovers).
+# closing step in place ends by 2.9 s), a 0.2 s push of 60 N s backward
+# (-x) on the trunk at 4.0 s (1.5 x the 40 N s the ankle alone recovers).
 # stand_step: when the capture-point command leaves the feet by 2 cm, the
 # foot on the side the capture point went (the less loaded one for a push along
 # the feet) steps where step_adjust puts it and the other closes beside
@@ -11,8 +11,8 @@ drives: ideal
 # (to 0.05 s) and the swing (to 0.25 s) when the capture point would run
 # past the landing's reach (docs/WALKING.md, "Step timing"). With step_adjust and stand_step off (the ankle alone,
 # tests/walk_push_recovery_test.cc) the same push tips it over.
-name: push_standing_forward
-description: standing, 60 N s forward push on the trunk at 4 s, recovered by stepping
+name: push_standing_backward_ideal
+description: standing, 60 N s backward push on the trunk at 4 s, recovered by stepping
 model: model/scene.xml
 duration: 8.0
 initial:
@@ -72,7 +72,7 @@ controller:
 disturbances:
   - type: push
     body: trunk
-    impulse: [60, 0, 0]
+    impulse: [-60, 0, 0]
     start: 4.0
     duration: 0.2
 outputs:
