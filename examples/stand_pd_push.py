@@ -4,7 +4,7 @@ holds the initial pose's servoed coordinate (the screw length of a linkage
 joint, the angle of a direct joint) with the gains of the C++ `stand`
 controller (controllers/pd_hold.h), run by kubir.Sim at every physics step
 in place of the scenario's controller. The scenario is
-push_standing_forward with a smaller push (`--impulse`, N s on the trunk
+push_standing_forward_ideal with a smaller push (`--impulse`, N s on the trunk
 along +x at 1 s); the log (time, pelvis x and z, largest |ctrl|) is written
 as CSV.
 
@@ -70,7 +70,7 @@ def main(argv=None):
     ap.add_argument("--duration", type=float, default=3.0)
     a = ap.parse_args(argv)
 
-    sim = kubir.Sim("push_standing_forward", controller=StandPd(),
+    sim = kubir.Sim("push_standing_forward_ideal", controller=StandPd(),
                     overrides={"disturbances[0].impulse": [a.impulse, 0, 0],
                                "disturbances[0].start": 1.0})
     every = int(round(LOG_PERIOD / sim.timestep))

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""walk_fast from Python: the model ZMP against the support polygon, and
+"""walk_fast_ideal from Python: the model ZMP against the support polygon, and
 the knee's operating points (motor torque against joint rate, the rated
 torque marked), plotted with matplotlib into a PNG.
 
@@ -38,7 +38,7 @@ def main(argv=None):
     ap.add_argument("--duration", type=float, default=None)
     a = ap.parse_args(argv)
 
-    run = kubir.run("walk_fast", duration=a.duration, support_polygon=True)
+    run = kubir.run("walk_fast_ideal", duration=a.duration, support_polygon=True)
     log, poly = run.log, run.support_polygon
     t = log["time"]
     zmp = np.column_stack([log["zmp_x"], log["zmp_y"]])

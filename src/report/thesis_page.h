@@ -66,10 +66,10 @@ struct WalkDemand {
 // summary.json)
 void CheckWalkRun(const std::string& dir);
 
-// the walk run when none is given (--walk): walk_forward's first two single
+// the walk run when none is given (--walk): walk_forward_ideal's first two single
 // supports (start 1.3 s, then per step 1.2 s double + 0.5 s single support)
 struct ShortWalk {
-  std::string scenario = "walk_forward";
+  std::string scenario = "walk_forward_ideal";
   double duration = 5.0;  // [s]
 };
 // the page's words for where that walk came from
