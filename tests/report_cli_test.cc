@@ -32,9 +32,10 @@ class ReportCli : public ::testing::Test {
     std::filesystem::create_directories(base);
     on_ = base + "/on";
     off_ = base + "/off";
-    ok_ =
-        RunKubir("run walk_forward_ideal --duration 2 --out " + on_).status == 0 &&
-        RunKubir("run walk_no_balance_ideal --duration 2 --out " + off_).status == 0;
+    ok_ = RunKubir("run walk_forward_ideal --duration 2 --out " + on_).status ==
+              0 &&
+          RunKubir("run walk_no_balance_ideal --duration 2 --out " + off_)
+                  .status == 0;
   }
   // a copy of the balance-on run in a folder of this test's own, holding
   // an old report.html; `log` and `summary` replace the run's files if set

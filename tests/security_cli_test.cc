@@ -428,7 +428,8 @@ TEST(SecurityCli, RenderRefusesAnotherRunsModelAndANanCamera) {
       Kubir({"run", "stand", "--duration", "0.2", "--out", "stand"}, dir).code,
       0);
   ASSERT_EQ(
-      Kubir({"run", "stairs_up_ideal", "--duration", "0.2", "--out", "stairs"}, dir)
+      Kubir({"run", "stairs_up_ideal", "--duration", "0.2", "--out", "stairs"},
+            dir)
           .code,
       0);
   const std::vector<std::string> png = {"--size", "64x48", "--png", "t=0.1",

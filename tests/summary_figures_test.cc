@@ -488,8 +488,9 @@ constexpr double kPreviewWalkStart = 1.3, kPreviewDouble = 0.15,
 // one row either way at each end of a single support [rows]
 constexpr int kBoundaryRows = 1;
 TEST(SummaryFigures, PreviewWalkPlannedSingleSupport) {
-  const Scenario sc = FromText(
-      ReadText(SourceDir() + "/scenarios/walk_preview_ideal.yaml"), "walk_preview_ideal");
+  const Scenario sc =
+      FromText(ReadText(SourceDir() + "/scenarios/walk_preview_ideal.yaml"),
+               "walk_preview_ideal");
   const RunFiles f = RunInto(sc, "walk_preview_figures", kPreviewDuration);
   BalanceCounts c;
   ExpectSummaryFromLog(f, &c);

@@ -18,8 +18,8 @@ constexpr auto& Parse = kubir::testing::ParseSweepText;
 constexpr auto& ErrorOf = kubir::testing::SweepErrorOf;
 
 std::string Axis(const std::string& path, const std::string& kind) {
-  return "base: walk_forward_ideal\naxes:\n  - path: " + path + "\n    " + kind +
-         "\n";
+  return "base: walk_forward_ideal\naxes:\n  - path: " + path + "\n    " +
+         kind + "\n";
 }
 
 const char kLength[] = "controller.params.gait.step_length";

@@ -87,7 +87,8 @@ TEST(SweepCli, RunsEveryPointAsTheRunAloneAndWritesTheTable) {
   }
   // a point is the run `kubir run` makes of the same scenario alone
   const std::string alone = Base() + "alone";
-  const Result r = RunKubir("run walk_forward_ideal --duration 2 --out " + alone);
+  const Result r =
+      RunKubir("run walk_forward_ideal --duration 2 --out " + alone);
   ASSERT_EQ(r.status, 0) << r.out;
   const std::string a = ReadFile(alone + "/log.csv");
   ASSERT_FALSE(a.empty());

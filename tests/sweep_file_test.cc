@@ -194,7 +194,8 @@ TEST(SweepFile, BadInputIsOneErrorWithFileAndLine) {
        "    range: {start: 1, stop: 2, count: 2}\n",
        "exactly one of values, range, random"},
       {"a point the scenario refuses",
-       "base: walk_forward_ideal\naxes:\n  - path: duration\n    values: [2, -1]\n",
+       "base: walk_forward_ideal\naxes:\n  - path: duration\n    values: [2, "
+       "-1]\n",
        "point 1 (duration = -1)"},
       {"seed not whole",
        "base: walk_forward_ideal\naxes:\n  - path: seed\n    values: [1.5]\n",

@@ -165,8 +165,9 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
 
   // the push: the pelvis left of where the same walk without it is
   const std::string base = TestOutDir("viewer", "window_walk_base");
-  ASSERT_EQ(RunKubir("run walk_command_ideal --duration 1.1 --out " + base).status,
-            0);
+  ASSERT_EQ(
+      RunKubir("run walk_command_ideal --duration 1.1 --out " + base).status,
+      0);
   const auto live = ReadCsv(out + "/" + kLiveLog);
   const auto ref = ReadCsv(base + "/" + kLog);
   const size_t row = 200;  // 1.0 s at 5 ms

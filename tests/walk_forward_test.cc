@@ -207,7 +207,8 @@ TEST(WalkForward, ExplicitFootstepsAreTheParamsWalk) {
   std::ofstream(file) << yaml.str();
   std::string logs[2];
   int i = 0;
-  for (const std::string& path : {ResolveScenarioPath("walk_forward_ideal"), file}) {
+  for (const std::string& path :
+       {ResolveScenarioPath("walk_forward_ideal"), file}) {
     Scenario sc = LoadScenario(path);
     RunOptions opt;
     opt.out_dir = base + (i == 0 ? "footsteps_params" : "footsteps_list");

@@ -159,7 +159,8 @@ TEST(PushRecovery, DISABLED_StandingBackward) {
 // sideways: 69 N s, 1.5 x the ankle's 46 N s, with the wide, high, timed
 // recovery steps (docs/WALKING.md, "Sideways")
 TEST(PushRecovery, DISABLED_StandingSideways) {
-  for (const char* name : {"push_standing_left_ideal", "push_standing_right_ideal"}) {
+  for (const char* name :
+       {"push_standing_left_ideal", "push_standing_right_ideal"}) {
     ExpectRecoveredStanding(
         name,
         std::max(kMinSidewaysImpulse, kOverAnkleLimit * kAnkleOnlySideways),
@@ -208,7 +209,8 @@ TEST(PushRecovery, DISABLED_WalkSidewaysTowardsTheSwingSide) {
 constexpr double kWalkShortDuration = 10.0;
 TEST(PushRecovery, WalkSidewaysShort) {
   Scenario sc;
-  const RunSummary s = RunPush("push_walk_ideal", true, kWalkShortDuration, &sc);
+  const RunSummary s =
+      RunPush("push_walk_ideal", true, kWalkShortDuration, &sc);
   ASSERT_EQ(sc.pushes.size(), 1u);
   EXPECT_GE(Impulse(sc.pushes[0]), kMinSidewaysImpulse);
   EXPECT_FALSE(s.fell) << s.fall_reason;

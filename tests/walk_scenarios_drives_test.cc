@@ -51,7 +51,8 @@ TEST(ShippedScenarios, AllButTheIdealVariantsRunOnTheDrives) {
       ++ideal;
       EXPECT_TRUE(sc.drives.given && sc.drives.mode == DriveMode::kIdeal)
           << name << ": an _ideal variant says `drives: ideal`";
-      const std::string twin = name.substr(0, name.size() - kIdealSuffix.size());
+      const std::string twin =
+          name.substr(0, name.size() - kIdealSuffix.size());
       EXPECT_EQ(known.count(twin), 1u) << name << " has no " << twin << ".yaml";
       continue;
     }
@@ -83,10 +84,15 @@ constexpr double kPlanDuration = 0.02;  // [s]
 
 // the walks whose drive plan stretches their timing to fit the drives (the
 // scale each header states; 1.9-7.2 x measured)
-const char* const kStretched[] = {
-    "walk_forward", "walk_no_balance",         "walk_push",
-    "walk_fast",    "walk_fast_no_stabilizer", "walk_preview",
-    "walk_preview_no_stabilizer", "push_walk", "turn_in_place"};
+const char* const kStretched[] = {"walk_forward",
+                                  "walk_no_balance",
+                                  "walk_push",
+                                  "walk_fast",
+                                  "walk_fast_no_stabilizer",
+                                  "walk_preview",
+                                  "walk_preview_no_stabilizer",
+                                  "push_walk",
+                                  "turn_in_place"};
 // the scale search's upper end (drive_plan.s_max's default)
 constexpr double kMaxScale = 8;
 
@@ -106,7 +112,8 @@ TEST(DriveScenarios, TheWalksPlanWithinTheDrives) {
   {
     RunSummary s;
     std::string dir;
-    const nlohmann::json j = RunShipped("walk_command", kPlanDuration, &s, &dir);
+    const nlohmann::json j =
+        RunShipped("walk_command", kPlanDuration, &s, &dir);
     ASSERT_TRUE(j.contains("drive_plan"));
     EXPECT_TRUE(j["drive_plan"]["feasible"].get<bool>());
     EXPECT_EQ(j["drive_plan"]["scale"].get<double>(), 1);
@@ -164,8 +171,7 @@ TEST(DriveScenarios, StandingPushesRecoveredByStepping) {
     Scenario ankle = LoadScenario(ResolveScenarioPath(name));
     for (const char* key : {"step_adjust.enabled", "stand_step.enabled"})
       ankle.params.Set(key, Params::Value{{"false"}, false, 0});
-    const RunSummary a = testing::RunScenarioIn(
-        ankle, dir + "_ankle_only", 0);
+    const RunSummary a = testing::RunScenarioIn(ankle, dir + "_ankle_only", 0);
     EXPECT_TRUE(a.fell) << name << ": the ankle alone recovered it";
   }
 }
@@ -173,13 +179,13 @@ TEST(DriveScenarios, StandingPushesRecoveredByStepping) {
 // ---- every drive scenario in full (DISABLED_: about 3 min) ----------------
 
 enum class Goal {
-  kWalk,         // no fall, the walk criteria, its plan walked to the stop
-  kMissesZmp,    // a no-stabilizer comparison: misses the ZMP criterion
-  kPushWalk,     // a push while walking: no fall, the plan walked to the stop
-  kStand,        // a standing push: no fall
-  kTurn,         // no fall, the ZMP criterion, the soles turned
-  kCommand,      // no fall, the ZMP criterion, the 180 deg turn
-  kClimb,        // no fall, the soles' height changed by the plan
+  kWalk,       // no fall, the walk criteria, its plan walked to the stop
+  kMissesZmp,  // a no-stabilizer comparison: misses the ZMP criterion
+  kPushWalk,   // a push while walking: no fall, the plan walked to the stop
+  kStand,      // a standing push: no fall
+  kTurn,       // no fall, the ZMP criterion, the soles turned
+  kCommand,    // no fall, the ZMP criterion, the 180 deg turn
+  kClimb,      // no fall, the soles' height changed by the plan
 };
 
 struct FullRun {

@@ -275,7 +275,8 @@ TEST(WalkScenarios, FastGaitOnTheDrivesPlansWithinThem) {
 // docs/WALKING.md)
 TEST(WalkScenarios, WithoutStabilizerDynamicWalksMissZmpCriterion) {
   ExpectMissesZmpCriterion("walk_fast_no_stabilizer_ideal", kFastDuration);
-  ExpectMissesZmpCriterion("walk_preview_no_stabilizer_ideal", kPreviewDuration);
+  ExpectMissesZmpCriterion("walk_preview_no_stabilizer_ideal",
+                           kPreviewDuration);
 }
 // walk_forward's footsteps (10 of 0.2 m, 0.2 m apart, right first, then the
 // closing one), from the keyframe's feet: the next three are published from

@@ -24,10 +24,11 @@ def md5(path):
 
 
 def test_log_is_byte_identical_to_kubir_run(tmp_path, kubir_exe):
-    subprocess.run([kubir_exe, "run", "walk_fast_ideal", "--duration", str(SHORT),
-                    "--out", str(tmp_path / "cli")], check=True, cwd=ROOT,
-                   capture_output=True)
-    r = kubir.run("walk_fast_ideal", out=str(tmp_path / "py"), duration=SHORT)
+    subprocess.run([kubir_exe, "run", "walk_fast_ideal", "--duration",
+                    str(SHORT), "--out", str(tmp_path / "cli")], check=True,
+                   cwd=ROOT, capture_output=True)
+    r = kubir.run("walk_fast_ideal", out=str(tmp_path / "py"),
+                  duration=SHORT)
     assert md5(tmp_path / "py" / "log.csv") == md5(tmp_path / "cli" /
                                                    "log.csv")
     assert r.folder == str(tmp_path / "py")

@@ -43,9 +43,10 @@ void Register(CLI::App& app) {
       "simulated) and its conclusions checked: DIR/thesis.html");
   cmd->add_option("--out", *out, "Output folder (thesis.html, thesis/)")
       ->required();
-  cmd->add_option("--walk", *walk,
-                  "A finished walk run (e.g. `kubir run walk_forward_ideal`) for the "
-                  "conclusions; default: a short walk_forward_ideal run here");
+  cmd->add_option(
+      "--walk", *walk,
+      "A finished walk run (e.g. `kubir run walk_forward_ideal`) for the "
+      "conclusions; default: a short walk_forward_ideal run here");
   cmd->callback([out, walk] { MakeThesis(*out, *walk); });
 }
 

@@ -66,8 +66,9 @@ struct WalkDemand {
 // summary.json)
 void CheckWalkRun(const std::string& dir);
 
-// the walk run when none is given (--walk): walk_forward_ideal's first two single
-// supports (start 1.3 s, then per step 1.2 s double + 0.5 s single support)
+// the walk run when none is given (--walk): walk_forward_ideal's first two
+// single supports (start 1.3 s, then per step 1.2 s double + 0.5 s single
+// support)
 struct ShortWalk {
   std::string scenario = "walk_forward_ideal";
   double duration = 5.0;  // [s]
