@@ -196,7 +196,7 @@ struct FullRun {
 
 // the plans: walk_forward 10 x 0.2 m, walk_fast 18 x 0.25 m, walk_preview
 // 20 x 0.25 m; turn_in_place 18 x 15 deg as planned from its feet (180.8);
-// stairs 5 x rise; slopes 2 m x sin(angle)
+// stairs 5 x rise; slopes 2 m x sin(angle); rough to x = 2.86 m
 const FullRun kFull[] = {
     {"walk_forward", Goal::kWalk, 2.0},
     {"walk_no_balance", Goal::kWalk, 2.0},
@@ -217,6 +217,7 @@ const FullRun kFull[] = {
     {"stairs_down", Goal::kClimb, -5 * 0.15},
     {"slope_up", Goal::kClimb, 0.100303},     // 2 m x sin 2.875 deg
     {"slope_down", Goal::kClimb, -0.069799},  // 2 m x sin 2 deg
+    {"rough", Goal::kWalk, 2.86},             // the last footholds' x
 };
 // scripts/capability.py's judge_terrain: the height within this of the plan
 constexpr double kClimbTolerance = 0.03;  // [m]
@@ -241,34 +242,22 @@ TEST(DriveScenarios, DISABLED_EveryScenarioInFull) {
     }
     EXPECT_FALSE(s.fell) << s.fall_reason;
     const testing::Csv log = testing::ReadCsv(dir + "/log.csv");
-    switch (f.goal) {
-      case Goal::kWalk:
-        EXPECT_GE(zmp, kMinZmpInside);
-        EXPECT_GE(s.distance_forward, kDistanceShare * f.planned);
-        EXPECT_EQ(log.Phase(log.size() - 1), "stop");
-        break;
-      case Goal::kPushWalk:
-        EXPECT_EQ(log.Phase(log.size() - 1), "stop");
-        EXPECT_GE(s.distance_forward, kDistanceShare * f.planned);
-        break;
-      case Goal::kTurn:
-        EXPECT_GE(zmp, kMinZmpInside);
-        EXPECT_GE(j["walk_end"]["feet_turned_deg"].get<double>(),
-                  kTurnShare * f.planned);
-        break;
-      case Goal::kCommand:
-        EXPECT_GE(zmp, kMinZmpInside);
-        EXPECT_NEAR(j["walk_end"]["feet_turned_deg"].get<double>(), f.planned,
-                    kCommandTurnTolerance);
-        break;
-      case Goal::kClimb:
-        EXPECT_NEAR(j["terrain"]["height_climbed_m"].get<double>(), f.planned,
-                    kClimbTolerance);
-        break;
-      case Goal::kStand:
-      case Goal::kMissesZmp:
-        break;
+    if (f.goal == Goal::kWalk || f.goal == Goal::kTurn ||
+        f.goal == Goal::kCommand)
+      EXPECT_GE(zmp, kMinZmpInside);
+    if (f.goal == Goal::kWalk || f.goal == Goal::kPushWalk) {
+      EXPECT_GE(s.distance_forward, kDistanceShare * f.planned);
+      EXPECT_EQ(log.Phase(log.size() - 1), "stop");
     }
+    const double turned =
+        j.contains("walk_end") ? j["walk_end"].value("feet_turned_deg", 0.0)
+                               : 0;
+    if (f.goal == Goal::kTurn) EXPECT_GE(turned, kTurnShare * f.planned);
+    if (f.goal == Goal::kCommand)
+      EXPECT_NEAR(turned, f.planned, kCommandTurnTolerance);
+    if (f.goal == Goal::kClimb)
+      EXPECT_NEAR(j["terrain"]["height_climbed_m"].get<double>(), f.planned,
+                  kClimbTolerance);
   }
 }
 
