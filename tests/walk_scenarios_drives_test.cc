@@ -249,9 +249,9 @@ TEST(DriveScenarios, DISABLED_EveryScenarioInFull) {
       EXPECT_GE(s.distance_forward, kDistanceShare * f.planned);
       EXPECT_EQ(log.Phase(log.size() - 1), "stop");
     }
-    const double turned =
-        j.contains("walk_end") ? j["walk_end"].value("feet_turned_deg", 0.0)
-                               : 0;
+    const double turned = j.contains("walk_end")
+                              ? j["walk_end"].value("feet_turned_deg", 0.0)
+                              : 0;
     if (f.goal == Goal::kTurn) EXPECT_GE(turned, kTurnShare * f.planned);
     if (f.goal == Goal::kCommand)
       EXPECT_NEAR(turned, f.planned, kCommandTurnTolerance);
