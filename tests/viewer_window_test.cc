@@ -153,8 +153,9 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
                            "1.4 release\n"
                            "1.8 screenshot b.png\n"
                            "1.8 quit\n";
-  const auto r = RunCommand(kXvfb + Kubir() + " view walk_command --out " +
-                            out + " --script " + script + Size());
+  const auto r =
+      RunCommand(kXvfb + Kubir() + " view walk_command_ideal --out " + out +
+                 " --script " + script + Size());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("live log identical"), std::string::npos) << r.out;
 
