@@ -1,4 +1,4 @@
-# drives: ideal -- the ideal-drive comparison variant of walk_fast.yaml; on KUBIR's drives see walk_fast.yaml. Before the split (at 1f1cf1a) this file was walk_fast.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.26 m (ideal 5.26 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_fast.yaml; on KUBIR's drives see walk_fast.yaml. Before the split this file was walk_fast.yaml; measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.26 m (ideal 5.26 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Fast dynamic walk (issue 11: >= 0.4 m/s over >= 4 m): walk_preview with
 # 18 steps of 0.25 m at 0.6 s per step, 0.45 s single and 0.15 s double

@@ -1,4 +1,4 @@
-# drives: ideal -- the ideal-drive comparison variant of walk_preview.yaml; on KUBIR's drives see walk_preview.yaml. Before the split (at 1f1cf1a) this file was walk_preview.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.84 m (ideal 5.43 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_preview.yaml; on KUBIR's drives see walk_preview.yaml. Before the split this file was walk_preview.yaml; measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.84 m (ideal 5.43 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.65 s
 # single, 0.15 s double support), the COM by ZMP preview control on the

@@ -1,4 +1,4 @@
-# drives: ideal -- the ideal-drive comparison variant of walk_push.yaml; on KUBIR's drives see walk_push.yaml. Before the split (at 1f1cf1a) this file was walk_push.yaml, and on dc_motor measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+# drives: ideal -- the ideal-drive comparison variant of walk_push.yaml; on KUBIR's drives see walk_push.yaml. Before the split this file was walk_push.yaml; measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
 drives: ideal
 # walk_forward (same gait, gains and balance settings) with a lateral push:
 # 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
