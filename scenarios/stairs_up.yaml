@@ -44,8 +44,8 @@ controller:
     terrain:
       clearance: 0.05
       lift_fraction: 0.25
-    # the timing as measured (docs/CAPABILITIES.md): the drive plan, with
-    # its 0.8 margin, would stretch it to 8 x
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
     drive_plan:
       enabled: false
     gains:

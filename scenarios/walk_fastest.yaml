@@ -34,8 +34,8 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
-    # the timing as measured (docs/CAPABILITIES.md): the drive plan, with
-    # its 0.8 margin, would stretch it to 8 x
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
     drive_plan:
       enabled: false
     gains:
