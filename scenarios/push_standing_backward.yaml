@@ -1,18 +1,15 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.29 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
-# recovery"): walk_preview's controller standing (no planned steps; one
-# closing step in place ends by 2.9 s), a 0.2 s push of 60 N s backward
-# (-x) on the trunk at 4.0 s (1.5 x the 40 N s the ankle alone recovers).
-# stand_step: when the capture-point command leaves the feet by 2 cm, the
-# foot on the side the capture point went (the less loaded one for a push along
-# the feet) steps where step_adjust puts it and the other closes beside
-# it, the soles lifted 0.10 m; the step timing shortens the double support
-# (to 0.05 s) and the swing (to 0.25 s) when the capture point would run
-# past the landing's reach (docs/WALKING.md, "Step timing"). With step_adjust and stand_step off (the ankle alone,
-# tests/walk_push_recovery_test.cc) the same push tips it over.
+# On KUBIR's drives (dc_motor): standing (walk_preview's controller, no
+# planned steps; the closing step in place ends by 2.9 s), a 0.2 s push of
+# 45 N s backward (-x) on the trunk at 4.0 s, recovered with step_adjust and
+# stand_step on, the drive plan off as in the measurement (with it on the
+# closing step is stretched, and a recovery step is taken at 8 x: every
+# push tried fell). The push lies within the standing limits measured on the
+# drives (docs/CAPABILITIES.md): 39 N s ankle only, 51 N s with
+# stepping. Measured (ca5ebb3's code): no fall; the ankle alone falls at 5.74 s.
+# Ideal (push_standing_backward_ideal.yaml): 60 N s, recovered by stepping.
+drives: dc_motor
 name: push_standing_backward
-description: standing, 60 N s backward push on the trunk at 4 s, recovered by stepping
+description: on the drives - standing, 45 N s backward push on the trunk at 4 s, recovered by stepping
 model: model/scene.xml
 duration: 8.0
 initial:
@@ -39,6 +36,10 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
+    drive_plan:
+      enabled: false
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4
@@ -72,7 +73,7 @@ controller:
 disturbances:
   - type: push
     body: trunk
-    impulse: [-60, 0, 0]
+    impulse: [-45, 0, 0]
     start: 4.0
     duration: 0.2
 outputs:

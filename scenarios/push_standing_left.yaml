@@ -1,19 +1,15 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.97 x, and it falls at 5.14 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Standing push recovery by stepping (issue 13; docs/WALKING.md, "Push
-# recovery"): walk_preview's controller standing (no planned steps; one
-# closing step in place ends by 2.9 s), a 0.2 s push of 69 N s sideways
-# (+y, to the left) on the trunk at 4.0 s: 1.5 x the 46 N s the ankle alone
-# recovers (both feet down); with stepping off it tips the robot over.
-# stand_step steps the pushed foot out, wide (step_adjust.max_width 0.6
-# m), the soles lifted 0.10 m, and closes the other, as many times as the
-# capture point asks (five steps here, about 1 m sideways; standing by
-# 12 s); the step timing shortens the double support (to 0.05 s) and the
-# swing (to 0.25 s) when the capture point would run past the landing's
-# reach (docs/WALKING.md, "Step timing", "Sideways": the pushes between
-# 46 and 72 N s, recovered and not).
+# On KUBIR's drives (dc_motor): standing (walk_preview's controller, no
+# planned steps; the closing step in place ends by 2.9 s), a 0.2 s push of
+# 46 N s to the left (+y) on the trunk at 4.0 s, recovered with step_adjust and
+# stand_step on, the drive plan off as in the measurement (with it on the
+# closing step is stretched, and a recovery step is taken at 8 x: every
+# push tried fell). The push lies within the standing limits measured on the
+# drives (docs/CAPABILITIES.md): 51 N s ankle only, 52 N s with
+# stepping. Measured (ca5ebb3's code): no fall; the ankle alone recovers it too: stepping adds little sideways on the drives.
+# Ideal (push_standing_left_ideal.yaml): 69 N s, recovered by stepping.
+drives: dc_motor
 name: push_standing_left
-description: standing, 69 N s push to the left on the trunk at 4 s, recovered by stepping
+description: on the drives - standing, 46 N s push to the left on the trunk at 4 s, recovered
 model: model/scene.xml
 duration: 12.0
 initial:
@@ -40,6 +36,10 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
+    drive_plan:
+      enabled: false
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4
@@ -73,7 +73,7 @@ controller:
 disturbances:
   - type: push
     body: trunk
-    impulse: [0, 69, 0]
+    impulse: [0, 46, 0]
     start: 4.0
     duration: 0.2
 outputs:

@@ -1,17 +1,16 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and it falls at 10.50 s (pelvis below 0.6 m); on ideal drives it completes; so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Walking push (issue 13; docs/WALKING.md, "Push recovery"): walk_preview
-# (20 x 0.25 m, 0.15 + 0.65 s per step) with step adjustment on, and a
-# 30 N s push along -y on the trunk at 8.1-8.3 s: mid single support of step
-# 8, the right foot swinging, so the push is towards the swing side. Step
-# adjustment moves the right foot's landing out and, at its touchdown,
-# re-bases the reference on the measured state (step_adjust.rebase): the
-# walk goes on to the end. With step_adjust off it falls at 12.84 s, with
-# rebase off at 11.77 s (tests/walk_push_recovery_test.cc).
+# On KUBIR's drives (dc_motor): walk_preview (stretched 4.855 x by the drive
+# plan) with step adjustment on, and a 15 N s push along -y on the trunk at
+# 38.55-38.75 s: 56 % into step 8's single support of the stretched walk
+# (36.96-39.92 s measured), the right foot swinging, so towards the swing
+# side, within the walking-push limit on the drives with stepping (17 N s,
+# docs/CAPABILITIES.md). Measured (ca5ebb3's code): no fall, the walk to its
+# end (3.64 m: the 12 adjusted steps each cut to the drives' bound), ZMP
+# inside 0.974; ideal (push_walk_ideal.yaml): 30 N s at 8.1 s, 5.46 m.
+drives: dc_motor
 name: push_walk
-description: walk_preview, 30 N s sideways push towards the swing side mid single support, step adjustment on
+description: on the drives - walk_preview stretched by the drive plan, 15 N s sideways push towards the swing side mid single support, step adjustment on
 model: model/scene.xml
-duration: 21.0
+duration: 105.2
 initial:
   keyframe: stand
 seed: 1
@@ -63,8 +62,8 @@ controller:
 disturbances:
   - type: push
     body: trunk
-    impulse: [0, -30, 0]
-    start: 8.1
+    impulse: [0, -15, 0]
+    start: 38.55
     duration: 0.2
 outputs:
   log_period: 0.005

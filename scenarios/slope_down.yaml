@@ -1,22 +1,18 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 33 s it covers 0.21 m (ideal 2.88 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Slope down (issue 14): from a landing at 0.54 m, 15 degrees down over
-# 2 m to the floor; walk_forward's 0.2 m steps with the soles turned onto
-# the slope; the robot starts standing on the landing. With MuJoCo's noslip
-# pass (model_overrides; docs/TERRAIN.md) and the swing's descent over 35 %
-# of the swing (terrain.lift_fraction; the sole comes down at up to 1.3 m/s
-# instead of 1.8, the knee overshoots its 15 deg minimum to -5.7 deg instead
-# of -11) it walks down without a fall, the largest stance slip 6.1 mm
-# (14.2 mm with 0.25). The touchdowns wait for the lower foot (0.7 s in
-# all): 33 s lets the stop end.
+# On KUBIR's drives (dc_motor): the steepest slope down measured on the
+# drives (docs/CAPABILITIES.md): 2 deg over 2 m, at 2 x slope_down_ideal's
+# step times (1.6 + 2.4 s), the drive plan off as in the measurement (2.9
+# deg fell). Measured (ca5ebb3's code): no fall, the soles 0.069 m down
+# (planned 0.070), 2.79 m; ideal (slope_down_ideal.yaml: 15 deg, 33 s):
+# 0.536 m down.
+drives: dc_motor
 name: slope_down
-description: 15 degree slope down over 2 m, 0.2 m steps, cubic gait, slow descent of the swing
+description: on the drives - 2 degree slope down over 2 m, 0.2 m steps, cubic gait at 2 x its step times
 model: model/scene.xml
-duration: 33.0
+duration: 66.0
 initial:
   keyframe: stand
 terrain:
-  - {type: slope, angle_deg: -15, start: 0.55, length: 2.0, landing: 1.0, width: 1.6}
+  - {type: slope, angle_deg: -2, start: 0.55, length: 2.0, landing: 1.0, width: 1.6}
 seed: 1
 controller:
   name: walk
@@ -39,8 +35,8 @@ controller:
         - {side: left, x: 2.840, y: 0.10}
         - {side: right, x: 2.840, y: -0.10}
       swing_height: 0.04
-      single_support_time: 0.80
-      double_support_time: 1.20
+      single_support_time: 1.6
+      double_support_time: 2.4
       start_hold: 0.3
       start_time: 1.0
       stop_time: 0.8
@@ -53,6 +49,10 @@ controller:
     terrain:
       clearance: 0.05
       lift_fraction: 0.35
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
+    drive_plan:
+      enabled: false
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

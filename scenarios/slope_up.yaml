@@ -1,26 +1,17 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 32 s it covers 0.17 m (ideal 2.85 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Slope up (issue 14): 15 degrees over 2 m (0.54 m up), then a landing;
-# 0.2 m steps (placed so that no sole lies across the slope's ends) with the soles turned onto the
-# slope, the pelvis following the stance foot's ground. Met (docs/TERRAIN.md):
-# no fall, the largest stance slip 4.3 mm. Three things make it: MuJoCo's
-# noslip pass (model_overrides: the soft friction constraints let a sole
-# creep 1.2-1.7 cm per stance at a force well inside the friction cone), and
-# the landing replan with the footholds kept (terrain.keep_footholds: each
-# landing fell 6 mm further short, 6 cm at the top, a heel on the ramp's edge),
-# and, since issue 27 (the F/T sensors read one step old), landing.force_gain
-# 1e-4: the flat walks' 2e-4 drove every ramp landing's 2.4-3.9 kN impact to
-# the 1 cm limit within 20 ms, lifting the landed foot and rolling the pelvis
-# (fell at 22.7 s; with 1e-4 it walks with F/T latency up to 5 steps, 5 N of
-# noise, 500 Hz control, initial joint noise; docs/TERRAIN.md, "Slopes").
+# On KUBIR's drives (dc_motor): the steepest slope up measured on the drives
+# (docs/CAPABILITIES.md): 2.875 deg over 2 m, at 2 x slope_up_ideal's step
+# times (1.6 + 2.4 s), the drive plan off as in the measurement (3.75 deg
+# fell). Measured (ca5ebb3's code): no fall, the soles 0.101 m up (planned
+# 0.100), 2.77 m; ideal (slope_up_ideal.yaml: 15 deg, 32 s): 0.536 m up.
+drives: dc_motor
 name: slope_up
-description: 15 degree slope up over 2 m, 0.2 m steps, cubic gait
+description: on the drives - 2.875 degree slope up over 2 m, 0.2 m steps, cubic gait at 2 x its step times
 model: model/scene.xml
-duration: 32.0
+duration: 64.0
 initial:
   keyframe: stand
 terrain:
-  - {type: slope, angle_deg: 15, start: 0.55, length: 2.0, landing: 1.5, width: 1.6}
+  - {type: slope, angle_deg: 2.875, start: 0.55, length: 2.0, landing: 1.5, width: 1.6}
 seed: 1
 controller:
   name: walk
@@ -43,8 +34,8 @@ controller:
         - {side: left, x: 2.840, y: 0.10}
         - {side: right, x: 2.840, y: -0.10}
       swing_height: 0.04
-      single_support_time: 0.80
-      double_support_time: 1.20
+      single_support_time: 1.6
+      double_support_time: 2.4
       start_hold: 0.3
       start_time: 1.0
       stop_time: 0.8
@@ -58,6 +49,10 @@ controller:
       clearance: 0.05
       lift_fraction: 0.25
       keep_footholds: true
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
+    drive_plan:
+      enabled: false
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

@@ -1,22 +1,15 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.61 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Stairs down (issue 14): from a landing at 0.75 m, 5 steps of 0.15 m
-# rise and 0.30 m run down to the floor, step-to (the right foot leads, the
-# left joins it on every tread; 0.8 + 1.6 s per step, the pelvis 6 cm
-# lower than on the flat, as stairs_up), walk_forward's gait and stabilizer;
-# the robot starts standing on the landing. Each leading foot takes the
-# pelvis down to its lower tread in its own swing
-# (terrain.step_down_share: 1): with the pelvis held at the stance's level
-# the leg did not reach the tread below, the leg IK's nearest pose pulled
-# the foot back and its heel face hung on the edge above (538 samples).
-# The landing control may move the legs' lengths apart by 2 cm
-# (landing.limit; the flat walk's 1 cm left the leading foot 5-8 mm above
-# its tread while the COM moved over it, and the robot fell). It meets the
-# issue's criterion (docs/TERRAIN.md).
+# On KUBIR's drives (dc_motor): stairs_down_ideal's 5 stairs of 0.15 m down,
+# step-to; no time scale up to 8 fits the drive plan's prediction
+# (drive_plan.feasible false), so it walks at 8 x (0.8 + 1.6 s -> 6.4 +
+# 12.8 s), the duration the whole plan. Measured (ca5ebb3's code): no fall,
+# the soles 0.749 m down (planned 0.75), ZMP inside 1.000. At 1 x and 2 x
+# its times even 0.02 m stairs fell (docs/CAPABILITIES.md); ideal
+# (stairs_down_ideal.yaml, 28 s): 0.750 m down.
+drives: dc_motor
 name: stairs_down
-description: 5 stairs of 0.15 m down, step-to, cubic gait
+description: on the drives - 5 stairs of 0.15 m down, step-to, cubic gait at 8 x its step times
 model: model/scene.xml
-duration: 28.0
+duration: 226.0
 initial:
   keyframe: stand
 terrain:

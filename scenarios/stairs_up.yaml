@@ -1,21 +1,18 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 28 s it covers 0.02 m (ideal 1.54 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Stairs up (issue 14): 5 steps of 0.15 m rise and 0.30 m run, then a
-# landing, climbed step-to (both feet on every tread: the right foot leads,
-# the left joins it; 1.6 s double supports, the pelvis 6 cm lower than on
-# the flat for the trailing leg's reach),
-# walk_forward's static gait and stabilizer. The walk
-# controller knows the terrain from the model's terrain_* geoms
-# (controllers/walk/terrain_steps.h): footholds, pelvis level, swing apex
-# 5 cm above the step edge. docs/TERRAIN.md has what it gives.
+# On KUBIR's drives (dc_motor): the highest stair measured on the drives
+# (docs/CAPABILITIES.md): 5 stairs of 0.08125 m up, step-to, at 2 x
+# stairs_up_ideal's step times (1.6 + 3.2 s), the drive plan off as in the
+# measurement (0.09 m fell). Measured (ca5ebb3's code): no fall, the soles
+# 0.406 m up (planned 0.406), 1.41 m; ideal (stairs_up_ideal.yaml: 0.15 m
+# stairs, 28 s): 0.750 m up.
+drives: dc_motor
 name: stairs_up
-description: 5 stairs of 0.15 m up, step-to, cubic gait
+description: on the drives - 5 stairs of 0.08125 m up, step-to, cubic gait at 2 x its step times
 model: model/scene.xml
-duration: 28.0
+duration: 56.0
 initial:
   keyframe: stand
 terrain:
-  - {type: stairs, start: 0.2, rise: 0.15, run: 0.30, count: 5, landing: 1.0, width: 1.6}
+  - {type: stairs, start: 0.2, rise: 0.08125, run: 0.30, count: 5, landing: 1.0, width: 1.6}
 seed: 1
 controller:
   name: walk
@@ -33,8 +30,8 @@ controller:
         - {side: right, x: 1.510, y: -0.10}
         - {side: left, x: 1.510, y: 0.10}
       swing_height: 0.04
-      single_support_time: 0.80
-      double_support_time: 1.60
+      single_support_time: 1.6
+      double_support_time: 3.2
       start_hold: 0.3
       start_time: 1.0
       stop_time: 0.8
@@ -47,6 +44,10 @@ controller:
     terrain:
       clearance: 0.05
       lift_fraction: 0.25
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
+    drive_plan:
+      enabled: false
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

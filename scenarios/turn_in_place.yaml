@@ -1,13 +1,14 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 1.91 x, and in the shipped 40 s it covers -0.05 m (ideal -0.02 m), turns 114 deg (ideal 181 deg); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Turn in place: 18 steps of 0 m with turn_deg 15 (each footprint 15 deg past
-# the heading midway between the feet, so the heading grows by 10 deg a step),
-# then a closing step: 180.8 deg planned; otherwise walk_forward's gait and
-# gains. docs/WALKING.md has the heading reached.
+# On KUBIR's drives (dc_motor): turn_in_place_ideal's 180 deg turn on the spot
+# in 18 steps of 15 deg; the drive plan stretches its step times 1.913 x
+# (0.7 + 1.2 s -> 1.34 + 2.30 s), the duration the whole stretched plan.
+# Measured (ca5ebb3's code): no fall, the soles turned 205.5 deg (planned
+# 180.8), 0.05 m off the spot, ZMP inside 1.000; ideal
+# (turn_in_place_ideal.yaml, 40 s): 181.0 deg, 0.02 m.
+drives: dc_motor
 name: turn_in_place
-description: turn in place by 180 deg, 18 steps through the waist yaw joints
+description: on the drives - turn in place by 180 deg, 18 steps through the waist yaw joints, stretched by the drive plan
 model: model/scene.xml
-duration: 40.0
+duration: 78.7
 initial:
   keyframe: stand
 seed: 1

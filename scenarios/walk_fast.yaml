@@ -1,14 +1,13 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.26 m (ideal 5.26 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Fast dynamic walk (issue 11: >= 0.4 m/s over >= 4 m): walk_preview with
-# 18 steps of 0.25 m at 0.6 s per step, 0.45 s single and 0.15 s double
-# support (0.42 m/s planned; the feet land long, so about 0.46 m/s). The
-# issue's example split, 0.5 s + 0.1 s, misses the ZMP criterion
-# (docs/WALKING.md). No motor limit changed.
+# On KUBIR's drives (dc_motor): walk_fast_ideal's ZMP-preview gait, 18 steps
+# of 0.25 m; the drive plan stretches its step times 7.144 x (0.45 + 0.15 s
+# -> 3.21 + 1.07 s), the duration the whole stretched plan. Measured
+# (ca5ebb3's code): no fall, 4.33 m, cruise 0.057 m/s, ZMP inside 1.000;
+# ideal (walk_fast_ideal.yaml, 15 s): 5.26 m, 0.485 m/s, 0.998.
+drives: dc_motor
 name: walk_fast
-description: 18 steps of 0.25 m at 0.6 s per step (0.45 s single, 0.15 s double support), ZMP preview control
+description: on the drives - 18 steps of 0.25 m, walk_fast's ZMP preview gait stretched by the drive plan
 model: model/scene.xml
-duration: 15.0
+duration: 109.6
 initial:
   keyframe: stand
 seed: 1

@@ -1,12 +1,13 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 7.14 x, and in the shipped 15 s it covers 0.28 m (ideal 5.33 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# walk_fast with the stabilizer off (balance.enabled: false; the gait, PD
-# gains, feed-forward, landing control and footstep replanning as they
-# are): it misses the ZMP criterion (docs/WALKING.md).
+# On KUBIR's drives (dc_motor): walk_fast with the stabilizer off
+# (balance.enabled: false), stretched 7.144 x by the drive plan as walk_fast:
+# it misses the ZMP criterion. Measured (ca5ebb3's code): no fall, 4.40 m,
+# ZMP inside 0.523 (< 0.98); ideal (walk_fast_no_stabilizer_ideal.yaml):
+# 5.33 m, 0.834.
+drives: dc_motor
 name: walk_fast_no_stabilizer
-description: walk_fast with the stabilizer off (balance.enabled false)
+description: on the drives - walk_fast with the stabilizer off (balance.enabled false)
 model: model/scene.xml
-duration: 15.0
+duration: 109.6
 initial:
   keyframe: stand
 seed: 1

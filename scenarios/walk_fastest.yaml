@@ -1,14 +1,15 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 13 s it covers 0.17 m (ideal 6.58 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# The fastest walk found that meets issue 11's criteria: walk_preview with
-# 18 steps of 0.3 m (the longest gait.step_length) at 0.5 s per step, 0.35 s
-# single and 0.15 s double support (0.6 m/s planned, about 0.64 m/s
-# measured). The search and what limits it: docs/WALKING.md. No motor limit
-# changed.
+# On KUBIR's drives (dc_motor): KUBIR's fastest sustained walk, walk_drives.yaml's
+# gait and pace (docs/CAPABILITIES.md): walk_fast's preview gait, 8 steps of
+# 0.2 m at 2.83 x its step times (1.27 + 0.42 s), the drive plan off (the
+# searched timing as it is). Measured (ca5ebb3's code): no fall, 1.52 m,
+# cruise 0.110 m/s, ZMP inside 0.980 (18 steps at this pace: 0.979, short of
+# the criterion); ideal (walk_fastest_ideal.yaml: 18 steps of 0.3 m at 0.5
+# s): 6.58 m, 0.677 m/s, 0.991.
+drives: dc_motor
 name: walk_fastest
-description: 18 steps of 0.3 m at 0.5 s per step (0.35 s single, 0.15 s double support), ZMP preview control
+description: on the drives - KUBIR's fastest sustained walk, 8 steps of 0.2 m at 2.83 x walk_fast's step times (1.27 s single, 0.42 s double support)
 model: model/scene.xml
-duration: 13.0
+duration: 20.374
 initial:
   keyframe: stand
 seed: 1
@@ -17,12 +18,12 @@ controller:
   params:
     gait:
       generator: preview
-      steps: 18
-      step_length: 0.3
+      steps: 8
+      step_length: 0.2
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.35
-      double_support_time: 0.15
+      single_support_time: 1.272792
+      double_support_time: 0.424264
       turn_deg: 0
       start_hold: 0.3
       start_time: 1.0
@@ -33,6 +34,10 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
+    # the drive plan off, as in the measurement (docs/CAPABILITIES.md; the
+    # header says why): the timing as written is what the drives follow
+    drive_plan:
+      enabled: false
     gains:
       screw_kp: 8.0e5
       screw_kd: 6.0e4

@@ -1,14 +1,15 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Forward walk: 10 steps of 0.2 m and a closing step, statically stable
-# (COM over the support foot in double support, then lift / swing / place),
-# with the balance loop on: the robot's capture point tracks the gait's
-# pendulum reference through the ankle torques (lateral), and the trunk is
-# levelled by the stance waist roll. docs/WALKING.md explains every parameter.
+# On KUBIR's drives (dc_motor; issue 28): walk_forward_ideal's walk, 10 steps of
+# 0.2 m and a closing step, statically stable, with the balance loop on; the
+# walk's drive plan (on by default, docs/WALKING.md "Walking within the drives")
+# stretches its step times 5.315 x (0.5 + 1.2 s -> 2.66 + 6.38 s), the
+# duration the whole stretched plan. Measured (ca5ebb3's code): no fall, 2.06 m,
+# cruise 0.023 m/s, ZMP inside 1.000 of the planned single support; ideal
+# (walk_forward_ideal.yaml, 24 s): 2.04 m, 0.118 m/s, 1.000.
+drives: dc_motor
 name: walk_forward
-description: 10 steps forward (0.2 m), cubic gait with ZMP balance control
+description: on the drives - 10 steps forward (0.2 m), cubic gait with ZMP balance control, stretched by the drive plan
 model: model/scene.xml
-duration: 24.0
+duration: 127.3
 initial:
   keyframe: stand
 seed: 1

@@ -1,11 +1,13 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# walk_forward with the balance loop OFF (balance.enabled: false), to compare:
-# the same gait, gains and landing control. docs/WALKING.md has both runs.
+# On KUBIR's drives (dc_motor): walk_forward with the balance loop OFF
+# (balance.enabled: false), to compare: the same gait, gains and landing
+# control; the drive plan stretches it 5.315 x, as walk_forward. Measured
+# (ca5ebb3's code): no fall, 2.00 m, cruise 0.021 m/s, ZMP inside 1.000; ideal
+# (walk_no_balance_ideal.yaml, 24 s): 2.04 m, 0.118 m/s, 1.000.
+drives: dc_motor
 name: walk_no_balance
-description: walk_forward with the balance loop off (comparison)
+description: on the drives - walk_forward with the balance loop off (comparison)
 model: model/scene.xml
-duration: 24.0
+duration: 127.3
 initial:
   keyframe: stand
 seed: 1

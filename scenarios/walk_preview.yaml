@@ -1,14 +1,14 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.84 m (ideal 5.43 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# Dynamic walk (issue 11): 20 steps of 0.25 m at 0.8 s per step (0.65 s
-# single, 0.15 s double support), the COM by ZMP preview control on the
-# cart-table model (gait.generator: preview); the footsteps after each
-# touchdown move by its measured landing error (landing.replan); otherwise
-# walk_forward's gains and stabilizer. docs/WALKING.md has what it gives.
+# On KUBIR's drives (dc_motor): walk_preview_ideal's walk, 20 steps of 0.25 m
+# by ZMP preview control with the footsteps replanned from each landing; the
+# drive plan stretches its step times 4.855 x (0.65 + 0.15 s -> 3.16 +
+# 0.73 s), the duration the whole stretched plan. Measured (ca5ebb3's code):
+# no fall, 4.69 m, cruise 0.059 m/s, ZMP inside 0.985; ideal
+# (walk_preview_ideal.yaml, 21 s): 5.43 m, 0.338 m/s, 0.995.
+drives: dc_motor
 name: walk_preview
-description: 20 steps of 0.25 m at 0.8 s per step, ZMP preview control
+description: on the drives - 20 steps of 0.25 m, ZMP preview control, stretched by the drive plan
 model: model/scene.xml
-duration: 21.0
+duration: 105.2
 initial:
   keyframe: stand
 seed: 1

@@ -1,13 +1,13 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 4.86 x, and in the shipped 21 s it covers 0.85 m (ideal 5.51 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# walk_preview with the stabilizer off (balance.enabled: false; the gait,
-# PD gains, feed-forward, landing control and footstep replanning as they
-# are): it misses the ZMP criterion (docs/WALKING.md; with 0.6 s single and
-# 0.2 s double support both walks meet it, so walk_preview uses 0.65 + 0.15).
+# On KUBIR's drives (dc_motor): walk_preview with the stabilizer off
+# (balance.enabled: false), stretched 4.855 x as walk_preview: it misses the
+# ZMP criterion, and on the drives it falls. Measured (ca5ebb3's code): fell
+# at 36.81 s after 0.54 m, ZMP inside 0.316; ideal
+# (walk_preview_no_stabilizer_ideal.yaml): no fall, 5.51 m, 0.935.
+drives: dc_motor
 name: walk_preview_no_stabilizer
-description: walk_preview with the stabilizer off (balance.enabled false)
+description: on the drives - walk_preview with the stabilizer off (balance.enabled false)
 model: model/scene.xml
-duration: 21.0
+duration: 105.2
 initial:
   keyframe: stand
 seed: 1

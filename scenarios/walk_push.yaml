@@ -1,14 +1,15 @@
-# drives: ideal -- measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): its drive plan stretches the step times 5.32 x, and in the shipped 24 s it covers 0.23 m (ideal 2.04 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
-drives: ideal
-# walk_forward (same gait, gains and balance settings) with a lateral push:
-# 60 N along +y for 0.2 s on the trunk at t = 12.1 s, the middle of the 7th
-# double support. With the balance loop off the same push tips the robot
-# over (fall at 15.4 s). docs/WALKING.md lists the push times and forces the
-# gait survives with the loop on and off.
+# On KUBIR's drives (dc_motor): walk_forward (its gait stretched 5.315 x by
+# the drive plan) with a lateral push of 50 N along +y for 0.2 s (10 N s)
+# on the trunk at 63.45 s, the middle of the 7th double support of the
+# stretched walk (60.40-66.81 s measured): the smallest walking-push limit on
+# the drives is 11 N s (ankle only, docs/CAPABILITIES.md). Measured
+# (ca5ebb3's code): no fall, the walk to its end, 2.04 m, ZMP inside 1.000;
+# ideal (walk_push_ideal.yaml): 60 N (12 N s) at 12.1 s, 2.04 m.
+drives: dc_motor
 name: walk_push
-description: walk_forward with a lateral push on the trunk mid-walk
+description: on the drives - walk_forward with a lateral push on the trunk mid-walk
 model: model/scene.xml
-duration: 24.0
+duration: 127.3
 initial:
   keyframe: stand
 seed: 1
@@ -56,8 +57,8 @@ controller:
 disturbances:
   - type: push
     body: trunk
-    force: [0, 60, 0]
-    start: 12.1
+    force: [0, 50, 0]
+    start: 63.45
     duration: 0.2
 outputs:
   log_period: 0.005

@@ -153,8 +153,9 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
                            "1.4 release\n"
                            "1.8 screenshot b.png\n"
                            "1.8 quit\n";
-  const auto r = RunCommand(kXvfb + Kubir() + " view walk_command --out " +
-                            out + " --script " + script + Size());
+  const auto r =
+      RunCommand(kXvfb + Kubir() + " view walk_command_ideal --out " + out +
+                 " --script " + script + Size());
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("live log identical"), std::string::npos) << r.out;
 
@@ -165,8 +166,9 @@ TEST(ViewerWindow, ScriptedWalkWithPushAndDrag) {
 
   // the push: the pelvis left of where the same walk without it is
   const std::string base = TestOutDir("viewer", "window_walk_base");
-  ASSERT_EQ(RunKubir("run walk_command --duration 1.1 --out " + base).status,
-            0);
+  ASSERT_EQ(
+      RunKubir("run walk_command_ideal --duration 1.1 --out " + base).status,
+      0);
   const auto live = ReadCsv(out + "/" + kLiveLog);
   const auto ref = ReadCsv(base + "/" + kLog);
   const size_t row = 200;  // 1.0 s at 5 ms

@@ -1,0 +1,61 @@
+# drives: ideal -- the ideal-drive comparison variant of walk_fastest.yaml; on KUBIR's drives see walk_fastest.yaml. Before the split this file was walk_fastest.yaml; measured at 1f1cf1a with drives: dc_motor (KUBIR's own; docs/WALKING.md "Walking within the drives"): no time scale up to 8 fits its drives (drive_plan.feasible false; walked at 8 x), and in the shipped 13 s it covers 0.17 m (ideal 6.58 m); so its goal needs ideal drives. KUBIR's fastest sustained walk on its drives is walk_drives.yaml (docs/CAPABILITIES.md).
+drives: ideal
+# The fastest walk found that meets issue 11's criteria: walk_preview with
+# 18 steps of 0.3 m (the longest gait.step_length) at 0.5 s per step, 0.35 s
+# single and 0.15 s double support (0.6 m/s planned, about 0.64 m/s
+# measured). The search and what limits it: docs/WALKING.md. No motor limit
+# changed.
+name: walk_fastest_ideal
+description: 18 steps of 0.3 m at 0.5 s per step (0.35 s single, 0.15 s double support), ZMP preview control
+model: model/scene.xml
+duration: 13.0
+initial:
+  keyframe: stand
+seed: 1
+controller:
+  name: walk
+  params:
+    gait:
+      generator: preview
+      steps: 18
+      step_length: 0.3
+      step_width: 0.20
+      swing_height: 0.04
+      single_support_time: 0.35
+      double_support_time: 0.15
+      turn_deg: 0
+      start_hold: 0.3
+      start_time: 1.0
+      stop_time: 0.8
+      pelvis_drop: 0.03
+      com_shift: 1.0
+      com_profile: hermite2
+      knee_min_deg: 15
+      swing_lift_fraction: 0.05
+      land_depth: 0.0
+    gains:
+      screw_kp: 8.0e5
+      screw_kd: 6.0e4
+      leg_kp: 6000
+      leg_kd: 300
+      feedforward: 1.0
+    landing:
+      force_gain: 2.0e-4
+      relax_time: 0.3
+      limit: 0.01
+      replan: true
+    balance:
+      enabled: true
+      capture_gain: 1.0
+      ankle_share: 0.7
+      ankle_pitch: true
+      double_support: true
+      com_kp: 2.4
+      com_kd: 0.7
+      zmp_margin: 0.02
+      roll_kp: 0.5
+      waist_limit_deg: 6
+outputs:
+  log_period: 0.005
+fall:
+  pelvis_min_height: 0.6
