@@ -80,6 +80,26 @@ rows:
     measured: 10 min walked, no fall, no winding at its maximum (waist roll 131.9 C peak, steady state 280 C, at 155 C after 14.7 min extrapolated)
     measure: scripts/capability.py thermal --base walk_fast --out DIR --length 0.2 --scale 3.437239 --minutes 10
 
+  - name: design_0_4_walk
+    row: what KUBIR needs for 0.4 m/s (the design study), 8 steps
+    kind: walk
+    base: scenarios/walk_0_4_design.yaml
+    set: {drives: dc_motor}
+    figure: {step_length: 0.25, time_scale: 1, steps: 8}
+    expect: fails
+    measured: no design found; the best, RE 50 24 V at 48 V on the leg screws (4.8:1, 6 mm) and an RE 40 waist roll, walks 0.403 m/s without a fall or a voltage limit but misses the ZMP criterion (0.964)
+    measure: build/kubir run scenarios/walk_0_4_design.yaml --out DIR (and scripts/drive_demand.py on its ideal-drive twin)
+
+  - name: design_0_4_thermal
+    row: what KUBIR needs for 0.4 m/s, 10 minutes
+    kind: thermal
+    base: scenarios/walk_0_4_design.yaml
+    set: {drives: dc_motor}
+    figure: {step_length: 0.25, time_scale: 1, minutes: 10}
+    short: {minutes: 0.25}
+    measured: 10 min walked (917 steps, 241 m, 0.402 m/s cruise), no fall, no winding at its maximum (thighs 97.6 C of 125 C, at it after 17.7 min extrapolated)
+    measure: scripts/capability.py thermal --base scenarios/walk_0_4_design.yaml --out DIR --length 0.25 --scale 1 --minutes 10
+
   - name: push_standing_ankle
     row: push recovery standing, ankle only
     kind: push
