@@ -1,32 +1,40 @@
-# What KUBIR needs for 0.4 m/s (issue 28, docs/CAPABILITIES.md "What KUBIR
-# needs for 0.4 m/s"): walk_fast's ZMP-preview gait, 0.25 m steps at 1.09 x
-# its step times (0.654 s a step), on drives redesigned from the catalogue
-# (model/motors.csv; sources model/README.md "Drives"), chosen with
-# scripts/drive_demand.py from the same gait on ideal drives:
-# - the six leg-pitch screws: maxon RE 50 200 W 24 V (578296) at a 48 V
-#   supply (the ADS 50/5 amplifier's range ends at 50 V), current limit
-#   42.1 A (4 x its 405 mN m / kM), GP 32 4.8:1 gearhead, 6 mm lead;
-# - the waist roll: RE 40 24 V (148867, the knee's motor) at 24 V, 23.4 A.
-# The rest is KUBIR's. Added motor mass (reported, not on the links): 2 x
-# (1100 - 340) g thighs + 4 x (1100 - 480) g knees and ankles + 2 x
-# (480 - 340) g waist roll = 4.28 kg.
-# Measured at ca5ebb3 + branch answer28 (8 steps, this file): no fall, cruise
-# 0.403 m/s, no drive at its voltage line, the thighs at their current limit
-# 2.4 % of the steps; but the model ZMP >= 1 cm inside for 0.964 of the
-# planned single support (< 0.98): the capability walk criterion is missed.
-# 10 minutes (917 steps, `capability.py thermal --base THIS --length 0.25
-# --scale 1 --minutes 10`): no fall, 241 m, cruise 0.402 m/s, no winding at
-# its maximum (thighs 97.6 C peak of 125 C; at it after 17.7 min
-# extrapolated), ZMP 0.969. As built (no overrides) this gait falls at
-# 3.89 s; on ideal drives it walks 0.432 m/s, ZMP 0.999.
+# What KUBIR needs for 0.4 m/s (issue 28; docs/CAPABILITIES.md "What KUBIR
+# needs for 0.4 m/s", which has the commands): walk_fast's ZMP-preview gait,
+# 8 steps of 0.25 m at 0.467 s single + 0.175 s double support (0.642 s a
+# step; walk_fast's 0.45 + 0.15 s), the walk's drive plan off, on KUBIR's
+# drives (dc_motor) with these changed, every motor from the catalogue
+# (model/motors.csv; sources: model/README.md "Drives"):
+# - the six leg-pitch screws: maxon RE 50 200 W 24 V (578296) in place of
+#   the RE 35 (thighs) and RE 40 (knees, ankle pitch), current limit 42.1 A
+#   (4 x its 405 mN m / kM, the model's rule); thighs at 48 V with a 4.8:1
+#   GP 32 gearhead and a 6 mm lead; knees and ankle pitch at 46.69 V with a
+#   3.7:1 gearhead and a 5.593 mm lead (scenarios/optimize/walk_0_4.yaml's
+#   pick; the supply stays inside the ADS 50/5 amplifier's 12-50 V);
+# - the waist roll: RE 40 24 V (148867, KUBIR's knee motor) at 24 V, 23.4 A,
+#   in place of the RE 35 15 V.
+# Added motor mass (reported, not on the links): 2 x 760 g (thighs) +
+# 4 x 620 g (knees, ankles) + 2 x 140 g (waist roll) = 4.28 kg.
+# Measured at ca5ebb3 + branch answer28 (gcc RelWithDebInfo):
+# - this file: sustained (scripts/capability.py's criterion): no fall,
+#   2.12 m, cruise 0.405 m/s, model ZMP >= 1 cm inside for 0.983 of the
+#   planned single support, no drive at its voltage line;
+# - 10 minutes (`capability.py thermal --base THIS --length 0.25 --scale 1
+#   --minutes 10`): 935 steps, no fall, 246.5 m, cruise 0.411 m/s, ZMP
+#   0.992, no winding at its maximum: thighs 102.0 C peak (RE 50: 125 C),
+#   knees 92.7 C, waist roll 66.5 C (RE 40: 155 C); the thighs would reach
+#   125 C after 16.0 min (extrapolated), the knees after 20 min.
+# The ZMP criterion is at its edge: the same design with the knee supply and
+# lead rounded to 46.7 V and 5.6 mm gives 0.909 (docs/CAPABILITIES.md).
 drives: dc_motor
 drive_overrides:
-  screw: {motor: RE50_578296, supply_voltage: 48, current_limit: 42.1, gearhead: 4.8, screw_lead: 0.006}
+  thigh: {motor: RE50_578296, supply_voltage: 48, current_limit: 42.1, gearhead: 4.8, screw_lead: 0.006}
+  knee: {motor: RE50_578296, supply_voltage: 46.693643794286814, current_limit: 42.1, gearhead: 3.7, screw_lead: 0.005593415127063189}
+  ankle_pitch: {motor: RE50_578296, supply_voltage: 46.693643794286814, current_limit: 42.1, gearhead: 3.7, screw_lead: 0.005593415127063189}
   waist_roll: {motor: RE40_148867, supply_voltage: 24, current_limit: 23.4}
 name: walk_0_4_design
-description: walk_fast's gait on a redesigned KUBIR (RE 50 24 V leg-pitch motors at 48 V, 4.8:1 gearheads, 6 mm leads, RE 40 waist roll), 8 steps of 0.25 m at 1.09 x walk_fast's step times (0.4905 s single, 0.1635 s double support)
+description: walk_fast's gait at 0.4 m/s on a redesigned KUBIR (RE 50 200 W 24 V on the six leg screws - thighs 48 V, 4.8:1, 6 mm; knees and ankles 46.7 V, 3.7:1, 5.59 mm - and an RE 40 waist roll), 8 steps of 0.25 m at 0.467 s single and 0.175 s double support
 model: model/scene.xml
-duration: 10.986
+duration: 14
 initial:
   keyframe: stand
 seed: 1
@@ -39,8 +47,8 @@ controller:
       step_length: 0.25
       step_width: 0.20
       swing_height: 0.04
-      single_support_time: 0.4905
-      double_support_time: 0.1635
+      single_support_time: 0.4671405987931506
+      double_support_time: 0.17456121305819078
       turn_deg: 0
       start_hold: 0.3
       start_time: 1.0
@@ -51,8 +59,6 @@ controller:
       knee_min_deg: 15
       swing_lift_fraction: 0.05
       land_depth: 0.0
-    # the walk's drive plan off: the timing is the design's target, as in
-    # docs/CAPABILITIES.md's searches (with it on, the walk would stretch it)
     drive_plan:
       enabled: false
     gains:
@@ -79,5 +85,6 @@ controller:
       waist_limit_deg: 6
 outputs:
   log_period: 0.005
+  model_mjb: false
 fall:
   pelvis_min_height: 0.6

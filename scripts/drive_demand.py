@@ -126,14 +126,6 @@ def read_series(run, acts, joints):
     return t, series, dx / (t1 - t0)
 
 
-def steady(m, i2, ambient):
-    k = (m["Rth1"] + m["Rth2"]) * m["R25"] * i2
-    den = 1 - k * capability.COPPER_ALPHA
-    if den <= 0:
-        return math.inf
-    return (ambient + k * (1 - capability.COPPER_ALPHA * capability.AMBIENT)) / den
-
-
 def evaluate(a, arm0, series, m, supply, i_lim, k):
     """one actuator on one design: the figures over the cruise"""
     d = a["drive"]
@@ -152,15 +144,15 @@ def evaluate(a, arm0, series, m, supply, i_lim, k):
     for v, q2, u in zip(vel, acc, ctrl):
         clamped += u <= lo or u >= hi
         f = gear * u + (arm - arm0) * q2
-        uu = f / (k * gear)
+        u_design = f / (k * gear)
         w = ratio * v
-        big = uu * eta_m / eta if uu * w >= 0 else uu * eta * eta_m
-        cur = (big + kM * i0 * max(-1.0, min(1.0, w))) / kM
+        shaft = u_design * eta_m / eta if u_design * w >= 0 else u_design * eta * eta_m
+        cur = (shaft + kM * i0 * max(-1.0, min(1.0, w))) / kM
         currents.append(cur)
         speeds.append(w)
         i2 += cur * cur
     i2 /= n
-    t_ss = steady(m, i2, amb)
+    t_ss = capability.steady_winding(i2, m["R25"], m["Rth1"] + m["Rth2"], amb)
     r_hot = m["R25"] * (1 + capability.COPPER_ALPHA * (min(t_ss, t_max) - capability.AMBIENT))
     out_v = out_i = 0
     v_need = []

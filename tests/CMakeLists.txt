@@ -117,6 +117,15 @@ add_test(NAME scripts_capability
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(scripts_capability PROPERTIES TIMEOUT 60)
 
+# ---- scripts/drive_demand.py's relations (tests/scripts_drive_demand_test.py):
+# a screw drive on made-up series by hand, the candidates, the model reader on
+# a 0.1 s run of `stand` (docs/CAPABILITIES.md "What KUBIR needs for 0.4 m/s")
+add_test(NAME scripts_drive_demand
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts_drive_demand_test.py
+    $<TARGET_FILE:kubir>
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(scripts_drive_demand PROPERTIES TIMEOUT 60)
+
 # ---- the capability table's rows hold (scenarios/capability/rows.yaml,
 # docs/CAPABILITIES.md): every row with a `short` check run at its recorded
 # figure, shortened (fewer steps, a quarter minute of the long walk); the

@@ -81,14 +81,13 @@ rows:
     measure: scripts/capability.py thermal --base walk_fast --out DIR --length 0.2 --scale 3.437239 --minutes 10
 
   - name: design_0_4_walk
-    row: what KUBIR needs for 0.4 m/s (the design study), 8 steps
+    row: what KUBIR needs for 0.4 m/s (the design study), sustained walk
     kind: walk
     base: scenarios/walk_0_4_design.yaml
     set: {drives: dc_motor}
     figure: {step_length: 0.25, time_scale: 1, steps: 8}
-    expect: fails
-    measured: no design found; the best, RE 50 24 V at 48 V on the leg screws (4.8:1, 6 mm) and an RE 40 waist roll, walks 0.403 m/s without a fall or a voltage limit but misses the ZMP criterion (0.964)
-    measure: build/kubir run scenarios/walk_0_4_design.yaml --out DIR (and scripts/drive_demand.py on its ideal-drive twin)
+    measured: sustained, cruise 0.405 m/s, ZMP inside 0.983, no drive at its voltage line (RE 50 at 48 / 46.7 V on the six leg screws, thighs 4.8:1 and 6 mm, knees and ankles 3.7:1 and 5.59 mm; RE 40 waist roll)
+    measure: scripts/drive_demand.py on the gait's ideal-drive run, then build/kubir optimize scenarios/optimize/walk_0_4.yaml --out DIR --jobs 1 (docs/CAPABILITIES.md "What KUBIR needs for 0.4 m/s")
 
   - name: design_0_4_thermal
     row: what KUBIR needs for 0.4 m/s, 10 minutes
@@ -97,7 +96,7 @@ rows:
     set: {drives: dc_motor}
     figure: {step_length: 0.25, time_scale: 1, minutes: 10}
     short: {minutes: 0.25}
-    measured: 10 min walked (917 steps, 241 m, 0.402 m/s cruise), no fall, no winding at its maximum (thighs 97.6 C of 125 C, at it after 17.7 min extrapolated)
+    measured: 10 min walked (935 steps, 246.5 m, cruise 0.411 m/s, ZMP 0.992), no fall, no winding at its maximum (thighs 102.0 C of 125 C, at it after 16.0 min extrapolated; knees 92.7 C)
     measure: scripts/capability.py thermal --base scenarios/walk_0_4_design.yaml --out DIR --length 0.25 --scale 1 --minutes 10
 
   - name: push_standing_ankle
