@@ -1,38 +1,41 @@
 # What KUBIR needs for 0.4 m/s (issue 28; docs/CAPABILITIES.md "What KUBIR
-# needs for 0.4 m/s", which has the commands): walk_fast's ZMP-preview gait,
-# 8 steps of 0.25 m at 0.467 s single + 0.175 s double support (0.642 s a
-# step; walk_fast's 0.45 + 0.15 s), the walk's drive plan off, on KUBIR's
-# drives (dc_motor) with these changed, every motor from the catalogue
-# (model/motors.csv; sources: model/README.md "Drives"):
-# - the six leg-pitch screws: maxon RE 50 200 W 24 V (578296) in place of
-#   the RE 35 (thighs) and RE 40 (knees, ankle pitch), current limit 42.1 A
-#   (4 x its 405 mN m / kM, the model's rule); thighs at 48 V with a 4.8:1
-#   GP 32 gearhead and a 6 mm lead; knees and ankle pitch at 46.69 V with a
-#   3.7:1 gearhead and a 5.593 mm lead (scenarios/optimize/walk_0_4.yaml's
-#   pick; the supply stays inside the ADS 50/5 amplifier's 12-50 V);
-# - the waist roll: RE 40 24 V (148867, KUBIR's knee motor) at 24 V, 23.4 A,
-#   in place of the RE 35 15 V.
+# needs for 0.4 m/s", which has the commands): the smallest change found.
+# walk_fast's ZMP-preview gait, 8 steps of 0.25 m at 0.467 s single + 0.175 s
+# double support (0.642 s a step; walk_fast's 0.45 + 0.15 s), the walk's
+# drive plan off, on KUBIR's drives (dc_motor) with these changed, every
+# motor from the catalogue (model/motors.csv; sources: model/README.md
+# "Drives"):
+# - thighs and knees: maxon RE 50 200 W 24 V (578296) in place of the RE 35
+#   15 V and the RE 40 24 V, current limit 42.1 A (4 x its 405 mN m / kM, the
+#   model's rule); thighs at 48 V with a 4.8:1 GP 32 gearhead and a 6 mm
+#   lead; knees at 46.69 V with a 3.7:1 gearhead and a 5.593 mm lead
+#   (scenarios/optimize/walk_0_4.yaml's pick); the supplies inside the ADS
+#   50/5 amplifier's 12-50 V;
+# - ankle pitch: KUBIR's RE 40 24 V (24 A) at 48 V, 3.7:1, 6 mm lead;
+# - waist roll: RE 40 24 V (148867) at 24 V, 23.4 A, in place of the RE 35.
 # Added motor mass (reported, not on the links): 2 x 760 g (thighs) +
-# 4 x 620 g (knees, ankles) + 2 x 140 g (waist roll) = 4.28 kg.
+# 2 x 620 g (knees) + 2 x 140 g (waist roll) = 3.04 kg.
 # Measured at ca5ebb3 + branch answer28 (gcc RelWithDebInfo):
 # - this file: sustained (scripts/capability.py's criterion): no fall,
-#   2.12 m, cruise 0.405 m/s, model ZMP >= 1 cm inside for 0.983 of the
+#   2.11 m, cruise 0.408 m/s, model ZMP >= 1 cm inside for 0.985 of the
 #   planned single support, no drive at its voltage line;
 # - 10 minutes (`capability.py thermal --base THIS --length 0.25 --scale 1
-#   --minutes 10`): 935 steps, no fall, 246.5 m, cruise 0.411 m/s, ZMP
-#   0.992, no winding at its maximum: thighs 102.0 C peak (RE 50: 125 C),
-#   knees 92.7 C, waist roll 66.5 C (RE 40: 155 C); the thighs would reach
-#   125 C after 16.0 min (extrapolated), the knees after 20 min.
-# The ZMP criterion is at its edge: the same design with the knee supply and
-# lead rounded to 46.7 V and 5.6 mm gives 0.909 (docs/CAPABILITIES.md).
+#   --minutes 10`): 935 steps, no fall, 249.6 m, cruise 0.416 m/s, no winding
+#   at its maximum: thighs 96.1 C peak (RE 50: 125 C), knees 80.8 C, ankle
+#   pitch 93.5 C (RE 40: 155 C), waist roll 64.9 C; the thighs would reach
+#   125 C after 19.2 min (extrapolated). The 10-minute walk's ZMP figure is
+#   0.966 (< 0.98): with RE 50 ankles as well (docs/CAPABILITIES.md) it is
+#   0.992.
+# The ZMP criterion is at its edge: small changes of the knees' or ankles'
+# figures give 0.89-0.96 (docs/CAPABILITIES.md).
 drives: dc_motor
 drive_overrides:
   thigh: {motor: RE50_578296, supply_voltage: 48, current_limit: 42.1, gearhead: 4.8, screw_lead: 0.006}
   knee: {motor: RE50_578296, supply_voltage: 46.693643794286814, current_limit: 42.1, gearhead: 3.7, screw_lead: 0.005593415127063189}
-  ankle_pitch: {motor: RE50_578296, supply_voltage: 46.693643794286814, current_limit: 42.1, gearhead: 3.7, screw_lead: 0.005593415127063189}
+  ankle_pitch: {supply_voltage: 48, gearhead: 3.7, screw_lead: 0.006}
   waist_roll: {motor: RE40_148867, supply_voltage: 24, current_limit: 23.4}
 name: walk_0_4_design
-description: walk_fast's gait at 0.4 m/s on a redesigned KUBIR (RE 50 200 W 24 V on the six leg screws - thighs 48 V, 4.8:1, 6 mm; knees and ankles 46.7 V, 3.7:1, 5.59 mm - and an RE 40 waist roll), 8 steps of 0.25 m at 0.467 s single and 0.175 s double support
+description: walk_fast's gait at 0.4 m/s on a redesigned KUBIR (RE 50 200 W 24 V on the thigh and knee screws - thighs 48 V, 4.8:1, 6 mm; knees 46.7 V, 3.7:1, 5.59 mm - its RE 40 ankle pitch at 48 V, 3.7:1, 6 mm, an RE 40 waist roll), 8 steps of 0.25 m at 0.467 s single and 0.175 s double support
 model: model/scene.xml
 duration: 14
 initial:

@@ -86,7 +86,7 @@ rows:
     base: scenarios/walk_0_4_design.yaml
     set: {drives: dc_motor}
     figure: {step_length: 0.25, time_scale: 1, steps: 8}
-    measured: sustained, cruise 0.405 m/s, ZMP inside 0.983, no drive at its voltage line (RE 50 at 48 / 46.7 V on the six leg screws, thighs 4.8:1 and 6 mm, knees and ankles 3.7:1 and 5.59 mm; RE 40 waist roll)
+    measured: sustained, cruise 0.408 m/s, ZMP inside 0.985, no drive at its voltage line (RE 50 thighs at 48 V, 4.8:1, 6 mm and knees at 46.7 V, 3.7:1, 5.59 mm; RE 40 ankle pitch at 48 V, 3.7:1, 6 mm; RE 40 waist roll)
     measure: scripts/drive_demand.py on the gait's ideal-drive run, then build/kubir optimize scenarios/optimize/walk_0_4.yaml --out DIR --jobs 1 (docs/CAPABILITIES.md "What KUBIR needs for 0.4 m/s")
 
   - name: design_0_4_thermal
@@ -96,7 +96,7 @@ rows:
     set: {drives: dc_motor}
     figure: {step_length: 0.25, time_scale: 1, minutes: 10}
     short: {minutes: 0.25}
-    measured: 10 min walked (935 steps, 246.5 m, cruise 0.411 m/s, ZMP 0.992), no fall, no winding at its maximum (thighs 102.0 C of 125 C, at it after 16.0 min extrapolated; knees 92.7 C)
+    measured: 10 min walked (935 steps, 249.6 m, cruise 0.416 m/s), no fall, no winding at its maximum (thighs 96.1 C of 125 C, at it after 19.2 min extrapolated; ankle pitch 93.5 C of 155 C)
     measure: scripts/capability.py thermal --base scenarios/walk_0_4_design.yaml --out DIR --length 0.25 --scale 1 --minutes 10
 
   - name: push_standing_ankle
