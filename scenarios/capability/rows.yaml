@@ -80,6 +80,25 @@ rows:
     measured: 10 min walked, no fall, no winding at its maximum (waist roll 131.9 C peak, steady state 280 C, at 155 C after 14.7 min extrapolated)
     measure: scripts/capability.py thermal --base walk_fast_ideal --out DIR --length 0.2 --scale 3.437239 --minutes 10
 
+  - name: design_0_4_walk
+    row: what KUBIR needs for 0.4 m/s (the design study), sustained walk
+    kind: walk
+    base: scenarios/walk_0_4_design.yaml
+    set: {drives: dc_motor}
+    figure: {step_length: 0.25, time_scale: 1, steps: 8}
+    measured: sustained, cruise 0.408 m/s, ZMP inside 0.985, no drive at its voltage line (RE 50 thighs at 48 V, 4.8:1, 6 mm and knees at 46.7 V, 3.7:1, 5.59 mm; RE 40 ankle pitch at 48 V, 3.7:1, 6 mm; RE 40 waist roll)
+    measure: scripts/drive_demand.py on the gait's ideal-drive run, then build/kubir optimize scenarios/optimize/walk_0_4.yaml --out DIR --jobs 1 (docs/CAPABILITIES.md "What KUBIR needs for 0.4 m/s")
+
+  - name: design_0_4_thermal
+    row: what KUBIR needs for 0.4 m/s, 10 minutes
+    kind: thermal
+    base: scenarios/walk_0_4_design.yaml
+    set: {drives: dc_motor}
+    figure: {step_length: 0.25, time_scale: 1, minutes: 10}
+    short: {minutes: 0.25}
+    measured: 10 min walked (935 steps, 249.6 m, cruise 0.416 m/s), no fall, no winding at its maximum (thighs 96.1 C of 125 C, at it after 19.2 min extrapolated; ankle pitch 93.5 C of 155 C)
+    measure: scripts/capability.py thermal --base scenarios/walk_0_4_design.yaml --out DIR --length 0.25 --scale 1 --minutes 10
+
   - name: push_standing_ankle
     row: push recovery standing, ankle only
     kind: push
