@@ -243,8 +243,9 @@ TEST(DriveScenarios, DISABLED_EveryScenarioInFull) {
     EXPECT_FALSE(s.fell) << s.fall_reason;
     const testing::Csv log = testing::ReadCsv(dir + "/log.csv");
     if (f.goal == Goal::kWalk || f.goal == Goal::kTurn ||
-        f.goal == Goal::kCommand)
+        f.goal == Goal::kCommand) {
       EXPECT_GE(zmp, kMinZmpInside);
+    }
     if (f.goal == Goal::kWalk || f.goal == Goal::kPushWalk) {
       EXPECT_GE(s.distance_forward, kDistanceShare * f.planned);
       EXPECT_EQ(log.Phase(log.size() - 1), "stop");
@@ -252,12 +253,16 @@ TEST(DriveScenarios, DISABLED_EveryScenarioInFull) {
     const double turned = j.contains("walk_end")
                               ? j["walk_end"].value("feet_turned_deg", 0.0)
                               : 0;
-    if (f.goal == Goal::kTurn) EXPECT_GE(turned, kTurnShare * f.planned);
-    if (f.goal == Goal::kCommand)
+    if (f.goal == Goal::kTurn) {
+      EXPECT_GE(turned, kTurnShare * f.planned);
+    }
+    if (f.goal == Goal::kCommand) {
       EXPECT_NEAR(turned, f.planned, kCommandTurnTolerance);
-    if (f.goal == Goal::kClimb)
+    }
+    if (f.goal == Goal::kClimb) {
       EXPECT_NEAR(j["terrain"]["height_climbed_m"].get<double>(), f.planned,
                   kClimbTolerance);
+    }
   }
 }
 
