@@ -334,14 +334,19 @@ void All(const BenchArgs& a, double duration) {
       "runner / best bare; range: runner / bare within each repeat; cpu ratio: "
       "the same in the threads' CPU time; %s)\n",
       duration, a.repeats, Method(a.interleave).c_str());
-  std::printf("%-16s %10s %10s %7s %15s %8s %9s %9s\n", "scenario", "bare/s",
-              "runner/s", "ratio", "ratio range", "x real", "drift",
+  const std::vector<std::string> names = ListScenarios();
+  // the name column as wide as the longest name (the *_ideal variants)
+  int width = 16;
+  for (const std::string& n : names)
+    width = std::max(width, static_cast<int>(n.size()));
+  std::printf("%-*s %10s %10s %7s %15s %8s %9s %9s\n", width, "scenario",
+              "bare/s", "runner/s", "ratio", "ratio range", "x real", "drift",
               "cpu ratio");
-  for (const std::string& name : ListScenarios()) {
+  for (const std::string& name : names) {
     const Scenario sc = LoadScenario(ResolveScenarioPath(name));
     const Series s = Measure(sc, duration, a.repeats, a.interleave);
-    std::printf("%-16s %10.0f %10.0f %7.3f %7.3f-%-7.3f %8.2f %9.2g %9.3f\n",
-                sc.name.c_str(), s.best_bare, s.best_full,
+    std::printf("%-*s %10.0f %10.0f %7.3f %7.3f-%-7.3f %8.2f %9.2g %9.3f\n",
+                width, sc.name.c_str(), s.best_bare, s.best_full,
                 s.best_full / s.best_bare, s.ratio_min, s.ratio_max, s.rtf,
                 s.drift, s.best_full_cpu / s.best_bare_cpu);
     std::fflush(stdout);
