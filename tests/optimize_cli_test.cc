@@ -173,6 +173,49 @@ TEST_F(OptimizeCli, PsoGenIntegerChoiceAndTwoBases) {
   EXPECT_TRUE(Exists(dir + "/gen/0001-1/runs/0003/summary.json"));
 }
 
+TEST_F(OptimizeCli, AListChoiceSetsEachPathItsValue) {
+  // one choice over two paths, each choice a list: x and y set together to
+  // (0.3, -0.2), the bowl's optimum, or to (0.5, 0.5)
+  const std::string dir = Base() + "zip";
+  const std::string file = Write(
+      "zip", "base: " + std::string(KUBIR_TEST_DIR) +
+                 "/optimize/bowl.yaml\n"
+                 "variables:\n"
+                 "  - path: [controller.params.x, controller.params.y]\n"
+                 "    choice: [[0.3, -0.2], [0.5, 0.5]]\n"
+                 "objective: {key: bowl.f, goal: min}\n"
+                 "algorithm: {name: gaco, population: 4, generations: 1}\n");
+  const Result r = RunKubir("optimize " + file + " --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream in(ReadFile(dir + "/history.csv"));
+  std::string line;
+  std::getline(in, line);
+  // f of the bowl (tests/plugins/test_bowl.cc) at each choice's x, y
+  const auto bowl = [](double x, double y) {
+    const double a = x - 0.3, b = y + 0.2;
+    return a * a + 4 * b * b + a * b;
+  };
+  int rows = 0;
+  bool optimum = false;
+  while (std::getline(in, line)) {
+    ++rows;
+    // generation,index,"[x, y]",bowl.f,...
+    const size_t q0 = line.find('"'), q1 = line.find('"', q0 + 1);
+    ASSERT_NE(q1, std::string::npos) << line;
+    const std::string choice = line.substr(q0 + 1, q1 - q0 - 1);
+    const double f = std::stod(line.substr(q1 + 2));
+    if (choice == "[0.3, -0.2]") {
+      EXPECT_DOUBLE_EQ(f, bowl(0.3, -0.2)) << line;
+      optimum = true;
+    } else {
+      EXPECT_EQ(choice, "[0.5, 0.5]") << line;
+      EXPECT_DOUBLE_EQ(f, bowl(0.5, 0.5)) << line;
+    }
+  }
+  EXPECT_EQ(rows, 8);
+  EXPECT_TRUE(optimum);
+}
+
 // a bad file: exit 1, one message naming file:line, no folder made
 void ExpectRefused(const std::string& name, const std::string& text,
                    const std::string& want) {

@@ -92,6 +92,36 @@ TEST_F(OptimizeFileTest, EmptyAndInvertedBoundsAreRefused) {
       << e;
 }
 
+TEST_F(OptimizeFileTest, AListChoiceGivesOneValuePerPath) {
+  const OptimizeFile f = kubir::ParseOptimizeFile(
+      File("  - path: [controller.params.x, controller.params.y]\n"
+           "    choice: [[0.5, -0.25], [0, 1]]\n",
+           kObjective, kAlgorithm),
+      "zip.yaml", kDir);
+  ASSERT_EQ(f.variables.size(), 1u);
+  const DesignVariable& v = f.variables[0];
+  EXPECT_TRUE(v.per_path);
+  EXPECT_EQ(v.PathValue(v.Value(0), 0), "0.5");
+  EXPECT_EQ(v.PathValue(v.Value(0), 1), "-0.25");
+  EXPECT_EQ(v.PathValue(v.Value(1), 1), "1");
+  // as many values as paths, all choices lists or none
+  std::string e =
+      Error(File("  - path: [controller.params.x, controller.params.y]\n"
+                 "    choice: [[0.5, -0.25, 3]]\n",
+                 kObjective, kAlgorithm));
+  EXPECT_NE(e.find("bad.yaml:4: 'variables[0].choice[0]': has 3 values for 2 "
+                   "paths"),
+            std::string::npos)
+      << e;
+  e =
+      Error(File("  - path: [controller.params.x, controller.params.y]\n"
+                 "    choice: [[0.5, -0.25], 1]\n",
+                 kObjective, kAlgorithm));
+  EXPECT_NE(e.find("'variables[0].choice[1]': mixes lists and single values"),
+            std::string::npos)
+      << e;
+}
+
 TEST_F(OptimizeFileTest, UnknownAlgorithmAndOptionAreRefused) {
   std::string e = Error(
       File(kVars, kObjective, "{name: cmaes, population: 4, generations: 2}"));

@@ -161,13 +161,15 @@ std::string SweepText(const OptimizeFile& f, size_t base,
   if (!f.set_yaml.empty()) sw["set"] = YAML::Load(f.set_yaml);
   YAML::Node axes(YAML::NodeType::Sequence);
   for (size_t k = 0; k < vars.size(); ++k) {
-    // one axis per path, each with the variable's values
-    for (const std::string& p : f.variables[vars[k]].paths) {
+    // one axis per path, each with the variable's values (a per-path
+    // choice: each path its element)
+    const DesignVariable& v = f.variables[vars[k]];
+    for (size_t i = 0; i < v.paths.size(); ++i) {
       YAML::Node axis;
-      axis["path"] = p;
+      axis["path"] = v.paths[i];
       YAML::Node vs(YAML::NodeType::Sequence);
       for (const std::vector<std::string>& point : values)
-        vs.push_back(YAML::Load(point[k]));
+        vs.push_back(YAML::Load(v.PathValue(point[k], i)));
       axis["values"] = vs;
       axes.push_back(axis);
     }
@@ -273,6 +275,14 @@ std::string DesignVariable::Value(double x) const {
   }
   r = std::clamp(r, 0.0, static_cast<double>(choices.size() - 1));
   return choices[static_cast<size_t>(r)];
+}
+
+std::string DesignVariable::PathValue(const std::string& value,
+                                      size_t i) const {
+  if (!per_path) return value;
+  YAML::Emitter e;
+  e << YAML::Flow << YAML::Load(value)[i];
+  return e.c_str();
 }
 
 std::string Constraint::Label() const {
@@ -395,7 +405,28 @@ OptimizeFile ParseOptimizeFile(const std::string& text,
       if (!c.IsSequence() || c.size() == 0)
         rd.Fail(c, at + ".choice", "expected a non-empty list of values");
       v.kind = DesignVariable::Kind::kChoice;
-      for (const YAML::Node& x : c) v.choices.push_back(FlowText(x));
+      // lists as choices: one value per path (all of them lists, each as
+      // long as the path list)
+      v.per_path = c[0].IsSequence();
+      for (size_t i = 0; i < c.size(); ++i) {
+        const YAML::Node& x = c[i];
+        const std::string ci = at + ".choice[" + std::to_string(i) + "]";
+        if (x.IsSequence() != v.per_path)
+          rd.Fail(x, ci,
+                  "mixes lists and single values: give every choice as a "
+                  "list (one value per path) or none");
+        if (v.per_path && x.size() != v.paths.size())
+          rd.Fail(x, ci,
+                  "has " + std::to_string(x.size()) + " values for " +
+                      std::to_string(v.paths.size()) +
+                      " paths (a list choice gives one value per path)");
+        if (v.per_path) {
+          for (const YAML::Node& e : x)
+            if (!e.IsScalar())
+              rd.Fail(e, ci, "expected one value per path, not a list or map");
+        }
+        v.choices.push_back(FlowText(x));
+      }
     } else {
       if (!n["min"] || !n["max"])
         rd.Fail(n, at, "give min and max (or choice: a list)");

@@ -26,6 +26,11 @@ struct DesignVariable {
   Kind kind = Kind::kContinuous;
   double min = 0, max = 0;
   std::vector<std::string> choices;
+  // a choice of one value per path: each choice a list, element i for
+  // paths[i] (e.g. a motor with its supply and current limit)
+  bool per_path = false;
+  // the value for paths[i] of the value text `value` (Value's)
+  std::string PathValue(const std::string& value, size_t i) const;
   // the algorithm's box for this variable (integers and choices are
   // rounded from it: [min - 0.5, max + 0.5], [-0.5, n - 0.5])
   std::pair<double, double> Box() const;
