@@ -12,6 +12,8 @@
                                 scenarios/capability/rows.yaml, each row at its recorded figure)
   scripts/capability.py report  DIR      (a `walk` folder: DIR/report.html, the fastest walk per
                                 design against the lead, the table, the best design's knee)
+  scripts/capability.py heat    DIR [--csv FILE]  (a `walk` folder, read only: per design the
+                                heat at its fastest sustained walk's cruise)
 
 Common options: --drives dc_motor|ideal (default dc_motor), --drive GROUP.KEY=VALUE
 (drive_overrides, e.g. knee.screw_lead=0.004, knee.motor=RE50_578296), --set PATH=VALUE
@@ -81,6 +83,9 @@ MAX_WALK_STEPS = 1000
 # (model/README.md "Drives", MOTORS.md §6)
 AMBIENT = 25.0
 COPPER_ALPHA = 0.0039
+# how far [min] a winding is extrapolated towards its maximum (`thermal`,
+# the design tables' heat at the cruise): past it, "> HORIZON"
+HEAT_HORIZON_MIN = 120
 # the leg-pitch drives: a drive_overrides group's joint kinds, and the
 # model's motor of each (scripts/gen_model.py DRIVE), for the added mass
 GROUP_KINDS = {"knee": ("knee",), "thigh": ("thigh",), "ankle_pitch": ("ankle_pitch",),
@@ -490,6 +495,7 @@ def cmd_walk(a):
             log = read_log(log_path, ("_power",)) if os.path.exists(log_path) else None
             ok, info = judge_walk(summary, log, a.steps * c.key[1])
             info["summary"] = summary
+            info["folder"] = folder
             rows.append([v for _, v in designs[c.key[0]]] +
                         walk_row(c.key[1], s, pt[GAIT + "single_support_time"],
                                  pt[GAIT + "double_support_time"], ok, info, summary, folder))
@@ -503,17 +509,18 @@ def cmd_walk(a):
         good = c.results[c.good][1] if c.good is not None else None
         bad = c.results[c.bad][1] if c.bad is not None else None
         gf = drive_figures(good["summary"]) if good else None
+        heat = cruise_heat(good["folder"], a.horizon) if good else ["", ""]
         limits.append([v for _, v in designs[c.key[0]]] + [
             "%.2f" % added_mass(designs[c.key[0]]), c.key[1], fmt(c.good, "%.7g"),
             fmt(good["cruise_mps"], "%.4f") if good else "", fmt(good["cot"]) if good else "",
             ("%s %.3f" % gf["voltage"]) if gf else "",
             ("%s %.1f" % (gf["least_margin"][0], gf["least_margin"][2])) if gf else "",
-            fmt(c.bad, "%.7g"), bad["reason"] if bad else "", c.verdict()])
+            fmt(c.bad, "%.7g"), bad["reason"] if bad else "", c.verdict()] + heat)
     write_csv(os.path.join(a.out, "walk_limits.csv"),
               design_head + ["added_motor_mass_kg", "step_length_m", "sustained_scale",
                              "cruise_speed_mps", "cost_of_transport", "most_at_voltage_share",
                              "least_winding_margin_c", "next_faster_scale", "next_faster_reason",
-                             "verdict"], limits)
+                             "verdict"] + HEAT_HEAD, limits)
     with open(os.path.join(a.out, "walk_limits.csv")) as f:
         sys.stdout.write(f.read())
     n = len(design_head)
@@ -522,8 +529,9 @@ def cmd_walk(a):
         best = max(mine, key=lambda lim: float(lim[n + 3]), default=None)
         label = ", ".join("%s=%s" % pv for pv in designs[k]) or "the base (--drives, --drive)"
         if best:
-            print("%s: fastest sustained walk %s m/s cruise (step %s m, time scale %s)" %
-                  (label, best[n + 3], best[n + 1], best[n + 2]))
+            print("%s: fastest sustained walk %s m/s cruise (step %s m, time scale %s); heat at "
+                  "that pace: hottest steady state [C] %s, first winding at its maximum [min] %s" %
+                  (label, best[n + 3], best[n + 1], best[n + 2], best[-2], best[-1]))
         else:
             print("%s: no sustained walk in the range" % label)
 
@@ -609,6 +617,107 @@ def thermal_steps(a, period):
     return steps
 
 
+def winding_heat(log, joints, w0, w1, horizon):
+    """per joint with a drive model (hottest steady state first) the heat of
+    the walk in rows w0 .. w1 of the log: the winding's course in the log,
+    the steady state at the window's mean I^2, and the minutes from the start
+    until the winding reaches its maximum: in the log, else (when the steady
+    state lies above it) the drive's network replayed over the log's currents
+    up to row w1 and run on at the window's I^2 (minutes_to_max, up to
+    `horizon` minutes)"""
+    thermal = read_motor_thermal()
+    t = log["time"]
+    out = []
+    for j, d in sorted(joints.items()):
+        col, cur = log.get(j + "_winding_temp"), log.get(j + "_current")
+        if not col or d.get("winding_temp_margin_c") is None or d.get("motor") not in thermal:
+            continue
+        motor = thermal[d["motor"]]
+        t_max = d["peak_winding_temp_c"] + d["winding_temp_margin_c"]
+        over = next((t[i] for i in range(len(col)) if col[i] >= t_max), None)
+        i2 = sum(c * c for c in cur[w0:w1]) / max(1, w1 - w0)
+        steady = steady_winding(i2, d["resistance_ohm"], motor["Rth1"] + motor["Rth2"])
+        extrapolated, replayed = None, None
+        if over is None and steady > t_max:
+            extrapolated, replayed = minutes_to_max(motor, d["resistance_ohm"], t, cur, i2, t[w1],
+                                                    horizon)
+        out.append({"joint": j, "motor": d["motor"], "end_c": col[-1], "peak_c": max(col),
+                    "max_c": t_max, "rise_k": col[w1] - col[w0], "steady_c": steady,
+                    "in_log_min": over / 60 if over is not None else None,
+                    "extrapolated_min": extrapolated,
+                    "replay_error_k": replayed - col[w1] if replayed is not None else None})
+    out.sort(key=lambda h: -float("%.1f" % h["steady_c"]))
+    return out
+
+
+def first_at_max(heat):
+    """(minutes, joint, how) of the first winding at its maximum, or None"""
+    first = [(h["in_log_min"], h["joint"], "in the walk") for h in heat if h["in_log_min"] is not None]
+    first += [(h["extrapolated_min"], h["joint"], "extrapolated") for h in heat
+              if h["extrapolated_min"] is not None]
+    return min(first) if first else None
+
+
+# the design tables' heat columns (walk_limits.csv, the design page)
+HEAT_HEAD = ["cruise_hottest_steady_c", "cruise_first_at_max_min"]
+
+
+def run_heat(folder, horizon):
+    """a walk run's winding_heat over its cruise's rows (the log's currents,
+    then the cruise's mean I^2 on), or why not (a text)"""
+    log_path, summary_path = os.path.join(folder, "log.csv"), os.path.join(folder, "summary.json")
+    if not (os.path.exists(log_path) and os.path.exists(summary_path)):
+        return "no log (%s)" % folder
+    with open(summary_path) as f:
+        joints = json.load(f).get("drives", {}).get("joints") or {}
+    log = read_log(log_path, ("_winding_temp", "_current"))
+    c = cruise(log)
+    if c is None:
+        return "no cruise"
+    return winding_heat(log, joints, c[2], c[3], horizon) or "no drive model"
+
+
+def heat_texts(heat, horizon):
+    """HEAT_HEAD's two texts of a run_heat: the hottest steady state
+    "JOINT C", and the first winding at its maximum "JOINT MINUTES" (from
+    the start), "holds" (every steady state below its maximum) or "JOINT >
+    HORIZON" (above it, not reached within the horizon); or why not, twice"""
+    if isinstance(heat, str):
+        return [heat, heat]
+    hottest = "%s %.1f" % (heat[0]["joint"], heat[0]["steady_c"])
+    first = first_at_max(heat)
+    if first:
+        return [hottest, "%s %.2f" % (first[1], first[0])]
+    above = [h for h in heat if h["steady_c"] > h["max_c"]]
+    if above:
+        return [hottest, "%s > %g" % (above[0]["joint"], horizon)]
+    return [hottest, "holds"]
+
+
+def cruise_heat(folder, horizon):
+    return heat_texts(run_heat(folder, horizon), horizon)
+
+
+THERMAL_HEAD = ["joint", "end_c", "peak_c", "max_c", "rise_last_minute_k", "steady_state_c",
+                "minutes_to_max", "minutes_to_max_extrapolated", "replay_error_k"]
+
+
+def thermal_table(summary, log, horizon):
+    """a long walk's winding_heat at its last minute of walking (before the
+    closing step, or before the fall's last FALL_MARGIN), thermal.csv's rows
+    and the minutes walked"""
+    joints = summary.get("drives", {}).get("joints") or {}
+    t = log["time"]
+    end_t = t[-1] - (FALL_MARGIN if summary.get("fell") else SETTLE_TIME)
+    walk_end = max(1, next((i for i in range(len(t)) if t[i] >= end_t), len(t) - 1))
+    walk_min = next(i for i in range(len(t)) if t[i] >= t[walk_end] - 60)
+    heat = winding_heat(log, joints, walk_min, walk_end, horizon)
+    rows = [[h["joint"], "%.1f" % h["end_c"], "%.1f" % h["peak_c"], "%.1f" % h["max_c"],
+             "%.2f" % h["rise_k"], "%.1f" % h["steady_c"], fmt(h["in_log_min"], "%.2f"),
+             fmt(h["extrapolated_min"], "%.1f"), fmt(h["replay_error_k"], "%.2f")] for h in heat]
+    return heat, rows, t[walk_end] / 60
+
+
 def cmd_thermal(a):
     ss, ds = timing(a, a.scale)
     period = ss + ds
@@ -622,40 +731,8 @@ def cmd_thermal(a):
     if not os.path.exists(os.path.join(folder, "log.csv")):
         sys.exit("capability.py: thermal: %s" % reason)
     log = read_log(os.path.join(folder, "log.csv"), ("_winding_temp", "_current"))
-    joints = summary.get("drives", {}).get("joints") or {}
-    thermal = read_motor_thermal()
-    rows = []
-    t = log["time"]
-    # the walk's steady state: mean I^2 over its last minute of walking
-    # (before the closing step, or before the fall's last FALL_MARGIN)
-    end_t = t[-1] - (FALL_MARGIN if summary.get("fell") else SETTLE_TIME)
-    walk_end = max(1, next((i for i in range(len(t)) if t[i] >= end_t), len(t) - 1))
-    walk_min = next(i for i in range(len(t)) if t[i] >= t[walk_end] - 60)
-    for j, d in sorted(joints.items()):
-        col, cur = log.get(j + "_winding_temp"), log.get(j + "_current")
-        if not col or d.get("winding_temp_margin_c") is None or d.get("motor") not in thermal:
-            continue
-        motor = thermal[d["motor"]]
-        t_max = d["peak_winding_temp_c"] + d["winding_temp_margin_c"]
-        over = next((t[i] for i in range(len(col)) if col[i] >= t_max), None)
-        i2 = sum(c * c for c in cur[walk_min:walk_end]) / max(1, walk_end - walk_min)
-        steady = steady_winding(i2, d["resistance_ohm"], motor["Rth1"] + motor["Rth2"])
-        # past the walk: the network at the last minute's I^2 (only when
-        # the walk itself did not reach the maximum and its steady state lies above)
-        extrapolated, replayed = None, None
-        if over is None and steady > t_max:
-            extrapolated, replayed = minutes_to_max(motor, d["resistance_ohm"], t, cur, i2,
-                                                    t[walk_end], a.horizon)
-        rows.append([j, "%.1f" % col[-1], "%.1f" % max(col), "%.1f" % t_max,
-                     "%.2f" % (col[walk_end] - col[walk_min]), "%.1f" % steady,
-                     fmt(over / 60 if over is not None else None, "%.2f"),
-                     fmt(extrapolated, "%.1f"),
-                     fmt(replayed - col[walk_end] if replayed is not None else None, "%.2f")])
-    rows.sort(key=lambda r: -float(r[5]))
-    write_csv(os.path.join(a.out, "thermal.csv"),
-              ["joint", "end_c", "peak_c", "max_c", "rise_last_minute_k", "steady_state_c",
-               "minutes_to_max", "minutes_to_max_extrapolated", "replay_error_k"], rows)
-    walked = t[walk_end] / 60
+    heat, rows, walked = thermal_table(summary, log, a.horizon)
+    write_csv(os.path.join(a.out, "thermal.csv"), THERMAL_HEAD, rows)
     print("thermal: %d steps of %g m at %.3f s per step, %.2f min simulated (%.2f walking): %s" %
           (steps, a.length, period, duration / 60, walked, reason or "completed, no fall"))
     print("joint, end C, peak C, max C, rise over the walk's last minute K, steady state C,"
@@ -664,10 +741,9 @@ def cmd_thermal(a):
           " replay error K" % a.horizon)
     for r in rows[:8]:
         print("  " + ", ".join(r))
-    first = [(float(r[6]), r[0], "in the walk") for r in rows if r[6]]
-    first += [(float(r[7]), r[0], "extrapolated") for r in rows if r[7]]
+    first = first_at_max(heat)
     if first:
-        m, j, how = min(first)
+        m, j, how = first
         print("first winding at its maximum: %s after %.2f min (%s)" % (j, m, how))
     else:
         print("no winding reaches its maximum (in the walk, or within %g min at its last minute's "
@@ -1141,26 +1217,91 @@ def best_run_folder(walk_rows, head, row):
     return None
 
 
+def resolve_run_folder(walk_dir, folder):
+    """a walk.csv folder as given (relative to where the search ran), else
+    its round_NN/... tail under the walk folder (a study read elsewhere)"""
+    if os.path.isdir(folder):
+        return folder
+    parts = folder.split(os.sep)
+    for k in range(len(parts) - 1, -1, -1):
+        if parts[k].startswith("round_"):
+            here = os.path.join(walk_dir, *parts[k:])
+            if os.path.isdir(here):
+                return here
+    return folder
+
+
+def design_heats(walk_dir, limits, walk_rows, head, best, horizon):
+    """per design (best_designs' keys) HEAT_HEAD's texts: walk_limits.csv's
+    own when it has the columns, else from the fastest sustained run's log"""
+    out = {}
+    for key, r in best.items():
+        if r is None:
+            out[key] = ["", ""]
+        elif all(h in r for h in HEAT_HEAD):
+            out[key] = [r[h] for h in HEAT_HEAD]
+        else:
+            folder = best_run_folder(walk_rows, head, r)
+            out[key] = (cruise_heat(resolve_run_folder(walk_dir, folder), horizon) if folder
+                        else ["no sustained run in walk.csv"] * 2)
+    return out
+
+
+def read_walk_folder(folder, what):
+    """a finished `walk` folder's walk_limits.csv and walk.csv rows, its
+    design columns and the best row per design"""
+    limits_path = os.path.join(folder, "walk_limits.csv")
+    if not os.path.exists(limits_path):
+        sys.exit("capability.py: %s: %s: no walk_limits.csv (not a finished `capability.py "
+                 "walk` folder)" % (what, folder))
+    with open(limits_path, newline="") as f:
+        limits = list(csv.DictReader(f))
+    with open(os.path.join(folder, "walk.csv"), newline="") as f:
+        walk_rows = list(csv.DictReader(f))
+    if not limits:
+        sys.exit("capability.py: %s: %s has no rows" % (what, limits_path))
+    cols = list(limits[0].keys())
+    head = cols[:cols.index("added_motor_mass_kg")]
+    return limits, walk_rows, head, best_designs(limits, head)
+
+
+def cmd_heat(a):
+    """per design of a `walk` folder the heat at its fastest sustained walk's
+    cruise (read only: nothing is written into the folder)"""
+    limits, walk_rows, head, best = read_walk_folder(a.folder, "heat")
+    rows = []
+    print("design, cruise m/s, step m, scale, hottest steady state at the cruise [C], first "
+          "winding at its maximum [min from the start]")
+    for key, r in best.items():
+        label = design_label(head, key)
+        if r is None:
+            print("  %s: no sustained walk in the range" % label)
+            continue
+        folder = best_run_folder(walk_rows, head, r)
+        heat = (run_heat(resolve_run_folder(a.folder, folder), a.horizon) if folder
+                else "no sustained run in walk.csv")
+        texts = heat_texts(heat, a.horizon)
+        print("  %s: %s, %s, %s, %s, %s" % (label, r["cruise_speed_mps"], r["step_length_m"],
+                                            r["sustained_scale"], texts[0], texts[1]))
+        for h in heat if not isinstance(heat, str) else ():
+            rows.append([label, r["cruise_speed_mps"], h["joint"], h["motor"], "%.1f" % h["max_c"],
+                         "%.1f" % h["steady_c"], fmt(h["in_log_min"], "%.2f"),
+                         fmt(h["extrapolated_min"], "%.2f")])
+    if a.csv:
+        write_csv(a.csv, ["design", "cruise_speed_mps", "joint", "motor", "max_c",
+                          "cruise_steady_state_c", "minutes_to_max_in_walk",
+                          "minutes_to_max_extrapolated"], rows)
+
+
 def cmd_report(a):
     """DIR/report.html of a `walk` folder (with or without --design): the
     fastest sustained walk of each design against the screw lead, one curve
     per motor (or a bar per design without a lead axis), the table, and the
     best design's knee on its torque-speed plane (`kubir report` of that run)"""
-    limits_path = os.path.join(a.folder, "walk_limits.csv")
-    if not os.path.exists(limits_path):
-        sys.exit("capability.py: report: %s: no walk_limits.csv (not a finished `capability.py "
-                 "walk` folder)" % a.folder)
-    with open(limits_path, newline="") as f:
-        limits = list(csv.DictReader(f))
-    with open(os.path.join(a.folder, "walk.csv"), newline="") as f:
-        walk_rows = list(csv.DictReader(f))
-    if not limits:
-        sys.exit("capability.py: report: %s has no rows" % limits_path)
-    cols = list(limits[0].keys())
-    head = cols[:cols.index("added_motor_mass_kg")]
+    limits, walk_rows, head, best = read_walk_folder(a.folder, "report")
+    heats = design_heats(a.folder, limits, walk_rows, head, best, a.horizon)
     img = os.path.join(a.folder, "report")
     os.makedirs(img, exist_ok=True)
-    best = best_designs(limits, head)
     # the lead axis: the first screw_lead path (a file may set it per group)
     leads = [h for h in head if h.endswith("screw_lead")]
     lead = leads[0] if leads else None
@@ -1209,6 +1350,7 @@ def cmd_report(a):
             sys.exit("capability.py: report: %s: walk.csv has no sustained run of the best design "
                      "(%s, step %s m, scale %s)" % (a.folder, design_label(head, [top[x] for x in head]),
                                                     top["step_length_m"], top["sustained_scale"]))
+        folder = resolve_run_folder(a.folder, folder)
         r = subprocess.run([a.kubir, "report", folder], stdin=subprocess.DEVNULL,
                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         src = os.path.join(folder, "report", "drive_envelope_knee.png")
@@ -1228,22 +1370,28 @@ def cmd_report(a):
          "&ge; %d %% of the planned distance, the model ZMP inside for &ge; %d %% of the planned "
          "single support, no winding at its maximum; the cruise speed from the log). The "
          "motors' added mass is both sides' motors of the leg-pitch groups set against the "
-         "model's (model/motors.csv <code>mass</code>), reported, not put on the links.</p>"
+         "model's (model/motors.csv <code>mass</code>), reported, not put on the links. The "
+         "heat at that pace: the drive's two-node network replayed over that run's currents, "
+         "then run on at its cruise's mean I&sup2;: the hottest winding's steady state [&deg;C] "
+         "and the minutes from the start until the first winding reaches its maximum "
+         "(<i>holds</i>: every steady state below its maximum; <i>&gt; H</i>: not within H "
+         "minutes).</p>"
          % (round(DISTANCE_MIN_SHARE * 100), round(ZMP_INSIDE_MIN * 100)),
          "<img src='report/fastest_walk.png'>", "<h2>The designs</h2><table><tr>"]
     shown = ["added_motor_mass_kg", "step_length_m", "sustained_scale", "cruise_speed_mps",
              "cost_of_transport", "most_at_voltage_share", "least_winding_margin_c",
              "next_faster_scale", "next_faster_reason"]
-    h.append("".join("<th>%s</th>" % html_escape(c) for c in ["design"] + shown) + "</tr>")
+    h.append("".join("<th>%s</th>" % html_escape(c) for c in ["design"] + shown + HEAT_HEAD)
+             + "</tr>")
     for key, r in best.items():
         label = design_label(head, key)
         if r is None:
             h.append("<tr><td>%s</td><td colspan='%d'>no sustained walk in the range</td></tr>"
-                     % (html_escape(label), len(shown)))
+                     % (html_escape(label), len(shown) + len(HEAT_HEAD)))
             continue
         bold = " style='font-weight:bold'" if r is top else ""
         h.append("<tr%s><td>%s</td>%s</tr>" % (bold, html_escape(label), "".join(
-            "<td>%s</td>" % html_escape(r[c]) for c in shown)))
+            "<td>%s</td>" % html_escape(x) for x in [r[c] for c in shown] + heats[key])))
     h.append("</table>")
     if knee:
         h.append("<h2>The best design's knees on their torque-speed plane</h2><p>%s: %s m/s "
@@ -1262,6 +1410,11 @@ def cmd_report(a):
         f.write("\n".join(h) + "\n")
     os.replace(out + ".partial", out)
     print("capability.py report: wrote %s (%d designs)" % (out, len(best)))
+
+
+def horizon_option(p):
+    p.add_argument("--horizon", type=float, default=HEAT_HORIZON_MIN,
+                   help="minutes to extrapolate a winding towards its maximum")
 
 
 def drive_plan_option(p):
@@ -1293,13 +1446,13 @@ def main():
     p.add_argument("--scales", default="0.5:8", help="time scale range LOW:HIGH of the base's step times")
     p.add_argument("--steps", type=int, default=8)
     p.add_argument("--design", help="a sweep file (scenarios/sweeps/drive_*.yaml): the search per point")
+    horizon_option(p)
     p = sub.add_parser("thermal", help="a long walk's winding temperatures")
     common(p, "walk_forward_ideal", 0)
     p.add_argument("--length", type=float, required=True)
     p.add_argument("--scale", type=float, required=True)
     p.add_argument("--minutes", type=float, default=10, help="the walk's length (steps from the pace)")
-    p.add_argument("--horizon", type=float, default=120,
-                   help="minutes to extrapolate a winding towards its maximum")
+    horizon_option(p)
     for kind, base, mx, tol in (("stairs", "stairs_%s_ideal", 0.30, 0.01), ("slope", "slope_%s_ideal", 30.0, 1.0)):
         p = sub.add_parser(kind, help="the highest stair" if kind == "stairs" else "the steepest slope")
         common(p, None, tol)
@@ -1325,11 +1478,19 @@ def main():
     p = sub.add_parser("report", help="a walk folder's design-study page (report.html)")
     p.add_argument("folder")
     p.add_argument("--kubir", default=os.path.join(SOURCE, "build", "kubir"))
+    horizon_option(p)
+    p = sub.add_parser("heat", help="a walk folder's heat per design at its fastest sustained "
+                       "walk's cruise (reads only)")
+    p.add_argument("folder")
+    p.add_argument("--csv", help="FILE: every winding of every design")
+    horizon_option(p)
     a = ap.parse_args()
     if a.cmd == "cot":
         return cmd_cot(a)
     if a.cmd == "report":
         return cmd_report(a)
+    if a.cmd == "heat":
+        return cmd_heat(a)
     if a.cmd == "check":
         return cmd_check(a)
     if a.base is None and a.cmd in ("stairs", "slope"):

@@ -5,6 +5,7 @@ readers on one tiny real run (docs/CAPABILITIES.md).
 
   tests/scripts_capability_test.py KUBIR   (the `kubir` program; ctest passes it)
 """
+import json
 import math
 import os
 import subprocess
@@ -16,6 +17,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 import capability as cap  # noqa: E402
 
 KUBIR = None
+# the replay's Euler steps of 1e-3 tau_w against the one-piece run's [K]
+REPLAY_TOLERANCE_K = 0.05
 
 
 class Bisection(unittest.TestCase):
@@ -210,6 +213,96 @@ class ThermalWalk(unittest.TestCase):
             cap.thermal_steps(A, 2.0)
 
 
+def made_up_heat_run(folder, amps, hot_at=None):
+    """a run folder with made_up_log's walk (8 steps of 1.5 s) and per joint
+    of `amps` (joint -> cruise current [A]) an RE 40 (R 0.299 ohm, max
+    155 C) carrying no current before the cruise, `amps` in it and 20 A
+    after (the closing step: outside the cruise's mean); the logged winding
+    at ambient, but for `hot_at`'s joint at its maximum from hot_at[1] s;
+    returns the log and the cruise"""
+    log = made_up_log(0.1, 1.5, 8, bounce=False)
+    c = cap.cruise(log)
+    t = log["time"]
+    joints = {}
+    for j, amp in amps.items():
+        log[j + "_current"] = [0.0 if k < c[2] else amp if k < c[3] else 20.0 for k in range(len(t))]
+        hot = hot_at and hot_at[0] == j
+        log[j + "_winding_temp"] = [160.0 if hot and tk >= hot_at[1] else cap.AMBIENT for tk in t]
+        peak = max(log[j + "_winding_temp"])
+        joints[j] = {"motor": "RE40_148867", "resistance_ohm": 0.299, "peak_winding_temp_c": peak,
+                     "winding_temp_margin_c": 155.0 - peak}
+    os.makedirs(folder, exist_ok=True)
+    cap.write_csv(os.path.join(folder, "log.csv"), list(log), zip(*log.values()))
+    with open(os.path.join(folder, "summary.json"), "w") as f:
+        json.dump({"drives": {"joints": joints}}, f)
+    return log, c
+
+
+class CruiseHeat(unittest.TestCase):
+    RE40 = ThermalWalk.RE40
+    RTH = 1.93 + 4.65
+
+    def balance(self, t, i2):
+        """the steady state's two-node balance T = Ta + Rth R(T) I^2"""
+        self.assertAlmostEqual(t, cap.AMBIENT + self.RTH * 0.299 * (1 + cap.COPPER_ALPHA * (t - 25))
+                               * i2, places=9)
+
+    def test_heat_at_the_cruise_of_a_made_up_walk(self):
+        # the knee at 7 A in the cruise: steady state above 155 C, reached in
+        # minutes (the housing's 809 s), after the log; the ankle at 3 A holds
+        with tempfile.TemporaryDirectory() as d:
+            log, (t0, t1, _, _) = made_up_heat_run(d, {"left_knee": 7.0, "left_ankle_pitch": 3.0})
+            heat = cap.run_heat(d, 120)
+            self.assertEqual([h["joint"] for h in heat], ["left_knee", "left_ankle_pitch"])
+            knee, ankle = heat
+            # the cruise's currents only: 49 A^2, not the closing step's 400
+            self.balance(knee["steady_c"], 49.0)
+            self.balance(ankle["steady_c"], 9.0)
+            self.assertGreater(knee["steady_c"], 155)
+            self.assertLess(ankle["steady_c"], 155)
+            self.assertIsNone(ankle["extrapolated_min"])
+            self.assertIsNone(knee["in_log_min"])
+            # the network idle until the cruise, then 7 A from then on: the
+            # same as one run at 7 A from t0, to the extrapolation's 10 s step
+            at = knee["extrapolated_min"] * 60 - t0
+            self.assertGreater(at, t1 - t0)
+            th = cap.Thermal(self.RE40, 0.299)
+            th.advance(49.0, at - 10.0)
+            self.assertLess(th.tw, 155)
+            th.advance(49.0, 10.0)
+            self.assertGreaterEqual(th.tw, 155 - REPLAY_TOLERANCE_K)
+            self.assertEqual(cap.cruise_heat(d, 120), ["left_knee %.1f" % knee["steady_c"],
+                                                       "left_knee %.2f" % knee["extrapolated_min"]])
+            # not within a horizon shorter than that; no current at all holds
+            self.assertEqual(cap.cruise_heat(d, 1)[1], "left_knee > 1")
+        with tempfile.TemporaryDirectory() as d:
+            made_up_heat_run(d, {"left_knee": 0.0, "left_ankle_pitch": 3.0})
+            self.assertEqual(cap.cruise_heat(d, 120)[1], "holds")
+            self.assertTrue(cap.cruise_heat(d, 120)[0].startswith("left_ankle_pitch "))
+
+    def test_a_winding_at_its_maximum_in_the_log_comes_first(self):
+        with tempfile.TemporaryDirectory() as d:
+            made_up_heat_run(d, {"left_knee": 7.0, "right_knee": 0.0}, hot_at=("right_knee", 9.0))
+            heat = {h["joint"]: h for h in cap.run_heat(d, 120)}
+            self.assertAlmostEqual(heat["right_knee"]["in_log_min"], 9.0 / 60, places=9)
+            self.assertEqual(cap.cruise_heat(d, 120)[1], "right_knee 0.15")
+
+    def test_the_tables_own_heat_columns_come_first(self):
+        # a walk_limits.csv row with the heat columns: those, no log read
+        row = {"cruise_hottest_steady_c": "left_thigh inf", "cruise_first_at_max_min": "holds"}
+        self.assertEqual(cap.design_heats("nowhere", [row], [], [], {("a",): row, ("b",): None}, 120),
+                         {("a",): ["left_thigh inf", "holds"], ("b",): ["", ""]})
+
+    def test_runs_without_a_cruise_or_a_log(self):
+        with tempfile.TemporaryDirectory() as d:
+            self.assertTrue(cap.cruise_heat(d, 120)[0].startswith("no log"))
+            # a study read elsewhere: the folder's round_NN tail under the walk folder
+            run = os.path.join(d, "round_01", "runs", "0003")
+            os.makedirs(run)
+            self.assertEqual(cap.resolve_run_folder(d, os.path.join("out", "x", "round_01", "runs",
+                                                                    "0003")), run)
+
+
 class Rows(unittest.TestCase):
     ROWS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scenarios",
                         "capability", "rows.yaml")
@@ -319,7 +412,6 @@ class RealRun(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             subprocess.run([KUBIR, "run", "stand", "--duration", "0.3", "--out", d], check=True,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            import json
             with open(os.path.join(d, "summary.json")) as f:
                 s = json.load(f)
             log = cap.read_log(os.path.join(d, "log.csv"), ("_power",))
@@ -367,6 +459,11 @@ class RealRun(unittest.TestCase):
             with open(os.path.join(d, "report", "fastest_walk_1.csv")) as f:
                 self.assertEqual(f.read(), "lead_mm,cruise_speed_mps\n4,0.1500\n")
             self.assertIn("no sustained walk in the range", page)
+            # the heat at that pace from the run's log (walk_limits.csv has no
+            # heat columns): a 0.3 s stand has no cruise; a missing run no log
+            self.assertIn("<th>cruise_hottest_steady_c</th><th>cruise_first_at_max_min</th>", page)
+            self.assertIn("<td>no cruise</td><td>no cruise</td></tr>", page)
+            self.assertIn("<td>no log (elsewhere)</td>", page)
             self.assertIn("<tr style='font-weight:bold'><td>M1, screw_lead=0.004</td>", page)
             for png in ("fastest_walk.png", "best_knee_envelope.png"):
                 self.assertTrue(os.path.exists(os.path.join(d, "report", png)), png)
