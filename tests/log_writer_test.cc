@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,12 +22,7 @@ std::string TempPath(const std::string& name) {
   return testing::ThisTestDir("log_writer_out") + "/" + name;
 }
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::ReadFile;
 
 // a deterministic spread of doubles: repeats (the cell cache), signs, scales
 double Value(std::uint64_t* state) {
@@ -68,7 +62,7 @@ TEST(LogWriter, ThreadWritesTheBytesOfRowsFormattedInOrder) {
     }
     w.Close();
   }
-  EXPECT_EQ(ReadText(path), expected);
+  EXPECT_EQ(ReadFile(path), expected);
 }
 
 TEST(LogWriter, DrainPutsEveryRowSoFarInTheFile) {
@@ -81,7 +75,7 @@ TEST(LogWriter, DrainPutsEveryRowSoFarInTheFile) {
   w.Drain();
   EXPECT_GE(w.formatter_cpu_seconds(), 0.0);
   w.Close();
-  EXPECT_EQ(ReadText(path), "time,x\n0.5,-1.25\n0.5,-1.25\n");
+  EXPECT_EQ(ReadFile(path), "time,x\n0.5,-1.25\n0.5,-1.25\n");
   EXPECT_FALSE(w.is_open());
 }
 
@@ -109,7 +103,7 @@ TEST(LogWriter, WriteFailureIsOneErrorNamingTheFile) {
   const double t = 1;
   w.Row(&t, 1);
   w.Close();
-  EXPECT_EQ(ReadText(path), "time\n1\n");
+  EXPECT_EQ(ReadFile(path), "time\n1\n");
 }
 
 }  // namespace
