@@ -50,32 +50,10 @@ std::string StripOrigin(const std::string& msg) {
   return msg.substr(i);
 }
 
-class Reader {
+class Reader : public YamlFileReader {
  public:
-  explicit Reader(std::string origin) : origin_(std::move(origin)) {}
-
-  [[noreturn]] void Fail(int line1, const std::string& key,
-                         const std::string& what) const {
-    std::string where = origin_;
-    if (line1 > 0) where += ":" + std::to_string(line1);
-    throw Error(where + ": '" + key + "': " + what);
-  }
-  [[noreturn]] void Fail(const YAML::Node& n, const std::string& key,
-                         const std::string& what) const {
-    Fail(n.Mark().line + 1, key, what);
-  }
-
-  void Keys(const YAML::Node& n, const std::string& at,
-            std::initializer_list<const char*> allowed) const {
-    CheckYamlKeys(n, origin_, at, allowed);
-  }
-
-  double Number(const YAML::Node& n, const std::string& key) const {
-    double v;
-    if (!n.IsScalar() || !ParseFiniteNumber(n.Scalar(), &v))
-      Fail(n, key, "expected a finite number, got '" + FlowText(n) + "'");
-    return v;
-  }
+  explicit Reader(std::string origin)
+      : YamlFileReader(std::move(origin), FlowText) {}
 
   long Whole(const YAML::Node& n, const std::string& key, long lo,
              long hi) const {
@@ -129,8 +107,6 @@ class Reader {
       Fail(n, at, "'" + k.text + "': ends with a dot");
     return k;
   }
-
-  std::string origin_;
 };
 
 std::string ResolveBase(const std::string& base, const std::string& dir) {

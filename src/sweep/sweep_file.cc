@@ -161,33 +161,10 @@ struct Axis {
   std::vector<YAML::Node> values;
 };
 
-class SweepReader {
+class SweepReader : public YamlFileReader {
  public:
   SweepReader(std::string origin, std::string dir)
-      : origin_(std::move(origin)), dir_(std::move(dir)) {}
-
-  [[noreturn]] void Fail(int line0, const std::string& key,
-                         const std::string& what) const {
-    std::string where = origin_;
-    if (line0 >= 0) where += ":" + std::to_string(line0 + 1);
-    throw Error(where + ": '" + key + "': " + what);
-  }
-  [[noreturn]] void Fail(const YAML::Node& n, const std::string& key,
-                         const std::string& what) const {
-    Fail(n.Mark().line, key, what);
-  }
-
-  void Keys(const YAML::Node& n, const std::string& at,
-            std::initializer_list<const char*> allowed) const {
-    CheckYamlKeys(n, origin_, at, allowed);
-  }
-
-  double Number(const YAML::Node& n, const std::string& key) const {
-    double v;
-    if (!n.IsScalar() || !ParseFiniteNumber(n.Scalar(), &v))
-      Fail(n, key, "expected a finite number, got '" + InlineText(n) + "'");
-    return v;
-  }
+      : YamlFileReader(std::move(origin), InlineText), dir_(std::move(dir)) {}
 
   long Count(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar() || !IsInteger(n.Scalar()))
@@ -358,7 +335,7 @@ class SweepReader {
   // applied to the base
   void Set(YAML::Node base, const YAML::Node& set, const std::string& key);
 
-  std::string origin_, dir_, base_;
+  std::string dir_, base_;
 };
 
 void Assign(YAML::Node root, const std::vector<PathSegment>& segs,
@@ -440,6 +417,31 @@ void CheckYamlKeys(const YAML::Node& n, const std::string& origin,
            "unknown key (allowed here: " + list + ")");
     }
   }
+}
+
+void YamlFileReader::Fail(int line1, const std::string& key,
+                          const std::string& what) const {
+  std::string where = origin_;
+  if (line1 > 0) where += ":" + std::to_string(line1);
+  throw Error(where + ": '" + key + "': " + what);
+}
+
+void YamlFileReader::Fail(const YAML::Node& n, const std::string& key,
+                          const std::string& what) const {
+  Fail(n.Mark().line + 1, key, what);
+}
+
+void YamlFileReader::Keys(const YAML::Node& n, const std::string& at,
+                          std::initializer_list<const char*> allowed) const {
+  CheckYamlKeys(n, origin_, at, allowed);
+}
+
+double YamlFileReader::Number(const YAML::Node& n,
+                              const std::string& key) const {
+  double v;
+  if (!n.IsScalar() || !ParseFiniteNumber(n.Scalar(), &v))
+    Fail(n, key, "expected a finite number, got '" + text_(n) + "'");
+  return v;
 }
 
 std::vector<PathSegment> ParsePath(const std::string& path) {
@@ -548,7 +550,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     ax.push_back(rd.ReadAxis(axes[k], k, base));
     for (size_t j = 0; j + 1 < ax.size(); ++j) {
       if (ax[j].path == ax.back().path)
-        rd.Fail(ax.back().line, ax.back().path, "swept by two axes");
+        rd.Fail(ax.back().line + 1, ax.back().path, "swept by two axes");
       // one path inside the other's value: the later axis would overwrite
       // part of the earlier one's, and the table show values never run
       const std::vector<PathSegment>& a = ax[j].segments;
@@ -558,7 +560,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
       for (size_t i = 0; i < n && prefix; ++i)
         prefix = a[i].key == b[i].key && a[i].index == b[i].index;
       if (prefix)
-        rd.Fail(ax.back().line, ax.back().path,
+        rd.Fail(ax.back().line + 1, ax.back().path,
                 "overlaps the axis '" + ax[j].path + "' (line " +
                     std::to_string(ax[j].line + 1) +
                     "): one path lies inside the other's value; sweep the "
@@ -573,7 +575,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
     n = static_cast<long>(ax[0].values.size());
     for (const Axis& a : ax)
       if (static_cast<long>(a.values.size()) != n)
-        rd.Fail(a.line, a.path,
+        rd.Fail(a.line + 1, a.path,
                 "has " + std::to_string(a.values.size()) +
                     " values, the first axis " + std::to_string(n) +
                     " (zip needs axes of one length)");
@@ -582,7 +584,7 @@ Sweep ParseSweep(const std::string& text, const std::string& origin,
       n *= static_cast<long>(a.values.size());
       if (n > kMaxPoints)
         rd.Fail(
-            a.line, a.path,
+            a.line + 1, a.path,
             "the grid has more than " + std::to_string(kMaxPoints) + " points");
     }
   }
@@ -671,7 +673,7 @@ std::string ScenarioWithValues(const std::string& base,
   try {
     base_path = ResolveScenarioPath(base);
   } catch (const Error& e) {
-    rd.Fail(-1, "scenario", e.what());
+    rd.Fail(0, "scenario", e.what());
   }
   YAML::Node tree = rd.Base(base_path);
   const YAML::Node values =

@@ -7,6 +7,7 @@
 
 #include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace YAML {
@@ -62,6 +63,32 @@ bool ParseFiniteNumber(const std::string& s, double* v);
 void CheckYamlKeys(const YAML::Node& n, const std::string& origin,
                    const std::string& at,
                    std::initializer_list<const char*> allowed);
+
+// The reader of a sweep or optimisation file: its errors are one
+// kubir::Error "ORIGIN:LINE: 'KEY': WHAT" (no line when it is not known),
+// its keys checked (CheckYamlKeys), its numbers finite (ParseFiniteNumber),
+// a wrong value quoted as `text` writes it.
+class YamlFileReader {
+ public:
+  using TextOf = std::string (*)(const YAML::Node&);
+  YamlFileReader(std::string origin, TextOf text)
+      : origin_(std::move(origin)), text_(text) {}
+
+  // line1: the 1-based line, <= 0 for none
+  [[noreturn]] void Fail(int line1, const std::string& key,
+                         const std::string& what) const;
+  [[noreturn]] void Fail(const YAML::Node& n, const std::string& key,
+                         const std::string& what) const;
+  void Keys(const YAML::Node& n, const std::string& at,
+            std::initializer_list<const char*> allowed) const;
+  double Number(const YAML::Node& n, const std::string& key) const;
+
+ protected:
+  std::string origin_;
+
+ private:
+  TextOf text_;
+};
 
 // "controller.params.gait.step_length", "disturbances[0].force[1]", "seed":
 // one segment per key or index; throws on a malformed path.
