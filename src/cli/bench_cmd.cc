@@ -165,6 +165,24 @@ BareResult BareSteps(const mjModel* m, const mjData* init,
   return r;
 }
 
+// the step record's memory for `steps` steps mapped and touched before the
+// run (resize writes it, clear keeps it): the runner's loop then appends
+// into resident pages instead of taking a page fault every few steps, which
+// the bare replay, reading the pages afterwards, would not pay
+void MakeRecordResident(const mjModel* m, std::int64_t steps,
+                        std::vector<double>* rec) {
+  rec->resize(static_cast<size_t>(steps) * StepRecordSize(m));
+  rec->clear();
+}
+
+// the largest |qpos| difference of two states
+double QposDrift(const mjModel* m, const mjData* a, const mjData* b) {
+  double drift = 0;
+  for (int i = 0; i < m->nq; ++i)
+    drift = std::max(drift, std::fabs(a->qpos[i] - b->qpos[i]));
+  return drift;
+}
+
 struct Measurement {
   double full = 0, bare = 0;          // steps per second
   double full_cpu = 0, bare_cpu = 0;  // steps per second of CPU time
@@ -185,12 +203,7 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
   opt.edit_model = edit;
   Runner runner(sc, opt);
   const mjModel* m = runner.model();
-  // the record's memory mapped and touched before the run (resize writes
-  // it, clear keeps it): the runner's loop then appends into resident pages
-  // instead of taking a page fault every few steps, which the bare replay,
-  // reading the pages afterwards, would not pay
-  ctrl.resize(static_cast<size_t>(runner.planned_steps()) * StepRecordSize(m));
-  ctrl.clear();
+  MakeRecordResident(m, runner.planned_steps(), &ctrl);
   StepStats stats;
   Measurement r;
   r.summary = runner.Run(&stats);
@@ -206,8 +219,7 @@ Measurement MeasureOnce(const Scenario& sc, double duration,
   r.bare_cpu = b.cpu_steps_per_s;
   r.bare_warned = b.warned;
   if (const mjData* d = stats.data()) {
-    for (int i = 0; i < m->nq; ++i)
-      r.drift = std::max(r.drift, std::fabs(d->qpos[i] - b.data->qpos[i]));
+    r.drift = QposDrift(m, d, b.data);
   }
   return r;
 }
@@ -228,9 +240,7 @@ Measurement MeasureInterleaved(const Scenario& sc, double duration,
   Runner runner(sc, opt);
   const mjModel* m = runner.model();
   const std::int64_t steps = runner.planned_steps();
-  // resident before the run, as in MeasureOnce
-  rec.resize(static_cast<size_t>(steps) * StepRecordSize(m));
-  rec.clear();
+  MakeRecordResident(m, steps, &rec);
   runner.LogSteps(dir + "/log.csv", nullptr);
   DataPtr bare = MakeData(m);
   mj_copyData(bare.get(), m, runner.initial_data());
@@ -261,9 +271,7 @@ Measurement MeasureInterleaved(const Scenario& sc, double duration,
   r.bare = bare_wall > 0 ? steps / bare_wall : 0;
   r.bare_cpu = bare_cpu > 0 ? steps / bare_cpu : 0;
   r.bare_warned = WarningCount(bare.get()) > 0;
-  const mjData* d = runner.data();
-  for (int i = 0; i < m->nq; ++i)
-    r.drift = std::max(r.drift, std::fabs(d->qpos[i] - bare->qpos[i]));
+  r.drift = QposDrift(m, runner.data(), bare.get());
   return r;
 }
 
@@ -369,8 +377,7 @@ void Stages(const Scenario& sc, double duration) {
   opt.duration = duration;
   opt.step_record = &ctrl;
   Runner runner(sc, opt);
-  ctrl.reserve(static_cast<size_t>(runner.planned_steps()) *
-               StepRecordSize(runner.model()));
+  MakeRecordResident(runner.model(), runner.planned_steps(), &ctrl);
   StepStats stats;
   mjcb_time = MicroSeconds;
   const RunSummary sum = runner.Run(&stats);
