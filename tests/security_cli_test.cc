@@ -57,9 +57,14 @@ struct Ran {
   std::string out;
 };
 
-// the built kubir with these arguments, in folder `cwd`: no shell between
-Ran Kubir(const std::vector<std::string>& args, const std::string& cwd) {
-  std::vector<std::string> argv = {std::string(KUBIR_BINARY_DIR) + "/kubir"};
+// the built kubir with these arguments, in folder `cwd`, with `env`
+// (NAME=value) added to its environment: no shell between
+Ran Kubir(const std::vector<std::string>& args, const std::string& cwd,
+          const std::vector<std::string>& env = {}) {
+  std::vector<std::string> argv;
+  if (!env.empty()) argv.push_back("/usr/bin/env");
+  argv.insert(argv.end(), env.begin(), env.end());
+  argv.push_back(std::string(KUBIR_BINARY_DIR) + "/kubir");
   argv.insert(argv.end(), args.begin(), args.end());
   Ran r;
   const kubir::ProcessEnd end = kubir::RunCapture(argv, &r.out, cwd);
@@ -534,20 +539,27 @@ TEST(SecurityCli, NulEscapesInScenarioValuesAreRefused) {
   }
 }
 
-// kubir bench leaves no folder in /tmp
+// kubir bench makes its run folders in $TMPDIR (here a folder of this test's
+// alone: other tests bench at the same time) and leaves none behind; a
+// TMPDIR it cannot write is one error naming it
 TEST(SecurityCli, BenchLeavesNoTemporaryFolders) {
-  auto count = [] {
-    int n = 0;
-    for (const auto& e : fs::directory_iterator("/tmp"))
-      n += e.path().filename().string().rfind("kubir_bench_", 0) == 0;
-    return n;
+  const std::string dir = Scratch("bench");
+  const std::string tmp = dir + "/tmp";
+  fs::create_directories(tmp);
+  auto bench = [&](const std::string& tmpdir) {
+    return Kubir({"bench", "stand", "--duration", "0.05", "--repeats", "1",
+                  "--no-render"},
+                 dir, {"TMPDIR=" + tmpdir});
   };
-  const int before = count();
-  const Ran r = Kubir(
-      {"bench", "stand", "--duration", "0.05", "--repeats", "1", "--no-render"},
-      Scratch("bench"));
+  const Ran r = bench(tmp);
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(count(), before);
+  EXPECT_TRUE(fs::is_empty(tmp)) << fs::directory_iterator(tmp)->path();
+  const Ran missing = bench(dir + "/missing");
+  EXPECT_EQ(missing.code, 1) << missing.out;
+  EXPECT_NE(missing.out.find("cannot create a temporary folder in '" + dir +
+                             "/missing' (TMPDIR)"),
+            std::string::npos)
+      << missing.out;
 }
 
 // the bare replay's mj_step and the runner's mj_step1 + mj_step2 from the

@@ -25,6 +25,7 @@
 #include "runner/scenario.h"
 #include "sim/handlers.h"
 #include "sim/mujoco_handles.h"
+#include "sim/temp_files.h"
 
 namespace kubir::cli {
 namespace {
@@ -69,27 +70,6 @@ double Duration(const std::string& text) {
   }
   return v;
 }
-
-// A fresh temporary folder, removed with its run files at scope exit.
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/kubir_bench_XXXXXX";
-    if (!mkdtemp(tmpl)) throw Error("bench: cannot create a temporary folder");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    // everything a run leaves (log, summary, model.xml, model.mjb, ...)
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 // Reads solver statistics at each logged sample (after mj_step2: the solve
 // of the sample's step) and keeps the runner's mjData for its timers.
@@ -285,7 +265,7 @@ struct Series {
 
 Series Measure(const Scenario& sc, double duration, int repeats,
                int interleave = 0, const ModelEdit& edit = nullptr) {
-  TempDir dir;
+  TempDir dir("kubir_bench_", "kubir bench");
   Series s;
   for (int r = 0; r < repeats; ++r) {
     const Measurement m =
@@ -370,7 +350,7 @@ mjtNum MicroSeconds() {
 // MuJoCo's own stage timers (mjcb_time) for the bare replay and the runner
 // on the same trajectory: microseconds per step and calls per step.
 void Stages(const Scenario& sc, double duration) {
-  TempDir dir;
+  TempDir dir("kubir_bench_", "kubir bench");
   std::vector<double> ctrl;
   RunOptions opt;
   opt.out_dir = dir.path();
@@ -496,7 +476,7 @@ void Solvers(const Scenario& sc, double duration) {
   std::uint64_t shipped = 0;
   double shipped_full = 0;
   for (const Variant& v : SolverVariants()) {
-    TempDir dir;
+    TempDir dir("kubir_bench_", "kubir bench");
     const Measurement m = MeasureOnce(sc, duration, dir.path(), v.edit);
     const std::uint64_t h = FileHash(dir.path() + "/log.csv");
     if (!v.edit) shipped = h, shipped_full = m.full;

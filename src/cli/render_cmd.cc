@@ -24,6 +24,7 @@
 #include "render/video_settings.h"
 #include "runner/runner.h"
 #include "sim/mujoco_handles.h"
+#include "sim/temp_files.h"
 
 namespace kubir::cli {
 
@@ -95,10 +96,8 @@ void BenchRender(const Scenario& sc, double duration) {
 
   // the whole `kubir run --video`: simulation, rendering, encoding; the
   // pretty preset on a shorter stretch (several times slower)
-  char tmpl[] = "/tmp/kubir_bench_video_XXXXXX";
-  if (!mkdtemp(tmpl)) throw Error("bench: cannot create a temporary folder");
-  const std::string dir = tmpl;
-  const std::string video = dir + "/bench.mp4";
+  const TempDir dir("kubir_bench_video_", "kubir bench");
+  const std::string video = dir.path() + "/bench.mp4";
   for (const char* preset : {"fast", "pretty"}) {
     const bool fast = std::string(preset) == "fast";
     VideoOverrides o;
@@ -127,7 +126,6 @@ void BenchRender(const Scenario& sc, double duration) {
     std::fflush(stdout);
   }
   InstallVideoObserver();
-  rmdir(dir.c_str());
 }
 
 namespace {

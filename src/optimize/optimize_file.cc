@@ -15,6 +15,7 @@
 #include "runner/yaml_document.h"
 #include "sim/error.h"
 #include "sim/process.h"
+#include "sim/temp_files.h"
 #include "sweep/sweep_file.h"
 
 namespace kubir {
@@ -581,19 +582,8 @@ void ProbeSummaryKeys(const OptimizeFile& f, const std::string& kubir_exe) {
   std::vector<const SummaryKey*> keys{&f.objective};
   for (const Constraint& c : f.constraints) keys.push_back(&c.key);
   for (size_t b = 0; b < f.bases.size(); ++b) {
-    char tmpl[] = "/tmp/kubir_probe_XXXXXX";
-    if (!mkdtemp(tmpl))
-      throw Error(
-          "kubir optimize: cannot make a folder "
-          "for the probe run in /tmp");
-    const std::string tmp = tmpl;
-    struct Remove {
-      std::string dir;
-      ~Remove() {
-        std::error_code ec;
-        std::filesystem::remove_all(dir, ec);
-      }
-    } remove{tmp};
+    const TempDir probe("kubir_probe_", "kubir optimize: the probe run");
+    const std::string& tmp = probe.path();
     Sweep sw;
     try {
       sw = ParseSweep(

@@ -17,6 +17,7 @@
 
 #include "sim/mujoco_handles.h"
 #include "sim/process.h"
+#include "sim/temp_files.h"
 
 extern char** environ;
 
@@ -111,9 +112,11 @@ struct Child {
 // to a temporary log file; all our descriptors are close-on-exec
 Child Spawn(const std::vector<std::string>& args) {
   Child c;
-  char log_name[] = "/tmp/kubir_ffmpeg_XXXXXX.log";
-  int log_fd = mkostemps(log_name, 4, O_CLOEXEC);
-  if (log_fd < 0) throw Error("render: cannot create a log file in /tmp");
+  std::string log_name = TempFolder() + "/kubir_ffmpeg_XXXXXX.log";
+  int log_fd = mkostemps(log_name.data(), 4, O_CLOEXEC);
+  if (log_fd < 0)
+    throw Error("render: cannot create a log file in '" + TempFolder() +
+                "' (TMPDIR)");
   c.log_path = log_name;
   int pipe_fd[2];
   if (pipe2(pipe_fd, O_CLOEXEC) != 0) {

@@ -8,12 +8,13 @@
 #include <sstream>
 
 #include "sim/mujoco_handles.h"
+#include "sim/temp_files.h"
 
 namespace kubir {
 
 std::string SaveLastModelXml(const mjModel* m) {
   // MuJoCo 2.2.2 saves to a file only: a private temporary one
-  std::string name = "/tmp/.kubir_saved_XXXXXX.xml";
+  std::string name = TempFolder() + "/.kubir_saved_XXXXXX.xml";
   const int fd = mkstemps(name.data(), 4);
   if (fd < 0) throw Error("model.xml: cannot create a temporary file");
   close(fd);
@@ -30,7 +31,7 @@ std::string SaveLastModelXml(const mjModel* m) {
 }
 
 std::string ModelBinary(const mjModel* m) {
-  std::string name = "/tmp/.kubir_saved_XXXXXX.mjb";
+  std::string name = TempFolder() + "/.kubir_saved_XXXXXX.mjb";
   const int fd = mkstemps(name.data(), 4);
   if (fd < 0) throw Error("model.mjb: cannot create a temporary file");
   close(fd);

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "sim/temp_files.h"
+
 namespace kubir {
 
 namespace {
@@ -52,13 +54,14 @@ ModelPtr LoadModelFromString(const std::string& xml, const std::string& origin,
                              const std::string& dir) {
   // MuJoCo 2.2.2 loads XML from a file only (the VFS does not resolve
   // includes); write a temporary file beside the includes it needs.
-  std::string folder = dir.empty() ? std::string("/tmp") : dir;
+  std::string folder = dir.empty() ? TempFolder() : dir;
   std::string tmpl = folder + "/.kubir_model_XXXXXX.xml";
   std::string name = tmpl;
   int fd = mkstemps(name.data(), 4);
   if (fd < 0) {
-    // the model folder may be read-only: fall back to /tmp (no includes)
-    name = "/tmp/.kubir_model_XXXXXX.xml";
+    // the model folder may be read-only: fall back to the temporary folder
+    // (no includes)
+    name = TempFolder() + "/.kubir_model_XXXXXX.xml";
     fd = mkstemps(name.data(), 4);
     if (fd < 0) throw Error(origin + ": cannot create a temporary model file");
   }
