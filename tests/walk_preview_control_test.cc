@@ -420,9 +420,16 @@ TEST(PreviewGenerator, CoarseInterpolatedFollowsFine) {
   EXPECT_LE(worst, kCoarseComAgreement);
 }
 
+// the run-by-run preview sum regroups the products of a transfer's terms:
+// the servo's COM and ZMP stay within round-off of the dense window's over a
+// whole walk [m]
+constexpr double kRunSumRounding = 1e-12;
+
 // the sparse window (ReferenceWindow) drives the servo bit for bit as the
 // dense one does, over a whole walk and its rest, at both transfers and both
-// sample times; on the rests it holds far fewer samples than the horizon
+// sample times; on the rests it holds far fewer samples than the horizon.
+// The run-by-run sum (PreviewSumByRuns) does too on a cubic plan, and within
+// round-off on a linear one.
 TEST_P(WalkTest, SparseWindowIsBitIdenticalToTheDenseOne) {
   const PreviewParams p = Params(GetParam().dt);
   const ZmpReference zmp(SampleWalk(GetParam().transfer));
@@ -434,6 +441,7 @@ TEST_P(WalkTest, SparseWindowIsBitIdenticalToTheDenseOne) {
   ReferenceWindow increments(sparse.horizon());
   const long steps = std::lround((zmp.end_time() + kSettleTime) / p.dt);
   long held = 0;
+  double worst_com = 0, worst_zmp = 0;
   for (long k = 0; k < steps; ++k) {
     const double t0 = k * p.dt;
     zmp.Fill(t0, p.dt, window);
@@ -453,17 +461,28 @@ TEST_P(WalkTest, SparseWindowIsBitIdenticalToTheDenseOne) {
     held += increments.count();
     const CartTableSample& a = dense.Step(window);
     const CartTableSample& b = sparse.Step(increments);
-    // the window's terms summed as they are evaluated (PreviewGait's way)
+    // PreviewGait's way: straight from the reference, a linear plan's
+    // transfers summed run by run, a cubic plan's terms as evaluated
     const CartTableSample& c = fused.Step(zmp, t0);
     // bit-identical: compared with ==, no tolerance
-    for (const CartTableSample* x : {&b, &c}) {
+    std::vector<const CartTableSample*> same = {&b};
+    if (GetParam().transfer == ZmpTransfer::kCubic) same.push_back(&c);
+    for (const CartTableSample* x : same) {
       ASSERT_EQ(a.c, x->c) << k;
       ASSERT_EQ(a.c_dot, x->c_dot) << k;
       ASSERT_EQ(a.c_ddot, x->c_ddot) << k;
       ASSERT_EQ(a.jerk, x->jerk) << k;
       ASSERT_EQ(a.p, x->p) << k;
     }
+    worst_com = std::max(worst_com, (a.c - c.c).cwiseAbs().maxCoeff());
+    worst_zmp = std::max(worst_zmp, (a.p - c.p).cwiseAbs().maxCoeff());
   }
+  std::printf(
+      "run-by-run preview sum against the dense window: COM %.2e m, "
+      "ZMP %.2e m at most\n",
+      worst_com, worst_zmp);
+  EXPECT_LE(worst_com, kRunSumRounding);
+  EXPECT_LE(worst_zmp, kRunSumRounding);
   // the transfers take 0.2 s of each 0.8 s step: well under half the samples
   EXPECT_LT(held, steps * dense.horizon() / 2);
   std::printf("sparse window: %.0f of %d samples held per step on average\n",

@@ -153,6 +153,9 @@ PreviewGenerator::PreviewGenerator(const PreviewParams& p)
       n_(PreviewSamples(p)),
       window_(2, PreviewSamples(p) + 1) {
   window_.setZero();
+  gd_sum_.resize(n_ + 1);
+  gd_sum_(0) = 0;
+  for (int k = 1; k <= n_; ++k) gd_sum_(k) = gd_sum_(k - 1) + gains_.gd(k - 1);
   Reset(Eigen::Vector2d::Zero());
 }
 
@@ -228,8 +231,8 @@ const CartTableSample& PreviewGenerator::Step(const ReferenceWindow& ref) {
 const CartTableSample& PreviewGenerator::Step(const ZmpReference& ref,
                                               double t0) {
   Eigen::Vector2d first;
-  const Eigen::Vector2d preview =
-      ref.PreviewSum(t0, params_.dt, gains_.gd.data(), n_, &first);
+  const Eigen::Vector2d preview = ref.PreviewSumByRuns(
+      t0, params_.dt, gains_.gd.data(), gd_sum_.data(), n_, &first);
   const Eigen::RowVector2d e = model_.c * x_ - first.transpose();
   return Advance(e, preview);
 }
@@ -449,6 +452,59 @@ Eigen::Vector2d ZmpReference::PreviewSum(double t0, double dt, const double* gd,
     }
     before = now;
   });
+  return sum;
+}
+
+Eigen::Vector2d ZmpReference::PreviewSumByRuns(double t0, double dt,
+                                               const double* gd,
+                                               const double* gd_sum, int n,
+                                               Eigen::Vector2d* first) const {
+  if (plan_.transfer != ZmpTransfer::kLinear)
+    return PreviewSum(t0, dt, gd, n, first);
+  if (!(dt > 0)) {
+    throw std::invalid_argument(
+        Bad("ZmpReference::PreviewSumByRuns dt", dt, "must be > 0"));
+  }
+  const int last = static_cast<int>(t_.size()) - 1;
+  // the segment of sample j's time, as Traverse finds it
+  int s = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t0) -
+                           t_.begin()) -
+          1;
+  *first = OnSegment(s, t0);
+  // the first j in [lo, n + 1] whose time t0 + j dt is at or after tb
+  const auto first_at = [&](double tb, int lo) {
+    int hi = n + 1;
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;
+      if (t0 + mid * dt >= tb) {
+        hi = mid;
+      } else {
+        lo = mid + 1;
+      }
+    }
+    return lo;
+  };
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  // a run: samples j0 .. end - 1, all on segment s
+  for (int j0 = 0;;) {
+    const int end = s >= last ? n + 1 : first_at(t_[s + 1], j0 + 1);
+    // pairs (j - 1, j), j = j0 + 1 .. min(end - 1, n), inside the segment:
+    // zero on a rest, (dt / span) move each on a transfer
+    const int hi = std::min(end - 1, n);
+    if (s >= 0 && s < last && hi > j0 && pt_[s] != pt_[s + 1]) {
+      const Eigen::Vector2d step =
+          (dt / (t_[s + 1] - t_[s])) * (pt_[s + 1] - pt_[s]);
+      sum += (gd_sum[hi] - gd_sum[j0]) * step;
+    }
+    if (end > n) break;
+    // the pair (end - 1, end) across segments: both samples evaluated
+    const Eigen::Vector2d before = OnSegment(s, t0 + (end - 1) * dt);
+    const double t = t0 + end * dt;
+    while (s < last && t_[s + 1] <= t) ++s;
+    const Eigen::Vector2d increment = OnSegment(s, t) - before;
+    if ((increment.array() != 0).any()) sum += gd[end - 1] * increment;
+    j0 = end;
+  }
   return sum;
 }
 

@@ -196,10 +196,11 @@ class PreviewGenerator {
   const CartTableSample& Step(const ReferenceWindow& ref);
 
   // the same straight from the reference, p_ref(t0 + j dt) for the window
-  // (ZmpReference::PreviewSum: the sparse window's terms summed as they are
-  // evaluated, bit-identical to Step(ReferenceWindow) on
-  // ZmpReference::Window(t0, dt)); throws std::invalid_argument if dt is
-  // not > 0
+  // (ZmpReference::PreviewSumByRuns: on a linear plan the terms of each run
+  // of samples on one transfer summed at once, equal to Step(ReferenceWindow)
+  // on ZmpReference::Window(t0, dt) up to round-off; a cubic plan's terms
+  // summed as they are evaluated, bit-identical to it); throws
+  // std::invalid_argument if dt is not > 0
   const CartTableSample& Step(const ZmpReference& ref, double t0);
 
   // the same with the window filled from ref_at(j) -> p_ref at sample k + j
@@ -239,6 +240,8 @@ class PreviewGenerator {
   long k_ = 0;
   CartTableSample now_, prev_;
   Eigen::Matrix2Xd window_;
+  // gd_sum_(k) = gd(0) + ... + gd(k - 1), k = 0..N (PreviewSumByRuns)
+  Eigen::VectorXd gd_sum_;
 };
 
 // How the ZMP moves between the feet in double support.
@@ -297,6 +300,17 @@ class ZmpReference {
   // = p_ref(t0)
   Eigen::Vector2d PreviewSum(double t0, double dt, const double* gd, int n,
                              Eigen::Vector2d* first) const;
+  // the same sum run by run: the samples j - 1 and j on one linear transfer
+  // have the increment (dt / span) x move, so that run's terms are that
+  // times gd_sum[hi] - gd_sum[lo] (gd_sum[k] = gd[0] + ... + gd[k - 1],
+  // k = 0..n); a pair across two segments is evaluated at both samples, as
+  // PreviewSum does. O(segments in the window), not O(samples on
+  // transfers); equal to PreviewSum up to round-off (the products regrouped,
+  // tests/walk_preview_control_test.cc). A cubic plan is summed by
+  // PreviewSum, bit-identically.
+  Eigen::Vector2d PreviewSumByRuns(double t0, double dt, const double* gd,
+                                   const double* gd_sum, int n,
+                                   Eigen::Vector2d* first) const;
 
   // when the ZMP reaches end
   double end_time() const { return t_.back(); }
