@@ -6,6 +6,8 @@
 # docs/CAPABILITIES.md). Measured (ca5ebb3's code): no fall, the walk to its
 # end (3.64 m: the 12 adjusted steps each cut to the drives' bound), ZMP
 # inside 0.974; ideal (push_walk_ideal.yaml): 30 N s at 8.1 s, 5.46 m.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, the
+# walk to its end, 4.12 m, ZMP inside 0.977.
 drives: dc_motor
 name: push_walk
 description: on the drives - walk_preview stretched by the drive plan, 15 N s sideways push towards the swing side mid single support, step adjustment on

@@ -28,6 +28,8 @@
 #   0.992.
 # The ZMP criterion is at its edge: small changes of the knees' or ankles'
 # figures give 0.89-0.96 (docs/CAPABILITIES.md).
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, cruise
+# 0.405 m/s, ZMP inside 0.986 (the 8-step run; the 10-minute walk not re-run).
 drives: dc_motor
 drive_overrides:
   thigh: {motor: RE50_578296, supply_voltage: 48, current_limit: 42.1, gearhead: 4.8, screw_lead: 0.006}

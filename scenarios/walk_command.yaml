@@ -8,6 +8,8 @@
 # (ca5ebb3's code): no fall, turned 180.3 deg, ends 0.34 m from its start
 # (3 walks from standing), ZMP inside 1.000; ideal (walk_command_ideal.yaml,
 # 52 s): 180.0 deg, 0.19 m (4 walks).
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, turned
+# 176.3 deg, ends 0.39 m from its start, ZMP inside 1.000.
 drives: dc_motor
 name: walk_command
 description: on the drives - forward 2 m, stop, 4 side steps left, turn 180 deg, back 2 m on a velocity command, 4 s a step

@@ -5,6 +5,8 @@
 # found at bd94455 (0.110 m/s cruise; the next faster, 2.71 x, misses the ZMP
 # criterion: docs/CAPABILITIES.md). walk_drives_ideal is the same walk on
 # ideal torque sources, for comparison.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): unchanged,
+# 0.121 m/s (its KUBIR twin, walk_drives, 0.107 m/s).
 drives: ideal
 name: walk_drives_ideal
 description: ideal drives (for comparison with walk_drives) - walk_fast's gait at its fastest sustained pace, 8 steps of 0.2 m at 2.83 x its step times (1.27 s single, 0.42 s double support)

@@ -3,6 +3,8 @@
 # -> 3.21 + 1.07 s), the duration the whole stretched plan. Measured
 # (ca5ebb3's code): no fall, 4.33 m, cruise 0.057 m/s, ZMP inside 1.000;
 # ideal (walk_fast_ideal.yaml, 15 s): 5.26 m, 0.485 m/s, 0.998.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, 4.25
+# m, cruise 0.054 m/s, ZMP inside 0.999.
 drives: dc_motor
 name: walk_fast
 description: on the drives - 18 steps of 0.25 m, walk_fast's ZMP preview gait stretched by the drive plan

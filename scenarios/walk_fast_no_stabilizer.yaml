@@ -3,6 +3,8 @@
 # it misses the ZMP criterion. Measured (ca5ebb3's code): no fall, 4.40 m,
 # ZMP inside 0.523 (< 0.98); ideal (walk_fast_no_stabilizer_ideal.yaml):
 # 5.33 m, 0.834.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, 4.08
+# m, ZMP inside 0.601.
 drives: dc_motor
 name: walk_fast_no_stabilizer
 description: on the drives - walk_fast with the stabilizer off (balance.enabled false)

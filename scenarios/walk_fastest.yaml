@@ -5,6 +5,8 @@
 # cruise 0.110 m/s, ZMP inside 0.980 (18 steps at this pace: 0.979, short of
 # the criterion); ideal (walk_fastest_ideal.yaml: 18 steps of 0.3 m at 0.5
 # s): 6.58 m, 0.677 m/s, 0.991.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, 1.52
+# m, cruise 0.107 m/s, ZMP inside 0.986.
 drives: dc_motor
 name: walk_fastest
 description: on the drives - KUBIR's fastest sustained walk, 8 steps of 0.2 m at 2.83 x walk_fast's step times (1.27 s single, 0.42 s double support)

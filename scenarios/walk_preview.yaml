@@ -4,6 +4,8 @@
 # 0.73 s), the duration the whole stretched plan. Measured (ca5ebb3's code):
 # no fall, 4.69 m, cruise 0.059 m/s, ZMP inside 0.985; ideal
 # (walk_preview_ideal.yaml, 21 s): 5.43 m, 0.338 m/s, 0.995.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): no fall, 4.73
+# m, cruise 0.060 m/s, ZMP inside 0.986.
 drives: dc_motor
 name: walk_preview
 description: on the drives - 20 steps of 0.25 m, ZMP preview control, stretched by the drive plan

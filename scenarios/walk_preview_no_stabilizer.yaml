@@ -3,6 +3,8 @@
 # ZMP criterion, and on the drives it falls. Measured (ca5ebb3's code): fell
 # at 36.81 s after 0.54 m, ZMP inside 0.316; ideal
 # (walk_preview_no_stabilizer_ideal.yaml): no fall, 5.51 m, 0.935.
+# At perf27d (docs/PERFORMANCE.md, the preview sum run by run): fell at 24.77 s
+# after 0.04 m, ZMP inside 0.350.
 drives: dc_motor
 name: walk_preview_no_stabilizer
 description: on the drives - walk_preview with the stabilizer off (balance.enabled false)
