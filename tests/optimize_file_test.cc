@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
+#include <filesystem>
 #include <string>
 
 #include "sim/error.h"
@@ -59,6 +60,30 @@ TEST_F(OptimizeFileTest, TheBowlFileLoads) {
   EXPECT_EQ(f.constraints[0].Label(), "bowl.g <= 0.9");
   EXPECT_EQ(f.algorithm.algorithm, "gaco");
   EXPECT_EQ(f.algorithm.bounds.size(), 2u);
+}
+
+// every shipped optimisation file passes the whole file check (each
+// variable's extremes and choices through the sweep parser on its base):
+// the check `kubir optimize` makes before any run
+TEST(OptimizeFiles, EveryShippedFileLoads) {
+  setenv(
+      "KUBIR_PLUGIN_PATH",
+      (std::string(KUBIR_TEST_PLUGIN_DIR) + ":" + KUBIR_BINARY_DIR + "/plugins")
+          .c_str(),
+      1);
+  const std::string dir =
+      std::string(KUBIR_TEST_DIR) + "/../scenarios/optimize";
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    ++files;
+    const OptimizeFile f = kubir::LoadOptimizeFile(e.path().string());
+    EXPECT_FALSE(f.variables.empty());
+    EXPECT_EQ(f.objective.text, "walk.cruise_speed_mps");
+    EXPECT_TRUE(f.maximize);
+  }
+  EXPECT_GE(files, 5);
 }
 
 TEST_F(OptimizeFileTest, UnknownPathNamesItsLine) {

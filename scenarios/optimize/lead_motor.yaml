@@ -8,7 +8,7 @@
 # support times (the grid scales both together; here each is free), on
 # walk_fast's gait at 0.2 m steps, 8 steps, KUBIR's drives, the walk's drive
 # plan off (the timing is a variable), the capability walk criterion as
-# constraints. 60 evaluations against the grid's 140.
+# constraints. 70 evaluations against the grid's 128 (docs/OPTIMIZE.md).
 name: lead_motor
 description: the lead x motor grid's design space (0.2 m steps); max cruise speed
 base: walk_fast_ideal
