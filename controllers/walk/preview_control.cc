@@ -326,6 +326,31 @@ ZmpReference::ZmpReference(const ZmpPlan& plan) : plan_(plan) {
   pt_.push_back(end);
 }
 
+namespace {
+
+// the first j in [lo, n + 1] whose time t0 + j dt (computed as for the
+// sample) is at or after tb: the times do not decrease with j
+int FirstSampleAt(double t0, double dt, int n, double tb, int lo) {
+  int hi = n + 1;
+  while (lo < hi) {
+    const int mid = lo + (hi - lo) / 2;
+    if (t0 + mid * dt >= tb) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  return lo;
+}
+
+}  // namespace
+
+int ZmpReference::SegmentAt(double t) const {
+  return static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) -
+                          t_.begin()) -
+         1;
+}
+
 Eigen::Vector2d ZmpReference::OnSegment(int s, double t) const {
   if (s < 0) return pt_.front();
   if (s + 1 >= static_cast<int>(t_.size())) return pt_.back();
@@ -338,10 +363,7 @@ Eigen::Vector2d ZmpReference::OnSegment(int s, double t) const {
 
 Eigen::Vector2d ZmpReference::At(double t) const {
   // the last way-point at or before t
-  const int s =
-      static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) -
-      1;
-  return OnSegment(s, t);
+  return OnSegment(SegmentAt(t), t);
 }
 
 void ZmpReference::Fill(double t0, double dt,
@@ -351,9 +373,7 @@ void ZmpReference::Fill(double t0, double dt,
         Bad("ZmpReference::Fill dt", dt, "must be > 0"));
   }
   const int last = static_cast<int>(t_.size()) - 1;
-  int s = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t0) -
-                           t_.begin()) -
-          1;
+  int s = SegmentAt(t0);
   for (int j = 0; j < window.cols(); ++j) {
     const double t = t0 + j * dt;
     // same segment as At(t) would find: the last way-point at or before t
@@ -366,23 +386,7 @@ template <class Put>
 void ZmpReference::Traverse(double t0, double dt, int n, Put&& put) const {
   const int last = static_cast<int>(t_.size()) - 1;
   // as Fill: s is the last way-point at or before the sample's time
-  int s = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t0) -
-                           t_.begin()) -
-          1;
-  // the first j in [lo, n + 1] whose time t0 + j dt (computed as for the
-  // sample) is at or after tb: the times do not decrease with j
-  const auto first_at = [&](double tb, int lo) {
-    int hi = n + 1;
-    while (lo < hi) {
-      const int mid = lo + (hi - lo) / 2;
-      if (t0 + mid * dt >= tb) {
-        hi = mid;
-      } else {
-        lo = mid + 1;
-      }
-    }
-    return lo;
-  };
+  int s = SegmentAt(t0);
   for (int j = 0; j <= n;) {
     const double t = t0 + j * dt;
     while (s < last && t_[s + 1] <= t) ++s;
@@ -396,7 +400,7 @@ void ZmpReference::Traverse(double t0, double dt, int n, Put&& put) const {
     // segment's end has sample j's value, their increments are exactly zero
     if (s < 0 || pt_[s] == pt_[s + 1]) {
       put(j, OnSegment(s, t));
-      j = first_at(t_[s + 1], j + 1);
+      j = FirstSampleAt(t0, dt, n, t_[s + 1], j + 1);
       continue;
     }
     // on a transfer: each sample up to its end, as OnSegment computes it
@@ -467,27 +471,13 @@ Eigen::Vector2d ZmpReference::PreviewSumByRuns(double t0, double dt,
   }
   const int last = static_cast<int>(t_.size()) - 1;
   // the segment of sample j's time, as Traverse finds it
-  int s = static_cast<int>(std::upper_bound(t_.begin(), t_.end(), t0) -
-                           t_.begin()) -
-          1;
+  int s = SegmentAt(t0);
   *first = OnSegment(s, t0);
-  // the first j in [lo, n + 1] whose time t0 + j dt is at or after tb
-  const auto first_at = [&](double tb, int lo) {
-    int hi = n + 1;
-    while (lo < hi) {
-      const int mid = lo + (hi - lo) / 2;
-      if (t0 + mid * dt >= tb) {
-        hi = mid;
-      } else {
-        lo = mid + 1;
-      }
-    }
-    return lo;
-  };
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   // a run: samples j0 .. end - 1, all on segment s
   for (int j0 = 0;;) {
-    const int end = s >= last ? n + 1 : first_at(t_[s + 1], j0 + 1);
+    const int end =
+        s >= last ? n + 1 : FirstSampleAt(t0, dt, n, t_[s + 1], j0 + 1);
     // pairs (j - 1, j), j = j0 + 1 .. min(end - 1, n), inside the segment:
     // zero on a rest, (dt / span) move each on a transfer
     const int hi = std::min(end - 1, n);

@@ -333,6 +333,8 @@ class ZmpReference {
   // segment s covers [t_[s], t_[s + 1]]: a rest (even s, equal points) or
   // a transfer (odd s)
   Eigen::Vector2d OnSegment(int s, double t) const;
+  // the last way-point at or before t (-1 before the first)
+  int SegmentAt(double t) const;
   // p_ref(t0 + j dt), j = 0..n, given to put(j, value) where it can change
   // (Window's walk: every sample on a transfer, the first of each rest)
   template <class Put>
