@@ -124,12 +124,35 @@ std::string Write(const std::string& name, const std::string& text) {
   return file;
 }
 
+// the bowl's f (tests/plugins/test_bowl.cc) at (x, y), its minimum at
+// (x0, kY0)
+double BowlF(double x, double y, double x0 = kX0) {
+  const double a = x - x0, b = y - kY0;
+  return a * a + 4 * b * b + a * b;
+}
+
+// optimisation file `text` written as `name` and run into its own folder:
+// history.csv's lines, the header first (empty, the test failed, when the
+// run did not succeed)
+std::vector<std::string> OptimizeHistory(const std::string& name,
+                                         const std::string& text) {
+  const std::string dir = Base() + name;
+  const Result r = RunKubir("optimize " + Write(name, text) + " --out " + dir);
+  if (r.status != 0) {
+    ADD_FAILURE() << r.out;
+    return {};
+  }
+  std::istringstream in(ReadFile(dir + "/history.csv"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
 TEST_F(OptimizeCli, PsoGenIntegerChoiceAndTwoBases) {
   // pso_gen; x a whole number, y a choice; every design on both bowls, the
   // objective the worse of the two
-  const std::string dir = Base() + "two";
   const std::string opt = std::string(KUBIR_TEST_DIR) + "/optimize/";
-  const std::string file = Write(
+  const std::vector<std::string> history = OptimizeHistory(
       "two", "base: [" + opt + "bowl.yaml, " + opt + "bowl_shifted.yaml]\n" +
                  "variables:\n"
                  "  - {path: controller.params.x, min: -1, max: 1, integer: "
@@ -137,16 +160,13 @@ TEST_F(OptimizeCli, PsoGenIntegerChoiceAndTwoBases) {
                  "  - {path: controller.params.y, choice: [-0.2, 0.5]}\n"
                  "objective: {key: bowl.f, goal: min}\n"
                  "algorithm: {name: pso_gen, population: 4, generations: 1}\n");
-  const Result r = RunKubir("optimize " + file + " --out " + dir);
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_FALSE(history.empty());
   // history.csv (no quoted cells here): x, y, bowl.f are columns 2-4
-  std::istringstream in(ReadFile(dir + "/history.csv"));
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line.substr(0, line.find(",feasible")),
+  EXPECT_EQ(history[0].substr(0, history[0].find(",feasible")),
             "generation,index,controller.params.x,controller.params.y,bowl.f");
   int rows = 0;
-  while (std::getline(in, line)) {
+  for (size_t i = 1; i < history.size(); ++i) {
+    const std::string& line = history[i];
     ++rows;
     std::vector<double> v;
     std::stringstream ls(line);
@@ -160,24 +180,18 @@ TEST_F(OptimizeCli, PsoGenIntegerChoiceAndTwoBases) {
     EXPECT_LE(std::abs(x), 1);
     EXPECT_TRUE(y == -0.2 || y == 0.5) << y;
     // the worse bowl: f at x0 = 0.3 and at x0 = 0.5
-    const double b = y + 0.2;
-    const auto bowl = [&](double x0) {
-      const double a = x - x0;
-      return a * a + 4 * b * b + a * b;
-    };
-    EXPECT_DOUBLE_EQ(v[4], std::max(bowl(0.3), bowl(0.5)));
+    EXPECT_DOUBLE_EQ(v[4], std::max(BowlF(x, y), BowlF(x, y, 0.5)));
     // both bases' run folders
     EXPECT_NE(line.find(" gen/"), std::string::npos) << line;
   }
   EXPECT_EQ(rows, 8);
-  EXPECT_TRUE(Exists(dir + "/gen/0001-1/runs/0003/summary.json"));
+  EXPECT_TRUE(Exists(Base() + "two/gen/0001-1/runs/0003/summary.json"));
 }
 
 TEST_F(OptimizeCli, AListChoiceSetsEachPathItsValue) {
   // one choice over two paths, each choice a list: x and y set together to
   // (0.3, -0.2), the bowl's optimum, or to (0.5, 0.5)
-  const std::string dir = Base() + "zip";
-  const std::string file = Write(
+  const std::vector<std::string> history = OptimizeHistory(
       "zip", "base: " + std::string(KUBIR_TEST_DIR) +
                  "/optimize/bowl.yaml\n"
                  "variables:\n"
@@ -185,19 +199,11 @@ TEST_F(OptimizeCli, AListChoiceSetsEachPathItsValue) {
                  "    choice: [[0.3, -0.2], [0.5, 0.5]]\n"
                  "objective: {key: bowl.f, goal: min}\n"
                  "algorithm: {name: gaco, population: 4, generations: 1}\n");
-  const Result r = RunKubir("optimize " + file + " --out " + dir);
-  ASSERT_EQ(r.status, 0) << r.out;
-  std::istringstream in(ReadFile(dir + "/history.csv"));
-  std::string line;
-  std::getline(in, line);
-  // f of the bowl (tests/plugins/test_bowl.cc) at each choice's x, y
-  const auto bowl = [](double x, double y) {
-    const double a = x - 0.3, b = y + 0.2;
-    return a * a + 4 * b * b + a * b;
-  };
+  ASSERT_FALSE(history.empty());
   int rows = 0;
   bool optimum = false;
-  while (std::getline(in, line)) {
+  for (size_t i = 1; i < history.size(); ++i) {
+    const std::string& line = history[i];
     ++rows;
     // generation,index,"[x, y]",bowl.f,...
     const size_t q0 = line.find('"'), q1 = line.find('"', q0 + 1);
@@ -205,11 +211,11 @@ TEST_F(OptimizeCli, AListChoiceSetsEachPathItsValue) {
     const std::string choice = line.substr(q0 + 1, q1 - q0 - 1);
     const double f = std::stod(line.substr(q1 + 2));
     if (choice == "[0.3, -0.2]") {
-      EXPECT_DOUBLE_EQ(f, bowl(0.3, -0.2)) << line;
+      EXPECT_DOUBLE_EQ(f, BowlF(0.3, -0.2)) << line;
       optimum = true;
     } else {
       EXPECT_EQ(choice, "[0.5, 0.5]") << line;
-      EXPECT_DOUBLE_EQ(f, bowl(0.5, 0.5)) << line;
+      EXPECT_DOUBLE_EQ(f, BowlF(0.5, 0.5)) << line;
     }
   }
   EXPECT_EQ(rows, 8);
@@ -219,11 +225,7 @@ TEST_F(OptimizeCli, AListChoiceSetsEachPathItsValue) {
 // a bad file: exit 1, one message naming file:line, no folder made
 void ExpectRefused(const std::string& name, const std::string& text,
                    const std::string& want) {
-  const std::string file = Base() + name + ".yaml";
-  {
-    std::ofstream out(file);
-    out << text;
-  }
+  const std::string file = Write(name, text);
   const std::string dir = Base() + name + "_out";
   const Result r = RunKubir("optimize " + file + " --out " + dir);
   EXPECT_NE(r.status, 0) << r.out;
