@@ -52,8 +52,18 @@ BalanceProbe::BalanceProbe(const mjModel* m) {
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] == 0 && g != floor_geom_) terrain_ = true;
   }
+  // the trees below the world (a static body of the world's is one too), and
+  // the heaviest, whose origin the wrenches are summed about
+  double heaviest = -1;
+  tree_bodies_.assign(m->nbody, {});
   for (int b = 1; b < m->nbody; ++b) {
-    if (m->body_mass[b] > 0) bodies_.emplace_back();
+    const int r = m->body_rootid[b];
+    if (r == b) roots_.push_back(b);
+    tree_bodies_[r].push_back(b);
+    if (r == b && m->body_subtreemass[b] > heaviest) {
+      heaviest = m->body_subtreemass[b];
+      reference_root_ = b;
+    }
   }
   step_computes_cacc_ = StepComputesBodyAccelerations(m);
 }
@@ -84,45 +94,43 @@ void BalanceProbe::EvaluateAfterStep(const mjModel* m, mjData* d,
     return;
   }
   EvaluateContacts(m, d, out);
-  ZmpFromCacc(m, d, out);
+  ZmpFromBodyForces(d, out);
 }
 
 void BalanceProbe::EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out) {
   // body accelerations (cacc) of the last forward pass
   mj_rnePostConstraint(m, d);
-  ZmpFromCacc(m, d, out);
+  ZmpFromBodyForces(d, out);
 }
 
-void BalanceProbe::ZmpFromCacc(const mjModel* m, const mjData* d,
-                               BalanceState* out) {
-  // model ZMP, eq 5.7: every body's COM acceleration and angular momentum rate
-  size_t k = 0;
-  for (int b = 1; b < m->nbody; ++b) {
-    if (m->body_mass[b] <= 0) continue;
-    zmp::BodyState& s = bodies_[k++];
-    s.mass = m->body_mass[b];
-    s.com = Map<const Vector3d>(d->xipos + 3 * b);
-    mjtNum acc[6], vel[6];
-    mj_objectAcceleration(m, d, mjOBJ_BODY, b, acc, 0);  // [alpha; a] at COM
-    mj_objectVelocity(m, d, mjOBJ_BODY, b, vel, 0);      // [omega; v] at COM
-    // MuJoCo's cacc carries gravity as an upward acceleration of the world
-    // (an accelerometer at rest reads +g): remove it to get d2x/dt2
-    s.com_acc =
-        Map<const Vector3d>(acc + 3) + Map<const Vector3d>(m->opt.gravity);
-    const Map<const RowMat3> R(d->ximat + 9 * b);
-    const Vector3d I = Map<const Vector3d>(m->body_inertia + 3 * b);
-    const Vector3d w = Map<const Vector3d>(vel);
-    const Vector3d dw = Map<const Vector3d>(acc);
-    // T = I dw + w x I w, with I = R diag(I) R^T in the world frame
-    const Matrix3d Iw = R * I.asDiagonal() * R.transpose();
-    s.T = Iw * dw + w.cross(Iw * w);
+void BalanceProbe::ZmpFromBodyForces(const mjData* d, BalanceState* out) {
+  // model ZMP, eq 5.7, from the whole robot's inertial wrench: the sum over
+  // the bodies of m (a - g) and of the moments of those forces plus each
+  // body's rate of angular momentum. mj_rnePostConstraint leaves, per tree,
+  // cfrc_int[root] = sum over the tree of (body force - cfrc_ext), every
+  // body force I cacc + cvel x* I cvel (cacc carries -g), all in the tree's
+  // com-based frame (at subtree_com of its root, world axes); adding the
+  // cfrc_ext back gives the sum of the body forces
+  const Map<const Vector3d> o(d->subtree_com + 3 * reference_root_);
+  Vector3d moment = Vector3d::Zero(), force = Vector3d::Zero();
+  for (int r : roots_) {
+    double w[6];  // [moment; force] of the tree at its own origin
+    for (int i = 0; i < 6; ++i) w[i] = d->cfrc_int[6 * r + i];
+    for (int b : tree_bodies_[r]) {
+      for (int i = 0; i < 6; ++i) w[i] += d->cfrc_ext[6 * b + i];
+    }
+    const Map<const Vector3d> n(w), f(w + 3);
+    // the moment about the reference tree's origin o
+    const Vector3d shift = Map<const Vector3d>(d->subtree_com + 3 * r) - o;
+    moment += n + shift.cross(f);
+    force += f;
   }
-  // on the plane of the contact CoP (ground_z): on terrain the feet stand
-  // above z = 0 and eq 5.7's moment arm z - z0 is measured from their ground
-  const zmp::Result z =
-      zmp::ModelZmp(bodies_, -m->opt.gravity[2], out->ground_z);
-  out->zmp = z.p;
-  out->fz_model = z.fz;
+  // the point on the plane z = ground_z about which the moment has no
+  // horizontal part: n_p = n_o - (p - o) x f with p - o = (x, y, h)
+  const double h = out->ground_z - o.z();
+  out->fz_model = force.z();
+  out->zmp = Vector2d(o.x() + (h * force.x() - moment.y()) / force.z(),
+                      o.y() + (h * force.y() + moment.x()) / force.z());
   out->zmp_margin =
       support::SignedMargin(out->zmp, out->polygon.data(), out->polygon_size);
 }

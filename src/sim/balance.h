@@ -9,7 +9,6 @@
 #include <array>
 #include <vector>
 
-#include "analytic/zmp.h"
 
 namespace kubir {
 
@@ -76,9 +75,12 @@ class BalanceProbe {
     return g == floor_geom_ || (terrain_ && m->geom_bodyid[g] == 0);
   }
   bool step_computes_cacc_ = false;  // StepComputesBodyAccelerations(m)
-  // the model ZMP from the cacc now in d (EvaluateZmp without the rne pass)
-  void ZmpFromCacc(const mjModel* m, const mjData* d, BalanceState* out);
-  std::vector<zmp::BodyState> bodies_;  // scratch, sized at construction
+  // the model ZMP from the body forces (cfrc_int, cfrc_ext) now in d: what
+  // EvaluateZmp computes after its mj_rnePostConstraint pass
+  void ZmpFromBodyForces(const mjData* d, BalanceState* out);
+  std::vector<int> roots_;                     // bodies whose parent is world
+  std::vector<std::vector<int>> tree_bodies_;  // per root: its tree's bodies
+  int reference_root_ = 0;                     // the heaviest tree's root
   // sole rectangle corners in each foot's frame (from the sole geom)
   std::array<std::array<Eigen::Vector3d, 4>, 2> sole_corners_;
 };
