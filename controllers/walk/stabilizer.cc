@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 #include "params.h"
 
@@ -22,6 +24,20 @@ void Stabilizer::Reset(double omega, const Eigen::Vector2d& com) {
 // where the ZMP may go: the stance sole (single support) or the hull of
 // both (double support), shrunk by the margin
 void Stabilizer::SetRegion(const Reference& ref, const Support& support) {
+  RegionKey key;
+  for (const Side side : kSides) {
+    const int i = Index(side);
+    const bool ground = !support.IsSwing(side);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    key.v[i][0] = ground ? ref.foot[i].x() : nan;
+    key.v[i][1] = ground ? ref.foot[i].y() : nan;
+    key.v[i][2] = ground ? ref.foot_yaw[i] : nan;
+  }
+  if (region_key_valid_ && std::memcmp(&key, &region_key_, sizeof key) == 0) {
+    return;  // the same bits in: the same region out
+  }
+  region_key_ = key;
+  region_key_valid_ = true;
   Eigen::Vector2d corners[8];
   int n = 0;
   for (const Side side : kSides) {

@@ -61,6 +61,7 @@ class Stabilizer {
   void Configure(const StabilizerGains& g, const SoleGeometry& sole) {
     g_ = g;
     sole_ = sole;
+    region_key_valid_ = false;
   }
   // w = sqrt(g / z_c); the robot at rest with its COM ground point at com
   void Reset(double omega, const Eigen::Vector2d& com);
@@ -102,6 +103,15 @@ class Stabilizer {
 
  private:
   void SetRegion(const Reference& ref, const Support& support);
+
+  // what SetRegion's region is made of: per side on the ground, its sole's
+  // x, y and yaw (NaN for a swinging side); the region is made again only
+  // when a bit of it changes (the stance feet stand still over a support)
+  struct RegionKey {
+    double v[2][3];
+  };
+  RegionKey region_key_{};
+  bool region_key_valid_ = false;
 
   StabilizerGains g_;
   SoleGeometry sole_;
