@@ -38,7 +38,7 @@ TEST(LogWriter, ThreadWritesTheBytesOfRowsFormattedInOrder) {
   const std::string path = TempPath("rows.csv");
   const std::vector<std::string> cols = {"time", "a", "b", "c", "phase"};
   // many more rows than one hand-over holds (64), and more than the blocks
-  // in flight (4 x 64), so the caller waits on the thread too
+  // in flight (32 x 64), so the caller waits on the thread too
   constexpr int kRows = 5000;
   std::string expected = "time,a,b,c,phase\n";
   std::uint64_t state = 42;

@@ -40,10 +40,15 @@ constexpr double kReplayDrift = 1e-3;
 struct BenchArgs {
   std::string scenario;
   std::string duration = "5";
-  int repeats = 3;
+  // the best of 5: on this VM the best of 3 still let a scenario's ratio
+  // fall 3-5 points below its mean in about one table of two
+  int repeats = 5;
   // steps per turn of the interleaved measurement (0: the whole run, then
-  // the whole bare replay)
-  int interleave = 0;
+  // the whole bare replay). Interleaved by default: both sides then share
+  // the machine's state of the moment, which on a VM whose speed swings by
+  // 2x within seconds a whole run and a whole replay may not
+  // (docs/PERFORMANCE.md)
+  int interleave = 250;
   bool all = false, stages = false, solvers = false, no_render = false;
 };
 

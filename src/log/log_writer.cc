@@ -27,9 +27,12 @@ constexpr size_t kMaxCell = 40;  // longest shortest-form double + comma
 // second of wall time
 constexpr size_t kRowsPerBlock = 64;
 // blocks handed over and not yet formatted before Row waits: bounds the
-// memory (a block of 400 columns is 200 kB) and keeps the caller at most
-// this far ahead of the file
-constexpr size_t kBlocksInFlight = 4;
+// memory (a block of 400 columns is 200 kB: 6.4 MB) and keeps the caller at
+// most this far ahead of the file, 10 s simulated at 200 Hz. Room enough
+// that the stepping thread rides out a stall of the formatting thread's
+// core (a VM's second vCPU held by the host, another process) without
+// waiting: with 4, a stall of 70 ms of stepping did
+constexpr size_t kBlocksInFlight = 32;
 
 static_assert(kShortestDoubleRoom <= static_cast<int>(kMaxCell),
               "a cell has the room WriteShortest needs");
