@@ -43,7 +43,7 @@ class BalanceProbe {
  public:
   explicit BalanceProbe(const mjModel* m);
   // Needs mj_forward (or mj_step) done on d, and calls mj_rnePostConstraint
-  // on d (fills cacc / cfrc_ext). Does not allocate. The same as
+  // on d (fills cacc, cfrc_int, cfrc_ext). Does not allocate. The same as
   // EvaluateContacts then EvaluateZmp.
   void Evaluate(const mjModel* m, mjData* d, BalanceState* out);
 
@@ -52,15 +52,17 @@ class BalanceProbe {
   // on d; no mj_rnePostConstraint. Sets zmp, fz_model and zmp_margin to 0.
   void EvaluateContacts(const mjModel* m, const mjData* d,
                         BalanceState* out) const;
-  // The model ZMP (eq 5.7) and its margin in out->polygon: calls
-  // mj_rnePostConstraint on d. Needs EvaluateContacts of the same state.
+  // The model ZMP (eq 5.7, from the robot's inertial wrench: the body
+  // forces of mj_rnePostConstraint, which it calls on d) and its margin in
+  // out->polygon. Needs EvaluateContacts of the same state.
   void EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out);
 
   // Evaluate right after mj_step2 with the step's state put back (qpos,
   // qvel, act, time of the step's start; nothing else touched): when the
   // step's sensor stage has already run mj_rnePostConstraint on that state
-  // (StepComputesBodyAccelerations), its cacc is used as it is, the same
-  // doubles a second call would compute; otherwise the same as Evaluate.
+  // (StepComputesBodyAccelerations), its cfrc_int and cfrc_ext are used as
+  // they are, the same doubles a second call would compute; otherwise the
+  // same as Evaluate.
   void EvaluateAfterStep(const mjModel* m, mjData* d, BalanceState* out);
 
   int foot_body(int side) const { return foot_body_[side]; }
