@@ -7,9 +7,12 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "sim/model_stats.h"
 #include "sim/mujoco_handles.h"
 
 namespace kubir::testing {
@@ -55,6 +58,40 @@ class KeyframeHold {
     double ref, kp, kd, lo, hi;
   };
   std::vector<Target> targets_;
+};
+
+// KUBIR on the scene from its `stand` keyframe under KeyframeHold, the hips
+// swayed in roll by a motor torque of amplitude `sway` [N m], period 0.4 s:
+// the bodies accelerate and the feet load and unload (the balance read-out
+// tests). The hip-roll actuators are found or the test fails.
+class SwayingStand {
+ public:
+  explicit SwayingStand(double sway)
+      : model_(LoadModel(ScenePath())),
+        data_(MakeData(model_.get())),
+        sway_(sway) {
+    ResetToKeyframe(m(), d(), "stand");
+    mj_forward(m(), d());
+    hold_.emplace(m(), d());
+    hip_roll_[0] = mj_name2id(m(), mjOBJ_ACTUATOR, "left_waist_roll");
+    hip_roll_[1] = mj_name2id(m(), mjOBJ_ACTUATOR, "right_waist_roll");
+  }
+  const mjModel* m() const { return model_.get(); }
+  mjData* d() { return data_.get(); }
+  bool found() const { return hip_roll_[0] >= 0 && hip_roll_[1] >= 0; }
+  // the hold on every actuator, then the sway's torque at d's time
+  void Control() {
+    hold_->Apply(m(), d());
+    const double s = std::sin(2 * M_PI * d()->time / 0.4);
+    for (int i = 0; i < 2; ++i) d()->ctrl[hip_roll_[i]] += sway_ * s;
+  }
+
+ private:
+  ModelPtr model_;
+  DataPtr data_;
+  double sway_;
+  std::optional<KeyframeHold> hold_;  // made from the keyframe's state
+  int hip_roll_[2] = {-1, -1};
 };
 
 }  // namespace kubir::testing

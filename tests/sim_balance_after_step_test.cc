@@ -46,28 +46,18 @@ void ExpectSameState(const BalanceState& a, const BalanceState& b, int k) {
 
 TEST(BalanceAfterStep, ReusesTheStepsCaccBitForBit) {
   InstallMujocoHandlers();
-  ModelPtr model = LoadModel(testing::ScenePath());
-  const mjModel* m = model.get();
+  testing::SwayingStand robot(kSwayTorque);
+  ASSERT_TRUE(robot.found());
+  const mjModel* m = robot.m();
+  mjData* d = robot.d();
   ASSERT_TRUE(StepComputesBodyAccelerations(m));
-  DataPtr data = MakeData(m);
-  mjData* d = data.get();
-  ResetToKeyframe(m, d, "stand");
-  mj_forward(m, d);
-  testing::KeyframeHold hold(m, d);
   BalanceProbe probe(m);
-  const int hip_roll[2] = {mj_name2id(m, mjOBJ_ACTUATOR, "left_waist_roll"),
-                           mj_name2id(m, mjOBJ_ACTUATOR, "right_waist_roll")};
-  ASSERT_GE(hip_roll[0], 0);
-  ASSERT_GE(hip_roll[1], 0);
   std::vector<double> qpos(m->nq), qvel(m->nv), act(m->na);
   std::vector<double> next_qpos(m->nq), next_qvel(m->nv), next_act(m->na);
   int samples = 0;
   for (int k = 0; k < kSteps; ++k) {
     mj_step1(m, d);
-    hold.Apply(m, d);
-    // a sway of the hips: the bodies accelerate, the feet load and unload
-    const double s = std::sin(2 * M_PI * d->time / 0.4);
-    for (int i = 0; i < 2; ++i) d->ctrl[hip_roll[i]] += kSwayTorque * s;
+    robot.Control();  // the hold and the hips' sway
     const bool sample = k % kSampleEvery == 0;
     const double t = d->time;
     if (sample) {

@@ -63,28 +63,19 @@ zmp::Result PerBodyZmp(const mjModel* m, const mjData* d, double ground_z) {
 
 TEST(BalanceWrench, ModelZmpIsEq57BodyByBody) {
   InstallMujocoHandlers();
-  ModelPtr model = LoadModel(testing::ScenePath());
-  const mjModel* m = model.get();
-  DataPtr data = MakeData(m);
-  mjData* d = data.get();
-  ResetToKeyframe(m, d, "stand");
-  mj_forward(m, d);
-  testing::KeyframeHold hold(m, d);
+  testing::SwayingStand robot(kSwayTorque);
+  ASSERT_TRUE(robot.found());
+  const mjModel* m = robot.m();
+  mjData* d = robot.d();
   BalanceProbe probe(m);
   const int pelvis = mj_name2id(m, mjOBJ_BODY, "pelvis");
-  const int hip_roll[2] = {mj_name2id(m, mjOBJ_ACTUATOR, "left_waist_roll"),
-                           mj_name2id(m, mjOBJ_ACTUATOR, "right_waist_roll")};
   ASSERT_GT(pelvis, 0);
-  ASSERT_GE(hip_roll[0], 0);
-  ASSERT_GE(hip_roll[1], 0);
   const double total_weight = -m->opt.gravity[2] * mj_getTotalmass(m);
   double worst_zmp = 0, worst_force = 0, zmp_travel = 0;
   int compared = 0;
   Eigen::Vector2d first = Eigen::Vector2d::Zero();
   for (int k = 0; k < kSteps; ++k) {
-    const double s = std::sin(2 * M_PI * d->time / 0.4);
-    hold.Apply(m, d);
-    for (int i = 0; i < 2; ++i) d->ctrl[hip_roll[i]] += kSwayTorque * s;
+    robot.Control();
     const bool push = d->time >= kPushStart && d->time < kPushEnd;
     d->xfrc_applied[6 * pelvis + 1] = push ? kPushForce : 0;
     mj_step(m, d);
