@@ -14,7 +14,6 @@ namespace kubir {
 namespace {
 
 using Eigen::Map;
-using Eigen::Matrix3d;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
@@ -55,12 +54,10 @@ BalanceProbe::BalanceProbe(const mjModel* m) {
   // the trees below the world (a static body of the world's is one too), and
   // the heaviest, whose origin the wrenches are summed about
   double heaviest = -1;
-  tree_bodies_.assign(m->nbody, {});
   for (int b = 1; b < m->nbody; ++b) {
-    const int r = m->body_rootid[b];
-    if (r == b) roots_.push_back(b);
-    tree_bodies_[r].push_back(b);
-    if (r == b && m->body_subtreemass[b] > heaviest) {
+    if (m->body_rootid[b] != b) continue;
+    roots_.push_back(b);
+    if (m->body_subtreemass[b] > heaviest) {
       heaviest = m->body_subtreemass[b];
       reference_root_ = b;
     }
@@ -94,16 +91,17 @@ void BalanceProbe::EvaluateAfterStep(const mjModel* m, mjData* d,
     return;
   }
   EvaluateContacts(m, d, out);
-  ZmpFromBodyForces(d, out);
+  ZmpFromBodyForces(m, d, out);
 }
 
 void BalanceProbe::EvaluateZmp(const mjModel* m, mjData* d, BalanceState* out) {
-  // body accelerations (cacc) of the last forward pass
+  // the body forces (cfrc_int, cfrc_ext) of the last forward pass
   mj_rnePostConstraint(m, d);
-  ZmpFromBodyForces(d, out);
+  ZmpFromBodyForces(m, d, out);
 }
 
-void BalanceProbe::ZmpFromBodyForces(const mjData* d, BalanceState* out) {
+void BalanceProbe::ZmpFromBodyForces(const mjModel* m, const mjData* d,
+                                     BalanceState* out) {
   // model ZMP, eq 5.7, from the whole robot's inertial wrench: the sum over
   // the bodies of m (a - g) and of the moments of those forces plus each
   // body's rate of angular momentum. mj_rnePostConstraint leaves, per tree,
@@ -116,7 +114,8 @@ void BalanceProbe::ZmpFromBodyForces(const mjData* d, BalanceState* out) {
   for (int r : roots_) {
     double w[6];  // [moment; force] of the tree at its own origin
     for (int i = 0; i < 6; ++i) w[i] = d->cfrc_int[6 * r + i];
-    for (int b : tree_bodies_[r]) {
+    for (int b = r; b < m->nbody; ++b) {
+      if (m->body_rootid[b] != r) continue;
       for (int i = 0; i < 6; ++i) w[i] += d->cfrc_ext[6 * b + i];
     }
     const Map<const Vector3d> n(w), f(w + 3);

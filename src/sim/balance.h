@@ -78,10 +78,9 @@ class BalanceProbe {
   bool step_computes_cacc_ = false;  // StepComputesBodyAccelerations(m)
   // the model ZMP from the body forces (cfrc_int, cfrc_ext) now in d: what
   // EvaluateZmp computes after its mj_rnePostConstraint pass
-  void ZmpFromBodyForces(const mjData* d, BalanceState* out);
-  std::vector<int> roots_;                     // bodies whose parent is world
-  std::vector<std::vector<int>> tree_bodies_;  // per root: its tree's bodies
-  int reference_root_ = 0;                     // the heaviest tree's root
+  void ZmpFromBodyForces(const mjModel* m, const mjData* d, BalanceState* out);
+  std::vector<int> roots_;  // bodies whose parent is the world
+  int reference_root_ = 0;  // the heaviest tree's root
   // sole rectangle corners in each foot's frame (from the sole geom)
   std::array<std::array<Eigen::Vector3d, 4>, 2> sole_corners_;
 };
